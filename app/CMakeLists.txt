@@ -1,0 +1,5 @@
+# app: executables, wiring and threads.
+add_executable(wmr-nmpc-cli
+  cli/main.cpp cli/args.cpp cli/verbs.cpp cli/verb_catalogue.cpp)
+target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core)

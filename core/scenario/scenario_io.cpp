@@ -1,0 +1,264 @@
+#include "core/scenario/scenario_io.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/scenario/catalogue.hpp"
+#include "core/util/json.hpp"
+
+namespace wmr {
+
+namespace {
+
+constexpr const char* kFormat = "wmr-nmpc-scenario";
+constexpr int kVersion = 1;
+
+// Reads one JSON object, field by field, and refuses members it does not know so that a
+// misspelt key is an error rather than a silently ignored setting.
+class Reader {
+ public:
+  Reader(const json::Value& v, std::string path) : v_(v), path_(std::move(path)) {
+    if (!v_.isObject()) throw ScenarioError(path_.empty() ? "(document)" : path_,
+                                            std::string("must be an object, got ") + v_.typeName());
+  }
+  ~Reader() noexcept(false) {
+    if (std::uncaught_exceptions() > 0) return;
+    for (const auto& [k, val] : v_.asObject())
+      if (!used_.count(k)) throw ScenarioError(field(k), "unknown member");
+  }
+
+  std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  const json::Value* optional(const std::string& key) {
+    used_.insert(key);
+    return v_.find(key);
+  }
+  const json::Value& required(const std::string& key) {
+    const json::Value* m = optional(key);
+    if (!m) throw ScenarioError(field(key), "missing");
+    return *m;
+  }
+
+  std::string string(const std::string& key, const std::string& fallback, bool isRequired) {
+    const json::Value* m = isRequired ? &required(key) : optional(key);
+    if (!m) return fallback;
+    if (!m->isString())
+      throw ScenarioError(field(key), std::string("must be a string, got ") + m->typeName());
+    return m->asString();
+  }
+
+  // A finite number inside [lo, hi] (strict at an end when the flag says so).
+  double number(const std::string& key, double fallback, bool isRequired, double lo, double hi,
+                bool loOpen = false) {
+    const json::Value* m = isRequired ? &required(key) : optional(key);
+    if (!m) return fallback;
+    return checkNumber(*m, field(key), lo, hi, loOpen);
+  }
+
+  static double checkNumber(const json::Value& m, const std::string& name, double lo, double hi,
+                            bool loOpen) {
+    if (!m.isNumber())
+      throw ScenarioError(name, std::string("must be a number, got ") + m.typeName());
+    const double d = m.asNumber();
+    if (!std::isfinite(d)) throw ScenarioError(name, "must be finite");
+    if (d < lo || d > hi || (loOpen && d == lo)) {
+      std::ostringstream os;
+      os << "out of range: " << d << " is not in " << (loOpen ? "(" : "[") << lo << ", " << hi
+         << "]";
+      throw ScenarioError(name, os.str());
+    }
+    return d;
+  }
+
+ private:
+  const json::Value& v_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+Pose readPose(const json::Value& v, const std::string& path) {
+  Reader r(v, path);
+  Pose p;
+  p.x = r.number("x", 0, true, -1e4, 1e4);
+  p.y = r.number("y", 0, true, -1e4, 1e4);
+  p.theta = r.number("theta", 0, true, -100.0, 100.0);
+  return p;
+}
+
+json::Value writePose(const Pose& p) {
+  return json::Object{{"x", p.x}, {"y", p.y}, {"theta", p.theta}};
+}
+
+std::vector<double> readVector(const json::Value& v, const std::string& path, std::size_t n,
+                               double lo, double hi, bool loOpen) {
+  if (!v.isArray()) throw ScenarioError(path, std::string("must be an array, got ") + v.typeName());
+  const json::Array& a = v.asArray();
+  if (a.size() != n)
+    throw ScenarioError(path, "must have " + std::to_string(n) + " entries, got " +
+                                  std::to_string(a.size()));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i)
+    out.push_back(Reader::checkNumber(a[i], path + "[" + std::to_string(i) + "]", lo, hi, loOpen));
+  return out;
+}
+
+ReferenceSpec readReference(const json::Value& v, const std::string& path) {
+  Reader r(v, path);
+  ReferenceSpec spec;
+  const std::string type = r.string("type", "", true);
+  if (type == "parking") {
+    spec.kind = ReferenceKind::Parking;
+    spec.goal = readPose(r.required("goal"), r.field("goal"));
+    return spec;
+  }
+  if (type == "circle") {
+    spec.kind = ReferenceKind::Circle;
+    spec.sinusoid = SinusoidParams::circle19();
+  } else if (type == "eight") {
+    spec.kind = ReferenceKind::Eight;
+    spec.sinusoid = SinusoidParams::eight20();
+  } else if (type == "sinusoid") {
+    spec.kind = ReferenceKind::Sinusoid;
+  } else {
+    throw ScenarioError(r.field("type"), "unknown reference type \"" + type +
+                                             "\" (expected parking, circle, eight or sinusoid)");
+  }
+  // Each parameter may be given; circle and eight default to (19) and (20).
+  const bool all = spec.kind == ReferenceKind::Sinusoid;
+  SinusoidParams& p = spec.sinusoid;
+  p.cx = r.number("cx", p.cx, all, -1e4, 1e4);
+  p.ax = r.number("ax", p.ax, all, -1e4, 1e4);
+  p.wx = r.number("wx", p.wx, all, -100, 100);
+  p.px = r.number("px", p.px, false, -100, 100);
+  p.cy = r.number("cy", p.cy, all, -1e4, 1e4);
+  p.ay = r.number("ay", p.ay, all, -1e4, 1e4);
+  p.wy = r.number("wy", p.wy, all, -100, 100);
+  p.py = r.number("py", p.py, false, -100, 100);
+  if (p.ax * p.wx == 0.0 && p.ay * p.wy == 0.0)
+    throw ScenarioError(path, "the trajectory does not move (ax*wx and ay*wy are both 0)");
+  return spec;
+}
+
+json::Value writeReference(const ReferenceSpec& spec) {
+  if (spec.kind == ReferenceKind::Parking)
+    return json::Object{{"type", "parking"}, {"goal", writePose(spec.goal)}};
+  const SinusoidParams& p = spec.sinusoid;
+  return json::Object{{"type", std::string(toString(spec.kind))},
+                      {"cx", p.cx}, {"ax", p.ax}, {"wx", p.wx}, {"px", p.px},
+                      {"cy", p.cy}, {"ay", p.ay}, {"wy", p.wy}, {"py", p.py}};
+}
+
+}  // namespace
+
+Scenario scenarioFromJson(const std::string& text) {
+  json::Value doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::ParseError& e) {
+    throw ScenarioError("", e.what());
+  }
+  Scenario s;
+  Reader r(doc, "");
+  const std::string format = r.string("format", kFormat, false);
+  if (format != kFormat)
+    throw ScenarioError("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
+  const double version = r.number("version", kVersion, false, 1, 1e9);
+  if (version != kVersion)
+    throw ScenarioError("version", "unsupported version " + std::to_string(version) +
+                                       " (this build reads version 1)");
+  s.name = r.string("name", "", true);
+  if (s.name.empty()) throw ScenarioError("name", "must not be empty");
+  s.description = r.string("description", "", false);
+  s.reference = readReference(r.required("reference"), "reference");
+  s.start = readPose(r.required("start"), "start");
+  s.duration = r.number("duration", 30, true, 0, 86400, true);
+
+  {
+    Reader c(r.required("controller"), "controller");
+    const std::string design = c.string("design", "equality", false);
+    const auto d = parseTerminalDesign(design);
+    if (!d)
+      throw ScenarioError("controller.design",
+                          "unknown design \"" + design + "\" (expected equality, region or none)");
+    s.design = *d;
+    s.dt = c.number("dt", 0.3, true, 0, 10, true);
+    const double n = c.number("N", 30, true, 1, 2000);
+    if (n != std::floor(n)) throw ScenarioError("controller.N", "must be a whole number");
+    s.N = static_cast<int>(n);
+    // Q and R must be positive definite (paper, after (7)).
+    const auto q = readVector(c.required("Q"), "controller.Q", 3, 0, 1e6, true);
+    const auto rr = readVector(c.required("R"), "controller.R", 2, 0, 1e6, true);
+    s.weights = Weights{q[0], q[1], q[2], rr[0], rr[1]};
+    s.gains.alpha = c.number("alpha", 0, true, 0, 1e6);
+    s.gains.beta = c.number("beta", 0, true, 0, 1e6);
+  }
+  if (const json::Value* b = r.optional("bounds")) {
+    Reader br(*b, "bounds");
+    InputBounds& bo = s.bounds;
+    bo.vMin = br.number("v_min", bo.vMin, true, -10, 0);
+    bo.vMax = br.number("v_max", bo.vMax, true, 0, 10, true);
+    bo.omegaMin = br.number("omega_min", bo.omegaMin, true, -20, 0);
+    bo.omegaMax = br.number("omega_max", bo.omegaMax, true, 0, 20, true);
+  }
+  if (s.duration < s.dt) throw ScenarioError("duration", "shorter than one step dt");
+  return s;
+}
+
+std::string scenarioToJson(const Scenario& s) {
+  const Weights& w = s.weights;
+  json::Value doc = json::Object{
+      {"format", kFormat},
+      {"version", kVersion},
+      {"name", s.name},
+      {"description", s.description},
+      {"reference", writeReference(s.reference)},
+      {"start", writePose(s.start)},
+      {"duration", s.duration},
+      {"controller", json::Object{{"design", std::string(toString(s.design))},
+                                  {"dt", s.dt},
+                                  {"N", s.N},
+                                  {"Q", json::Array{w.q11, w.q22, w.q33}},
+                                  {"R", json::Array{w.r11, w.r22}},
+                                  {"alpha", s.gains.alpha},
+                                  {"beta", s.gains.beta}}},
+      {"bounds", json::Object{{"v_min", s.bounds.vMin},
+                              {"v_max", s.bounds.vMax},
+                              {"omega_min", s.bounds.omegaMin},
+                              {"omega_max", s.bounds.omegaMax}}},
+  };
+  return json::write(doc) + "\n";
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError("", "cannot open scenario file " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  try {
+    return scenarioFromJson(ss.str());
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(e.field, e.reason, path);
+  }
+}
+
+void saveScenarioFile(const Scenario& s, const std::string& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw ScenarioError("", "cannot write scenario file " + path);
+  out << scenarioToJson(s);
+  if (!out) throw ScenarioError("", "error while writing " + path);
+}
+
+Scenario resolveScenario(const std::string& nameOrPath) {
+  if (auto s = findScenario(nameOrPath)) return *s;
+  if (nameOrPath.find('/') == std::string::npos && nameOrPath.find(".json") == std::string::npos) {
+    std::string names;
+    for (const auto& s : paperScenarios()) names += (names.empty() ? "" : ", ") + s.name;
+    throw ScenarioError("", "no scenario named \"" + nameOrPath + "\" (catalogue: " + names +
+                                "; or give a .json file)");
+  }
+  return loadScenarioFile(nameOrPath);
+}
+
+}  // namespace wmr

@@ -1,0 +1,62 @@
+#pragma once
+// The stability conditions of the terminal-region design: (17a), (17b) on the weights (13)
+// and gains (15), and the terminal region (18). Returned as plain data that a GUI can show
+// field by field.
+#include <string>
+#include <vector>
+
+#include "core/model/types.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace wmr {
+
+// One inequality lhs >= rhs with margin = lhs - rhs.
+struct ConditionCheck {
+  double lhs = 0.0;
+  double rhs = 0.0;
+  double margin = 0.0;
+  bool satisfied = false;
+  bool tight = false;  // satisfied with equality (|margin| within rounding)
+};
+
+// A closed interval [lo, hi]; empty when no value satisfies the condition.
+struct Interval {
+  bool empty = true;
+  double lo = 0.0;
+  double hi = 0.0;
+  bool contains(double v) const { return !empty && v >= lo && v <= hi; }
+  // The point of the interval nearest to v (v itself when inside); v when empty.
+  double nearest(double v) const;
+};
+
+struct StabilityReport {
+  // Weights and gains that are not finite or not positive (Q and R must be positive
+  // definite; alpha, beta >= 0). When any is listed the checks below are not meaningful.
+  std::vector<std::string> invalid;
+  bool valid() const { return invalid.empty(); }
+
+  ConditionCheck c17a;  // alpha - q11 - r11 alpha^2 >= q22
+  ConditionCheck c17b;  // beta - q33 - r22 beta^2 >= 0
+  Interval alphaInterval;  // alphas that satisfy (17a) for these Q, R
+  Interval betaInterval;   // betas that satisfy (17b)
+  bool satisfied() const { return valid() && c17a.satisfied && c17b.satisfied; }
+  std::string summary() const;  // one paragraph in words, for the CLI and tooltips
+};
+
+StabilityReport checkStability(const Weights& w, const TerminalGains& g);
+
+// Membership of a terminal error state in region (18): |x_eT| >= |y_eT| and
+// y_eT theta_eT < 0. The optimizer can only impose the closed form y theta <= 0.
+struct RegionMembership {
+  double xDominance = 0.0;  // |x_eT| - |y_eT|, >= 0 required
+  double signProduct = 0.0;  // y_eT * theta_eT, < 0 required (strict)
+  bool xDominates = false;
+  bool signStrict = false;   // y theta < 0, the paper's strict condition
+  bool signClosed = false;   // y theta <= tol, what the optimizer imposes
+  bool insideStrict() const { return xDominates && signStrict; }
+  bool insideClosed() const { return xDominates && signClosed; }
+};
+
+RegionMembership terminalRegionMembership(const ErrorState& xeT, double tol = 1e-6);
+
+}  // namespace wmr

@@ -1,0 +1,19 @@
+#!/bin/sh
+# Installs the Debian 12 packages WMR-NMPC Lab builds, tests and runs with.
+# Only what is missing is installed; nothing is downloaded from outside Debian.
+set -eu
+PACKAGES="cmake ninja-build ccache g++ pkg-config \
+  qt6-base-dev qt6-base-dev-tools libqcustomplot-dev libgl-dev \
+  libeigen3-dev coinor-libipopt-dev libboost-dev \
+  xvfb xauth imagemagick"
+missing=""
+for p in $PACKAGES; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "installing:$missing"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends $missing
+fi

@@ -1,0 +1,107 @@
+// The model of paper section II: (3) wrapped, (4) = d/dt (3), (5) = Jacobian of (4).
+#include <QtTest>
+#include <random>
+
+#include "core/model/angle.hpp"
+#include "core/model/unicycle.hpp"
+
+using namespace wmr;
+
+class TestModel : public QObject {
+  Q_OBJECT
+ private slots:
+  void wrapAngleInterval() {
+    QCOMPARE(wrapAngle(M_PI), M_PI);
+    QCOMPARE(wrapAngle(-M_PI), M_PI);  // (-pi, pi]: -pi maps to +pi
+    QVERIFY(std::abs(wrapAngle(3 * M_PI / 2) + M_PI / 2) < 1e-12);
+    QVERIFY(std::abs(wrapAngle(7.0) - (7.0 - 2 * M_PI)) < 1e-12);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> d(-50, 50);
+    for (int i = 0; i < 1000; ++i) {
+      const double a = d(rng), w = wrapAngle(a);
+      QVERIFY(w > -M_PI && w <= M_PI);
+      QVERIFY(std::abs(std::remainder(a - w, 2 * M_PI)) < 1e-9);
+    }
+  }
+
+  void errorStateIsInRobotFrame() {
+    // Reference 1 m ahead of a robot facing +y: x_e = 1, y_e = 0.
+    const ErrorState xe = errorState(State(0, 0, M_PI / 2), State(0, 1, M_PI / 2));
+    QVERIFY((xe - ErrorState(1, 0, 0)).norm() < 1e-12);
+    // Reference 1 m to the robot's left.
+    const ErrorState xl = errorState(State(0, 0, 0), State(0, 1, 0.5));
+    QVERIFY((xl - ErrorState(0, 1, 0.5)).norm() < 1e-12);
+    // Heading error wrapped: 3pi/2 - 0 reads as -pi/2.
+    const ErrorState xw = errorState(State(0, 0, 0), State(2, 2, 3 * M_PI / 2));
+    QVERIFY(std::abs(xw(2) + M_PI / 2) < 1e-12);
+  }
+
+  // Along random trajectories of the robot and of the reference robot (2), the central
+  // difference of (3) in time equals (4).
+  void errorDynamicsIsTimeDerivative() {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> pos(-3, 3), ang(-M_PI, M_PI), v(-0.5, 0.6),
+        w(-0.7, 0.7);
+    const double h = 1e-5;
+    for (int trial = 0; trial < 200; ++trial) {
+      const State x(pos(rng), pos(rng), ang(rng)), xr(pos(rng), pos(rng), ang(rng));
+      const Control u(v(rng), w(rng)), ur(v(rng), w(rng));
+      const ErrorState plus = errorStateUnwrapped(exactUnicycle(x, u, h), exactUnicycle(xr, ur, h));
+      const ErrorState minus =
+          errorStateUnwrapped(exactUnicycle(x, u, -h), exactUnicycle(xr, ur, -h));
+      const ErrorState fd = (plus - minus) / (2 * h);
+      const ErrorState analytic = errorDynamics(errorStateUnwrapped(x, xr), u, ur);
+      QVERIFY2((fd - analytic).norm() < 1e-7,
+               qPrintable(QString("trial %1: |fd - (4)| = %2").arg(trial).arg((fd - analytic).norm())));
+    }
+  }
+
+  // (5) is the Jacobian of (4) written in (x_e, u_e) at x_e = 0, u_e = 0.
+  void linearModelIsJacobian() {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> v(-0.5, 0.6), w(-0.7, 0.7);
+    for (int trial = 0; trial < 50; ++trial) {
+      const Control ur(v(rng), w(rng));
+      // (4) as a function of (x_e, u_e): u = (v_r cos(theta_e) - u1, omega_r - u2).
+      const auto f = [&](const Eigen::Matrix<double, 5, 1>& z) {
+        const ErrorState xe = z.head<3>();
+        const Control u(ur(0) * std::cos(xe(2)) - z(3), ur(1) - z(4));
+        return errorDynamics(xe, u, ur);
+      };
+      Eigen::Matrix<double, 3, 5> J;
+      const double h = 1e-6;
+      for (int j = 0; j < 5; ++j) {
+        Eigen::Matrix<double, 5, 1> zp = Eigen::Matrix<double, 5, 1>::Zero(), zm = zp;
+        zp(j) = h;
+        zm(j) = -h;
+        J.col(j) = (f(zp) - f(zm)) / (2 * h);
+      }
+      QVERIFY(f(Eigen::Matrix<double, 5, 1>::Zero()).norm() < 1e-12);  // equilibrium
+      const LinearErrorModel lin = linearErrorModel(ur);
+      QVERIFY2((J.leftCols<3>() - lin.A).norm() < 1e-8, "A differs from the Jacobian of (4)");
+      QVERIFY2((J.rightCols<2>() - lin.B).norm() < 1e-8, "B differs from the Jacobian of (4)");
+    }
+  }
+
+  void errorControlMatchesPaper() {
+    const ErrorControl ue = errorControl(ErrorState(0, 0, 0.3), Control(0.2, 0.1), Control(0.5, 0.4));
+    QVERIFY(std::abs(ue(0) - (-0.2 + 0.5 * std::cos(0.3))) < 1e-12);
+    QVERIFY(std::abs(ue(1) - (0.4 - 0.1)) < 1e-12);
+  }
+
+  void rk4ConvergesToExactArc() {
+    const State x0(0.1, -0.2, 0.4);
+    const Control u(0.6, 0.7);
+    const State exact = exactUnicycle(x0, u, 0.3);
+    const double e1 = (integrateUnicycle(x0, u, 0.3, 1) - exact).norm();
+    const double e4 = (integrateUnicycle(x0, u, 0.3, 4) - exact).norm();
+    QVERIFY(e1 < 1e-5);
+    QVERIFY(e4 < e1 / 100.0);  // fourth order: 4x substeps, ~256x smaller error
+    // The straight-line limit of the exact solution.
+    const State line = exactUnicycle(State(0, 0, 0), Control(0.5, 0.0), 2.0);
+    QVERIFY((line - State(1, 0, 0)).norm() < 1e-12);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestModel)
+#include "test_model.moc"

@@ -1,0 +1,84 @@
+// Stability conditions (17a), (17b), the admissible gains and region (18).
+#include <QtTest>
+#include <limits>
+
+#include "core/scenario/catalogue.hpp"
+#include "core/stability/conditions.hpp"
+
+using namespace wmr;
+
+class TestStability : public QObject {
+  Q_OBJECT
+ private slots:
+  void paperParkingSetHoldsWithEquality() {
+    const Scenario s = *findScenario("forward-90");
+    const StabilityReport r = checkStability(s.weights, s.gains);
+    QVERIFY(r.valid());
+    QVERIFY(r.c17a.satisfied && r.c17a.tight);
+    QVERIFY(r.c17b.satisfied && r.c17b.tight);
+    QCOMPARE(r.c17a.margin, 0.0);
+    QCOMPARE(r.c17b.margin, 0.0);
+    QVERIFY(r.satisfied());
+    // alpha = 4 is the only root: 0.125 a^2 - a + 2 = 0 has the double root 4.
+    QVERIFY(!r.alphaInterval.empty);
+    QVERIFY(std::abs(r.alphaInterval.lo - 4.0) < 1e-6 && std::abs(r.alphaInterval.hi - 4.0) < 1e-6);
+    QVERIFY(std::abs(r.betaInterval.lo - 0.25) < 1e-9 && std::abs(r.betaInterval.hi - 1.0) < 1e-9);
+  }
+
+  void paperTrackingSetMisses17b() {
+    const Scenario s = *findScenario("circle");
+    const StabilityReport r = checkStability(s.weights, s.gains);
+    QVERIFY(r.valid());
+    QVERIFY(r.c17a.satisfied && r.c17a.tight);
+    QVERIFY(!r.c17b.satisfied);
+    QVERIFY(std::abs(r.c17b.margin + 0.01) < 1e-12);
+    QVERIFY(!r.satisfied());
+    QVERIFY(!r.betaInterval.contains(8.0));
+    QVERIFY(r.betaInterval.contains(r.betaInterval.nearest(8.0)));
+    QVERIFY(QString::fromStdString(r.summary()).contains("(17b) is violated"));
+  }
+
+  void emptyIntervalWhenNoGainExists() {
+    // 4 r11 (q11 + q22) = 4 * 1 * 2 > 1: no alpha satisfies (17a).
+    const StabilityReport r = checkStability(Weights{1, 1, 0.2, 1.0, 0.8}, TerminalGains{4, 1});
+    QVERIFY(r.alphaInterval.empty);
+    QVERIFY(!r.c17a.satisfied);
+    QVERIFY(r.c17a.margin < 0);
+  }
+
+  void invalidWeightsAreReported() {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    StabilityReport r = checkStability(Weights{-1, 1, 0.2, 0.125, nan}, TerminalGains{inf, 1});
+    QVERIFY(!r.valid());
+    QVERIFY(!r.satisfied());
+    QCOMPARE(int(r.invalid.size()), 3);
+    QVERIFY(QString::fromStdString(r.invalid[0]).startsWith("q11"));
+    QVERIFY(QString::fromStdString(r.summary()).contains("r22"));
+    r = checkStability(Weights{1, 0, 0.2, 0.125, 0.8}, TerminalGains{4, 1});
+    QVERIFY(!r.valid());
+  }
+
+  void marginMovesWithWeights() {
+    Weights w{1, 1, 0.2, 0.125, 0.8};
+    const double m0 = checkStability(w, TerminalGains{4, 1}).c17a.margin;
+    w.q11 = 0.5;
+    const StabilityReport r = checkStability(w, TerminalGains{4, 1});
+    QVERIFY(std::abs(r.c17a.margin - (m0 + 0.5)) < 1e-12);
+    QVERIFY(r.c17a.satisfied && !r.c17a.tight);
+  }
+
+  void regionMembership18() {
+    QVERIFY(terminalRegionMembership(ErrorState(0.3, 0.1, -0.2)).insideStrict());
+    QVERIFY(!terminalRegionMembership(ErrorState(0.3, 0.1, 0.2)).insideClosed());  // sign
+    QVERIFY(!terminalRegionMembership(ErrorState(0.1, 0.3, -0.2)).insideClosed());  // |x| < |y|
+    const RegionMembership origin = terminalRegionMembership(ErrorState(0, 0, 0));
+    QVERIFY(!origin.insideStrict());  // the origin is not in the strict region
+    QVERIFY(origin.insideClosed());
+    const RegionMembership edge = terminalRegionMembership(ErrorState(0.2, 0.2, 0.0));
+    QVERIFY(edge.xDominates && edge.signClosed && !edge.signStrict);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestStability)
+#include "test_stability.moc"

@@ -1,0 +1,77 @@
+#include "widgets/stability/interval_bar.hpp"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <algorithm>
+#include <cmath>
+
+namespace wmr::widgets {
+
+IntervalBar::IntervalBar(QWidget* parent) : QWidget(parent) {
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  setCursor(Qt::PointingHandCursor);
+}
+
+void IntervalBar::setInterval(bool empty, double lo, double hi) {
+  empty_ = empty;
+  lo_ = lo;
+  hi_ = hi;
+  update();
+}
+
+void IntervalBar::setValue(double v) {
+  value_ = v;
+  update();
+}
+
+// The axis spans the interval and the value with some room on both sides.
+void IntervalBar::axisRange(double& a, double& b) const {
+  double lo = empty_ ? value_ : std::min(lo_, value_);
+  double hi = empty_ ? value_ : std::max(hi_, value_);
+  if (!std::isfinite(lo) || !std::isfinite(hi)) lo = 0.0, hi = 1.0;
+  const double pad = std::max(0.15 * (hi - lo), 0.25);
+  a = std::max(0.0, lo - pad);
+  b = hi + pad;
+}
+
+void IntervalBar::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  double a, b;
+  axisRange(a, b);
+  const int margin = 8;
+  const double w = width() - 2 * margin;
+  const auto px = [&](double v) { return margin + (v - a) / (b - a) * w; };
+  const int cy = height() / 2;
+  p.setPen(QPen(palette().color(QPalette::Mid), 2));
+  p.drawLine(QPointF(margin, cy), QPointF(width() - margin, cy));
+  if (empty_) {
+    p.setPen(palette().color(QPalette::WindowText));
+    p.drawText(rect().adjusted(0, 0, 0, -height() / 2), Qt::AlignCenter, tr("no admissible value"));
+  } else {
+    QRectF band(px(lo_), cy - 6, std::max(2.0, px(hi_) - px(lo_)), 12);
+    p.fillRect(band, QColor(76, 175, 80, 170));
+    p.setPen(palette().color(QPalette::WindowText));
+    QFont f = font();
+    f.setPointSizeF(f.pointSizeF() * 0.8);
+    p.setFont(f);
+    p.drawText(QPointF(band.left(), height() - 1), QString::number(lo_, 'g', 4));
+    const QString hiText = QString::number(hi_, 'g', 4);
+    p.drawText(QPointF(band.right() - p.fontMetrics().horizontalAdvance(hiText), height() - 1),
+               hiText);
+  }
+  const QColor marker = valueInside() ? QColor(27, 94, 32) : QColor(198, 40, 40);
+  p.setPen(QPen(marker, 3));
+  const double x = px(value_);
+  p.drawLine(QPointF(x, cy - 11), QPointF(x, cy + 11));
+}
+
+void IntervalBar::mousePressEvent(QMouseEvent* e) {
+  double a, b;
+  axisRange(a, b);
+  const int margin = 8;
+  const double t = (e->position().x() - margin) / std::max(1.0, double(width() - 2 * margin));
+  emit valuePicked(a + std::clamp(t, 0.0, 1.0) * (b - a));
+}
+
+}  // namespace wmr::widgets

@@ -1,0 +1,40 @@
+#pragma once
+// A horizontal bar that shows the admissible interval of a gain (alpha from (17a), beta
+// from (17b)) on an axis, with the current value as a marker: green inside, red outside.
+#include <QWidget>
+
+namespace wmr::widgets {
+
+class IntervalBar : public QWidget {
+  Q_OBJECT
+ public:
+  explicit IntervalBar(QWidget* parent = nullptr);
+
+  // An empty interval is drawn as a hatched axis with the words "no admissible value".
+  void setInterval(bool empty, double lo, double hi);
+  void setValue(double v);
+  double value() const { return value_; }
+  bool intervalEmpty() const { return empty_; }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
+  bool valueInside() const { return !empty_ && value_ >= lo_ && value_ <= hi_; }
+
+  QSize sizeHint() const override { return {240, 34}; }
+  QSize minimumSizeHint() const override { return {120, 30}; }
+
+ signals:
+  // Emitted when the user clicks on the bar: the value under the cursor, so a click
+  // inside the green part puts the gain inside its interval.
+  void valuePicked(double v);
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void mousePressEvent(QMouseEvent* e) override;
+
+ private:
+  void axisRange(double& a, double& b) const;
+  bool empty_ = true;
+  double lo_ = 0.0, hi_ = 0.0, value_ = 0.0;
+};
+
+}  // namespace wmr::widgets
