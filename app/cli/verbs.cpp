@@ -1,5 +1,7 @@
 #include "app/cli/verbs.hpp"
 
+#include "app/cli/common.hpp"
+
 namespace wmr::cli {
 
 const std::vector<Verb>& verbs() {
@@ -10,6 +12,18 @@ const std::vector<Verb>& verbs() {
        "      --scenario NAME   catalogue name or scenario file\n"
        "      --json            machine-readable report\n",
        conditionsVerb},
+      {"run", "run --scenario NAME [--design NAME] [options]",
+       "run one closed-loop experiment and print the paper's metrics",
+       std::string("      --scenario NAME    catalogue name or scenario file\n"
+                   "      --design NAME      equality, region or none (default: the scenario's)\n"
+                   "      --N N, --dt S, --duration S   override the scenario\n"
+                   "      --tol X, --max-iter N, --substeps N   solver settings\n"
+                   "      --paced [--speed F]   pace the loop to the wall clock (F times real time)\n"
+                   "      --csv FILE         write the step log\n"
+                   "      --json             print the metrics as JSON\n"
+                   "      --quiet            no progress lines\n") +
+           kSimulatorHelp,
+       runVerb},
   };
   return list;
 }

@@ -1,0 +1,62 @@
+// `run`: one closed-loop experiment on the embedded simulator (or a robot), metrics at the end.
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+
+#include "app/cli/args.hpp"
+#include "app/cli/common.hpp"
+#include "app/cli/verbs.hpp"
+#include "core/experiment/csv_log.hpp"
+#include "core/experiment/metrics.hpp"
+#include "core/experiment/runner.hpp"
+#include "core/simulation/simulator.hpp"
+
+namespace wmr::cli {
+
+namespace {
+
+// Prints one line per second of simulated time so a long run shows it is alive.
+class Progress final : public RunObserver {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet) {}
+  void onStep(const StepRecord& r) override {
+    if (quiet_ || r.t + 1e-9 < next_) return;
+    next_ += 5.0;
+    std::fprintf(stderr, "  t=%5.1f s  x=(%6.3f, %6.3f, %6.3f)  |e|=%.4f m  %s  %.2f ms\n", r.t,
+                 r.x(0), r.x(1), r.x(2), std::hypot(r.xe(0), r.xe(1)), toString(r.solve.status),
+                 r.solve.solveMs);
+  }
+
+ private:
+  bool quiet_;
+  double next_ = 0.0;
+};
+
+}  // namespace
+
+int runVerb(const std::vector<std::string>& argv) {
+  Args args(argv, withSimulatorOptions({"scenario", "design", "N", "dt", "duration", "csv", "speed",
+                                        "tol", "max-iter", "substeps"}),
+            withSimulatorFlags({"paced", "quiet", "json"}));
+  Scenario s = scenarioFromArgs(args);
+  const SimulatorOptions simOptions = simulatorOptionsFromArgs(args);
+  RunOptions ro = runOptionsFromArgs(args);
+
+  std::unique_ptr<Plant> plant = makePlant(args, s, simOptions);
+  ClosedLoopRunner runner(s, *plant, ro);
+  Progress progress(args.flag("quiet") || args.flag("json"));
+  runner.addObserver(&progress);
+  std::fprintf(stderr, "running %s, design %s, on %s\n", s.name.c_str(),
+               std::string(toString(s.design)).c_str(), plant->name().c_str());
+  const RunOutcome out = runner.run();
+  const RunMetrics m = computeMetrics(s, runner.records(), out);
+  if (auto path = args.value("csv")) writeCsvLog(*path, s, runner.records());
+  if (args.flag("json")) {
+    std::cout << json::write(metricsToJson(s, out, m)) << "\n";
+  } else {
+    printMetrics(std::cout, s, out, m);
+  }
+  return out.end == RunEnd::Faulted ? 3 : 0;
+}
+
+}  // namespace wmr::cli

@@ -1,0 +1,80 @@
+#include "core/experiment/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+#include "core/model/unicycle.hpp"
+
+namespace wmr {
+
+namespace {
+
+// Linear interpolation between order statistics (the "type 7" quantile of R and numpy).
+double quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const double pos = q * (sorted.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (pos - lo) * (sorted[hi] - sorted[lo]);
+}
+
+}  // namespace
+
+Summary summarize(std::vector<double> v) {
+  Summary s;
+  s.count = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+  s.median = quantile(v, 0.5);
+  s.p95 = quantile(v, 0.95);
+  s.p99 = quantile(v, 0.99);
+  s.max = v.back();
+  return s;
+}
+
+RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord>& records,
+                          const RunOutcome& outcome) {
+  RunMetrics m;
+  m.steps = static_cast<int>(records.size());
+  const std::unique_ptr<Reference> ref = scenario.reference.make();
+  m.finalError = errorState(outcome.finalState, ref->at(outcome.finalTime).pose());
+  m.finalPositionError = std::hypot(m.finalError(0), m.finalError(1));
+  m.finalVelocity = outcome.finalVelocity;
+
+  std::vector<double> ms, its;
+  for (const StepRecord& r : records) {
+    ms.push_back(r.solve.solveMs);
+    its.push_back(r.solve.iterations);
+    m.gamma += r.u.squaredNorm() * scenario.dt;
+    if (r.solve.solveMs > scenario.dt * 1000.0) ++m.deadlineMisses;
+    if (r.solve.fallback != StepResult::Fallback::None) ++m.failures;
+    if (!r.u.allFinite() || !scenario.bounds.contains(r.u)) m.controlsInsideBounds = false;
+  }
+  m.solveMs = summarize(ms);
+  m.iterations = summarize(its);
+
+  m.tracking = !ref->isStationary();
+  if (m.tracking && !records.empty()) {
+    std::vector<double> e(records.size());
+    for (std::size_t i = 0; i < records.size(); ++i)
+      e[i] = std::hypot(records[i].xe(0), records[i].xe(1));
+    // The final level: the median error over the last quarter of the run.
+    std::vector<double> tail(e.end() - std::max<std::ptrdiff_t>(1, e.size() / 4), e.end());
+    const double level = summarize(tail).median;
+    const double peak = *std::max_element(e.begin(), e.end());
+    const double threshold = level + 0.02 * (peak - level);
+    std::size_t settle = records.size() - 1;
+    while (settle > 0 && e[settle - 1] <= threshold) --settle;
+    m.settlingTime = records[settle].t;
+    for (std::size_t i = settle; i < records.size(); ++i) {
+      m.positionBand = std::max(m.positionBand, e[i]);
+      m.orientationBand = std::max(m.orientationBand, std::abs(records[i].xe(2)));
+    }
+  }
+  return m;
+}
+
+}  // namespace wmr

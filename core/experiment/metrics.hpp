@@ -1,0 +1,43 @@
+#pragma once
+// The paper's figures of merit (Table I and section V) computed from a recorded run.
+#include <vector>
+
+#include "core/experiment/step_record.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace wmr {
+
+// Median, percentiles and extremes of a sample.
+struct Summary {
+  int count = 0;
+  double mean = 0.0, median = 0.0, p95 = 0.0, p99 = 0.0, max = 0.0;
+};
+Summary summarize(std::vector<double> values);
+
+struct RunMetrics {
+  // Final error state (3) at the end of the run, theta_e wrapped: Table I's x_e.
+  ErrorState finalError = ErrorState::Zero();
+  double finalPositionError = 0.0;  // m, |(x_e, y_e)|
+  Control finalVelocity = Control::Zero();
+  // Computation per step C (ms) and Ipopt iterations.
+  Summary solveMs;
+  Summary iterations;
+  // Control energy gamma = sum_k ||u_k||^2 dt (Table I).
+  double gamma = 0.0;
+  int steps = 0;
+  int deadlineMisses = 0;  // steps whose solve took longer than dt
+  int failures = 0;        // steps that fell back to the previous plan or a stop
+  bool controlsInsideBounds = true;  // every applied control inside (21)
+
+  // Tracking: the time after which the position error stays within 2 % of its initial
+  // range above its final level, and the error bands from then on.
+  bool tracking = false;
+  double settlingTime = 0.0;     // s
+  double positionBand = 0.0;     // m, max |(x_e, y_e)| after settling
+  double orientationBand = 0.0;  // rad, max |theta_e| after settling
+};
+
+RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord>& records,
+                          const RunOutcome& outcome);
+
+}  // namespace wmr

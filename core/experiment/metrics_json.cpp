@@ -1,0 +1,35 @@
+#include "core/experiment/metrics_json.hpp"
+
+namespace wmr {
+
+json::Value toJson(const Summary& s) {
+  return json::Object{{"count", s.count}, {"mean", s.mean}, {"median", s.median},
+                      {"p95", s.p95},     {"p99", s.p99},   {"max", s.max}};
+}
+
+json::Value metricsToJson(const Scenario& s, const RunOutcome& out, const RunMetrics& m) {
+  json::Object o{{"scenario", s.name},
+                 {"design", std::string(toString(s.design))},
+                 {"end", toString(out.end)},
+                 {"message", out.message},
+                 {"steps", m.steps},
+                 {"xe_mm", m.finalError(0) * 1000.0},
+                 {"ye_mm", m.finalError(1) * 1000.0},
+                 {"thetae_rad", m.finalError(2)},
+                 {"final_v", m.finalVelocity(0)},
+                 {"final_omega", m.finalVelocity(1)},
+                 {"C_ms", toJson(m.solveMs)},
+                 {"iterations", toJson(m.iterations)},
+                 {"gamma", m.gamma},
+                 {"deadline_misses", m.deadlineMisses},
+                 {"failures", m.failures},
+                 {"controls_inside_bounds", m.controlsInsideBounds}};
+  if (m.tracking) {
+    o.emplace_back("settling_time_s", m.settlingTime);
+    o.emplace_back("position_band_m", m.positionBand);
+    o.emplace_back("orientation_band_rad", m.orientationBand);
+  }
+  return o;
+}
+
+}  // namespace wmr

@@ -1,0 +1,167 @@
+#include "core/experiment/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "core/model/unicycle.hpp"
+#include "core/nmpc/controller.hpp"
+
+namespace wmr {
+
+const char* toString(RunEnd e) {
+  switch (e) {
+    case RunEnd::Completed: return "completed";
+    case RunEnd::Stopped: return "stopped";
+    case RunEnd::Faulted: return "faulted";
+  }
+  return "unknown";
+}
+
+ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, Plant& plant, RunOptions options)
+    : scenario_(std::move(scenario)), plant_(plant), options_(options) {
+  setSpeed(options.speed);
+}
+
+void ClosedLoopRunner::pause() {
+  std::lock_guard lock(mutex_);
+  paused_ = true;
+  stepsGranted_ = 0;
+}
+
+void ClosedLoopRunner::resume() {
+  {
+    std::lock_guard lock(mutex_);
+    paused_ = false;
+  }
+  cv_.notify_all();
+}
+
+void ClosedLoopRunner::stepOnce() {
+  {
+    std::lock_guard lock(mutex_);
+    paused_ = true;
+    ++stepsGranted_;
+  }
+  cv_.notify_all();
+}
+
+void ClosedLoopRunner::stop() {
+  stop_ = true;
+  cv_.notify_all();
+  plant_.stop();  // a robot stops now, not at the end of the current step
+}
+
+void ClosedLoopRunner::setSpeed(double speed) {
+  speed_ = std::isfinite(speed) && speed > 0.0 ? speed : 1.0;
+}
+
+bool ClosedLoopRunner::waitToProceed(bool& waited) {
+  std::unique_lock lock(mutex_);
+  waited = false;
+  if (paused_ && stepsGranted_ == 0) {
+    waited = true;
+    state_ = RunnerState::Paused;
+    cv_.wait(lock, [this] { return stop_ || !paused_ || stepsGranted_ > 0; });
+  }
+  if (stop_) return false;
+  if (paused_ && stepsGranted_ > 0) --stepsGranted_;
+  state_ = RunnerState::Running;
+  return true;
+}
+
+namespace {
+
+// Whatever happens in the loop, the plant ends at a standstill.
+struct StopOnExit {
+  Plant& plant;
+  ~StopOnExit() { plant.stop(); }
+};
+
+}  // namespace
+
+RunOutcome ClosedLoopRunner::run() {
+  using Clock = std::chrono::steady_clock;
+  state_ = RunnerState::Running;
+  records_.clear();
+  RunOutcome out;
+  StopOnExit guard{plant_};
+
+  const std::unique_ptr<Reference> ref = scenario_.reference.make();
+  OcpSettings ocp = OcpSettings::fromScenario(scenario_);
+  ocp.substeps = options_.substeps;
+  NmpcController controller(ocp, options_.solver);
+  for (RunObserver* o : observers_) o->onRunStarted(scenario_, plant_.name());
+
+  Measurement meas = plant_.reset(scenario_.start);
+  const double dt = scenario_.dt;
+  const int steps = scenario_.steps();
+  if (!meas.ok) {
+    out.end = RunEnd::Faulted;
+    out.message = meas.error.empty() ? "the plant failed to start" : meas.error;
+  }
+  Control lastU = Control::Zero();
+  auto wallStart = Clock::now();
+  double pacedTime = 0.0;  // simulated seconds covered since wallStart
+  for (int k = 0; k < steps && meas.ok; ++k) {
+    bool waited = false;
+    if (!waitToProceed(waited)) {
+      out.end = RunEnd::Stopped;
+      out.message = "stopped by the user";
+      break;
+    }
+    if (waited) wallStart = Clock::now(), pacedTime = 0.0;  // a pause is not lateness
+    const double t = k * dt;
+    StepRecord rec;
+    rec.k = k;
+    rec.t = t;
+    rec.x = meas.x;
+    rec.ref = ref->at(t);
+    rec.xe = errorState(meas.x, rec.ref.pose());
+    rec.solve = controller.solve(meas.x, t, *ref);
+    // The NMPC already guarantees (21); the runner checks again because the plant must
+    // never see anything else.
+    rec.u = scenario_.bounds.clamp(rec.solve.u);
+    lastU = rec.u;
+    for (RunObserver* o : observers_) o->onStep(rec);
+    if (options_.keepRecords) records_.push_back(std::move(rec));
+
+    if (stop_) {
+      out.end = RunEnd::Stopped;
+      out.message = "stopped by the user";
+      out.steps = k + 1;
+      break;
+    }
+    meas = plant_.step(lastU, dt);
+    out.steps = k + 1;
+    if (!meas.ok) {
+      out.end = RunEnd::Faulted;
+      out.message = meas.error.empty() ? "the plant reported a fault" : meas.error;
+      break;
+    }
+    if (options_.paced && !plant_.realTime()) {
+      // Pace against a moving origin so that a change of speed or a pause does not make
+      // the loop sprint to catch up.
+      const double speed = speed_.load();
+      pacedTime += dt / speed;
+      const auto due = wallStart + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(pacedTime));
+      const auto now = Clock::now();
+      if (due > now) {
+        std::this_thread::sleep_until(due);
+      } else if (now - due > std::chrono::milliseconds(200)) {
+        wallStart = now;
+        pacedTime = 0.0;
+      }
+    }
+  }
+  out.finalTime = out.steps * dt;
+  out.finalState = meas.x;
+  out.finalVelocity = meas.velocity;
+  state_ = RunnerState::Finished;
+  plant_.stop();
+  for (RunObserver* o : observers_) o->onRunFinished(out);
+  return out;
+}
+
+}  // namespace wmr

@@ -1,0 +1,34 @@
+#pragma once
+// One closed-loop step as the runner records it and streams it to observers.
+#include <string>
+
+#include "core/model/types.hpp"
+#include "core/nmpc/step_result.hpp"
+#include "core/reference/reference.hpp"
+
+namespace wmr {
+
+struct StepRecord {
+  int k = 0;              // step index
+  double t = 0.0;         // s since the start of the run
+  State x;                // measured state at t (heading continuous)
+  ReferenceSample ref;    // x_r(t) and u_r(t)
+  ErrorState xe;          // (3) at t, theta_e wrapped to (-pi, pi]
+  Control u;              // control applied over [t, t + dt): finite, inside (21)
+  StepResult solve;       // the NMPC's plan and statistics
+};
+
+// How a run ended.
+enum class RunEnd { Completed, Stopped, Faulted };
+const char* toString(RunEnd e);
+
+struct RunOutcome {
+  RunEnd end = RunEnd::Completed;
+  std::string message;   // why it stopped or faulted
+  int steps = 0;
+  double finalTime = 0.0;
+  State finalState = State::Zero();     // the last measurement
+  Control finalVelocity = Control::Zero();  // measured, or the last command when unknown
+};
+
+}  // namespace wmr

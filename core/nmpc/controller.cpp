@@ -1,0 +1,285 @@
+#include "core/nmpc/controller.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/model/angle.hpp"
+#include "core/nmpc/ocp_nlp.hpp"
+#include "core/nmpc/warm_start.hpp"
+
+namespace wmr {
+
+using nmpc::PrimalDual;
+using nmpc::RefPoint;
+
+const char* toString(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Solved: return "solved";
+    case SolveStatus::SolvedAcceptable: return "solved (acceptable)";
+    case SolveStatus::Infeasible: return "infeasible";
+    case SolveStatus::IterationLimit: return "iteration limit";
+    case SolveStatus::TimeLimit: return "time limit";
+    case SolveStatus::NumericalError: return "numerical error";
+    case SolveStatus::InvalidProblem: return "invalid problem";
+  }
+  return "unknown";
+}
+
+OcpSettings OcpSettings::fromScenario(const Scenario& s) {
+  OcpSettings o;
+  o.design = s.design;
+  o.dt = s.dt;
+  o.dims.N = s.N;
+  o.weights = s.weights;
+  o.gains = s.gains;
+  o.bounds = s.bounds;
+  return o;
+}
+
+namespace {
+
+SolveStatus mapStatus(Ipopt::ApplicationReturnStatus st) {
+  using A = Ipopt::ApplicationReturnStatus;
+  switch (st) {
+    case A::Solve_Succeeded: return SolveStatus::Solved;
+    case A::Solved_To_Acceptable_Level: return SolveStatus::SolvedAcceptable;
+    case A::Infeasible_Problem_Detected: return SolveStatus::Infeasible;
+    case A::Maximum_Iterations_Exceeded: return SolveStatus::IterationLimit;
+    case A::Maximum_CpuTime_Exceeded: return SolveStatus::TimeLimit;
+    case A::Invalid_Problem_Definition:
+    case A::Invalid_Option:
+    case A::Invalid_Number_Detected: return SolveStatus::InvalidProblem;
+    default: return SolveStatus::NumericalError;
+  }
+}
+
+const char* describeIpopt(Ipopt::ApplicationReturnStatus st) {
+  using A = Ipopt::ApplicationReturnStatus;
+  switch (st) {
+    case A::Solve_Succeeded: return "Ipopt: optimal solution found";
+    case A::Solved_To_Acceptable_Level: return "Ipopt: solved to acceptable level";
+    case A::Infeasible_Problem_Detected: return "Ipopt: converged to a point of local infeasibility";
+    case A::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction too small";
+    case A::Diverging_Iterates: return "Ipopt: iterates diverging";
+    case A::User_Requested_Stop: return "Ipopt: stopped by the user";
+    case A::Feasible_Point_Found: return "Ipopt: feasible point found";
+    case A::Maximum_Iterations_Exceeded: return "Ipopt: maximum number of iterations exceeded";
+    case A::Restoration_Failed: return "Ipopt: restoration phase failed";
+    case A::Error_In_Step_Computation: return "Ipopt: error in step computation";
+    case A::Maximum_CpuTime_Exceeded: return "Ipopt: maximum CPU time exceeded";
+    case A::Not_Enough_Degrees_Of_Freedom: return "Ipopt: not enough degrees of freedom";
+    case A::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
+    case A::Invalid_Option: return "Ipopt: invalid option";
+    case A::Invalid_Number_Detected: return "Ipopt: NaN or Inf in a function or derivative";
+    default: return "Ipopt: internal error";
+  }
+}
+
+bool validWeights(const Weights& w) {
+  for (double v : {w.q11, w.q22, w.q33, w.r11, w.r22})
+    if (!std::isfinite(v) || v <= 0.0) return false;
+  return true;
+}
+
+}  // namespace
+
+struct NmpcController::Memory {
+  OcpSettings settings;
+  SolverOptions options;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<nmpc::OcpNlp> nlp;
+  bool optimizedOnce = false;  // ReOptimizeTNLP needs one OptimizeTNLP first
+  // The last successful solution, shifted once per step since (the warm start), and the
+  // controls of that plan still ahead of us (the fallback).
+  PrimalDual previous;
+  bool havePrevious = false;
+  std::vector<Control> planAhead;
+  std::size_t planIndex = 0;
+  std::ostringstream derivativeLog;
+  std::string derivativeReport;
+  Ipopt::SmartPtr<Ipopt::Journal> journal;
+
+  void configure(bool warm) {
+    auto o = app->Options();
+    o->SetNumericValue("tol", options.tolerance);
+    o->SetNumericValue("acceptable_tol", std::max(options.tolerance * 100.0, 1e-6));
+    o->SetIntegerValue("max_iter", options.maxIterations);
+    o->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    if (warm) {
+      // Trust the shifted point: pushing it away from the bounds would undo the warm start.
+      o->SetNumericValue("warm_start_bound_push", 1e-9);
+      o->SetNumericValue("warm_start_bound_frac", 1e-9);
+      o->SetNumericValue("warm_start_slack_bound_push", 1e-9);
+      o->SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+      o->SetNumericValue("warm_start_mult_bound_push", 1e-9);
+      o->SetNumericValue("mu_init", 1e-4);
+    } else {
+      o->SetNumericValue("mu_init", 0.1);
+    }
+    o->SetStringValue("derivative_test", options.derivativeTest ? "second-order" : "none");
+  }
+
+  void initApp() {
+    app = IpoptApplicationFactory();
+    auto o = app->Options();
+    o->SetIntegerValue("print_level", std::clamp(options.printLevel, 0, 12));
+    o->SetStringValue("sb", "yes");  // no banner
+    o->SetStringValue("linear_solver", options.linearSolver);
+    o->SetStringValue("hessian_approximation", "exact");
+    o->SetStringValue("mu_strategy", "adaptive");
+    o->SetStringValue("nlp_scaling_method", "none");  // the problem is well scaled in SI units
+    o->SetStringValue("check_derivatives_for_naninf", "no");  // eval_* report NaN themselves
+    if (options.derivativeTest) {
+      o->SetNumericValue("derivative_test_tol", 1e-4);
+      o->SetNumericValue("derivative_test_perturbation", 1e-7);
+      o->SetNumericValue("point_perturbation_radius", 0.0);
+      journal = new Ipopt::StreamJournal("derivative-checker", Ipopt::J_WARNING);
+      static_cast<Ipopt::StreamJournal*>(Ipopt::GetRawPtr(journal))->SetOutputStream(&derivativeLog);
+      app->Jnlst()->AddJournal(journal);
+    }
+    if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
+    nlp = new nmpc::OcpNlp(settings);
+    optimizedOnce = false;
+  }
+};
+
+NmpcController::NmpcController(const OcpSettings& settings, const SolverOptions& options)
+    : m_(std::make_unique<Memory>()) {
+  m_->settings = settings;
+  m_->settings.substeps = std::max(1, settings.substeps);
+  m_->options = options;
+  if (m_->settings.dims.N < 1) throw std::invalid_argument("NMPC: N must be at least 1");
+  if (!(m_->settings.dt > 0.0) || !std::isfinite(m_->settings.dt))
+    throw std::invalid_argument("NMPC: dt must be a positive finite number");
+  m_->initApp();
+}
+
+NmpcController::~NmpcController() = default;
+
+void NmpcController::reset() {
+  m_->havePrevious = false;
+  m_->planAhead.clear();
+  m_->planIndex = 0;
+}
+
+const OcpSettings& NmpcController::settings() const { return m_->settings; }
+const SolverOptions& NmpcController::options() const { return m_->options; }
+const std::string& NmpcController::derivativeReport() const { return m_->derivativeReport; }
+
+StepResult NmpcController::solve(const State& x, double t, const Reference& ref) {
+  Memory& m = *m_;
+  const OcpSettings& s = m.settings;
+  const int N = s.dims.N;
+  StepResult r;
+
+  // The fallback of every failure: the next control of the last good plan, else a stop.
+  const auto fallBack = [&](StepResult& res) {
+    ++m.planIndex;
+    if (m.planIndex < m.planAhead.size()) {
+      res.u = s.bounds.clamp(m.planAhead[m.planIndex]);
+      res.fallback = StepResult::Fallback::PreviousPlan;
+    } else {
+      res.u = Control::Zero();
+      res.fallback = StepResult::Fallback::Stop;
+    }
+  };
+
+  if (!x.allFinite() || !validWeights(s.weights)) {
+    r.status = SolveStatus::InvalidProblem;
+    r.message = !x.allFinite() ? "the measured state is not finite"
+                               : "the weights Q and R must be positive and finite";
+    fallBack(r);
+    return r;
+  }
+
+  // The reference over the horizon, its heading unwrapped to the robot's so that theta_e
+  // is smooth along the plan (the reference itself is continuous in t).
+  std::vector<RefPoint> refs(N + 1);
+  const ReferenceSample r0 = ref.at(t);
+  const double shift = unwrapNear(r0.theta, x(2)) - r0.theta;
+  for (int k = 0; k <= N; ++k) {
+    const ReferenceSample rk = k == 0 ? r0 : ref.at(t + k * s.dt);
+    refs[k] = RefPoint{rk.x, rk.y, rk.theta + shift, rk.v, rk.omega};
+  }
+  m.nlp->setProblem(x, refs);
+
+  const bool warm = m.options.warmStart && m.havePrevious;
+  m.nlp->setStart(warm ? nmpc::shifted(s, m.previous, refs) : nmpc::coldStart(s, x, refs));
+  m.configure(warm);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const double limit = m.options.maxCpuTime > 0.0 ? m.options.maxCpuTime : 0.8 * s.dt;
+  m.nlp->setDeadline(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(limit)));
+  Ipopt::ApplicationReturnStatus st;
+  try {
+    st = m.optimizedOnce ? m.app->ReOptimizeTNLP(m.nlp) : m.app->OptimizeTNLP(m.nlp);
+    m.optimizedOnce = true;
+  } catch (const std::exception& e) {
+    st = Ipopt::Internal_Error;
+    r.message = std::string("Ipopt threw: ") + e.what();
+  }
+  r.solveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.status = mapStatus(st);
+  if (r.message.empty()) r.message = describeIpopt(st);
+  if (st == Ipopt::User_Requested_Stop && m.nlp->deadlineHit()) {
+    r.status = SolveStatus::TimeLimit;
+    r.message = "time limit of the step reached";
+  }
+  if (m.options.derivativeTest) {
+    m.derivativeReport = m.derivativeLog.str();
+    m.derivativeLog.str("");
+  }
+  if (auto stats = m.app->Statistics(); Ipopt::IsValid(stats)) r.iterations = stats->IterationCount();
+
+  // The plan as Ipopt left it (the solution, or its last iterate on failure).
+  const nmpc::Layout L = m.nlp->layout();
+  const PrimalDual& sol = m.nlp->solution();
+  const bool havePlan = static_cast<int>(sol.z.size()) == L.size();
+  if (havePlan) {
+    r.predictedStates.reserve(N + 1);
+    r.predictedStates.push_back(x);
+    for (int k = 0; k < N; ++k) {
+      r.predictedControls.emplace_back(sol.z[L.u(k)], sol.z[L.u(k) + 1]);
+      r.predictedStates.emplace_back(sol.z[L.x(k + 1)], sol.z[L.x(k + 1) + 1], sol.z[L.x(k + 1) + 2]);
+    }
+    for (int k = 0; k <= N; ++k) {
+      const State& xk = r.predictedStates[k];
+      double xe, ye, the;
+      nmpc::errorState(xk(0), xk(1), xk(2), refs[k], xe, ye, the);
+      r.predictedErrors.emplace_back(xe, ye, the);
+      r.referenceStates.emplace_back(refs[k].x, refs[k].y, refs[k].theta);
+    }
+    r.terminalRegion = terminalRegionMembership(r.predictedErrors.back());
+    r.cost = m.nlp->cost(sol.z.data());
+    std::vector<double> g(s.dims.constraints(s.design)), gl(g.size()), gu(g.size());
+    m.nlp->constraints(sol.z.data(), g.data());
+    m.nlp->constraintBounds(gl.data(), gu.data());
+    for (std::size_t i = 0; i < g.size(); ++i)
+      r.constraintViolation = std::max({r.constraintViolation, gl[i] - g[i], g[i] - gu[i]});
+  }
+
+  const bool good = r.success() && havePlan && r.predictedControls.front().allFinite();
+  if (good) {
+    r.u = s.bounds.clamp(r.predictedControls.front());
+    m.previous = sol;
+    m.havePrevious = true;
+    m.planAhead = r.predictedControls;
+    m.planIndex = 0;
+  } else {
+    if (r.success()) {  // converged but unusable (NaN in the plan)
+      r.status = SolveStatus::NumericalError;
+      r.message = "the solution contains non-finite values";
+    }
+    fallBack(r);
+    // Keep the warm start aligned with time: the stored plan is shifted at the next solve.
+    if (m.havePrevious) m.previous = nmpc::shifted(s, m.previous, refs);
+  }
+  return r;
+}
+
+}  // namespace wmr

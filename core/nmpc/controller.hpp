@@ -1,0 +1,38 @@
+#pragma once
+// The stabilizing NMPC: one optimal control problem per step, solved by Ipopt, with a
+// warm start from the previous plan and a safe fallback when a solve fails.
+#include <memory>
+
+#include "core/nmpc/ocp.hpp"
+#include "core/nmpc/solver_options.hpp"
+#include "core/nmpc/step_result.hpp"
+#include "core/reference/reference.hpp"
+
+namespace wmr {
+
+class NmpcController {
+ public:
+  NmpcController(const OcpSettings& settings, const SolverOptions& options = {});
+  ~NmpcController();
+  NmpcController(const NmpcController&) = delete;
+  NmpcController& operator=(const NmpcController&) = delete;
+
+  // Solves the problem for measured state x at time t and returns the control to apply
+  // (always finite and inside (21)) with the whole plan and the solver's statistics.
+  StepResult solve(const State& x, double t, const Reference& ref);
+
+  // Forgets the previous plan: the next solve starts cold.
+  void reset();
+
+  const OcpSettings& settings() const;
+  const SolverOptions& options() const;
+
+  // Ipopt's derivative checker output of the last solve (options().derivativeTest).
+  const std::string& derivativeReport() const;
+
+ private:
+  struct Memory;
+  std::unique_ptr<Memory> m_;
+};
+
+}  // namespace wmr

@@ -1,0 +1,21 @@
+#pragma once
+// How the NMPC's optimal control problem is solved: Ipopt's knobs that a user may turn.
+#include <string>
+
+namespace wmr {
+
+struct SolverOptions {
+  double tolerance = 1e-6;   // Ipopt `tol`
+  int maxIterations = 100;   // Ipopt `max_iter`
+  // Time limit per solve (wall clock, checked every iteration), s; <= 0 means "80 % of
+  // dt", so that a step never overruns its deadline.
+  double maxCpuTime = 0.0;
+  bool warmStart = true;     // shifted primal and dual start from the previous solve
+  int printLevel = 0;        // Ipopt console output, 0..12
+  std::string linearSolver = "mumps";
+  // Runs Ipopt's derivative checker (first and second order) at the starting point of
+  // each solve; only tests and the `bench --check-derivatives` switch use it.
+  bool derivativeTest = false;
+};
+
+}  // namespace wmr

@@ -1,0 +1,46 @@
+#pragma once
+// Everything one NMPC step produces: the control to apply, the predicted horizon, and the
+// solver's statistics. The runner records it, the GUI plots it.
+#include <string>
+#include <vector>
+
+#include "core/model/types.hpp"
+#include "core/stability/conditions.hpp"
+
+namespace wmr {
+
+enum class SolveStatus {
+  Solved,             // Ipopt converged to the tolerance
+  SolvedAcceptable,   // Ipopt stopped at its acceptable tolerance
+  Infeasible,         // local infeasibility (for example a terminal equality out of reach)
+  IterationLimit,
+  TimeLimit,
+  NumericalError,     // NaN/Inf in evaluation, restoration failure, linear solver trouble
+  InvalidProblem,     // the problem could not be set up (bad weights, bad measurement)
+};
+const char* toString(SolveStatus s);
+
+struct StepResult {
+  Control u = Control::Zero();  // to apply now: finite and inside (21), always
+  SolveStatus status = SolveStatus::InvalidProblem;
+  bool success() const {
+    return status == SolveStatus::Solved || status == SolveStatus::SolvedAcceptable;
+  }
+  // When the solve failed: where `u` came from.
+  enum class Fallback { None, PreviousPlan, Stop } fallback = Fallback::None;
+  std::string message;  // Ipopt's status in words, or why the problem was refused
+
+  // The plan, N + 1 states and N controls in the world frame, and its error states (3).
+  std::vector<State> predictedStates;
+  std::vector<Control> predictedControls;
+  std::vector<ErrorState> predictedErrors;
+  std::vector<State> referenceStates;  // x_r at t + k dt, heading unwrapped to the robot's
+
+  double cost = 0.0;                 // J of (7) (+ (12) for the region design)
+  int iterations = 0;
+  double solveMs = 0.0;              // wall-clock time of the solve
+  double constraintViolation = 0.0;  // max |continuity/terminal| violation of the plan
+  RegionMembership terminalRegion;   // (18) at the predicted terminal error state
+};
+
+}  // namespace wmr

@@ -1,0 +1,61 @@
+#include "core/nmpc/warm_start.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wmr::nmpc {
+
+State propagate(const State& x, const Control& u, double dt, int substeps) {
+  double dx, dy, dth;
+  rk4Increment(x(2), u(0), u(1), dt, substeps, dx, dy, dth);
+  return State(x(0) + dx, x(1) + dy, x(2) + dth);
+}
+
+PrimalDual coldStart(const OcpSettings& s, const State& x0, const std::vector<RefPoint>& refs) {
+  const Layout L{s.dims.N};
+  PrimalDual p;
+  p.z.assign(L.size(), 0.0);
+  State x = x0;
+  for (int k = 0; k < L.N; ++k) {
+    const Control u = s.bounds.clamp(Control(refs[k].v, refs[k].omega));
+    p.z[L.u(k)] = u(0), p.z[L.u(k) + 1] = u(1);
+    x = propagate(x, u, s.dt, s.substeps);
+    for (int i = 0; i < 3; ++i) p.z[L.x(k + 1) + i] = x(i);
+  }
+  return p;
+}
+
+PrimalDual shifted(const OcpSettings& s, const PrimalDual& prev, const std::vector<RefPoint>& refs) {
+  const Layout L{s.dims.N};
+  const int n = L.size();
+  PrimalDual p = prev;
+  // Primal and bound multipliers: one block of 5 (u_k, x_{k+1}) to the left.
+  const auto shiftLeft = [n](std::vector<double>& v) {
+    std::copy(v.begin() + 5, v.begin() + n, v.begin());
+  };
+  shiftLeft(p.z);
+  if (p.hasDuals) {
+    shiftLeft(p.zL);
+    shiftLeft(p.zU);
+    // Constraint multipliers: continuity rows by 3; terminal rows keep their place.
+    std::copy(p.lambda.begin() + 3, p.lambda.begin() + 3 * L.N, p.lambda.begin());
+  }
+  const int last = L.N - 1;
+  const State xT(p.z[L.x(L.N) - 5], p.z[L.x(L.N) - 4], p.z[L.x(L.N) - 3]);
+  const RefPoint& r = refs[L.N - 1];
+  Control u(r.v, r.omega);
+  if (s.design == TerminalDesign::Region) {
+    // (15): u1 = -alpha x_eT, u2 = -beta theta_eT with u = (v_r cos(theta_e) - u1, omega_r - u2).
+    const double c = std::cos(xT(2)), sn = std::sin(xT(2));
+    const double xe = c * (r.x - xT(0)) + sn * (r.y - xT(1));
+    const double the = r.theta - xT(2);
+    u = Control(r.v * std::cos(the) + s.gains.alpha * xe, r.omega + s.gains.beta * the);
+  }
+  u = s.bounds.clamp(u);
+  p.z[L.u(last)] = u(0), p.z[L.u(last) + 1] = u(1);
+  const State xN = propagate(xT, u, s.dt, s.substeps);
+  for (int i = 0; i < 3; ++i) p.z[L.x(L.N) + i] = xN(i);
+  return p;
+}
+
+}  // namespace wmr::nmpc

@@ -1,0 +1,21 @@
+#pragma once
+// Starting points of the NLP: cold (a roll-out of the reference controls) or warm (the
+// previous solution shifted by one interval, primal and dual).
+#include <vector>
+
+#include "core/nmpc/ocp_nlp.hpp"
+
+namespace wmr::nmpc {
+
+// x_{k+1} = F(x_k, u_k): the discretisation of the continuity constraints.
+State propagate(const State& x, const Control& u, double dt, int substeps);
+
+// u_k = u_r(t + k dt) clamped into (21), x_k rolled out from x0: dynamically consistent.
+PrimalDual coldStart(const OcpSettings& s, const State& x0, const std::vector<RefPoint>& refs);
+
+// Drops the first interval of `prev` and appends one at the end. The appended control is
+// the terminal controller (15) for the region design (the candidate of the stability
+// proof) and the reference control otherwise; its multipliers repeat the last interval's.
+PrimalDual shifted(const OcpSettings& s, const PrimalDual& prev, const std::vector<RefPoint>& refs);
+
+}  // namespace wmr::nmpc

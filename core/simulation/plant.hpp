@@ -1,0 +1,43 @@
+#pragma once
+// The plant a closed loop drives: the embedded simulator or a connected robot. The runner
+// hands it one control per sample time and reads back the measured state.
+#include <string>
+
+#include "core/model/types.hpp"
+
+namespace wmr {
+
+// What a plant reports at the end of a step (or after a reset).
+struct Measurement {
+  double t = 0.0;             // plant time since reset, s
+  State x = State::Zero();    // measured pose (x, y, theta), theta continuous (not wrapped)
+  Control velocity = Control::Zero();  // measured (v, omega) when the plant knows it
+  bool ok = true;             // false: the plant failed (fault, lost link); see `error`
+  std::string error;
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual std::string name() const = 0;
+
+  // Puts the plant at the start of a run and returns the first measurement. A simulator
+  // places the robot at `start`; a robot resets its odometry and reports poses in a frame
+  // in which it stands at `start`.
+  virtual Measurement reset(const Pose& start) = 0;
+
+  // Applies `u` for one sample time `dt` and returns the measurement at its end. The
+  // caller guarantees u is finite and inside the bounds (21); a plant that talks to
+  // hardware checks again, because a command must never leave them.
+  virtual Measurement step(const Control& u, double dt) = 0;
+
+  // Brings the robot to a standstill (zero velocities). Safe to call at any time, from
+  // any thread, any number of times.
+  virtual void stop() noexcept = 0;
+
+  // True when step() itself takes dt of wall-clock time (a real robot): the runner must
+  // not pace the loop a second time.
+  virtual bool realTime() const { return false; }
+};
+
+}  // namespace wmr

@@ -1,0 +1,40 @@
+#pragma once
+// The embedded simulator: a unicycle (1) integrated finely, with the optional effects of
+// SimulatorOptions. Implements Plant, so every closed loop can run on it.
+#include <random>
+
+#include "core/simulation/plant.hpp"
+#include "core/simulation/simulator_options.hpp"
+
+namespace wmr {
+
+class Simulator final : public Plant {
+ public:
+  explicit Simulator(SimulatorOptions options = {});
+
+  std::string name() const override;
+  Measurement reset(const Pose& start) override;
+  Measurement step(const Control& u, double dt) override;
+  void stop() noexcept override;
+
+  const SimulatorOptions& options() const { return options_; }
+  // The true pose and velocity, without measurement noise (for tests and plots).
+  const State& truePose() const { return x_; }
+  const Control& trueVelocity() const { return vel_; }
+
+  // The command the robot's firmware would execute for u: rounded to whole mm/s and
+  // whole deg/s, as the protocol carries it.
+  static Control quantize(const Control& u);
+
+ private:
+  Measurement measure();
+
+  SimulatorOptions options_;
+  State x_ = State::Zero();
+  Control vel_ = Control::Zero();      // velocity the wheels achieve now
+  Control pending_ = Control::Zero();  // command delayed by one step
+  double t_ = 0.0;
+  std::mt19937 rng_;
+};
+
+}  // namespace wmr
