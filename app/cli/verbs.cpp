@@ -18,6 +18,7 @@ const std::vector<Verb>& verbs() {
                    "      --design NAME      equality, region or none (default: the scenario's)\n"
                    "      --N N, --dt S, --duration S   override the scenario\n"
                    "      --tol X, --max-iter N, --substeps N   solver settings\n"
+                   "      --ipopt-print N    Ipopt's console output level (0-12)\n"
                    "      --paced [--speed F]   pace the loop to the wall clock (F times real time)\n"
                    "      --csv FILE         write the step log\n"
                    "      --json             print the metrics as JSON\n"

@@ -11,13 +11,45 @@ State propagate(const State& x, const Control& u, double dt, int substeps) {
   return State(x(0) + dx, x(1) + dy, x(2) + dth);
 }
 
+namespace {
+
+// A smooth go-to-pose feedback (Aicardi et al., 1995) in polar coordinates: rho the
+// distance to the goal, a the bearing of the goal from the robot's heading, b the goal's
+// heading from the bearing line. Rolled out, it gives the parking problem a start that
+// already turns toward the goal; the roll-out of u_r = 0 would leave a pure sideways goal
+// (parallel-0) on a symmetric saddle that Ipopt needs 100+ iterations to leave.
+Control goToPose(const State& x, const RefPoint& r) {
+  const double dx = r.x - x(0), dy = r.y - x(1);
+  const double rho = std::hypot(dx, dy);
+  if (rho < 1e-9) return Control(0.0, 0.5 * std::remainder(r.theta - x(2), 2.0 * M_PI));
+  const double bearing = std::atan2(dy, dx);
+  double a = std::remainder(bearing - x(2), 2.0 * M_PI);
+  double sign = 1.0;
+  if (std::abs(a) > M_PI / 2) {  // the goal is behind: reverse toward it
+    a = std::remainder(a + M_PI, 2.0 * M_PI);
+    sign = -1.0;
+  }
+  const double b = std::remainder(r.theta - x(2) - a, 2.0 * M_PI);
+  const double gamma = 0.5, k = 1.2, h = 1.0;
+  const double sinc = std::abs(a) < 1e-6 ? 1.0 : std::sin(a) / a;
+  const double v = sign * gamma * std::cos(a) * rho;
+  const double w = k * a + gamma * std::cos(a) * sinc * (a + h * b);
+  return Control(v, w);
+}
+
+}  // namespace
+
 PrimalDual coldStart(const OcpSettings& s, const State& x0, const std::vector<RefPoint>& refs) {
   const Layout L{s.dims.N};
+  const bool stationary = std::all_of(refs.begin(), refs.end(), [](const RefPoint& r) {
+    return r.v == 0.0 && r.omega == 0.0;
+  });
   PrimalDual p;
   p.z.assign(L.size(), 0.0);
   State x = x0;
   for (int k = 0; k < L.N; ++k) {
-    const Control u = s.bounds.clamp(Control(refs[k].v, refs[k].omega));
+    const Control u = s.bounds.clamp(stationary ? goToPose(x, refs[k])
+                                                : Control(refs[k].v, refs[k].omega));
     p.z[L.u(k)] = u(0), p.z[L.u(k) + 1] = u(1);
     x = propagate(x, u, s.dt, s.substeps);
     for (int i = 0; i < 3; ++i) p.z[L.x(k + 1) + i] = x(i);

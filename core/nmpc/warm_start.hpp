@@ -10,7 +10,8 @@ namespace wmr::nmpc {
 // x_{k+1} = F(x_k, u_k): the discretisation of the continuity constraints.
 State propagate(const State& x, const Control& u, double dt, int substeps);
 
-// u_k = u_r(t + k dt) clamped into (21), x_k rolled out from x0: dynamically consistent.
+// A dynamically consistent start: for tracking the roll-out of u_r(t + k dt), for parking
+// the roll-out of a go-to-pose feedback; controls clamped into (21).
 PrimalDual coldStart(const OcpSettings& s, const State& x0, const std::vector<RefPoint>& refs);
 
 // Drops the first interval of `prev` and appends one at the end. The appended control is

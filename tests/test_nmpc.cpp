@@ -1,0 +1,229 @@
+// The NMPC of core/nmpc: exact derivatives (Ipopt's own checker), the terminal designs'
+// open-loop properties, optimality against perturbed plans, and safe failures.
+#include <QtTest>
+#include <limits>
+#include <random>
+
+#include "core/model/unicycle.hpp"
+#include "core/nmpc/controller.hpp"
+#include "core/scenario/catalogue.hpp"
+
+using namespace wmr;
+
+namespace {
+
+OcpSettings settingsFor(const std::string& scenario, TerminalDesign d, int N = 0) {
+  Scenario s = *findScenario(scenario);
+  s.design = d;
+  if (N > 0) s.N = N;
+  return OcpSettings::fromScenario(s);
+}
+
+// The cost (7) (+ (12)) of a plan rolled out from x0 with controls u, and its terminal
+// error state, with the same RK4 and reference sampling as the NLP.
+struct Rollout {
+  double cost = 0.0;
+  ErrorState xeT;
+};
+Rollout rollout(const OcpSettings& s, const StepResult& r, const std::vector<Control>& u) {
+  Rollout out;
+  State x = r.predictedStates.front();
+  const Weights& w = s.weights;
+  for (int k = 0; k < s.dims.N; ++k) {
+    const State& xr = r.referenceStates[k];
+    const ErrorState xe = errorStateUnwrapped(x, xr);
+    const ErrorControl ue(-u[k](0), -u[k](1));  // parking: u_r = 0
+    out.cost += s.dt * (w.q11 * xe(0) * xe(0) + w.q22 * xe(1) * xe(1) + w.q33 * xe(2) * xe(2) +
+                        w.r11 * ue(0) * ue(0) + w.r22 * ue(1) * ue(1));
+    x = integrateUnicycle(x, u[k], s.dt, s.substeps);
+  }
+  out.xeT = errorStateUnwrapped(x, r.referenceStates.back());
+  if (s.design == TerminalDesign::Region) out.cost += 0.5 * out.xeT.squaredNorm();
+  return out;
+}
+
+bool insideBounds(const InputBounds& b, const Control& u) { return u.allFinite() && b.contains(u); }
+
+}  // namespace
+
+class TestNmpc : public QObject {
+  Q_OBJECT
+ private slots:
+  // Ipopt's derivative checker, first and second order, at the (random) starting points
+  // of cold solves: every design, parking and tracking.
+  void derivativeChecker_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<QString>("design");
+    for (const char* sc : {"forward-90", "circle"})
+      for (const char* d : {"equality", "region", "none"}) QTest::newRow((std::string(sc) + "/" + d).c_str()) << sc << d;
+  }
+  void derivativeChecker() {
+    QFETCH(QString, scenario);
+    QFETCH(QString, design);
+    const Scenario sc = *findScenario(scenario.toStdString());
+    const auto ref = sc.reference.make();
+    OcpSettings s = settingsFor(sc.name, *parseTerminalDesign(design.toStdString()), 8);
+    s.substeps = 2;
+    SolverOptions o;
+    o.derivativeTest = true;
+    o.maxIterations = 1;
+    o.warmStart = false;
+    NmpcController c(s, o);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> pos(-2, 2), ang(-3, 3), time(0, 20);
+    for (int trial = 0; trial < 4; ++trial) {
+      c.reset();
+      const State x(pos(rng), pos(rng), ang(rng));
+      c.solve(x, time(rng), *ref);
+      const QString report = QString::fromStdString(c.derivativeReport());
+      QVERIFY2(report.contains("Starting derivative checker for second derivatives"),
+               qPrintable(report.left(400)));
+      QVERIFY2(report.contains("No errors detected by derivative checker."),
+               qPrintable(report.left(2000)));
+    }
+  }
+
+  void equalityMeetsTerminalConstraint() {
+    const OcpSettings s = settingsFor("forward-90", TerminalDesign::Equality);
+    NmpcController c(s);
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+    QVERIFY2(r.success(), r.message.c_str());
+    QCOMPARE(int(r.predictedStates.size()), s.dims.N + 1);
+    QCOMPARE(int(r.predictedControls.size()), s.dims.N);
+    QVERIFY2(r.predictedErrors.back().norm() < 1e-6,
+             qPrintable(QString("|x_e(T)| = %1").arg(r.predictedErrors.back().norm())));
+    QVERIFY(r.constraintViolation < 1e-6);
+    QVERIFY(insideBounds(s.bounds, r.u));
+    for (const Control& u : r.predictedControls) QVERIFY(s.bounds.contains(u, 1e-7));
+  }
+
+  void regionMeetsRegion18AndIsOptimal() {
+    const OcpSettings s = settingsFor("forward-90", TerminalDesign::Region);
+    NmpcController c(s);
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+    QVERIFY2(r.success(), r.message.c_str());
+    QVERIFY(r.terminalRegion.xDominance >= -1e-6);
+    QVERIFY(r.terminalRegion.signProduct <= 1e-6);
+    QVERIFY(r.terminalRegion.insideClosed());
+
+    // The rolled-out plan reproduces the NLP's cost; no feasible perturbation beats it.
+    const Rollout best = rollout(s, r, r.predictedControls);
+    QVERIFY2(std::abs(best.cost - r.cost) < 1e-6 * std::max(1.0, r.cost),
+             qPrintable(QString("%1 vs %2").arg(best.cost).arg(r.cost)));
+    std::mt19937 rng(5);
+    std::normal_distribution<double> n(0.0, 1.0);
+    int feasible = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+      const double scale = trial < 200 ? 0.01 : 0.05;
+      std::vector<Control> u = r.predictedControls;
+      for (Control& uk : u) uk = s.bounds.clamp(uk + scale * Control(n(rng), n(rng)));
+      const Rollout p = rollout(s, r, u);
+      const RegionMembership m = terminalRegionMembership(p.xeT);
+      if (!m.insideClosed()) continue;
+      ++feasible;
+      QVERIFY2(p.cost >= r.cost - 1e-7,
+               qPrintable(QString("perturbed plan %1 < optimum %2").arg(p.cost).arg(r.cost)));
+    }
+    QVERIFY2(feasible >= 20, qPrintable(QString("only %1 feasible perturbations").arg(feasible)));
+  }
+
+  void noneDesignIsOptimal() {
+    const OcpSettings s = settingsFor("forward-0", TerminalDesign::None);
+    NmpcController c(s);
+    ParkingReference ref(Pose{2, 2, 0});
+    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+    QVERIFY2(r.success(), r.message.c_str());
+    std::mt19937 rng(9);
+    std::normal_distribution<double> n(0.0, 0.02);
+    for (int trial = 0; trial < 100; ++trial) {
+      std::vector<Control> u = r.predictedControls;
+      for (Control& uk : u) uk = s.bounds.clamp(uk + Control(n(rng), n(rng)));
+      QVERIFY(rollout(s, r, u).cost >= r.cost - 1e-7);
+    }
+  }
+
+  // A horizon of 0.9 s cannot reach a goal 2.8 m away: the terminal equality is
+  // infeasible. The controller says so and stops.
+  void infeasibleProblemFallsBackToStop() {
+    const OcpSettings s = settingsFor("forward-90", TerminalDesign::Equality, 3);
+    NmpcController c(s);
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+    QVERIFY(!r.success());
+    QVERIFY2(r.status == SolveStatus::Infeasible || r.status == SolveStatus::IterationLimit ||
+                 r.status == SolveStatus::NumericalError,
+             toString(r.status));
+    QCOMPARE(int(r.fallback), int(StepResult::Fallback::Stop));
+    QVERIFY(insideBounds(s.bounds, r.u));
+    QCOMPARE(r.u, Control(0, 0));
+    QVERIFY(!r.message.empty());
+  }
+
+  // After a good plan, a failed solve applies the plan's next control.
+  void failureFallsBackToPreviousPlan() {
+    const OcpSettings s = settingsFor("forward-90", TerminalDesign::Equality, 10);
+    NmpcController c(s);
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    const StepResult first = c.solve(State(1.0, 1.2, 0.8), 0.0, ref);
+    QVERIFY2(first.success(), first.message.c_str());
+    // The robot "jumps" far away: the 3 s horizon cannot reach the goal any more.
+    const StepResult second = c.solve(State(-6, -6, 0), 0.3, ref);
+    QVERIFY(!second.success());
+    QCOMPARE(int(second.fallback), int(StepResult::Fallback::PreviousPlan));
+    QVERIFY((second.u - s.bounds.clamp(first.predictedControls[1])).norm() < 1e-12);
+    QVERIFY(insideBounds(s.bounds, second.u));
+  }
+
+  void invalidInputIsRefused() {
+    OcpSettings s = settingsFor("forward-90", TerminalDesign::Region, 10);
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    {
+      NmpcController c(s);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const StepResult r = c.solve(State(nan, 0, 0), 0.0, ref);
+      QCOMPARE(int(r.status), int(SolveStatus::InvalidProblem));
+      QCOMPARE(r.u, Control(0, 0));
+    }
+    s.weights.r22 = -1.0;
+    NmpcController c(s);
+    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+    QCOMPARE(int(r.status), int(SolveStatus::InvalidProblem));
+    QVERIFY(QString::fromStdString(r.message).contains("weights"));
+    QVERIFY(insideBounds(s.bounds, r.u));
+    OcpSettings none = settingsFor("forward-90", TerminalDesign::None);
+    none.dims.N = 0;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NmpcController(none));
+  }
+
+  // The time limit stops a solve and the step still returns a safe control.
+  void timeLimitIsHonoured() {
+    const OcpSettings s = settingsFor("parallel-0", TerminalDesign::Equality, 120);
+    SolverOptions o;
+    o.maxCpuTime = 1e-4;
+    NmpcController c(s, o);
+    ParkingReference ref(Pose{0, 2, 0});
+    for (int i = 0; i < 3; ++i) {  // Ipopt 3.11's own limit would stay tripped after one hit
+      const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+      QCOMPARE(int(r.status), int(SolveStatus::TimeLimit));
+      QVERIFY(insideBounds(s.bounds, r.u));
+      QVERIFY(r.solveMs < 1000.0);
+    }
+  }
+
+  // Tracking: the reference heading is unwrapped to the robot's, so a robot that has
+  // turned many times still sees a small theta_e.
+  void horizonHeadingIsUnwrapped() {
+    const Scenario sc = *findScenario("circle");
+    const auto ref = sc.reference.make();
+    NmpcController c(OcpSettings::fromScenario(sc));
+    const ReferenceSample r0 = ref->at(10.0);
+    const StepResult r = c.solve(State(r0.x, r0.y, r0.theta + 4 * M_PI), 10.0, *ref);
+    QVERIFY2(r.success(), r.message.c_str());
+    for (const ErrorState& e : r.predictedErrors) QVERIFY(std::abs(e(2)) < 0.5);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestNmpc)
+#include "test_nmpc.moc"
