@@ -194,7 +194,7 @@ class TestNmpc : public QObject {
     QVERIFY(insideBounds(s.bounds, r.u));
     OcpSettings none = settingsFor("forward-90", TerminalDesign::None);
     none.dims.N = 0;
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NmpcController(none));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NmpcController{none});
   }
 
   // The time limit stops a solve and the step still returns a safe control.
