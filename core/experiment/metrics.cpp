@@ -57,21 +57,30 @@ RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord
   m.iterations = summarize(its);
 
   m.tracking = !ref->isStationary();
-  if (m.tracking && !records.empty()) {
-    std::vector<double> e(records.size());
-    for (std::size_t i = 0; i < records.size(); ++i)
-      e[i] = std::hypot(records[i].xe(0), records[i].xe(1));
-    // The final level: the median error over the last quarter of the run.
-    std::vector<double> tail(e.end() - std::max<std::ptrdiff_t>(1, e.size() / 4), e.end());
-    const double level = summarize(tail).median;
-    const double peak = *std::max_element(e.begin(), e.end());
-    const double threshold = level + 0.02 * (peak - level);
-    std::size_t settle = records.size() - 1;
-    while (settle > 0 && e[settle - 1] <= threshold) --settle;
+  if (m.tracking && records.size() >= 4) {
+    // The settling time is computed from the run itself: the steady state is the second
+    // half of the run, its band 1.5 times the 95th percentile of the error there (with a
+    // resolution floor), and the run has settled once position and orientation errors
+    // stay inside their bands for good.
+    const std::size_t n = records.size();
+    std::vector<double> pos(n), ang(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      pos[i] = std::hypot(records[i].xe(0), records[i].xe(1));
+      ang[i] = std::abs(records[i].xe(2));
+    }
+    const auto settledFrom = [n](const std::vector<double>& e, double floor) {
+      const std::vector<double> tail(e.begin() + n / 2, e.end());
+      const double band = std::max(1.5 * summarize(tail).p95, floor);
+      std::size_t i = n;
+      while (i > 0 && e[i - 1] <= band) --i;
+      return i;
+    };
+    const std::size_t settle =
+        std::min(n - 1, std::max(settledFrom(pos, 5e-4), settledFrom(ang, 2e-3)));
     m.settlingTime = records[settle].t;
-    for (std::size_t i = settle; i < records.size(); ++i) {
-      m.positionBand = std::max(m.positionBand, e[i]);
-      m.orientationBand = std::max(m.orientationBand, std::abs(records[i].xe(2)));
+    for (std::size_t i = settle; i < n; ++i) {
+      m.positionBand = std::max(m.positionBand, pos[i]);
+      m.orientationBand = std::max(m.orientationBand, ang[i]);
     }
   }
   return m;

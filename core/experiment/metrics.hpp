@@ -29,8 +29,9 @@ struct RunMetrics {
   int failures = 0;        // steps that fell back to the previous plan or a stop
   bool controlsInsideBounds = true;  // every applied control inside (21)
 
-  // Tracking: the time after which the position error stays within 2 % of its initial
-  // range above its final level, and the error bands from then on.
+  // Tracking: the time after which the position and orientation errors stay within their
+  // steady-state bands (1.5 x their 95th percentile over the second half of the run), and
+  // the largest errors from then on.
   bool tracking = false;
   double settlingTime = 0.0;     // s
   double positionBand = 0.0;     // m, max |(x_e, y_e)| after settling

@@ -1,0 +1,109 @@
+// The paper's experiments in closed loop on the ideal simulator: every parking case and
+// both tracking cases, under each stabilizing design (issue: experiments).
+#include <QtTest>
+
+#include "core/experiment/metrics.hpp"
+#include "core/experiment/runner.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/simulation/simulator.hpp"
+
+using namespace wmr;
+
+namespace {
+
+struct Run {
+  RunOutcome out;
+  RunMetrics m;
+  std::vector<StepRecord> records;
+};
+
+Run runScenario(const std::string& name, TerminalDesign d) {
+  Scenario s = *findScenario(name);
+  s.design = d;
+  Simulator sim;
+  ClosedLoopRunner runner(s, sim);
+  Run r;
+  r.out = runner.run();
+  r.records = runner.records();
+  r.m = computeMetrics(s, r.records, r.out);
+  return r;
+}
+
+void addParkingRows() {
+  QTest::addColumn<QString>("scenario");
+  for (const auto& s : paperScenarios())
+    if (s.reference.kind == ReferenceKind::Parking) QTest::newRow(s.name.c_str()) << QString::fromStdString(s.name);
+}
+
+}  // namespace
+
+class TestClosedLoop : public QObject {
+  Q_OBJECT
+ private slots:
+  void equalityParksExactly_data() { addParkingRows(); }
+  void equalityParksExactly() {
+    QFETCH(QString, scenario);
+    const Run r = runScenario(scenario.toStdString(), TerminalDesign::Equality);
+    QCOMPARE(int(r.out.end), int(RunEnd::Completed));
+    QVERIFY2(std::abs(r.m.finalError(0)) < 1e-3 && std::abs(r.m.finalError(1)) < 1e-3,
+             qPrintable(QString("x_e = (%1, %2) m").arg(r.m.finalError(0)).arg(r.m.finalError(1))));
+    QVERIFY2(std::abs(r.m.finalError(2)) < 1e-3, qPrintable(QString::number(r.m.finalError(2))));
+    QVERIFY(r.m.controlsInsideBounds);
+    QCOMPARE(r.m.failures, 0);
+  }
+
+  // The region design with the paper's settings stalls short of some goals on the edge
+  // of region (18): at rest, within 80 mm and 0.01 rad. The offsets are printed.
+  void regionComesToRest_data() { addParkingRows(); }
+  void regionComesToRest() {
+    QFETCH(QString, scenario);
+    const Run r = runScenario(scenario.toStdString(), TerminalDesign::Region);
+    QCOMPARE(int(r.out.end), int(RunEnd::Completed));
+    QVERIFY2(std::abs(r.m.finalVelocity(0)) < 1e-3 && std::abs(r.m.finalVelocity(1)) < 1e-3,
+             qPrintable(QString("v = %1, omega = %2").arg(r.m.finalVelocity(0)).arg(r.m.finalVelocity(1))));
+    QVERIFY2(r.m.finalPositionError < 0.080, qPrintable(QString::number(r.m.finalPositionError)));
+    QVERIFY(std::abs(r.m.finalError(2)) < 0.01);
+    QVERIFY(r.m.controlsInsideBounds);
+    qInfo("%s region: final x_e = (%.1f mm, %.1f mm, %.4f rad)", qPrintable(scenario),
+          r.m.finalError(0) * 1000, r.m.finalError(1) * 1000, r.m.finalError(2));
+    // At the stall the plan's terminal state lies on the edge of (18): |x_eT| = |y_eT|
+    // or y_eT theta_eT = 0, never strictly inside.
+    const StepResult& last = r.records.back().solve;
+    QVERIFY(last.terminalRegion.insideClosed());
+  }
+
+  void trackingConverges_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    for (const char* s : {"circle", "eight"}) {
+      QTest::newRow((std::string(s) + "/equality").c_str()) << s << int(TerminalDesign::Equality);
+      QTest::newRow((std::string(s) + "/region").c_str()) << s << int(TerminalDesign::Region);
+    }
+  }
+  void trackingConverges() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    const Run r = runScenario(scenario.toStdString(), TerminalDesign(design));
+    QCOMPARE(int(r.out.end), int(RunEnd::Completed));
+    QVERIFY(r.m.tracking);
+    QVERIFY2(r.m.settlingTime > 0.0 && r.m.settlingTime < 0.5 * r.out.finalTime,
+             qPrintable(QString::number(r.m.settlingTime)));
+    QVERIFY2(r.m.positionBand < 0.005, qPrintable(QString::number(r.m.positionBand)));
+    QVERIFY2(r.m.orientationBand < 0.02, qPrintable(QString::number(r.m.orientationBand)));
+    QVERIFY(r.m.controlsInsideBounds);
+    qInfo("%s: settles at %.1f s, then within %.1f mm and %.4f rad", qPrintable(scenario),
+          r.m.settlingTime, r.m.positionBand * 1000, r.m.orientationBand);
+  }
+
+  // The baseline without terminal ingredients is what the stabilizing designs improve on.
+  void noTerminalBaselineRuns() {
+    const Run r = runScenario("forward-0", TerminalDesign::None);
+    QCOMPARE(int(r.out.end), int(RunEnd::Completed));
+    QVERIFY(r.m.controlsInsideBounds);
+    const Run eq = runScenario("forward-0", TerminalDesign::Equality);
+    QVERIFY(r.m.finalPositionError > eq.m.finalPositionError);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestClosedLoop)
+#include "test_closed_loop.moc"
