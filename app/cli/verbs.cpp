@@ -25,6 +25,13 @@ const std::vector<Verb>& verbs() {
                    "      --quiet            no progress lines\n") +
            kSimulatorHelp,
        runVerb},
+      {"reproduce", "reproduce --out DIR [--no-figures] [--quiet]",
+       "run all of the paper's experiments under the three designs; write Table I, the tracking "
+       "summary, CSV logs and figures",
+       "      --out DIR          output directory (created when missing)\n"
+       "      --no-figures       skip the PNG figures\n"
+       "      --tol X, --max-iter N, --substeps N   solver settings\n",
+       reproduceVerb},
   };
   return list;
 }

@@ -20,5 +20,6 @@ const std::vector<Verb>& verbs();
 int scenariosVerb(const std::vector<std::string>& args);
 int conditionsVerb(const std::vector<std::string>& args);
 int runVerb(const std::vector<std::string>& args);
+int reproduceVerb(const std::vector<std::string>& args);
 
 }  // namespace wmr::cli

@@ -1,0 +1,37 @@
+#pragma once
+// The paper's section V, reproduced: every catalogued experiment under every design on
+// the ideal simulator, with Table I, the tracking summary and one CSV log per run.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/experiment/metrics.hpp"
+#include "core/experiment/runner.hpp"
+
+namespace wmr {
+
+struct ReproducedRun {
+  Scenario scenario;  // with the design of this run
+  RunOutcome outcome;
+  RunMetrics metrics;
+  std::vector<StepRecord> records;
+  std::string logFile;  // relative to the output directory
+};
+
+struct Reproduction {
+  std::vector<ReproducedRun> runs;
+};
+
+// Runs the 10 cases x 3 designs. `progress(done, total, run)` is called after each run.
+Reproduction reproducePaper(const RunOptions& options,
+                            const std::function<void(int, int, const ReproducedRun&)>& progress);
+
+// Writes table1.md, table1.csv, tracking.md, tracking.csv and logs/*.csv under `dir`
+// (created when missing). Throws std::runtime_error naming the file that failed.
+void writeReproduction(const Reproduction& r, const std::string& dir);
+
+std::string table1Markdown(const Reproduction& r);
+std::string table1Csv(const Reproduction& r);
+std::string trackingMarkdown(const Reproduction& r);
+
+}  // namespace wmr
