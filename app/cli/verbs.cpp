@@ -32,6 +32,13 @@ const std::vector<Verb>& verbs() {
        "      --no-figures       skip the PNG figures\n"
        "      --tol X, --max-iter N, --substeps N   solver settings\n",
        reproduceVerb},
+      {"bench", "bench [--scenarios A,B] [--designs A,B] [--N 10,30,60,120] [--json FILE]",
+       "per-step solve time (median, p95, p99, max) and iterations of the closed loops",
+       "      --scenarios LIST   default forward-90,parallel-0,circle,eight\n"
+       "      --designs LIST     default equality,region,none\n"
+       "      --N LIST           horizons, default 10,30,60,120\n"
+       "      --json FILE        also write one JSON record per case\n",
+       benchVerb},
   };
   return list;
 }

@@ -21,5 +21,6 @@ int scenariosVerb(const std::vector<std::string>& args);
 int conditionsVerb(const std::vector<std::string>& args);
 int runVerb(const std::vector<std::string>& args);
 int reproduceVerb(const std::vector<std::string>& args);
+int benchVerb(const std::vector<std::string>& args);
 
 }  // namespace wmr::cli

@@ -1,0 +1,86 @@
+// `bench`: per-step solve times of the closed loops (the runner on the ideal simulator),
+// for each design, scenario and horizon. A benchmark, not a test: it reports medians and
+// percentiles and leaves judging to people.
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/args.hpp"
+#include "app/cli/common.hpp"
+#include "app/cli/verbs.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/scenario/scenario_io.hpp"
+#include "core/simulation/simulator.hpp"
+
+namespace wmr::cli {
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int benchVerb(const std::vector<std::string>& argv) {
+  Args args(argv, {"scenarios", "designs", "N", "json", "tol", "max-iter", "substeps", "ipopt-print"},
+            {"quiet"});
+  const auto scenarios = splitList(args.value("scenarios").value_or("forward-90,parallel-0,circle,eight"));
+  const auto designNames = splitList(args.value("designs").value_or("equality,region,none"));
+  const std::vector<int> horizons = args.integers("N", {10, 30, 60, 120});
+  const RunOptions ro = runOptionsFromArgs(args);
+  std::vector<TerminalDesign> designs;
+  for (const auto& d : designNames) {
+    const auto td = parseTerminalDesign(d);
+    if (!td) throw UsageError("--designs: unknown design '" + d + "'");
+    designs.push_back(*td);
+  }
+
+  json::Array records;
+  std::cout << "| design | scenario | N | steps | median (ms) | p95 (ms) | p99 (ms) | max (ms) | "
+               "mean iterations | failures |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const TerminalDesign d : designs)
+    for (const auto& name : scenarios)
+      for (const int N : horizons) {
+        Scenario s = resolveScenario(name);
+        s.design = d;
+        s.N = N;
+        Simulator sim;
+        ClosedLoopRunner runner(s, sim, ro);
+        const RunOutcome out = runner.run();
+        const RunMetrics m = computeMetrics(s, runner.records(), out);
+        std::cout << std::fixed << "| " << toString(d) << " | " << s.name << " | " << N << " | "
+                  << m.steps << " | " << std::setprecision(3) << m.solveMs.median << " | "
+                  << m.solveMs.p95 << " | " << m.solveMs.p99 << " | " << m.solveMs.max << " | "
+                  << std::setprecision(2) << m.iterations.mean << " | " << m.failures << " |"
+                  << std::endl;
+        records.emplace_back(json::Object{{"design", std::string(toString(d))},
+                                          {"scenario", s.name},
+                                          {"N", N},
+                                          {"steps", m.steps},
+                                          {"median_ms", m.solveMs.median},
+                                          {"mean_ms", m.solveMs.mean},
+                                          {"p95_ms", m.solveMs.p95},
+                                          {"p99_ms", m.solveMs.p99},
+                                          {"max_ms", m.solveMs.max},
+                                          {"mean_iterations", m.iterations.mean},
+                                          {"failures", m.failures},
+                                          {"deadline_misses", m.deadlineMisses}});
+      }
+  if (auto path = args.value("json")) {
+    std::ofstream f(*path);
+    if (!f) throw std::runtime_error("cannot write " + *path);
+    f << json::write(records) << "\n";
+    std::cerr << "wrote " << records.size() << " records to " << *path << "\n";
+  }
+  return 0;
+}
+
+}  // namespace wmr::cli
