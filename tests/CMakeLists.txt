@@ -19,3 +19,4 @@ wmr_add_test(test_widgets_stability SOURCES test_widgets_stability.cpp LIBS wmr_
 wmr_add_test(test_nmpc SOURCES test_nmpc.cpp)
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp)
 wmr_add_test(test_simulation SOURCES test_simulation.cpp)
+wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets)

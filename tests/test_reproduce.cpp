@@ -1,0 +1,63 @@
+// `reproduce` end to end: all runs, Table I as CSV with the paper's values beside ours,
+// per-run logs readable as CSV, and the figures.
+#include <QFile>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "core/experiment/csv_log.hpp"
+#include "core/experiment/reproduction.hpp"
+#include "widgets/report/paper_figures.hpp"
+
+using namespace wmr;
+
+class TestReproduce : public QObject {
+  Q_OBJECT
+ private slots:
+  void reproducesSectionV() {
+    int calls = 0;
+    const Reproduction rep = reproducePaper({}, [&](int done, int total, const ReproducedRun&) {
+      ++calls;
+      QCOMPARE(total, 30);
+      QCOMPARE(done, calls);
+    });
+    QCOMPARE(int(rep.runs.size()), 30);
+    QTemporaryDir dir;
+    writeReproduction(rep, dir.path().toStdString());
+
+    QFile table(dir.filePath("table1.csv"));
+    QVERIFY(table.open(QIODevice::ReadOnly));
+    const QStringList lines = QString(table.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 1 + 24);  // 8 parking cases x 3 designs
+    const QStringList header = lines[0].split(',');
+    for (const char* col : {"design", "case", "theta_r", "xe_mm", "ye_mm", "thetae_rad", "C_ms", "gamma",
+                            "paper_xe_mm", "paper_gamma"})
+      QVERIFY2(header.contains(col), col);
+    for (const QString& line : lines.mid(1)) {
+      const QStringList f = line.split(',');
+      QCOMPARE(f.size(), header.size());
+      if (f[0] == "equality") {
+        QVERIFY2(std::abs(f[header.indexOf("xe_mm")].toDouble()) < 1.0, qPrintable(line));
+        QVERIFY(!f[header.indexOf("paper_C_ms")].isEmpty());
+      }
+      if (f[0] == "none") QVERIFY(f[header.indexOf("paper_C_ms")].isEmpty());
+    }
+
+    QFile log(dir.filePath("logs/circle-region.csv"));
+    QVERIFY(log.open(QIODevice::ReadOnly));
+    const QStringList rows = QString(log.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(rows[0].split(',').size(), int(csvColumns().size()));
+    QCOMPARE(rows.size(), 1 + 125);  // 25 s at 0.2 s
+    QVERIFY(QFile::exists(dir.filePath("tracking.md")));
+
+    const QStringList figures = widgets::renderPaperFigures(rep, dir.path());
+    QCOMPARE(figures.size(), 5);
+    for (const QString& f : figures) {
+      const QImage img(f);
+      QVERIFY2(!img.isNull() && img.width() >= 1000, qPrintable(f));
+    }
+  }
+};
+
+QTEST_MAIN(TestReproduce)
+#include "test_reproduce.moc"
