@@ -92,7 +92,11 @@ struct NmpcController::Memory {
   SolverOptions options;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<nmpc::OcpNlp> nlp;
-  bool optimizedOnce = false;  // ReOptimizeTNLP needs one OptimizeTNLP first
+  // ReOptimizeTNLP reuses the algorithm objects that the last OptimizeTNLP built from the
+  // options of that time; the iterate initializer (cold or warm) is one of them, so a
+  // change between cold and warm starts must go through OptimizeTNLP again.
+  bool optimizedOnce = false;
+  bool builtWarm = false;
   // The last successful solution, shifted once per step since (the warm start), and the
   // controls of that plan still ahead of us (the fallback).
   PrimalDual previous;
@@ -109,6 +113,14 @@ struct NmpcController::Memory {
     o->SetNumericValue("acceptable_tol", std::max(options.tolerance * 100.0, 1e-6));
     o->SetIntegerValue("max_iter", options.maxIterations);
     o->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    // Profiled (callgrind, docs/performance.md): most of a warm solve is MUMPS calls, and
+    // the default quality-function oracle makes several per iteration; LOQO's rule makes
+    // none. Cold solves keep the default, which is the more robust far from a solution
+    // (with LOQO the region design's cold start on parallel-270 did not converge).
+    o->SetStringValue("mu_oracle", warm ? "loqo" : "quality-function");
+    // Near the solution one refinement solve less per iteration is safe, and every MUMPS
+    // call carries a fixed overhead.
+    o->SetIntegerValue("min_refinement_steps", warm ? 0 : 1);
     if (warm) {
       // Trust the shifted point: pushing it away from the bounds would undo the warm start.
       o->SetNumericValue("warm_start_bound_push", 1e-9);
@@ -217,8 +229,10 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
                               std::chrono::duration<double>(limit)));
   Ipopt::ApplicationReturnStatus st;
   try {
-    st = m.optimizedOnce ? m.app->ReOptimizeTNLP(m.nlp) : m.app->OptimizeTNLP(m.nlp);
+    const bool rebuild = !m.optimizedOnce || m.builtWarm != warm;
+    st = rebuild ? m.app->OptimizeTNLP(m.nlp) : m.app->ReOptimizeTNLP(m.nlp);
     m.optimizedOnce = true;
+    m.builtWarm = warm;
   } catch (const std::exception& e) {
     st = Ipopt::Internal_Error;
     r.message = std::string("Ipopt threw: ") + e.what();
