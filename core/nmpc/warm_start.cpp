@@ -75,14 +75,10 @@ PrimalDual shifted(const OcpSettings& s, const PrimalDual& prev, const std::vect
   const int last = L.N - 1;
   const State xT(p.z[L.x(L.N) - 5], p.z[L.x(L.N) - 4], p.z[L.x(L.N) - 3]);
   const RefPoint& r = refs[L.N - 1];
+  // The reference control, not the terminal controller (15): (15) is the candidate of the
+  // stability proof, but at rest on the edge of region (18) it drives the robot, and the
+  // region design then needed 1.5-2.8 times the iterations (docs/performance.md).
   Control u(r.v, r.omega);
-  if (s.design == TerminalDesign::Region) {
-    // (15): u1 = -alpha x_eT, u2 = -beta theta_eT with u = (v_r cos(theta_e) - u1, omega_r - u2).
-    const double c = std::cos(xT(2)), sn = std::sin(xT(2));
-    const double xe = c * (r.x - xT(0)) + sn * (r.y - xT(1));
-    const double the = r.theta - xT(2);
-    u = Control(r.v * std::cos(the) + s.gains.alpha * xe, r.omega + s.gains.beta * the);
-  }
   u = s.bounds.clamp(u);
   p.z[L.u(last)] = u(0), p.z[L.u(last) + 1] = u(1);
   const State xN = propagate(xT, u, s.dt, s.substeps);

@@ -14,9 +14,8 @@ State propagate(const State& x, const Control& u, double dt, int substeps);
 // the roll-out of a go-to-pose feedback; controls clamped into (21).
 PrimalDual coldStart(const OcpSettings& s, const State& x0, const std::vector<RefPoint>& refs);
 
-// Drops the first interval of `prev` and appends one at the end. The appended control is
-// the terminal controller (15) for the region design (the candidate of the stability
-// proof) and the reference control otherwise; its multipliers repeat the last interval's.
+// Drops the first interval of `prev` and appends one at the end, driven by the reference
+// control u_r; the multipliers of the appended interval repeat the last interval's.
 PrimalDual shifted(const OcpSettings& s, const PrimalDual& prev, const std::vector<RefPoint>& refs);
 
 }  // namespace wmr::nmpc
