@@ -4,3 +4,22 @@ add_executable(wmr-nmpc-cli
   cli/common.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/verb_bench.cpp)
 target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core wmr_widgets)
+
+# pioneer-emu: the Pioneer protocol over the embedded simulator (core/robot/emulator.*).
+add_executable(pioneer-emu emu/main.cpp)
+target_include_directories(pioneer-emu PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pioneer-emu PRIVATE wmr_core)
+
+# wmr-nmpc: the desktop app. Its wiring (window, run session, plant factory, exports) is a
+# library so that the GUI tests drive the same code as the executable.
+add_library(wmr_gui_lib STATIC
+  gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp
+  gui/run_session.cpp gui/plant_factory.cpp gui/preview.cpp gui/run_export.cpp gui/help.cpp
+  ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
+set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
+target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(wmr_gui_lib PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wmr_gui_lib PUBLIC wmr_widgets)
+add_executable(wmr-nmpc gui/main.cpp)
+target_compile_definitions(wmr-nmpc PRIVATE WMR_VERSION="${PROJECT_VERSION}")
+target_link_libraries(wmr-nmpc PRIVATE wmr_gui_lib)
