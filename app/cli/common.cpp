@@ -3,6 +3,7 @@
 #include <iomanip>
 
 #include "core/scenario/scenario_io.hpp"
+#include "core/robot/pioneer_plant.hpp"
 #include "core/simulation/simulator.hpp"
 
 namespace wmr::cli {
@@ -71,7 +72,14 @@ RunOptions runOptionsFromArgs(const Args& args) {
   return ro;
 }
 
-std::unique_ptr<Plant> makePlant(const Args&, const Scenario&, const SimulatorOptions& o) {
+std::unique_ptr<Plant> makePlant(const Args& args, const Scenario& s, const SimulatorOptions& o) {
+  if (auto robot = args.value("robot")) {
+    try {
+      return pioneer::makePioneerPlant(*robot, s.bounds);
+    } catch (const std::exception& e) {
+      throw UsageError(std::string("--robot: ") + e.what());
+    }
+  }
   return std::make_unique<Simulator>(o);
 }
 

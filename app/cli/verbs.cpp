@@ -12,13 +12,16 @@ const std::vector<Verb>& verbs() {
        "      --scenario NAME   catalogue name or scenario file\n"
        "      --json            machine-readable report\n",
        conditionsVerb},
-      {"run", "run --scenario NAME [--design NAME] [options]",
+      {"run", "run --scenario NAME [--design NAME] [--robot tcp:HOST:PORT|serial:DEV[:BAUD]] [options]",
        "run one closed-loop experiment and print the paper's metrics",
        std::string("      --scenario NAME    catalogue name or scenario file\n"
                    "      --design NAME      equality, region or none (default: the scenario's)\n"
                    "      --N N, --dt S, --duration S   override the scenario\n"
                    "      --tol X, --max-iter N, --substeps N   solver settings\n"
                    "      --ipopt-print N    Ipopt's console output level (0-12)\n"
+                   "      --robot ADDRESS    run on a Pioneer (or MobileSim, AMRISim, pioneer-emu) at\n"
+                   "                         tcp:HOST[:PORT] (port 8101 by default) or serial:DEVICE[:BAUD]\n"
+                   "                         instead of the embedded simulator; paced by the robot\n"
                    "      --paced [--speed F]   pace the loop to the wall clock (F times real time)\n"
                    "      --csv FILE         write the step log\n"
                    "      --json             print the metrics as JSON\n"

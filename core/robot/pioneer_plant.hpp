@@ -1,0 +1,92 @@
+#pragma once
+// A Pioneer 3-AT as a Plant: step() sends the control through a PioneerClient, waits out
+// the sample time in wall-clock time and returns the newest odometry. Any fault stops
+// the robot, disables its motors and closes the link; the plant then reports ok = false.
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string_view>
+
+#include "core/robot/client.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/simulation/plant.hpp"
+
+namespace wmr::pioneer {
+
+struct PioneerPlantOptions {
+  // No SIP for this long is a lost connection (the client is told too, so the robot is
+  // stopped even while nobody is inside step()).
+  milliseconds lostTimeout{500};
+  // reset(): the robot must stand still (|v|, |omega| below these) within settleTimeout
+  // of the stop command before odometry is reset.
+  milliseconds settleTimeout{3000};
+  double restSpeed = 0.005;     // m/s
+  double restTurnRate = 0.01;   // rad/s
+  // reset(): the SIP must show the motors enabled within this long of ENABLE 1.
+  milliseconds enableTimeout{1000};
+  bool resetOdometry = true;  // SETO in reset(); off for robots that lack it
+  bool stallIsFault = true;   // a stalled motor means the robot is blocked
+};
+
+class PioneerPlant final : public Plant {
+ public:
+  // Drives an existing client; reset() connects it again to its last endpoint if needed.
+  PioneerPlant(PioneerClient& client, InputBounds bounds, PioneerPlantOptions options = {});
+  // Owns its client; the first reset() connects to `endpoint`.
+  PioneerPlant(const RobotEndpoint& endpoint, InputBounds bounds, PioneerPlantOptions options = {},
+               PioneerClientOptions clientOptions = {});
+  // Stops the robot, disables its motors and closes the link.
+  ~PioneerPlant() override;
+
+  std::string name() const override;
+  // Connects if needed, commands zero, waits for the robot to stand still, resets its
+  // odometry (SETO) and from then on reports poses in the frame where it stands at
+  // `start`.
+  Measurement reset(const Pose& start) override;
+  // Clamps u into the bounds again, quantises it inside them, sends it, and returns the
+  // newest pose once dt has passed since the previous step returned.
+  Measurement step(const Control& u, double dt) override;
+  // Zero velocities, then ENABLE 0. Later steps report ok = false until reset().
+  void stop() noexcept override;
+  bool realTime() const override { return true; }
+
+  PioneerClient& client() { return *client_; }
+  const InputBounds& bounds() const { return bounds_; }
+  // The last command step() sent, in SI units as the robot executes it (zero after a
+  // fault or stop()).
+  Control lastCommand() const;
+  // Why the plant failed; empty while it works.
+  std::string fault() const;
+
+ private:
+  Measurement measure(const RobotSnapshot& s) const;
+  Measurement fail(const std::string& why);
+  Measurement stopped();
+  std::string check(const RobotSnapshot& s) const;
+
+  std::unique_ptr<PioneerClient> owned_;
+  PioneerClient* client_;
+  std::optional<RobotEndpoint> endpoint_;
+  InputBounds bounds_;
+  PioneerPlantOptions opt_;
+
+  // runner thread
+  Pose start_;
+  Clock::time_point resetAt_, lastStepEnd_;
+  bool running_ = false;
+  RobotSnapshot last_;
+
+  std::atomic<bool> halted_{false};
+  mutable std::mutex mutex_;
+  std::string fault_;
+  VelocityCommand lastCommand_;
+};
+
+// A plant for "tcp:HOST[:PORT]" or "serial:DEVICE[:BAUD]"; throws EndpointError with a
+// message for the user when the string is malformed. Does not connect yet.
+std::unique_ptr<PioneerPlant> makePioneerPlant(std::string_view address, InputBounds bounds,
+                                               PioneerPlantOptions options = {},
+                                               PioneerClientOptions clientOptions = {});
+
+}  // namespace wmr::pioneer

@@ -1,0 +1,342 @@
+// Faults between PioneerClient/PioneerPlant and the in-process pioneer-emu over loopback
+// TCP: a hang-up and a silent link are detected within the timeout and end with the
+// robot commanded to zero; corrupted and dropped packets are counted and never move the
+// pose; the emulator itself follows §6 (bad checksums, ENABLE, watchdog, CLOSE); a server
+// that never answers the sync exchange, and one that refuses, fail with clear messages.
+#include <QtTest>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/write.hpp>
+#include <cmath>
+#include <thread>
+
+#include "core/model/angle.hpp"
+#include "core/robot/emulator.hpp"
+#include "core/robot/frame.hpp"
+#include "core/robot/pioneer_plant.hpp"
+
+using namespace wmr;
+using namespace wmr::pioneer;
+using namespace std::chrono_literals;
+
+namespace {
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void logTo(const std::string& line) {
+  if (qEnvironmentVariableIsSet("WMR_ROBOT_LOG")) qInfo("%s", line.c_str());
+}
+
+EmulatorOptions emulatorOptions() {
+  EmulatorOptions o;
+  o.port = 0;  // a free port, read back with port()
+  o.log = [](const std::string& l) { logTo("emu: " + l); };
+  return o;
+}
+
+PioneerClientOptions clientOptions() {
+  PioneerClientOptions o;
+  o.log = [](const std::string& l) { logTo("client: " + l); };
+  return o;
+}
+
+QString describe(const State& x) { return QString("(%1, %2, %3)").arg(x(0)).arg(x(1)).arg(x(2)); }
+
+// The newest pose of a plant run, checked against the emulator's true pose once the robot
+// stands still: within `dist` metres and `ang` radians.
+bool matchesTruth(const Measurement& m, const Pose& start, const State& origin,
+                  const EmulatorStatistics& es, double dist, double ang, QString* why) {
+  const State truth = composePose(start.vector(), relativePose(origin, es.truePose));
+  const double dp = (m.x.head<2>() - truth.head<2>()).norm(), da = std::abs(m.x(2) - truth(2));
+  *why = QString("measured %1, truth %2: %3 mm, %4 rad")
+             .arg(describe(m.x), describe(truth))
+             .arg(dp * 1000)
+             .arg(da);
+  return dp <= dist && da <= ang;
+}
+
+// A raw protocol peer for checking the emulator itself.
+class RawPeer {
+ public:
+  explicit RawPeer(std::uint16_t port) : socket_(io_) {
+    socket_.connect({boost::asio::ip::make_address("127.0.0.1"), port});
+  }
+  void write(const Bytes& b) { boost::asio::write(socket_, boost::asio::buffer(b)); }
+  // The next packet other than a SIP, waiting at most ~1 s.
+  std::optional<Packet> next(bool skipSips = true) {
+    socket_.non_blocking(true);
+    const auto until = Clock::now() + 1s;
+    while (Clock::now() < until) {
+      while (auto p = decoder_.next())
+        if (!(skipSips && isSip(p->id))) return p;
+      std::array<std::uint8_t, 256> buf{};
+      boost::system::error_code ec;
+      const std::size_t n = socket_.read_some(boost::asio::buffer(buf), ec);
+      if (ec == boost::asio::error::would_block) {
+        std::this_thread::sleep_for(5ms);
+        continue;
+      }
+      if (ec) return std::nullopt;
+      decoder_.feed(std::span<const std::uint8_t>(buf.data(), n));
+    }
+    return std::nullopt;
+  }
+  // True when the peer hangs up within ~1 s.
+  bool closedByPeer() {
+    const auto until = Clock::now() + 1s;
+    while (Clock::now() < until) {
+      std::array<std::uint8_t, 256> buf{};
+      boost::system::error_code ec;
+      socket_.read_some(boost::asio::buffer(buf), ec);
+      if (ec == boost::asio::error::would_block) {
+        std::this_thread::sleep_for(5ms);
+        continue;
+      }
+      if (ec) return true;
+    }
+    return false;
+  }
+
+ private:
+  boost::asio::io_context io_;
+  boost::asio::ip::tcp::socket socket_;
+  PacketDecoder decoder_;
+};
+
+}  // namespace
+
+class TestRobotFaults : public QObject {
+  Q_OBJECT
+ private slots:
+  void hangUpIsDetected() {
+    EmulatorOptions eo = emulatorOptions();
+    eo.disconnectAfter = 1500ms;
+    PioneerEmulator emu(eo);
+    emu.start();
+    PioneerClient client(clientOptions());
+    const auto t0 = Clock::now();
+    client.connect(parseRobotEndpoint(emu.address()));
+    PioneerPlant plant(client, InputBounds{});
+    QVERIFY(plant.reset(Pose{}).ok);
+    Measurement m;
+    while (since(t0) < 4.0) {
+      m = plant.step(Control(0.2, 0.0), 0.1);
+      if (!m.ok) break;
+    }
+    const double detected = since(t0) - 1.5;
+    QVERIFY(!m.ok);
+    QVERIFY2(QString::fromStdString(m.error).contains("lost connection"), m.error.c_str());
+    QVERIFY2(detected > -0.05 && detected < 0.5, qPrintable(QString::number(detected)));
+    qInfo("hang-up: step() returned ok = false %.0f ms after the emulator hung up: %s",
+          detected * 1000, m.error.c_str());
+    QCOMPARE(plant.lastCommand(), Control(0.0, 0.0));
+    QVERIFY(m.velocity.isZero());
+    QVERIFY(!client.connected());
+    QVERIFY(!QString::fromStdString(plant.fault()).isEmpty());
+    QVERIFY(!plant.step(Control(0.2, 0.0), 0.1).ok);  // stays failed until reset()
+    auto es = emu.statistics();
+    QCOMPARE(es.disconnectsInjected, std::uint64_t(1));
+    QVERIFY(es.command.isZero());
+    // reset() connects again to the same address and the run can start over.
+    m = plant.reset(Pose{});
+    QVERIFY2(m.ok, m.error.c_str());
+    QVERIFY(plant.fault().empty());
+    QVERIFY(plant.step(Control(0.1, 0.0), 0.1).ok);
+    es = emu.statistics();
+    QCOMPARE(es.connections, std::uint64_t(2));
+    QCOMPARE(es.command.mmPerSecond, 100);
+  }
+
+  // The link dies without a reset: no more SIPs, socket open. Detected by the 500 ms
+  // SIP timeout; the zero command, ENABLE 0 and CLOSE still reach the robot.
+  void silenceIsDetectedAndTheRobotStopped() {
+    EmulatorOptions eo = emulatorOptions();
+    eo.muteAfter = 1500ms;
+    PioneerEmulator emu(eo);
+    emu.start();
+    PioneerClient client(clientOptions());
+    const auto t0 = Clock::now();
+    client.connect(parseRobotEndpoint(emu.address()));
+    PioneerPlant plant(client, InputBounds{});
+    QVERIFY(plant.reset(Pose{}).ok);
+    Measurement m;
+    while (since(t0) < 4.0) {
+      m = plant.step(Control(0.2, 0.1), 0.1);
+      if (!m.ok) break;
+    }
+    const double detected = since(t0) - 1.5;
+    QVERIFY(!m.ok);
+    QVERIFY2(QString::fromStdString(m.error).contains("no SIP"), m.error.c_str());
+    QVERIFY2(detected > 0.35 && detected < 0.8, qPrintable(QString::number(detected)));
+    // Includes the stop sequence run before step() returns (ENABLE 0, 100 ms, CLOSE).
+    qInfo("silence: step() returned ok = false %.0f ms after the emulator went quiet: %s",
+          detected * 1000, m.error.c_str());
+    QCOMPARE(plant.lastCommand(), Control(0.0, 0.0));
+    const auto es = emu.statistics();
+    QVERIFY(es.command.isZero());
+    QVERIFY(!es.motorsEnabled);
+    QCOMPARE(es.closedByClient, std::uint64_t(1));
+    QVERIFY(es.trueVelocity.norm() < 1e-9 || es.command.isZero());
+  }
+
+  // Corrupted and dropped packets are counted and skipped; none moves the pose.
+  void corruptionIsCountedAndHarmless() {
+    EmulatorOptions eo = emulatorOptions();
+    eo.corruptRate = 0.35;
+    eo.dropRate = 0.05;
+    eo.faultSeed = 7;
+    eo.handshakePackets = 100;  // lost replies cost retries; AMRISim would allow only 10
+    PioneerEmulator emu(eo);
+    emu.start();
+    PioneerClientOptions co = clientOptions();
+    co.syncTimeout = 300ms;  // lost sync replies are retried sooner
+    co.maxSilentTries = 20;
+    PioneerClient client(co);
+    client.connect(parseRobotEndpoint(emu.address()));
+    PioneerPlant plant(client, InputBounds{});
+    const Pose start{0.5, 0.5, 1.0};
+    Measurement m = plant.reset(start);
+    QVERIFY2(m.ok, m.error.c_str());
+    const State origin = emu.statistics().truePose;
+    for (int k = 0; k < 10; ++k) {  // standing still: the pose must not move at all
+      m = plant.step(Control::Zero(), 0.1);
+      QVERIFY2(m.ok, m.error.c_str());
+      QVERIFY2((m.x - start.vector()).norm() < 1e-9, qPrintable(describe(m.x)));
+    }
+    QVERIFY((emu.statistics().truePose - origin).norm() < 1e-12);
+    for (int k = 0; k < 15; ++k) {
+      m = plant.step(Control(0.25, 0.3), 0.1);
+      QVERIFY2(m.ok, m.error.c_str());
+    }
+    for (int k = 0; k < 4; ++k) m = plant.step(Control::Zero(), 0.1);
+    QVERIFY2(m.ok, m.error.c_str());
+    const auto es = emu.statistics();
+    const ClientStatistics cs = client.statistics();
+    QString why;
+    QVERIFY2(matchesTruth(m, start, origin, es, 0.002, 0.003, &why), qPrintable(why));
+    QVERIFY(es.packetsCorrupted >= 5 && es.packetsDropped > 0);
+    QVERIFY(cs.checksumErrors > 0 && cs.droppedBytes > 0);
+    QCOMPARE(cs.implausibleSips, std::uint64_t(0));
+    QCOMPARE(cs.malformedSips, std::uint64_t(0));
+    // Every corrupted packet was lost and no good one with it (one may be in flight).
+    const std::uint64_t intact = es.packetsSent - es.packetsCorrupted;
+    QVERIFY2(cs.packetsReceived <= intact && cs.packetsReceived + 2 >= intact,
+             qPrintable(QString("received %1, intact sent %2").arg(cs.packetsReceived).arg(intact)));
+    QCOMPARE(es.maxAbsMmPerSecond, 250);
+    QCOMPARE(es.maxAbsDegPerSecond, 17);  // 0.3 rad/s = 17.19 deg/s
+    qInfo("faults: %llu sent, %llu corrupted, %llu dropped; client: %llu checksum errors, %llu "
+          "short, %llu oversized, %llu bytes dropped, %llu sync tries; %s",
+          (unsigned long long)es.packetsSent, (unsigned long long)es.packetsCorrupted,
+          (unsigned long long)es.packetsDropped, (unsigned long long)cs.checksumErrors,
+          (unsigned long long)cs.shortPackets, (unsigned long long)cs.oversizedPackets,
+          (unsigned long long)cs.droppedBytes, (unsigned long long)cs.syncTries, qPrintable(why));
+    client.close();
+  }
+
+  // The emulator follows §6 and a real robot's watchdog: a bad checksum has no effect,
+  // VEL needs ENABLE 1, silence stops the robot, CLOSE ends the connection.
+  void emulatorFollowsTheProtocol() {
+    EmulatorOptions eo = emulatorOptions();
+    eo.robot.watchdog = 600ms;
+    PioneerEmulator emu(eo);
+    emu.start();
+    RawPeer peer(emu.port());
+    peer.write(sync0());
+    QCOMPARE(peer.next()->id, std::uint8_t(0));
+    peer.write(sync1());
+    QCOMPARE(peer.next()->id, std::uint8_t(1));
+    peer.write(sync2());
+    const auto id = decodeIdentity(*peer.next());
+    QVERIFY(id && id->subclass == "p3at");
+    peer.write(openCommand());
+    const auto sip = peer.next(false);
+    QVERIFY(sip && isSip(sip->id));
+    peer.write(velCommand(200));  // motors still disabled: dropped, not queued
+    std::this_thread::sleep_for(150ms);
+    QCOMPARE(emu.statistics().droppedWhileDisabled, std::uint64_t(1));
+    peer.write(enableCommand(true));
+    Bytes bad = velCommand(200);
+    bad.back() ^= 0x01;
+    peer.write(bad);
+    std::this_thread::sleep_for(250ms);
+    auto es = emu.statistics();
+    QCOMPARE(es.badChecksums, std::uint64_t(1));
+    QVERIFY(es.command.isZero());
+    QVERIFY(es.trueVelocity.isZero());
+    peer.write(velCommand(200));
+    std::this_thread::sleep_for(250ms);
+    es = emu.statistics();
+    QCOMPARE(es.command.mmPerSecond, 200);
+    QVERIFY(std::abs(es.trueVelocity(0) - 0.2) < 1e-12);
+    std::this_thread::sleep_for(700ms);  // no command for longer than the watchdog
+    es = emu.statistics();
+    QCOMPARE(es.watchdogStops, std::uint64_t(1));
+    QVERIFY(es.command.isZero());
+    QVERIFY(es.trueVelocity.isZero());
+    peer.write(configRequest());
+    const auto config = peer.next();
+    QVERIFY(config && decodeConfig(*config));
+    QCOMPARE(decodeConfig(*config)->watchdogMs, std::uint16_t(600));
+    peer.write(frame(Packet{200, {}}));  // unknown command: ignored (§6)
+    peer.write(closeCommand());
+    QVERIFY(peer.closedByPeer());
+    es = emu.statistics();
+    QCOMPARE(es.unknownCommands, std::uint64_t(1));
+    QCOMPARE(es.closedByClient, std::uint64_t(1));
+    QVERIFY(!es.motorsEnabled);
+  }
+
+  void silentServerTimesOut() {
+    EmulatorOptions eo = emulatorOptions();
+    eo.answerSync = false;
+    PioneerEmulator emu(eo);
+    emu.start();
+    PioneerClientOptions co = clientOptions();
+    co.syncTimeout = 200ms;
+    PioneerClient client(co);
+    const auto t0 = Clock::now();
+    try {
+      client.connect(parseRobotEndpoint(emu.address()));
+      QFAIL("connected to a server that never answers");
+    } catch (const PioneerError& e) {
+      const double took = since(t0);
+      const QString msg = e.what();
+      QVERIFY2(msg.contains("no robot responding") && msg.contains("6 sync tries") &&
+                   msg.contains("fresh AMRISim"),
+               qPrintable(msg));
+      QVERIFY2(took > 1.15 && took < 2.0, qPrintable(QString::number(took)));
+      qInfo("silent server: gave up after %.2f s: %s", took, e.what());
+    }
+    QVERIFY(!client.connected());
+    QVERIFY(QString::fromStdString(client.lastError()).contains("no robot responding"));
+    auto plant = makePioneerPlant(emu.address(), InputBounds{}, {}, co);
+    const Measurement m = plant->reset(Pose{});
+    QVERIFY(!m.ok);
+    QVERIFY2(QString::fromStdString(m.error).contains("no robot responding"), m.error.c_str());
+    QCOMPARE(plant->lastCommand(), Control(0.0, 0.0));
+  }
+
+  void refusedConnectionAndBadAddress() {
+    std::uint16_t port = 0;
+    {
+      boost::asio::io_context io;
+      boost::asio::ip::tcp::acceptor a(io, {boost::asio::ip::make_address("127.0.0.1"), 0});
+      port = a.local_endpoint().port();
+    }  // closed again: nothing listens there now
+    PioneerClient client(clientOptions());
+    try {
+      client.connect(RobotEndpoint::tcp("127.0.0.1", port));
+      QFAIL("connected to a closed port");
+    } catch (const PioneerError& e) {
+      QVERIFY2(QString(e.what()).contains("could not connect") &&
+                   QString(e.what()).contains("nothing listens there"),
+               e.what());
+    }
+    QVERIFY_THROWS_EXCEPTION(EndpointError, makePioneerPlant("tcp:host:99999", InputBounds{}));
+    InputBounds inverted;
+    inverted.vMin = 0.1;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, PioneerPlant(client, inverted));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestRobotFaults)
+#include "test_robot_faults.moc"
