@@ -2,6 +2,10 @@
 // both tracking cases, under each stabilizing design (issue: experiments).
 #include <QtTest>
 
+#include <QFile>
+#include <QTemporaryDir>
+
+#include "core/experiment/csv_log.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/scenario/catalogue.hpp"
@@ -93,6 +97,68 @@ class TestClosedLoop : public QObject {
     QVERIFY(r.m.controlsInsideBounds);
     qInfo("%s: settles at %.1f s, then within %.1f mm and %.4f rad", qPrintable(scenario),
           r.m.settlingTime, r.m.positionBand * 1000, r.m.orientationBand);
+  }
+
+  // The robot's unmodelled effects (the paper blames its oscillations on them): the loop
+  // stays stable and inside (21) with acceleration limits and noise on.
+  void robustToAccelerationLimitsAndNoise_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    for (const char* s : {"forward-90", "parallel-0", "eight"})
+      for (const TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region})
+        QTest::newRow((std::string(s) + "/" + std::string(toString(d))).c_str()) << s << int(d);
+  }
+  void robustToAccelerationLimitsAndNoise() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    Scenario s = *findScenario(scenario.toStdString());
+    s.design = TerminalDesign(design);
+    SimulatorOptions o;
+    o.accelerationLimits = true;
+    o.noise = true;
+    o.seed = 7;
+    Simulator sim(o);
+    ClosedLoopRunner runner(s, sim);
+    const RunOutcome out = runner.run();
+    const RunMetrics m = computeMetrics(s, runner.records(), out);
+    QCOMPARE(int(out.end), int(RunEnd::Completed));
+    QVERIFY(m.controlsInsideBounds);
+    // Stable: the error at the end is a small fraction of the initial one.
+    const double e0 = std::hypot(runner.records().front().xe(0), runner.records().front().xe(1));
+    QVERIFY2(m.finalPositionError < 0.1 * e0, qPrintable(QString::number(m.finalPositionError)));
+    qInfo("%s: final |e| = %.1f mm with acceleration limits and noise", qPrintable(QTest::currentDataTag()),
+          m.finalPositionError * 1000);
+  }
+
+  // The CSV log reads back, and gamma recomputed from it equals the reported one.
+  void csvLogReadsBack() {
+    Scenario s = *findScenario("forward-180");
+    Simulator sim;
+    ClosedLoopRunner runner(s, sim);
+    const RunOutcome out = runner.run();
+    const RunMetrics m = computeMetrics(s, runner.records(), out);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("log.csv");
+    writeCsvLog(path.toStdString(), s, runner.records());
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QStringList lines = QString(f.readAll()).split('\n', Qt::SkipEmptyParts);
+    const QStringList header = lines[0].split(',');
+    QCOMPARE(header.size(), int(csvColumns().size()));
+    QCOMPARE(lines.size() - 1, int(runner.records().size()));
+    const int v = header.indexOf("v"), w = header.indexOf("omega"), t = header.indexOf("t");
+    QVERIFY(v >= 0 && w >= 0 && t == 0);
+    double gamma = 0.0;
+    for (const QString& line : lines.mid(1)) {
+      const QStringList f = line.split(',');
+      QCOMPARE(f.size(), header.size());
+      bool okV = false, okW = false;
+      const double vv = f[v].toDouble(&okV), ww = f[w].toDouble(&okW);
+      QVERIFY(okV && okW);
+      gamma += (vv * vv + ww * ww) * s.dt;
+    }
+    QVERIFY2(std::abs(gamma - m.gamma) < 1e-9 * std::max(1.0, m.gamma),
+             qPrintable(QString("%1 vs %2").arg(gamma).arg(m.gamma)));
   }
 
   // The baseline without terminal ingredients is what the stabilizing designs improve on.
