@@ -2,7 +2,9 @@
 // open-loop properties, optimality against perturbed plans, and safe failures.
 #include <QtTest>
 #include <limits>
+#include <atomic>
 #include <random>
+#include <thread>
 
 #include "core/model/unicycle.hpp"
 #include "core/nmpc/controller.hpp"
@@ -210,6 +212,26 @@ class TestNmpc : public QObject {
       QVERIFY(insideBounds(s.bounds, r.u));
       QVERIFY(r.solveMs < 1000.0);
     }
+  }
+
+  // Sequential MUMPS is not reentrant: two controllers solving at once on two threads must
+  // still both succeed (the GUI's compare mode does exactly this).
+  void concurrentControllers() {
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    std::atomic<int> solved{0};
+    const auto work = [&](TerminalDesign d) {
+      NmpcController c(settingsFor("forward-90", d));
+      State x(0, 0, 0);
+      for (int k = 0; k < 15; ++k) {
+        const StepResult r = c.solve(x, 0.3 * k, ref);
+        if (r.success()) ++solved;
+        x = integrateUnicycle(x, r.u, 0.3, 4);
+      }
+    };
+    std::thread a(work, TerminalDesign::Equality), b(work, TerminalDesign::Region);
+    a.join();
+    b.join();
+    QCOMPARE(solved.load(), 30);
   }
 
   // Tracking: the reference heading is unwrapped to the robot's, so a robot that has

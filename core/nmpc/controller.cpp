@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 #include "core/model/angle.hpp"
@@ -41,6 +42,15 @@ OcpSettings OcpSettings::fromScenario(const Scenario& s) {
 }
 
 namespace {
+
+// Debian's Ipopt links the sequential MUMPS, which keeps global state: two solves at once on
+// two threads abort the process ("DMUMPS_LOAD_INIT ... DEALLOCATE unallocated"). Every use
+// of Ipopt in the process goes through this lock, so any number of controllers may run on
+// any threads (the GUI's compare mode runs two runners at once).
+std::mutex& ipoptMutex() {
+  static std::mutex m;
+  return m;
+}
 
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus st) {
   using A = Ipopt::ApplicationReturnStatus;
@@ -167,10 +177,14 @@ NmpcController::NmpcController(const OcpSettings& settings, const SolverOptions&
   if (m_->settings.dims.N < 1) throw std::invalid_argument("NMPC: N must be at least 1");
   if (!(m_->settings.dt > 0.0) || !std::isfinite(m_->settings.dt))
     throw std::invalid_argument("NMPC: dt must be a positive finite number");
+  std::lock_guard lock(ipoptMutex());
   m_->initApp();
 }
 
-NmpcController::~NmpcController() = default;
+NmpcController::~NmpcController() {
+  std::lock_guard lock(ipoptMutex());
+  m_.reset();  // Ipopt and MUMPS free their state under the lock too
+}
 
 void NmpcController::reset() {
   m_->havePrevious = false;
@@ -223,6 +237,8 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   m.nlp->setStart(warm ? nmpc::shifted(s, m.previous, refs) : nmpc::coldStart(s, x, refs));
   m.configure(warm);
 
+  // Waiting for another controller's solve is not part of this one's solve time.
+  std::unique_lock ipoptLock(ipoptMutex());
   const auto t0 = std::chrono::steady_clock::now();
   const double limit = m.options.maxCpuTime > 0.0 ? m.options.maxCpuTime : 0.8 * s.dt;
   m.nlp->setDeadline(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

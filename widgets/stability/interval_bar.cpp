@@ -55,10 +55,20 @@ void IntervalBar::paintEvent(QPaintEvent*) {
     QFont f = font();
     f.setPointSizeF(f.pointSizeF() * 0.8);
     p.setFont(f);
-    p.drawText(QPointF(band.left(), height() - 1), QString::number(lo_, 'g', 4));
+    const QString loText = QString::number(lo_, 'g', 4);
     const QString hiText = QString::number(hi_, 'g', 4);
-    p.drawText(QPointF(band.right() - p.fontMetrics().horizontalAdvance(hiText), height() - 1),
-               hiText);
+    const int loW = p.fontMetrics().horizontalAdvance(loText);
+    const int hiW = p.fontMetrics().horizontalAdvance(hiText);
+    // A one-point interval (the paper's alpha = 4 for its parking set) gets one label.
+    if (loText == hiText || band.width() < loW + hiW + 6) {
+      const QString text = loText == hiText ? loText : loText + QStringLiteral("…") + hiText;
+      const int tw = p.fontMetrics().horizontalAdvance(text);
+      const double x = std::clamp(band.center().x() - tw / 2.0, 0.0, double(width() - tw));
+      p.drawText(QPointF(x, height() - 1), text);
+    } else {
+      p.drawText(QPointF(band.left(), height() - 1), loText);
+      p.drawText(QPointF(band.right() - hiW, height() - 1), hiText);
+    }
   }
   const QColor marker = valueInside() ? QColor(27, 94, 32) : QColor(198, 40, 40);
   p.setPen(QPen(marker, 3));

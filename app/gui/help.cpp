@@ -1,0 +1,56 @@
+#include "app/gui/help.hpp"
+
+#include <QCoreApplication>
+#include <QDesktopServices>
+#include <QDir>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QUrl>
+
+namespace wmr::gui {
+
+QString userGuidePath() {
+  const QString exe = QCoreApplication::applicationDirPath();
+  QStringList candidates = {
+      exe + "/../../docs/user-guide.md",          // <build>/app/wmr-nmpc
+      exe + "/../docs/user-guide.md",
+      exe + "/../share/doc/wmr-nmpc/user-guide.md",  // installed
+  };
+  const QString env = qEnvironmentVariable("WMR_SOURCE_DIR");
+  if (!env.isEmpty()) candidates << env + "/docs/user-guide.md";
+#ifdef WMR_SOURCE_DIR
+  candidates << QStringLiteral(WMR_SOURCE_DIR) + "/docs/user-guide.md";  // the source tree
+#endif
+  for (const QString& c : candidates)
+    if (QFileInfo::exists(c)) return QFileInfo(c).canonicalFilePath();
+  return {};
+}
+
+void openUserGuide(QWidget* parent) {
+  const QString path = userGuidePath();
+  if (path.isEmpty()) {
+    QMessageBox::warning(parent, QObject::tr("User guide"),
+                         QObject::tr("docs/user-guide.md was not found beside the program or "
+                                     "in the source tree."));
+    return;
+  }
+  if (!QDesktopServices::openUrl(QUrl::fromLocalFile(path)))
+    QMessageBox::information(parent, QObject::tr("User guide"),
+                             QObject::tr("No viewer for Markdown files is configured; the "
+                                         "guide is at\n%1").arg(path));
+}
+
+void showAbout(QWidget* parent) {
+  QMessageBox::about(
+      parent, QObject::tr("About WMR-NMPC Lab"),
+      QObject::tr("<h3>WMR-NMPC Lab %1</h3>"
+                  "<p>Learn, tune and run stabilizing nonlinear MPC on wheeled mobile robots.</p>"
+                  "<p>Implements <i>Comparison of Stabilizing NMPC Designs for Wheeled Mobile "
+                  "Robots: an Experimental Study</i>: the unicycle error model (1)-(5), the "
+                  "terminal-equality design (8)-(9), the terminal-region design with terminal "
+                  "cost (10)-(18), and the paper's parking and tracking experiments.</p>"
+                  "<p>NLP solver: Ipopt. Plots: QCustomPlot. Toolkit: Qt %2.</p>")
+          .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion())));
+}
+
+}  // namespace wmr::gui

@@ -1,0 +1,55 @@
+// wmr-nmpc: the desktop app. Opens on the paper's forward parking to (2, 2, pi/2) with the
+// two stabilizing designs side by side, ready to run with Space. The options open another
+// scenario, pick the design and the speed, and start at once (for demos and screenshots).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QIcon>
+#include <QMessageBox>
+#include <QTimer>
+
+#include "app/gui/main_window.hpp"
+#include "core/scenario/scenario_io.hpp"
+#include "widgets/editors/controller_panel.hpp"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("WMR-NMPC Lab");
+  QApplication::setApplicationName("wmr-nmpc");
+  QApplication::setApplicationVersion(WMR_VERSION);
+  QApplication::setWindowIcon(QIcon(":/icons/wmr-nmpc.png"));
+
+  QCommandLineParser cl;
+  cl.setApplicationDescription("WMR-NMPC Lab: stabilizing NMPC for wheeled mobile robots");
+  cl.addHelpOption();
+  cl.addVersionOption();
+  const QCommandLineOption scenario("scenario", "Catalogue name (forward-90, circle, ...) or scenario file.", "name");
+  const QCommandLineOption design("design", "compare, equality, region or none.", "design");
+  const QCommandLineOption speed("speed", "1, 2, 5, 10 or max.", "speed");
+  const QCommandLineOption run("run", "Start the run as soon as the window is up.");
+  cl.addOptions({scenario, design, speed, run});
+  cl.process(app);
+
+  wmr::gui::MainWindow w;
+  try {
+    if (cl.isSet(scenario)) w.applyScenario(wmr::resolveScenario(cl.value(scenario).toStdString()));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(&w, "wmr-nmpc", QString::fromUtf8(e.what()));
+  }
+  using wmr::widgets::DesignChoice;
+  const QMap<QString, DesignChoice> designs = {{"compare", DesignChoice::Compare},
+                                               {"equality", DesignChoice::Equality},
+                                               {"region", DesignChoice::Region},
+                                               {"none", DesignChoice::None}};
+  if (cl.isSet(design)) {
+    if (!designs.contains(cl.value(design))) cl.showHelp(64);
+    w.controllerPanel()->setDesignChoice(designs.value(cl.value(design)));
+  }
+  const QStringList speeds = {"1", "2", "5", "10", "max"};
+  if (cl.isSet(speed)) {
+    if (!speeds.contains(cl.value(speed))) cl.showHelp(64);
+    w.setSpeedIndex(int(speeds.indexOf(cl.value(speed))));
+  }
+  w.show();
+  if (cl.isSet(run)) QTimer::singleShot(300, &w, &wmr::gui::MainWindow::run);
+  return app.exec();
+}

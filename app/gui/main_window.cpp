@@ -1,0 +1,226 @@
+#include "app/gui/main_window.hpp"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QLabel>
+#include <QScrollArea>
+#include <QStatusBar>
+
+#include "app/gui/preview.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/stability/conditions.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/editors/experiment_panel.hpp"
+#include "widgets/editors/number_field.hpp"
+#include "widgets/editors/simulator_panel.hpp"
+#include "widgets/map/map_view.hpp"
+#include "widgets/metrics/metrics_table.hpp"
+#include "widgets/plots/time_plots_panel.hpp"
+#include "widgets/stability/region_view.hpp"
+#include "widgets/stability/stability_panel.hpp"
+
+namespace wmr::gui {
+
+using namespace wmr::widgets;
+
+const std::vector<double>& MainWindow::speeds() {
+  // "As fast as possible" is a pace no solver reaches: the runner then never sleeps.
+  static const std::vector<double> s = {1.0, 2.0, 5.0, 10.0, 1e9};
+  return s;
+}
+
+namespace {
+QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWidget* content,
+                  bool scroll) {
+  auto* d = new QDockWidget(title, w);
+  d->setObjectName(name);
+  if (scroll) {
+    auto* area = new QScrollArea;
+    area->setWidget(content);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    d->setWidget(area);
+  } else {
+    d->setWidget(content);
+  }
+  return d;
+}
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("WMR-NMPC Lab"));
+  setObjectName("mainWindow");
+  session_ = new RunSession(this);
+  buildDocks();
+  buildActions();
+  buildMenus();
+  connect(session_, &RunSession::frame, this, &MainWindow::onFrame);
+  connect(session_, &RunSession::finished, this, &MainWindow::onFinished);
+  connect(session_, &RunSession::stateChanged, this, &MainWindow::updateActions);
+
+  // The paper's forward parking to (2, 2, pi/2) with both stabilizing designs side by side.
+  controller_->setDesignChoice(DesignChoice::Compare);
+  applyScenario(*findScenario("forward-90"));
+  resetRun();
+  resize(1600, 1000);  // the first start; later ones restore the saved geometry
+  defaultLayout_ = saveState();
+  restoreLayout();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  map_ = new MapView;
+  setCentralWidget(map_);
+  experiment_ = new ExperimentPanel;
+  controller_ = new ControllerPanel;
+  simulator_ = new SimulatorPanel;
+  stability_ = new StabilityPanel;
+  plots_ = new TimePlotsPanel;
+  metrics_ = new MetricsTable;
+
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+  auto* dExp = dock(this, tr("Experiment"), "dock-experiment", experiment_, true);
+  auto* dCtl = dock(this, tr("Controller"), "dock-controller", controller_, true);
+  auto* dSim = dock(this, tr("Simulator"), "dock-simulator", simulator_, true);
+  auto* dStab = dock(this, tr("Stability (17)-(18)"), "dock-stability", stability_, true);
+  auto* dPlots = dock(this, tr("Time plots"), "dock-plots", plots_, false);
+  auto* dMet = dock(this, tr("Metrics (Table I)"), "dock-metrics", metrics_, false);
+  addDockWidget(Qt::LeftDockWidgetArea, dExp);
+  addDockWidget(Qt::LeftDockWidgetArea, dCtl);
+  tabifyDockWidget(dCtl, dSim);
+  dCtl->raise();
+  addDockWidget(Qt::RightDockWidgetArea, dStab);
+  addDockWidget(Qt::RightDockWidgetArea, dMet);
+  addDockWidget(Qt::BottomDockWidgetArea, dPlots);
+  resizeDocks({dExp, dCtl}, {330, 670}, Qt::Vertical);
+  resizeDocks({dExp, dStab}, {400, 430}, Qt::Horizontal);
+  resizeDocks({dStab, dMet}, {700, 300}, Qt::Vertical);
+  resizeDocks({dPlots}, {400}, Qt::Vertical);
+
+  validation_ = new QLabel;
+  validation_->setObjectName("validationMessage");
+  // A long message is cut, not allowed to widen the window.
+  validation_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  runState_ = new QLabel;
+  statusBar()->addWidget(validation_, 1);
+  statusBar()->addPermanentWidget(runState_);
+
+  connect(experiment_, &ExperimentPanel::presetChosen, this, &MainWindow::applyScenario);
+  connect(experiment_, &ExperimentPanel::changed, this, &MainWindow::onSettingsEdited);
+  connect(experiment_, &ExperimentPanel::loadRequested, this, &MainWindow::loadScenario);
+  connect(experiment_, &ExperimentPanel::saveRequested, this, &MainWindow::saveScenario);
+  connect(controller_, &ControllerPanel::changed, this, &MainWindow::onSettingsEdited);
+  connect(simulator_, &SimulatorPanel::changed, this, &MainWindow::onSettingsEdited);
+  connect(stability_, &StabilityPanel::alphaSuggested, controller_, &ControllerPanel::setAlpha);
+  connect(stability_, &StabilityPanel::betaSuggested, controller_, &ControllerPanel::setBeta);
+  connect(map_, &MapView::goalDragged, experiment_, &ExperimentPanel::setGoal);
+}
+
+void MainWindow::applyScenario(const Scenario& s) {
+  base_ = s;
+  experiment_->setScenario(s);
+  controller_->setScenario(s);
+  map_->fitAll();
+}
+
+Scenario MainWindow::currentScenario() const {
+  Scenario s = base_;
+  experiment_->applyTo(s);
+  controller_->applyTo(s);
+  return s;
+}
+
+SolverOptions MainWindow::currentSolverOptions() const {
+  SolverOptions o;
+  controller_->applyTo(o);
+  return o;
+}
+
+PlantSpec MainWindow::currentPlant() const { return PlantSpec{simulator_->options()}; }
+
+QStringList MainWindow::validationErrors() const {
+  QStringList e = experiment_->errors() + controller_->errors() + simulator_->errors();
+  if (e.isEmpty()) {
+    const Scenario s = currentScenario();
+    if (s.steps() < 1) e << tr("duration: must be at least one step dt");
+  }
+  return e;
+}
+
+QString MainWindow::validationMessage() const { return validation_->text(); }
+
+void MainWindow::onSettingsEdited() {
+  updateStability();
+  if (!session_->active()) updatePreview();
+  updateActions();
+}
+
+// (17a), (17b) and the admissible gains, recomputed on every keystroke: they cost nothing.
+void MainWindow::updateStability() {
+  QStringList bad;
+  for (const char* n : {"q11", "q22", "q33", "r11", "r22", "alpha", "beta"})
+    if (!controller_->field(n)->valid()) bad << controller_->field(n)->error();
+  if (!bad.isEmpty()) {
+    stability_->setInvalid(bad);
+    return;
+  }
+  const Scenario s = currentScenario();
+  stability_->setReport(checkStability(s.weights, s.gains), s.gains);
+}
+
+void MainWindow::updatePreview() {
+  if (!experiment_->errors().isEmpty()) return;
+  const Scenario s = currentScenario();
+  const ScenarioPreview p = previewOf(s);
+  map_->setGoal(p.goal);
+  map_->setReferencePath(p.pathX, p.pathY);
+  map_->setStart(s.start);
+  if (session_->state() == RunSession::State::Idle) {
+    // A new design choice shows its robots at the start before anything runs.
+    const auto designs = designsOf(controller_->designChoice());
+    const auto& traces = session_->traces().traces;
+    bool same = traces.size() == designs.size();
+    for (std::size_t i = 0; same && i < designs.size(); ++i) same = traces[i].design == designs[i];
+    if (!same) {
+      session_->reset(designs);
+      prepareViews(designs);
+    }
+    map_->fitAll();
+  }
+}
+
+void MainWindow::updateActions() {
+  const QStringList errors = validationErrors();
+  const bool canRun = errors.isEmpty();
+  const RunSession::State st = session_->state();
+  const bool active = session_->active();
+  runAct_->setEnabled(st == RunSession::State::Paused || (!active && canRun));
+  runAct_->setText(st == RunSession::State::Paused ? tr("Resume") : tr("Run"));
+  pauseAct_->setEnabled(st == RunSession::State::Running);
+  stepAct_->setEnabled(active || canRun);
+  stopAct_->setEnabled(active);
+  resetAct_->setEnabled(st != RunSession::State::Idle);
+  exportCsvAct_->setEnabled(st == RunSession::State::Finished);
+  exportPlotsAct_->setEnabled(st == RunSession::State::Finished);
+  for (QWidget* w : {static_cast<QWidget*>(experiment_), static_cast<QWidget*>(controller_),
+                     static_cast<QWidget*>(simulator_)})
+    w->setEnabled(!active);
+  map_->setGoalEditable(!active);
+  if (!canRun && !active) {
+    validation_->setText(tr("Run disabled: %1").arg(errors.join("; ")));
+    validation_->setStyleSheet("color: #b71c1c;");
+  } else {
+    const Scenario s = currentScenario();
+    validation_->setText(active ? tr("Running %1").arg(QString::fromStdString(s.description))
+                                : tr("Ready: %1. Space runs, Esc stops.")
+                                      .arg(QString::fromStdString(s.description)));
+    validation_->setStyleSheet({});
+  }
+  static const char* names[] = {"idle", "running", "paused", "finished"};
+  runState_->setText(tr("%1  t = %2 s").arg(names[int(st)]).arg(session_->displayTime(), 0, 'f', 1));
+}
+
+}  // namespace wmr::gui

@@ -1,0 +1,120 @@
+#pragma once
+// The main window: the map in the middle, dockable panels around it (experiment,
+// controller, simulator, stability, time plots, metrics) whose layout persists, and the
+// run controls. It assembles the scenario from the panels, evaluates (17)-(18) as the
+// weights change, and drives a RunSession.
+#include <QMainWindow>
+#include <vector>
+
+#include "app/gui/plant_factory.hpp"
+#include "app/gui/run_session.hpp"
+#include "core/nmpc/solver_options.hpp"
+#include "core/scenario/scenario.hpp"
+
+class QAction;
+class QComboBox;
+class QLabel;
+
+namespace wmr::widgets {
+class ControllerPanel;
+class ExperimentPanel;
+class MapView;
+class MetricsTable;
+class SimulatorPanel;
+class StabilityPanel;
+class TimePlotsPanel;
+}  // namespace wmr::widgets
+
+namespace wmr::gui {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  // The speeds of the toolbar, in its order; the last means "as fast as possible".
+  static const std::vector<double>& speeds();
+
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // A whole scenario (a preset or a file): every panel shows it.
+  void applyScenario(const Scenario& s);
+  // The scenario of the panels' valid fields, with design = the first design that runs.
+  Scenario currentScenario() const;
+  SolverOptions currentSolverOptions() const;
+  PlantSpec currentPlant() const;
+  // What keeps Run disabled, in words; empty when the settings can run.
+  QStringList validationErrors() const;
+  QString validationMessage() const;
+
+  void setSpeedIndex(int index);
+  // Exports of the last run; throw std::runtime_error on failure.
+  QStringList exportCsv(const QString& path) const;
+  QStringList exportPlots(const QString& dir, const QString& stem) const;
+
+  widgets::ExperimentPanel* experimentPanel() const { return experiment_; }
+  widgets::ControllerPanel* controllerPanel() const { return controller_; }
+  widgets::SimulatorPanel* simulatorPanel() const { return simulator_; }
+  widgets::StabilityPanel* stabilityPanel() const { return stability_; }
+  widgets::MapView* mapView() const { return map_; }
+  widgets::TimePlotsPanel* timePlots() const { return plots_; }
+  widgets::MetricsTable* metricsTable() const { return metrics_; }
+  RunSession* session() const { return session_; }
+  QAction* runAction() const { return runAct_; }
+  QAction* pauseAction() const { return pauseAct_; }
+  QAction* stepAction() const { return stepAct_; }
+  QAction* stopAction() const { return stopAct_; }
+  QAction* resetAction() const { return resetAct_; }
+
+ public slots:
+  void run();          // starts a run, or resumes a paused one
+  void pause();
+  void step();
+  void stop();
+  void resetRun();
+  void toggleRun();    // Space: run, pause, resume
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  // main_window.cpp: panels and their wiring.
+  void buildDocks();
+  void onSettingsEdited();
+  void updateStability();
+  void updatePreview();
+  void updateActions();
+  // main_window_actions.cpp: menus, toolbar, shortcuts, files, layout.
+  void buildActions();
+  void buildMenus();
+  void loadScenario();
+  void saveScenario();
+  void exportCsvDialog();
+  void exportPlotsDialog();
+  void restoreLayout();
+  void saveLayout() const;
+  // main_window_run.cpp: a run's frames and its end.
+  void onFrame();
+  void onFinished();
+  void prepareViews(const std::vector<TerminalDesign>& designs);
+  std::vector<Scenario> laneScenarios() const;
+  bool startRun(bool paused);
+
+  widgets::ExperimentPanel* experiment_ = nullptr;
+  widgets::ControllerPanel* controller_ = nullptr;
+  widgets::SimulatorPanel* simulator_ = nullptr;
+  widgets::StabilityPanel* stability_ = nullptr;
+  widgets::MapView* map_ = nullptr;
+  widgets::TimePlotsPanel* plots_ = nullptr;
+  widgets::MetricsTable* metrics_ = nullptr;
+  QLabel* validation_ = nullptr;
+  QLabel* runState_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QAction *runAct_ = nullptr, *pauseAct_ = nullptr, *stepAct_ = nullptr, *stopAct_ = nullptr,
+          *resetAct_ = nullptr, *toggleAct_ = nullptr, *exportCsvAct_ = nullptr,
+          *exportPlotsAct_ = nullptr;
+  QByteArray defaultLayout_;
+  RunSession* session_ = nullptr;
+  Scenario base_;  // name and description of the preset or file the panels started from
+};
+
+}  // namespace wmr::gui

@@ -1,0 +1,208 @@
+// Menus, toolbar, shortcuts, scenario files, exports and the persisted layout.
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+
+#include "app/gui/help.hpp"
+#include "app/gui/main_window.hpp"
+#include "core/scenario/scenario_io.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/editors/experiment_panel.hpp"
+#include "widgets/map/map_view.hpp"
+
+namespace wmr::gui {
+
+using namespace wmr::widgets;
+
+void MainWindow::buildActions() {
+  QStyle* st = style();
+  runAct_ = new QAction(st->standardIcon(QStyle::SP_MediaPlay), tr("Run"), this);
+  runAct_->setObjectName("runAction");
+  runAct_->setToolTip(tr("Run the closed loop (Space); resumes a paused run"));
+  pauseAct_ = new QAction(st->standardIcon(QStyle::SP_MediaPause), tr("Pause"), this);
+  pauseAct_->setObjectName("pauseAction");
+  stepAct_ = new QAction(st->standardIcon(QStyle::SP_MediaSkipForward), tr("Step"), this);
+  stepAct_->setObjectName("stepAction");
+  stepAct_->setToolTip(tr("One control step dt: solve (7) once and apply u (pauses the run)"));
+  stepAct_->setShortcut(QKeySequence(Qt::Key_Period));
+  stopAct_ = new QAction(st->standardIcon(QStyle::SP_MediaStop), tr("Stop"), this);
+  stopAct_->setObjectName("stopAction");
+  stopAct_->setShortcut(QKeySequence(Qt::Key_Escape));
+  stopAct_->setToolTip(tr("Stop the run; the robot comes to a standstill (Esc)"));
+  resetAct_ = new QAction(st->standardIcon(QStyle::SP_BrowserReload), tr("Reset"), this);
+  resetAct_->setObjectName("resetAction");
+  resetAct_->setToolTip(tr("Forget the run and put the robots back at the start pose"));
+  // Space is a window-wide toggle; line edits still get their spaces (shortcut override).
+  toggleAct_ = new QAction(tr("Run / Pause"), this);
+  toggleAct_->setShortcut(QKeySequence(Qt::Key_Space));
+  toggleAct_->setShortcutContext(Qt::WindowShortcut);
+  addAction(toggleAct_);
+  connect(runAct_, &QAction::triggered, this, &MainWindow::run);
+  connect(pauseAct_, &QAction::triggered, this, &MainWindow::pause);
+  connect(stepAct_, &QAction::triggered, this, &MainWindow::step);
+  connect(stopAct_, &QAction::triggered, this, &MainWindow::stop);
+  connect(resetAct_, &QAction::triggered, this, &MainWindow::resetRun);
+  connect(toggleAct_, &QAction::triggered, this, &MainWindow::toggleRun);
+
+  exportCsvAct_ = new QAction(tr("Export run as CSV…"), this);
+  exportPlotsAct_ = new QAction(tr("Export plots as PNG and PDF…"), this);
+  connect(exportCsvAct_, &QAction::triggered, this, &MainWindow::exportCsvDialog);
+  connect(exportPlotsAct_, &QAction::triggered, this, &MainWindow::exportPlotsDialog);
+
+  speed_ = new QComboBox;
+  speed_->setObjectName("speed");
+  speed_->addItems({tr("Real time"), tr("2x"), tr("5x"), tr("10x"), tr("As fast as possible")});
+  speed_->setToolTip(tr("Pace of the simulated loop: one step per dt of wall-clock time divided "
+                        "by the factor, or no pacing at all"));
+  connect(speed_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { session_->setSpeed(speeds()[std::max(0, i)]); });
+
+  auto* tb = addToolBar(tr("Run"));
+  tb->setObjectName("toolbar-run");
+  tb->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  tb->addActions({runAct_, pauseAct_, stepAct_, stopAct_, resetAct_});
+  tb->addSeparator();
+  tb->addWidget(speed_);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open scenario…"), QKeySequence::Open, this, &MainWindow::loadScenario);
+  file->addAction(tr("&Save scenario…"), QKeySequence::Save, this, &MainWindow::saveScenario);
+  file->addSeparator();
+  file->addAction(exportCsvAct_);
+  file->addAction(exportPlotsAct_);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
+  runMenu->addActions({runAct_, pauseAct_, stepAct_, stopAct_, resetAct_});
+  runMenu->addAction(toggleAct_);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  view->addSeparator();
+  view->addAction(tr("Fit map"), this, [this] { map_->fitAll(); });
+  view->addAction(tr("Reset layout"), this, [this] { restoreState(defaultLayout_); });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&User guide"), QKeySequence::HelpContents, this, [this] { openUserGuide(this); });
+  help->addAction(tr("&About WMR-NMPC Lab"), this, [this] { showAbout(this); });
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::loadScenario() {
+  QSettings settings;
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open scenario"), settings.value("files/dir", QDir::homePath()).toString(),
+      tr("Scenario files (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  settings.setValue("files/dir", QFileInfo(path).absolutePath());
+  try {
+    const Scenario s = loadScenarioFile(path.toStdString());
+    applyScenario(s);
+    controller_->setDesignChoice(s.design == TerminalDesign::Equality ? DesignChoice::Equality
+                                 : s.design == TerminalDesign::Region ? DesignChoice::Region
+                                                                      : DesignChoice::None);
+    experiment_->setFileMessage(tr("Loaded %1").arg(QFileInfo(path).fileName()), false);
+  } catch (const ScenarioError& e) {
+    // Field and reason apart, so the user knows which member of the file to fix.
+    const QString field = e.field.empty() ? tr("(syntax)") : QString::fromStdString(e.field);
+    const QString msg = tr("%1\nfield: %2\nreason: %3")
+                            .arg(QFileInfo(path).fileName(), field, QString::fromStdString(e.reason));
+    experiment_->setFileMessage(msg, true);
+    QMessageBox::warning(this, tr("Cannot load scenario"), msg);
+  } catch (const std::exception& e) {
+    experiment_->setFileMessage(QString::fromUtf8(e.what()), true);
+    QMessageBox::warning(this, tr("Cannot load scenario"), QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::saveScenario() {
+  if (!validationErrors().isEmpty()) {
+    QMessageBox::warning(this, tr("Cannot save scenario"), validationErrors().join('\n'));
+    return;
+  }
+  QSettings settings;
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save scenario"),
+      settings.value("files/dir", QDir::homePath()).toString() + "/" +
+          QString::fromStdString(base_.name.empty() ? "scenario" : base_.name) + ".json",
+      tr("Scenario files (*.json)"));
+  if (path.isEmpty()) return;
+  settings.setValue("files/dir", QFileInfo(path).absolutePath());
+  try {
+    // A file holds one design; compare mode saves the first of the two (equality).
+    saveScenarioFile(currentScenario(), path.toStdString());
+    experiment_->setFileMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), false);
+  } catch (const std::exception& e) {
+    experiment_->setFileMessage(QString::fromUtf8(e.what()), true);
+    QMessageBox::warning(this, tr("Cannot save scenario"), QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::exportCsvDialog() {
+  QSettings settings;
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export run as CSV"),
+      settings.value("files/dir", QDir::homePath()).toString() + "/" +
+          QString::fromStdString(base_.name) + ".csv",
+      tr("CSV files (*.csv)"));
+  if (path.isEmpty()) return;
+  settings.setValue("files/dir", QFileInfo(path).absolutePath());
+  try {
+    statusBar()->showMessage(tr("Wrote %1").arg(exportCsv(path).join(", ")), 8000);
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Export failed"), QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::exportPlotsDialog() {
+  QSettings settings;
+  const QString dir = QFileDialog::getExistingDirectory(
+      this, tr("Export plots into"), settings.value("files/dir", QDir::homePath()).toString());
+  if (dir.isEmpty()) return;
+  settings.setValue("files/dir", dir);
+  try {
+    const QStringList files = exportPlots(dir, QString::fromStdString(base_.name));
+    statusBar()->showMessage(tr("Wrote %1 files into %2").arg(files.size()).arg(dir), 8000);
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Export failed"), QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::setSpeedIndex(int index) { speed_->setCurrentIndex(index); }
+
+void MainWindow::restoreLayout() {
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  const int speed = settings.value("run/speed", 0).toInt();
+  if (speed >= 0 && speed < int(speeds().size())) speed_->setCurrentIndex(speed);
+}
+
+void MainWindow::saveLayout() const {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  settings.setValue("run/speed", speed_->currentIndex());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  session_->stop();
+  saveLayout();
+  e->accept();
+}
+
+}  // namespace wmr::gui

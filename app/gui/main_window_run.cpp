@@ -1,0 +1,131 @@
+// A run from the window's side: starting the lanes, drawing frames, and the end of a run
+// (metrics, exports).
+#include <QComboBox>
+#include <QDockWidget>
+#include <QStatusBar>
+
+#include "app/gui/main_window.hpp"
+#include "app/gui/run_export.hpp"
+#include "core/experiment/metrics.hpp"
+#include "widgets/common/design_style.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/map/map_view.hpp"
+#include "widgets/metrics/metrics_table.hpp"
+#include "widgets/plots/time_plot.hpp"
+#include "widgets/plots/time_plots_panel.hpp"
+#include "widgets/stability/region_view.hpp"
+#include "widgets/stability/stability_panel.hpp"
+
+namespace wmr::gui {
+
+using namespace wmr::widgets;
+
+std::vector<Scenario> MainWindow::laneScenarios() const {
+  const Scenario base = currentScenario();
+  std::vector<Scenario> lanes;
+  for (TerminalDesign d : designsOf(controller_->designChoice())) {
+    Scenario s = base;
+    s.design = d;
+    lanes.push_back(s);
+  }
+  return lanes;
+}
+
+void MainWindow::prepareViews(const std::vector<TerminalDesign>& designs) {
+  (void)designs;  // the session's traces already carry them
+  const Scenario s = currentScenario();
+  const TraceSet& t = session_->traces();
+  map_->configure(t);
+  plots_->configure(t, s.dt, s.bounds, s.reference.kind != ReferenceKind::Parking);
+  stability_->region()->configure(t);
+  metrics_->clearColumns();
+}
+
+bool MainWindow::startRun(bool paused) {
+  if (!validationErrors().isEmpty()) return false;
+  updatePreview();
+  const std::vector<Scenario> lanes = laneScenarios();
+  RunOptions ro;
+  ro.paced = true;  // "as fast as possible" is a speed, so it can change mid-run
+  ro.speed = speeds()[std::max(0, speed_->currentIndex())];
+  ro.solver = currentSolverOptions();
+  session_->start(lanes, ro, currentPlant(), paused);
+  std::vector<TerminalDesign> designs;
+  for (const Scenario& s : lanes) designs.push_back(s.design);
+  prepareViews(designs);
+  updateActions();
+  return true;
+}
+
+void MainWindow::run() {
+  if (session_->state() == RunSession::State::Paused) {
+    session_->resume();
+    return;
+  }
+  if (!session_->active()) startRun(false);
+}
+
+void MainWindow::pause() { session_->pause(); }
+
+void MainWindow::step() {
+  if (!session_->active() && !startRun(true)) return;
+  session_->stepOnce();
+}
+
+void MainWindow::stop() { session_->stop(); }
+
+void MainWindow::resetRun() {
+  const auto designs = designsOf(controller_->designChoice());
+  session_->reset(designs);
+  prepareViews(designs);
+  updatePreview();
+  updateActions();
+}
+
+void MainWindow::toggleRun() {
+  if (session_->state() == RunSession::State::Running) pause();
+  else if (runAct_->isEnabled()) run();
+}
+
+void MainWindow::onFrame() {
+  const TraceSet& t = session_->traces();
+  map_->refresh(t);
+  plots_->refresh(t, session_->displayTime(), session_->state() == RunSession::State::Running);
+  stability_->region()->refresh(t);
+  updateActions();
+}
+
+void MainWindow::onFinished() {
+  onFrame();
+  plots_->finish();
+  std::vector<MetricsColumn> cols;
+  QStringList summary;
+  for (int i = 0; i < session_->laneCount(); ++i) {
+    const Scenario& s = session_->scenario(i);
+    const RunOutcome& out = session_->outcome(i);
+    const RunTrace& tr = session_->traces().traces[i];
+    const RunMetrics m = computeMetrics(s, session_->records(i), out);
+    QString outcome = QString::fromUtf8(toString(out.end));
+    if (!out.message.empty()) outcome += ": " + QString::fromStdString(out.message);
+    cols.push_back({designLabel(tr.design), tr.color, m, outcome});
+    summary << QStringLiteral("%1 |e| = %2 mm").arg(tr.label).arg(m.finalPositionError * 1000.0, 0, 'f', 1);
+  }
+  metrics_->setColumns(cols);
+  if (auto* d = findChild<QDockWidget*>("dock-metrics")) d->raise();
+  statusBar()->showMessage(tr("Run finished: %1").arg(summary.join(", ")), 10000);
+  updateActions();
+}
+
+QStringList MainWindow::exportCsv(const QString& path) const {
+  return gui::exportCsv(*session_, path);
+}
+
+QStringList MainWindow::exportPlots(const QString& dir, const QString& stem) const {
+  std::vector<std::pair<QString, QCustomPlot*>> plots = {{"map", map_},
+                                                         {"region", stability_->region()->plot()}};
+  const auto& names = TimePlotsPanel::plotNames();
+  for (std::size_t i = 0; i < plots_->plots().size(); ++i) plots.push_back({names[i], plots_->plots()[i]});
+  return gui::exportPlots(plots, dir, stem.isEmpty() ? QStringLiteral("run") : stem);
+}
+
+}  // namespace wmr::gui

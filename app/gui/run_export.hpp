@@ -1,0 +1,21 @@
+#pragma once
+// Export of a finished run: the CSV log of each lane (writeCsvLog) and the plots as PNG and
+// PDF. Both throw std::runtime_error naming the file that could not be written.
+#include <QString>
+#include <QStringList>
+#include <qcustomplot.h>
+#include <utility>
+#include <vector>
+
+namespace wmr::gui {
+
+class RunSession;
+
+// `path` for a single lane; "<stem>-<design>.csv" beside it for several lanes.
+QStringList exportCsv(const RunSession& session, const QString& path);
+
+// Each plot as <dir>/<stem>-<name>.png and .pdf, at a size that reads well in a report.
+QStringList exportPlots(const std::vector<std::pair<QString, QCustomPlot*>>& plots,
+                        const QString& dir, const QString& stem);
+
+}  // namespace wmr::gui

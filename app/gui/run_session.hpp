@@ -1,0 +1,80 @@
+#pragma once
+// One run of the closed loop from the GUI: one lane per design (two in compare mode), each
+// with its own plant and its own ClosedLoopRunner on its own thread. Observers hand every
+// StepRecord to the GUI thread through the event queue; a ~30 fps timer moves them into the
+// traces and emits frame(), so the views redraw at a bounded rate however fast the loops go.
+// Nothing here blocks the GUI thread: a stopped lane is joined when it reports back.
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+#include "app/gui/plant_factory.hpp"
+#include "app/gui/lane_plant.hpp"
+#include "core/experiment/runner.hpp"
+#include "widgets/model/run_trace.hpp"
+
+namespace wmr::gui {
+
+class RunSession : public QObject {
+  Q_OBJECT
+ public:
+  enum class State { Idle, Running, Paused, Finished };
+  static constexpr int kFrameIntervalMs = 33;
+
+  explicit RunSession(QObject* parent = nullptr);
+  ~RunSession() override;
+
+  // Starts one lane per scenario. `paused`: the lanes wait for stepOnce() or resume().
+  void start(const std::vector<Scenario>& lanes, const RunOptions& options, const PlantSpec& plant,
+             bool paused = false);
+  void pause();
+  void resume();
+  void stepOnce();
+  void stop();
+  void setSpeed(double speed);
+  // Stops whatever runs and forgets it; the traces become empty ones for `designs`.
+  void reset(const std::vector<TerminalDesign>& designs);
+
+  State state() const { return state_; }
+  bool active() const { return state_ == State::Running || state_ == State::Paused; }
+  const widgets::TraceSet& traces() const { return traces_; }
+  int laneCount() const { return int(lanes_.size()); }
+  const Scenario& scenario(int lane) const;
+  // Final once finished() was emitted.
+  const std::vector<StepRecord>& records(int lane) const;
+  const RunOutcome& outcome(int lane) const;
+  // Simulated time for the views: between two records it advances with the wall clock, so
+  // that the time axis scrolls smoothly instead of jumping by dt.
+  double displayTime() const;
+  int frames() const { return frames_; }
+
+ signals:
+  void frame();
+  void finished();
+  void stateChanged();
+
+ private:
+  struct Lane;
+  class Forwarder;
+  void deliver(int generation, int lane, const StepRecord& rec);
+  void laneDone(int generation, int lane, const RunOutcome& out);
+  void tick();
+  void setState(State s);
+  void retire();
+
+  std::vector<std::shared_ptr<Lane>> lanes_;
+  std::vector<std::shared_ptr<Lane>> retired_;  // stopped, not yet reported back
+  widgets::TraceSet traces_;
+  QTimer timer_;
+  QElapsedTimer sinceRecord_;
+  State state_ = State::Idle;
+  int generation_ = 0;
+  int frames_ = 0;
+  double lastT_ = 0.0;
+  double dt_ = 0.1;
+  double speed_ = 1.0;
+};
+
+}  // namespace wmr::gui

@@ -1,0 +1,124 @@
+// Measures the GUI fed by closed loops at full speed: frames per second of the views and
+// the longest event-loop stall. It prints figures and asserts only that the run happened;
+// a time depends on the machine and is no test verdict.
+#include <QAction>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTimer>
+#include <QtTest>
+#include <algorithm>
+#include <cstdio>
+
+#include "app/gui/main_window.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "widgets/editors/controller_panel.hpp"
+
+#include <QStandardPaths>
+#include "widgets/editors/number_field.hpp"
+
+// Typing as a user does, and settings that never touch the user's own.
+namespace wmr::test {
+
+// Replaces the field's text by keystrokes, so textEdited() fires as it does for a user.
+inline void typeInto(widgets::NumberField* f, const QString& text) {
+  QVERIFY(f != nullptr);
+  f->setFocus();
+  f->selectAll();
+  if (text.isEmpty()) QTest::keyClick(f, Qt::Key_Backspace);
+  else QTest::keyClicks(f, text);
+  QCOMPARE(f->text(), text);
+}
+
+inline void isolateSettings() {
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName("wmr-nmpc-tests");
+  QCoreApplication::setApplicationName("wmr-nmpc-tests");
+}
+
+}  // namespace wmr::test
+
+using namespace wmr;
+
+namespace {
+struct Figures {
+  int steps = 0;
+  double seconds = 0.0;
+  int frames = 0;
+  double maxStallMs = 0.0;
+  double p99StallMs = 0.0;
+};
+
+// A 1 ms timer: the gap between two of its ticks is how long the event loop was busy.
+Figures measure(gui::MainWindow& w) {
+  std::vector<double> gaps;
+  QElapsedTimer clock;
+  QTimer probe;
+  probe.setTimerType(Qt::PreciseTimer);
+  probe.setInterval(1);
+  double last = 0.0;
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const double now = clock.nsecsElapsed() / 1e6;
+    gaps.push_back(now - last);
+    last = now;
+  });
+  QSignalSpy done(w.session(), &gui::RunSession::finished);
+  const int frames0 = w.session()->frames();
+  clock.start();
+  probe.start();
+  w.runAction()->trigger();
+  while (done.count() == 0 && clock.elapsed() < 600000) QTest::qWait(5);
+  probe.stop();
+  Figures f;
+  f.seconds = clock.elapsed() / 1000.0;
+  f.frames = w.session()->frames() - frames0;
+  for (int i = 0; i < w.session()->laneCount(); ++i) f.steps += int(w.session()->records(i).size());
+  std::sort(gaps.begin(), gaps.end());
+  if (!gaps.empty()) {
+    f.maxStallMs = gaps.back();
+    f.p99StallMs = gaps[std::size_t(0.99 * (gaps.size() - 1))];
+  }
+  return f;
+}
+}  // namespace
+
+class TestGuiBench : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { test::isolateSettings(); }
+
+  void fullSpeedLoops_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    QTest::addColumn<double>("duration");
+    QTest::newRow("eight 300 s, compare") << "eight" << int(widgets::DesignChoice::Compare) << 300.0;
+    QTest::newRow("forward-90 300 s, compare") << "forward-90" << int(widgets::DesignChoice::Compare) << 300.0;
+    QTest::newRow("eight 300 s, region") << "eight" << int(widgets::DesignChoice::Region) << 300.0;
+  }
+
+  void fullSpeedLoops() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    QFETCH(double, duration);
+    gui::MainWindow w;
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Scenario s = *findScenario(scenario.toStdString());
+    s.duration = duration;
+    w.applyScenario(s);
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice(design));
+    w.setSpeedIndex(4);  // as fast as possible
+    const Figures f = measure(w);
+    QVERIFY(w.session()->state() == gui::RunSession::State::Finished);
+    QVERIFY(f.frames > 0);
+    std::printf("BENCH %-28s steps %6d  wall %6.2f s  steps/s %7.0f  frames %5d  fps %5.1f  "
+                "max stall %6.1f ms  p99 stall %5.1f ms  platform %s\n",
+                qPrintable(QString(QTest::currentDataTag())), f.steps, f.seconds, f.steps / f.seconds,
+                f.frames, f.frames / f.seconds, f.maxStallMs, f.p99StallMs,
+                qPrintable(QGuiApplication::platformName()));
+    std::fflush(stdout);
+  }
+};
+
+QTEST_MAIN(TestGuiBench)
+#include "test_gui_bench.moc"

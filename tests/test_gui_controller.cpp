@@ -1,0 +1,184 @@
+// The controller panel drives the stability panel live, and invalid input disables Run.
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QtTest>
+
+#include "app/gui/main_window.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/stability/conditions.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/editors/experiment_panel.hpp"
+#include "widgets/stability/conditions_table.hpp"
+#include "widgets/stability/interval_bar.hpp"
+#include "widgets/stability/stability_panel.hpp"
+
+#include <QStandardPaths>
+#include "widgets/editors/number_field.hpp"
+
+// Typing as a user does, and settings that never touch the user's own.
+namespace wmr::test {
+
+// Replaces the field's text by keystrokes, so textEdited() fires as it does for a user.
+inline void typeInto(widgets::NumberField* f, const QString& text) {
+  QVERIFY(f != nullptr);
+  f->setFocus();
+  f->selectAll();
+  if (text.isEmpty()) QTest::keyClick(f, Qt::Key_Backspace);
+  else QTest::keyClicks(f, text);
+  QCOMPARE(f->text(), text);
+}
+
+inline void isolateSettings() {
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName("wmr-nmpc-tests");
+  QCoreApplication::setApplicationName("wmr-nmpc-tests");
+}
+
+}  // namespace wmr::test
+
+using namespace wmr;
+using widgets::ConditionsTable;
+
+class TestGuiController : public QObject {
+  Q_OBJECT
+
+  // The numbers the panel should show for these weights, from core.
+  static StabilityReport expected(const Weights& w, const TerminalGains& g) { return checkStability(w, g); }
+  static void checkShown(const ConditionsTable* t, const ConditionCheck& c, ConditionsTable::Row row) {
+    QCOMPARE(t->text(row, ConditionsTable::kMargin), QString::number(c.margin, 'g', 6));
+    QCOMPARE(t->passed(row), c.satisfied);
+    QCOMPARE(t->text(row, ConditionsTable::kStatus).startsWith("pass"), c.satisfied);
+  }
+
+ private slots:
+  void initTestCase() { test::isolateSettings(); }
+
+  void opensOnForwardParkingInCompareMode() {
+    gui::MainWindow w;
+    const Scenario s = w.currentScenario();
+    QVERIFY(s.reference.kind == ReferenceKind::Parking);
+    QCOMPARE(s.reference.goal.x, 2.0);
+    QCOMPARE(s.reference.goal.y, 2.0);
+    QVERIFY(std::abs(s.reference.goal.theta - M_PI / 2) < 1e-12);
+    QVERIFY(w.controllerPanel()->designChoice() == widgets::DesignChoice::Compare);
+    QVERIFY(w.runAction()->isEnabled());
+    // The parking set meets both conditions with equality.
+    const ConditionsTable* t = w.stabilityPanel()->conditions();
+    QCOMPARE(t->text(ConditionsTable::k17a, ConditionsTable::kStatus), QString("pass (equality)"));
+    QCOMPARE(t->text(ConditionsTable::k17b, ConditionsTable::kStatus), QString("pass (equality)"));
+  }
+
+  void editingQ11R11AlphaUpdates17a() {
+    gui::MainWindow w;
+    auto* cp = w.controllerPanel();
+    const ConditionsTable* t = w.stabilityPanel()->conditions();
+    Weights wt{1.0, 1.0, 0.2, 0.125, 0.8};
+    TerminalGains g{4.0, 1.0};
+
+    test::typeInto(cp->field("q11"), "2");  // 4 - 2 - 2 = 0 < 1: fails by 1
+    wt.q11 = 2.0;
+    checkShown(t, expected(wt, g).c17a, ConditionsTable::k17a);
+    QVERIFY(!t->passed(ConditionsTable::k17a));
+    QCOMPARE(t->text(ConditionsTable::k17a, ConditionsTable::kMargin), QString("-1"));
+
+    test::typeInto(cp->field("q11"), "1");
+    test::typeInto(cp->field("r11"), "0.1");  // 4 - 1 - 1.6 = 1.4 >= 1: passes by 0.4
+    wt.q11 = 1.0;
+    wt.r11 = 0.1;
+    checkShown(t, expected(wt, g).c17a, ConditionsTable::k17a);
+    QVERIFY(t->passed(ConditionsTable::k17a));
+
+    test::typeInto(cp->field("r11"), "0.125");
+    test::typeInto(cp->field("alpha"), "5");  // 5 - 1 - 3.125 = 0.875 < 1
+    wt.r11 = 0.125;
+    g.alpha = 5.0;
+    checkShown(t, expected(wt, g).c17a, ConditionsTable::k17a);
+    QVERIFY(!t->passed(ConditionsTable::k17a));
+    QVERIFY(!w.stabilityPanel()->alphaBar()->valueInside());
+
+    // The button puts alpha back into its (one-point) interval [4, 4].
+    QPushButton* fix = w.stabilityPanel()->alphaFix();
+    QVERIFY(fix->isEnabled());
+    QTest::mouseClick(fix, Qt::LeftButton);
+    QCOMPARE(cp->field("alpha")->value().value_or(-1), 4.0);
+    QVERIFY(t->passed(ConditionsTable::k17a));
+    QVERIFY(w.stabilityPanel()->alphaBar()->valueInside());
+    QVERIFY(!fix->isEnabled());
+  }
+
+  void trackingSetFails17bByOneHundredth() {
+    gui::MainWindow w;
+    auto* task = w.experimentPanel()->findChild<QComboBox*>("task");
+    QVERIFY(task);
+    task->setCurrentIndex(1);
+    emit task->activated(1);  // as a user's pick: loads the paper's circle experiment
+    const Scenario s = w.currentScenario();
+    QVERIFY(s.reference.kind == ReferenceKind::Circle);
+    QCOMPARE(s.gains.beta, 8.0);
+    const ConditionsTable* t = w.stabilityPanel()->conditions();
+    QCOMPARE(t->text(ConditionsTable::k17b, ConditionsTable::kMargin), QString("-0.01"));
+    QCOMPARE(t->text(ConditionsTable::k17b, ConditionsTable::kStatus), QString("FAIL"));
+    QVERIFY(!t->passed(ConditionsTable::k17b));
+    QCOMPARE(t->text(ConditionsTable::k17a, ConditionsTable::kStatus), QString("pass (equality)"));
+    QVERIFY(!w.stabilityPanel()->betaBar()->valueInside());
+    // beta into its interval: (17b) holds, with equality at the interval's end.
+    QTest::mouseClick(w.stabilityPanel()->betaFix(), Qt::LeftButton);
+    QVERIFY(t->passed(ConditionsTable::k17b));
+    QVERIFY(w.currentScenario().gains.beta < 8.0);
+  }
+
+  void invalidWeightDisablesRun_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("negative") << "-1" << "must be > 0";
+    QTest::newRow("zero") << "0" << "must be > 0";
+    QTest::newRow("empty") << "" << "empty";
+    QTest::newRow("nan") << "nan" << "not a finite number";
+    QTest::newRow("letters") << "abc" << "not a finite number";
+  }
+
+  void invalidWeightDisablesRun() {
+    QFETCH(QString, text);
+    QFETCH(QString, reason);
+    gui::MainWindow w;
+    auto* cp = w.controllerPanel();
+    QVERIFY(w.runAction()->isEnabled());
+    test::typeInto(cp->field("q22"), text);
+    QVERIFY(!w.runAction()->isEnabled());
+    QVERIFY(!w.stepAction()->isEnabled());
+    QVERIFY2(w.validationMessage().contains("q22"), qPrintable(w.validationMessage()));
+    QVERIFY2(w.validationMessage().contains(reason), qPrintable(w.validationMessage()));
+    QVERIFY(cp->errors().join(' ').contains("q22"));
+    // The stability panel cannot evaluate (17) and says so.
+    QCOMPARE(w.stabilityPanel()->conditions()->text(ConditionsTable::k17a, ConditionsTable::kStatus),
+             QString("invalid input"));
+    test::typeInto(cp->field("q22"), "1");
+    QVERIFY(w.runAction()->isEnabled());
+    QVERIFY(w.stepAction()->isEnabled());
+    QVERIFY(!w.validationMessage().contains("q22"));
+  }
+
+  void otherFieldsValidateToo() {
+    gui::MainWindow w;
+    auto* cp = w.controllerPanel();
+    test::typeInto(cp->field("N"), "2.5");
+    QVERIFY(!w.runAction()->isEnabled());
+    QVERIFY(w.validationMessage().contains("whole number"));
+    test::typeInto(cp->field("N"), "30");
+    test::typeInto(cp->field("vMax"), "-0.1");  // 0 must lie in (21)
+    QVERIFY(!w.runAction()->isEnabled());
+    QVERIFY(w.validationMessage().contains("vMax"));
+    test::typeInto(cp->field("vMax"), "0.6");
+    test::typeInto(w.experimentPanel()->field("duration"), "-3");
+    QVERIFY(!w.runAction()->isEnabled());
+    QVERIFY(w.validationMessage().contains("duration"));
+    test::typeInto(w.experimentPanel()->field("duration"), "30");
+    QVERIFY(w.runAction()->isEnabled());
+    QVERIFY(w.controllerPanel()->findChild<QLabel*>("horizonLabel")->text().startsWith("9.00"));
+  }
+};
+
+QTEST_MAIN(TestGuiController)
+#include "test_gui_controller.moc"

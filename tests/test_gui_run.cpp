@@ -1,0 +1,229 @@
+// Closed-loop runs from the window: completion at full speed, what the map and the metrics
+// show, compare mode, Step/Stop/Reset, and the exports.
+#include <QAction>
+#include <QFile>
+#include <QImage>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "app/gui/main_window.hpp"
+#include "core/experiment/csv_log.hpp"
+#include "core/experiment/metrics.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/map/map_view.hpp"
+#include "widgets/metrics/metrics_table.hpp"
+#include "widgets/plots/time_plot.hpp"
+#include "widgets/plots/time_plots_panel.hpp"
+#include "widgets/stability/region_view.hpp"
+#include "widgets/stability/stability_panel.hpp"
+
+#include <QStandardPaths>
+#include "widgets/editors/number_field.hpp"
+
+// Typing as a user does, and settings that never touch the user's own.
+namespace wmr::test {
+
+// Replaces the field's text by keystrokes, so textEdited() fires as it does for a user.
+inline void typeInto(widgets::NumberField* f, const QString& text) {
+  QVERIFY(f != nullptr);
+  f->setFocus();
+  f->selectAll();
+  if (text.isEmpty()) QTest::keyClick(f, Qt::Key_Backspace);
+  else QTest::keyClicks(f, text);
+  QCOMPARE(f->text(), text);
+}
+
+inline void isolateSettings() {
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName("wmr-nmpc-tests");
+  QCoreApplication::setApplicationName("wmr-nmpc-tests");
+}
+
+}  // namespace wmr::test
+
+using namespace wmr;
+using gui::RunSession;
+using widgets::MetricsTable;
+
+namespace {
+constexpr int kFullSpeed = 4;
+
+bool finished(const gui::MainWindow& w) { return w.session()->state() == RunSession::State::Finished; }
+
+// Runs at full speed to the end; the window must keep processing events meanwhile.
+void runToEnd(gui::MainWindow& w) {
+  QSignalSpy done(w.session(), &RunSession::finished);
+  w.setSpeedIndex(kFullSpeed);
+  QVERIFY(w.runAction()->isEnabled());
+  w.runAction()->trigger();
+  QVERIFY(w.session()->active() || finished(w));
+  QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+  QVERIFY(finished(w));
+}
+}  // namespace
+
+class TestGuiRun : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { test::isolateSettings(); }
+
+  void forwardParkingAtFullSpeed() {
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
+    w.show();
+    runToEnd(w);
+    QCOMPARE(w.session()->laneCount(), 1);
+    const Scenario& s = w.session()->scenario(0);
+    QCOMPARE(s.name, std::string("forward-90"));
+    const auto& records = w.session()->records(0);
+    QCOMPARE(int(records.size()), s.steps());
+    QVERIFY(w.session()->outcome(0).end == RunEnd::Completed);
+
+    // The map: every step's pose in the path, the latest plan with N + 1 states.
+    QCOMPARE(w.mapView()->travelledPoints(0), int(records.size()));
+    QCOMPARE(w.mapView()->horizonPoints(0), s.N + 1);
+    QVERIFY(w.mapView()->terminalMarked(0));
+
+    // The metrics shown are those of core's computeMetrics on the runner's records.
+    const RunMetrics m = computeMetrics(s, records, w.session()->outcome(0));
+    const MetricsTable* t = w.metricsTable();
+    QCOMPARE(t->columnCount(), 1);
+    QCOMPARE(t->text(MetricsTable::kFinalX, 0), QString::number(m.finalError(0) * 1000.0, 'f', 1));
+    QCOMPARE(t->text(MetricsTable::kFinalY, 0), QString::number(m.finalError(1) * 1000.0, 'f', 1));
+    QCOMPARE(t->text(MetricsTable::kFinalTheta, 0), QString::number(m.finalError(2), 'f', 4));
+    QCOMPARE(t->text(MetricsTable::kGamma, 0), QString::number(m.gamma, 'f', 3));
+    QCOMPARE(t->text(MetricsTable::kSolveMedian, 0), QString::number(m.solveMs.median, 'f', 2));
+    // Forward parking reaches the goal (Table I: a few mm).
+    QVERIFY(std::abs(t->text(MetricsTable::kFinalX, 0).toDouble()) < 20.0);
+    QCOMPARE(t->text(MetricsTable::kSettling, 0), QString("—"));
+
+    // Every step reached the plots, and hovering reads the samples back.
+    const auto* plots = w.timePlots();
+    QCOMPARE(plots->seriesPoints(0, 0), int(records.size()));
+    const widgets::TimePlot* heading = plots->plots()[1];
+    QVERIFY(heading->hoverEnabled());
+    QVERIFY(heading->readoutAt(records[5].t).contains(QString::number(records[5].xe(2), 'g', 4)));
+  }
+
+  void compareModeOneTracePerDesign() {
+    gui::MainWindow w;
+    QVERIFY(w.controllerPanel()->designChoice() == widgets::DesignChoice::Compare);
+    runToEnd(w);
+    QCOMPARE(w.session()->laneCount(), 2);
+    const auto& traces = w.session()->traces().traces;
+    QCOMPARE(int(traces.size()), 2);
+    QVERIFY(traces[0].design == TerminalDesign::Equality);
+    QVERIFY(traces[1].design == TerminalDesign::Region);
+    QVERIFY(traces[0].color != traces[1].color);
+    for (int i = 0; i < 2; ++i) {
+      QVERIFY(w.session()->scenario(i).design == traces[i].design);
+      QCOMPARE(traces[i].size(), int(w.session()->records(i).size()));
+      QCOMPARE(w.mapView()->travelledPoints(i), traces[i].size());
+      QCOMPARE(w.mapView()->horizonPoints(i), w.session()->scenario(i).N + 1);
+    }
+    // Identical plants, different controllers: the two runs differ.
+    QVERIFY(traces[0].cost != traces[1].cost);
+    QCOMPARE(w.metricsTable()->columnCount(), 2);
+    QVERIFY(w.metricsTable()->horizontalHeaderItem(1)->text().startsWith("region"));
+    // The region view followed the region design's predicted terminal states.
+    QVERIFY(w.stabilityPanel()->region()->banner().contains("region"));
+
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QStringList csv = w.exportCsv(dir.filePath("run.csv"));
+    QCOMPARE(csv.size(), 2);
+    for (int i = 0; i < 2; ++i) {
+      QVERIFY(csv[i].endsWith(i == 0 ? "run-equality.csv" : "run-region.csv"));
+      QFile f(csv[i]);
+      QVERIFY(f.open(QIODevice::ReadOnly));
+      const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+      const QList<QByteArray> header = lines.first().trimmed().split(',');
+      QCOMPARE(header.size(), int(csvColumns().size()));
+      QCOMPARE(header.first().toStdString(), csvColumns().front());
+      // One row per step after the header (and the comment lines writeCsvLog may add).
+      int rows = 0;
+      for (const QByteArray& l : lines.mid(1))
+        if (!l.startsWith('#')) {
+          ++rows;
+          QCOMPARE(l.split(',').size(), header.size());
+        }
+      QCOMPARE(rows, int(w.session()->records(i).size()));
+    }
+    const QStringList files = w.exportPlots(dir.filePath("plots"), "forward-90");
+    QCOMPARE(files.size(), 2 * 8);  // map, region and six time plots, PNG and PDF each
+    for (const QString& file : files) {
+      QVERIFY2(QFileInfo(file).size() > 1000, qPrintable(file));
+      if (file.endsWith(".png")) {
+        const QImage img(file);
+        QVERIFY(!img.isNull());
+        QVERIFY(img.width() >= 900);
+      } else {
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY(f.read(4) == "%PDF");
+      }
+    }
+  }
+
+  void stepStopAndReset() {
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Region);
+    QVERIFY(w.stepAction()->isEnabled());
+    w.stepAction()->trigger();
+    QVERIFY(w.session()->state() == RunSession::State::Paused);
+    QTRY_COMPARE_WITH_TIMEOUT(w.session()->traces().traces[0].size(), 1, 30000);
+    w.stepAction()->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(w.session()->traces().traces[0].size(), 2, 30000);
+    QTest::qWait(200);  // paused: no third step arrives
+    QCOMPARE(w.session()->traces().traces[0].size(), 2);
+    QCOMPARE(w.runAction()->text(), QString("Resume"));
+    QSignalSpy done(w.session(), &RunSession::finished);
+    w.stopAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 30000);
+    QVERIFY(w.session()->outcome(0).end == RunEnd::Stopped);
+    QVERIFY(w.resetAction()->isEnabled());
+    w.resetAction()->trigger();
+    QVERIFY(w.session()->state() == RunSession::State::Idle);
+    QCOMPARE(w.session()->traces().traces[0].size(), 0);
+    QCOMPARE(w.mapView()->travelledPoints(0), 0);
+    QCOMPARE(w.metricsTable()->columnCount(), 0);
+  }
+
+  // Two lanes share one solver turnstile: single steps still advance both.
+  void compareStepsBothLanes() {
+    gui::MainWindow w;
+    for (int k = 1; k <= 3; ++k) {
+      w.stepAction()->trigger();
+      QTRY_VERIFY_WITH_TIMEOUT(w.session()->traces().traces[0].size() == k &&
+                                   w.session()->traces().traces[1].size() == k,
+                               30000);
+    }
+    w.runAction()->trigger();  // resume: both lanes run to the end
+    w.setSpeedIndex(kFullSpeed);
+    QTRY_VERIFY_WITH_TIMEOUT(finished(w), 120000);
+    QCOMPARE(int(w.session()->records(0).size()), w.session()->scenario(0).steps());
+    QCOMPARE(int(w.session()->records(1).size()), w.session()->scenario(1).steps());
+  }
+
+  void trackingRunReportsBands() {
+    gui::MainWindow w;
+    Scenario s = *findScenario("eight");
+    s.duration = 12.0;  // enough to settle partly, short enough for CI
+    w.applyScenario(s);
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Region);
+    runToEnd(w);
+    const RunMetrics m = computeMetrics(w.session()->scenario(0), w.session()->records(0),
+                                        w.session()->outcome(0));
+    QVERIFY(m.tracking);
+    QCOMPARE(w.metricsTable()->text(MetricsTable::kPositionBand, 0),
+             QString::number(m.positionBand * 100.0, 'f', 2));
+    QCOMPARE(w.metricsTable()->text(MetricsTable::kSettling, 0), QString::number(m.settlingTime, 'f', 1));
+    // The tracking plots carry the reference controls u_r: one more series on v.
+    QVERIFY(w.timePlots()->seriesPoints(2, 1) == int(w.session()->records(0).size()));
+  }
+};
+
+QTEST_MAIN(TestGuiRun)
+#include "test_gui_run.moc"

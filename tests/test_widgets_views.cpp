@@ -1,0 +1,162 @@
+// The views on their own: number fields, the region (18) view, the map's goal drag and
+// horizon, the time plot's read-out, the metrics table.
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "core/scenario/catalogue.hpp"
+#include "widgets/editors/number_field.hpp"
+#include "widgets/map/map_view.hpp"
+#include "widgets/metrics/metrics_table.hpp"
+#include "widgets/model/run_trace.hpp"
+#include "widgets/plots/time_plot.hpp"
+#include "widgets/stability/region_view.hpp"
+
+using namespace wmr;
+using namespace wmr::widgets;
+
+namespace {
+// A step whose plan ends at the terminal error `eT`, with a 3-state horizon.
+StepRecord step(int k, const ErrorState& eT) {
+  StepRecord r;
+  r.k = k;
+  r.t = 0.3 * k;
+  r.x = State(0.1 * k, 0.05 * k, 0.0);
+  r.xe = ErrorState(1.0, 1.0, 0.0);
+  r.u = Control(0.1, 0.0);
+  r.solve.predictedStates = {r.x, r.x + State(0.1, 0, 0), r.x + State(0.2, 0, 0)};
+  r.solve.predictedErrors = {r.xe, r.xe, eT};
+  r.solve.terminalRegion = terminalRegionMembership(eT);
+  return r;
+}
+}  // namespace
+
+class TestWidgetsViews : public QObject {
+  Q_OBJECT
+ private slots:
+  void numberFieldRules() {
+    NumberField q("q11", NumberRule::positive("Q positive definite (13)"));
+    q.setValue(0.125);
+    QCOMPARE(q.text(), QString("0.125"));
+    QVERIFY(q.valid());
+    QSignalSpy edited(&q, &NumberField::edited);
+    q.selectAll();
+    QTest::keyClicks(&q, "-2");
+    QVERIFY(edited.count() >= 1);
+    QVERIFY(!q.valid());
+    QVERIFY(!q.value());
+    QVERIFY(q.error().contains("q11: must be > 0 (Q positive definite (13))"));
+    QVERIFY(q.toolTip().contains("must be > 0"));
+    NumberField n("N", NumberRule::integerAtLeast(1, {}));
+    n.setValue(30);
+    QCOMPARE(n.value().value_or(0), 30.0);
+    n.setText("0");
+    n.setValue(0);
+    QVERIFY(!n.valid());
+    NumberField a("alpha", NumberRule::nonNegative({}));
+    a.setValue(0);
+    QVERIFY(a.valid());
+    a.setExtraError("must exceed something");
+    QVERIFY(!a.valid());
+    QVERIFY(a.value());  // parses; only the cross-field check fails
+    a.setExtraError({});
+    QVERIFY(a.valid());
+  }
+
+  void regionViewFlagsExits() {
+    TraceSet set;
+    set.reset({TerminalDesign::Region});
+    RegionView v;
+    v.configure(set);
+    // Inside (18): |x| >= |y| and y theta < 0.
+    set.traces[0].append(step(0, ErrorState(0.2, 0.05, -0.1)));
+    v.refresh(set);
+    QVERIFY(v.inside(0));
+    QCOMPARE(v.exits(0), 0);
+    QVERIFY(v.banner().contains("inside (18)"));
+    // |y| > |x|: outside, and the banner says so.
+    set.traces[0].append(step(1, ErrorState(0.02, 0.08, -0.1)));
+    v.refresh(set);
+    QVERIFY(!v.inside(0));
+    QCOMPARE(v.exits(0), 1);
+    QVERIFY(v.banner().contains("OUTSIDE region (18)"));
+    QVERIFY(v.banner().contains("outside in 1 of 2 solves"));
+    // Wrong sign of y theta: outside as well.
+    set.traces[0].append(step(2, ErrorState(0.2, 0.05, 0.1)));
+    v.refresh(set);
+    QVERIFY(!v.inside(0));
+    QCOMPARE(v.exits(0), 2);
+    QVERIFY(v.findChild<QLabel*>("regionSign")->text().contains("needs y_eT < 0"));
+  }
+
+  void mapShowsHorizonAndDragsGoal() {
+    MapView m;
+    m.resize(600, 600);
+    m.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&m));
+    m.setStart(Pose{0, 0, 0});
+    m.setGoal(Pose{2.0, 2.0, 1.0});
+    TraceSet set;
+    set.reset({TerminalDesign::Equality, TerminalDesign::Region});
+    m.configure(set);
+    set.traces[0].append(step(0, ErrorState::Zero()));
+    set.traces[0].append(step(1, ErrorState::Zero()));
+    set.traces[1].append(step(0, ErrorState::Zero()));
+    m.refresh(set);
+    QCOMPARE(m.travelledPoints(0), 2);
+    QCOMPARE(m.travelledPoints(1), 1);
+    QCOMPARE(m.horizonPoints(0), 3);
+    QVERIFY(m.terminalMarked(1));
+    m.replot();
+
+    QSignalSpy dragged(&m, &MapView::goalDragged);
+    const QPoint goal(int(m.xAxis->coordToPixel(2.0)), int(m.yAxis->coordToPixel(2.0)));
+    const QPoint target(int(m.xAxis->coordToPixel(1.0)), int(m.yAxis->coordToPixel(1.5)));
+    QTest::mousePress(&m, Qt::LeftButton, {}, goal);
+    QMouseEvent move(QEvent::MouseMove, target, m.mapToGlobal(target), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QCoreApplication::sendEvent(&m, &move);
+    QTest::mouseRelease(&m, Qt::LeftButton, {}, target);
+    QVERIFY(dragged.count() >= 1);
+    const Pose g = dragged.last().first().value<Pose>();
+    QVERIFY(std::abs(g.x - 1.0) < 0.05);
+    QVERIFY(std::abs(g.y - 1.5) < 0.05);
+    QCOMPARE(g.theta, 1.0);  // a plain drag moves, Shift+drag turns
+    // A new generation of traces clears the paths.
+    set.reset({TerminalDesign::Equality});
+    m.refresh(set);
+    QCOMPARE(m.travelledPoints(0), 0);
+  }
+
+  void timePlotReadout() {
+    TimePlot p("theta_e", "rad");
+    QCPGraph* g = p.addSeries("theta_e region", QPen(Qt::red));
+    g->addData({0.0, 0.3, 0.6}, {1.0, 0.5, 0.25}, true);
+    p.addLevel(0.7, QPen(Qt::black), "bound");
+    const QString at = p.readoutAt(0.32);
+    QVERIFY2(at.contains("theta_e region = 0.5"), qPrintable(at));
+    QVERIFY(p.readoutAt(10.0).contains("= 0.25"));
+    p.fitAll();
+    QCOMPARE(p.xAxis->range().upper, 0.6);
+    QVERIFY(p.yAxis->range().contains(0.7));  // the level stays in view
+    QVERIFY(p.yAxis->range().contains(0.25));
+  }
+
+  void metricsTableShowsColumns() {
+    MetricsTable t;
+    RunMetrics m;
+    m.finalError = ErrorState(0.0012, -0.0034, 0.0005);
+    m.gamma = 2.3141;
+    m.tracking = true;
+    m.positionBand = 0.025;
+    t.setColumns({{"equality", Qt::blue, m, "completed"}, {"region", Qt::red, m, "stopped"}});
+    QCOMPARE(t.columnCount(), 2);
+    QCOMPARE(t.text(MetricsTable::kFinalX, 0), QString("1.2"));
+    QCOMPARE(t.text(MetricsTable::kFinalY, 1), QString("-3.4"));
+    QCOMPARE(t.text(MetricsTable::kGamma, 0), QString("2.314"));
+    QCOMPARE(t.text(MetricsTable::kPositionBand, 1), QString("2.50"));
+    QCOMPARE(t.text(MetricsTable::kOutcome, 1), QString("stopped"));
+  }
+};
+
+QTEST_MAIN(TestWidgetsViews)
+#include "test_widgets_views.moc"

@@ -1,0 +1,253 @@
+#include "widgets/editors/controller_panel.hpp"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include "widgets/editors/number_field.hpp"
+
+namespace wmr::widgets {
+
+std::vector<TerminalDesign> designsOf(DesignChoice c) {
+  switch (c) {
+    case DesignChoice::Compare: return {TerminalDesign::Equality, TerminalDesign::Region};
+    case DesignChoice::Equality: return {TerminalDesign::Equality};
+    case DesignChoice::Region: return {TerminalDesign::Region};
+    case DesignChoice::None: return {TerminalDesign::None};
+  }
+  return {TerminalDesign::Equality};
+}
+
+namespace {
+enum RuleKind { kPositive, kNonNegative, kAny, kCount };
+
+NumberRule ruleOf(int kind, const QString& why) {
+  switch (kind) {
+    case kPositive: return NumberRule::positive(why);
+    case kNonNegative: return NumberRule::nonNegative(why);
+    case kCount: return NumberRule::integerAtLeast(1, why);
+    default: return NumberRule::any();
+  }
+}
+
+QWidget* row(std::initializer_list<QWidget*> ws) {
+  auto* w = new QWidget;
+  auto* l = new QHBoxLayout(w);
+  l->setContentsMargins(0, 0, 0, 0);
+  for (QWidget* x : ws) l->addWidget(x);
+  return w;
+}
+}  // namespace
+
+NumberField* ControllerPanel::add(const QString& name, int ruleKind, const QString& help) {
+  QString why;
+  if (name.startsWith('q') || name.startsWith('r')) why = tr("Q, R positive definite (13)");
+  if (name == "alpha" || name == "beta") why = tr("gain of (15)");
+  if (name == "dt" || name == "N") why = tr("T = N dt of (7)");
+  auto* f = new NumberField(name, ruleOf(ruleKind, why));
+  f->setHelp(help);
+  fields_[name] = f;
+  connect(f, &NumberField::edited, this, &ControllerPanel::onEdited);
+  return f;
+}
+
+ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
+  auto* top = new QVBoxLayout(this);
+
+  design_ = new QComboBox;
+  design_->setObjectName("design");
+  design_->addItem(tr("Compare equality and region"), int(DesignChoice::Compare));
+  design_->addItem(tr("Terminal equality (8)-(9)"), int(DesignChoice::Equality));
+  design_->addItem(tr("Terminal region + terminal cost (10), (12), (18)"),
+                   int(DesignChoice::Region));
+  design_->addItem(tr("No terminal ingredient (baseline)"), int(DesignChoice::None));
+  design_->setToolTip(tr("Terminal ingredient of the optimal control problem (7).\n"
+                         "Equality: x_e(t+T) = 0, (8)-(9). Region: terminal cost (12) and "
+                         "terminal region (18), (10).\nCompare runs the two stabilizing "
+                         "designs side by side, each on its own identical simulator."));
+  design_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  design_->setMinimumContentsLength(16);
+  connect(design_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
+  auto* designForm = new QFormLayout;
+  designForm->addRow(tr("Design"), design_);
+  top->addLayout(designForm);
+
+  auto* hz = new QGroupBox(tr("Horizon (7)"));
+  auto* hzForm = new QFormLayout(hz);
+  horizon_ = new QLabel;
+  horizon_->setObjectName("horizonLabel");
+  horizon_->setToolTip(tr("Prediction horizon T = N dt of the cost (7)."));
+  hzForm->addRow(tr("dt (s)"),
+                 row({add("dt", kPositive, tr("Controller sample time dt (s): the "
+                                              "discretisation step of (7).")),
+                      new QLabel(tr("N")),
+                      add("N", kCount, tr("Prediction steps N; the horizon is T = N dt (7).")),
+                      horizon_}));
+  top->addWidget(hz);
+
+  auto* wt = new QGroupBox(tr("Weights (13)"));
+  auto* wtForm = new QFormLayout(wt);
+  const QString qHelp = tr("Q = diag(q11, q22, q33) weighs the error state x_e in (7), (13); "
+                           "enters (17a) (q11, q22) and (17b) (q33).");
+  const QString rHelp = tr("R = diag(r11, r22) weighs the error control u_e in (7), (13); "
+                           "enters (17a) (r11) and (17b) (r22).");
+  wtForm->addRow(tr("Q = diag"), row({add("q11", kPositive, qHelp), add("q22", kPositive, qHelp),
+                                      add("q33", kPositive, qHelp)}));
+  wtForm->addRow(tr("R = diag"), row({add("r11", kPositive, rHelp), add("r22", kPositive, rHelp)}));
+  wtForm->addRow(tr("alpha, beta"),
+                 row({add("alpha", kNonNegative,
+                          tr("alpha of the terminal controller u1 = -alpha x_eT (15); "
+                             "(17a) needs alpha - q11 - r11 alpha^2 >= q22.")),
+                      add("beta", kNonNegative,
+                          tr("beta of the terminal controller u2 = -beta theta_eT (15); "
+                             "(17b) needs beta - q33 - r22 beta^2 >= 0."))}));
+  wt->setToolTip(tr("Q and R of the stage cost (13); alpha and beta of the terminal "
+                    "controller (15), used by the terminal cost (12)."));
+  top->addWidget(wt);
+
+  auto* bd = new QGroupBox(tr("Input bounds (21): min, max"));
+  auto* bdForm = new QFormLayout(bd);
+  const QString bHelp = tr("Input saturation (21): v_min <= v <= v_max (m/s), "
+                           "omega_min <= omega <= omega_max (rad/s). 0 must lie inside so that "
+                           "the robot can stop.");
+  bdForm->addRow(tr("v (m/s)"), row({add("vMin", kAny, bHelp), add("vMax", kAny, bHelp)}));
+  bdForm->addRow(tr("omega (rad/s)"),
+                 row({add("omegaMin", kAny, bHelp), add("omegaMax", kAny, bHelp)}));
+  top->addWidget(bd);
+
+  auto* sv = new QGroupBox(tr("Solver (Ipopt)"));
+  auto* svForm = new QFormLayout(sv);
+  svForm->addRow(tr("tolerance"),
+                 row({add("tolerance", kPositive,
+                          tr("Ipopt's convergence tolerance `tol` for the NLP of (7).")),
+                      new QLabel(tr("max iter")),
+                      add("maxIterations", kCount, tr("Ipopt's iteration limit `max_iter` per solve."))}));
+  top->addWidget(sv);
+
+  errorLabel_ = new QLabel;
+  errorLabel_->setObjectName("controllerErrors");
+  errorLabel_->setWordWrap(true);
+  errorLabel_->setStyleSheet("color: #b71c1c;");
+  top->addWidget(errorLabel_);
+  top->addStretch(1);
+
+  Scenario defaults;
+  setScenario(defaults);
+  setSolverOptions(SolverOptions{});
+}
+
+NumberField* ControllerPanel::field(const QString& name) const {
+  const auto it = fields_.find(name);
+  return it == fields_.end() ? nullptr : it->second;
+}
+
+void ControllerPanel::setScenario(const Scenario& s) {
+  loading_ = true;
+  field("dt")->setValue(s.dt);
+  field("N")->setValue(s.N);
+  field("q11")->setValue(s.weights.q11);
+  field("q22")->setValue(s.weights.q22);
+  field("q33")->setValue(s.weights.q33);
+  field("r11")->setValue(s.weights.r11);
+  field("r22")->setValue(s.weights.r22);
+  field("alpha")->setValue(s.gains.alpha);
+  field("beta")->setValue(s.gains.beta);
+  field("vMin")->setValue(s.bounds.vMin);
+  field("vMax")->setValue(s.bounds.vMax);
+  field("omegaMin")->setValue(s.bounds.omegaMin);
+  field("omegaMax")->setValue(s.bounds.omegaMax);
+  loading_ = false;
+  onEdited();
+}
+
+void ControllerPanel::setSolverOptions(const SolverOptions& o) {
+  loading_ = true;
+  field("tolerance")->setValue(o.tolerance);
+  field("maxIterations")->setValue(o.maxIterations);
+  loading_ = false;
+  onEdited();
+}
+
+void ControllerPanel::applyTo(Scenario& s) const {
+  const auto set = [this](const char* name, double& target) {
+    if (auto v = field(name)->value()) target = *v;
+  };
+  set("dt", s.dt);
+  if (auto n = field("N")->value()) s.N = int(*n);
+  set("q11", s.weights.q11);
+  set("q22", s.weights.q22);
+  set("q33", s.weights.q33);
+  set("r11", s.weights.r11);
+  set("r22", s.weights.r22);
+  set("alpha", s.gains.alpha);
+  set("beta", s.gains.beta);
+  set("vMin", s.bounds.vMin);
+  set("vMax", s.bounds.vMax);
+  set("omegaMin", s.bounds.omegaMin);
+  set("omegaMax", s.bounds.omegaMax);
+  const auto designs = designsOf(designChoice());
+  s.design = designs.front();
+}
+
+void ControllerPanel::applyTo(SolverOptions& o) const {
+  if (auto v = field("tolerance")->value()) o.tolerance = *v;
+  if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
+}
+
+DesignChoice ControllerPanel::designChoice() const {
+  return DesignChoice(design_->currentData().toInt());
+}
+
+void ControllerPanel::setDesignChoice(DesignChoice c) {
+  design_->setCurrentIndex(design_->findData(int(c)));
+}
+
+void ControllerPanel::setAlpha(double a) {
+  field("alpha")->setValue(a);
+  onEdited();
+}
+
+void ControllerPanel::setBeta(double b) {
+  field("beta")->setValue(b);
+  onEdited();
+}
+
+// Checks that involve two fields: an empty box (21) or one without 0 leaves the
+// optimizer no feasible stop.
+void ControllerPanel::crossCheck() {
+  for (const auto& [lo, hi] : {std::pair{"vMin", "vMax"}, std::pair{"omegaMin", "omegaMax"}}) {
+    NumberField* a = field(lo);
+    NumberField* b = field(hi);
+    a->setExtraError({});
+    b->setExtraError({});
+    if (!a->value() || !b->value()) continue;
+    if (*a->value() > 0.0) a->setExtraError(tr("must be <= 0 so that the robot can stop (21)"));
+    if (*b->value() < 0.0) b->setExtraError(tr("must be >= 0 so that the robot can stop (21)"));
+    if (*a->value() >= *b->value()) b->setExtraError(tr("must exceed %1 (21)").arg(lo));
+  }
+}
+
+void ControllerPanel::onEdited() {
+  if (loading_) return;
+  crossCheck();
+  const auto dt = field("dt")->value();
+  const auto n = field("N")->value();
+  horizon_->setText(dt && n ? tr("%1 s").arg(*dt * *n, 0, 'f', 2) : tr("(needs valid dt and N)"));
+  errorLabel_->setText(errors().join('\n'));
+  emit changed();
+}
+
+QStringList ControllerPanel::errors() const {
+  QStringList out;
+  static const char* order[] = {"dt", "N", "q11", "q22", "q33", "r11", "r22", "alpha", "beta",
+                                "vMin", "vMax", "omegaMin", "omegaMax", "tolerance",
+                                "maxIterations"};
+  for (const char* name : order)
+    if (!field(name)->valid()) out << field(name)->error();
+  return out;
+}
+
+}  // namespace wmr::widgets

@@ -1,0 +1,88 @@
+#include "widgets/editors/number_field.hpp"
+
+#include <QApplication>
+#include <QLocale>
+#include <cmath>
+
+namespace wmr::widgets {
+
+NumberField::NumberField(QString name, NumberRule rule, QWidget* parent)
+    : QLineEdit(parent), name_(std::move(name)), rule_(std::move(rule)) {
+  setObjectName(name_);
+  setMinimumWidth(48);
+  connect(this, &QLineEdit::textEdited, this, [this] {
+    revalidate();
+    emit edited();
+  });
+  revalidate();
+}
+
+// Shortest text that reads back as the same double, so that 0.125 stays "0.125".
+static QString shortest(double v) {
+  for (int p = 6; p <= 17; ++p) {
+    const QString s = QString::number(v, 'g', p);
+    if (s.toDouble() == v) return s;
+  }
+  return QString::number(v, 'g', 17);
+}
+
+void NumberField::setValue(double v) {
+  setText(rule_.integer ? QString::number(std::llround(v)) : shortest(v));
+  revalidate();
+}
+
+void NumberField::setExtraError(const QString& e) {
+  if (e == extraError_) return;
+  extraError_ = e;
+  revalidate();
+}
+
+void NumberField::setHelp(const QString& help) {
+  help_ = help;
+  restyle();
+}
+
+void NumberField::revalidate() {
+  value_.reset();
+  ruleError_.clear();
+  const QString text = this->text().trimmed();
+  bool ok = false;
+  // The C locale: a scenario typed as 0.125 means the same everywhere.
+  const double v = QLocale::c().toDouble(text, &ok);
+  if (text.isEmpty()) {
+    ruleError_ = tr("empty");
+  } else if (!ok || !std::isfinite(v)) {
+    ruleError_ = tr("\"%1\" is not a finite number").arg(text);
+  } else if (rule_.integer && v != std::round(v)) {
+    ruleError_ = tr("must be a whole number");
+  } else {
+    switch (rule_.bound) {
+      case NumberRule::Bound::None: break;
+      case NumberRule::Bound::Positive:
+        if (!(v > 0.0)) ruleError_ = tr("must be > 0");
+        break;
+      case NumberRule::Bound::NonNegative:
+        if (v < 0.0) ruleError_ = tr("must be >= 0");
+        break;
+      case NumberRule::Bound::AtLeast:
+        if (v < rule_.atLeast) ruleError_ = tr("must be >= %1").arg(rule_.atLeast);
+        break;
+    }
+    if (!ruleError_.isEmpty() && !rule_.why.isEmpty()) ruleError_ += " (" + rule_.why + ")";
+  }
+  if (ruleError_.isEmpty()) value_ = v;
+  const QString reason = !ruleError_.isEmpty() ? ruleError_ : extraError_;
+  error_ = reason.isEmpty() ? QString() : name_ + ": " + reason;
+  restyle();
+}
+
+// A palette, not a style sheet: a sheet set before the first show and cleared later can
+// leave its colour behind.
+void NumberField::restyle() {
+  QPalette p = QApplication::palette(this);
+  if (!error_.isEmpty()) p.setColor(QPalette::Base, QColor(255, 224, 224));
+  setPalette(p);
+  setToolTip(error_.isEmpty() ? help_ : help_ + "\n\n" + error_);
+}
+
+}  // namespace wmr::widgets

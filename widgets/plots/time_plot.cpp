@@ -1,0 +1,201 @@
+#include "widgets/plots/time_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wmr::widgets {
+
+TimePlot::TimePlot(const QString& title, const QString& yLabel, const QString& y2Label,
+                   QWidget* parent)
+    : QCustomPlot(parent) {
+  setMinimumSize(240, 150);
+  plotLayout()->insertRow(0);
+  QFont tf = font();
+  tf.setBold(true);
+  title_ = new QCPTextElement(this, title, tf);
+  plotLayout()->addElement(0, 0, title_);
+  xAxis->setLabel("t (s)");
+  yAxis->setLabel(yLabel);
+  if (!y2Label.isEmpty()) {
+    yAxis2->setVisible(true);
+    yAxis2->setLabel(y2Label);
+  }
+  legend->setVisible(true);
+  QFont lf = font();
+  lf.setPointSizeF(lf.pointSizeF() * 0.8);
+  legend->setFont(lf);
+  legend->setBrush(QColor(255, 255, 255, 200));
+  legend->setRowSpacing(-3);
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  // Zoom and pan on the time axis only, so the values stay readable.
+  axisRect()->setRangeDrag(Qt::Horizontal);
+  axisRect()->setRangeZoom(Qt::Horizontal);
+  setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  // While points stream in, no antialiasing: a frame costs a fraction.
+  setNotAntialiasedElements(QCP::aePlottables);
+  cursor_ = new QCPItemStraightLine(this);
+  cursor_->setPen(QPen(QColor(0, 0, 0, 120), 1, Qt::DashLine));
+  cursor_->setVisible(false);
+  readout_ = new QCPItemText(this);
+  readout_->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
+  readout_->position->setType(QCPItemPosition::ptAxisRectRatio);
+  readout_->position->setCoords(0.01, 0.02);
+  readout_->setTextAlignment(Qt::AlignLeft);
+  readout_->setBrush(QColor(255, 255, 240, 230));
+  readout_->setPen(QPen(QColor(120, 120, 120)));
+  readout_->setPadding(QMargins(4, 2, 4, 2));
+  readout_->setFont(lf);
+  readout_->setVisible(false);
+  connect(this, &QCustomPlot::mouseMove, this, &TimePlot::onMouseMove);
+  xAxis->setRange(0, 10);
+}
+
+QString TimePlot::title() const { return title_->text(); }
+
+void TimePlot::setLogarithmic(bool on) {
+  yAxis->setScaleType(on ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
+  if (on) yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+  else yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+}
+
+// In a small cell the legend would hide the data; the panel shows a colour key instead.
+void TimePlot::resizeEvent(QResizeEvent* e) {
+  legend->setVisible(e->size().width() >= 460 && e->size().height() >= 280);
+  QCustomPlot::resizeEvent(e);
+}
+
+QCPGraph* TimePlot::addSeries(const QString& name, const QPen& pen, bool rightAxis) {
+  QCPGraph* g = addGraph(xAxis, rightAxis ? yAxis2 : yAxis);
+  g->setName(name);
+  g->setPen(pen);
+  g->setSelectable(QCP::stNone);
+  return g;
+}
+
+void TimePlot::addLevel(double y, const QPen& pen, const QString& label, bool rightAxis) {
+  auto* line = new QCPItemStraightLine(this);
+  line->point1->setAxes(xAxis, rightAxis ? yAxis2 : yAxis);
+  line->point2->setAxes(xAxis, rightAxis ? yAxis2 : yAxis);
+  line->point1->setCoords(0, y);
+  line->point2->setCoords(1, y);
+  line->setPen(pen);
+  line->setSelectable(false);
+  // A legend entry through an empty graph, so the level is named where the series are.
+  QCPGraph* key = addGraph(xAxis, rightAxis ? yAxis2 : yAxis);
+  key->setName(label);
+  key->setPen(pen);
+  levels_.push_back({y, rightAxis, line});
+}
+
+void TimePlot::clearAll() {
+  clearGraphs();
+  for (const Level& l : levels_) removeItem(l.line);
+  levels_.clear();
+  cursor_->setVisible(false);
+  readout_->setVisible(false);
+}
+
+// The levels (bounds, deadline) stay in view; `fresh[side]` says whether that axis was just
+// rescaled to data, so that padding is applied once, not once per frame.
+void TimePlot::includeLevels(const bool fresh[2]) {
+  for (int side = 0; side < 2; ++side) {
+    QCPAxis* a = side ? yAxis2 : yAxis;
+    const bool log = a->scaleType() == QCPAxis::stLogarithmic;
+    bool any = fresh[side];
+    QCPRange r = a->range();
+    for (const Level& l : levels_) {
+      if (l.right != bool(side)) continue;
+      // Without data the axis shows the levels and zero (a decade below on a log axis).
+      if (!any) r = log ? QCPRange(l.y / 10.0, l.y) : QCPRange(std::min(0.0, l.y), std::max(0.0, l.y));
+      any = true;
+      r.expand(l.y);
+    }
+    if (!any) continue;
+    if (log) {
+      a->setRange(r.lower / 1.5, r.upper * 1.5);
+    } else {
+      const double pad = std::max(0.06 * r.size(), 1e-3);
+      a->setRange(r.lower - pad, r.upper + pad);
+    }
+  }
+}
+
+void TimePlot::follow(double now, double window) {
+  xAxis->setRange(std::max(0.0, now - window), std::max(window, now));
+  bool fresh[2] = {false, false};
+  for (int i = 0; i < graphCount(); ++i) {
+    QCPGraph* g = graph(i);
+    if (g->dataCount() == 0) continue;
+    const int side = g->valueAxis() == yAxis2 ? 1 : 0;
+    bool found = false;
+    g->getValueRange(found, QCP::sdBoth, xAxis->range());
+    if (!found) continue;
+    g->rescaleValueAxis(fresh[side], true);
+    fresh[side] = true;
+  }
+  includeLevels(fresh);
+}
+
+void TimePlot::fitAll() {
+  bool any = false;
+  double tMax = 0.0;
+  for (int i = 0; i < graphCount(); ++i)
+    if (graph(i)->dataCount() > 0) {
+      any = true;
+      bool found = false;
+      const QCPRange k = graph(i)->getKeyRange(found);
+      if (found) tMax = std::max(tMax, k.upper);
+    }
+  if (!any) return;
+  xAxis->setRange(0.0, std::max(tMax, 1e-3));
+  follow(tMax, std::max(tMax, 1e-3));
+  replot(rpQueuedReplot);
+}
+
+void TimePlot::setHoverEnabled(bool on) {
+  hover_ = on;
+  if (!on) {
+    cursor_->setVisible(false);
+    readout_->setVisible(false);
+  }
+  // Smooth lines once nothing streams in any more.
+  setAntialiasedElements(on ? QCP::aePlottables : QCP::aeNone);
+  if (!on) setNotAntialiasedElements(QCP::aePlottables);
+  replot(rpQueuedReplot);
+}
+
+QString TimePlot::readoutAt(double t) const {
+  QStringList lines;
+  lines << QStringLiteral("t = %1 s").arg(t, 0, 'f', 2);
+  for (int i = 0; i < graphCount(); ++i) {
+    const QCPGraph* g = graph(i);
+    if (g->dataCount() == 0) continue;
+    auto it = g->data()->findBegin(t, false);
+    if (it == g->data()->constEnd()) --it;
+    // findBegin returns the first sample at or after t; the one before may be nearer.
+    if (it != g->data()->constBegin() && std::abs((it - 1)->key - t) < std::abs(it->key - t)) --it;
+    lines << QStringLiteral("%1 = %2").arg(g->name()).arg(it->value, 0, 'g', 4);
+  }
+  return lines.join('\n');
+}
+
+void TimePlot::onMouseMove(QMouseEvent* e) {
+  if (!hover_) return;
+  if (!axisRect()->rect().contains(e->position().toPoint())) {
+    if (cursor_->visible()) {
+      cursor_->setVisible(false);
+      readout_->setVisible(false);
+      replot(rpQueuedReplot);
+    }
+    return;
+  }
+  const double t = xAxis->pixelToCoord(e->position().x());
+  cursor_->point1->setCoords(t, 0);
+  cursor_->point2->setCoords(t, 1);
+  cursor_->setVisible(true);
+  readout_->setText(readoutAt(t));
+  readout_->setVisible(true);
+  replot(rpQueuedReplot);
+}
+
+}  // namespace wmr::widgets

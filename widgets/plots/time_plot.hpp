@@ -1,0 +1,51 @@
+#pragma once
+// One time plot: named series over t, horizontal levels (bounds (21), the deadline dt),
+// a view that scrolls with the run while it goes, and zoom, pan and a hover read-out of
+// every series at the cursor's time once it is over.
+#include <qcustomplot.h>
+
+namespace wmr::widgets {
+
+class TimePlot : public QCustomPlot {
+  Q_OBJECT
+ public:
+  TimePlot(const QString& title, const QString& yLabel, const QString& y2Label = {},
+           QWidget* parent = nullptr);
+
+  QCPGraph* addSeries(const QString& name, const QPen& pen, bool rightAxis = false);
+  void addLevel(double y, const QPen& pen, const QString& label, bool rightAxis = false);
+  void clearAll();  // series and levels
+
+  // While running: the last `window` seconds up to `now`, values rescaled to what shows.
+  void follow(double now, double window);
+  // After a run: everything, with zoom, pan and the hover read-out.
+  void fitAll();
+  void setHoverEnabled(bool on);
+  bool hoverEnabled() const { return hover_; }
+
+  // "t = 3.30 s  x_e equality = 0.012 ..." for the series at time t (nearest sample).
+  QString readoutAt(double t) const;
+  QString title() const;
+  // A log value axis, for times that span the solve (~1 ms) and the deadline (~300 ms).
+  void setLogarithmic(bool on);
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
+ private:
+  void onMouseMove(QMouseEvent* e);
+  void includeLevels(const bool fresh[2]);
+
+  struct Level {
+    double y;
+    bool right;
+    QCPItemStraightLine* line;
+  };
+  QCPTextElement* title_ = nullptr;
+  std::vector<Level> levels_;
+  QCPItemStraightLine* cursor_ = nullptr;
+  QCPItemText* readout_ = nullptr;
+  bool hover_ = false;
+};
+
+}  // namespace wmr::widgets

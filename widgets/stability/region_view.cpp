@@ -1,0 +1,151 @@
+#include "widgets/stability/region_view.hpp"
+
+#include <QLabel>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <qcustomplot.h>
+
+namespace wmr::widgets {
+
+namespace {
+constexpr double kFar = 1e3;  // the cones reach beyond any zoom
+constexpr int kTrail = 60;    // solves kept in the trail
+
+QCPCurve* polygon(QCustomPlot* p, const QVector<double>& xs, const QVector<double>& ys,
+                  const QColor& fill) {
+  auto* c = new QCPCurve(p->xAxis, p->yAxis);
+  c->setData(xs, ys);
+  c->setPen(Qt::NoPen);
+  c->setBrush(fill);
+  c->setSelectable(QCP::stNone);
+  return c;
+}
+}  // namespace
+
+RegionView::RegionView(QWidget* parent) : QWidget(parent) {
+  auto* l = new QVBoxLayout(this);
+  l->setContentsMargins(0, 0, 0, 0);
+  plot_ = new QCustomPlot;
+  plot_->setObjectName("regionPlot");
+  plot_->setMinimumHeight(150);
+  plot_->xAxis->setLabel("x_eT (m)");
+  plot_->yAxis->setLabel("y_eT (m)");
+  plot_->setToolTip(tr("Region (18): |x_eT| >= |y_eT| (light) and y_eT theta_eT < 0 (dark half, "
+                       "for the current sign of theta_eT).\nDots: the predicted terminal error "
+                       "x_e(t+T) of the latest solve, StepResult::predictedErrors.back().\n"
+                       "The optimizer imposes the closed form y theta <= 0; the origin "
+                       "(the equality design's target) lies on its boundary."));
+  const QColor cone(76, 175, 80, 60);
+  polygon(plot_, {0, kFar, kFar, 0}, {0, kFar, -kFar, 0}, cone);
+  polygon(plot_, {0, -kFar, -kFar, 0}, {0, kFar, -kFar, 0}, cone);
+  halfRight_ = polygon(plot_, {}, {}, QColor(46, 125, 50, 90));
+  halfLeft_ = polygon(plot_, {}, {}, QColor(46, 125, 50, 90));
+  for (double s : {1.0, -1.0}) {
+    auto* diag = new QCPItemStraightLine(plot_);
+    diag->point1->setCoords(0, 0);
+    diag->point2->setCoords(1, s);
+    diag->setPen(QPen(QColor(46, 125, 50), 1, Qt::DashLine));
+  }
+  plot_->xAxis->setRange(-extent_, extent_);
+  plot_->yAxis->setRange(-extent_, extent_);
+  l->addWidget(plot_, 1);
+  sign_ = new QLabel;
+  sign_->setObjectName("regionSign");
+  sign_->setWordWrap(true);
+  l->addWidget(sign_);
+  banner_ = new QLabel;
+  banner_->setObjectName("regionBanner");
+  banner_->setWordWrap(true);
+  banner_->setTextFormat(Qt::RichText);
+  l->addWidget(banner_);
+  shadeSign(0.0);
+}
+
+// y theta < 0: for theta > 0 the lower halves of the cones, for theta < 0 the upper ones.
+void RegionView::shadeSign(double thetaE) {
+  const double s = thetaE > 0 ? -kFar : thetaE < 0 ? kFar : 0.0;
+  halfRight_->setData(QVector<double>{0, kFar, kFar, 0}, QVector<double>{0, 0, s, 0});
+  halfLeft_->setData(QVector<double>{0, -kFar, -kFar, 0}, QVector<double>{0, 0, s, 0});
+  if (thetaE > 0)
+    sign_->setText(tr("theta_eT > 0 (%1 rad): (18) needs y_eT < 0").arg(thetaE, 0, 'g', 3));
+  else if (thetaE < 0)
+    sign_->setText(tr("theta_eT < 0 (%1 rad): (18) needs y_eT > 0").arg(thetaE, 0, 'g', 3));
+  else
+    sign_->setText(tr("theta_eT = 0: only the closed form y_eT theta_eT <= 0 holds"));
+}
+
+void RegionView::configure(const TraceSet& set) {
+  for (Lane& l : lanes_) {
+    plot_->removePlottable(l.trail);
+    plot_->removePlottable(l.point);
+  }
+  lanes_.clear();
+  for (const RunTrace& rt : set.traces) {
+    Lane l;
+    l.trail = new QCPCurve(plot_->xAxis, plot_->yAxis);
+    QColor faded = rt.color;
+    faded.setAlpha(110);
+    l.trail->setPen(QPen(faded, 1.2));
+    l.trail->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, faded, 3));
+    l.point = new QCPCurve(plot_->xAxis, plot_->yAxis);
+    l.point->setLineStyle(QCPCurve::lsNone);
+    l.point->setName(rt.label);
+    lanes_.push_back(l);
+  }
+  generation_ = set.generation;
+  extent_ = 0.1;
+  plot_->xAxis->setRange(-extent_, extent_);
+  plot_->yAxis->setRange(-extent_, extent_);
+  shadeSign(0.0);
+  banner_->setText(tr("Predicted terminal error: appears during a run."));
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void RegionView::refresh(const TraceSet& set) {
+  if (set.generation != generation_ || set.traces.size() != lanes_.size()) configure(set);
+  QStringList lines;
+  int primary = 0;  // the region design decides the shading when it runs
+  for (std::size_t i = 0; i < set.traces.size(); ++i)
+    if (set.traces[i].design == TerminalDesign::Region) primary = int(i);
+  for (std::size_t i = 0; i < lanes_.size(); ++i) {
+    const RunTrace& rt = set.traces[i];
+    Lane& l = lanes_[i];
+    const int n = int(rt.termX.size());
+    if (n == 0) continue;
+    for (int k = l.drawn; k < n; ++k)
+      if (!rt.termInside[k]) ++l.exits;
+    l.drawn = n;
+    const int from = std::max(0, n - kTrail);
+    l.trail->setData(rt.termX.mid(from), rt.termY.mid(from));
+    const double x = rt.termX.back(), y = rt.termY.back();
+    l.inside = rt.termInside.back();
+    l.any = true;
+    l.point->setData(QVector<double>{x}, QVector<double>{y});
+    l.point->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle,
+                                             QPen(l.inside ? rt.color.darker(150) : QColor(211, 47, 47), l.inside ? 1.5 : 3.0),
+                                             rt.color, l.inside ? 10 : 14));
+    extent_ = std::max(extent_, 1.25 * std::max(std::abs(x), std::abs(y)));
+    const QString colour = rt.color.name();
+    lines << (l.inside ? tr("<span style='color:%1'>&#9679;</span> %2: x_eT = (%3, %4, %5) "
+                            "<b>inside (18)</b>")
+                       : tr("<span style='color:%1'>&#9679;</span> %2: x_eT = (%3, %4, %5) "
+                            "<b style='color:#c62828'>OUTSIDE region (18)</b>"))
+                 .arg(colour, rt.label)
+                 .arg(x, 0, 'f', 3)
+                 .arg(y, 0, 'f', 3)
+                 .arg(rt.termTheta.back(), 0, 'f', 3);
+    if (l.exits > 0) lines.back() += tr(" — outside in %1 of %2 solves").arg(l.exits).arg(n);
+    if (int(i) == primary) shadeSign(rt.termTheta.back());
+  }
+  if (!lines.isEmpty()) banner_->setText(lines.join("<br>"));
+  plot_->xAxis->setRange(-extent_, extent_);
+  plot_->yAxis->setRange(-extent_, extent_);
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool RegionView::inside(int trace) const { return lanes_.at(trace).inside; }
+int RegionView::exits(int trace) const { return lanes_.at(trace).exits; }
+QString RegionView::banner() const { return banner_->text(); }
+
+}  // namespace wmr::widgets

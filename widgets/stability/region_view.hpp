@@ -1,0 +1,54 @@
+#pragma once
+// Region (18) in the (x_e, y_e) plane: the cone |x_e| >= |y_e| shaded, its half where
+// y_e theta_e < 0 for the current sign of theta_e shaded darker, and the predicted terminal
+// error x_e(t+T) of each design's latest solve moving in it, with a trail. A banner says
+// plainly when a predicted terminal state has left the region.
+#include <QWidget>
+#include <vector>
+
+#include "widgets/model/run_trace.hpp"
+
+class QCustomPlot;
+class QCPCurve;
+class QLabel;
+
+namespace wmr::widgets {
+
+class RegionView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RegionView(QWidget* parent = nullptr);
+
+  // New traces (or a reset): forgets the points and the axis range.
+  void configure(const TraceSet& set);
+  // Draws the latest terminal error of every trace.
+  void refresh(const TraceSet& set);
+
+  // For tests and the status line: the state shown for trace i.
+  bool inside(int trace) const;
+  int exits(int trace) const;  // steps so far whose terminal state was outside
+  QString banner() const;
+  QCustomPlot* plot() const { return plot_; }
+
+ private:
+  struct Lane {
+    QCPCurve* trail = nullptr;
+    QCPCurve* point = nullptr;
+    int drawn = 0;
+    int exits = 0;
+    bool inside = true;
+    bool any = false;
+  };
+  void shadeSign(double thetaE);
+
+  QCustomPlot* plot_ = nullptr;
+  QCPCurve* halfRight_ = nullptr;
+  QCPCurve* halfLeft_ = nullptr;
+  QLabel* banner_ = nullptr;
+  QLabel* sign_ = nullptr;
+  std::vector<Lane> lanes_;
+  double extent_ = 0.1;
+  int generation_ = -1;
+};
+
+}  // namespace wmr::widgets

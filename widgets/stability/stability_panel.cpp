@@ -1,0 +1,111 @@
+#include "widgets/stability/stability_panel.hpp"
+
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "widgets/stability/conditions_table.hpp"
+#include "widgets/stability/interval_bar.hpp"
+#include "widgets/stability/region_view.hpp"
+
+namespace wmr::widgets {
+
+StabilityPanel::StabilityPanel(QWidget* parent) : QWidget(parent) {
+  auto* top = new QVBoxLayout(this);
+  auto* cond = new QGroupBox(tr("Conditions (17a), (17b)"));
+  auto* cl = new QVBoxLayout(cond);
+  table_ = new ConditionsTable;
+  cl->addWidget(table_);
+  summary_ = new QLabel;
+  summary_->setObjectName("stabilitySummary");
+  summary_->setWordWrap(true);
+  cl->addWidget(summary_);
+  top->addWidget(cond);
+
+  auto* gains = new QGroupBox(tr("Admissible gains of (15)"));
+  auto* gl = new QGridLayout(gains);
+  alphaBar_ = new IntervalBar;
+  alphaBar_->setObjectName("alphaBar");
+  alphaBar_->setToolTip(tr("alphas that satisfy (17a): between the roots of "
+                           "r11 a^2 - a + q11 + q22 = 0. Click to pick a value."));
+  betaBar_ = new IntervalBar;
+  betaBar_->setObjectName("betaBar");
+  betaBar_->setToolTip(tr("betas that satisfy (17b): between the roots of "
+                          "r22 b^2 - b + q33 = 0. Click to pick a value."));
+  alphaText_ = new QLabel;
+  betaText_ = new QLabel;
+  alphaFix_ = new QPushButton(tr("Put alpha inside"));
+  alphaFix_->setObjectName("alphaFix");
+  alphaFix_->setToolTip(tr("Moves alpha to the nearest value that satisfies (17a)."));
+  betaFix_ = new QPushButton(tr("Put beta inside"));
+  betaFix_->setObjectName("betaFix");
+  betaFix_->setToolTip(tr("Moves beta to the nearest value that satisfies (17b)."));
+  gl->addWidget(new QLabel(tr("alpha (17a)")), 0, 0);
+  gl->addWidget(alphaBar_, 0, 1);
+  gl->addWidget(alphaFix_, 0, 2);
+  gl->addWidget(alphaText_, 1, 1, 1, 2);
+  gl->addWidget(new QLabel(tr("beta (17b)")), 2, 0);
+  gl->addWidget(betaBar_, 2, 1);
+  gl->addWidget(betaFix_, 2, 2);
+  gl->addWidget(betaText_, 3, 1, 1, 2);
+  gl->setColumnStretch(1, 1);
+  top->addWidget(gains);
+
+  auto* reg = new QGroupBox(tr("Terminal region (18)"));
+  auto* rl = new QVBoxLayout(reg);
+  region_ = new RegionView;
+  rl->addWidget(region_);
+  top->addWidget(reg, 1);
+
+  connect(alphaFix_, &QPushButton::clicked, this,
+          [this] { emit alphaSuggested(alphaIv_.nearest(gains_.alpha)); });
+  connect(betaFix_, &QPushButton::clicked, this,
+          [this] { emit betaSuggested(betaIv_.nearest(gains_.beta)); });
+  connect(alphaBar_, &IntervalBar::valuePicked, this, &StabilityPanel::alphaSuggested);
+  connect(betaBar_, &IntervalBar::valuePicked, this, &StabilityPanel::betaSuggested);
+}
+
+static QString describeInterval(const char* name, const Interval& iv, double v) {
+  if (iv.empty) return QObject::tr("no %1 satisfies the condition for these Q, R").arg(name);
+  return QObject::tr("%1 = %2, admissible [%3, %4]")
+      .arg(name)
+      .arg(v, 0, 'g', 6)
+      .arg(iv.lo, 0, 'g', 6)
+      .arg(iv.hi, 0, 'g', 6);
+}
+
+void StabilityPanel::setReport(const StabilityReport& r, const TerminalGains& g) {
+  if (!r.valid()) {
+    setInvalid(QStringList{QString::fromStdString(r.summary())});
+    return;
+  }
+  setEnabled(true);
+  gains_ = g;
+  alphaIv_ = r.alphaInterval;
+  betaIv_ = r.betaInterval;
+  table_->setReport(r);
+  summary_->setText(QString::fromStdString(r.summary()));
+  summary_->setStyleSheet(r.satisfied() ? "color: #1b5e20;" : "color: #b71c1c;");
+  alphaBar_->setInterval(alphaIv_.empty, alphaIv_.lo, alphaIv_.hi);
+  alphaBar_->setValue(g.alpha);
+  betaBar_->setInterval(betaIv_.empty, betaIv_.lo, betaIv_.hi);
+  betaBar_->setValue(g.beta);
+  alphaText_->setText(describeInterval("alpha", alphaIv_, g.alpha));
+  betaText_->setText(describeInterval("beta", betaIv_, g.beta));
+  alphaFix_->setEnabled(!alphaIv_.empty && !alphaIv_.contains(g.alpha));
+  betaFix_->setEnabled(!betaIv_.empty && !betaIv_.contains(g.beta));
+}
+
+void StabilityPanel::setInvalid(const QStringList& errors) {
+  table_->setInvalid(errors.join('\n'));
+  summary_->setText(tr("Cannot evaluate (17): %1").arg(errors.join("; ")));
+  summary_->setStyleSheet("color: #b71c1c;");
+  alphaFix_->setEnabled(false);
+  betaFix_->setEnabled(false);
+}
+
+QString StabilityPanel::summary() const { return summary_->text(); }
+
+}  // namespace wmr::widgets
