@@ -5,9 +5,4 @@ set -eu
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh
-if [ -x build/app/wmr-nmpc ]; then
-  exec build/app/wmr-nmpc "$@"
-fi
-# The desktop app is not built yet: show the catalogue and the stability report instead.
-build/app/wmr-nmpc-cli scenarios
-exec build/app/wmr-nmpc-cli conditions --scenario forward-90
+exec build/app/wmr-nmpc "$@"
