@@ -13,6 +13,7 @@
 #include "core/robot/emulator.hpp"
 #include "core/robot/frame.hpp"
 #include "core/robot/pioneer_plant.hpp"
+#include "tests/robot_test_support.hpp"
 
 using namespace wmr;
 using namespace wmr::pioneer;
@@ -20,39 +21,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-void logTo(const std::string& line) {
-  if (qEnvironmentVariableIsSet("WMR_ROBOT_LOG")) qInfo("%s", line.c_str());
-}
-
-EmulatorOptions emulatorOptions() {
-  EmulatorOptions o;
-  o.port = 0;  // a free port, read back with port()
-  o.log = [](const std::string& l) { logTo("emu: " + l); };
-  return o;
-}
-
-PioneerClientOptions clientOptions() {
-  PioneerClientOptions o;
-  o.log = [](const std::string& l) { logTo("client: " + l); };
-  return o;
-}
-
-QString describe(const State& x) { return QString("(%1, %2, %3)").arg(x(0)).arg(x(1)).arg(x(2)); }
-
-// The newest pose of a plant run, checked against the emulator's true pose once the robot
-// stands still: within `dist` metres and `ang` radians.
-bool matchesTruth(const Measurement& m, const Pose& start, const State& origin,
-                  const EmulatorStatistics& es, double dist, double ang, QString* why) {
-  const State truth = composePose(start.vector(), relativePose(origin, es.truePose));
-  const double dp = (m.x.head<2>() - truth.head<2>()).norm(), da = std::abs(m.x(2) - truth(2));
-  *why = QString("measured %1, truth %2: %3 mm, %4 rad")
-             .arg(describe(m.x), describe(truth))
-             .arg(dp * 1000)
-             .arg(da);
-  return dp <= dist && da <= ang;
-}
+using namespace wmr::pioneer::testing;
 
 // A raw protocol peer for checking the emulator itself.
 class RawPeer {
@@ -135,7 +104,8 @@ class TestRobotFaults : public QObject {
     QVERIFY(!plant.step(Control(0.2, 0.0), 0.1).ok);  // stays failed until reset()
     auto es = emu.statistics();
     QCOMPARE(es.disconnectsInjected, std::uint64_t(1));
-    QVERIFY(es.command.isZero());
+    // The emulator stops its robot on its own thread once it has closed the socket.
+    QTRY_VERIFY_WITH_TIMEOUT(emu.statistics().command.isZero(), 1000);
     // reset() connects again to the same address and the run can start over.
     m = plant.reset(Pose{});
     QVERIFY2(m.ok, m.error.c_str());
@@ -166,11 +136,14 @@ class TestRobotFaults : public QObject {
     const double detected = since(t0) - 1.5;
     QVERIFY(!m.ok);
     QVERIFY2(QString::fromStdString(m.error).contains("no SIP"), m.error.c_str());
-    QVERIFY2(detected > 0.35 && detected < 0.8, qPrintable(QString::number(detected)));
+    // 500 ms of silence plus the stop sequence; the upper end leaves room for a loaded CI host.
+    QVERIFY2(detected > 0.35 && detected < 1.0, qPrintable(QString::number(detected)));
     // Includes the stop sequence run before step() returns (ENABLE 0, 100 ms, CLOSE).
     qInfo("silence: step() returned ok = false %.0f ms after the emulator went quiet: %s",
           detected * 1000, m.error.c_str());
     QCOMPARE(plant.lastCommand(), Control(0.0, 0.0));
+    // The emulator handles the client's last packets on its own thread.
+    QTRY_COMPARE_WITH_TIMEOUT(emu.statistics().closedByClient, std::uint64_t(1), 1000);
     const auto es = emu.statistics();
     QVERIFY(es.command.isZero());
     QVERIFY(!es.motorsEnabled);

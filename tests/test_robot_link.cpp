@@ -17,6 +17,7 @@
 #include "core/robot/emulator.hpp"
 #include "core/robot/frame.hpp"
 #include "core/robot/pioneer_plant.hpp"
+#include "tests/robot_test_support.hpp"
 
 using namespace wmr;
 using namespace wmr::pioneer;
@@ -24,39 +25,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-void logTo(const std::string& line) {
-  if (qEnvironmentVariableIsSet("WMR_ROBOT_LOG")) qInfo("%s", line.c_str());
-}
-
-EmulatorOptions emulatorOptions() {
-  EmulatorOptions o;
-  o.port = 0;  // a free port, read back with port()
-  o.log = [](const std::string& l) { logTo("emu: " + l); };
-  return o;
-}
-
-PioneerClientOptions clientOptions() {
-  PioneerClientOptions o;
-  o.log = [](const std::string& l) { logTo("client: " + l); };
-  return o;
-}
-
-QString describe(const State& x) { return QString("(%1, %2, %3)").arg(x(0)).arg(x(1)).arg(x(2)); }
-
-// The newest pose of a plant run, checked against the emulator's true pose once the robot
-// stands still: within `dist` metres and `ang` radians.
-bool matchesTruth(const Measurement& m, const Pose& start, const State& origin,
-                  const EmulatorStatistics& es, double dist, double ang, QString* why) {
-  const State truth = composePose(start.vector(), relativePose(origin, es.truePose));
-  const double dp = (m.x.head<2>() - truth.head<2>()).norm(), da = std::abs(m.x(2) - truth(2));
-  *why = QString("measured %1, truth %2: %3 mm, %4 rad")
-             .arg(describe(m.x), describe(truth))
-             .arg(dp * 1000)
-             .arg(da);
-  return dp <= dist && da <= ang;
-}
+using namespace wmr::pioneer::testing;
 
 }  // namespace
 
