@@ -6,10 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "core/model/angle.hpp"
+#include "core/nmpc/ipopt_options.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
+#include "core/nmpc/region_seed.hpp"
 #include "core/nmpc/warm_start.hpp"
 
 namespace wmr {
@@ -116,12 +119,10 @@ struct NmpcController::Memory {
   std::ostringstream derivativeLog;
   std::string derivativeReport;
   Ipopt::SmartPtr<Ipopt::Journal> journal;
+  std::optional<nmpc::RegionSeed> seed;  // cold starts of the region design
 
   void configure(bool warm) {
     auto o = app->Options();
-    o->SetNumericValue("tol", options.tolerance);
-    o->SetNumericValue("acceptable_tol", std::max(options.tolerance * 100.0, 1e-6));
-    o->SetIntegerValue("max_iter", options.maxIterations);
     o->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
     // Profiled (callgrind, docs/performance.md): most of a warm solve is MUMPS calls, and
     // the default quality-function oracle makes several per iteration; LOQO's rule makes
@@ -147,14 +148,8 @@ struct NmpcController::Memory {
 
   void initApp() {
     app = IpoptApplicationFactory();
+    nmpc::applyCommonOptions(*app, options);
     auto o = app->Options();
-    o->SetIntegerValue("print_level", std::clamp(options.printLevel, 0, 12));
-    o->SetStringValue("sb", "yes");  // no banner
-    o->SetStringValue("linear_solver", options.linearSolver);
-    o->SetStringValue("hessian_approximation", "exact");
-    o->SetStringValue("mu_strategy", "adaptive");
-    o->SetStringValue("nlp_scaling_method", "none");  // the problem is well scaled in SI units
-    o->SetStringValue("check_derivatives_for_naninf", "no");  // eval_* report NaN themselves
     if (options.derivativeTest) {
       o->SetNumericValue("derivative_test_tol", 1e-4);
       o->SetNumericValue("derivative_test_perturbation", 1e-7);
@@ -166,6 +161,7 @@ struct NmpcController::Memory {
     if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
     nlp = new nmpc::OcpNlp(settings);
     optimizedOnce = false;
+    if (settings.design == TerminalDesign::Region) seed.emplace(settings, options);
   }
 };
 
@@ -233,16 +229,22 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   }
   m.nlp->setProblem(x, refs);
 
-  const bool warm = m.options.warmStart && m.havePrevious;
-  m.nlp->setStart(warm ? nmpc::shifted(s, m.previous, refs) : nmpc::coldStart(s, x, refs));
-  m.configure(warm);
-
-  // Waiting for another controller's solve is not part of this one's solve time.
+  // Waiting for another controller's solve is not part of this one's solve time; the
+  // seed of a cold region solve is.
   std::unique_lock ipoptLock(ipoptMutex());
   const auto t0 = std::chrono::steady_clock::now();
   const double limit = m.options.maxCpuTime > 0.0 ? m.options.maxCpuTime : 0.8 * s.dt;
   m.nlp->setDeadline(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(limit)));
+
+  const bool warm = m.options.warmStart && m.havePrevious;
+  PrimalDual start = warm ? nmpc::shifted(s, m.previous, refs) : nmpc::coldStart(s, x, refs);
+  if (!warm && m.seed && !m.options.derivativeTest) {
+    if (auto seeded = m.seed->solve(x, refs, start)) start = std::move(*seeded);
+  }
+  m.nlp->setStart(start);
+  m.configure(warm);
+
   Ipopt::ApplicationReturnStatus st;
   try {
     const bool rebuild = !m.optimizedOnce || m.builtWarm != warm;

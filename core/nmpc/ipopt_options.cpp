@@ -1,0 +1,27 @@
+#include "core/nmpc/ipopt_options.hpp"
+
+#include <algorithm>
+
+namespace wmr::nmpc {
+
+void applyCommonOptions(Ipopt::IpoptApplication& app, const SolverOptions& options) {
+  auto o = app.Options();
+  o->SetIntegerValue("print_level", std::clamp(options.printLevel, 0, 12));
+  o->SetStringValue("sb", "yes");  // no banner
+  o->SetStringValue("linear_solver", options.linearSolver);
+  o->SetStringValue("hessian_approximation", "exact");
+  o->SetStringValue("mu_strategy", "adaptive");
+  o->SetStringValue("nlp_scaling_method", "none");  // the problem is well scaled in SI units
+  o->SetStringValue("check_derivatives_for_naninf", "no");  // eval_* report NaN themselves
+  o->SetNumericValue("tol", options.tolerance);
+  o->SetNumericValue("acceptable_tol", std::max(options.tolerance * 100.0, 1e-6));
+  o->SetIntegerValue("max_iter", options.maxIterations);
+  // MUMPS's MC64 permutation and scaling cost more than they help on this small KKT
+  // system in SI units: without them the analysis phase, which Ipopt redoes on every
+  // call, takes half the time (0.28 -> 0.14 ms per call, measured with an LD_PRELOAD
+  // counter around dmumps_c; docs/performance.md).
+  o->SetIntegerValue("mumps_permuting_scaling", 0);
+  o->SetIntegerValue("mumps_scaling", 0);
+}
+
+}  // namespace wmr::nmpc

@@ -1,0 +1,28 @@
+#pragma once
+// A cold start for the terminal-region design. Rolled out toward the goal, a cold start
+// ends at the vertex of the cone (18), where both region constraints are active with
+// vanishing gradients; Ipopt then often fails to converge (parallel-270, parallel-0 at
+// N = 60). Solving the same problem without terminal ingredients first gives a start whose
+// terminal state lies off the vertex. Used only for cold solves: warm solves do not need it.
+#include <IpIpoptApplication.hpp>
+#include <optional>
+
+#include "core/nmpc/ocp_nlp.hpp"
+#include "core/nmpc/solver_options.hpp"
+
+namespace wmr::nmpc {
+
+class RegionSeed {
+ public:
+  RegionSeed(const OcpSettings& regionSettings, const SolverOptions& options);
+  // The primal solution of the no-terminal problem from `start`, or nothing when that
+  // solve failed too. The caller holds the process-wide Ipopt lock.
+  std::optional<PrimalDual> solve(const State& x0, const std::vector<RefPoint>& refs,
+                                  const PrimalDual& start);
+
+ private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  Ipopt::SmartPtr<OcpNlp> nlp_;
+};
+
+}  // namespace wmr::nmpc
