@@ -23,6 +23,10 @@ class TestStability : public QObject {
     QVERIFY(!r.alphaInterval.empty);
     QVERIFY(std::abs(r.alphaInterval.lo - 4.0) < 1e-6 && std::abs(r.alphaInterval.hi - 4.0) < 1e-6);
     QVERIFY(std::abs(r.betaInterval.lo - 0.25) < 1e-9 && std::abs(r.betaInterval.hi - 1.0) < 1e-9);
+    // The paper's gains meet (17) with equality: they lie inside their intervals.
+    QVERIFY(r.alphaInterval.contains(4.0));
+    QVERIFY(r.betaInterval.contains(1.0));
+    QVERIFY(!r.betaInterval.contains(1.001));
   }
 
   void paperTrackingSetMisses17b() {

@@ -2,6 +2,8 @@
 // The stability conditions of the terminal-region design: (17a), (17b) on the weights (13)
 // and gains (15), and the terminal region (18). Returned as plain data that a GUI can show
 // field by field.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,7 +26,13 @@ struct Interval {
   bool empty = true;
   double lo = 0.0;
   double hi = 0.0;
-  bool contains(double v) const { return !empty && v >= lo && v <= hi; }
+  // The ends are roots of a quadratic, computed with rounding: a gain that meets its
+  // condition with equality (the paper's alpha = 4, beta = 1) sits on an end to within a
+  // few ulps and counts as inside.
+  bool contains(double v) const {
+    const double tol = 1e-9 * std::max(1.0, std::abs(v));
+    return !empty && v >= lo - tol && v <= hi + tol;
+  }
   // The point of the interval nearest to v (v itself when inside); v when empty.
   double nearest(double v) const;
 };

@@ -2,6 +2,8 @@
 // A horizontal bar that shows the admissible interval of a gain (alpha from (17a), beta
 // from (17b)) on an axis, with the current value as a marker: green inside, red outside.
 #include <QWidget>
+#include <algorithm>
+#include <cmath>
 
 namespace wmr::widgets {
 
@@ -17,7 +19,11 @@ class IntervalBar : public QWidget {
   bool intervalEmpty() const { return empty_; }
   double lo() const { return lo_; }
   double hi() const { return hi_; }
-  bool valueInside() const { return !empty_ && value_ >= lo_ && value_ <= hi_; }
+  // With the same rounding allowance as wmr::Interval::contains(): the ends are computed roots.
+  bool valueInside() const {
+    const double tol = 1e-9 * std::max(1.0, std::abs(value_));
+    return !empty_ && value_ >= lo_ - tol && value_ <= hi_ + tol;
+  }
 
   QSize sizeHint() const override { return {240, 34}; }
   QSize minimumSizeHint() const override { return {120, 30}; }
