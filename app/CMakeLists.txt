@@ -13,8 +13,10 @@ target_link_libraries(pioneer-emu PRIVATE wmr_core)
 # wmr-nmpc: the desktop app. Its wiring (window, run session, plant factory, exports) is a
 # library so that the GUI tests drive the same code as the executable.
 add_library(wmr_gui_lib STATIC
-  gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp
-  gui/run_session.cpp gui/solve_turnstile.cpp gui/lane_plant.cpp gui/plant_factory.cpp gui/preview.cpp gui/run_export.cpp gui/help.cpp
+  gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
+  gui/run_session.cpp gui/solve_turnstile.cpp gui/lane_plant.cpp gui/plant_factory.cpp
+  gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp
+  gui/preview.cpp gui/run_export.cpp gui/help.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,13 +1,17 @@
 // wmr-nmpc: the desktop app. Opens on the paper's forward parking to (2, 2, pi/2) with the
 // two stabilizing designs side by side, ready to run with Space. The options open another
-// scenario, pick the design and the speed, and start at once (for demos and screenshots).
+// scenario, pick the design and the speed, connect to a robot, and start at once (for demos
+// and screenshots).
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
 #include <QMessageBox>
 #include <QTimer>
 
+#include <memory>
+
 #include "app/gui/main_window.hpp"
+#include "app/gui/robot_link.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
 
@@ -25,8 +29,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption scenario("scenario", "Catalogue name (forward-90, circle, ...) or scenario file.", "name");
   const QCommandLineOption design("design", "compare, equality, region or none.", "design");
   const QCommandLineOption speed("speed", "1, 2, 5, 10 or max.", "speed");
-  const QCommandLineOption run("run", "Start the run as soon as the window is up.");
-  cl.addOptions({scenario, design, speed, run});
+  const QCommandLineOption robot("robot", "Connect to a robot: tcp:HOST[:PORT] or serial:DEVICE[:BAUD].",
+                                  "address");
+  const QCommandLineOption run("run", "Start the run as soon as the window is up (with --robot: once connected).");
+  cl.addOptions({scenario, design, speed, robot, run});
   cl.process(app);
 
   wmr::gui::MainWindow w;
@@ -50,6 +56,21 @@ int main(int argc, char** argv) {
     w.setSpeedIndex(int(speeds.indexOf(cl.value(speed))));
   }
   w.show();
-  if (cl.isSet(run)) QTimer::singleShot(300, &w, &wmr::gui::MainWindow::run);
+  if (cl.isSet(robot)) {
+    if (const QString e = w.connectToRobot(cl.value(robot)); !e.isEmpty()) {
+      QMessageBox::warning(&w, "wmr-nmpc", e);
+    } else if (cl.isSet(run)) {
+      // Once, when the link is up; a failed connect leaves the window idle with the reason.
+      auto* link = w.robotLink();
+      auto once = std::make_shared<QMetaObject::Connection>();
+      *once = QObject::connect(link, &wmr::gui::RobotLink::stateChanged, &w, [&w, link, once] {
+        if (link->connecting()) return;
+        QObject::disconnect(*once);
+        if (link->connected()) w.run();
+      });
+    }
+  } else if (cl.isSet(run)) {
+    QTimer::singleShot(300, &w, &wmr::gui::MainWindow::run);
+  }
   return app.exec();
 }

@@ -7,6 +7,7 @@
 #include <QStatusBar>
 
 #include "app/gui/preview.hpp"
+#include "app/gui/robot_link.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/stability/conditions.hpp"
 #include "widgets/editors/controller_panel.hpp"
@@ -51,8 +52,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("WMR-NMPC Lab"));
   setObjectName("mainWindow");
   session_ = new RunSession(this);
+  robot_ = new RobotLink(this);
   buildDocks();
   buildActions();
+  buildRobotActions();
   buildMenus();
   connect(session_, &RunSession::frame, this, &MainWindow::onFrame);
   connect(session_, &RunSession::finished, this, &MainWindow::onFinished);
@@ -139,16 +142,24 @@ SolverOptions MainWindow::currentSolverOptions() const {
   return o;
 }
 
-PlantSpec MainWindow::currentPlant() const { return PlantSpec{simulator_->options()}; }
+// While connected, runs go to the robot; the simulator's settings wait for the next
+// simulated run.
+PlantSpec MainWindow::currentPlant() const {
+  return PlantSpec{simulator_->options(), robot_->connection(), currentScenario().bounds};
+}
 
-QStringList MainWindow::validationErrors() const {
-  QStringList e = experiment_->errors() + controller_->errors() + simulator_->errors();
+QStringList MainWindow::settingsErrors() const {
+  QStringList e = experiment_->errors() + controller_->errors();
+  // The simulator's settings do not apply to a robot (and its panel is locked then).
+  if (!robot_->active()) e += simulator_->errors();
   if (e.isEmpty()) {
     const Scenario s = currentScenario();
     if (s.steps() < 1) e << tr("duration: must be at least one step dt");
   }
   return e;
 }
+
+QStringList MainWindow::validationErrors() const { return settingsErrors() + robotErrors(); }
 
 QString MainWindow::validationMessage() const { return validation_->text(); }
 
@@ -205,18 +216,24 @@ void MainWindow::updateActions() {
   resetAct_->setEnabled(st != RunSession::State::Idle);
   exportCsvAct_->setEnabled(st == RunSession::State::Finished);
   exportPlotsAct_->setEnabled(st == RunSession::State::Finished);
-  for (QWidget* w : {static_cast<QWidget*>(experiment_), static_cast<QWidget*>(controller_),
-                     static_cast<QWidget*>(simulator_)})
+  for (QWidget* w : {static_cast<QWidget*>(experiment_), static_cast<QWidget*>(controller_)})
     w->setEnabled(!active);
+  // On the robot the simulator's settings and the speed do not apply: it runs in real time.
+  const bool robot = robot_->active();
+  simulator_->setEnabled(!active && !robot);
+  speed_->setEnabled(!robot);
+  connectAct_->setEnabled(!active);
+  disconnectAct_->setEnabled(robot);
   map_->setGoalEditable(!active);
   if (!canRun && !active) {
     validation_->setText(tr("Run disabled: %1").arg(errors.join("; ")));
     validation_->setStyleSheet("color: #b71c1c;");
   } else {
     const Scenario s = currentScenario();
-    validation_->setText(active ? tr("Running %1").arg(QString::fromStdString(s.description))
-                                : tr("Ready: %1. Space runs, Esc stops.")
-                                      .arg(QString::fromStdString(s.description)));
+    const QString where = robot_->connected() ? tr(" on the robot") : QString();
+    validation_->setText(active ? tr("Running %1%2").arg(QString::fromStdString(s.description), where)
+                                : tr("Ready: %1. Space runs%2, Esc stops.")
+                                      .arg(QString::fromStdString(s.description), where));
     validation_->setStyleSheet({});
   }
   static const char* names[] = {"idle", "running", "paused", "finished"};

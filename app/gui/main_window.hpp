@@ -27,6 +27,9 @@ class TimePlotsPanel;
 
 namespace wmr::gui {
 
+class RobotLink;
+class RobotStatusLine;
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
@@ -64,6 +67,16 @@ class MainWindow : public QMainWindow {
   QAction* stepAction() const { return stepAct_; }
   QAction* stopAction() const { return stopAct_; }
   QAction* resetAction() const { return resetAct_; }
+  QAction* connectRobotAction() const { return connectAct_; }
+  QAction* disconnectRobotAction() const { return disconnectAct_; }
+  RobotLink* robotLink() const { return robot_; }
+  RobotStatusLine* robotStatusLine() const { return robotStatus_; }
+
+  // The dialog's path to a robot: `address` as RobotConnectDialog::address() builds it.
+  // A malformed one returns parseRobotEndpoint()'s message (also shown in the status bar)
+  // and leaves the app as it was; otherwise connecting starts off the GUI thread and the
+  // status line follows it. While connected, runs go to the robot.
+  QString connectToRobot(const QString& address);
 
  public slots:
   void run();          // starts a run, or resumes a paused one
@@ -72,6 +85,8 @@ class MainWindow : public QMainWindow {
   void stop();
   void resetRun();
   void toggleRun();    // Space: run, pause, resume
+  void connectRobotDialog();
+  void disconnectRobot();  // stops a run on the robot first
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -98,6 +113,11 @@ class MainWindow : public QMainWindow {
   void prepareViews(const std::vector<TerminalDesign>& designs);
   std::vector<Scenario> laneScenarios() const;
   bool startRun(bool paused);
+  // main_window_robot.cpp: the robot's menu, toolbar actions, status line and run rules.
+  void buildRobotActions();
+  QStringList settingsErrors() const;  // the panels' own, robot or not
+  QStringList robotErrors() const;     // what the robot forbids now (compare, connecting)
+  void onRobotStateChanged();
 
   widgets::ExperimentPanel* experiment_ = nullptr;
   widgets::ControllerPanel* controller_ = nullptr;
@@ -111,7 +131,9 @@ class MainWindow : public QMainWindow {
   QComboBox* speed_ = nullptr;
   QAction *runAct_ = nullptr, *pauseAct_ = nullptr, *stepAct_ = nullptr, *stopAct_ = nullptr,
           *resetAct_ = nullptr, *toggleAct_ = nullptr, *exportCsvAct_ = nullptr,
-          *exportPlotsAct_ = nullptr;
+          *exportPlotsAct_ = nullptr, *connectAct_ = nullptr, *disconnectAct_ = nullptr;
+  RobotLink* robot_ = nullptr;
+  RobotStatusLine* robotStatus_ = nullptr;
   QByteArray defaultLayout_;
   RunSession* session_ = nullptr;
   Scenario base_;  // name and description of the preset or file the panels started from

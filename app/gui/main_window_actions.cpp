@@ -16,6 +16,7 @@
 
 #include "app/gui/help.hpp"
 #include "app/gui/main_window.hpp"
+#include "app/gui/robot_link.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
@@ -90,6 +91,9 @@ void MainWindow::buildMenus() {
   runMenu->addActions({runAct_, pauseAct_, stepAct_, stopAct_, resetAct_});
   runMenu->addAction(toggleAct_);
 
+  QMenu* robotMenu = menuBar()->addMenu(tr("R&obot"));
+  robotMenu->addActions({connectAct_, disconnectAct_});
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
   view->addSeparator();
@@ -130,8 +134,9 @@ void MainWindow::loadScenario() {
 }
 
 void MainWindow::saveScenario() {
-  if (!validationErrors().isEmpty()) {
-    QMessageBox::warning(this, tr("Cannot save scenario"), validationErrors().join('\n'));
+  // The panels' errors only: what the robot forbids (compare) is no reason not to save.
+  if (!settingsErrors().isEmpty()) {
+    QMessageBox::warning(this, tr("Cannot save scenario"), settingsErrors().join('\n'));
     return;
   }
   QSettings settings;
@@ -200,7 +205,8 @@ void MainWindow::saveLayout() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
-  session_->stop();
+  session_->stop();           // a robot run stops the robot now
+  robot_->disconnectRobot();  // close sequence off the GUI thread; RobotLink waits for it
   saveLayout();
   e->accept();
 }

@@ -5,6 +5,7 @@
 #include <QStatusBar>
 
 #include "app/gui/main_window.hpp"
+#include "app/gui/robot_link.hpp"
 #include "app/gui/run_export.hpp"
 #include "core/experiment/metrics.hpp"
 #include "widgets/common/design_style.hpp"
@@ -47,7 +48,8 @@ bool MainWindow::startRun(bool paused) {
   const std::vector<Scenario> lanes = laneScenarios();
   RunOptions ro;
   ro.paced = true;  // "as fast as possible" is a speed, so it can change mid-run
-  ro.speed = speeds()[std::max(0, speed_->currentIndex())];
+  // A robot runs in real time (PioneerPlant::realTime()); the speed is the views' only.
+  ro.speed = robot_->connected() ? 1.0 : speeds()[std::max(0, speed_->currentIndex())];
   ro.solver = currentSolverOptions();
   session_->start(lanes, ro, currentPlant(), paused);
   std::vector<TerminalDesign> designs;

@@ -135,8 +135,10 @@ RunOutcome ClosedLoopRunner::run() {
     meas = plant_.step(lastU, dt);
     out.steps = k + 1;
     if (!meas.ok) {
-      out.end = RunEnd::Faulted;
-      out.message = meas.error.empty() ? "the plant reported a fault" : meas.error;
+      // A robot's step that stop() cut short fails by design: that is the user's stop.
+      out.end = stop_ ? RunEnd::Stopped : RunEnd::Faulted;
+      out.message = stop_ ? "stopped by the user"
+                          : meas.error.empty() ? "the plant reported a fault" : meas.error;
       break;
     }
     if (options_.paced && !plant_.realTime()) {

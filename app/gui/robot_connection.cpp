@@ -1,0 +1,58 @@
+#include "app/gui/robot_connection.hpp"
+
+namespace wmr::gui {
+
+using namespace wmr::pioneer;
+
+RobotConnection::RobotConnection(RobotEndpoint endpoint) : endpoint_(std::move(endpoint)) {}
+
+RobotConnection::~RobotConnection() {
+  close();
+  plants_.clear();  // each one's destructor closes the client again, which is a no-op now
+}
+
+void RobotConnection::connect() {
+  std::lock_guard life(lifecycle_);
+  if (closed()) throw PioneerError("the connection to " + endpoint_.describe() + " was closed");
+  client_.connect(endpoint_);
+}
+
+void RobotConnection::close() noexcept {
+  stopRobot();  // first, before waiting for anything
+  std::lock_guard life(lifecycle_);
+  {
+    std::lock_guard lock(m_);
+    closed_ = true;
+  }
+  // The plants stay until the destructor: a lane still running may hold one of them.
+  client_.close();
+}
+
+bool RobotConnection::closed() const {
+  std::lock_guard lock(m_);
+  return closed_;
+}
+
+void RobotConnection::stopRobot() noexcept {
+  std::lock_guard lock(m_);
+  for (auto& p : plants_) p->stop();
+  client_.stop();  // also before any plant exists (connected, no run yet)
+}
+
+std::shared_ptr<PioneerPlant> RobotConnection::plantFor(const InputBounds& b) {
+  std::lock_guard lock(m_);
+  PioneerPlant* plant = nullptr;
+  for (auto& p : plants_) {
+    const InputBounds& o = p->bounds();
+    if (o.vMin == b.vMin && o.vMax == b.vMax && o.omegaMin == b.omegaMin && o.omegaMax == b.omegaMax)
+      plant = p.get();
+  }
+  if (!plant) {
+    // Around the shared client, so that the status line sees the same link the run drives.
+    plants_.push_back(std::make_unique<PioneerPlant>(client_, b));
+    plant = plants_.back().get();
+  }
+  return std::shared_ptr<PioneerPlant>(shared_from_this(), plant);
+}
+
+}  // namespace wmr::gui

@@ -1,0 +1,54 @@
+#pragma once
+// One connection of the app to a robot: the PioneerClient that the status line reads and
+// the PioneerPlants that runs drive through it. A PioneerPlant closes its client when it is
+// destroyed, so the plants live here, one per input box (21), for as long as the
+// connection: a run ending (or Reset) leaves the robot connected for the next run.
+// Qt-free; the app's threads call connect() and close(), the GUI thread only reads.
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "core/robot/client.hpp"
+#include "core/robot/endpoint.hpp"
+#include "core/robot/pioneer_plant.hpp"
+
+namespace wmr::gui {
+
+class RobotConnection : public std::enable_shared_from_this<RobotConnection> {
+ public:
+  explicit RobotConnection(pioneer::RobotEndpoint endpoint);
+  // Stops the robot and closes the link (blocks for the close sequence, ~100 ms).
+  ~RobotConnection();
+  RobotConnection(const RobotConnection&) = delete;
+  RobotConnection& operator=(const RobotConnection&) = delete;
+
+  // Blocks until connected (up to seconds); throws pioneer::PioneerError with the reason.
+  void connect();
+  // Stops the robot, closes the link, and refuses later runs and reconnects. Blocks;
+  // idempotent.
+  void close() noexcept;
+  bool closed() const;
+
+  // Zero velocities now on every plant; any thread, never blocks for I/O.
+  void stopRobot() noexcept;
+
+  // The plant for a run with these bounds. The pointer keeps the connection alive, so a
+  // lane that outlives the window's link still has a client under its plant.
+  std::shared_ptr<pioneer::PioneerPlant> plantFor(const InputBounds& bounds);
+  // Serialises a plant's reset() (which may reconnect) against connect() and close(): the
+  // client forbids connect() and close() to race.
+  std::mutex& lifecycle() { return lifecycle_; }
+
+  const pioneer::RobotEndpoint& endpoint() const { return endpoint_; }
+  const pioneer::PioneerClient& client() const { return client_; }
+
+ private:
+  const pioneer::RobotEndpoint endpoint_;
+  pioneer::PioneerClient client_;  // before the plants: destroyed after them
+  std::mutex lifecycle_;
+  mutable std::mutex m_;
+  bool closed_ = false;
+  std::vector<std::unique_ptr<pioneer::PioneerPlant>> plants_;
+};
+
+}  // namespace wmr::gui

@@ -1,0 +1,125 @@
+#include "app/gui/robot_link.hpp"
+
+#include <QMetaObject>
+
+#include "app/gui/robot_connection.hpp"
+#include "core/robot/endpoint.hpp"
+
+namespace wmr::gui {
+
+using namespace wmr::pioneer;
+
+RobotLink::RobotLink(QObject* parent) : QObject(parent) {}
+
+RobotLink::~RobotLink() {
+  if (conn_) {
+    conn_->stopRobot();
+    launch([c = std::move(conn_)] { c->close(); });
+  }
+  // A connect attempt still under way ends within its timeouts; its queued result is
+  // dropped with this object.
+  for (Worker& w : workers_) w.thread.join();
+}
+
+void RobotLink::launch(std::function<void()> job) {
+  // Threads that have finished are joined here, so that they do not pile up.
+  std::erase_if(workers_, [](Worker& w) {
+    if (!w.done->load()) return false;
+    w.thread.join();
+    return true;
+  });
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  // The job (and what it captured) is destroyed on its own thread, before `done` is set.
+  workers_.push_back({std::thread([job = std::move(job), done]() mutable {
+                        job();
+                        job = nullptr;
+                        done->store(true);
+                      }),
+                      done});
+}
+
+QString RobotLink::connectTo(const QString& address) {
+  RobotEndpoint endpoint;
+  try {
+    endpoint = parseRobotEndpoint(address.trimmed().toStdString());
+  } catch (const EndpointError& e) {
+    return QString::fromStdString(e.what());
+  }
+  if (active()) disconnectRobot();
+  const int gen = ++generation_;
+  conn_ = std::make_shared<RobotConnection>(endpoint);
+  address_ = QString::fromStdString(endpoint.describe());
+  lastError_.clear();
+  state_ = State::Connecting;
+  launch([this, gen, c = conn_] {
+    QString error;
+    try {
+      c->connect();
+    } catch (const std::exception& e) {
+      error = QString::fromUtf8(e.what());
+      if (error.isEmpty()) error = tr("the connection failed");
+    }
+    QMetaObject::invokeMethod(
+        this, [this, gen, error] { onConnectResult(gen, error); }, Qt::QueuedConnection);
+  });
+  emit stateChanged();
+  return {};
+}
+
+void RobotLink::onConnectResult(int generation, const QString& error) {
+  if (generation != generation_) return;  // disconnected or replaced meanwhile
+  if (error.isEmpty()) {
+    state_ = State::Connected;
+  } else {
+    state_ = State::Disconnected;
+    lastError_ = error;
+    launch([c = std::move(conn_)] { c->close(); });
+  }
+  emit stateChanged();
+  if (!error.isEmpty()) emit connectFailed(error);
+}
+
+void RobotLink::disconnectRobot() {
+  if (!conn_) return;
+  ++generation_;
+  conn_->stopRobot();  // the robot stops now, the close sequence follows
+  launch([c = std::move(conn_)] { c->close(); });
+  state_ = State::Disconnected;
+  lastError_.clear();
+  emit stateChanged();
+}
+
+void RobotLink::stopRobot() {
+  if (conn_) conn_->stopRobot();
+}
+
+std::shared_ptr<RobotConnection> RobotLink::connection() const {
+  return state_ == State::Connected ? conn_ : nullptr;
+}
+
+RobotStatus RobotLink::status() const {
+  RobotStatus s;
+  s.address = address_;
+  s.lastError = lastError_;
+  if (state_ == State::Disconnected) return s;
+  if (state_ == State::Connecting) {
+    s.link = RobotStatus::Link::Connecting;
+    return s;
+  }
+  const PioneerClient& c = conn_->client();
+  const ClientStatistics st = c.statistics();
+  const RobotSnapshot snap = c.latest();
+  s.link = c.connected() ? RobotStatus::Link::Connected : RobotStatus::Link::Lost;
+  if (const auto id = c.identity()) {
+    s.name = QString::fromStdString(id->name);
+    s.subclass = QString::fromStdString(id->subclass);
+  }
+  s.sip = snap.valid;
+  s.battery = snap.reading.battery;
+  s.motorsEnabled = snap.reading.motorsEnabled;
+  s.packetsPerSecond = st.packetsPerSecond;
+  s.lastError = QString::fromStdString(st.lastError);
+  return s;
+}
+
+}  // namespace wmr::gui

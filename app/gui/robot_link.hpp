@@ -1,0 +1,74 @@
+#pragma once
+// The window's robot connection: connect (off the GUI thread: PioneerClient::connect blocks
+// for up to seconds), disconnect (the close sequence off the GUI thread too), and a status
+// snapshot for the status line. Results come back to the GUI thread as queued calls.
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <thread>
+#include <vector>
+
+namespace wmr::gui {
+
+class RobotConnection;
+
+// What the status line shows, read from the client's statistics(), latest(), identity().
+struct RobotStatus {
+  enum class Link { Disconnected, Connecting, Connected, Lost };
+  Link link = Link::Disconnected;
+  QString address;            // canonical, e.g. tcp:127.0.0.1:8101
+  QString name, subclass;     // the SYNC2 reply
+  bool sip = false;           // a SIP has arrived since connect
+  double battery = 0.0;       // V
+  bool motorsEnabled = false;
+  double packetsPerSecond = 0.0;
+  QString lastError;
+};
+
+class RobotLink : public QObject {
+  Q_OBJECT
+ public:
+  explicit RobotLink(QObject* parent = nullptr);
+  // Stops the robot, closes the link and waits for the link's threads.
+  ~RobotLink() override;
+
+  // Parses `address` with parseRobotEndpoint(); a malformed one returns the parser's
+  // message and changes nothing. Otherwise the old connection (if any) is closed and the
+  // new one is made off the GUI thread; stateChanged() tells when it is up, and
+  // connectFailed() why it did not come up.
+  QString connectTo(const QString& address);
+  // Zero velocities now, then the close sequence off the GUI thread.
+  void disconnectRobot();
+  // Zero velocities now; the link stays.
+  void stopRobot();
+
+  bool connecting() const { return state_ == State::Connecting; }
+  bool connected() const { return state_ == State::Connected; }
+  bool active() const { return state_ != State::Disconnected; }
+  // The connection runs are made on; null unless connected.
+  std::shared_ptr<RobotConnection> connection() const;
+  RobotStatus status() const;
+
+ signals:
+  void stateChanged();
+  void connectFailed(const QString& message);
+
+ private:
+  enum class State { Disconnected, Connecting, Connected };
+  void launch(std::function<void()> job);
+  void onConnectResult(int generation, const QString& error);
+
+  State state_ = State::Disconnected;
+  std::shared_ptr<RobotConnection> conn_;
+  QString address_, lastError_;
+  int generation_ = 0;  // a result for an older attempt is ignored
+  struct Worker {
+    std::thread thread;
+    std::shared_ptr<std::atomic<bool>> done;
+  };
+  std::vector<Worker> workers_;
+};
+
+}  // namespace wmr::gui

@@ -1,0 +1,212 @@
+// The app on a robot: the in-process emulator (the same server as pioneer-emu) reached
+// through the Connect dialog's path, the status line, a parking run on the robot, Stop
+// and closing the window stopping the robot at once, a bad address, compare mode refused.
+#include <QAction>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QtTest>
+#include <memory>
+
+#include "app/gui/main_window.hpp"
+#include "app/gui/robot_dialog.hpp"
+#include "app/gui/robot_link.hpp"
+#include "app/gui/robot_status_line.hpp"
+#include "core/robot/emulator.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/editors/experiment_panel.hpp"
+#include "widgets/editors/number_field.hpp"
+#include "widgets/map/map_view.hpp"
+
+using namespace wmr;
+using gui::RunSession;
+using widgets::DesignChoice;
+
+namespace {
+
+void isolateSettings() {
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName("wmr-nmpc-tests");
+  QCoreApplication::setApplicationName("wmr-nmpc-tests");
+}
+
+// Replaces the field's text by keystrokes, so textEdited() fires as it does for a user.
+void typeInto(widgets::NumberField* f, const QString& text) {
+  QVERIFY(f != nullptr);
+  f->setFocus();
+  f->selectAll();
+  QTest::keyClicks(f, text);
+  QCOMPARE(f->text(), text);
+}
+
+// The rate the status line shows, e.g. "10.0 packets/s"; -1 when it shows none.
+double shownRate(const gui::MainWindow& w) {
+  const auto m = QRegularExpression("([0-9.]+) packets/s").match(w.robotStatusLine()->fullText());
+  return m.hasMatch() ? m.captured(1).toDouble() : -1.0;
+}
+
+bool commanding(const pioneer::PioneerEmulator& emu) { return !emu.statistics().command.isZero(); }
+
+}  // namespace
+
+class TestGuiRobot : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<pioneer::PioneerEmulator> emu_;
+
+  // Connects as the dialog's Connect button does: fields in, address out, through the
+  // dialog's own validation, then the window's connectToRobot().
+  void connectWindow(gui::MainWindow& w) {
+    gui::RobotConnectDialog d({}, &w);
+    QCOMPARE(d.address(), QString("tcp:127.0.0.1:8101"));  // pioneer-emu's, MobileSim's port
+    d.setTcp("127.0.0.1", emu_->port());
+    d.accept();
+    QCOMPARE(d.result(), int(QDialog::Accepted));
+    QCOMPARE(d.address(), QString::fromStdString(emu_->address()));
+    QCOMPARE(w.connectToRobot(d.address()), QString());
+    QTRY_VERIFY_WITH_TIMEOUT(w.robotLink()->connected(), 5000);
+  }
+
+  // Forward parking with one design on the robot.
+  void prepareRun(gui::MainWindow& w, const QString& duration) {
+    w.controllerPanel()->setDesignChoice(DesignChoice::Equality);
+    typeInto(w.experimentPanel()->field("duration"), duration);
+    QVERIFY2(w.runAction()->isEnabled(), qPrintable(w.validationMessage()));
+  }
+
+ private slots:
+  void initTestCase() {
+    isolateSettings();
+    pioneer::EmulatorOptions o;
+    o.port = 0;
+    emu_ = std::make_unique<pioneer::PioneerEmulator>(o);
+    emu_->start();
+  }
+  void cleanupTestCase() { emu_.reset(); }
+
+  void badAddressIsRefused() {
+    gui::MainWindow w;
+    // The dialog stays open with parseRobotEndpoint()'s message.
+    gui::RobotConnectDialog d({}, &w);
+    d.setTcp("", 8101);
+    d.accept();
+    QVERIFY(d.result() != QDialog::Accepted);
+    QVERIFY2(d.error().contains("no host"), qPrintable(d.error()));
+    QCOMPARE(d.findChild<QLabel*>("robotAddressError")->text(), d.error());
+    d.setSerial("", 38400);
+    QVERIFY2(d.error().contains("no serial device"), qPrintable(d.error()));
+
+    // The window refuses a malformed address at once and shows why.
+    const QString e = w.connectToRobot("tcp:127.0.0.1:0");
+    QVERIFY2(e.contains("1..65535"), qPrintable(e));
+    QVERIFY(w.statusBar()->currentMessage().contains(e));
+    QVERIFY(!w.robotLink()->active());
+    QVERIFY(w.runAction()->isEnabled());
+
+    // A well-formed address where nothing listens fails off the GUI thread, with the reason.
+    std::uint16_t port = 0;
+    {
+      pioneer::EmulatorOptions o;
+      o.port = 0;
+      pioneer::PioneerEmulator gone(o);
+      gone.start();
+      port = gone.port();
+    }
+    QSignalSpy failed(w.robotLink(), &gui::RobotLink::connectFailed);
+    QCOMPARE(w.connectToRobot(QString("tcp:127.0.0.1:%1").arg(port)), QString());
+    QVERIFY(w.robotLink()->connecting());
+    QVERIFY(!w.runAction()->isEnabled());  // a run waits for the robot
+    QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 8000);
+    QVERIFY(!w.robotLink()->active());
+    QVERIFY2(w.robotStatusLine()->fullText().contains("refused"),
+             qPrintable(w.robotStatusLine()->fullText()));
+    QVERIFY(w.runAction()->isEnabled());  // back on the simulator
+  }
+
+  void statusLineAndRunOnTheRobot() {
+    gui::MainWindow w;
+    w.show();
+    connectWindow(w);
+    const QString addr = QString::fromStdString(emu_->address());
+    QTRY_VERIFY_WITH_TIMEOUT(shownRate(w) > 0.0, 3000);
+    const QString line = w.robotStatusLine()->fullText();
+    QVERIFY2(line.contains("connected to " + addr), qPrintable(line));
+    QVERIFY2(line.contains("pioneer-emu (p3at)"), qPrintable(line));
+    QVERIFY2(line.contains(" V"), qPrintable(line));
+
+    // Compare mode cannot run two designs on one robot: Run is refused, with the reason.
+    w.controllerPanel()->setDesignChoice(DesignChoice::Compare);
+    QVERIFY(!w.runAction()->isEnabled());
+    QVERIFY2(w.validationMessage().contains("compare mode"), qPrintable(w.validationMessage()));
+    w.run();
+    QVERIFY(!w.session()->active());
+
+    prepareRun(w, "4");
+    const auto before = emu_->statistics();
+    QSignalSpy done(w.session(), &RunSession::finished);
+    w.runAction()->trigger();
+    QVERIFY(w.session()->active());
+    QVERIFY(w.validationMessage().contains("on the robot"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.mapView()->travelledPoints(0) >= 3, 5000);
+    const int early = w.mapView()->travelledPoints(0);
+    QTRY_VERIFY_WITH_TIMEOUT(w.mapView()->travelledPoints(0) > early, 3000);
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 10000);
+    QCOMPARE(w.session()->laneCount(), 1);
+    QVERIFY(w.session()->outcome(0).end == RunEnd::Completed);
+    QCOMPARE(w.mapView()->travelledPoints(0), int(w.session()->records(0).size()));
+    const auto after = emu_->statistics();
+    QVERIFY(after.velocityCommands > before.velocityCommands);
+    QVERIFY(after.maxAbsMmPerSecond > 0);
+    // The robot drove: the emulator's true pose moved, and the run's pose followed it.
+    QVERIFY((after.truePose - before.truePose).head<2>().norm() > 0.05);
+    // The robot stands after the run, and the link stays for the next one (also on Reset).
+    QTRY_VERIFY_WITH_TIMEOUT(!commanding(*emu_), 1000);
+    w.resetAction()->trigger();
+    QTest::qWait(300);
+    QVERIFY(w.robotLink()->status().link == gui::RobotStatus::Link::Connected);
+    QVERIFY(emu_->statistics().clientConnected);
+
+    // Disconnect: runs go to the simulator again.
+    w.disconnectRobotAction()->trigger();
+    QVERIFY(!w.robotLink()->active());
+    QVERIFY(w.robotStatusLine()->fullText().contains("not connected"));
+    QTRY_VERIFY_WITH_TIMEOUT(!emu_->statistics().clientConnected, 3000);
+  }
+
+  void stopAndCloseStopTheRobotAtOnce() {
+    auto w = std::make_unique<gui::MainWindow>();
+    w->show();
+    connectWindow(*w);
+    prepareRun(*w, "30");
+    QSignalSpy done(w->session(), &RunSession::finished);
+    w->runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(commanding(*emu_), 5000);
+    QTest::qWait(300);  // mid-run, inside a step
+    QVERIFY(commanding(*emu_));
+    QElapsedTimer t;
+    t.start();
+    w->stopAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(!commanding(*emu_), 1000);
+    qInfo("Stop -> robot commanded zero after %lld ms", t.elapsed());
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 3000);
+    QVERIFY2(w->session()->outcome(0).end == RunEnd::Stopped,
+             w->session()->outcome(0).message.c_str());
+    QVERIFY(w->robotLink()->connected());
+
+    // Closing the window during a run stops the robot too.
+    w->runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(commanding(*emu_), 5000);
+    t.restart();
+    w->close();
+    QTRY_VERIFY_WITH_TIMEOUT(!commanding(*emu_), 1000);
+    qInfo("close -> robot commanded zero after %lld ms", t.elapsed());
+    w.reset();
+    QTRY_VERIFY_WITH_TIMEOUT(!emu_->statistics().clientConnected, 3000);
+  }
+};
+
+QTEST_MAIN(TestGuiRobot)
+#include "test_gui_robot.moc"
