@@ -1,5 +1,9 @@
 #include "app/gui/main_window.hpp"
 
+#include <QGuiApplication>
+#include <algorithm>
+#include <QScreen>
+
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
@@ -53,6 +57,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("mainWindow");
   session_ = new RunSession(this);
   robot_ = new RobotLink(this);
+  // The first start: 1600 x 1000, or what the screen offers (a 1280 x 800 laptop); later
+  // starts restore the saved geometry.
+  QSize size(1600, 1000);
+  if (const QScreen* screen = QGuiApplication::primaryScreen())
+    size = size.boundedTo(screen->availableGeometry().size());
+  resize(size);
   buildDocks();
   buildActions();
   buildRobotActions();
@@ -65,7 +75,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   controller_->setDesignChoice(DesignChoice::Compare);
   applyScenario(*findScenario("forward-90"));
   resetRun();
-  resize(1600, 1000);  // the first start; later ones restore the saved geometry
   defaultLayout_ = saveState();
   restoreLayout();
 }
@@ -99,7 +108,11 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, dMet);
   addDockWidget(Qt::BottomDockWidgetArea, dPlots);
   resizeDocks({dExp, dCtl}, {330, 670}, Qt::Vertical);
-  resizeDocks({dExp, dStab}, {400, 430}, Qt::Horizontal);
+  // Side panels in proportion to the window, so the map and the plots keep room on a
+  // 1280 x 800 screen.
+  const int w = width();
+  resizeDocks({dExp, dStab}, {std::min(400, w * 27 / 100), std::min(430, w * 31 / 100)},
+              Qt::Horizontal);
   resizeDocks({dStab, dMet}, {700, 300}, Qt::Vertical);
   resizeDocks({dPlots}, {400}, Qt::Vertical);
 

@@ -20,7 +20,7 @@ QCPCurve* curve(QCustomPlot* p, const QPen& pen, const QString& name = {}) {
 
 MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   setObjectName("mapView");
-  setMinimumSize(320, 260);
+  setMinimumSize(260, 200);
   xAxis->setLabel("x (m)");
   yAxis->setLabel("y (m)");
   setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);

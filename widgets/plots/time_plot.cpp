@@ -8,7 +8,7 @@ namespace wmr::widgets {
 TimePlot::TimePlot(const QString& title, const QString& yLabel, const QString& y2Label,
                    QWidget* parent)
     : QCustomPlot(parent) {
-  setMinimumSize(240, 150);
+  setMinimumSize(150, 110);  // six fit below the map at 1280 x 800
   plotLayout()->insertRow(0);
   QFont tf = font();
   tf.setBold(true);
@@ -59,8 +59,21 @@ void TimePlot::setLogarithmic(bool on) {
 }
 
 // In a small cell the legend would hide the data; the panel shows a colour key instead.
+// A narrow cell (six plots under the map on a 1280 x 800 screen) gets smaller type and
+// fewer time ticks, so titles and tick labels do not run into each other.
 void TimePlot::resizeEvent(QResizeEvent* e) {
   legend->setVisible(e->size().width() >= 460 && e->size().height() >= 280);
+  const bool compact = e->size().width() < 300;
+  QFont f = font();
+  if (compact) f.setPointSizeF(f.pointSizeF() * 0.8);
+  QFont tf = f;
+  tf.setBold(true);
+  title_->setFont(tf);
+  for (QCPAxis* a : {xAxis, yAxis, yAxis2}) {
+    a->setTickLabelFont(f);
+    a->setLabelFont(f);
+  }
+  xAxis->ticker()->setTickCount(compact ? 3 : 5);
   QCustomPlot::resizeEvent(e);
 }
 
