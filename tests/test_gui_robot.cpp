@@ -27,20 +27,8 @@ using widgets::DesignChoice;
 
 namespace {
 
-void isolateSettings() {
-  QStandardPaths::setTestModeEnabled(true);
-  QCoreApplication::setOrganizationName("wmr-nmpc-tests");
-  QCoreApplication::setApplicationName("wmr-nmpc-tests");
-}
-
-// Replaces the field's text by keystrokes, so textEdited() fires as it does for a user.
-void typeInto(widgets::NumberField* f, const QString& text) {
-  QVERIFY(f != nullptr);
-  f->setFocus();
-  f->selectAll();
-  QTest::keyClicks(f, text);
-  QCOMPARE(f->text(), text);
-}
+using wmr::test::isolateSettings;
+using wmr::test::typeInto;
 
 // The rate the status line shows, e.g. "10.0 packets/s"; -1 when it shows none.
 double shownRate(const gui::MainWindow& w) {
@@ -210,3 +198,4 @@ class TestGuiRobot : public QObject {
 
 QTEST_MAIN(TestGuiRobot)
 #include "test_gui_robot.moc"
+#include "tests/gui_test_support.hpp"
