@@ -20,6 +20,7 @@
 #include "widgets/editors/experiment_panel.hpp"
 #include "widgets/editors/number_field.hpp"
 #include "widgets/map/map_view.hpp"
+#include "tests/gui_test_support.hpp"
 
 using namespace wmr;
 using gui::RunSession;
@@ -198,4 +199,3 @@ class TestGuiRobot : public QObject {
 
 QTEST_MAIN(TestGuiRobot)
 #include "test_gui_robot.moc"
-#include "tests/gui_test_support.hpp"
