@@ -5,6 +5,7 @@
 
 namespace wmr::nmpc {
 
+
 State propagate(const State& x, const Control& u, double dt, int substeps) {
   double dx, dy, dth;
   rk4Increment(x(2), u(0), u(1), dt, substeps, dx, dy, dth);
@@ -74,11 +75,14 @@ PrimalDual shifted(const OcpSettings& s, const PrimalDual& prev, const std::vect
   }
   const int last = L.N - 1;
   const State xT(p.z[L.x(L.N) - 5], p.z[L.x(L.N) - 4], p.z[L.x(L.N) - 3]);
-  const RefPoint& r = refs[L.N - 1];
-  // The reference control, not the terminal controller (15): (15) is the candidate of the
-  // stability proof, but at rest on the edge of region (18) it drives the robot, and the
-  // region design then needed 1.5-2.8 times the iterations (docs/performance.md).
-  Control u(r.v, r.omega);
+  const RefPoint& r0 = refs[L.N - 1];
+  const RefPoint& r1 = refs[L.N];
+  // The reference control over the appended interval, not the terminal controller (15):
+  // (15) is the candidate of the stability proof, but at rest on the edge of region (18) it
+  // drives the robot, and the region design then needed 1.5-2.8 times the iterations. The
+  // mean of u_r at both ends follows a curving reference more closely than u_r at the start
+  // (the terminal equality starts less violated; docs/performance.md).
+  Control u(0.5 * (r0.v + r1.v), 0.5 * (r0.omega + r1.omega));
   u = s.bounds.clamp(u);
   p.z[L.u(last)] = u(0), p.z[L.u(last) + 1] = u(1);
   const State xN = propagate(xT, u, s.dt, s.substeps);
