@@ -30,8 +30,14 @@ std::vector<std::string> splitList(const std::string& s) {
 }  // namespace
 
 int benchVerb(const std::vector<std::string>& argv) {
-  Args args(argv, {"scenarios", "designs", "N", "json", "tol", "max-iter", "substeps", "ipopt-print"},
+  Args args(argv,
+            {"scenarios", "designs", "N", "json", "tol", "max-iter", "substeps", "ipopt-print",
+             "repeat"},
             {"quiet"});
+  // On a shared, noisy machine one loop's percentiles move by tens of per cent; repeating
+  // the identical loop and pooling its steps gives steadier figures.
+  const int repeat = args.integer("repeat", 1);
+  if (repeat < 1 || repeat > 100) throw UsageError("--repeat must be in [1, 100]");
   const auto scenarios = splitList(args.value("scenarios").value_or("forward-90,parallel-0,circle,eight"));
   const auto designNames = splitList(args.value("designs").value_or("equality,region,none"));
   const std::vector<int> horizons = args.integers("N", {10, 30, 60, 120});
@@ -52,10 +58,27 @@ int benchVerb(const std::vector<std::string>& argv) {
         Scenario s = resolveScenario(name);
         s.design = d;
         s.N = N;
-        Simulator sim;
-        ClosedLoopRunner runner(s, sim, ro);
-        const RunOutcome out = runner.run();
-        const RunMetrics m = computeMetrics(s, runner.records(), out);
+        std::vector<StepRecord> pooled;
+        RunMetrics m;
+        for (int rep = 0; rep < repeat; ++rep) {
+          Simulator sim;
+          ClosedLoopRunner runner(s, sim, ro);
+          const RunOutcome out = runner.run();
+          pooled.insert(pooled.end(), runner.records().begin(), runner.records().end());
+          if (rep == 0) m = computeMetrics(s, runner.records(), out);
+        }
+        // Solve times and iterations over every repetition; the rest from the first loop
+        // (the loops are identical: the simulator is ideal and seeded).
+        std::vector<double> ms, its;
+        int failures = 0;
+        for (const StepRecord& r : pooled) {
+          ms.push_back(r.solve.solveMs);
+          its.push_back(r.solve.iterations);
+          if (r.solve.fallback != StepResult::Fallback::None) ++failures;
+        }
+        m.solveMs = summarize(ms);
+        m.iterations = summarize(its);
+        m.failures = failures / repeat;
         std::cout << std::fixed << "| " << toString(d) << " | " << s.name << " | " << N << " | "
                   << m.steps << " | " << std::setprecision(3) << m.solveMs.median << " | "
                   << m.solveMs.p95 << " | " << m.solveMs.p99 << " | " << m.solveMs.max << " | "
@@ -65,6 +88,7 @@ int benchVerb(const std::vector<std::string>& argv) {
                                           {"scenario", s.name},
                                           {"N", N},
                                           {"steps", m.steps},
+                                          {"repeat", repeat},
                                           {"median_ms", m.solveMs.median},
                                           {"mean_ms", m.solveMs.mean},
                                           {"p95_ms", m.solveMs.p95},

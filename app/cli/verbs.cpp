@@ -35,11 +35,12 @@ const std::vector<Verb>& verbs() {
        "      --no-figures       skip the PNG figures\n"
        "      --tol X, --max-iter N, --substeps N   solver settings\n",
        reproduceVerb},
-      {"bench", "bench [--scenarios A,B] [--designs A,B] [--N 10,30,60,120] [--json FILE]",
+      {"bench", "bench [--scenarios A,B] [--designs A,B] [--N 10,30,60,120] [--repeat R] [--json FILE]",
        "per-step solve time (median, p95, p99, max) and iterations of the closed loops",
        "      --scenarios LIST   default forward-90,parallel-0,circle,eight\n"
        "      --designs LIST     default equality,region,none\n"
        "      --N LIST           horizons, default 10,30,60,120\n"
+       "      --repeat R         run each loop R times and pool the solve times (default 1)\n"
        "      --json FILE        also write one JSON record per case\n",
        benchVerb},
   };
