@@ -111,7 +111,7 @@ void MainWindow::buildDocks() {
   // Side panels in proportion to the window, so the map and the plots keep room on a
   // 1280 x 800 screen.
   const int w = width();
-  resizeDocks({dExp, dStab}, {std::min(400, w * 27 / 100), std::min(430, w * 31 / 100)},
+  resizeDocks({dExp, dStab}, {std::min(400, w * 28 / 100), std::min(430, w * 31 / 100)},
               Qt::Horizontal);
   resizeDocks({dStab, dMet}, {700, 300}, Qt::Vertical);
   resizeDocks({dPlots}, {400}, Qt::Vertical);
