@@ -139,7 +139,7 @@ class TestClosedLoop : public QObject {
     const RunMetrics m = computeMetrics(s, runner.records(), out);
     QTemporaryDir dir;
     const QString path = dir.filePath("log.csv");
-    writeCsvLog(path.toStdString(), s, runner.records());
+    writeCsvLog(path.toStdString(), runner.records());
     QFile f(path);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QStringList lines = QString(f.readAll()).split('\n', Qt::SkipEmptyParts);

@@ -50,7 +50,7 @@ int runVerb(const std::vector<std::string>& argv) {
                std::string(toString(s.design)).c_str(), plant->name().c_str());
   const RunOutcome out = runner.run();
   const RunMetrics m = computeMetrics(s, runner.records(), out);
-  if (auto path = args.value("csv")) writeCsvLog(*path, s, runner.records());
+  if (auto path = args.value("csv")) writeCsvLog(*path, runner.records());
   if (args.flag("json")) {
     std::cout << json::write(metricsToJson(s, out, m)) << "\n";
   } else {

@@ -20,7 +20,7 @@ QStringList exportCsv(const RunSession& session, const QString& path) {
       file = fi.dir().filePath(fi.completeBaseName() + "-" +
                                QString::fromUtf8(toString(s.design).data()) + "." + suffix);
     }
-    writeCsvLog(file.toStdString(), s, session.records(i));
+    writeCsvLog(file.toStdString(), session.records(i));
     written << file;
   }
   return written;

@@ -54,7 +54,7 @@ void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records) {
   }
 }
 
-void writeCsvLog(const std::string& path, const Scenario&, const std::vector<StepRecord>& records) {
+void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   writeCsvLog(out, records);

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/experiment/step_record.hpp"
-#include "core/scenario/scenario.hpp"
 
 namespace wmr {
 
@@ -14,7 +13,6 @@ namespace wmr {
 const std::vector<std::string>& csvColumns();
 void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records);
 // Throws std::runtime_error naming the path when it cannot be written.
-void writeCsvLog(const std::string& path, const Scenario& scenario,
-                 const std::vector<StepRecord>& records);
+void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records);
 
 }  // namespace wmr

@@ -143,7 +143,7 @@ void writeReproduction(const Reproduction& r, const std::string& dir) {
   writeFile(dir + "/table1.md", table1Markdown(r));
   writeFile(dir + "/table1.csv", table1Csv(r));
   writeFile(dir + "/tracking.md", trackingMarkdown(r));
-  for (const auto& run : r.runs) writeCsvLog(dir + "/" + run.logFile, run.scenario, run.records);
+  for (const auto& run : r.runs) writeCsvLog(dir + "/" + run.logFile, run.records);
 }
 
 }  // namespace wmr

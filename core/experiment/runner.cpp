@@ -124,7 +124,7 @@ RunOutcome ClosedLoopRunner::run() {
     rec.u = scenario_.bounds.clamp(rec.solve.u);
     lastU = rec.u;
     for (RunObserver* o : observers_) o->onStep(rec);
-    if (options_.keepRecords) records_.push_back(std::move(rec));
+    records_.push_back(std::move(rec));
 
     if (stop_) {
       out.end = RunEnd::Stopped;

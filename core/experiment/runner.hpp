@@ -23,7 +23,6 @@ struct RunOptions {
   double speed = 1.0;
   SolverOptions solver;
   int substeps = 1;        // RK4 substeps of the NMPC's model
-  bool keepRecords = true;  // the CLI's long benchmarks only need the observers
 };
 
 enum class RunnerState { Idle, Running, Paused, Finished };

@@ -39,7 +39,6 @@ OcpSettings OcpSettings::fromScenario(const Scenario& s) {
   o.dt = s.dt;
   o.dims.N = s.N;
   o.weights = s.weights;
-  o.gains = s.gains;
   o.bounds = s.bounds;
   return o;
 }

@@ -24,7 +24,6 @@ struct OcpSettings {
   OcpDims dims;
   int substeps = 1;    // RK4 steps per interval in the continuity constraints
   Weights weights;     // Q and R of the stage cost (7)
-  TerminalGains gains; // alpha, beta of (15): extend the warm start of the region design
   InputBounds bounds;  // (21)
 
   static OcpSettings fromScenario(const Scenario& s);

@@ -16,9 +16,6 @@ using D5 = ad::Dual<double, 5>;
 using H3 = ad::Dual2<3>;
 using H5 = ad::Dual2<5>;
 
-// Number of lower-triangle entries of a dense k x k block.
-constexpr int tri(int k) { return k * (k + 1) / 2; }
-
 }  // namespace
 
 OcpNlp::OcpNlp(const OcpSettings& settings) : s_(settings), L_{settings.dims.N} {
@@ -291,7 +288,6 @@ bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number si
   }
   for (int j = 0; j < nele; ++j)
     if (!std::isfinite(values[j])) return false;
-  static_assert(tri(5) == 15);
   return p == nele;
 }
 

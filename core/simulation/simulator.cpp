@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 #include "core/model/angle.hpp"
@@ -13,13 +12,16 @@ namespace wmr {
 std::string SimulatorOptions::describe() const {
   std::ostringstream os;
   const char* sep = "";
-  const auto add = [&](bool on, const std::string& what) {
+  const auto add = [&](bool on, const auto& what) {
     if (!on) return;
     os << sep << what;
     sep = ", ";
   };
-  add(noise, "noise " + std::to_string(noisePosition * 1000).substr(0, 4) + " mm/" +
-                 std::to_string(noiseHeading).substr(0, 5) + " rad");
+  if (noise) {
+    std::ostringstream n;
+    n << "noise " << noisePosition * 1000 << " mm/" << noiseHeading << " rad";
+    add(true, n.str());
+  }
   add(actuationDelay, "one-step delay");
   add(accelerationLimits, "acceleration limits");
   add(slip, "slip");

@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include "widgets/common/row.hpp"
 #include "widgets/editors/number_field.hpp"
 
 namespace wmr::widgets {
@@ -31,14 +32,6 @@ NumberRule ruleOf(int kind, const QString& why) {
     case kCount: return NumberRule::integerAtLeast(1, why);
     default: return NumberRule::any();
   }
-}
-
-QWidget* row(std::initializer_list<QWidget*> ws) {
-  auto* w = new QWidget;
-  auto* l = new QHBoxLayout(w);
-  l->setContentsMargins(0, 0, 0, 0);
-  for (QWidget* x : ws) l->addWidget(x);
-  return w;
 }
 }  // namespace
 

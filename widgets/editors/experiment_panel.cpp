@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "core/scenario/catalogue.hpp"
+#include "widgets/common/row.hpp"
 #include "widgets/editors/number_field.hpp"
 
 namespace wmr::widgets {
@@ -19,14 +20,6 @@ namespace wmr::widgets {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 enum Preset { kForward, kParallel, kCustom };
-
-QWidget* row(std::initializer_list<QWidget*> ws) {
-  auto* w = new QWidget;
-  auto* l = new QHBoxLayout(w);
-  l->setContentsMargins(0, 0, 0, 0);
-  for (QWidget* x : ws) l->addWidget(x);
-  return w;
-}
 }  // namespace
 
 NumberField* ExperimentPanel::add(const QString& name, bool positive, const QString& help) {
