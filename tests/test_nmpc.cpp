@@ -214,13 +214,21 @@ class TestNmpc : public QObject {
     }
   }
 
-  // Sequential MUMPS is not reentrant: two controllers solving at once on two threads must
-  // still both succeed (the GUI's compare mode does exactly this).
+  // Two controllers solving at once on two threads must both succeed (the GUI's compare
+  // mode does exactly this): MUMPS, not reentrant, behind a lock; ldl in parallel.
+  void concurrentControllers_data() {
+    QTest::addColumn<QString>("linearSolver");
+    QTest::newRow("ldl") << "ldl";
+    QTest::newRow("mumps") << "mumps";
+  }
   void concurrentControllers() {
+    QFETCH(QString, linearSolver);
+    SolverOptions o;
+    o.linearSolver = linearSolver.toStdString();
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     std::atomic<int> solved{0};
     const auto work = [&](TerminalDesign d) {
-      NmpcController c(settingsFor("forward-90", d));
+      NmpcController c(settingsFor("forward-90", d), o);
       State x(0, 0, 0);
       for (int k = 0; k < 15; ++k) {
         const StepResult r = c.solve(x, 0.3 * k, ref);
@@ -232,6 +240,47 @@ class TestNmpc : public QObject {
     a.join();
     b.join();
     QCOMPARE(solved.load(), 30);
+  }
+
+  // The stage-ordered LDL^T and MUMPS solve the same KKT systems: the same plans, step
+  // after step, and the same iteration counts, on parking and tracking.
+  void linearSolversAgree_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<QString>("design");
+    QTest::newRow("forward-90/equality") << "forward-90" << "equality";
+    QTest::newRow("parallel-0/region") << "parallel-0" << "region";
+    QTest::newRow("eight/region") << "eight" << "region";
+  }
+  void linearSolversAgree() {
+    QFETCH(QString, scenario);
+    QFETCH(QString, design);
+    const Scenario sc = *findScenario(scenario.toStdString());
+    const auto ref = sc.reference.make();
+    const OcpSettings s = settingsFor(sc.name, *parseTerminalDesign(design.toStdString()));
+    SolverOptions withMumps;
+    withMumps.linearSolver = "mumps";
+    NmpcController ldl(s), mumps(s, withMumps);
+    QCOMPARE(ldl.options().linearSolver, std::string("ldl"));  // the default
+    State x = sc.start.vector();
+    int sameIterations = 0;
+    const int steps = 25;
+    for (int k = 0; k < steps; ++k) {
+      const StepResult a = ldl.solve(x, k * s.dt, *ref), b = mumps.solve(x, k * s.dt, *ref);
+      QVERIFY2(a.success() && b.success(), (a.message + " / " + b.message).c_str());
+      QVERIFY2((a.u - b.u).norm() < 1e-6,
+               qPrintable(QString("step %1: |u_ldl - u_mumps| = %2").arg(k).arg((a.u - b.u).norm())));
+      QVERIFY(std::abs(a.cost - b.cost) <= 1e-6 * std::max(1.0, std::abs(b.cost)));
+      sameIterations += a.iterations == b.iterations;
+      x = integrateUnicycle(x, a.u, s.dt, s.substeps);
+    }
+    QVERIFY(sameIterations >= steps - 2);
+  }
+
+  void unknownLinearSolverIsRefused() {
+    SolverOptions o;
+    o.linearSolver = "ma57";
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             NmpcController(settingsFor("forward-90", TerminalDesign::Equality), o));
   }
 
   // Tracking: the reference heading is unwrapped to the robot's, so a robot that has

@@ -75,7 +75,12 @@ class TestSimulation : public QObject {
   void runnerPausesStepsAndStops() {
     Scenario s = *findScenario("forward-90");
     Simulator sim;
-    ClosedLoopRunner runner(s, sim);
+    // Paced at 30 times real time (10 ms a step): unpaced, the whole run can end before
+    // the test gets to stop it.
+    RunOptions paced;
+    paced.paced = true;
+    paced.speed = 30.0;
+    ClosedLoopRunner runner(s, sim, paced);
     Counter counter;
     runner.addObserver(&counter);
     runner.pause();

@@ -67,6 +67,9 @@ RunOptions runOptionsFromArgs(const Args& args) {
   if (ro.solver.maxIterations < 1) throw UsageError("--max-iter must be >= 1");
   ro.solver.printLevel = args.integer("ipopt-print", 0);
   if (ro.solver.printLevel < 0 || ro.solver.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
+  ro.solver.linearSolver = args.value("linear-solver").value_or(ro.solver.linearSolver);
+  if (ro.solver.linearSolver != "ldl" && ro.solver.linearSolver != "mumps")
+    throw UsageError("--linear-solver must be ldl or mumps");
   ro.substeps = args.integer("substeps", 1);
   if (ro.substeps < 1 || ro.substeps > 100) throw UsageError("--substeps must be in [1, 100]");
   return ro;

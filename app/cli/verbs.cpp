@@ -18,6 +18,7 @@ const std::vector<Verb>& verbs() {
                    "      --design NAME      equality, region or none (default: the scenario's)\n"
                    "      --N N, --dt S, --duration S   override the scenario\n"
                    "      --tol X, --max-iter N, --substeps N   solver settings\n"
+                   "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
                    "      --ipopt-print N    Ipopt's console output level (0-12)\n"
                    "      --robot ADDRESS    run on a Pioneer (or MobileSim, AMRISim, pioneer-emu) at\n"
                    "                         tcp:HOST[:PORT] (port 8101 by default) or serial:DEVICE[:BAUD]\n"
@@ -33,7 +34,8 @@ const std::vector<Verb>& verbs() {
        "summary, CSV logs and figures",
        "      --out DIR          output directory (created when missing)\n"
        "      --no-figures       skip the PNG figures\n"
-       "      --tol X, --max-iter N, --substeps N   solver settings\n",
+       "      --tol X, --max-iter N, --substeps N   solver settings\n"
+                   "      --linear-solver ldl|mumps           KKT solver (default ldl)\n",
        reproduceVerb},
       {"bench", "bench [--scenarios A,B] [--designs A,B] [--N 10,30,60,120] [--repeat R] [--json FILE]",
        "per-step solve time (median, p95, p99, max) and iterations of the closed loops",

@@ -47,11 +47,18 @@ namespace {
 
 // Debian's Ipopt links the sequential MUMPS, which keeps global state: two solves at once on
 // two threads abort the process ("DMUMPS_LOAD_INIT ... DEALLOCATE unallocated"). Every use
-// of Ipopt in the process goes through this lock, so any number of controllers may run on
-// any threads (the GUI's compare mode runs two runners at once).
-std::mutex& ipoptMutex() {
+// of Ipopt with MUMPS goes through this lock, so any number of controllers may run on any
+// threads (the GUI's compare mode runs two runners at once). The KKT factorisation of
+// kkt_ldl keeps its state in Ipopt's arrays and per thread, so "ldl" controllers run in
+// parallel.
+std::mutex& mumpsMutex() {
   static std::mutex m;
   return m;
+}
+
+std::unique_lock<std::mutex> lockFor(const SolverOptions& o) {
+  if (o.linearSolver == "mumps") return std::unique_lock(mumpsMutex());
+  return {};
 }
 
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus st) {
@@ -170,14 +177,17 @@ NmpcController::NmpcController(const OcpSettings& settings, const SolverOptions&
   m_->settings.substeps = std::max(1, settings.substeps);
   m_->options = options;
   if (m_->settings.dims.N < 1) throw std::invalid_argument("NMPC: N must be at least 1");
+  if (options.linearSolver != "ldl" && options.linearSolver != "mumps")
+    throw std::invalid_argument("NMPC: the linear solver must be ldl or mumps, not \"" +
+                                options.linearSolver + "\"");
   if (!(m_->settings.dt > 0.0) || !std::isfinite(m_->settings.dt))
     throw std::invalid_argument("NMPC: dt must be a positive finite number");
-  std::lock_guard lock(ipoptMutex());
+  const auto lock = lockFor(m_->options);
   m_->initApp();
 }
 
 NmpcController::~NmpcController() {
-  std::lock_guard lock(ipoptMutex());
+  const auto lock = lockFor(m_->options);
   m_.reset();  // Ipopt and MUMPS free their state under the lock too
 }
 
@@ -230,7 +240,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
 
   // Waiting for another controller's solve is not part of this one's solve time; the
   // seed of a cold region solve is.
-  std::unique_lock ipoptLock(ipoptMutex());
+  auto ipoptLock = lockFor(m.options);
   const auto t0 = std::chrono::steady_clock::now();
   const double limit = m.options.maxCpuTime > 0.0 ? m.options.maxCpuTime : 0.8 * s.dt;
   m.nlp->setDeadline(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

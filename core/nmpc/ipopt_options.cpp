@@ -2,13 +2,28 @@
 
 #include <algorithm>
 
+#include "core/nmpc/ma27_adapter.hpp"
+
 namespace wmr::nmpc {
 
 void applyCommonOptions(Ipopt::IpoptApplication& app, const SolverOptions& options) {
   auto o = app.Options();
   o->SetIntegerValue("print_level", std::clamp(options.printLevel, 0, 12));
   o->SetStringValue("sb", "yes");  // no banner
-  o->SetStringValue("linear_solver", options.linearSolver);
+  if (options.linearSolver == "ldl") {
+    registerKktLdlAsMa27();
+    o->SetStringValue("linear_solver", "ma27");
+    // The factorisation does not pivot, so a higher pivot tolerance cannot buy accuracy:
+    // with pivtolmax = pivtol Ipopt goes straight to regularisation instead of asking for
+    // the same factor again.
+    o->SetNumericValue("ma27_pivtol", 1e-8);
+    o->SetNumericValue("ma27_pivtolmax", 1e-8);
+    o->SetNumericValue("ma27_la_init_factor", 1.0);  // the analysis asks for the exact size
+    o->SetNumericValue("ma27_liw_init_factor", 1.0);
+    o->SetStringValue("linear_system_scaling", "none");  // MC19 would need HSL
+  } else {
+    o->SetStringValue("linear_solver", options.linearSolver);
+  }
   o->SetStringValue("hessian_approximation", "exact");
   o->SetStringValue("mu_strategy", "adaptive");
   o->SetStringValue("nlp_scaling_method", "none");  // the problem is well scaled in SI units

@@ -12,7 +12,9 @@ struct SolverOptions {
   double maxCpuTime = 0.0;
   bool warmStart = true;     // shifted primal and dual start from the previous solve
   int printLevel = 0;        // Ipopt console output, 0..12
-  std::string linearSolver = "mumps";
+  // The KKT solver: "ldl", the stage-ordered LDL^T of core/nmpc/kkt_ldl.hpp served to Ipopt
+  // as MA27, or "mumps", Debian's sequential MUMPS (docs/performance.md compares them).
+  std::string linearSolver = "ldl";
   // Runs Ipopt's derivative checker (first and second order) at the starting point of
   // each solve; only tests and the `bench --check-derivatives` switch use it.
   bool derivativeTest = false;

@@ -1,0 +1,122 @@
+#include "core/nmpc/ma27_adapter.hpp"
+
+#include <HSLLoader.h>
+
+#include <algorithm>
+#include <mutex>
+#include <span>
+
+#include "core/nmpc/kkt_ldl.hpp"
+
+// Ipopt's MA27 interface owns every array and passes them between the three calls in the
+// order MA27 documents: IKEEP from the analysis to the factorisation, A and IW from the
+// factorisation to the solves, and it sizes A and IW from what the analysis asks for
+// (INFO(5), INFO(6)). So the whole factor lives in Ipopt's arrays and the routines keep
+// no state of their own:
+//   IKEEP: perm | elimination tree | column counts             (3 n)
+//   IW:    n, nnz(L), nz | column starts | row indices | perm    (3 + n + 1 + nnz(L) + n)
+//   A:     the matrix as Ipopt stored it | D | L                  (nz + n + nnz(L))
+
+namespace wmr::nmpc {
+
+namespace {
+
+constexpr int kHeader = 3;
+
+long intWords(int n, long nnzL) { return kHeader + n + 1 + nnzL + n; }
+long realWords(int n, int nz, long nnzL) { return nz + n + nnzL; }
+
+ldl::Analysis analysisIn(int* ikeep, int n) {
+  return {{ikeep, static_cast<size_t>(n)},
+          {ikeep + n, static_cast<size_t>(n)},
+          {ikeep + 2 * n, static_cast<size_t>(n)}};
+}
+
+ldl::Factor factorIn(int* iw, double* a) {
+  const int n = iw[0], nz = iw[2];
+  const long nnzL = iw[1];
+  int* p = iw + kHeader;
+  double* r = a + nz;
+  return {{p, static_cast<size_t>(n + 1)},
+          {p + n + 1, static_cast<size_t>(nnzL)},
+          {r + n, static_cast<size_t>(nnzL)},
+          {r, static_cast<size_t>(n)}};
+}
+
+std::span<int> permIn(int* iw) { return {iw + kHeader + iw[0] + 1 + iw[1], size_t(iw[0])}; }
+
+void ma27id(ipfint* icntl, double* cntl) {
+  std::fill(icntl, icntl + 30, 0);
+  std::fill(cntl, cntl + 5, 0.0);
+  cntl[0] = 0.1;  // MA27's default pivot threshold; no pivoting here, so never read
+}
+
+// MA27AD: ordering and symbolic factorisation.
+void ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*, ipfint*,
+            ipfint* ikeep, ipfint*, ipfint* nsteps, ipfint*, ipfint*, double*, ipfint* info,
+            double* ops) {
+  std::fill(info, info + 20, 0);
+  const int n = *N, nz = *NZ;
+  if (n < 1 || nz < 0) {
+    info[0] = n < 1 ? -1 : -2;  // MA27's codes for N and NZ out of range
+    return;
+  }
+  try {
+    const ldl::Triplets t{n, {irn, size_t(nz)}, {icn, size_t(nz)}};
+    const long nnzL = ldl::analyse(t, analysisIn(ikeep, n));
+    *nsteps = 1;
+    info[4] = static_cast<ipfint>(realWords(n, nz, nnzL));
+    info[5] = static_cast<ipfint>(intWords(n, nnzL));
+    *ops = 0.0;
+    const auto count = analysisIn(ikeep, n).count;
+    for (int c : count) *ops += double(c) * double(c);
+  } catch (...) {  // out of memory: MA27AD's failure; Ipopt reports a fatal solver error
+    info[0] = -1;
+  }
+}
+
+// MA27BD: numerical factorisation; INFO(15) is the number of negative eigenvalues.
+void ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double* a, ipfint* LA,
+            ipfint* iw, ipfint* LIW, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint*, ipfint*,
+            double*, ipfint* info) {
+  std::fill(info, info + 20, 0);
+  const int n = *N, nz = *NZ;
+  const ldl::Analysis an = analysisIn(ikeep, n);
+  long nnzL = 0;
+  for (int c : an.count) nnzL += c;
+  if (*LIW < intWords(n, nnzL)) {
+    info[0] = -3, info[1] = static_cast<ipfint>(intWords(n, nnzL));
+    return;
+  }
+  if (*LA < realWords(n, nz, nnzL)) {
+    info[0] = -4, info[1] = static_cast<ipfint>(realWords(n, nz, nnzL));
+    return;
+  }
+  iw[0] = n, iw[1] = static_cast<int>(nnzL), iw[2] = nz;
+  std::copy(an.perm.begin(), an.perm.end(), permIn(iw).begin());
+  try {
+    const ldl::Triplets t{n, {irn, size_t(nz)}, {icn, size_t(nz)}};
+    const ldl::FactorInfo fi = ldl::factorize(t, {a, size_t(nz)}, an, factorIn(iw, a));
+    info[0] = fi.zeroPivots > 0 ? 3 : 0;  // 3: MA27's "matrix is rank deficient"
+    info[14] = fi.negativePivots;
+    *maxfrt = n;  // the length of W that MA27CD gets, used there as the work vector
+  } catch (...) {
+    info[0] = -1;  // out of memory: a fatal error for Ipopt, not a retry
+  }
+}
+
+// MA27CD: one solve with the factor in A and IW.
+void ma27cd(ipfint*, double* a, ipfint*, ipfint* iw, ipfint*, double* w, ipfint*, double* rhs,
+            ipfint*, ipfint*, ipfint*, double*) {
+  const int n = iw[0];
+  ldl::solve(factorIn(iw, a), permIn(iw), {rhs, size_t(n)}, {w, size_t(n)});
+}
+
+}  // namespace
+
+void registerKktLdlAsMa27() {
+  static std::once_flag once;
+  std::call_once(once, [] { LSL_setMA27(&ma27ad, &ma27bd, &ma27cd, &ma27id); });
+}
+
+}  // namespace wmr::nmpc

@@ -1,0 +1,170 @@
+// The KKT factorisation of core/nmpc/kkt_ldl against Eigen's dense solvers: solutions,
+// inertia, singular systems, and Ipopt's triplet conventions (duplicates, either triangle).
+#include <QtTest>
+#include <Eigen/Dense>
+#include <random>
+#include <vector>
+
+#include "core/nmpc/kkt_ldl.hpp"
+
+using namespace wmr::nmpc;
+
+namespace {
+
+// A matrix in Ipopt's augmented-system layout (primal unknowns first, then multipliers)
+// as 1-based triplets of its lower triangle, and the same matrix dense.
+struct Kkt {
+  int n = 0;
+  std::vector<int> row, col;
+  std::vector<double> value;
+  Eigen::MatrixXd dense;
+  void add(int i, int j, double v) {  // 0-based, any triangle
+    row.push_back(std::max(i, j) + 1), col.push_back(std::min(i, j) + 1), value.push_back(v);
+    dense(i, j) += v;
+    if (i != j) dense(j, i) += v;
+  }
+};
+
+// A stage-wise chain like the OCP's: nPrimal unknowns in blocks of 5 coupled to their
+// neighbours, nDual multipliers each tied to a few consecutive primal unknowns, an
+// optional regularisation -delta_c on the multipliers and a diagonal shift on W.
+Kkt chainKkt(int nPrimal, int nDual, double shift, double deltaC, unsigned seed,
+             bool duplicateLastRow = false) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Kkt k;
+  k.n = nPrimal + nDual;
+  k.dense = Eigen::MatrixXd::Zero(k.n, k.n);
+  for (int i = 0; i < nPrimal; ++i) {
+    k.add(i, i, shift + 2.0 + u(rng));
+    for (int j = std::max(0, i - 4); j < i; ++j) k.add(i, j, 0.3 * u(rng));
+  }
+  std::vector<std::vector<std::pair<int, double>>> rows(nDual);
+  for (int d = 0; d < nDual; ++d) {
+    const int first = (d * (nPrimal - 6)) / std::max(nDual - 1, 1);
+    for (int j = first; j < first + 6 && j < nPrimal; ++j)
+      if (u(rng) > -0.4 || j == first) rows[d].emplace_back(j, u(rng) + (j == first ? 2.0 : 0.0));
+  }
+  if (duplicateLastRow && nDual > 1) rows[nDual - 1] = rows[nDual - 2];  // J loses rank
+  for (int d = 0; d < nDual; ++d) {
+    for (const auto& [j, v] : rows[d]) k.add(nPrimal + d, j, v);
+    k.add(nPrimal + d, nPrimal + d, -deltaC);
+  }
+  return k;
+}
+
+struct Solved {
+  ldl::FactorInfo info;
+  Eigen::VectorXd x;
+  long nnzL = 0;
+};
+
+Solved factorAndSolve(const Kkt& k, const Eigen::VectorXd& b) {
+  const ldl::Triplets t{k.n, k.row, k.col};
+  std::vector<int> ikeep(3 * k.n);
+  const ldl::Analysis an{{ikeep.data(), size_t(k.n)},
+                         {ikeep.data() + k.n, size_t(k.n)},
+                         {ikeep.data() + 2 * k.n, size_t(k.n)}};
+  Solved s;
+  s.nnzL = ldl::analyse(t, an);
+  std::vector<int> colStart(k.n + 1), rowIndex(s.nnzL);
+  std::vector<double> L(s.nnzL), D(k.n), work(k.n);
+  const ldl::Factor f{colStart, rowIndex, L, D};
+  s.info = ldl::factorize(t, k.value, an, f);
+  if (s.info.zeroPivots == 0) {
+    s.x = b;
+    ldl::solve(f, an.perm, {s.x.data(), size_t(k.n)}, work);
+  }
+  return s;
+}
+
+int negativeEigenvalues(const Eigen::MatrixXd& a) {
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+  return int((ev.array() < 0.0).count());
+}
+
+}  // namespace
+
+class TestKktLdl : public QObject {
+  Q_OBJECT
+ private slots:
+  void solvesAndCountsInertia_data() {
+    QTest::addColumn<int>("primal");
+    QTest::addColumn<int>("dual");
+    QTest::addColumn<double>("deltaC");
+    QTest::newRow("small") << 10 << 6 << 0.0;
+    QTest::newRow("OCP-sized") << 150 << 92 << 0.0;
+    QTest::newRow("regularised") << 150 << 92 << 1e-9;
+    QTest::newRow("N=120-sized") << 600 << 362 << 0.0;
+  }
+  void solvesAndCountsInertia() {
+    QFETCH(int, primal);
+    QFETCH(int, dual);
+    QFETCH(double, deltaC);
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const Kkt k = chainKkt(primal, dual, 1.0, deltaC, seed);
+      const Eigen::VectorXd b = Eigen::VectorXd::Random(k.n);
+      const Solved s = factorAndSolve(k, b);
+      QCOMPARE(s.info.zeroPivots, 0);
+      QCOMPARE(s.info.negativePivots, dual);  // W positive definite, J full row rank
+      QCOMPARE(s.info.negativePivots, negativeEigenvalues(k.dense));
+      const double residual = (k.dense * s.x - b).norm() / b.norm();
+      QVERIFY2(residual < 1e-10, qPrintable(QString("residual %1").arg(residual)));
+      // Stage-wise ordering keeps the factor banded: far from a dense triangle.
+      QVERIFY2(s.nnzL < 20L * k.n, qPrintable(QString("nnz(L) = %1").arg(s.nnzL)));
+    }
+  }
+
+  // An indefinite W is what Ipopt's inertia correction looks for: the count must be exact.
+  void inertiaOfIndefiniteW() {
+    int checked = 0;
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const Kkt k = chainKkt(40, 20, -2.0, 0.0, seed);
+      const Solved s = factorAndSolve(k, Eigen::VectorXd::Ones(k.n));
+      if (s.info.zeroPivots > 0) continue;  // a vanishing leading minor: reported, not wrong
+      QVERIFY(s.info.negativePivots > 20);  // W's own negative directions are counted
+      QCOMPARE(s.info.negativePivots, negativeEigenvalues(k.dense));
+      QVERIFY((k.dense * s.x - Eigen::VectorXd::Ones(k.n)).norm() < 1e-8 * k.n);
+      ++checked;
+    }
+    QVERIFY(checked >= 3);
+  }
+
+  // A Jacobian without full row rank makes the KKT matrix singular: reported as such,
+  // and a regularisation -delta_c removes it, as Ipopt's perturbation handler expects.
+  void rankDeficientJacobian() {
+    const Kkt singular = chainKkt(30, 12, 1.0, 0.0, 3, true);
+    QVERIFY(factorAndSolve(singular, Eigen::VectorXd::Ones(singular.n)).info.zeroPivots > 0);
+    const Kkt regular = chainKkt(30, 12, 1.0, 1e-8, 3, true);
+    const Solved s = factorAndSolve(regular, Eigen::VectorXd::Ones(regular.n));
+    QCOMPARE(s.info.zeroPivots, 0);
+    QCOMPARE(s.info.negativePivots, 12);
+  }
+
+  // Ipopt may pass an entry in pieces (W and delta_w), from either triangle, and MA27
+  // ignores entries out of range.
+  void tripletConventions() {
+    Kkt k = chainKkt(12, 5, 1.0, 0.0, 9);
+    Kkt split = k;
+    split.row.clear(), split.col.clear(), split.value.clear();
+    for (size_t t = 0; t < k.row.size(); ++t) {
+      // upper triangle, in two halves
+      split.row.push_back(k.col[t]), split.col.push_back(k.row[t]), split.value.push_back(0.5 * k.value[t]);
+      split.row.push_back(k.row[t]), split.col.push_back(k.col[t]), split.value.push_back(0.5 * k.value[t]);
+    }
+    split.row.push_back(k.n + 3), split.col.push_back(1), split.value.push_back(1e6);
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(k.n, -1.0, 2.0);
+    const Solved a = factorAndSolve(k, b), c = factorAndSolve(split, b);
+    QCOMPARE(a.info.negativePivots, c.info.negativePivots);
+    QVERIFY((a.x - c.x).norm() < 1e-12 * a.x.norm());
+  }
+
+  void nanIsNeverARegularPivot() {
+    Kkt k = chainKkt(10, 4, 1.0, 0.0, 2);
+    k.value[0] = std::numeric_limits<double>::quiet_NaN();
+    QVERIFY(factorAndSolve(k, Eigen::VectorXd::Ones(k.n)).info.zeroPivots > 0);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestKktLdl)
+#include "test_kkt_ldl.moc"
