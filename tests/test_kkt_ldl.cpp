@@ -159,6 +159,20 @@ class TestKktLdl : public QObject {
     QVERIFY((a.x - c.x).norm() < 1e-12 * a.x.norm());
   }
 
+  // The analysis is kept per pattern (a few per thread): more patterns than it keeps,
+  // taken in turn, must each still factor with their own structure.
+  void patternsInTurn() {
+    std::vector<Kkt> ks;
+    for (int i = 0; i < 6; ++i) ks.push_back(chainKkt(20 + 5 * i, 10 + 2 * i, 1.0, 0.0, 40 + i));
+    for (int round = 0; round < 3; ++round)
+      for (const Kkt& k : ks) {
+        const Eigen::VectorXd b = Eigen::VectorXd::Random(k.n);
+        const Solved s = factorAndSolve(k, b);
+        QCOMPARE(s.info.zeroPivots, 0);
+        QVERIFY((k.dense * s.x - b).norm() < 1e-10 * b.norm());
+      }
+  }
+
   void nanIsNeverARegularPivot() {
     Kkt k = chainKkt(10, 4, 1.0, 0.0, 2);
     k.value[0] = std::numeric_limits<double>::quiet_NaN();

@@ -67,6 +67,8 @@ RunOptions runOptionsFromArgs(const Args& args) {
   if (ro.solver.maxIterations < 1) throw UsageError("--max-iter must be >= 1");
   ro.solver.printLevel = args.integer("ipopt-print", 0);
   if (ro.solver.printLevel < 0 || ro.solver.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
+  ro.solver.maxCpuTime = args.number("time-limit", ro.solver.maxCpuTime);
+  if (!(ro.solver.maxCpuTime >= 0.0)) throw UsageError("--time-limit must be >= 0 (0: 80 % of dt)");
   ro.solver.linearSolver = args.value("linear-solver").value_or(ro.solver.linearSolver);
   if (ro.solver.linearSolver != "ldl" && ro.solver.linearSolver != "mumps")
     throw UsageError("--linear-solver must be ldl or mumps");

@@ -19,6 +19,7 @@ const std::vector<Verb>& verbs() {
                    "      --N N, --dt S, --duration S   override the scenario\n"
                    "      --tol X, --max-iter N, --substeps N   solver settings\n"
                    "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
+                   "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n"
                    "      --ipopt-print N    Ipopt's console output level (0-12)\n"
                    "      --robot ADDRESS    run on a Pioneer (or MobileSim, AMRISim, pioneer-emu) at\n"
                    "                         tcp:HOST[:PORT] (port 8101 by default) or serial:DEVICE[:BAUD]\n"
@@ -35,7 +36,8 @@ const std::vector<Verb>& verbs() {
        "      --out DIR          output directory (created when missing)\n"
        "      --no-figures       skip the PNG figures\n"
        "      --tol X, --max-iter N, --substeps N   solver settings\n"
-                   "      --linear-solver ldl|mumps           KKT solver (default ldl)\n",
+                   "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
+                   "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n",
        reproduceVerb},
       {"bench", "bench [--scenarios A,B] [--designs A,B] [--N 10,30,60,120] [--repeat R] [--json FILE]",
        "per-step solve time (median, p95, p99, max) and iterations of the closed loops",

@@ -73,58 +73,12 @@ std::vector<int> primalOrder(const Graph& g, int n, int p) {
   return {order.indices().data(), order.indices().data() + p};
 }
 
-// Reused between calls so that a factorisation allocates nothing once warm. One per
-// thread: the functions are reentrant.
-struct Workspace {
-  std::vector<int> inverse, colStart, rowIndex, next, mark, stack, pattern, filled;
-  std::vector<double> value, y;
-};
-
-Workspace& workspace() {
-  thread_local Workspace w;
-  return w;
-}
-
-// The ordered matrix's upper triangle by columns into w.colStart / w.rowIndex (and, given
-// values, w.value; duplicates stay separate and are summed by the factorisation).
-void orderedUpper(const Triplets& a, const double* values, Workspace& w) {
-  const int n = a.n;
-  w.colStart.assign(n + 1, 0);
-  const auto position = [&](size_t t, int& i, int& j) {
-    const int r = a.row[t] - 1, c = a.col[t] - 1;
-    if (!inRange(r, n) || !inRange(c, n)) return false;
-    i = std::min(w.inverse[r], w.inverse[c]), j = std::max(w.inverse[r], w.inverse[c]);
-    return true;
-  };
-  int i = 0, j = 0;
-  for (size_t t = 0; t < a.row.size(); ++t)
-    if (position(t, i, j)) ++w.colStart[j + 1];
-  for (int k = 0; k < n; ++k) w.colStart[k + 1] += w.colStart[k];
-  w.rowIndex.resize(w.colStart[n]);
-  if (values) w.value.resize(w.colStart[n]);
-  w.next.assign(w.colStart.begin(), w.colStart.end() - 1);
-  for (size_t t = 0; t < a.row.size(); ++t) {
-    if (!position(t, i, j)) continue;
-    w.rowIndex[w.next[j]] = i;
-    if (values) w.value[w.next[j]] = values[t];
-    ++w.next[j];
-  }
-}
-
-void invert(std::span<const int> perm, std::vector<int>& inverse) {
-  inverse.resize(perm.size());
-  for (size_t k = 0; k < perm.size(); ++k) inverse[perm[k]] = static_cast<int>(k);
-}
-
-}  // namespace
-
-long analyse(const Triplets& a, const Analysis& out) {
+// The multiplier-after-primal ordering of the header comment.
+std::vector<int> kktOrder(const Triplets& a) {
   const int n = a.n;
   const Graph g = adjacency(a);
   const int p = firstMultiplier(g, n);
   const std::vector<int> primal = primalOrder(g, n, p);
-
-  // Each multiplier goes right after its last primal neighbour in the primal order.
   std::vector<int> rank(p);
   for (int r = 0; r < p; ++r) rank[primal[r]] = r;
   std::vector<std::vector<int>> after(p + 1);  // after[p]: multipliers without a neighbour
@@ -133,72 +87,158 @@ long analyse(const Triplets& a, const Analysis& out) {
     for (int i : g.of(d)) last = std::max(last, rank[i]);
     after[last < 0 ? p : last].push_back(d);
   }
-  int k = 0;
+  std::vector<int> perm;
+  perm.reserve(n);
   for (int r = 0; r <= p; ++r) {
-    if (r < p) out.perm[k++] = primal[r];
-    for (int d : after[r]) out.perm[k++] = d;
+    if (r < p) perm.push_back(primal[r]);
+    perm.insert(perm.end(), after[r].begin(), after[r].end());
+  }
+  return perm;
+}
+
+// Everything that depends on the pattern alone. Ipopt hands over the same pattern at every
+// iteration and, through ReOptimizeTNLP, at every solve, but asks for a new analysis at
+// each solve: computing this once per pattern leaves the factorisation only arithmetic.
+struct Symbolic {
+  int n = 0;
+  std::vector<int> row, col;            // the pattern it was made for
+  std::vector<int> perm, parent, count;  // perm[new] = old; elimination tree; column counts
+  std::vector<int> slot;                // triplet -> entry of the ordered upper triangle, or -1
+  std::vector<int> aStart, aRow;        // ordered upper triangle by columns, duplicates merged
+  std::vector<int> lStart, lRow;        // L by columns
+  std::vector<int> rStart, rCol, rPos;  // L by rows, ascending, and each entry's place in L
+
+  bool matches(const Triplets& a) const {
+    return n == a.n && std::equal(row.begin(), row.end(), a.row.begin(), a.row.end()) &&
+           std::equal(col.begin(), col.end(), a.col.begin(), a.col.end());
+  }
+};
+
+Symbolic makeSymbolic(const Triplets& a, std::vector<int> perm) {
+  const int n = a.n;
+  Symbolic s;
+  s.n = n;
+  s.row.assign(a.row.begin(), a.row.end());
+  s.col.assign(a.col.begin(), a.col.end());
+  s.perm = std::move(perm);
+  std::vector<int> inverse(n);
+  for (int k = 0; k < n; ++k) inverse[s.perm[k]] = k;
+
+  // The ordered upper triangle: (i, j) with i <= j, by columns, one entry per position.
+  const size_t nz = a.row.size();
+  std::vector<std::pair<int, int>> entries;  // (column, row)
+  entries.reserve(nz);
+  for (size_t t = 0; t < nz; ++t) {
+    const int r = a.row[t] - 1, c = a.col[t] - 1;
+    if (!inRange(r, n) || !inRange(c, n)) continue;
+    const int i = std::min(inverse[r], inverse[c]), j = std::max(inverse[r], inverse[c]);
+    entries.emplace_back(j, i);
+  }
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+  s.aStart.assign(n + 1, 0);
+  s.aRow.resize(entries.size());
+  for (size_t e = 0; e < entries.size(); ++e) ++s.aStart[entries[e].first + 1], s.aRow[e] = entries[e].second;
+  for (int k = 0; k < n; ++k) s.aStart[k + 1] += s.aStart[k];
+  s.slot.assign(nz, -1);
+  for (size_t t = 0; t < nz; ++t) {
+    const int r = a.row[t] - 1, c = a.col[t] - 1;
+    if (!inRange(r, n) || !inRange(c, n)) continue;
+    const int i = std::min(inverse[r], inverse[c]), j = std::max(inverse[r], inverse[c]);
+    const auto first = s.aRow.begin() + s.aStart[j], last = s.aRow.begin() + s.aStart[j + 1];
+    s.slot[t] = static_cast<int>(std::lower_bound(first, last, i) - s.aRow.begin());
   }
 
-  // Elimination tree and column counts of L, by walking each row's entries up the tree.
-  Workspace& w = workspace();
-  invert(out.perm, w.inverse);
-  orderedUpper(a, nullptr, w);
-  w.mark.assign(n, -1);
-  long nnz = 0;
-  for (int col = 0; col < n; ++col) {
-    out.parent[col] = -1, out.count[col] = 0, w.mark[col] = col;
-    for (int q = w.colStart[col]; q < w.colStart[col + 1]; ++q) {
-      for (int i = w.rowIndex[q]; i != -1 && w.mark[i] != col; i = out.parent[i]) {
-        if (out.parent[i] == -1) out.parent[i] = col;
-        ++out.count[i], ++nnz;
-        w.mark[i] = col;
+  // Elimination tree and the pattern of each row of L: the tree paths from the entries of
+  // the column above the diagonal (the up-looking factorisation's reach).
+  s.parent.assign(n, -1);
+  s.count.assign(n, 0);
+  s.rStart.assign(n + 1, 0);
+  std::vector<int> mark(n, -1);
+  for (int k = 0; k < n; ++k) {
+    mark[k] = k;
+    for (int q = s.aStart[k]; q < s.aStart[k + 1]; ++q) {
+      for (int i = s.aRow[q]; i != -1 && mark[i] != k; i = s.parent[i]) {
+        if (s.parent[i] == -1) s.parent[i] = k;
+        ++s.count[i];
+        s.rCol.push_back(i);
+        mark[i] = k;
       }
     }
+    s.rStart[k + 1] = static_cast<int>(s.rCol.size());
+    std::sort(s.rCol.begin() + s.rStart[k], s.rCol.end());
   }
-  return nnz;
+  s.lStart.assign(n + 1, 0);
+  for (int k = 0; k < n; ++k) s.lStart[k + 1] = s.lStart[k] + s.count[k];
+  s.lRow.resize(s.rCol.size());
+  s.rPos.resize(s.rCol.size());
+  std::vector<int> filled(n, 0);
+  for (int k = 0; k < n; ++k)
+    for (int t = s.rStart[k]; t < s.rStart[k + 1]; ++t) {
+      const int i = s.rCol[t], q = s.lStart[i] + filled[i]++;
+      s.lRow[q] = k;
+      s.rPos[t] = q;
+    }
+  return s;
+}
+
+// A few patterns per thread, most recent first: a thread may alternate between
+// controllers (a region design and its no-terminal seed, or several horizons in a bench).
+const Symbolic& symbolicFor(const Triplets& a, std::span<const int> perm = {}) {
+  constexpr size_t kKept = 4;
+  thread_local std::vector<Symbolic> cache;
+  for (size_t e = 0; e < cache.size(); ++e) {
+    if (!cache[e].matches(a)) continue;
+    if (!perm.empty() && !std::equal(perm.begin(), perm.end(), cache[e].perm.begin(), cache[e].perm.end()))
+      continue;
+    std::rotate(cache.begin(), cache.begin() + e, cache.begin() + e + 1);
+    return cache.front();
+  }
+  Symbolic s = makeSymbolic(a, perm.empty() ? kktOrder(a) : std::vector<int>(perm.begin(), perm.end()));
+  if (cache.size() == kKept) cache.pop_back();
+  cache.insert(cache.begin(), std::move(s));
+  return cache.front();
+}
+
+}  // namespace
+
+long analyse(const Triplets& a, const Analysis& out) {
+  const Symbolic& s = symbolicFor(a);
+  std::copy(s.perm.begin(), s.perm.end(), out.perm.begin());
+  std::copy(s.parent.begin(), s.parent.end(), out.parent.begin());
+  std::copy(s.count.begin(), s.count.end(), out.count.begin());
+  return static_cast<long>(s.lRow.size());
 }
 
 FactorInfo factorize(const Triplets& a, std::span<const double> values, const Analysis& an,
                      const Factor& f, double pivotTolerance) {
+  const Symbolic& s = symbolicFor(a, an.perm);
   const int n = a.n;
-  Workspace& w = workspace();
-  invert(an.perm, w.inverse);
-  orderedUpper(a, values.data(), w);
+  std::copy(s.lStart.begin(), s.lStart.end(), f.colStart.begin());
+  std::copy(s.lRow.begin(), s.lRow.end(), f.rowIndex.begin());
 
-  f.colStart[0] = 0;
-  for (int k = 0; k < n; ++k) f.colStart[k + 1] = f.colStart[k] + an.count[k];
-  w.y.assign(n, 0.0);
-  w.mark.assign(n, -1);
-  w.filled.assign(n, 0);
-  w.stack.resize(n), w.pattern.resize(n);
+  thread_local std::vector<double> av, y;
+  av.assign(s.aRow.size(), 0.0);
+  for (size_t t = 0; t < s.slot.size(); ++t)
+    if (s.slot[t] >= 0) av[s.slot[t]] += values[t];
+  y.assign(n, 0.0);
 
-  // Up-looking: row k of L from a sparse triangular solve with the rows above it, whose
-  // pattern is the set of tree paths from the entries of column k of the upper triangle.
+  // Up-looking: row k of L from a sparse triangular solve with the rows above it.
   FactorInfo info;
   for (int k = 0; k < n; ++k) {
-    int top = n;
-    w.mark[k] = k;
-    for (int q = w.colStart[k]; q < w.colStart[k + 1]; ++q) {
-      int i = w.rowIndex[q];
-      w.y[i] += w.value[q];
-      int len = 0;
-      for (; i != -1 && w.mark[i] != k; i = an.parent[i]) w.stack[len++] = i, w.mark[i] = k;
-      while (len > 0) w.pattern[--top] = w.stack[--len];
-    }
-    double d = w.y[k];
+    for (int q = s.aStart[k]; q < s.aStart[k + 1]; ++q) y[s.aRow[q]] += av[q];
+    double d = y[k];
     double cancelled = std::abs(d);  // the size of the terms that d is the sum of
-    w.y[k] = 0.0;
-    for (; top < n; ++top) {
-      const int i = w.pattern[top];
-      const double yi = w.y[i];
-      w.y[i] = 0.0;
-      const int begin = f.colStart[i], end = begin + w.filled[i];
-      for (int q = begin; q < end; ++q) w.y[f.rowIndex[q]] -= f.L[q] * yi;
+    y[k] = 0.0;
+    for (int t = s.rStart[k]; t < s.rStart[k + 1]; ++t) {
+      const int i = s.rCol[t], end = s.rPos[t];
+      const double yi = y[i];
+      y[i] = 0.0;
+      for (int q = s.lStart[i]; q < end; ++q) y[s.lRow[q]] -= f.L[q] * yi;
       const double lki = yi / f.D[i];
       d -= lki * yi;
       cancelled += std::abs(lki * yi);
-      f.rowIndex[end] = k, f.L[end] = lki;
-      ++w.filled[i];
+      f.L[end] = lki;
     }
     f.D[k] = d;
     if (!(std::abs(d) > pivotTolerance * cancelled)) {  // also catches NaN
