@@ -138,6 +138,16 @@ class TestGuiController : public QObject {
     QVERIFY(!w.validationMessage().contains("q22"));
   }
 
+  // The KKT solver choice reaches the solver options that runs are started with.
+  void kktSolverChoiceReachesRuns() {
+    gui::MainWindow w;
+    QCOMPARE(w.currentSolverOptions().linearSolver, std::string("ldl"));
+    auto* combo = w.findChild<QComboBox*>("linearSolver");
+    QVERIFY(combo);
+    combo->setCurrentIndex(combo->findData(QStringLiteral("mumps")));
+    QCOMPARE(w.currentSolverOptions().linearSolver, std::string("mumps"));
+  }
+
   void otherFieldsValidateToo() {
     gui::MainWindow w;
     auto* cp = w.controllerPanel();

@@ -8,6 +8,8 @@
 
 #include "core/model/unicycle.hpp"
 #include "core/nmpc/controller.hpp"
+#include "core/nmpc/discretization.hpp"
+#include "core/nmpc/dual.hpp"
 #include "core/scenario/catalogue.hpp"
 
 using namespace wmr;
@@ -82,6 +84,30 @@ class TestNmpc : public QObject {
                qPrintable(report.left(400)));
       QVERIFY2(report.contains("No errors detected by derivative checker."),
                qPrintable(report.left(2000)));
+    }
+  }
+
+  // The hand-written Hessian of the stage cost (7) against second-order duals of the same
+  // function, at random states, controls and references (tracking: v_r != 0).
+  void stageCostHessianMatchesDuals() {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> d(-3, 3);
+    using H5 = ad::Dual2<5>;
+    for (int trial = 0; trial < 200; ++trial) {
+      const nmpc::RefPoint r{d(rng), d(rng), d(rng), d(rng) / 3, d(rng) / 3};
+      const double x = d(rng), y = d(rng), th = d(rng), v = d(rng) / 3, w = d(rng) / 3;
+      const double q[5] = {1 + d(rng), 1 + d(rng), 1 + d(rng), 1 + d(rng), 1 + d(rng)};
+      double H[25];
+      nmpc::stageCostHessian(x, y, th, v, r, q[0], q[1], q[2], q[3], q[4], H);
+      const H5 l = nmpc::stageCost(ad::seed2<5>(x, 0), ad::seed2<5>(y, 1), ad::seed2<5>(th, 2),
+                                   ad::seed2<5>(v, 3), ad::seed2<5>(w, 4), r, q[0], q[1], q[2],
+                                   q[3], q[4]);
+      for (int a = 0; a < 5; ++a)
+        for (int b = 0; b < 5; ++b) {
+          const double ref = ad::hessian(l, std::max(a, b), std::min(a, b));
+          QVERIFY2(std::abs(H[5 * a + b] - ref) < 1e-10 * std::max(1.0, std::abs(ref)),
+                   qPrintable(QString("(%1,%2): %3 vs %4").arg(a).arg(b).arg(H[5 * a + b]).arg(ref)));
+        }
     }
   }
 

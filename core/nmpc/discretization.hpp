@@ -63,6 +63,38 @@ T stageCost(const T& x, const T& y, const T& th, const T& v, const T& w, const R
          r22 * (u2 * u2);
 }
 
+// The Hessian of l over (x, y, theta, v, omega), by hand: it is evaluated at every stage of
+// every iteration, and the nested duals cost several times as much (docs/performance.md).
+// With l = sum_i w_i f_i^2, d2 l = sum_i 2 w_i (grad f_i grad f_i' + f_i d2 f_i), and
+//   x_e:  grad (-c, -s, y_e),   d2: (x,th) s, (y,th) -c, (th,th) -x_e
+//   y_e:  grad ( s, -c, -x_e),  d2: (x,th) c, (y,th)  s, (th,th) -y_e
+//   th_e: grad (0, 0, -1)
+//   u_e1 = v_r cos(th_e) - v:  grad (0, 0, v_r sin(th_e), -1, 0),  d2: (th,th) -v_r cos(th_e)
+//   u_e2 = omega_r - omega:    grad (0, 0, 0, 0, -1).
+// H is 5 x 5, row-major, both triangles filled.
+inline void stageCostHessian(double x, double y, double th, double v, const RefPoint& r,
+                             double q11, double q22, double q33, double r11, double r22,
+                             double* H) {
+  const double c = std::cos(th), s = std::sin(th);
+  const double dx = r.x - x, dy = r.y - y;
+  const double xe = c * dx + s * dy, ye = c * dy - s * dx, the = r.theta - th;
+  const double ce = std::cos(the), se = std::sin(the);
+  const double ue1 = r.v * ce - v;
+  const double gx[3] = {-c, -s, ye}, gy[3] = {s, -c, -xe};
+  const auto at = [H](int i, int j) -> double& { return H[5 * i + j]; };
+  for (int i = 0; i < 25; ++i) H[i] = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) at(i, j) = 2.0 * (q11 * gx[i] * gx[j] + q22 * gy[i] * gy[j]);
+  at(0, 2) += 2.0 * (q11 * xe * s + q22 * ye * c);
+  at(1, 2) += 2.0 * (-q11 * xe * c + q22 * ye * s);
+  at(2, 2) += -2.0 * (q11 * xe * xe + q22 * ye * ye) + 2.0 * q33 +
+              2.0 * r11 * (r.v * se * r.v * se - ue1 * r.v * ce);
+  at(2, 3) = -2.0 * r11 * r.v * se;
+  at(3, 3) = 2.0 * r11;
+  at(4, 4) = 2.0 * r22;
+  at(2, 0) = at(0, 2), at(2, 1) = at(1, 2), at(3, 2) = at(2, 3);
+}
+
 // The terminal cost (12): g = 1/2 x_e' x_e.
 template <class T>
 T terminalCost(const T& x, const T& y, const T& th, const RefPoint& r) {

@@ -255,9 +255,8 @@ bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number si
     stateAt(z, k, x, y, th);
     const int u = L_.u(k);
     // sigma * dt * Hessian of l(x_k, u_k), over (x, y, theta, v, omega).
-    const H5 l = stageCost(ad::seed2<5>(x, 0), ad::seed2<5>(y, 1), ad::seed2<5>(th, 2),
-                           ad::seed2<5>(z[u], 3), ad::seed2<5>(z[u + 1], 4), refs_[k], w.q11,
-                           w.q22, w.q33, w.r11, w.r22);
+    double l[25];
+    stageCostHessian(x, y, th, z[u], refs_[k], w.q11, w.q22, w.q33, w.r11, w.r22, l);
     // minus the multipliers of the continuity rows times the Hessian of the increment,
     // over (theta, v, omega) = local 2, 3, 4; its heading part h*omega is linear.
     H3 dx, dy, dth;
@@ -265,7 +264,7 @@ bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number si
                  s_.substeps, dx, dy, dth);
     const double lx = lambda[3 * k], ly = lambda[3 * k + 1];
     const auto entry = [&](int a, int b) {
-      double h = sigma * s_.dt * ad::hessian(l, a, b);
+      double h = sigma * s_.dt * l[5 * a + b];
       if (a >= 2 && b >= 2)
         h -= lx * ad::hessian(dx, a - 2, b - 2) + ly * ad::hessian(dy, a - 2, b - 2);
       return h;

@@ -118,6 +118,17 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                           tr("Ipopt's convergence tolerance `tol` for the NLP of (7).")),
                       new QLabel(tr("max iter")),
                       add("maxIterations", kCount, tr("Ipopt's iteration limit `max_iter` per solve."))}));
+  linearSolver_ = new QComboBox;
+  linearSolver_->setObjectName("linearSolver");
+  linearSolver_->addItem(tr("LDL' (stage-ordered)"), QStringLiteral("ldl"));
+  linearSolver_->addItem(tr("MUMPS"), QStringLiteral("mumps"));
+  linearSolver_->setToolTip(
+      tr("The linear solver of Ipopt's KKT systems. LDL' orders the multiplier of each "
+         "constraint after the states and controls it couples, keeps the analysis between "
+         "solves and is about twice as fast; MUMPS is Debian's general sparse solver. Both "
+         "give the same steps (docs/performance.md)."));
+  connect(linearSolver_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
+  svForm->addRow(tr("KKT solver"), linearSolver_);
   top->addWidget(sv);
 
   errorLabel_ = new QLabel;
@@ -160,6 +171,8 @@ void ControllerPanel::setSolverOptions(const SolverOptions& o) {
   loading_ = true;
   field("tolerance")->setValue(o.tolerance);
   field("maxIterations")->setValue(o.maxIterations);
+  const int solver = linearSolver_->findData(QString::fromStdString(o.linearSolver));
+  linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
   loading_ = false;
   onEdited();
 }
@@ -188,6 +201,7 @@ void ControllerPanel::applyTo(Scenario& s) const {
 void ControllerPanel::applyTo(SolverOptions& o) const {
   if (auto v = field("tolerance")->value()) o.tolerance = *v;
   if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
+  o.linearSolver = linearSolver_->currentData().toString().toStdString();
 }
 
 DesignChoice ControllerPanel::designChoice() const {

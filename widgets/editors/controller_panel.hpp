@@ -1,6 +1,7 @@
 #pragma once
 // The controller's settings: terminal design (or compare), dt and N (T = N dt), Q and R
-// (13), alpha and beta (15), input bounds (21), and Ipopt's tolerance and iteration limit.
+// (13), alpha and beta (15), input bounds (21), and Ipopt's tolerance, iteration limit and
+// KKT solver.
 // Every field validates as the user types; errors() lists what is wrong, in words.
 #include <QStringList>
 #include <QWidget>
@@ -50,6 +51,7 @@ class ControllerPanel : public QWidget {
   void onEdited();
 
   QComboBox* design_ = nullptr;
+  QComboBox* linearSolver_ = nullptr;
   QLabel* horizon_ = nullptr;
   QLabel* errorLabel_ = nullptr;
   std::map<QString, NumberField*> fields_;
