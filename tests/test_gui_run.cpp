@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QComboBox>
 #include <QtTest>
 
 #include "app/gui/main_window.hpp"
@@ -169,9 +170,20 @@ class TestGuiRun : public QObject {
     QCOMPARE(w.metricsTable()->columnCount(), 0);
   }
 
-  // Two lanes share one solver turnstile: single steps still advance both.
+  // With MUMPS the two lanes share one solver turnstile, with ldl they solve in parallel:
+  // either way single steps advance both, and a resumed run finishes both.
+  void compareStepsBothLanes_data() {
+    QTest::addColumn<QString>("linearSolver");
+    QTest::newRow("ldl, parallel") << "ldl";
+    QTest::newRow("mumps, turnstile") << "mumps";
+  }
   void compareStepsBothLanes() {
+    QFETCH(QString, linearSolver);
     gui::MainWindow w;
+    auto* solver = w.findChild<QComboBox*>("linearSolver");
+    QVERIFY(solver);
+    solver->setCurrentIndex(solver->findData(linearSolver));
+    QCOMPARE(QString::fromStdString(w.currentSolverOptions().linearSolver), linearSolver);
     for (int k = 1; k <= 3; ++k) {
       w.stepAction()->trigger();
       QTRY_VERIFY_WITH_TIMEOUT(w.session()->traces().traces[0].size() == k &&

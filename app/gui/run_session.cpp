@@ -71,7 +71,8 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
     lane->generation = gen;
     lane->index = i;
     lane->scenario = scenarios[i];
-    lane->token = gen * 64 + i;
+    // Only MUMPS needs the lanes to take turns (solve_turnstile.hpp).
+    lane->token = options.solver.linearSolver == "mumps" ? gen * 64 + i : SolveTurnstile::kFree;
     auto lp = std::make_unique<LanePlant>(makePlant(plant), lane->gate, lane->token,
                                           options.paced ? options.speed : 1e12);
     lane->lanePlant = lp.get();

@@ -8,12 +8,14 @@ SolveTurnstile& SolveTurnstile::global() {
 }
 
 void SolveTurnstile::enter(int lane) {
+  if (lane == kFree) return;
   std::unique_lock lock(m_);
   cv_.wait(lock, [&] { return holder_ == -1 || holder_ == lane; });
   holder_ = lane;
 }
 
 void SolveTurnstile::leave(int lane) {
+  if (lane == kFree) return;
   {
     std::lock_guard lock(m_);
     if (holder_ != lane) return;

@@ -1,7 +1,9 @@
 #pragma once
-// Ipopt's linear solver here is sequential MUMPS, whose Fortran state is global: two solves
-// at once on two threads crash it (seen as "DMUMPS_LOAD_INIT" aborts). Compare mode runs two
-// lanes on two threads, so their solves take turns through this process-wide turnstile.
+// Sequential MUMPS keeps its Fortran state global: two solves at once on two threads crash it
+// (seen as "DMUMPS_LOAD_INIT" aborts). Core serialises MUMPS solves with a lock, but a lock is
+// not fair: compare mode runs two lanes on two threads, so with MUMPS their solves take turns
+// through this process-wide turnstile and both lanes advance together. With the default
+// linear solver (ldl, reentrant) lanes use kFree and run in parallel.
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
@@ -13,6 +15,8 @@ class SolveTurnstile {
   // One per process: a stopped run still finishing its last solve must not overlap the
   // first solve of the next run either.
   static SolveTurnstile& global();
+  // The token of a lane that needs no turn: enter() and leave() do nothing for it.
+  static constexpr int kFree = -2;
   // `lane` is any id unique among the lanes alive at the same time.
   void enter(int lane);  // blocks while another lane holds the turn; no-op for the holder
   void leave(int lane);  // no-op unless `lane` holds the turn
