@@ -108,6 +108,23 @@ class TestRobotLink : public QObject {
     QVERIFY2(cs.sipsPerSecond > 9.0 && cs.sipsPerSecond < 11.0, qPrintable(QString::number(cs.sipsPerSecond)));
     qInfo("link: %.1f SIPs/s, %llu packets in, %llu out", cs.sipsPerSecond,
           (unsigned long long)cs.packetsReceived, (unsigned long long)cs.packetsSent);
+    // A plant that borrows the client leaves the link to its owner when it goes away, and
+    // a second plant on the same client drives again.
+    {
+      PioneerPlant borrowing(client, InputBounds{});
+      QVERIFY2(borrowing.reset(Pose{}).ok, borrowing.fault().c_str());
+    }
+    QVERIFY(client.connected());
+    QTRY_VERIFY(!emu.statistics().motorsEnabled);  // but the robot was stopped
+    {
+      PioneerPlant again(client, InputBounds{});
+      QVERIFY(again.reset(Pose{}).ok);
+      QVERIFY(again.step(Control(0.1, 0.0), 0.1).ok);
+    }
+    QVERIFY(client.connected());
+    std::this_thread::sleep_for(200ms);
+    QVERIFY(emu.statistics().command.isZero());
+
     const auto tclose = Clock::now();
     client.close();
     qInfo("close: %.0f ms", since(tclose) * 1000);

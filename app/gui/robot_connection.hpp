@@ -1,8 +1,9 @@
 #pragma once
 // One connection of the app to a robot: the PioneerClient that the status line reads and
-// the PioneerPlants that runs drive through it. A PioneerPlant closes its client when it is
-// destroyed, so the plants live here, one per input box (21), for as long as the
-// connection: a run ending (or Reset) leaves the robot connected for the next run.
+// the PioneerPlants that runs drive through it. The plants borrow the client (destroying one
+// stops the robot but leaves the link open) and live here, one per input box (21), for as
+// long as the connection, so that stopRobot() reaches the one a run drives: a run ending (or
+// Reset) leaves the robot connected for the next run.
 // Qt-free; the app's threads call connect() and close(), the GUI thread only reads.
 #include <memory>
 #include <mutex>

@@ -42,7 +42,7 @@ PioneerPlant::PioneerPlant(const RobotEndpoint& endpoint, InputBounds bounds,
 
 PioneerPlant::~PioneerPlant() {
   stop();
-  client_->close();
+  if (owned_) owned_->close();
 }
 
 std::string PioneerPlant::name() const {

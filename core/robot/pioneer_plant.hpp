@@ -31,12 +31,13 @@ struct PioneerPlantOptions {
 
 class PioneerPlant final : public Plant {
  public:
-  // Drives an existing client; reset() connects it again to its last endpoint if needed.
+  // Drives an existing client, which stays its owner's: reset() connects it again to its last
+  // endpoint if needed, and the destructor stops the robot but leaves the link open.
   PioneerPlant(PioneerClient& client, InputBounds bounds, PioneerPlantOptions options = {});
   // Owns its client; the first reset() connects to `endpoint`.
   PioneerPlant(const RobotEndpoint& endpoint, InputBounds bounds, PioneerPlantOptions options = {},
                PioneerClientOptions clientOptions = {});
-  // Stops the robot, disables its motors and closes the link.
+  // Stops the robot and disables its motors; closes the link if the plant owns the client.
   ~PioneerPlant() override;
 
   std::string name() const override;
