@@ -31,3 +31,8 @@ wmr_add_test(test_gui_bench SOURCES test_gui_bench.cpp LIBS wmr_gui_lib)
 wmr_add_test(test_robot_faults SOURCES test_robot_faults.cpp)
 wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp)
 wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib)
+
+# The command-line tool, run as a user runs it.
+wmr_add_test(test_cli SOURCES test_cli.cpp)
+target_compile_definitions(test_cli PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
+add_dependencies(test_cli wmr-nmpc-cli)

@@ -50,6 +50,8 @@ int benchVerb(const std::vector<std::string>& argv) {
   }
 
   json::Array records;
+  std::cerr << "KKT solver " << ro.solver.linearSolver << ", " << repeat
+            << (repeat == 1 ? " loop" : " loops") << " per case\n";
   std::cout << "| design | scenario | N | steps | median (ms) | p95 (ms) | p99 (ms) | max (ms) | "
                "mean iterations | failures |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const TerminalDesign d : designs)
@@ -89,6 +91,7 @@ int benchVerb(const std::vector<std::string>& argv) {
                                           {"N", N},
                                           {"steps", m.steps},
                                           {"repeat", repeat},
+                                          {"linear_solver", ro.solver.linearSolver},
                                           {"median_ms", m.solveMs.median},
                                           {"mean_ms", m.solveMs.mean},
                                           {"p95_ms", m.solveMs.p95},

@@ -45,7 +45,11 @@ const std::vector<Verb>& verbs() {
        "      --designs LIST     default equality,region,none\n"
        "      --N LIST           horizons, default 10,30,60,120\n"
        "      --repeat R         run each loop R times and pool the solve times (default 1)\n"
-       "      --json FILE        also write one JSON record per case\n",
+       "      --linear-solver ldl|mumps, --tol X, --max-iter N, --substeps N, --time-limit S\n"
+       "                         solver settings, as for run\n"
+       "      --json FILE        also write one JSON record per case: design, scenario, N, steps,\n"
+       "                         repeat, linear_solver, median_ms, mean_ms, p95_ms, p99_ms,\n"
+       "                         max_ms, mean_iterations, failures, deadline_misses\n",
        benchVerb},
   };
   return list;

@@ -1,0 +1,86 @@
+// The command-line tool as a user runs it: bench's table and JSON records with both KKT
+// solvers, and usage errors (exit 64, the flag named) for bad solver options.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  QString out, err;
+};
+
+Result cli(const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(WMR_CLI), args);
+  Result r;
+  if (!p.waitForFinished(300000)) return r;
+  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+}  // namespace
+
+class TestCli : public QObject {
+  Q_OBJECT
+ private slots:
+  void benchWritesOneRecordPerCase_data() {
+    QTest::addColumn<QString>("linearSolver");
+    QTest::newRow("ldl") << "ldl";
+    QTest::newRow("mumps") << "mumps";
+  }
+  void benchWritesOneRecordPerCase() {
+    QFETCH(QString, linearSolver);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("bench.json");
+    const Result r = cli({"bench", "--scenarios", "forward-90,circle", "--designs", "equality,region",
+                          "--N", "30", "--linear-solver", linearSolver, "--json", path});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.startsWith("| design | scenario | N | steps | median (ms)"));
+    QCOMPARE(r.out.count("\n| equality |") + r.out.count("\n| region |"), 4);
+
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonArray records = QJsonDocument::fromJson(f.readAll()).array();
+    QCOMPARE(records.size(), 4);
+    for (const QJsonValue& v : records) {
+      const QJsonObject o = v.toObject();
+      for (const char* key : {"design", "scenario", "N", "steps", "median_ms", "p95_ms", "p99_ms",
+                              "max_ms", "mean_iterations", "failures", "linear_solver"})
+        QVERIFY2(o.contains(key), key);
+      QCOMPARE(o["linear_solver"].toString(), linearSolver);
+      QCOMPARE(o["N"].toInt(), 30);
+      QCOMPARE(o["steps"].toInt(), o["scenario"].toString() == "circle" ? 125 : 100);
+      QCOMPARE(o["failures"].toInt(), 0);
+      const double median = o["median_ms"].toDouble(), p95 = o["p95_ms"].toDouble(),
+                   p99 = o["p99_ms"].toDouble(), max = o["max_ms"].toDouble();
+      QVERIFY(median > 0.0 && median <= p95 && p95 <= p99 && p99 <= max);
+      QVERIFY(o["mean_iterations"].toDouble() >= 0.0);
+    }
+  }
+
+  void badSolverOptionsAreUsageErrors_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("named");
+    QTest::newRow("unknown KKT solver") << QStringList{"--linear-solver", "ma57"} << "--linear-solver";
+    QTest::newRow("negative time limit") << QStringList{"--time-limit", "-1"} << "--time-limit";
+    QTest::newRow("NaN time limit") << QStringList{"--time-limit", "nan"} << "--time-limit";
+    QTest::newRow("zero tolerance") << QStringList{"--tol", "0"} << "--tol";
+  }
+  void badSolverOptionsAreUsageErrors() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, named);
+    const Result r = cli(QStringList{"run", "--scenario", "forward-90", "--quiet"} + args);
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains(named), qPrintable(r.err));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"
