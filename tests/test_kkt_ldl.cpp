@@ -1,11 +1,17 @@
 // The KKT factorisation of core/nmpc/kkt_ldl against Eigen's dense solvers: solutions,
-// inertia, singular systems, and Ipopt's triplet conventions (duplicates, either triangle).
+// inertia, singular systems, Ipopt's triplet conventions (duplicates, either triangle), and
+// through Ipopt itself on a problem that is not an OCP.
 #include <QtTest>
 #include <Eigen/Dense>
 #include <random>
 #include <vector>
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
 #include "core/nmpc/kkt_ldl.hpp"
+#include "core/nmpc/ma27_adapter.hpp"
 
 using namespace wmr::nmpc;
 
@@ -82,6 +88,82 @@ int negativeEigenvalues(const Eigen::MatrixXd& a) {
   const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
   return int((ev.array() < 0.0).count());
 }
+
+// Hock-Schittkowski problem 71, Ipopt's own first example: min x1 x4 (x1 + x2 + x3) + x3
+// s.t. x1 x2 x3 x4 >= 25, x1^2 + x2^2 + x3^2 + x4^2 = 40, 1 <= x <= 5. Not an OCP: a dense
+// Hessian, an inequality with its slack, bounds; the adapter must serve it as MA27 would.
+class Hs071 final : public Ipopt::TNLP {
+ public:
+  double x[4] = {0, 0, 0, 0}, f = 0.0;
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nj, Ipopt::Index& nh,
+                    IndexStyleEnum& style) override {
+    n = 4, m = 2, nj = 8, nh = 10, style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index, double* xl, double* xu, Ipopt::Index, double* gl,
+                       double* gu) override {
+    for (int i = 0; i < 4; ++i) xl[i] = 1.0, xu[i] = 5.0;
+    gl[0] = 25.0, gu[0] = 2e19, gl[1] = gu[1] = 40.0;
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index, bool, double* x0, bool, double*, double*, Ipopt::Index,
+                          bool, double*) override {
+    x0[0] = 1.0, x0[1] = 5.0, x0[2] = 5.0, x0[3] = 1.0;
+    return true;
+  }
+  bool eval_f(Ipopt::Index, const double* v, bool, double& obj) override {
+    obj = v[0] * v[3] * (v[0] + v[1] + v[2]) + v[2];
+    return true;
+  }
+  bool eval_grad_f(Ipopt::Index, const double* v, bool, double* g) override {
+    g[0] = v[3] * (2 * v[0] + v[1] + v[2]), g[1] = v[0] * v[3], g[2] = v[0] * v[3] + 1;
+    g[3] = v[0] * (v[0] + v[1] + v[2]);
+    return true;
+  }
+  bool eval_g(Ipopt::Index, const double* v, bool, Ipopt::Index, double* g) override {
+    g[0] = v[0] * v[1] * v[2] * v[3];
+    g[1] = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index, const double* v, bool, Ipopt::Index, Ipopt::Index, int* r, int* c,
+                  double* val) override {
+    if (!val) {
+      for (int k = 0; k < 8; ++k) r[k] = k / 4, c[k] = k % 4;
+      return true;
+    }
+    val[0] = v[1] * v[2] * v[3], val[1] = v[0] * v[2] * v[3], val[2] = v[0] * v[1] * v[3];
+    val[3] = v[0] * v[1] * v[2];
+    for (int k = 0; k < 4; ++k) val[4 + k] = 2 * v[k];
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const double* v, bool, double s, Ipopt::Index, const double* l, bool,
+              Ipopt::Index, int* r, int* c, double* val) override {
+    if (!val) {
+      int k = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j <= i; ++j) r[k] = i, c[k] = j, ++k;
+      return true;
+    }
+    // lower triangle by rows: (0,0) (1,0) (1,1) (2,0) (2,1) (2,2) (3,0) (3,1) (3,2) (3,3)
+    val[0] = s * 2 * v[3] + l[1] * 2;
+    val[1] = s * v[3] + l[0] * v[2] * v[3];
+    val[2] = l[1] * 2;
+    val[3] = s * v[3] + l[0] * v[1] * v[3];
+    val[4] = l[0] * v[0] * v[3];
+    val[5] = l[1] * 2;
+    val[6] = s * (2 * v[0] + v[1] + v[2]) + l[0] * v[1] * v[2];
+    val[7] = s * v[0] + l[0] * v[0] * v[2];
+    val[8] = s * v[0] + l[0] * v[0] * v[1];
+    val[9] = l[1] * 2;
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const double* v, const double*,
+                         const double*, Ipopt::Index, const double*, const double*, double obj,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    for (int i = 0; i < 4; ++i) x[i] = v[i];
+    f = obj;
+  }
+};
 
 }  // namespace
 
@@ -171,6 +253,30 @@ class TestKktLdl : public QObject {
         QCOMPARE(s.info.zeroPivots, 0);
         QVERIFY((k.dense * s.x - b).norm() < 1e-10 * b.norm());
       }
+  }
+
+  // Through Ipopt, on a problem that is not an OCP, against MUMPS and the known optimum.
+  void ipoptSolvesHs071AsWithMumps() {
+    wmr::nmpc::registerKktLdlAsMa27();
+    double xs[2][4];
+    int iterations[2];
+    const char* solvers[2] = {"ma27", "mumps"};
+    for (int k = 0; k < 2; ++k) {
+      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+      app->Options()->SetIntegerValue("print_level", 0);
+      app->Options()->SetStringValue("sb", "yes");
+      app->Options()->SetStringValue("linear_solver", solvers[k]);
+      if (k == 0) app->Options()->SetStringValue("linear_system_scaling", "none");
+      QCOMPARE(int(app->Initialize()), int(Ipopt::Solve_Succeeded));
+      Hs071* p = new Hs071;
+      Ipopt::SmartPtr<Ipopt::TNLP> nlp = p;
+      QCOMPARE(int(app->OptimizeTNLP(nlp)), int(Ipopt::Solve_Succeeded));
+      QVERIFY2(std::abs(p->f - 17.014017145) < 1e-6, qPrintable(QString::number(p->f, 'g', 12)));
+      std::copy(p->x, p->x + 4, xs[k]);
+      iterations[k] = app->Statistics()->IterationCount();
+    }
+    for (int i = 0; i < 4; ++i) QVERIFY(std::abs(xs[0][i] - xs[1][i]) < 1e-7);
+    QCOMPARE(iterations[0], iterations[1]);
   }
 
   void nanIsNeverARegularPivot() {
