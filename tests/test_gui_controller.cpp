@@ -148,6 +148,21 @@ class TestGuiController : public QObject {
     QCOMPARE(w.currentSolverOptions().linearSolver, std::string("mumps"));
   }
 
+  // The time limit per solve is typed in ms; 0 leaves core's default (80 % of dt), a
+  // negative one is refused like any other invalid field.
+  void timeLimitReachesRunsAndValidates() {
+    gui::MainWindow w;
+    widgets::NumberField* f = w.controllerPanel()->field("timeLimitMs");
+    QVERIFY(f);
+    QCOMPARE(w.currentSolverOptions().maxCpuTime, 0.0);
+    test::typeInto(f, "50");
+    QCOMPARE(w.currentSolverOptions().maxCpuTime, 0.05);
+    QVERIFY(w.validationErrors().isEmpty());
+    test::typeInto(f, "-5");
+    QVERIFY(!w.validationErrors().isEmpty());
+    QVERIFY(!w.runAction()->isEnabled());
+  }
+
   void otherFieldsValidateToo() {
     gui::MainWindow w;
     auto* cp = w.controllerPanel();

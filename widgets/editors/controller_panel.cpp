@@ -120,15 +120,20 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                       add("maxIterations", kCount, tr("Ipopt's iteration limit `max_iter` per solve."))}));
   linearSolver_ = new QComboBox;
   linearSolver_->setObjectName("linearSolver");
-  linearSolver_->addItem(tr("LDL' (stage-ordered)"), QStringLiteral("ldl"));
+  linearSolver_->addItem(tr("LDL'"), QStringLiteral("ldl"));
   linearSolver_->addItem(tr("MUMPS"), QStringLiteral("mumps"));
   linearSolver_->setToolTip(
-      tr("The linear solver of Ipopt's KKT systems. LDL' orders the multiplier of each "
+      tr("The linear solver of Ipopt's KKT systems. LDL' (the default) orders the multiplier of each "
          "constraint after the states and controls it couples, keeps the analysis between "
          "solves and is about twice as fast; MUMPS is Debian's general sparse solver. Both "
          "give the same steps (docs/performance.md)."));
   connect(linearSolver_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
-  svForm->addRow(tr("KKT solver"), linearSolver_);
+  svForm->addRow(tr("limit (ms)"),
+                 row({add("timeLimitMs", kNonNegative,
+                          tr("Wall-clock limit per solve, checked at every Ipopt iteration, so "
+                             "that a step never overruns its deadline; a solve cut short falls "
+                             "back to the previous plan. 0: 80 % of dt.")),
+                      new QLabel(tr("KKT")), linearSolver_}));
   top->addWidget(sv);
 
   errorLabel_ = new QLabel;
@@ -171,6 +176,7 @@ void ControllerPanel::setSolverOptions(const SolverOptions& o) {
   loading_ = true;
   field("tolerance")->setValue(o.tolerance);
   field("maxIterations")->setValue(o.maxIterations);
+  field("timeLimitMs")->setValue(o.maxCpuTime * 1000.0);
   const int solver = linearSolver_->findData(QString::fromStdString(o.linearSolver));
   linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
   loading_ = false;
@@ -201,6 +207,7 @@ void ControllerPanel::applyTo(Scenario& s) const {
 void ControllerPanel::applyTo(SolverOptions& o) const {
   if (auto v = field("tolerance")->value()) o.tolerance = *v;
   if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
+  if (auto v = field("timeLimitMs")->value()) o.maxCpuTime = *v / 1000.0;
   o.linearSolver = linearSolver_->currentData().toString().toStdString();
 }
 
@@ -251,7 +258,7 @@ QStringList ControllerPanel::errors() const {
   QStringList out;
   static const char* order[] = {"dt", "N", "q11", "q22", "q33", "r11", "r22", "alpha", "beta",
                                 "vMin", "vMax", "omegaMin", "omegaMax", "tolerance",
-                                "maxIterations"};
+                                "maxIterations", "timeLimitMs"};
   for (const char* name : order)
     if (!field(name)->valid()) out << field(name)->error();
   return out;

@@ -1,7 +1,7 @@
 #pragma once
 // The controller's settings: terminal design (or compare), dt and N (T = N dt), Q and R
-// (13), alpha and beta (15), input bounds (21), and Ipopt's tolerance, iteration limit and
-// KKT solver.
+// (13), alpha and beta (15), input bounds (21), and Ipopt's tolerance, iteration limit, time
+// limit per solve and KKT solver.
 // Every field validates as the user types; errors() lists what is wrong, in words.
 #include <QStringList>
 #include <QWidget>
