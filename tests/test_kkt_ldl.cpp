@@ -59,6 +59,32 @@ Kkt chainKkt(int nPrimal, int nDual, double shift, double deltaC, unsigned seed,
   return k;
 }
 
+// The end of the equality design's KKT matrix: a chain, then the last state x_N (three
+// unknowns that no cost touches: no primal neighbour, diagonal delta_w), coupled to the rest
+// by the continuity rows of the last interval and fixed by the terminal rows x_N = x_r.
+Kkt terminalStateKkt(int nChain, double deltaW, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int nDual = nChain / 2;
+  Kkt chain = chainKkt(nChain, nDual, 1.0, 0.0, seed);
+  Kkt k;
+  k.n = nChain + 3 + nDual + 6;
+  k.dense = Eigen::MatrixXd::Zero(k.n, k.n);
+  const int xN = nChain, firstDual = nChain + 3;
+  for (size_t t = 0; t < chain.row.size(); ++t) {  // shift the chain's multipliers down
+    const auto shift = [&](int i) { return i - 1 >= nChain ? i - 1 + 3 : i - 1; };
+    k.add(shift(chain.row[t]), shift(chain.col[t]), chain.value[t]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    k.add(xN + i, xN + i, deltaW);
+    const int continuity = firstDual + nDual + i, terminal = continuity + 3;
+    for (int j = nChain - 5; j < nChain; ++j) k.add(continuity, j, u(rng));
+    k.add(continuity, xN + i, 1.0);
+    k.add(terminal, xN + i, 1.0);
+  }
+  return k;
+}
+
 struct Solved {
   ldl::FactorInfo info;
   Eigen::VectorXd x;
@@ -72,14 +98,15 @@ Solved factorAndSolve(const Kkt& k, const Eigen::VectorXd& b) {
                          {ikeep.data() + k.n, size_t(k.n)},
                          {ikeep.data() + 2 * k.n, size_t(k.n)}};
   Solved s;
-  s.nnzL = ldl::analyse(t, an);
-  std::vector<int> colStart(k.n + 1), rowIndex(s.nnzL);
+  ldl::analyse(t, an);
+  s.nnzL = ldl::factorNonzeros(t, k.value);
+  std::vector<int> colStart(k.n + 1), rowIndex(s.nnzL), perm(k.n);
   std::vector<double> L(s.nnzL), D(k.n), work(k.n);
   const ldl::Factor f{colStart, rowIndex, L, D};
-  s.info = ldl::factorize(t, k.value, an, f);
+  s.info = ldl::factorize(t, k.value, f, perm);
   if (s.info.zeroPivots == 0) {
     s.x = b;
-    ldl::solve(f, an.perm, {s.x.data(), size_t(k.n)}, work);
+    ldl::solve(f, perm, {s.x.data(), size_t(k.n)}, work);
   }
   return s;
 }
@@ -221,6 +248,29 @@ class TestKktLdl : public QObject {
     const Solved s = factorAndSolve(regular, Eigen::VectorXd::Ones(regular.n));
     QCOMPARE(s.info.zeroPivots, 0);
     QCOMPARE(s.info.negativePivots, 12);
+  }
+
+  // x_N has no curvature: with delta_w = 0 it must not be a pivot before its continuity row
+  // (that was a zero pivot, and Ipopt regularised every iteration). Both orders, the one for
+  // delta_w = 0 and the base one once Ipopt adds delta_w, give the exact inertia.
+  void terminalStateWithoutCurvature_data() {
+    QTest::addColumn<double>("deltaW");
+    QTest::newRow("delta_w = 0") << 0.0;
+    QTest::newRow("delta_w = 1e-4") << 1e-4;
+    QTest::newRow("delta_w = 1e-12") << 1e-12;
+  }
+  void terminalStateWithoutCurvature() {
+    QFETCH(double, deltaW);
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const Kkt k = terminalStateKkt(60, deltaW, seed);
+      const Eigen::VectorXd b = Eigen::VectorXd::Random(k.n);
+      const Solved s = factorAndSolve(k, b);
+      QCOMPARE(s.info.zeroPivots, 0);
+      QCOMPARE(s.info.negativePivots, negativeEigenvalues(k.dense));
+      QCOMPARE(s.info.negativePivots, 60 / 2 + 6);
+      const double residual = (k.dense * s.x - b).norm() / b.norm();
+      QVERIFY2(residual < 1e-9, qPrintable(QString("residual %1").arg(residual)));
+    }
   }
 
   // Ipopt may pass an entry in pieces (W and delta_w), from either triangle, and MA27

@@ -1,11 +1,12 @@
 #include "core/nmpc/kkt_ldl.hpp"
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <utility>
 #include <vector>
+
+#include "core/nmpc/kkt_ordering.hpp"
 
 namespace wmr::nmpc::ldl {
 
@@ -13,113 +14,21 @@ namespace {
 
 bool inRange(int i, int n) { return i >= 0 && i < n; }
 
-// Off-diagonal neighbours of every node, 0-based and without duplicates.
-struct Graph {
-  std::vector<int> start, adj;
-  int degree(int i) const { return start[i + 1] - start[i]; }
-  std::span<const int> of(int i) const {
-    return {adj.data() + start[i], static_cast<size_t>(degree(i))};
-  }
-};
-
-Graph adjacency(const Triplets& a) {
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(2 * a.row.size());
-  for (size_t t = 0; t < a.row.size(); ++t) {
-    const int r = a.row[t] - 1, c = a.col[t] - 1;
-    if (!inRange(r, a.n) || !inRange(c, a.n) || r == c) continue;
-    edges.emplace_back(r, c), edges.emplace_back(c, r);
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  Graph g;
-  g.start.assign(a.n + 1, 0);
-  for (const auto& [r, c] : edges) ++g.start[r + 1];
-  for (int i = 0; i < a.n; ++i) g.start[i + 1] += g.start[i];
-  g.adj.reserve(edges.size());
-  for (const auto& e : edges) g.adj.push_back(e.second);
-  return g;
-}
-
-// Ipopt orders its augmented system as (x, s, y_c, y_d): the multipliers form the longest
-// trailing block without an off-diagonal entry inside it. Returns where that block starts.
-int firstMultiplier(const Graph& g, int n) {
-  int last = -1;  // the largest smaller end of an off-diagonal entry
-  for (int i = 0; i < n; ++i)
-    for (int j : g.of(i))
-      if (j > i) last = std::max(last, i);
-  return last < 0 ? n : last + 1;
-}
-
-// Approximate minimum degree on the primal unknowns [0, p), with each multiplier's primal
-// neighbours joined into a clique, since eliminating the multiplier later couples them.
-std::vector<int> primalOrder(const Graph& g, int n, int p) {
-  std::vector<Eigen::Triplet<double, int>> entries;
-  for (int i = 0; i < p; ++i) {
-    entries.emplace_back(i, i, 1.0);
-    for (int j : g.of(i))
-      if (j < p) entries.emplace_back(i, j, 1.0);
-  }
-  for (int d = p; d < n; ++d) {
-    const auto nb = g.of(d);
-    for (int i : nb)
-      for (int j : nb)
-        if (i != j) entries.emplace_back(i, j, 1.0);
-  }
-  Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(p, p);
-  pattern.setFromTriplets(entries.begin(), entries.end());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
-  Eigen::AMDOrdering<int>()(pattern, order);
-  return {order.indices().data(), order.indices().data() + p};
-}
-
-// The multiplier-after-primal ordering of the header comment.
-std::vector<int> kktOrder(const Triplets& a) {
-  const int n = a.n;
-  const Graph g = adjacency(a);
-  const int p = firstMultiplier(g, n);
-  const std::vector<int> primal = primalOrder(g, n, p);
-  std::vector<int> rank(p);
-  for (int r = 0; r < p; ++r) rank[primal[r]] = r;
-  std::vector<std::vector<int>> after(p + 1);  // after[p]: multipliers without a neighbour
-  for (int d = p; d < n; ++d) {
-    int last = -1;
-    for (int i : g.of(d)) last = std::max(last, rank[i]);
-    after[last < 0 ? p : last].push_back(d);
-  }
-  std::vector<int> perm;
-  perm.reserve(n);
-  for (int r = 0; r <= p; ++r) {
-    if (r < p) perm.push_back(primal[r]);
-    perm.insert(perm.end(), after[r].begin(), after[r].end());
-  }
-  return perm;
-}
-
-// Everything that depends on the pattern alone. Ipopt hands over the same pattern at every
-// iteration and, through ReOptimizeTNLP, at every solve, but asks for a new analysis at
-// each solve: computing this once per pattern leaves the factorisation only arithmetic.
+// Everything that depends on the pattern and the order alone. Ipopt hands over the same
+// pattern at every iteration and, through ReOptimizeTNLP, at every solve, but asks for a new
+// analysis at each solve: computing this once per pattern and order leaves the
+// factorisation only arithmetic.
 struct Symbolic {
-  int n = 0;
-  std::vector<int> row, col;            // the pattern it was made for
   std::vector<int> perm, parent, count;  // perm[new] = old; elimination tree; column counts
   std::vector<int> slot;                // triplet -> entry of the ordered upper triangle, or -1
   std::vector<int> aStart, aRow;        // ordered upper triangle by columns, duplicates merged
   std::vector<int> lStart, lRow;        // L by columns
   std::vector<int> rStart, rCol, rPos;  // L by rows, ascending, and each entry's place in L
-
-  bool matches(const Triplets& a) const {
-    return n == a.n && std::equal(row.begin(), row.end(), a.row.begin(), a.row.end()) &&
-           std::equal(col.begin(), col.end(), a.col.begin(), a.col.end());
-  }
 };
 
 Symbolic makeSymbolic(const Triplets& a, std::vector<int> perm) {
   const int n = a.n;
   Symbolic s;
-  s.n = n;
-  s.row.assign(a.row.begin(), a.row.end());
-  s.col.assign(a.col.begin(), a.col.end());
   s.perm = std::move(perm);
   std::vector<int> inverse(n);
   for (int k = 0; k < n; ++k) inverse[s.perm[k]] = k;
@@ -182,38 +91,82 @@ Symbolic makeSymbolic(const Triplets& a, std::vector<int> perm) {
   return s;
 }
 
+// One pattern: its ordering and the symbolic factorisations of the orders used so far (the
+// base order, and the one with x_N after its continuity row while delta_w = 0).
+struct Plan {
+  int n = 0;
+  std::vector<int> row, col;
+  KktOrdering ordering;
+  std::vector<std::pair<std::vector<char>, Symbolic>> variants;  // most recent first
+
+  explicit Plan(const Triplets& a)
+      : n(a.n), row(a.row.begin(), a.row.end()), col(a.col.begin(), a.col.end()), ordering(a) {}
+  bool matches(const Triplets& a) const {
+    return n == a.n && std::equal(row.begin(), row.end(), a.row.begin(), a.row.end()) &&
+           std::equal(col.begin(), col.end(), a.col.begin(), a.col.end());
+  }
+  const Symbolic& variant(const Triplets& a, const std::vector<char>& flags) {
+    constexpr size_t kKept = 4;
+    for (size_t e = 0; e < variants.size(); ++e)
+      if (variants[e].first == flags) {
+        std::rotate(variants.begin(), variants.begin() + e, variants.begin() + e + 1);
+        return variants.front().second;
+      }
+    if (variants.size() == kKept) variants.pop_back();
+    variants.insert(variants.begin(), {flags, makeSymbolic(a, ordering.order(flags))});
+    return variants.front().second;
+  }
+};
+
 // A few patterns per thread, most recent first: a thread may alternate between
 // controllers (a region design and its no-terminal seed, or several horizons in a bench).
-const Symbolic& symbolicFor(const Triplets& a, std::span<const int> perm = {}) {
+Plan& planFor(const Triplets& a) {
   constexpr size_t kKept = 4;
-  thread_local std::vector<Symbolic> cache;
-  for (size_t e = 0; e < cache.size(); ++e) {
-    if (!cache[e].matches(a)) continue;
-    if (!perm.empty() && !std::equal(perm.begin(), perm.end(), cache[e].perm.begin(), cache[e].perm.end()))
-      continue;
-    std::rotate(cache.begin(), cache.begin() + e, cache.begin() + e + 1);
-    return cache.front();
-  }
-  Symbolic s = makeSymbolic(a, perm.empty() ? kktOrder(a) : std::vector<int>(perm.begin(), perm.end()));
-  if (cache.size() == kKept) cache.pop_back();
-  cache.insert(cache.begin(), std::move(s));
-  return cache.front();
+  thread_local std::vector<std::unique_ptr<Plan>> plans;
+  for (size_t e = 0; e < plans.size(); ++e)
+    if (plans[e]->matches(a)) {
+      std::rotate(plans.begin(), plans.begin() + e, plans.begin() + e + 1);
+      return *plans.front();
+    }
+  if (plans.size() == kKept) plans.pop_back();
+  plans.insert(plans.begin(), std::make_unique<Plan>(a));
+  return *plans.front();
+}
+
+const Symbolic& symbolicFor(const Triplets& a, std::span<const double> values) {
+  Plan& plan = planFor(a);
+  const std::vector<char> flags = values.empty()
+                                      ? std::vector<char>(plan.ordering.isolatedCount(), 0)
+                                      : plan.ordering.flags(values);
+  return plan.variant(a, flags);
 }
 
 }  // namespace
 
 long analyse(const Triplets& a, const Analysis& out) {
-  const Symbolic& s = symbolicFor(a);
+  const Symbolic& s = symbolicFor(a, {});
   std::copy(s.perm.begin(), s.perm.end(), out.perm.begin());
   std::copy(s.parent.begin(), s.parent.end(), out.parent.begin());
   std::copy(s.count.begin(), s.count.end(), out.count.begin());
   return static_cast<long>(s.lRow.size());
 }
 
-FactorInfo factorize(const Triplets& a, std::span<const double> values, const Analysis& an,
-                     const Factor& f, double pivotTolerance) {
-  const Symbolic& s = symbolicFor(a, an.perm);
+long factorNonzerosBound(const Triplets& a) {
+  Plan& plan = planFor(a);
+  const long base = static_cast<long>(symbolicFor(a, {}).lRow.size());
+  const std::vector<char> all(plan.ordering.isolatedCount(), 1);
+  return std::max(base, static_cast<long>(plan.variant(a, all).lRow.size()));
+}
+
+long factorNonzeros(const Triplets& a, std::span<const double> values) {
+  return static_cast<long>(symbolicFor(a, values).lRow.size());
+}
+
+FactorInfo factorize(const Triplets& a, std::span<const double> values, const Factor& f,
+                     std::span<int> perm, double pivotTolerance) {
+  const Symbolic& s = symbolicFor(a, values);
   const int n = a.n;
+  std::copy(s.perm.begin(), s.perm.end(), perm.begin());
   std::copy(s.lStart.begin(), s.lStart.end(), f.colStart.begin());
   std::copy(s.lRow.begin(), s.lRow.end(), f.rowIndex.begin());
 

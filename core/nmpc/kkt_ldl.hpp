@@ -5,17 +5,19 @@
 //     [ W + Sigma + delta_w I    J^T       ]
 //     [ J                       -delta_c I ]
 //
-// Primal unknowns are ordered by approximate minimum degree; each multiplier comes right
-// after the last primal unknown it couples to. Every leading block of the ordered matrix is
-// then [W_PP, J_DP^T; J_DP, 0] with all nonzero columns of J_DP inside P, which is
-// nonsingular when W + delta_w I is positive definite and J has full row rank. So no pivot
-// is zero where Ipopt expects a regular matrix, and the signs of D are the inertia
-// (Sylvester's law) that Ipopt's regularisation needs. Where J loses rank (for example at
-// the vertex of region (18)) a pivot vanishes; the factorisation reports it and Ipopt
-// raises delta_c, as it would with any solver.
+// in an order (kkt_ordering.hpp) where every leading block is nonsingular when W + delta_w I
+// is positive definite on the unknowns that have curvature and J has full row rank: the
+// primal unknowns by approximate minimum degree, each multiplier after the last primal
+// unknown its row couples to, and an unknown without curvature (x_N where no cost touches
+// it) after the multiplier of its continuity row. So no pivot is zero where Ipopt expects a
+// regular matrix, and the signs of D are the inertia (Sylvester's law) that Ipopt's
+// regularisation needs. Where J loses rank (for example at the vertex of region (18)) a
+// pivot vanishes; the factorisation reports it and Ipopt raises delta_c, as it would with
+// any solver.
 //
 // The functions work on caller-owned arrays so that the MA27 adapter can keep the whole
-// factor in Ipopt's own work arrays (core/nmpc/ma27_adapter.cpp).
+// factor in Ipopt's own work arrays (core/nmpc/ma27_adapter.cpp). The orders and their
+// symbolic factorisations are kept per pattern and thread.
 #include <span>
 
 namespace wmr::nmpc::ldl {
@@ -34,8 +36,17 @@ struct Analysis {
   std::span<int> count;   // nonzeros below the diagonal in each column of L
 };
 
-// Orders the matrix and computes its elimination tree; returns nnz(L).
+// The base order (the one for a diagonal on every unknown) and its elimination tree, from
+// the pattern alone, as MA27's analysis phase must; returns nnz(L).
 long analyse(const Triplets& a, const Analysis& out);
+
+// At least nnz(L) of the factorisations of the usual values: the base order and the one
+// with every unknown without curvature after its multiplier.
+long factorNonzerosBound(const Triplets& a);
+
+// nnz(L) of the factorisation of these values: the order may differ from the analysis'
+// where an unknown without curvature has a zero diagonal.
+long factorNonzeros(const Triplets& a, std::span<const double> values);
 
 // Where the factor lives.
 struct Factor {
@@ -50,14 +61,15 @@ struct FactorInfo {
   int zeroPivots = 0;
 };
 
-// Numerical factorisation P A P' = L D L' with the analysis' P. A pivot counts as zero when
-// rounding could have made it: when it is below pivotTolerance times the sum of the
-// magnitudes of the terms it was computed from. A regularised pivot (-delta_c, at least
-// 1e-8 mu^0.25 in Ipopt) is far above that and counts as regular, as it should.
-FactorInfo factorize(const Triplets& a, std::span<const double> values, const Analysis& an,
-                     const Factor& f, double pivotTolerance = 1e-13);
+// Numerical factorisation P A P' = L D L' in the order for these values, written to perm
+// (n entries, perm[new] = old). A pivot counts as zero when rounding could have made it:
+// when it is below pivotTolerance times the sum of the magnitudes of the terms it was
+// computed from. A regularised pivot (-delta_c, at least 1e-8 mu^0.25 in Ipopt) is far above
+// that and counts as regular, as it should.
+FactorInfo factorize(const Triplets& a, std::span<const double> values, const Factor& f,
+                     std::span<int> perm, double pivotTolerance = 1e-13);
 
-// Solves A x = b in place; work holds n doubles. perm is the analysis' ordering.
+// Solves A x = b in place; work holds n doubles. perm is factorize()'s.
 void solve(const Factor& f, std::span<const int> perm, std::span<double> b,
            std::span<double> work);
 

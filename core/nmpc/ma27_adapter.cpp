@@ -13,8 +13,8 @@
 // factorisation to the solves, and it sizes A and IW from what the analysis asks for
 // (INFO(5), INFO(6)). So the whole factor lives in Ipopt's arrays and the routines keep
 // no state of their own:
-//   IKEEP: perm | elimination tree | column counts             (3 n)
-//   IW:    n, nnz(L), nz | column starts | row indices | perm    (3 + n + 1 + nnz(L) + n)
+//   IKEEP: perm | elimination tree | column counts of the analysis' order      (3 n)
+//   IW:    n, nnz(L), nz | column starts | row indices | the factor's perm  (3 + n + 1 + nnz(L) + n)
 //   A:     the matrix as Ipopt stored it | D | L                  (nz + n + nnz(L))
 
 namespace wmr::nmpc {
@@ -63,7 +63,8 @@ void ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   }
   try {
     const ldl::Triplets t{n, {irn, size_t(nz)}, {icn, size_t(nz)}};
-    const long nnzL = ldl::analyse(t, analysisIn(ikeep, n));
+    ldl::analyse(t, analysisIn(ikeep, n));
+    const long nnzL = ldl::factorNonzerosBound(t);
     *nsteps = 1;
     info[4] = static_cast<ipfint>(realWords(n, nz, nnzL));
     info[5] = static_cast<ipfint>(intWords(n, nnzL));
@@ -75,28 +76,29 @@ void ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   }
 }
 
-// MA27BD: numerical factorisation; INFO(15) is the number of negative eigenvalues.
+// MA27BD: numerical factorisation; INFO(15) is the number of negative eigenvalues. The
+// order may differ from the analysis' (x_N without curvature goes after its continuity row
+// while delta_w = 0): the factor written to IW carries its own order, and when it does not
+// fit, MA27's codes ask Ipopt for bigger arrays.
 void ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double* a, ipfint* LA,
-            ipfint* iw, ipfint* LIW, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint*, ipfint*,
+            ipfint* iw, ipfint* LIW, ipfint*, ipfint*, ipfint* maxfrt, ipfint*, ipfint*,
             double*, ipfint* info) {
   std::fill(info, info + 20, 0);
   const int n = *N, nz = *NZ;
-  const ldl::Analysis an = analysisIn(ikeep, n);
-  long nnzL = 0;
-  for (int c : an.count) nnzL += c;
-  if (*LIW < intWords(n, nnzL)) {
-    info[0] = -3, info[1] = static_cast<ipfint>(intWords(n, nnzL));
-    return;
-  }
-  if (*LA < realWords(n, nz, nnzL)) {
-    info[0] = -4, info[1] = static_cast<ipfint>(realWords(n, nz, nnzL));
-    return;
-  }
-  iw[0] = n, iw[1] = static_cast<int>(nnzL), iw[2] = nz;
-  std::copy(an.perm.begin(), an.perm.end(), permIn(iw).begin());
   try {
     const ldl::Triplets t{n, {irn, size_t(nz)}, {icn, size_t(nz)}};
-    const ldl::FactorInfo fi = ldl::factorize(t, {a, size_t(nz)}, an, factorIn(iw, a));
+    const std::span<const double> values{a, size_t(nz)};
+    const long nnzL = ldl::factorNonzeros(t, values);
+    if (*LIW < intWords(n, nnzL)) {
+      info[0] = -3, info[1] = static_cast<ipfint>(intWords(n, nnzL));
+      return;
+    }
+    if (*LA < realWords(n, nz, nnzL)) {
+      info[0] = -4, info[1] = static_cast<ipfint>(realWords(n, nz, nnzL));
+      return;
+    }
+    iw[0] = n, iw[1] = static_cast<int>(nnzL), iw[2] = nz;
+    const ldl::FactorInfo fi = ldl::factorize(t, values, factorIn(iw, a), permIn(iw));
     info[0] = fi.zeroPivots > 0 ? 3 : 0;  // 3: MA27's "matrix is rank deficient"
     info[14] = fi.negativePivots;
     *maxfrt = n;  // the length of W that MA27CD gets, used there as the work vector
