@@ -276,6 +276,8 @@ class TestNmpc : public QObject {
     QTest::newRow("forward-90/equality") << "forward-90" << "equality";
     QTest::newRow("parallel-0/region") << "parallel-0" << "region";
     QTest::newRow("eight/region") << "eight" << "region";
+    QTest::newRow("eight/equality") << "eight" << "equality";  // x_N without curvature
+    QTest::newRow("circle/none") << "circle" << "none";
   }
   void linearSolversAgree() {
     QFETCH(QString, scenario);
@@ -299,7 +301,7 @@ class TestNmpc : public QObject {
       sameIterations += a.iterations == b.iterations;
       x = integrateUnicycle(x, a.u, s.dt, s.substeps);
     }
-    QVERIFY(sameIterations >= steps - 2);
+    QCOMPARE(sameIterations, steps);
   }
 
   void unknownLinearSolverIsRefused() {
