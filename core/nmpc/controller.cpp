@@ -49,8 +49,9 @@ namespace {
 // two threads abort the process ("DMUMPS_LOAD_INIT ... DEALLOCATE unallocated"). Every use
 // of Ipopt with MUMPS goes through this lock, so any number of controllers may run on any
 // threads (the GUI's compare mode runs two runners at once). The KKT factorisation of
-// kkt_ldl keeps its state in Ipopt's arrays and per thread, so "ldl" controllers run in
-// parallel.
+// kkt_ldl keeps its state in Ipopt's arrays and per thread, and Ipopt keeps its only global,
+// the change counter of its cached quantities, per thread (IpTaggedObject.hpp), so "ldl"
+// controllers run in parallel.
 std::mutex& mumpsMutex() {
   static std::mutex m;
   return m;
