@@ -268,6 +268,45 @@ class TestNmpc : public QObject {
     QCOMPARE(solved.load(), 30);
   }
 
+  // Reentrancy in earnest: three closed loops on three threads at once give exactly the
+  // controls they give one after the other (ldl keeps no state outside Ipopt's arrays but
+  // per-thread caches, and Ipopt's own counter is per thread).
+  void parallelLoopsMatchSequentialOnes() {
+    struct Case {
+      const char* scenario;
+      TerminalDesign design;
+    };
+    const std::vector<Case> cases{{"eight", TerminalDesign::Region},
+                                  {"forward-90", TerminalDesign::Equality},
+                                  {"circle", TerminalDesign::None}};
+    const auto loop = [](const Case& c) {
+      const Scenario sc = *findScenario(c.scenario);
+      const auto ref = sc.reference.make();
+      const OcpSettings s = settingsFor(sc.name, c.design);
+      NmpcController ctl(s);
+      State x = sc.start.vector();
+      std::vector<Control> us;
+      for (int k = 0; k < 40; ++k) {
+        const StepResult r = ctl.solve(x, k * s.dt, *ref);
+        us.push_back(r.u);
+        x = integrateUnicycle(x, r.u, s.dt, s.substeps);
+      }
+      return us;
+    };
+    std::vector<std::vector<Control>> sequential, parallel(cases.size());
+    for (const Case& c : cases) sequential.push_back(loop(c));
+    std::vector<std::thread> threads;
+    for (size_t i = 0; i < cases.size(); ++i)
+      threads.emplace_back([&, i] { parallel[i] = loop(cases[i]); });
+    for (auto& t : threads) t.join();
+    for (size_t i = 0; i < cases.size(); ++i) {
+      QCOMPARE(parallel[i].size(), sequential[i].size());
+      for (size_t k = 0; k < sequential[i].size(); ++k)
+        QVERIFY2(parallel[i][k] == sequential[i][k],
+                 qPrintable(QString("%1, step %2").arg(cases[i].scenario).arg(k)));
+    }
+  }
+
   // The stage-ordered LDL^T and MUMPS solve the same KKT systems: the same plans, step
   // after step, and the same iteration counts, on parking and tracking.
   void linearSolversAgree_data() {
