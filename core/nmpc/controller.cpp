@@ -131,13 +131,15 @@ struct NmpcController::Memory {
   void configure(bool warm) {
     auto o = app->Options();
     o->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
-    // Profiled (callgrind, docs/performance.md): most of a warm solve is MUMPS calls, and
-    // the default quality-function oracle makes several per iteration; LOQO's rule makes
-    // none. Cold solves keep the default, which is the more robust far from a solution
-    // (with LOQO the region design's cold start on parallel-270 did not converge).
+    // Profiled (callgrind, docs/performance.md): the default quality-function oracle makes
+    // several extra solves and evaluations per iteration; LOQO's rule makes none. Measured
+    // again with the ldl KKT solver: quality-function saves region iterations (2.74 -> 2.09
+    // per step on forward-90) but costs more per iteration (median 0.47 -> 0.65 ms). Cold
+    // solves keep the default, which is the more robust far from a solution (with LOQO the
+    // region design's cold start on parallel-270 did not converge).
     o->SetStringValue("mu_oracle", warm ? "loqo" : "quality-function");
-    // Near the solution one refinement solve less per iteration is safe, and every MUMPS
-    // call carries a fixed overhead.
+    // Near the solution one refinement solve less per iteration is safe (and with MUMPS
+    // every call carries a fixed overhead).
     o->SetIntegerValue("min_refinement_steps", warm ? 0 : 1);
     if (warm) {
       // Trust the shifted point: pushing it away from the bounds would undo the warm start.
