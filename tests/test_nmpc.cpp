@@ -10,6 +10,7 @@
 #include "core/nmpc/controller.hpp"
 #include "core/nmpc/discretization.hpp"
 #include "core/nmpc/dual.hpp"
+#include "core/nmpc/ipopt_clock.hpp"
 #include "core/scenario/catalogue.hpp"
 
 using namespace wmr;
@@ -109,6 +110,20 @@ class TestNmpc : public QObject {
                    qPrintable(QString("(%1,%2): %3 vs %4").arg(a).arg(b).arg(H[5 * a + b]).arg(ref)));
         }
     }
+  }
+
+  // Ipopt's per-task timing reads core's clock, not getrusage (ipopt_clock.hpp): libipopt's
+  // calls reach core's definition, hundreds of times per iteration.
+  void ipoptReadsCoresClock() {
+    NmpcController c(settingsFor("forward-90", TerminalDesign::Region));
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    const std::uint64_t before = nmpc::ipoptClockCalls();
+    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+    QVERIFY2(r.success(), r.message.c_str());
+    QVERIFY2(nmpc::ipoptClockCalls() - before > 100u * std::uint64_t(std::max(r.iterations, 1)),
+             qPrintable(QString("%1 calls in %2 iterations")
+                            .arg(nmpc::ipoptClockCalls() - before)
+                            .arg(r.iterations)));
   }
 
   void equalityMeetsTerminalConstraint() {

@@ -1,10 +1,41 @@
 #include "core/nmpc/ipopt_options.hpp"
 
-#include <algorithm>
+#include <IpUtils.hpp>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+
+#include "core/nmpc/ipopt_clock.hpp"
 #include "core/nmpc/ma27_adapter.hpp"
 
+// Ipopt 3.11 times every task of every iteration with CpuTime() and SysTime(), each a
+// getrusage system call: about 350 per iteration, 0.3 us each on this machine, 14-18 % of
+// the median solve (docs/performance.md; callgrind does not see it: it counts no kernel
+// time). Ipopt 3.12 added `timing_statistics no`; 3.11 has no switch, so
+// core defines the two functions: libipopt calls them through its PLT, and the executable's
+// definitions take their place. Ipopt uses them for its timing statistics and for
+// max_cpu_time, which core leaves unset (its deadline is wall-clock, ocp_nlp.hpp): "CPU
+// time" becomes the monotonic wall-clock time since the first call, system time 0.
+namespace {
+std::atomic<std::uint64_t> clockCalls{0};
+}  // namespace
+
+namespace Ipopt {
+
+Number CpuTime() {
+  static const auto origin = std::chrono::steady_clock::now();
+  clockCalls.fetch_add(1, std::memory_order_relaxed);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count();
+}
+
+Number SysTime() { return 0.0; }
+
+}  // namespace Ipopt
+
 namespace wmr::nmpc {
+
+std::uint64_t ipoptClockCalls() { return clockCalls.load(std::memory_order_relaxed); }
 
 void applyCommonOptions(Ipopt::IpoptApplication& app, const SolverOptions& options) {
   auto o = app.Options();
