@@ -43,6 +43,7 @@ NumberField* ControllerPanel::add(const QString& name, int ruleKind, const QStri
   auto* f = new NumberField(name, ruleOf(ruleKind, why));
   f->setHelp(help);
   fields_[name] = f;
+  inOrder_.push_back(f);
   connect(f, &NumberField::edited, this, &ControllerPanel::onEdited);
   return f;
 }
@@ -256,11 +257,8 @@ void ControllerPanel::onEdited() {
 
 QStringList ControllerPanel::errors() const {
   QStringList out;
-  static const char* order[] = {"dt", "N", "q11", "q22", "q33", "r11", "r22", "alpha", "beta",
-                                "vMin", "vMax", "omegaMin", "omegaMax", "tolerance",
-                                "maxIterations", "timeLimitMs"};
-  for (const char* name : order)
-    if (!field(name)->valid()) out << field(name)->error();
+  for (const NumberField* f : inOrder_)
+    if (!f->valid()) out << f->error();
   return out;
 }
 

@@ -55,6 +55,7 @@ class ControllerPanel : public QWidget {
   QLabel* horizon_ = nullptr;
   QLabel* errorLabel_ = nullptr;
   std::map<QString, NumberField*> fields_;
+  std::vector<NumberField*> inOrder_;  // as laid out: the order errors() reports them in
   bool loading_ = false;
 };
 
