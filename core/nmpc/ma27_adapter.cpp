@@ -11,11 +11,12 @@
 // Ipopt's MA27 interface owns every array and passes them between the three calls in the
 // order MA27 documents: IKEEP from the analysis to the factorisation, A and IW from the
 // factorisation to the solves, and it sizes A and IW from what the analysis asks for
-// (INFO(5), INFO(6)). So the whole factor lives in Ipopt's arrays and the routines keep
-// no state of their own:
-//   IKEEP: perm | elimination tree | column counts of the analysis' order      (3 n)
+// (INFO(5), INFO(6)). So the factor lives in Ipopt's arrays, and what the routines keep
+// besides is a per-thread cache of analyses that any call can rebuild from the pattern:
+//   IKEEP: perm | elimination tree | column counts of the analysis' order   (3 n; MA27's
+//          contract: the factorisation takes its order from the cache, as it may differ)
 //   IW:    n, nnz(L), nz | column starts | row indices | the factor's perm  (3 + n + 1 + nnz(L) + n)
-//   A:     the matrix as Ipopt stored it | D | L                  (nz + n + nnz(L))
+//   A:     the matrix as Ipopt stored it | D | L                             (nz + n + nnz(L))
 
 namespace wmr::nmpc {
 
