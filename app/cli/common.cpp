@@ -70,7 +70,7 @@ RunOptions runOptionsFromArgs(const Args& args) {
   ro.solver.maxCpuTime = args.number("time-limit", ro.solver.maxCpuTime);
   if (!(ro.solver.maxCpuTime >= 0.0)) throw UsageError("--time-limit must be >= 0 (0: 80 % of dt)");
   ro.solver.linearSolver = args.value("linear-solver").value_or(ro.solver.linearSolver);
-  if (ro.solver.linearSolver != "ldl" && ro.solver.linearSolver != "mumps")
+  if (!isLinearSolver(ro.solver.linearSolver))
     throw UsageError("--linear-solver must be ldl or mumps");
   ro.substeps = args.integer("substeps", 1);
   if (ro.substeps < 1 || ro.substeps > 100) throw UsageError("--substeps must be in [1, 100]");

@@ -36,8 +36,8 @@ const std::vector<Verb>& verbs() {
        "      --out DIR          output directory (created when missing)\n"
        "      --no-figures       skip the PNG figures\n"
        "      --tol X, --max-iter N, --substeps N   solver settings\n"
-                   "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
-                   "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n",
+       "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
+       "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n",
        reproduceVerb},
       {"bench", "bench [--scenarios A,B] [--designs A,B] [--N 10,30,60,120] [--repeat R] [--json FILE]",
        "per-step solve time (median, p95, p99, max) and iterations of the closed loops",

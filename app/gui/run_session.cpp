@@ -72,7 +72,7 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
     lane->index = i;
     lane->scenario = scenarios[i];
     // Only MUMPS needs the lanes to take turns (solve_turnstile.hpp).
-    lane->token = options.solver.linearSolver == "mumps" ? gen * 64 + i : SolveTurnstile::kFree;
+    lane->token = options.solver.solvesInParallel() ? SolveTurnstile::kFree : gen * 64 + i;
     auto lp = std::make_unique<LanePlant>(makePlant(plant), lane->gate, lane->token,
                                           options.paced ? options.speed : 1e12);
     lane->lanePlant = lp.get();

@@ -58,8 +58,8 @@ std::mutex& mumpsMutex() {
 }
 
 std::unique_lock<std::mutex> lockFor(const SolverOptions& o) {
-  if (o.linearSolver == "mumps") return std::unique_lock(mumpsMutex());
-  return {};
+  if (o.solvesInParallel()) return {};
+  return std::unique_lock(mumpsMutex());
 }
 
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus st) {
@@ -180,7 +180,7 @@ NmpcController::NmpcController(const OcpSettings& settings, const SolverOptions&
   m_->settings.substeps = std::max(1, settings.substeps);
   m_->options = options;
   if (m_->settings.dims.N < 1) throw std::invalid_argument("NMPC: N must be at least 1");
-  if (options.linearSolver != "ldl" && options.linearSolver != "mumps")
+  if (!isLinearSolver(options.linearSolver))
     throw std::invalid_argument("NMPC: the linear solver must be ldl or mumps, not \"" +
                                 options.linearSolver + "\"");
   if (!(m_->settings.dt > 0.0) || !std::isfinite(m_->settings.dt))

@@ -65,10 +65,8 @@ KktOrdering::KktOrdering(const Triplets& a) : n_(a.n) {
   for (size_t t = 0; t < a.row.size(); ++t) {
     const int r = a.row[t] - 1, c = a.col[t] - 1;
     if (!inRange(r, n_) || !inRange(c, n_)) continue;
-    for (int node : {r, c})
-      if (slot[node] >= 0) entries[slot[node]].emplace_back(int(t), char(r == c));
-    // a diagonal triplet was added twice; one copy is enough for the sums below
-    if (r == c && slot[r] >= 0) entries[slot[r]].pop_back();
+    if (slot[r] >= 0) entries[slot[r]].emplace_back(int(t), char(r == c));
+    if (c != r && slot[c] >= 0) entries[slot[c]].emplace_back(int(t), char(0));
   }
   entryStart_.assign(1, 0);
   for (const auto& list : entries) {

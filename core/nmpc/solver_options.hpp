@@ -18,6 +18,12 @@ struct SolverOptions {
   // Runs Ipopt's derivative checker (first and second order) at the starting point of
   // each solve; only tests and the `bench --check-derivatives` switch use it.
   bool derivativeTest = false;
+
+  // MUMPS keeps global Fortran state, so its solves must not overlap; ldl's may.
+  bool solvesInParallel() const { return linearSolver != "mumps"; }
 };
+
+// The KKT solvers core offers (SolverOptions::linearSolver).
+inline bool isLinearSolver(const std::string& name) { return name == "ldl" || name == "mumps"; }
 
 }  // namespace wmr
