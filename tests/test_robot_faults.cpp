@@ -23,6 +23,17 @@ namespace {
 
 using namespace wmr::pioneer::testing;
 
+// Drives a connected plant with u, 0.1 s a step, until a step fails or 4 s after t0; returns
+// the last measurement, the failed one if the fault was detected.
+Measurement driveUntilFault(PioneerPlant& plant, const Control& u, Clock::time_point t0) {
+  Measurement m;
+  while (since(t0) < 4.0) {
+    m = plant.step(u, 0.1);
+    if (!m.ok) break;
+  }
+  return m;
+}
+
 // A raw protocol peer for checking the emulator itself.
 class RawPeer {
  public:
@@ -86,11 +97,7 @@ class TestRobotFaults : public QObject {
     client.connect(parseRobotEndpoint(emu.address()));
     PioneerPlant plant(client, InputBounds{});
     QVERIFY(plant.reset(Pose{}).ok);
-    Measurement m;
-    while (since(t0) < 4.0) {
-      m = plant.step(Control(0.2, 0.0), 0.1);
-      if (!m.ok) break;
-    }
+    Measurement m = driveUntilFault(plant, Control(0.2, 0.0), t0);
     const double detected = since(t0) - 1.5;
     QVERIFY(!m.ok);
     QVERIFY2(QString::fromStdString(m.error).contains("lost connection"), m.error.c_str());
@@ -128,11 +135,7 @@ class TestRobotFaults : public QObject {
     client.connect(parseRobotEndpoint(emu.address()));
     PioneerPlant plant(client, InputBounds{});
     QVERIFY(plant.reset(Pose{}).ok);
-    Measurement m;
-    while (since(t0) < 4.0) {
-      m = plant.step(Control(0.2, 0.1), 0.1);
-      if (!m.ok) break;
-    }
+    Measurement m = driveUntilFault(plant, Control(0.2, 0.1), t0);
     const double detected = since(t0) - 1.5;
     QVERIFY(!m.ok);
     QVERIFY2(QString::fromStdString(m.error).contains("no SIP"), m.error.c_str());
