@@ -126,7 +126,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   linearSolver_->setToolTip(
       tr("The linear solver of Ipopt's KKT systems. LDL' (the default) orders the multiplier of each "
          "constraint after the states and controls it couples, keeps the analysis between "
-         "solves and is about twice as fast; MUMPS is Debian's general sparse solver. Both "
+         "solves and is two to four times as fast; MUMPS is Debian's general sparse solver. Both "
          "give the same steps (docs/performance.md)."));
   connect(linearSolver_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
   svForm->addRow(tr("limit (ms)"),
