@@ -19,6 +19,19 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Two Ipopt series are supported, each through its own documented route for core's KKT
+# solver (core/nmpc/kkt_route.hpp): 3.11 (Debian 12) and 3.14.12 or later (Debian 13; the
+# AlgorithmBuilder's custom-solver name is from 3.14.12).
+if(IPOPT_VERSION VERSION_GREATER_EQUAL 3.11 AND IPOPT_VERSION VERSION_LESS 3.12)
+  set(WMR_IPOPT_ROUTE 311)
+elseif(IPOPT_VERSION VERSION_GREATER_EQUAL 3.14.12 AND IPOPT_VERSION VERSION_LESS 3.15)
+  set(WMR_IPOPT_ROUTE 314)
+else()
+  message(FATAL_ERROR
+    "Ipopt ${IPOPT_VERSION} is not supported: WMR-NMPC Lab builds with Ipopt 3.11 (Debian 12, "
+    "coinor-libipopt-dev) or Ipopt 3.14.12 and later 3.14 releases (Debian 13).")
+endif()
+message(STATUS "Ipopt ${IPOPT_VERSION}: KKT solver route kkt_route_ipopt${WMR_IPOPT_ROUTE}.cpp")
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -11,7 +11,7 @@
 #include <IpTNLP.hpp>
 
 #include "core/nmpc/kkt_ldl.hpp"
-#include "core/nmpc/ma27_adapter.hpp"
+#include "core/nmpc/ipopt_solver.hpp"
 
 using namespace wmr::nmpc;
 
@@ -305,28 +305,30 @@ class TestKktLdl : public QObject {
       }
   }
 
-  // Through Ipopt, on a problem that is not an OCP, against MUMPS and the known optimum.
+  // Through Ipopt, by whichever route this Ipopt version takes (core/nmpc/kkt_route.hpp),
+  // on a problem that is not an OCP, against MUMPS and the known optimum.
   void ipoptSolvesHs071AsWithMumps() {
-    wmr::nmpc::registerKktLdlAsMa27();
     double xs[2][4];
     int iterations[2];
-    const char* solvers[2] = {"ma27", "mumps"};
+    const char* solvers[2] = {"ldl", "mumps"};
     for (int k = 0; k < 2; ++k) {
-      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
-      app->Options()->SetIntegerValue("print_level", 0);
-      app->Options()->SetStringValue("sb", "yes");
-      app->Options()->SetStringValue("linear_solver", solvers[k]);
-      if (k == 0) app->Options()->SetStringValue("linear_system_scaling", "none");
-      QCOMPARE(int(app->Initialize()), int(Ipopt::Solve_Succeeded));
+      wmr::SolverOptions o;
+      o.linearSolver = solvers[k];
+      o.tolerance = 1e-8;
+      wmr::nmpc::IpoptSolver solver(o);
       Hs071* p = new Hs071;
       Ipopt::SmartPtr<Ipopt::TNLP> nlp = p;
-      QCOMPARE(int(app->OptimizeTNLP(nlp)), int(Ipopt::Solve_Succeeded));
+      QCOMPARE(int(solver.optimize(nlp, true)), int(Ipopt::Solve_Succeeded));
       QVERIFY2(std::abs(p->f - 17.014017145) < 1e-6, qPrintable(QString::number(p->f, 'g', 12)));
       std::copy(p->x, p->x + 4, xs[k]);
-      iterations[k] = app->Statistics()->IterationCount();
+      iterations[k] = solver.iterations();
+      // Solved again with the algorithm of the first solve: the same answer.
+      QCOMPARE(int(solver.optimize(nlp, false)), int(Ipopt::Solve_Succeeded));
+      QVERIFY(std::abs(p->f - 17.014017145) < 1e-6);
     }
     for (int i = 0; i < 4; ++i) QVERIFY(std::abs(xs[0][i] - xs[1][i]) < 1e-7);
-    QCOMPARE(iterations[0], iterations[1]);
+    QVERIFY2(std::abs(iterations[0] - iterations[1]) <= 1,
+             qPrintable(QString("%1 vs %2 iterations").arg(iterations[0]).arg(iterations[1])));
   }
 
   void nanIsNeverARegularPivot() {

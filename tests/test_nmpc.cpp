@@ -1,4 +1,4 @@
-// The NMPC of core/nmpc: exact derivatives (Ipopt's own checker), the terminal designs'
+// The NMPC of core/nmpc: the stage cost's Hessian, the terminal designs'
 // open-loop properties, optimality against perturbed plans, and safe failures.
 #include <QtTest>
 #include <limits>
@@ -10,7 +10,6 @@
 #include "core/nmpc/controller.hpp"
 #include "core/nmpc/discretization.hpp"
 #include "core/nmpc/dual.hpp"
-#include "core/nmpc/ipopt_clock.hpp"
 #include "core/scenario/catalogue.hpp"
 
 using namespace wmr;
@@ -54,40 +53,6 @@ bool insideBounds(const InputBounds& b, const Control& u) { return u.allFinite()
 class TestNmpc : public QObject {
   Q_OBJECT
  private slots:
-  // Ipopt's derivative checker, first and second order, at the (random) starting points
-  // of cold solves: every design, parking and tracking.
-  void derivativeChecker_data() {
-    QTest::addColumn<QString>("scenario");
-    QTest::addColumn<QString>("design");
-    for (const char* sc : {"forward-90", "circle"})
-      for (const char* d : {"equality", "region", "none"}) QTest::newRow((std::string(sc) + "/" + d).c_str()) << sc << d;
-  }
-  void derivativeChecker() {
-    QFETCH(QString, scenario);
-    QFETCH(QString, design);
-    const Scenario sc = *findScenario(scenario.toStdString());
-    const auto ref = sc.reference.make();
-    OcpSettings s = settingsFor(sc.name, *parseTerminalDesign(design.toStdString()), 8);
-    s.substeps = 2;
-    SolverOptions o;
-    o.derivativeTest = true;
-    o.maxIterations = 1;
-    o.warmStart = false;
-    NmpcController c(s, o);
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> pos(-2, 2), ang(-3, 3), time(0, 20);
-    for (int trial = 0; trial < 4; ++trial) {
-      c.reset();
-      const State x(pos(rng), pos(rng), ang(rng));
-      c.solve(x, time(rng), *ref);
-      const QString report = QString::fromStdString(c.derivativeReport());
-      QVERIFY2(report.contains("Starting derivative checker for second derivatives"),
-               qPrintable(report.left(400)));
-      QVERIFY2(report.contains("No errors detected by derivative checker."),
-               qPrintable(report.left(2000)));
-    }
-  }
-
   // The hand-written Hessian of the stage cost (7) against second-order duals of the same
   // function, at random states, controls and references (tracking: v_r != 0).
   void stageCostHessianMatchesDuals() {
@@ -112,18 +77,78 @@ class TestNmpc : public QObject {
     }
   }
 
-  // Ipopt's per-task timing reads core's clock, not getrusage (ipopt_clock.hpp): libipopt's
-  // calls reach core's definition, hundreds of times per iteration.
-  void ipoptReadsCoresClock() {
-    NmpcController c(settingsFor("forward-90", TerminalDesign::Region));
+  // Ipopt reads no options file of its own: an ipopt.opt in the working directory, which
+  // Ipopt's default Initialize() would read and which core could not override, changes
+  // nothing.
+  void workingDirectoryIpoptOptIsIgnored() {
+    const OcpSettings s = settingsFor("forward-90", TerminalDesign::Region);
     ParkingReference ref(Pose{2, 2, M_PI / 2});
-    const std::uint64_t before = nmpc::ipoptClockCalls();
-    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
-    QVERIFY2(r.success(), r.message.c_str());
-    QVERIFY2(nmpc::ipoptClockCalls() - before > 100u * std::uint64_t(std::max(r.iterations, 1)),
-             qPrintable(QString("%1 calls in %2 iterations")
-                            .arg(nmpc::ipoptClockCalls() - before)
-                            .arg(r.iterations)));
+    const auto solveHere = [&] {
+      NmpcController c(s);
+      return c.solve(State(0, 0, 0), 0.0, ref);
+    };
+    const StepResult before = solveHere();
+    QVERIFY2(before.success(), before.message.c_str());
+    QTemporaryDir dir;
+    QFile opt(dir.filePath("ipopt.opt"));
+    QVERIFY(opt.open(QIODevice::WriteOnly));
+    opt.write("linear_solver mumps\nmax_iter 0\ntol 1e-1\n");
+    opt.close();
+    const QString cwd = QDir::currentPath();
+    QVERIFY(QDir::setCurrent(dir.path()));
+    const StepResult there = solveHere();
+    QVERIFY(QDir::setCurrent(cwd));
+    QVERIFY2(there.success(), there.message.c_str());
+    QCOMPARE(there.iterations, before.iterations);
+    QVERIFY((there.u - before.u).norm() == 0.0);
+  }
+
+  // A user's options file is applied over core's, and what Ipopt does not accept is refused
+  // with the option named.
+  void userIpoptOptionsFile() {
+    const OcpSettings s = settingsFor("forward-90", TerminalDesign::Region);
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    QTemporaryDir dir;
+    const auto write = [&](const char* name, const char* text) {
+      QFile f(dir.filePath(name));
+      f.open(QIODevice::WriteOnly);
+      f.write(text);
+      return dir.filePath(name).toStdString();
+    };
+    SolverOptions o;
+    o.ipoptOptionsFile = write("iter.opt", "# three iterations at most\nmax_iter 3   # per solve\n");
+    {
+      NmpcController c(s, o);
+      const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+      QCOMPARE(int(r.status), int(SolveStatus::IterationLimit));
+      QCOMPARE(r.iterations, 3);
+      QVERIFY(insideBounds(s.bounds, r.u));
+    }
+    const auto refusal = [&](const char* text) -> std::string {
+      SolverOptions bad;
+      bad.ipoptOptionsFile = write("bad.opt", text);
+      try {
+        NmpcController c(s, bad);
+      } catch (const std::invalid_argument& e) {
+        return e.what();
+      }
+      return "accepted";
+    };
+    const std::string unknown = refusal("tol 1e-8\nmax_itr 5\n");
+    QVERIFY2(unknown.find("bad.opt:2") != std::string::npos && unknown.find("max_itr") != std::string::npos,
+             unknown.c_str());
+    const std::string badValue = refusal("mu_strategy sometimes\n");
+    QVERIFY2(badValue.find("mu_strategy") != std::string::npos && badValue.find("sometimes") != std::string::npos,
+             badValue.c_str());
+    const std::string badNumber = refusal("tol fast\n");
+    QVERIFY2(badNumber.find("tol") != std::string::npos, badNumber.c_str());
+    const std::string negative = refusal("max_iter -4\n");
+    QVERIFY2(negative.find("max_iter") != std::string::npos, negative.c_str());
+    const std::string missing = refusal("print_level\n");
+    QVERIFY2(missing.find("no value") != std::string::npos, missing.c_str());
+    SolverOptions absent;
+    absent.ipoptOptionsFile = dir.filePath("nosuch.opt").toStdString();
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NmpcController(s, absent));
   }
 
   void equalityMeetsTerminalConstraint() {
@@ -266,6 +291,7 @@ class TestNmpc : public QObject {
     QFETCH(QString, linearSolver);
     SolverOptions o;
     o.linearSolver = linearSolver.toStdString();
+    o.maxCpuTime = 3600.0;  // a test of locking, not of speed
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     std::atomic<int> solved{0};
     const auto work = [&](TerminalDesign d) {
@@ -323,7 +349,9 @@ class TestNmpc : public QObject {
   }
 
   // The stage-ordered LDL^T and MUMPS solve the same KKT systems: the same plans, step
-  // after step, and the same iteration counts, on parking and tracking.
+  // after step, and iteration counts within one of each other, on parking and tracking, on
+  // either Ipopt version (rounding differs between the two factorisations, so an exact
+  // count would test luck). No wall-clock limit: this is a test of mathematics.
   void linearSolversAgree_data() {
     QTest::addColumn<QString>("scenario");
     QTest::addColumn<QString>("design");
@@ -339,12 +367,13 @@ class TestNmpc : public QObject {
     const Scenario sc = *findScenario(scenario.toStdString());
     const auto ref = sc.reference.make();
     const OcpSettings s = settingsFor(sc.name, *parseTerminalDesign(design.toStdString()));
-    SolverOptions withMumps;
+    SolverOptions withLdl, withMumps;
+    withLdl.maxCpuTime = withMumps.maxCpuTime = 3600.0;
     withMumps.linearSolver = "mumps";
-    NmpcController ldl(s), mumps(s, withMumps);
+    NmpcController ldl(s, withLdl), mumps(s, withMumps);
     QCOMPARE(ldl.options().linearSolver, std::string("ldl"));  // the default
     State x = sc.start.vector();
-    int sameIterations = 0;
+    int ldlIterations = 0, mumpsIterations = 0;
     const int steps = 25;
     for (int k = 0; k < steps; ++k) {
       const StepResult a = ldl.solve(x, k * s.dt, *ref), b = mumps.solve(x, k * s.dt, *ref);
@@ -352,10 +381,13 @@ class TestNmpc : public QObject {
       QVERIFY2((a.u - b.u).norm() < 1e-6,
                qPrintable(QString("step %1: |u_ldl - u_mumps| = %2").arg(k).arg((a.u - b.u).norm())));
       QVERIFY(std::abs(a.cost - b.cost) <= 1e-6 * std::max(1.0, std::abs(b.cost)));
-      sameIterations += a.iterations == b.iterations;
+      QVERIFY2(std::abs(a.iterations - b.iterations) <= 1,
+               qPrintable(QString("step %1: %2 vs %3 iterations").arg(k).arg(a.iterations).arg(b.iterations)));
+      ldlIterations += a.iterations, mumpsIterations += b.iterations;
       x = integrateUnicycle(x, a.u, s.dt, s.substeps);
     }
-    QCOMPARE(sameIterations, steps);
+    QVERIFY2(std::abs(ldlIterations - mumpsIterations) <= std::max(2, mumpsIterations / 20),
+             qPrintable(QString("%1 vs %2 iterations in all").arg(ldlIterations).arg(mumpsIterations)));
   }
 
   void unknownLinearSolverIsRefused() {

@@ -2,6 +2,7 @@
 
 #include <iomanip>
 
+#include "core/nmpc/solver_options.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/robot/pioneer_plant.hpp"
 #include "core/simulation/simulator.hpp"
@@ -72,6 +73,15 @@ RunOptions runOptionsFromArgs(const Args& args) {
   ro.solver.linearSolver = args.value("linear-solver").value_or(ro.solver.linearSolver);
   if (!isLinearSolver(ro.solver.linearSolver))
     throw UsageError("--linear-solver must be ldl or mumps");
+  if (auto file = args.value("ipopt-options")) {
+    // Checked now, so that a typo in the file stops the run before its first step.
+    try {
+      nmpc::checkIpoptOptionsFile(*file);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--ipopt-options: ") + e.what());
+    }
+    ro.solver.ipoptOptionsFile = *file;
+  }
   ro.substeps = args.integer("substeps", 1);
   if (ro.substeps < 1 || ro.substeps > 100) throw UsageError("--substeps must be in [1, 100]");
   return ro;

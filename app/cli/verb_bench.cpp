@@ -31,7 +31,7 @@ std::vector<std::string> splitList(const std::string& s) {
 
 int benchVerb(const std::vector<std::string>& argv) {
   Args args(argv,
-            {"scenarios", "designs", "N", "json", "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit",
+            {"scenarios", "designs", "N", "json", "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options",
              "repeat"},
             {"quiet"});
   // On a shared, noisy machine one loop's percentiles move by tens of per cent; repeating

@@ -14,7 +14,7 @@
 namespace wmr::cli {
 
 int reproduceVerb(const std::vector<std::string>& argv) {
-  Args args(argv, {"out", "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit"}, {"no-figures", "quiet"});
+  Args args(argv, {"out", "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options"}, {"no-figures", "quiet"});
   const std::string out = args.require("out");
   const RunOptions ro = runOptionsFromArgs(args);
   const bool quiet = args.flag("quiet");

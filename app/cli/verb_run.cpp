@@ -36,7 +36,7 @@ class Progress final : public RunObserver {
 
 int runVerb(const std::vector<std::string>& argv) {
   Args args(argv, withSimulatorOptions({"scenario", "design", "N", "dt", "duration", "csv", "speed",
-                                        "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "robot"}),
+                                        "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options", "robot"}),
             withSimulatorFlags({"paced", "quiet", "json"}));
   Scenario s = scenarioFromArgs(args);
   const SimulatorOptions simOptions = simulatorOptionsFromArgs(args);

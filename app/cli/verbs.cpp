@@ -20,6 +20,8 @@ const std::vector<Verb>& verbs() {
                    "      --tol X, --max-iter N, --substeps N   solver settings\n"
                    "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
                    "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n"
+                   "      --ipopt-options FILE   Ipopt options (\"name value\" lines) over core's;\n"
+                   "                         ./ipopt.opt is never read\n"
                    "      --ipopt-print N    Ipopt's console output level (0-12)\n"
                    "      --robot ADDRESS    run on a Pioneer (or MobileSim, AMRISim, pioneer-emu) at\n"
                    "                         tcp:HOST[:PORT] (port 8101 by default) or serial:DEVICE[:BAUD]\n"
@@ -37,7 +39,8 @@ const std::vector<Verb>& verbs() {
        "      --no-figures       skip the PNG figures\n"
        "      --tol X, --max-iter N, --substeps N   solver settings\n"
        "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
-       "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n",
+       "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n"
+       "      --ipopt-options FILE   Ipopt options over core's, as for run\n",
        reproduceVerb},
       {"bench", "bench [--scenarios A,B] [--designs A,B] [--N 10,30,60,120] [--repeat R] [--json FILE]",
        "per-step solve time (median, p95, p99, max) and iterations of the closed loops",
@@ -45,8 +48,8 @@ const std::vector<Verb>& verbs() {
        "      --designs LIST     default equality,region,none\n"
        "      --N LIST           horizons, default 10,30,60,120\n"
        "      --repeat R         run each loop R times and pool the solve times (default 1)\n"
-       "      --linear-solver ldl|mumps, --tol X, --max-iter N, --substeps N, --time-limit S\n"
-       "                         solver settings, as for run\n"
+       "      --linear-solver ldl|mumps, --tol X, --max-iter N, --substeps N, --time-limit S,\n"
+       "      --ipopt-options FILE   solver settings, as for run\n"
        "      --json FILE        also write one JSON record per case: design, scenario, N, steps,\n"
        "                         repeat, linear_solver, median_ms, mean_ms, p95_ms, p99_ms,\n"
        "                         max_ms, mean_iterations, failures, deadline_misses\n",

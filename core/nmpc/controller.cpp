@@ -1,16 +1,13 @@
 #include "core/nmpc/controller.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
 #include <optional>
-#include <sstream>
 
 #include "core/model/angle.hpp"
-#include "core/nmpc/ipopt_options.hpp"
+#include "core/nmpc/ipopt_solver.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
 #include "core/nmpc/region_seed.hpp"
 #include "core/nmpc/warm_start.hpp"
@@ -46,30 +43,35 @@ OcpSettings OcpSettings::fromScenario(const Scenario& s) {
 namespace {
 
 // Debian's Ipopt links the sequential MUMPS, which keeps global state: two solves at once on
-// two threads abort the process ("DMUMPS_LOAD_INIT ... DEALLOCATE unallocated"). Every use
-// of Ipopt with MUMPS goes through this lock, so any number of controllers may run on any
-// threads (the GUI's compare mode runs two runners at once). The KKT factorisation of
-// kkt_ldl keeps its state in Ipopt's arrays and per thread, and Ipopt keeps its only global,
-// the change counter of its cached quantities, per thread (IpTaggedObject.hpp), so "ldl"
-// controllers run in parallel.
+// two threads abort the process ("DMUMPS_LOAD_INIT ... DEALLOCATE unallocated"). Ipopt 3.14
+// serializes its MUMPS calls itself (a mutex in its MUMPS interface, present in Debian 13's
+// build); on 3.11 every use of an Ipopt application that factors with MUMPS goes through
+// this lock, so any number of controllers may run on any threads. The KKT factorisation of
+// kkt_ldl keeps its state per solver object and thread, and Ipopt keeps its only global,
+// the change counter of its cached quantities, per thread (IpTaggedObject.hpp), so kkt_ldl
+// controllers run in parallel on both versions.
 std::mutex& mumpsMutex() {
   static std::mutex m;
   return m;
 }
 
-std::unique_lock<std::mutex> lockFor(const SolverOptions& o) {
-  if (o.solvesInParallel()) return {};
+std::unique_lock<std::mutex> lockFor(bool usesMumps) {
+  if (!usesMumps || nmpc::KktRoute::ipoptSerializesMumps()) return {};
   return std::unique_lock(mumpsMutex());
 }
 
+// Whether the options could make this controller use MUMPS, before its solver exists: the
+// KKT setting, or a user's options file (read by the solver, which knows for sure).
+bool mayUseMumps(const SolverOptions& o) { return !o.solvesInParallel() || !o.ipoptOptionsFile.empty(); }
+
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus st) {
   using A = Ipopt::ApplicationReturnStatus;
+  if (nmpc::KktRoute::isTimeLimit(st)) return SolveStatus::TimeLimit;
   switch (st) {
     case A::Solve_Succeeded: return SolveStatus::Solved;
     case A::Solved_To_Acceptable_Level: return SolveStatus::SolvedAcceptable;
     case A::Infeasible_Problem_Detected: return SolveStatus::Infeasible;
     case A::Maximum_Iterations_Exceeded: return SolveStatus::IterationLimit;
-    case A::Maximum_CpuTime_Exceeded: return SolveStatus::TimeLimit;
     case A::Invalid_Problem_Definition:
     case A::Invalid_Option:
     case A::Invalid_Number_Detected: return SolveStatus::InvalidProblem;
@@ -95,7 +97,8 @@ const char* describeIpopt(Ipopt::ApplicationReturnStatus st) {
     case A::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
     case A::Invalid_Option: return "Ipopt: invalid option";
     case A::Invalid_Number_Detected: return "Ipopt: NaN or Inf in a function or derivative";
-    default: return "Ipopt: internal error";
+    default:
+      return nmpc::KktRoute::isTimeLimit(st) ? "Ipopt: time limit reached" : "Ipopt: internal error";
   }
 }
 
@@ -110,11 +113,11 @@ bool validWeights(const Weights& w) {
 struct NmpcController::Memory {
   OcpSettings settings;
   SolverOptions options;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  std::unique_ptr<nmpc::IpoptSolver> solver;
   Ipopt::SmartPtr<nmpc::OcpNlp> nlp;
-  // ReOptimizeTNLP reuses the algorithm objects that the last OptimizeTNLP built from the
+  // A re-optimisation reuses the algorithm objects that the last full build made from the
   // options of that time; the iterate initializer (cold or warm) is one of them, so a
-  // change between cold and warm starts must go through OptimizeTNLP again.
+  // change between cold and warm starts must build again.
   bool optimizedOnce = false;
   bool builtWarm = false;
   // The last successful solution, shifted once per step since (the warm start), and the
@@ -123,51 +126,12 @@ struct NmpcController::Memory {
   bool havePrevious = false;
   std::vector<Control> planAhead;
   std::size_t planIndex = 0;
-  std::ostringstream derivativeLog;
-  std::string derivativeReport;
-  Ipopt::SmartPtr<Ipopt::Journal> journal;
   std::optional<nmpc::RegionSeed> seed;  // cold starts of the region design
 
-  void configure(bool warm) {
-    auto o = app->Options();
-    o->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
-    // Profiled (callgrind, docs/performance.md): the default quality-function oracle makes
-    // several extra solves and evaluations per iteration; LOQO's rule makes none. Measured
-    // again with the ldl KKT solver: quality-function saves region iterations (2.74 -> 2.09
-    // per step on forward-90) but costs more per iteration (median 0.47 -> 0.65 ms). Cold
-    // solves keep the default, which is the more robust far from a solution (with LOQO the
-    // region design's cold start on parallel-270 did not converge).
-    o->SetStringValue("mu_oracle", warm ? "loqo" : "quality-function");
-    // Near the solution one refinement solve less per iteration is safe (and with MUMPS
-    // every call carries a fixed overhead).
-    o->SetIntegerValue("min_refinement_steps", warm ? 0 : 1);
-    if (warm) {
-      // Trust the shifted point: pushing it away from the bounds would undo the warm start.
-      o->SetNumericValue("warm_start_bound_push", 1e-9);
-      o->SetNumericValue("warm_start_bound_frac", 1e-9);
-      o->SetNumericValue("warm_start_slack_bound_push", 1e-9);
-      o->SetNumericValue("warm_start_slack_bound_frac", 1e-9);
-      o->SetNumericValue("warm_start_mult_bound_push", 1e-9);
-      o->SetNumericValue("mu_init", 1e-4);
-    } else {
-      o->SetNumericValue("mu_init", 0.1);
-    }
-    o->SetStringValue("derivative_test", options.derivativeTest ? "second-order" : "none");
-  }
+  bool usesMumps() const { return solver ? solver->usesMumps() : mayUseMumps(options); }
 
-  void initApp() {
-    app = IpoptApplicationFactory();
-    nmpc::applyCommonOptions(*app, options);
-    auto o = app->Options();
-    if (options.derivativeTest) {
-      o->SetNumericValue("derivative_test_tol", 1e-4);
-      o->SetNumericValue("derivative_test_perturbation", 1e-7);
-      o->SetNumericValue("point_perturbation_radius", 0.0);
-      journal = new Ipopt::StreamJournal("derivative-checker", Ipopt::J_WARNING);
-      static_cast<Ipopt::StreamJournal*>(Ipopt::GetRawPtr(journal))->SetOutputStream(&derivativeLog);
-      app->Jnlst()->AddJournal(journal);
-    }
-    if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
+  void init() {
+    solver = std::make_unique<nmpc::IpoptSolver>(options);
     nlp = new nmpc::OcpNlp(settings);
     optimizedOnce = false;
     if (settings.design == TerminalDesign::Region) seed.emplace(settings, options);
@@ -181,16 +145,16 @@ NmpcController::NmpcController(const OcpSettings& settings, const SolverOptions&
   m_->options = options;
   if (m_->settings.dims.N < 1) throw std::invalid_argument("NMPC: N must be at least 1");
   if (!isLinearSolver(options.linearSolver))
-    throw std::invalid_argument("NMPC: the linear solver must be ldl or mumps, not \"" +
+    throw std::invalid_argument("NMPC: the KKT solver must be ldl or mumps, not \"" +
                                 options.linearSolver + "\"");
   if (!(m_->settings.dt > 0.0) || !std::isfinite(m_->settings.dt))
     throw std::invalid_argument("NMPC: dt must be a positive finite number");
-  const auto lock = lockFor(m_->options);
-  m_->initApp();
+  const auto lock = lockFor(m_->usesMumps());
+  m_->init();
 }
 
 NmpcController::~NmpcController() {
-  const auto lock = lockFor(m_->options);
+  const auto lock = lockFor(m_->usesMumps());
   m_.reset();  // Ipopt and MUMPS free their state under the lock too
 }
 
@@ -202,7 +166,6 @@ void NmpcController::reset() {
 
 const OcpSettings& NmpcController::settings() const { return m_->settings; }
 const SolverOptions& NmpcController::options() const { return m_->options; }
-const std::string& NmpcController::derivativeReport() const { return m_->derivativeReport; }
 
 StepResult NmpcController::solve(const State& x, double t, const Reference& ref) {
   Memory& m = *m_;
@@ -243,24 +206,25 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
 
   // Waiting for another controller's solve is not part of this one's solve time; the
   // seed of a cold region solve is.
-  auto ipoptLock = lockFor(m.options);
+  auto ipoptLock = lockFor(m.usesMumps());
   const auto t0 = std::chrono::steady_clock::now();
   const double limit = m.options.maxCpuTime > 0.0 ? m.options.maxCpuTime : 0.8 * s.dt;
   m.nlp->setDeadline(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(limit)));
+  m.solver->setTimeLimit(limit);
 
   const bool warm = m.options.warmStart && m.havePrevious;
   PrimalDual start = warm ? nmpc::shifted(s, m.previous, refs) : nmpc::coldStart(s, x, refs);
-  if (!warm && m.seed && !m.options.derivativeTest) {
+  if (!warm && m.seed) {
     if (auto seeded = m.seed->solve(x, refs, start)) start = std::move(*seeded);
   }
   m.nlp->setStart(start);
-  m.configure(warm);
+  m.solver->set(nmpc::startOptions(warm));
 
   Ipopt::ApplicationReturnStatus st;
   try {
     const bool rebuild = !m.optimizedOnce || m.builtWarm != warm;
-    st = rebuild ? m.app->OptimizeTNLP(m.nlp) : m.app->ReOptimizeTNLP(m.nlp);
+    st = m.solver->optimize(m.nlp, rebuild);
     m.optimizedOnce = true;
     m.builtWarm = warm;
   } catch (const std::exception& e) {
@@ -274,11 +238,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
     r.status = SolveStatus::TimeLimit;
     r.message = "time limit of the step reached";
   }
-  if (m.options.derivativeTest) {
-    m.derivativeReport = m.derivativeLog.str();
-    m.derivativeLog.str("");
-  }
-  if (auto stats = m.app->Statistics(); Ipopt::IsValid(stats)) r.iterations = stats->IterationCount();
+  r.iterations = m.solver->iterations();
 
   // The plan as Ipopt left it (the solution, or its last iterate on failure).
   const nmpc::Layout L = m.nlp->layout();

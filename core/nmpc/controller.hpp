@@ -27,9 +27,6 @@ class NmpcController {
   const OcpSettings& settings() const;
   const SolverOptions& options() const;
 
-  // Ipopt's derivative checker output of the last solve (options().derivativeTest).
-  const std::string& derivativeReport() const;
-
  private:
   struct Memory;
   std::unique_ptr<Memory> m_;

@@ -1,73 +1,138 @@
 #include "core/nmpc/ipopt_options.hpp"
 
-#include <IpUtils.hpp>
+#include <IpIpoptApplication.hpp>
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
-
-#include "core/nmpc/ipopt_clock.hpp"
-#include "core/nmpc/ma27_adapter.hpp"
-
-// Ipopt 3.11 times every task of every iteration with CpuTime() and SysTime(), each a
-// getrusage system call: about 350 per iteration, 0.3 us each on this machine, 14-18 % of
-// the median solve (docs/performance.md; callgrind does not see it: it counts no kernel
-// time). Ipopt 3.12 added `timing_statistics no`; 3.11 has no switch, so
-// core defines the two functions: libipopt calls them through its PLT, and the executable's
-// definitions take their place. Ipopt uses them for its timing statistics and for
-// max_cpu_time, which core leaves unset (its deadline is wall-clock, ocp_nlp.hpp): "CPU
-// time" becomes the monotonic wall-clock time since the first call, system time 0.
-namespace {
-std::atomic<std::uint64_t> clockCalls{0};
-}  // namespace
-
-namespace Ipopt {
-
-Number CpuTime() {
-  static const auto origin = std::chrono::steady_clock::now();
-  clockCalls.fetch_add(1, std::memory_order_relaxed);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count();
-}
-
-Number SysTime() { return 0.0; }
-
-}  // namespace Ipopt
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 namespace wmr::nmpc {
 
-std::uint64_t ipoptClockCalls() { return clockCalls.load(std::memory_order_relaxed); }
+IpoptOptions commonOptions(const SolverOptions& options) {
+  return {
+      {"print_level", std::clamp(options.printLevel, 0, 12)},
+      {"sb", std::string("yes")},  // no banner
+      {"hessian_approximation", std::string("exact")},
+      {"mu_strategy", std::string("adaptive")},
+      {"nlp_scaling_method", std::string("none")},  // the problem is well scaled in SI units
+      {"check_derivatives_for_naninf", std::string("no")},  // eval_* report NaN themselves
+      {"tol", options.tolerance},
+      {"acceptable_tol", std::max(options.tolerance * 100.0, 1e-6)},
+      {"max_iter", options.maxIterations},
+      // MUMPS's MC64 permutation and scaling cost more than they help on this small KKT
+      // system in SI units: without them its analysis phase, which Ipopt redoes on every
+      // call, takes half the time (docs/performance.md).
+      {"mumps_permuting_scaling", 0},
+      {"mumps_scaling", 0},
+  };
+}
 
-void applyCommonOptions(Ipopt::IpoptApplication& app, const SolverOptions& options) {
-  auto o = app.Options();
-  o->SetIntegerValue("print_level", std::clamp(options.printLevel, 0, 12));
-  o->SetStringValue("sb", "yes");  // no banner
-  if (options.linearSolver == "ldl") {
-    registerKktLdlAsMa27();
-    o->SetStringValue("linear_solver", "ma27");
-    // The factorisation does not pivot, so a higher pivot tolerance cannot buy accuracy:
-    // with pivtolmax = pivtol Ipopt goes straight to regularisation instead of asking for
-    // the same factor again.
-    o->SetNumericValue("ma27_pivtol", 1e-8);
-    o->SetNumericValue("ma27_pivtolmax", 1e-8);
-    o->SetNumericValue("ma27_la_init_factor", 1.0);  // the analysis asks for the exact size
-    o->SetNumericValue("ma27_liw_init_factor", 1.0);
-    o->SetStringValue("linear_system_scaling", "none");  // MC19 would need HSL
-  } else {
-    o->SetStringValue("linear_solver", options.linearSolver);
+IpoptOptions startOptions(bool warm) {
+  IpoptOptions o{
+      {"warm_start_init_point", std::string(warm ? "yes" : "no")},
+      // Profiled (callgrind, docs/performance.md): the default quality-function oracle makes
+      // extra solves and evaluations per iteration, LOQO's rule none; near the solution that
+      // is the cheaper trade. Cold solves keep the default, the more robust far from a
+      // solution (with LOQO the region design's cold start on parallel-270 failed).
+      {"mu_oracle", std::string(warm ? "loqo" : "quality-function")},
+      // Near the solution one refinement solve less per iteration is safe.
+      {"min_refinement_steps", warm ? 0 : 1},
+      {"mu_init", warm ? 1e-4 : 0.1},
+  };
+  if (warm) {
+    // Trust the shifted point: pushing it away from the bounds would undo the warm start.
+    for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac",
+                             "warm_start_slack_bound_push", "warm_start_slack_bound_frac",
+                             "warm_start_mult_bound_push"})
+      o.push_back({name, 1e-9});
   }
-  o->SetStringValue("hessian_approximation", "exact");
-  o->SetStringValue("mu_strategy", "adaptive");
-  o->SetStringValue("nlp_scaling_method", "none");  // the problem is well scaled in SI units
-  o->SetStringValue("check_derivatives_for_naninf", "no");  // eval_* report NaN themselves
-  o->SetNumericValue("tol", options.tolerance);
-  o->SetNumericValue("acceptable_tol", std::max(options.tolerance * 100.0, 1e-6));
-  o->SetIntegerValue("max_iter", options.maxIterations);
-  // MUMPS's MC64 permutation and scaling cost more than they help on this small KKT
-  // system in SI units: without them the analysis phase, which Ipopt redoes on every
-  // call, takes half the time (0.28 -> 0.14 ms per call, measured with an LD_PRELOAD
-  // counter around dmumps_c; docs/performance.md).
-  o->SetIntegerValue("mumps_permuting_scaling", 0);
-  o->SetIntegerValue("mumps_scaling", 0);
+  return o;
+}
+
+namespace {
+
+std::string valueText(const IpoptOption& o) {
+  std::ostringstream s;
+  std::visit([&](const auto& v) { s << v; }, o.value);
+  return s.str();
+}
+
+}  // namespace
+
+void applyOptions(Ipopt::IpoptApplication& app, const IpoptOptions& options,
+                  const std::string& origin) {
+  auto list = app.Options();
+  auto registered = app.RegOptions();
+  for (const IpoptOption& o : options) {
+    if (!Ipopt::IsValid(registered->GetOption(o.name)))
+      throw std::invalid_argument(origin + ": Ipopt has no option \"" + o.name + "\"");
+    // Quietly: a refused value is reported here, with its origin, not on Ipopt's console.
+    const bool ok = std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::string>)
+            return list->SetStringValue(o.name, v, true, true);
+          else if constexpr (std::is_same_v<T, int>)
+            return list->SetIntegerValue(o.name, v, true, true);
+          else
+            return list->SetNumericValue(o.name, v, true, true);
+        },
+        o.value);
+    if (!ok)
+      throw std::invalid_argument(origin + ": Ipopt refuses the value \"" + valueText(o) +
+                                  "\" for option \"" + o.name + "\"");
+  }
+}
+
+IpoptOptions readOptionsFile(const std::string& path, Ipopt::IpoptApplication& app) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read the Ipopt options file " + path);
+  auto registered = app.RegOptions();
+  IpoptOptions out;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    std::string name, value, extra;
+    if (!(words >> name)) continue;
+    const std::string where = path + ":" + std::to_string(number);
+    if (!(words >> value)) throw std::invalid_argument(where + ": option \"" + name + "\" has no value");
+    if (words >> extra)
+      throw std::invalid_argument(where + ": option \"" + name + "\" has more than one value");
+    const auto option = registered->GetOption(name);
+    if (!Ipopt::IsValid(option)) throw std::invalid_argument(where + ": Ipopt has no option \"" + name + "\"");
+    const auto bad = [&](const char* what) {
+      return std::invalid_argument(where + ": option \"" + name + "\" needs " + what + ", not \"" + value + "\"");
+    };
+    errno = 0;
+    char* end = nullptr;
+    switch (option->Type()) {
+      case Ipopt::OT_Integer: {
+        const long v = std::strtol(value.c_str(), &end, 10);
+        if (*end != '\0' || errno == ERANGE || v < INT32_MIN || v > INT32_MAX) throw bad("an integer");
+        out.push_back({name, static_cast<int>(v)});
+        break;
+      }
+      case Ipopt::OT_Number: {
+        const double v = std::strtod(value.c_str(), &end);
+        if (*end != '\0' || errno == ERANGE || !std::isfinite(v)) throw bad("a finite number");
+        out.push_back({name, v});
+        break;
+      }
+      default: out.push_back({name, value}); break;
+    }
+    // Ranges and the allowed strings: Ipopt's own check, reported with the line.
+    try {
+      applyOptions(app, {out.back()}, where);
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument(where + ": Ipopt refuses the value \"" + value + "\" for option \"" + name + "\"");
+    }
+  }
+  return out;
 }
 
 }  // namespace wmr::nmpc

@@ -1,11 +1,37 @@
 #pragma once
-// The Ipopt options every NMPC solve uses, set on an application before Initialize().
-#include <IpIpoptApplication.hpp>
+// Ipopt's options as data: core's choices in one table per purpose, applied by IpoptSolver,
+// and a user's options file read and checked against the options Ipopt registers.
+#include <string>
+#include <variant>
+#include <vector>
 
 #include "core/nmpc/solver_options.hpp"
 
+namespace Ipopt {
+class IpoptApplication;
+}
+
 namespace wmr::nmpc {
 
-void applyCommonOptions(Ipopt::IpoptApplication& app, const SolverOptions& options);
+struct IpoptOption {
+  std::string name;
+  std::variant<std::string, int, double> value;
+};
+using IpoptOptions = std::vector<IpoptOption>;
+
+// What every solve of core uses, whatever the start (the KKT route's own options apart).
+IpoptOptions commonOptions(const SolverOptions& options);
+// What differs between a cold and a warm start (the shifted previous plan).
+IpoptOptions startOptions(bool warm);
+
+// Sets each option on the application; throws std::invalid_argument naming the first one
+// that Ipopt does not know or whose value it refuses (`origin` says where it came from).
+void applyOptions(Ipopt::IpoptApplication& app, const IpoptOptions& options,
+                  const std::string& origin);
+
+// Reads an options file in Ipopt's own format (one "name value" pair per line, '#' starts
+// a comment). The value's type is Ipopt's registered type of that option, so `app` is asked;
+// throws std::invalid_argument with the file, the line and the option for anything wrong.
+IpoptOptions readOptionsFile(const std::string& path, Ipopt::IpoptApplication& app);
 
 }  // namespace wmr::nmpc

@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "core/nmpc/ipopt_options.hpp"
 
 namespace wmr::nmpc {
 
@@ -13,15 +12,16 @@ OcpSettings withoutTerminal(OcpSettings s) {
   return s;
 }
 
+SolverOptions quiet(SolverOptions options) {
+  options.printLevel = 0;
+  return options;
+}
+
 }  // namespace
 
-RegionSeed::RegionSeed(const OcpSettings& regionSettings, const SolverOptions& options) {
-  app_ = IpoptApplicationFactory();
-  SolverOptions quiet = options;
-  quiet.printLevel = 0;
-  applyCommonOptions(*app_, quiet);
-  if (app_->Initialize() != Ipopt::Solve_Succeeded)
-    throw std::runtime_error("Ipopt failed to initialise");
+RegionSeed::RegionSeed(const OcpSettings& regionSettings, const SolverOptions& options)
+    : solver_(quiet(options)) {
+  solver_.set(startOptions(false));
   nlp_ = new OcpNlp(withoutTerminal(regionSettings));
 }
 
@@ -31,7 +31,7 @@ std::optional<PrimalDual> RegionSeed::solve(const State& x0, const std::vector<R
   PrimalDual primal;
   primal.z = start.z;
   nlp_->setStart(primal);
-  const Ipopt::ApplicationReturnStatus st = app_->OptimizeTNLP(nlp_);
+  const Ipopt::ApplicationReturnStatus st = solver_.optimize(nlp_, true);
   if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level) return std::nullopt;
   PrimalDual seed;
   seed.z = nlp_->solution().z;  // the duals belong to other constraints: primal only

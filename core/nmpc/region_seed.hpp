@@ -4,9 +4,9 @@
 // vanishing gradients; Ipopt then often fails to converge (parallel-270, parallel-0 at
 // N = 60). Solving the same problem without terminal ingredients first gives a start whose
 // terminal state lies off the vertex. Used only for cold solves: warm solves do not need it.
-#include <IpIpoptApplication.hpp>
 #include <optional>
 
+#include "core/nmpc/ipopt_solver.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
 #include "core/nmpc/solver_options.hpp"
 
@@ -16,12 +16,12 @@ class RegionSeed {
  public:
   RegionSeed(const OcpSettings& regionSettings, const SolverOptions& options);
   // The primal solution of the no-terminal problem from `start`, or nothing when that
-  // solve failed too. The caller holds the process-wide Ipopt lock.
+  // solve failed too. The caller holds the MUMPS lock where one is needed.
   std::optional<PrimalDual> solve(const State& x0, const std::vector<RefPoint>& refs,
                                   const PrimalDual& start);
 
  private:
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  IpoptSolver solver_;
   Ipopt::SmartPtr<OcpNlp> nlp_;
 };
 

@@ -15,13 +15,20 @@ struct SolverOptions {
   // The KKT solver: "ldl", the stage-ordered LDL^T of core/nmpc/kkt_ldl.hpp served to Ipopt
   // as MA27, or "mumps", Debian's sequential MUMPS (docs/performance.md compares them).
   std::string linearSolver = "ldl";
-  // Runs Ipopt's derivative checker (first and second order) at the starting point of
-  // each solve; only tests and the `bench --check-derivatives` switch use it.
-  bool derivativeTest = false;
+  // A user's Ipopt options file ("name value" per line), applied over core's options;
+  // empty: none. The working directory's ipopt.opt is never read.
+  std::string ipoptOptionsFile;
 
   // MUMPS keeps global Fortran state, so its solves must not overlap; ldl's may.
   bool solvesInParallel() const { return linearSolver != "mumps"; }
 };
+
+namespace nmpc {
+// Checks a user's Ipopt options file (SolverOptions::ipoptOptionsFile) without solving:
+// throws std::invalid_argument naming the file, the line and the option, so that a run is
+// refused before its first step.
+void checkIpoptOptionsFile(const std::string& path);
+}  // namespace nmpc
 
 // The KKT solvers core offers (SolverOptions::linearSolver).
 inline bool isLinearSolver(const std::string& name) { return name == "ldl" || name == "mumps"; }

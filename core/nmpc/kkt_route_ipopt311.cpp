@@ -1,4 +1,4 @@
-#include "core/nmpc/ma27_adapter.hpp"
+#include "core/nmpc/kkt_route.hpp"
 
 #include <HSLLoader.h>
 
@@ -8,6 +8,11 @@
 
 #include "core/nmpc/kkt_ldl.hpp"
 
+// Ipopt 3.11's route (kkt_route.hpp). Debian 12 installs none of the headers of Ipopt's
+// algorithm objects, so no AlgorithmBuilder can be written against it; what it does offer is
+// the HSL loader's LSL_setMA27, which hands Ipopt the four MA27 routines. Ipopt's MA27
+// interface then drives kkt_ldl as it would drive MA27.
+//
 // Ipopt's MA27 interface owns every array and passes them between the three calls in the
 // order MA27 documents: IKEEP from the analysis to the factorisation, A and IW from the
 // factorisation to the solves, and it sizes A and IW from what the analysis asks for
@@ -115,11 +120,47 @@ void ma27cd(ipfint*, double* a, ipfint*, ipfint* iw, ipfint*, double* w, ipfint*
   ldl::solve(factorIn(iw, a), permIn(iw), {rhs, size_t(n)}, {w, size_t(n)});
 }
 
-}  // namespace
-
-void registerKktLdlAsMa27() {
+void registerAsMa27() {
   static std::once_flag once;
   std::call_once(once, [] { LSL_setMA27(&ma27ad, &ma27bd, &ma27cd, &ma27id); });
 }
+
+}  // namespace
+
+struct KktRoute::State {};
+
+KktRoute::KktRoute(bool ldl) : ldl_(ldl) {
+  if (ldl_) registerAsMa27();
+}
+
+KktRoute::~KktRoute() = default;
+
+IpoptOptions KktRoute::options() const {
+  if (!ldl_) return {};
+  return {
+      {"linear_solver", std::string("ma27")},
+      // The factorisation does not pivot, so a higher pivot tolerance cannot buy accuracy:
+      // with pivtolmax = pivtol Ipopt goes straight to regularisation instead of asking for
+      // the same factor again.
+      {"ma27_pivtol", 1e-8},
+      {"ma27_pivtolmax", 1e-8},
+      {"ma27_la_init_factor", 1.0},  // the analysis asks for the exact size
+      {"ma27_liw_init_factor", 1.0},
+      {"linear_system_scaling", std::string("none")},  // MC19 would need HSL
+  };
+}
+
+IpoptOptions KktRoute::timeLimit(double) const { return {}; }  // 3.11 has max_cpu_time only
+
+Ipopt::ApplicationReturnStatus KktRoute::optimize(Ipopt::IpoptApplication& app,
+                                                  const Ipopt::SmartPtr<Ipopt::TNLP>& nlp,
+                                                  bool rebuild) {
+  return rebuild ? app.OptimizeTNLP(nlp) : app.ReOptimizeTNLP(nlp);
+}
+
+bool KktRoute::ipoptSerializesMumps() { return false; }
+bool KktRoute::isTimeLimit(Ipopt::ApplicationReturnStatus s) { return s == Ipopt::Maximum_CpuTime_Exceeded; }
+const char* KktRoute::ldlSolverName() { return "ma27"; }
+const char* KktRoute::ipoptVersion() { return "3.11"; }
 
 }  // namespace wmr::nmpc

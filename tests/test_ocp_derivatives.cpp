@@ -1,0 +1,159 @@
+// The derivatives that core hands to Ipopt (core/nmpc/ocp_nlp.*), against central finite
+// differences of core's own functions: the cost gradient, the constraint Jacobian and the
+// Hessian of the Lagrangian, at random points, for every design, parking and tracking.
+// Independent of Ipopt's version and of its derivative checker's log text.
+#include <QtTest>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "core/nmpc/ocp_nlp.hpp"
+#include "core/scenario/catalogue.hpp"
+
+using namespace wmr;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+struct Problem {
+  Ipopt::SmartPtr<nmpc::OcpNlp> nlp;
+  int n = 0, m = 0, nnzJ = 0, nnzH = 0;
+};
+
+Problem makeProblem(const std::string& scenario, TerminalDesign design, std::mt19937& rng) {
+  Scenario sc = *findScenario(scenario);
+  sc.design = design;
+  sc.N = 6;
+  OcpSettings s = OcpSettings::fromScenario(sc);
+  s.substeps = 2;
+  Problem p;
+  p.nlp = new nmpc::OcpNlp(s);
+  const auto ref = sc.reference.make();
+  std::uniform_real_distribution<double> pos(-2, 2), ang(-3, 3), time(0, 20);
+  const double t0 = time(rng);
+  std::vector<nmpc::RefPoint> refs;
+  for (int k = 0; k <= s.dims.N; ++k) {
+    const ReferenceSample r = ref->at(t0 + k * s.dt);
+    refs.push_back({r.x, r.y, r.theta, r.v, r.omega});
+  }
+  p.nlp->setProblem(State(pos(rng), pos(rng), ang(rng)), refs);
+  Ipopt::TNLP::IndexStyleEnum style;
+  p.nlp->get_nlp_info(p.n, p.m, p.nnzJ, p.nnzH, style);
+  return p;
+}
+
+VectorXd randomPoint(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> d(-1.5, 1.5);
+  VectorXd z(n);
+  for (int i = 0; i < n; ++i) z(i) = d(rng);
+  return z;
+}
+
+double cost(Problem& p, const VectorXd& z) {
+  double f = 0;
+  p.nlp->eval_f(p.n, z.data(), true, f);
+  return f;
+}
+VectorXd constraints(Problem& p, const VectorXd& z) {
+  VectorXd g(p.m);
+  p.nlp->eval_g(p.n, z.data(), true, p.m, g.data());
+  return g;
+}
+VectorXd gradient(Problem& p, const VectorXd& z) {
+  VectorXd g(p.n);
+  p.nlp->eval_grad_f(p.n, z.data(), true, g.data());
+  return g;
+}
+MatrixXd jacobian(Problem& p, const VectorXd& z) {
+  std::vector<int> r(p.nnzJ), c(p.nnzJ);
+  std::vector<double> v(p.nnzJ);
+  p.nlp->eval_jac_g(p.n, nullptr, true, p.m, p.nnzJ, r.data(), c.data(), nullptr);
+  p.nlp->eval_jac_g(p.n, z.data(), true, p.m, p.nnzJ, nullptr, nullptr, v.data());
+  MatrixXd J = MatrixXd::Zero(p.m, p.n);
+  for (int k = 0; k < p.nnzJ; ++k) J(r[k], c[k]) += v[k];  // C-style indices
+  return J;
+}
+// The Hessian of sigma f + lambda' g, both triangles.
+MatrixXd hessian(Problem& p, const VectorXd& z, double sigma, const VectorXd& lambda) {
+  std::vector<int> r(p.nnzH), c(p.nnzH);
+  std::vector<double> v(p.nnzH);
+  p.nlp->eval_h(p.n, nullptr, true, sigma, p.m, nullptr, true, p.nnzH, r.data(), c.data(), nullptr);
+  p.nlp->eval_h(p.n, z.data(), true, sigma, p.m, lambda.data(), true, p.nnzH, nullptr, nullptr, v.data());
+  MatrixXd H = MatrixXd::Zero(p.n, p.n);
+  for (int k = 0; k < p.nnzH; ++k) {
+    H(r[k], c[k]) += v[k];
+    if (r[k] != c[k]) H(c[k], r[k]) += v[k];
+  }
+  return H;
+}
+
+// max |a - b| relative to max(1, |b|), entry by entry.
+double relativeError(const MatrixXd& a, const MatrixXd& b) {
+  return ((a - b).array().abs() / b.array().abs().max(1.0)).maxCoeff();
+}
+
+}  // namespace
+
+class TestOcpDerivatives : public QObject {
+  Q_OBJECT
+ private slots:
+  void matchFiniteDifferences_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<QString>("design");
+    for (const char* sc : {"forward-90", "circle"})
+      for (const char* d : {"equality", "region", "none"})
+        QTest::newRow((std::string(sc) + "/" + d).c_str()) << sc << d;
+  }
+  void matchFiniteDifferences() {
+    QFETCH(QString, scenario);
+    QFETCH(QString, design);
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 4; ++trial) {
+      Problem p = makeProblem(scenario.toStdString(), *parseTerminalDesign(design.toStdString()), rng);
+      const VectorXd z = randomPoint(p.n, rng);
+      VectorXd lambda = randomPoint(p.m, rng);
+      const double sigma = 0.7, h = 1e-6;
+      MatrixXd gFd(p.n, 1), jFd(p.m, p.n), hFd(p.n, p.n);
+      for (int i = 0; i < p.n; ++i) {
+        VectorXd zp = z, zm = z;
+        zp(i) += h, zm(i) -= h;
+        gFd(i, 0) = (cost(p, zp) - cost(p, zm)) / (2 * h);
+        jFd.col(i) = (constraints(p, zp) - constraints(p, zm)) / (2 * h);
+        // A column of the Hessian: the difference of the Lagrangian's exact gradients.
+        const auto gradL = [&](const VectorXd& x) {
+          return VectorXd(sigma * gradient(p, x) + jacobian(p, x).transpose() * lambda);
+        };
+        hFd.col(i) = (gradL(zp) - gradL(zm)) / (2 * h);
+      }
+      const double eg = relativeError(gradient(p, z), gFd);
+      const double ej = relativeError(jacobian(p, z), jFd);
+      const double eh = relativeError(hessian(p, z, sigma, lambda), hFd);
+      QVERIFY2(eg < 1e-6, qPrintable(QString("trial %1: gradient error %2").arg(trial).arg(eg)));
+      QVERIFY2(ej < 1e-6, qPrintable(QString("trial %1: Jacobian error %2").arg(trial).arg(ej)));
+      QVERIFY2(eh < 1e-5, qPrintable(QString("trial %1: Hessian error %2").arg(trial).arg(eh)));
+      // The Hessian's pattern must not drop entries that finite differences see.
+      QVERIFY(hFd.allFinite() && jFd.allFinite());
+    }
+  }
+
+  // A wrong derivative must be caught: the test's own finite differences are not blind.
+  void finiteDifferencesSeeAWrongGradient() {
+    std::mt19937 rng(3);
+    Problem p = makeProblem("forward-90", TerminalDesign::Region, rng);
+    const VectorXd z = randomPoint(p.n, rng);
+    MatrixXd gFd(p.n, 1);
+    for (int i = 0; i < p.n; ++i) {
+      VectorXd zp = z, zm = z;
+      zp(i) += 1e-6, zm(i) -= 1e-6;
+      gFd(i, 0) = (cost(p, zp) - cost(p, zm)) / 2e-6;
+    }
+    VectorXd wrong = gradient(p, z);
+    wrong(p.n / 2) *= 1.001;
+    wrong(p.n / 2) += 1e-3;
+    QVERIFY(relativeError(wrong, gFd) > 1e-4);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestOcpDerivatives)
+#include "test_ocp_derivatives.moc"
