@@ -6,6 +6,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QLabel>
 #include <QScrollArea>
 #include <QStatusBar>
@@ -165,11 +166,29 @@ QStringList MainWindow::settingsErrors() const {
   QStringList e = experiment_->errors() + controller_->errors();
   // The simulator's settings do not apply to a robot (and its panel is locked then).
   if (!robot_->active()) e += simulator_->errors();
+  if (const QString opt = ipoptOptionsError(); !opt.isEmpty()) e << opt;
   if (e.isEmpty()) {
     const Scenario s = currentScenario();
     if (s.steps() < 1) e << tr("duration: must be at least one step dt");
   }
   return e;
+}
+
+// The user's Ipopt options file, checked by core against the options Ipopt registers; again
+// only when its name or its modification time changes, since this runs on every keystroke.
+QString MainWindow::ipoptOptionsError() const {
+  const QString path = QString::fromStdString(currentSolverOptions().ipoptOptionsFile);
+  if (path.isEmpty()) return {};
+  const QDateTime modified = QFileInfo(path).lastModified();
+  if (path != ipoptCheck_.path || modified != ipoptCheck_.modified) {
+    ipoptCheck_ = {path, modified, {}};
+    try {
+      nmpc::checkIpoptOptionsFile(path.toStdString());
+    } catch (const std::exception& e) {
+      ipoptCheck_.error = tr("Ipopt options: %1").arg(QString::fromStdString(e.what()));
+    }
+  }
+  return ipoptCheck_.error;
 }
 
 QStringList MainWindow::validationErrors() const { return settingsErrors() + robotErrors(); }

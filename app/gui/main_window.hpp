@@ -3,6 +3,7 @@
 // controller, simulator, stability, time plots, metrics) whose layout persists, and the
 // run controls. It assembles the scenario from the panels, evaluates (17)-(18) as the
 // weights change, and drives a RunSession.
+#include <QDateTime>
 #include <QMainWindow>
 #include <vector>
 
@@ -116,6 +117,13 @@ class MainWindow : public QMainWindow {
   // main_window_robot.cpp: the robot's menu, toolbar actions, status line and run rules.
   void buildRobotActions();
   QStringList settingsErrors() const;  // the panels' own, robot or not
+  QString ipoptOptionsError() const;   // the user's Ipopt options file, checked by core
+  struct IpoptOptionsCheck {
+    QString path;
+    QDateTime modified;
+    QString error;
+  };
+  mutable IpoptOptionsCheck ipoptCheck_;  // the last check, redone when the file changes
   QStringList robotErrors() const;     // what the robot forbids now (compare, connecting)
   void onRobotStateChanged();
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -113,7 +114,7 @@ IpoptOptions readOptionsFile(const std::string& path, Ipopt::IpoptApplication& a
     switch (option->Type()) {
       case Ipopt::OT_Integer: {
         const long v = std::strtol(value.c_str(), &end, 10);
-        if (*end != '\0' || errno == ERANGE || v < INT32_MIN || v > INT32_MAX) throw bad("an integer");
+        if (*end != '\0' || errno == ERANGE || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) throw bad("an integer");
         out.push_back({name, static_cast<int>(v)});
         break;
       }

@@ -1,10 +1,13 @@
 #include "widgets/editors/controller_panel.hpp"
 
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "widgets/common/row.hpp"
@@ -135,6 +138,27 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                              "that a step never overruns its deadline; a solve cut short falls "
                              "back to the previous plan. 0: 80 % of dt.")),
                       new QLabel(tr("KKT")), linearSolver_}));
+  ipoptOptionsFile_ = new QLineEdit;
+  ipoptOptionsFile_->setObjectName("ipoptOptionsFile");
+  ipoptOptionsFile_->setPlaceholderText(tr("none"));
+  ipoptOptionsFile_->setClearButtonEnabled(true);
+  ipoptOptionsFile_->setToolTip(
+      tr("An Ipopt options file, one \"name value\" pair per line ('#' starts a comment), "
+         "applied over the app's own options. Unknown options and refused values are "
+         "reported with their line before a run starts. An ipopt.opt in the working "
+         "directory is never read."));
+  connect(ipoptOptionsFile_, &QLineEdit::textChanged, this, &ControllerPanel::onEdited);
+  auto* browse = new QToolButton;
+  browse->setObjectName("ipoptOptionsBrowse");
+  browse->setText(QStringLiteral("…"));
+  browse->setToolTip(tr("Choose an Ipopt options file"));
+  connect(browse, &QToolButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Ipopt options file"),
+                                                   ipoptOptionsFile_->text(),
+                                                   tr("Ipopt options (*.opt);;All files (*)"));
+    if (!f.isEmpty()) ipoptOptionsFile_->setText(f);
+  });
+  svForm->addRow(tr("options file"), row({ipoptOptionsFile_, browse}));
   top->addWidget(sv);
 
   errorLabel_ = new QLabel;
@@ -180,6 +204,7 @@ void ControllerPanel::setSolverOptions(const SolverOptions& o) {
   field("timeLimitMs")->setValue(o.maxCpuTime * 1000.0);
   const int solver = linearSolver_->findData(QString::fromStdString(o.linearSolver));
   linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
+  ipoptOptionsFile_->setText(QString::fromStdString(o.ipoptOptionsFile));
   loading_ = false;
   onEdited();
 }
@@ -210,6 +235,7 @@ void ControllerPanel::applyTo(SolverOptions& o) const {
   if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
   if (auto v = field("timeLimitMs")->value()) o.maxCpuTime = *v / 1000.0;
   o.linearSolver = linearSolver_->currentData().toString().toStdString();
+  o.ipoptOptionsFile = ipoptOptionsFile_->text().trimmed().toStdString();
 }
 
 DesignChoice ControllerPanel::designChoice() const {

@@ -12,6 +12,7 @@
 #include "core/scenario/scenario.hpp"
 
 class QComboBox;
+class QLineEdit;
 class QLabel;
 
 namespace wmr::widgets {
@@ -52,6 +53,7 @@ class ControllerPanel : public QWidget {
 
   QComboBox* design_ = nullptr;
   QComboBox* linearSolver_ = nullptr;
+  QLineEdit* ipoptOptionsFile_ = nullptr;  // checked by the app, which owns the solver
   QLabel* horizon_ = nullptr;
   QLabel* errorLabel_ = nullptr;
   std::map<QString, NumberField*> fields_;
