@@ -80,6 +80,45 @@ class TestCli : public QObject {
     QCOMPARE(r.code, 64);
     QVERIFY2(r.err.contains(named), qPrintable(r.err));
   }
+
+  // --ipopt-options: a bad file is refused before the first step, with the file, the line and
+  // the option named; a good one reaches every solve; ./ipopt.opt is never read.
+  void ipoptOptionsFile() {
+    QTemporaryDir dir;
+    const auto write = [&](const char* name, const char* text) {
+      QFile f(dir.filePath(name));
+      f.open(QIODevice::WriteOnly);
+      f.write(text);
+      return dir.filePath(name);
+    };
+    const QStringList run{"run", "--scenario", "forward-90", "--design", "equality", "--duration", "3", "--json"};
+    Result r = cli(run + QStringList{"--ipopt-options", write("bad.opt", "tol 1e-7\nmax_iters 4\n")});
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains("--ipopt-options") && r.err.contains("bad.opt:2") && r.err.contains("max_iters"),
+             qPrintable(r.err));
+    QVERIFY(r.out.isEmpty());
+
+    const Result plain = cli(run);
+    QVERIFY2(plain.code == 0, qPrintable(plain.err));
+    r = cli(run + QStringList{"--ipopt-options", write("one.opt", "max_iter 1\n")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QJsonObject capped = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    const QJsonObject free = QJsonDocument::fromJson(plain.out.toUtf8()).object();
+    QCOMPARE(free["failures"].toInt(), 0);
+    QVERIFY2(capped["failures"].toInt() > 0, qPrintable(r.out));
+
+    // The same run from a directory holding an ipopt.opt that would break every solve.
+    write("ipopt.opt", "max_iter 0\nlinear_solver mumps\n");
+    QProcess p;
+    p.setWorkingDirectory(dir.path());
+    p.start(QStringLiteral(WMR_CLI), run);
+    QVERIFY(p.waitForFinished(300000));
+    QCOMPARE(p.exitCode(), 0);
+    const QJsonObject there = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    for (const char* key : {"xe_mm", "ye_mm", "thetae_rad", "gamma", "failures", "steps"})
+      QVERIFY2(there[key] == free[key], key);
+    QCOMPARE(there["iterations"].toObject()["mean"], free["iterations"].toObject()["mean"]);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestCli)

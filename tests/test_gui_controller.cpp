@@ -2,6 +2,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QtTest>
 
@@ -21,6 +22,7 @@ using widgets::ConditionsTable;
 
 class TestGuiController : public QObject {
   Q_OBJECT
+  int stamp_ = 0;
 
   // The numbers the panel should show for these weights, from core.
   static StabilityReport expected(const Weights& w, const TerminalGains& g) { return checkStability(w, g); }
@@ -161,6 +163,40 @@ class TestGuiController : public QObject {
     test::typeInto(f, "-5");
     QVERIFY(!w.validationErrors().isEmpty());
     QVERIFY(!w.runAction()->isEnabled());
+  }
+
+  // An Ipopt options file reaches the runs; one with an option Ipopt does not know keeps
+  // Run disabled and names the option and its line, and fixing the file enables Run again.
+  void ipoptOptionsFileIsCheckedBeforeARun() {
+    gui::MainWindow w;
+    auto* edit = w.findChild<QLineEdit*>("ipoptOptionsFile");
+    QVERIFY(edit);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("my.opt");
+    const auto write = [&](const char* text) {
+      QFile f(path);
+      QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+      f.write(text);
+      f.close();
+      // A new modification time, so that the window checks the file again.
+      QVERIFY(f.open(QIODevice::ReadWrite));
+      f.setFileTime(QDateTime::currentDateTime().addSecs(++stamp_), QFileDevice::FileModificationTime);
+    };
+    write("max_iter 50\n");
+    edit->setText(path);
+    QCOMPARE(w.currentSolverOptions().ipoptOptionsFile, path.toStdString());
+    QVERIFY2(w.validationErrors().isEmpty(), qPrintable(w.validationErrors().join("; ")));
+    QVERIFY(w.runAction()->isEnabled());
+    write("max_iter 50\nbarrier_magic 3\n");
+    edit->setText(path + " ");  // an edit, as a user retyping the name makes
+    QVERIFY(!w.runAction()->isEnabled());
+    QVERIFY2(w.validationMessage().contains("barrier_magic") && w.validationMessage().contains("my.opt:2"),
+             qPrintable(w.validationMessage()));
+    write("max_iter 50\n");
+    edit->setText(path);
+    QVERIFY(w.runAction()->isEnabled());
+    edit->clear();
+    QVERIFY(w.currentSolverOptions().ipoptOptionsFile.empty());
   }
 
   void otherFieldsValidateToo() {
