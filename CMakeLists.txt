@@ -17,6 +17,9 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(POLICY CMP0167)
+  cmake_policy(SET CMP0167 NEW)  # Boost's own BoostConfig.cmake (both releases ship it)
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # Two Ipopt series are supported, each through its own documented route for core's KKT

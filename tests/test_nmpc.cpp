@@ -10,6 +10,7 @@
 #include "core/nmpc/controller.hpp"
 #include "core/nmpc/discretization.hpp"
 #include "core/nmpc/dual.hpp"
+#include "core/nmpc/warm_start.hpp"
 #include "core/scenario/catalogue.hpp"
 
 using namespace wmr;
@@ -149,6 +150,56 @@ class TestNmpc : public QObject {
     SolverOptions absent;
     absent.ipoptOptionsFile = dir.filePath("nosuch.opt").toStdString();
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NmpcController(s, absent));
+  }
+
+  // The shifted plan (the warm start): every block one interval to the left, and the
+  // appended interval from the old terminal state. N = 1 has no x_{N-1} in z (it is x_0):
+  // the old terminal state must come from the plan as it was, never from z[-3..-1].
+  void warmStartShiftsThePlan_data() {
+    QTest::addColumn<int>("N");
+    QTest::newRow("N=1") << 1;
+    QTest::newRow("N=2") << 2;
+    QTest::newRow("N=30") << 30;
+  }
+  void warmStartShiftsThePlan() {
+    QFETCH(int, N);
+    const OcpSettings s = settingsFor("forward-90", TerminalDesign::Region, N);
+    const nmpc::Layout L{N};
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> d(-0.5, 0.5);
+    nmpc::PrimalDual prev;
+    for (int i = 0; i < L.size(); ++i) prev.z.push_back(d(rng));
+    std::vector<nmpc::RefPoint> refs(N + 1, nmpc::RefPoint{2, 2, M_PI / 2, 0.1, 0.2});
+    const nmpc::PrimalDual p = nmpc::shifted(s, prev, refs);
+    QCOMPARE(int(p.z.size()), L.size());
+    for (int k = 0; k + 1 < N; ++k)
+      for (int i = 0; i < 2; ++i) QCOMPARE(p.z[L.u(k) + i], prev.z[L.u(k + 1) + i]);
+    for (int k = 1; k < N; ++k)
+      for (int i = 0; i < 3; ++i) QCOMPARE(p.z[L.x(k) + i], prev.z[L.x(k + 1) + i]);
+    const State xOld(prev.z[L.x(N)], prev.z[L.x(N) + 1], prev.z[L.x(N) + 2]);
+    const Control u(p.z[L.u(N - 1)], p.z[L.u(N - 1) + 1]);
+    QCOMPARE(u, s.bounds.clamp(Control(0.1, 0.2)));
+    const State xN = nmpc::propagate(xOld, u, s.dt, s.substeps);
+    for (int i = 0; i < 3; ++i) QCOMPARE(p.z[L.x(N) + i], xN(i));
+  }
+
+  // N = 1 is a valid horizon: the warm-started loop on the eight solves every step.
+  void horizonOfOneStepRunsClean() {
+    const Scenario sc = *findScenario("eight");
+    const auto ref = sc.reference.make();
+    for (TerminalDesign d : {TerminalDesign::Region, TerminalDesign::None}) {
+      const OcpSettings s = settingsFor(sc.name, d, 1);
+      SolverOptions o;
+      o.maxCpuTime = 3600.0;
+      NmpcController c(s, o);
+      State x = sc.start.vector();
+      for (int k = 0; k < 60; ++k) {
+        const StepResult r = c.solve(x, k * s.dt, *ref);
+        QVERIFY2(r.success(), qPrintable(QString("step %1: %2").arg(k).arg(r.message.c_str())));
+        QVERIFY(insideBounds(s.bounds, r.u));
+        x = integrateUnicycle(x, r.u, s.dt, s.substeps);
+      }
+    }
   }
 
   void equalityMeetsTerminalConstraint() {

@@ -7,10 +7,16 @@ namespace wmr::nmpc {
 
 namespace {
 
-Ipopt::SmartPtr<Ipopt::IpoptApplication> newApplication() {
-  // No console output of its own and no jnlst file: every message goes through core.
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(true, false);
+Ipopt::SmartPtr<Ipopt::IpoptApplication> newApplication(bool console) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(console, false);
   return app;
+}
+
+// A user's file, read and checked by an application without a console: Ipopt's own
+// complaint about a refused value would otherwise go to stdout, beside core's error.
+IpoptOptions readUserOptions(const std::string& path) {
+  auto quiet = newApplication(false);
+  return readOptionsFile(path, *quiet);
 }
 
 void initialize(Ipopt::IpoptApplication& app) {
@@ -23,7 +29,7 @@ void initialize(Ipopt::IpoptApplication& app) {
 
 }  // namespace
 
-IpoptSolver::IpoptSolver(const SolverOptions& options) : app_(newApplication()) {
+IpoptSolver::IpoptSolver(const SolverOptions& options) : app_(newApplication(true)) {
   if (!isLinearSolver(options.linearSolver))
     throw std::invalid_argument("the KKT solver must be ldl or mumps, not \"" +
                                 options.linearSolver + "\"");
@@ -33,7 +39,7 @@ IpoptSolver::IpoptSolver(const SolverOptions& options) : app_(newApplication()) 
   applyOptions(*app_, route_->options(), "core's Ipopt options");
   if (!ldl) applyOptions(*app_, {{"linear_solver", options.linearSolver}}, "core's Ipopt options");
   if (!options.ipoptOptionsFile.empty()) {
-    user_ = readOptionsFile(options.ipoptOptionsFile, *app_);
+    user_ = readUserOptions(options.ipoptOptionsFile);
     applyOptions(*app_, user_, options.ipoptOptionsFile);
   }
   std::string solver;
@@ -61,9 +67,6 @@ int IpoptSolver::iterations() const {
   return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
 }
 
-void checkIpoptOptionsFile(const std::string& path) {
-  auto app = newApplication();
-  (void)readOptionsFile(path, *app);
-}
+void checkIpoptOptionsFile(const std::string& path) { (void)readUserOptions(path); }
 
 }  // namespace wmr::nmpc

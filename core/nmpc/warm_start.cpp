@@ -74,7 +74,10 @@ PrimalDual shifted(const OcpSettings& s, const PrimalDual& prev, const std::vect
     std::copy(p.lambda.begin() + 3, p.lambda.begin() + 3 * L.N, p.lambda.begin());
   }
   const int last = L.N - 1;
-  const State xT(p.z[L.x(L.N) - 5], p.z[L.x(L.N) - 4], p.z[L.x(L.N) - 3]);
+  // The old plan's terminal state, where the appended interval starts. Read from the plan
+  // before the shift: for N = 1 the shifted x_{N-1} is x_0, which is not in z at all.
+  const int xOld = L.x(L.N);
+  const State xT(prev.z[xOld], prev.z[xOld + 1], prev.z[xOld + 2]);
   const RefPoint& r0 = refs[L.N - 1];
   const RefPoint& r1 = refs[L.N];
   // The reference control over the appended interval, not the terminal controller (15):
