@@ -43,11 +43,16 @@ fi
 
 mounted=""
 cleanup() {
-  for m in $mounted; do umount -l "$m" 2>/dev/null || true; done
+  for m in $mounted; do umount -R -l "$m" 2>/dev/null || true; done
 }
 trap cleanup EXIT INT TERM HUP
-for fs in proc sys dev; do
-  mount --bind "/$fs" "$root/$fs"
+# Recursive binds, so that /dev/pts (the tests open pseudo-terminals) and /dev/shm come
+# along; slaves, so that unmounting here never propagates back to the host.
+mount -t proc proc "$root/proc"
+mounted="$root/proc"
+for fs in sys dev; do
+  mount --rbind "/$fs" "$root/$fs"
+  mount --make-rslave "$root/$fs"
   mounted="$root/$fs $mounted"
 done
 cp /etc/resolv.conf "$root/etc/resolv.conf" 2>/dev/null || true

@@ -72,6 +72,14 @@ class TestCli : public QObject {
     QTest::newRow("negative time limit") << QStringList{"--time-limit", "-1"} << "--time-limit";
     QTest::newRow("NaN time limit") << QStringList{"--time-limit", "nan"} << "--time-limit";
     QTest::newRow("zero tolerance") << QStringList{"--tol", "0"} << "--tol";
+    // Bounded work: each of these once overflowed a conversion or ran for hours.
+    QTest::newRow("dt 1e-300") << QStringList{"--dt", "1e-300"} << "--dt";
+    QTest::newRow("dt 1e-6") << QStringList{"--dt", "1e-6"} << "--dt";
+    QTest::newRow("duration 1e9") << QStringList{"--duration", "1e9"} << "--duration";
+    QTest::newRow("too many steps") << QStringList{"--dt", "0.001", "--duration", "80000"} << "limit of";
+    QTest::newRow("speed 1e-300") << QStringList{"--paced", "--speed", "1e-300"} << "--speed";
+    QTest::newRow("time limit 1e10") << QStringList{"--time-limit", "1e10"} << "--time-limit";
+    QTest::newRow("N 100000") << QStringList{"--N", "100000"} << "--N";
   }
   void badSolverOptionsAreUsageErrors() {
     QFETCH(QStringList, args);
@@ -79,6 +87,25 @@ class TestCli : public QObject {
     const Result r = cli(QStringList{"run", "--scenario", "forward-90", "--quiet"} + args);
     QCOMPARE(r.code, 64);
     QVERIFY2(r.err.contains(named), qPrintable(r.err));
+  }
+
+  // bench checks every name, horizon and output before its first loop.
+  void benchRefusesBeforeRunning_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("named");
+    QTest::newRow("N 100000") << QStringList{"--N", "100000"} << "--N";
+    QTest::newRow("unknown scenario last") << QStringList{"--scenarios", "forward-90,nosuch"} << "nosuch";
+    QTest::newRow("no designs") << QStringList{"--designs", ""} << "--designs";
+    QTest::newRow("only commas") << QStringList{"--scenarios", ","} << "--scenarios";
+    QTest::newRow("json into a missing folder") << QStringList{"--json", "/nonexistent/dir/b.json"} << "--json";
+  }
+  void benchRefusesBeforeRunning() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, named);
+    const Result r = cli(QStringList{"bench", "--N", "30"} + args);
+    QVERIFY2(r.code == 64 || r.code == 65, qPrintable(QString::number(r.code) + r.err));
+    QVERIFY2(r.err.contains(named), qPrintable(r.err));
+    QVERIFY2(!r.out.contains("| equality |"), qPrintable(r.out));  // nothing ran
   }
 
   // --ipopt-options: a bad file is refused before the first step, with the file, the line and

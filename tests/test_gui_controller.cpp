@@ -205,7 +205,23 @@ class TestGuiController : public QObject {
     test::typeInto(cp->field("N"), "2.5");
     QVERIFY(!w.runAction()->isEnabled());
     QVERIFY(w.validationMessage().contains("whole number"));
+    // The file format's limits (core/scenario/limits.hpp): what the app accepts it can save
+    // and load again.
+    test::typeInto(cp->field("N"), "5000");
+    QVERIFY(!w.runAction()->isEnabled());
+    QVERIFY2(w.validationMessage().contains("N: must be <= 2000"), qPrintable(w.validationMessage()));
     test::typeInto(cp->field("N"), "30");
+    test::typeInto(w.experimentPanel()->field("goalX"), "20000");
+    QVERIFY(!w.runAction()->isEnabled());
+    test::typeInto(w.experimentPanel()->field("goalX"), "2");
+    test::typeInto(w.experimentPanel()->field("duration"), "100000");
+    QVERIFY(!w.runAction()->isEnabled());
+    test::typeInto(cp->field("dt"), "0.001");
+    test::typeInto(w.experimentPanel()->field("duration"), "80000");
+    QVERIFY2(w.validationMessage().contains("limit of"), qPrintable(w.validationMessage()));
+    test::typeInto(cp->field("dt"), "0.3");
+    test::typeInto(w.experimentPanel()->field("duration"), "30");
+    QVERIFY(w.runAction()->isEnabled());
     test::typeInto(cp->field("vMax"), "-0.1");  // 0 must lie in (21)
     QVERIFY(!w.runAction()->isEnabled());
     QVERIFY(w.validationMessage().contains("vMax"));

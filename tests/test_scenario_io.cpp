@@ -1,9 +1,11 @@
 // Scenario files: every catalogued scenario round-trips, and broken files say which
 // field is wrong and why.
 #include <QTemporaryDir>
+#include <functional>
 #include <QtTest>
 
 #include "core/scenario/catalogue.hpp"
+#include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
 
 using namespace wmr;
@@ -63,6 +65,99 @@ class TestScenarioIo : public QObject {
       QVERIFY2(same(s, loadScenarioFile(path)), s.name.c_str());
       QVERIFY(same(s, resolveScenario(path)));
     }
+  }
+
+  // Every catalogue scenario with each limited value at the ends of its range (limits.hpp)
+  // saves and loads back unchanged: the table the app's fields use is the one the reader
+  // uses. Just beyond an end, the file is refused with the field and the range named.
+  void edgeValuesRoundTrip() {
+    QTemporaryDir dir;
+    struct Edge {
+      const char* field;
+      const limits::Range* range;
+      std::function<double&(Scenario&)> at;
+    };
+    const std::vector<Edge> edges{
+        {"controller.dt", &limits::kDt, [](Scenario& s) -> double& { return s.dt; }},
+        {"controller.Q[1]", &limits::kWeight, [](Scenario& s) -> double& { return s.weights.q22; }},
+        {"controller.R[0]", &limits::kWeight, [](Scenario& s) -> double& { return s.weights.r11; }},
+        {"controller.alpha", &limits::kGain, [](Scenario& s) -> double& { return s.gains.alpha; }},
+        {"controller.beta", &limits::kGain, [](Scenario& s) -> double& { return s.gains.beta; }},
+        {"start.x", &limits::kPosition, [](Scenario& s) -> double& { return s.start.x; }},
+        {"start.theta", &limits::kAngle, [](Scenario& s) -> double& { return s.start.theta; }},
+        {"bounds.v_max", &limits::kVMax, [](Scenario& s) -> double& { return s.bounds.vMax; }},
+        {"bounds.omega_min", &limits::kOmegaMin, [](Scenario& s) -> double& { return s.bounds.omegaMin; }},
+    };
+    for (const Scenario& base : paperScenarios()) {
+      for (const Edge& e : edges) {
+        const limits::Range& r = *e.range;
+        for (double v : {r.loOpen ? r.lo + 1e-9 * std::max(1.0, std::abs(r.lo)) : r.lo, r.hi}) {
+          Scenario s = base;
+          e.at(s) = v;
+          const std::string path = dir.filePath("edge.json").toStdString();
+          saveScenarioFile(s, path);
+          Scenario back;
+          try {
+            back = loadScenarioFile(path);
+          } catch (const ScenarioError& err) {
+            QFAIL(qPrintable(QString("%1 %2 = %3: %4").arg(base.name.c_str(), e.field).arg(v).arg(err.what())));
+          }
+          QVERIFY2(same(s, back), qPrintable(QString("%1 %2 = %3").arg(base.name.c_str(), e.field).arg(v)));
+        }
+        Scenario s = base;
+        e.at(s) = r.hi * (1 + 1e-12) + 1e-9;  // just beyond the top: refused by name
+        try {
+          scenarioFromJson(scenarioToJson(s));
+          QFAIL(qPrintable(QString("%1 above its range was accepted").arg(e.field)));
+        } catch (const ScenarioError& err) {
+          QCOMPARE(QString::fromStdString(err.field), QString(e.field));
+          QVERIFY2(QString::fromStdString(err.reason).contains(QString::fromStdString(r.text())), err.what());
+        }
+      }
+      // N at both ends, and the longest run the limits allow.
+      for (int N : {1, 2000}) {
+        Scenario s = base;
+        s.N = N;
+        s.duration = std::min(limits::kDuration.hi, s.dt * std::floor(limits::kMaxHorizonSteps / N));
+        if (auto size = limits::runSizeError(s)) s.duration = s.dt * 1000;
+        QVERIFY2(!limits::runSizeError(s), base.name.c_str());
+        QVERIFY(same(s, scenarioFromJson(scenarioToJson(s))));
+      }
+    }
+  }
+
+  // A value beyond the limits is refused with all of its digits: 1000001 is not "1e+06".
+  void outOfRangeMessageShowsTheValue() {
+    Scenario s = *findScenario("forward-90");
+    s.gains.alpha = 1000001;
+    try {
+      scenarioFromJson(scenarioToJson(s));
+      QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+      QVERIFY2(QString(e.what()).contains("1000001 is not in [0, 1e+06]"), e.what());
+    }
+  }
+
+  // Runs too long to mean anything are refused with the limit named, also from a file
+  // that is otherwise valid.
+  void runSizeIsLimited() {
+    Scenario s = *findScenario("forward-90");
+    s.dt = 0.001;
+    s.duration = 86400;  // 86.4 million steps
+    auto e = limits::runSizeError(s);
+    QVERIFY(e && e->find("steps per run") != std::string::npos);
+    QVERIFY_THROWS_EXCEPTION(ScenarioError, scenarioFromJson(scenarioToJson(s)));
+    s.dt = 0.1;
+    s.duration = 80000;  // 800 000 steps, but N x steps = 2.4e7 ... with N = 2000: too much
+    s.N = 2000;
+    e = limits::runSizeError(s);
+    QVERIFY(e && e->find("N x steps") != std::string::npos);
+    s.N = 30;
+    QVERIFY(!limits::runSizeError(s));
+    QCOMPARE(s.steps(), 800000);
+    s.dt = 1e-300;  // no overflow in the conversion, whatever the inputs
+    QVERIFY(s.steps() > 0);
+    QVERIFY(limits::runSizeError(s));
   }
 
   void brokenFiles_data() {

@@ -3,6 +3,7 @@
 #include <iomanip>
 
 #include "core/nmpc/solver_options.hpp"
+#include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/robot/pioneer_plant.hpp"
 #include "core/simulation/simulator.hpp"
@@ -49,11 +50,14 @@ Scenario scenarioFromArgs(const Args& args) {
     s.design = *design;
   }
   s.N = args.integer("N", s.N);
-  if (s.N < 1 || s.N > 2000) throw UsageError("--N must be in [1, 2000]");
+  if (!limits::kN.contains(s.N)) throw UsageError("--N must be in " + limits::kN.text());
   s.dt = args.number("dt", s.dt);
-  if (!(s.dt > 0.0) || s.dt > 10.0) throw UsageError("--dt must be in (0, 10] s");
+  if (!limits::kDt.contains(s.dt)) throw UsageError("--dt must be in " + limits::kDt.text() + " s");
   s.duration = args.number("duration", s.duration);
+  if (!limits::kDuration.contains(s.duration))
+    throw UsageError("--duration must be in " + limits::kDuration.text() + " s");
   if (!(s.duration >= s.dt)) throw UsageError("--duration must be at least one dt");
+  if (auto e = limits::runSizeError(s)) throw UsageError("--duration, --dt, --N: " + *e);
   return s;
 }
 
@@ -61,7 +65,7 @@ RunOptions runOptionsFromArgs(const Args& args) {
   RunOptions ro;
   ro.paced = args.flag("paced");
   ro.speed = args.number("speed", 1.0);
-  if (!(ro.speed > 0.0)) throw UsageError("--speed must be > 0");
+  if (!limits::kSpeed.contains(ro.speed)) throw UsageError("--speed must be in " + limits::kSpeed.text());
   ro.solver.tolerance = args.number("tol", ro.solver.tolerance);
   if (!(ro.solver.tolerance > 0.0)) throw UsageError("--tol must be > 0");
   ro.solver.maxIterations = args.integer("max-iter", ro.solver.maxIterations);
@@ -69,7 +73,8 @@ RunOptions runOptionsFromArgs(const Args& args) {
   ro.solver.printLevel = args.integer("ipopt-print", 0);
   if (ro.solver.printLevel < 0 || ro.solver.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
   ro.solver.maxCpuTime = args.number("time-limit", ro.solver.maxCpuTime);
-  if (!(ro.solver.maxCpuTime >= 0.0)) throw UsageError("--time-limit must be >= 0 (0: 80 % of dt)");
+  if (!limits::kTimeLimit.contains(ro.solver.maxCpuTime))
+    throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() + " s (0: 80 % of dt)");
   ro.solver.linearSolver = args.value("linear-solver").value_or(ro.solver.linearSolver);
   if (!isLinearSolver(ro.solver.linearSolver))
     throw UsageError("--linear-solver must be ldl or mumps");

@@ -11,6 +11,7 @@
 #include "app/cli/common.hpp"
 #include "app/cli/verbs.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/simulation/simulator.hpp"
 
@@ -48,6 +49,24 @@ int benchVerb(const std::vector<std::string>& argv) {
     if (!td) throw UsageError("--designs: unknown design '" + d + "'");
     designs.push_back(*td);
   }
+  if (designs.empty()) throw UsageError("--designs: no design given");
+  if (scenarios.empty()) throw UsageError("--scenarios: no scenario given");
+  if (horizons.empty()) throw UsageError("--N: no horizon given");
+  // Every name, horizon and output checked before the first loop runs.
+  std::vector<Scenario> resolved;
+  for (const auto& name : scenarios) resolved.push_back(resolveScenario(name));
+  for (const int N : horizons) {
+    if (!limits::kN.contains(N)) throw UsageError("--N: " + std::to_string(N) + " is not in " + limits::kN.text());
+    for (Scenario s : resolved) {
+      s.N = N;
+      if (auto e = limits::runSizeError(s)) throw UsageError("--N " + std::to_string(N) + ", " + s.name + ": " + *e);
+    }
+  }
+  std::ofstream jsonOut;
+  if (auto path = args.value("json")) {
+    jsonOut.open(*path, std::ios::trunc);
+    if (!jsonOut) throw UsageError("--json: cannot write " + *path);
+  }
 
   json::Array records;
   std::cerr << "KKT solver " << ro.solver.linearSolver << ", " << repeat
@@ -55,9 +74,9 @@ int benchVerb(const std::vector<std::string>& argv) {
   std::cout << "| design | scenario | N | steps | median (ms) | p95 (ms) | p99 (ms) | max (ms) | "
                "mean iterations | failures |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const TerminalDesign d : designs)
-    for (const auto& name : scenarios)
+    for (const Scenario& scenario : resolved)
       for (const int N : horizons) {
-        Scenario s = resolveScenario(name);
+        Scenario s = scenario;
         s.design = d;
         s.N = N;
         std::vector<StepRecord> pooled;
@@ -102,11 +121,13 @@ int benchVerb(const std::vector<std::string>& argv) {
                                           {"deadline_misses", m.deadlineMisses}});
       }
   if (auto path = args.value("json")) {
-    std::ofstream f(*path);
-    if (!f) throw std::runtime_error("cannot write " + *path);
-    f << json::write(records) << "\n";
+    jsonOut << json::write(records) << "\n";
+    jsonOut.flush();
+    if (!jsonOut) throw std::runtime_error("error while writing " + *path);
     std::cerr << "wrote " << records.size() << " records to " << *path << "\n";
   }
+  std::cout.flush();
+  if (!std::cout) throw std::runtime_error("error while writing the table to stdout");
   return 0;
 }
 

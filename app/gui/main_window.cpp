@@ -14,6 +14,7 @@
 #include "app/gui/preview.hpp"
 #include "app/gui/robot_link.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "core/scenario/limits.hpp"
 #include "core/stability/conditions.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
@@ -169,7 +170,7 @@ QStringList MainWindow::settingsErrors() const {
   if (const QString opt = ipoptOptionsError(); !opt.isEmpty()) e << opt;
   if (e.isEmpty()) {
     const Scenario s = currentScenario();
-    if (s.steps() < 1) e << tr("duration: must be at least one step dt");
+    if (auto size = limits::runSizeError(s)) e << tr("duration: %1").arg(QString::fromStdString(*size));
   }
   return e;
 }

@@ -146,8 +146,12 @@ RunOutcome ClosedLoopRunner::run() {
       // the loop sprint to catch up.
       const double speed = speed_.load();
       pacedTime += dt / speed;
+      // Capped before the conversion to nanoseconds, which overflows past 292 years (a
+      // speed of 1e-300 would otherwise not pace at all); an hour per step is already
+      // more than a user can mean (limits::kSpeed).
+      const double wait = std::min(pacedTime, 3600.0 * (k + 1));
       const auto due = wallStart + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(pacedTime));
+                                       std::chrono::duration<double>(wait));
       const auto now = Clock::now();
       if (due > now) {
         std::this_thread::sleep_until(due);

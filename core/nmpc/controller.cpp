@@ -11,6 +11,7 @@
 #include "core/nmpc/ocp_nlp.hpp"
 #include "core/nmpc/region_seed.hpp"
 #include "core/nmpc/warm_start.hpp"
+#include "core/scenario/limits.hpp"
 
 namespace wmr {
 
@@ -208,7 +209,10 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   // seed of a cold region solve is.
   auto ipoptLock = lockFor(m.usesMumps());
   const auto t0 = std::chrono::steady_clock::now();
-  const double limit = m.options.maxCpuTime > 0.0 ? m.options.maxCpuTime : 0.8 * s.dt;
+  // Capped at limits::kTimeLimit: a larger limit means "none", and the conversion to the
+  // clock's nanoseconds below must not overflow (1e10 s would make the deadline negative).
+  const double wanted = m.options.maxCpuTime > 0.0 ? m.options.maxCpuTime : 0.8 * s.dt;
+  const double limit = std::min(wanted, limits::kTimeLimit.hi);
   m.nlp->setDeadline(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(limit)));
   m.solver->setTimeLimit(limit);

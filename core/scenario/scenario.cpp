@@ -1,5 +1,7 @@
 #include "core/scenario/scenario.hpp"
 
+#include "core/scenario/limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -64,7 +66,11 @@ std::unique_ptr<Reference> ReferenceSpec::make() const {
 }
 
 int Scenario::steps() const {
-  return static_cast<int>(std::floor(duration / dt + 1e-9));
+  // Saturated: a scenario beyond limits::kMaxSteps is refused where it is made
+  // (limits::runSizeError), and no duration or dt may overflow the conversion.
+  const double n = std::floor(duration / dt + 1e-9);
+  if (!(n >= 0.0)) return 0;
+  return n > limits::kMaxSteps ? static_cast<int>(limits::kMaxSteps) + 1 : static_cast<int>(n);
 }
 
 }  // namespace wmr

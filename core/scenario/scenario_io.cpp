@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/scenario/catalogue.hpp"
+#include "core/scenario/limits.hpp"
 #include "core/util/json.hpp"
 
 namespace wmr {
@@ -49,24 +50,22 @@ class Reader {
     return m->asString();
   }
 
-  // A finite number inside [lo, hi] (strict at an end when the flag says so).
-  double number(const std::string& key, double fallback, bool isRequired, double lo, double hi,
-                bool loOpen = false) {
+  // A finite number inside one of the ranges of limits.hpp.
+  double number(const std::string& key, double fallback, bool isRequired, const limits::Range& range) {
     const json::Value* m = isRequired ? &required(key) : optional(key);
     if (!m) return fallback;
-    return checkNumber(*m, field(key), lo, hi, loOpen);
+    return checkNumber(*m, field(key), range);
   }
 
-  static double checkNumber(const json::Value& m, const std::string& name, double lo, double hi,
-                            bool loOpen) {
+  static double checkNumber(const json::Value& m, const std::string& name, const limits::Range& range) {
     if (!m.isNumber())
       throw ScenarioError(name, std::string("must be a number, got ") + m.typeName());
     const double d = m.asNumber();
     if (!std::isfinite(d)) throw ScenarioError(name, "must be finite");
-    if (d < lo || d > hi || (loOpen && d == lo)) {
+    if (!range.contains(d)) {
       std::ostringstream os;
-      os << "out of range: " << d << " is not in " << (loOpen ? "(" : "[") << lo << ", " << hi
-         << "]";
+      os.precision(15);  // all of the value: 1000001 must not print as 1e+06
+      os << "out of range: " << d << " is not in " << range.text();
       throw ScenarioError(name, os.str());
     }
     return d;
@@ -81,9 +80,9 @@ class Reader {
 Pose readPose(const json::Value& v, const std::string& path) {
   Reader r(v, path);
   Pose p;
-  p.x = r.number("x", 0, true, -1e4, 1e4);
-  p.y = r.number("y", 0, true, -1e4, 1e4);
-  p.theta = r.number("theta", 0, true, -100.0, 100.0);
+  p.x = r.number("x", 0, true, limits::kPosition);
+  p.y = r.number("y", 0, true, limits::kPosition);
+  p.theta = r.number("theta", 0, true, limits::kAngle);
   return p;
 }
 
@@ -92,7 +91,7 @@ json::Value writePose(const Pose& p) {
 }
 
 std::vector<double> readVector(const json::Value& v, const std::string& path, std::size_t n,
-                               double lo, double hi, bool loOpen) {
+                               const limits::Range& range) {
   if (!v.isArray()) throw ScenarioError(path, std::string("must be an array, got ") + v.typeName());
   const json::Array& a = v.asArray();
   if (a.size() != n)
@@ -100,7 +99,7 @@ std::vector<double> readVector(const json::Value& v, const std::string& path, st
                                   std::to_string(a.size()));
   std::vector<double> out;
   for (std::size_t i = 0; i < n; ++i)
-    out.push_back(Reader::checkNumber(a[i], path + "[" + std::to_string(i) + "]", lo, hi, loOpen));
+    out.push_back(Reader::checkNumber(a[i], path + "[" + std::to_string(i) + "]", range));
   return out;
 }
 
@@ -128,14 +127,14 @@ ReferenceSpec readReference(const json::Value& v, const std::string& path) {
   // Each parameter may be given; circle and eight default to (19) and (20).
   const bool all = spec.kind == ReferenceKind::Sinusoid;
   SinusoidParams& p = spec.sinusoid;
-  p.cx = r.number("cx", p.cx, all, -1e4, 1e4);
-  p.ax = r.number("ax", p.ax, all, -1e4, 1e4);
-  p.wx = r.number("wx", p.wx, all, -100, 100);
-  p.px = r.number("px", p.px, false, -100, 100);
-  p.cy = r.number("cy", p.cy, all, -1e4, 1e4);
-  p.ay = r.number("ay", p.ay, all, -1e4, 1e4);
-  p.wy = r.number("wy", p.wy, all, -100, 100);
-  p.py = r.number("py", p.py, false, -100, 100);
+  p.cx = r.number("cx", p.cx, all, limits::kPosition);
+  p.ax = r.number("ax", p.ax, all, limits::kPosition);
+  p.wx = r.number("wx", p.wx, all, limits::kFrequency);
+  p.px = r.number("px", p.px, all, limits::kAngle);
+  p.cy = r.number("cy", p.cy, all, limits::kPosition);
+  p.ay = r.number("ay", p.ay, all, limits::kPosition);
+  p.wy = r.number("wy", p.wy, all, limits::kFrequency);
+  p.py = r.number("py", p.py, all, limits::kAngle);
   if (p.ax * p.wx == 0.0 && p.ay * p.wy == 0.0)
     throw ScenarioError(path, "the trajectory does not move (ax*wx and ay*wy are both 0)");
   return spec;
@@ -164,7 +163,7 @@ Scenario scenarioFromJson(const std::string& text) {
   const std::string format = r.string("format", kFormat, false);
   if (format != kFormat)
     throw ScenarioError("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
-  const double version = r.number("version", kVersion, false, 1, 1e9);
+  const double version = r.number("version", kVersion, false, limits::Range{1, 1e9});
   if (version != kVersion)
     throw ScenarioError("version", "unsupported version " + std::to_string(version) +
                                        " (this build reads version 1)");
@@ -173,7 +172,7 @@ Scenario scenarioFromJson(const std::string& text) {
   s.description = r.string("description", "", false);
   s.reference = readReference(r.required("reference"), "reference");
   s.start = readPose(r.required("start"), "start");
-  s.duration = r.number("duration", 30, true, 0, 86400, true);
+  s.duration = r.number("duration", 30, true, limits::kDuration);
 
   {
     Reader c(r.required("controller"), "controller");
@@ -183,26 +182,27 @@ Scenario scenarioFromJson(const std::string& text) {
       throw ScenarioError("controller.design",
                           "unknown design \"" + design + "\" (expected equality, region or none)");
     s.design = *d;
-    s.dt = c.number("dt", 0.3, true, 0, 10, true);
-    const double n = c.number("N", 30, true, 1, 2000);
+    s.dt = c.number("dt", 0.3, true, limits::kDt);
+    const double n = c.number("N", 30, true, limits::kN);
     if (n != std::floor(n)) throw ScenarioError("controller.N", "must be a whole number");
     s.N = static_cast<int>(n);
     // Q and R must be positive definite (paper, after (7)).
-    const auto q = readVector(c.required("Q"), "controller.Q", 3, 0, 1e6, true);
-    const auto rr = readVector(c.required("R"), "controller.R", 2, 0, 1e6, true);
+    const auto q = readVector(c.required("Q"), "controller.Q", 3, limits::kWeight);
+    const auto rr = readVector(c.required("R"), "controller.R", 2, limits::kWeight);
     s.weights = Weights{q[0], q[1], q[2], rr[0], rr[1]};
-    s.gains.alpha = c.number("alpha", 0, true, 0, 1e6);
-    s.gains.beta = c.number("beta", 0, true, 0, 1e6);
+    s.gains.alpha = c.number("alpha", 0, true, limits::kGain);
+    s.gains.beta = c.number("beta", 0, true, limits::kGain);
   }
   if (const json::Value* b = r.optional("bounds")) {
     Reader br(*b, "bounds");
     InputBounds& bo = s.bounds;
-    bo.vMin = br.number("v_min", bo.vMin, true, -10, 0);
-    bo.vMax = br.number("v_max", bo.vMax, true, 0, 10, true);
-    bo.omegaMin = br.number("omega_min", bo.omegaMin, true, -20, 0);
-    bo.omegaMax = br.number("omega_max", bo.omegaMax, true, 0, 20, true);
+    bo.vMin = br.number("v_min", bo.vMin, true, limits::kVMin);
+    bo.vMax = br.number("v_max", bo.vMax, true, limits::kVMax);
+    bo.omegaMin = br.number("omega_min", bo.omegaMin, true, limits::kOmegaMin);
+    bo.omegaMax = br.number("omega_max", bo.omegaMax, true, limits::kOmegaMax);
   }
   if (s.duration < s.dt) throw ScenarioError("duration", "shorter than one step dt");
+  if (auto e = limits::runSizeError(s)) throw ScenarioError("duration", *e);
   return s;
 }
 

@@ -28,6 +28,21 @@ std::vector<TerminalDesign> designsOf(DesignChoice c) {
 namespace {
 enum RuleKind { kPositive, kNonNegative, kAny, kCount };
 
+// The fields whose values a scenario file holds take their ranges from core's table, so
+// that everything the panel accepts can be saved and loaded again.
+std::optional<NumberRule> limitOf(const QString& name, const QString& why) {
+  if (name == "dt") return NumberRule::within(limits::kDt, why);
+  if (name == "N") return NumberRule::within(limits::kN, why, true);
+  if (name.startsWith('q') || name.startsWith('r')) return NumberRule::within(limits::kWeight, why);
+  if (name == "alpha" || name == "beta") return NumberRule::within(limits::kGain, why);
+  if (name == "vMin") return NumberRule::within(limits::kVMin, why);
+  if (name == "vMax") return NumberRule::within(limits::kVMax, why);
+  if (name == "omegaMin") return NumberRule::within(limits::kOmegaMin, why);
+  if (name == "omegaMax") return NumberRule::within(limits::kOmegaMax, why);
+  if (name == "timeLimitMs") return NumberRule::within(limits::kTimeLimit, why, false, 1000.0);
+  return std::nullopt;
+}
+
 NumberRule ruleOf(int kind, const QString& why) {
   switch (kind) {
     case kPositive: return NumberRule::positive(why);
@@ -43,7 +58,7 @@ NumberField* ControllerPanel::add(const QString& name, int ruleKind, const QStri
   if (name.startsWith('q') || name.startsWith('r')) why = tr("Q, R positive definite (13)");
   if (name == "alpha" || name == "beta") why = tr("gain of (15)");
   if (name == "dt" || name == "N") why = tr("T = N dt of (7)");
-  auto* f = new NumberField(name, ruleOf(ruleKind, why));
+  auto* f = new NumberField(name, limitOf(name, why).value_or(ruleOf(ruleKind, why)));
   f->setHelp(help);
   fields_[name] = f;
   inOrder_.push_back(f);

@@ -22,8 +22,21 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 enum Preset { kForward, kParallel, kCustom };
 }  // namespace
 
-NumberField* ExperimentPanel::add(const QString& name, bool positive, const QString& help) {
-  auto* f = new NumberField(name, positive ? NumberRule::positive({}) : NumberRule::any());
+namespace {
+
+// Every field here is a value of the scenario file: its range is core's (limits.hpp), so
+// that the app never saves a file it then refuses to open.
+NumberRule ruleFor(const QString& name) {
+  if (name == "duration") return NumberRule::within(limits::kDuration, {});
+  if (name.endsWith("Theta") || name == "px" || name == "py") return NumberRule::within(limits::kAngle, {});
+  if (name == "wx" || name == "wy") return NumberRule::within(limits::kFrequency, {});
+  return NumberRule::within(limits::kPosition, {});
+}
+
+}  // namespace
+
+NumberField* ExperimentPanel::add(const QString& name, const QString& help) {
+  auto* f = new NumberField(name, ruleFor(name));
   f->setHelp(help);
   fields_[name] = f;
   connect(f, &NumberField::edited, this, &ExperimentPanel::onEdited);
@@ -64,8 +77,8 @@ ExperimentPanel::ExperimentPanel(QWidget* parent) : QWidget(parent) {
   const QString goalHelp = tr("Goal pose x_r = (x_r, y_r, theta_r) of point stabilization; "
                               "drag the goal on the map (Shift+drag turns it).");
   parkForm->addRow(tr("x, y, theta"),
-                   row({add("goalX", false, goalHelp), add("goalY", false, goalHelp),
-                        add("goalTheta", false, goalHelp)}));
+                   row({add("goalX", goalHelp), add("goalY", goalHelp),
+                        add("goalTheta", goalHelp)}));
   pages_->addWidget(park);
 
   auto* track = new QGroupBox(tr("Reference trajectory (2)"));
@@ -81,10 +94,10 @@ ExperimentPanel::ExperimentPanel(QWidget* parent) : QWidget(parent) {
   trackForm->addRow(tr("Path"), trajectory_);
   const QString sHelp = tr("x_r = cx + ax sin(wx t + px), y_r = cy + ay cos(wy t + py): "
                            "circle (19) and eight (20) are two choices of these parameters.");
-  trackForm->addRow(tr("cx, ax, wx, px"), row({add("cx", false, sHelp), add("ax", false, sHelp),
-                                              add("wx", false, sHelp), add("px", false, sHelp)}));
-  trackForm->addRow(tr("cy, ay, wy, py"), row({add("cy", false, sHelp), add("ay", false, sHelp),
-                                              add("wy", false, sHelp), add("py", false, sHelp)}));
+  trackForm->addRow(tr("cx, ax, wx, px"), row({add("cx", sHelp), add("ax", sHelp),
+                                              add("wx", sHelp), add("px", sHelp)}));
+  trackForm->addRow(tr("cy, ay, wy, py"), row({add("cy", sHelp), add("ay", sHelp),
+                                              add("wy", sHelp), add("py", sHelp)}));
   pages_->addWidget(track);
   top->addWidget(pages_);
 
@@ -92,10 +105,10 @@ ExperimentPanel::ExperimentPanel(QWidget* parent) : QWidget(parent) {
   auto* runForm = new QFormLayout(run);
   const QString startHelp = tr("Start pose of the robot (1) at t = 0.");
   runForm->addRow(tr("start x, y, theta"),
-                  row({add("startX", false, startHelp), add("startY", false, startHelp),
-                       add("startTheta", false, startHelp)}));
+                  row({add("startX", startHelp), add("startY", startHelp),
+                       add("startTheta", startHelp)}));
   runForm->addRow(tr("duration (s)"),
-                  add("duration", true, tr("Simulated time of the run; Table I reports the "
+                  add("duration", tr("Simulated time of the run; Table I reports the "
                                            "error after 30 s.")));
   auto* load = new QPushButton(tr("Load…"));
   auto* save = new QPushButton(tr("Save…"));

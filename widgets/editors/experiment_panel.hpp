@@ -41,7 +41,7 @@ class ExperimentPanel : public QWidget {
   void saveRequested();
 
  private:
-  NumberField* add(const QString& name, bool positive, const QString& help);
+  NumberField* add(const QString& name, const QString& help);
   void emitPreset();
   void onGoalEdited();
   void onEdited();

@@ -67,6 +67,15 @@ void NumberField::revalidate() {
       case NumberRule::Bound::AtLeast:
         if (v < rule_.atLeast) ruleError_ = tr("must be >= %1").arg(rule_.atLeast);
         break;
+      case NumberRule::Bound::Within: {
+        const limits::Range& r = rule_.range;
+        const double lo = r.lo * rule_.scale, hi = r.hi * rule_.scale;
+        if (r.loOpen ? !(v > lo) : !(v >= lo))
+          ruleError_ = (r.loOpen ? tr("must be > %1") : tr("must be >= %1")).arg(lo);
+        else if (!(v <= hi))
+          ruleError_ = tr("must be <= %1").arg(hi);
+        break;
+      }
     }
     if (!ruleError_.isEmpty() && !rule_.why.isEmpty()) ruleError_ += " (" + rule_.why + ")";
   }

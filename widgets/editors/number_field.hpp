@@ -5,14 +5,18 @@
 #include <QLineEdit>
 #include <optional>
 
+#include "core/scenario/limits.hpp"
+
 namespace wmr::widgets {
 
 struct NumberRule {
-  enum class Bound { None, Positive, NonNegative, AtLeast };
+  enum class Bound { None, Positive, NonNegative, AtLeast, Within };
   Bound bound = Bound::None;
   double atLeast = 0.0;  // for Bound::AtLeast
   bool integer = false;
   QString why;           // appended to the message, e.g. "Q positive definite (13)"
+  limits::Range range{0, 0};  // for Bound::Within: one of core's limits (limits.hpp)
+  double scale = 1.0;         // the field shows range * scale (ms for a limit in s)
 
   static NumberRule any() { return {}; }
   static NumberRule positive(QString why) { return {Bound::Positive, 0.0, false, std::move(why)}; }
@@ -21,6 +25,11 @@ struct NumberRule {
   }
   static NumberRule integerAtLeast(int n, QString why) {
     return {Bound::AtLeast, double(n), true, std::move(why)};
+  }
+  // Inside one of core's limits, the same table the scenario files are read with.
+  static NumberRule within(const limits::Range& r, QString why, bool integer = false,
+                           double scale = 1.0) {
+    return {Bound::Within, 0.0, integer, std::move(why), r, scale};
   }
 };
 
