@@ -1,5 +1,5 @@
 #!/bin/sh
-# Installs the Debian 12 packages WMR-NMPC Lab builds, tests and runs with.
+# Installs the Debian 12 or 13 packages WMR-NMPC Lab builds, tests and runs with.
 # Only what is missing is installed; nothing is downloaded from outside Debian.
 set -eu
 PACKAGES="cmake ninja-build ccache g++ pkg-config \

@@ -1,5 +1,5 @@
 #!/bin/sh
-# One command for a fresh Debian 12 machine: install what is missing, build, and start
+# One command for a fresh Debian 12 or 13 machine: install what is missing, build, and start
 # WMR-NMPC Lab on the embedded simulator.
 set -eu
 cd "$(dirname "$0")/.."

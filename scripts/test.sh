@@ -1,5 +1,5 @@
 #!/bin/sh
-# One command for a fresh Debian 12 machine: install what is missing, build, run every
+# One command for a fresh Debian 12 or 13 machine: install what is missing, build, run every
 # test headless with CTest.
 set -eu
 cd "$(dirname "$0")/.."

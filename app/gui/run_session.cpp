@@ -71,7 +71,8 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
     lane->generation = gen;
     lane->index = i;
     lane->scenario = scenarios[i];
-    // Only MUMPS needs the lanes to take turns (solve_turnstile.hpp).
+    // Only MUMPS on Ipopt 3.11 needs the lanes to take turns (solve_turnstile.hpp); on 3.14
+    // Ipopt serializes each MUMPS call, fine-grained enough for both lanes to advance.
     lane->token = options.solver.solvesInParallel() ? SolveTurnstile::kFree : gen * 64 + i;
     auto lp = std::make_unique<LanePlant>(makePlant(plant), lane->gate, lane->token,
                                           options.paced ? options.speed : 1e12);

@@ -3,7 +3,8 @@
 // (seen as "DMUMPS_LOAD_INIT" aborts). Core serialises MUMPS solves with a lock, but a lock is
 // not fair: compare mode runs two lanes on two threads, so with MUMPS their solves take turns
 // through this process-wide turnstile and both lanes advance together. With the default
-// linear solver (ldl, reentrant) lanes use kFree and run in parallel.
+// linear solver (ldl, reentrant), and with MUMPS on Ipopt 3.14 (which locks around each MUMPS
+// call itself, SolverOptions::solvesInParallel()), lanes use kFree and run in parallel.
 #include <atomic>
 #include <condition_variable>
 #include <mutex>

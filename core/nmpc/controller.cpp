@@ -63,7 +63,7 @@ std::unique_lock<std::mutex> lockFor(bool usesMumps) {
 
 // Whether the options could make this controller use MUMPS, before its solver exists: the
 // KKT setting, or a user's options file (read by the solver, which knows for sure).
-bool mayUseMumps(const SolverOptions& o) { return !o.solvesInParallel() || !o.ipoptOptionsFile.empty(); }
+bool mayUseMumps(const SolverOptions& o) { return o.linearSolver == "mumps" || !o.ipoptOptionsFile.empty(); }
 
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus st) {
   using A = Ipopt::ApplicationReturnStatus;

@@ -67,6 +67,18 @@ int IpoptSolver::iterations() const {
   return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
 }
 
+}  // namespace wmr::nmpc
+
+namespace wmr {
+
+bool SolverOptions::solvesInParallel() const {
+  return linearSolver != "mumps" || nmpc::KktRoute::ipoptSerializesMumps();
+}
+
+}  // namespace wmr
+
+namespace wmr::nmpc {
+
 void checkIpoptOptionsFile(const std::string& path) { (void)readUserOptions(path); }
 
 }  // namespace wmr::nmpc

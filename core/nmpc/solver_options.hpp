@@ -12,15 +12,18 @@ struct SolverOptions {
   double maxCpuTime = 0.0;
   bool warmStart = true;     // shifted primal and dual start from the previous solve
   int printLevel = 0;        // Ipopt console output, 0..12
-  // The KKT solver: "ldl", the stage-ordered LDL^T of core/nmpc/kkt_ldl.hpp served to Ipopt
-  // as MA27, or "mumps", Debian's sequential MUMPS (docs/performance.md compares them).
+  // The KKT solver: "ldl", the stage-ordered LDL^T of core/nmpc/kkt_ldl.hpp (handed to
+  // Ipopt by core/nmpc/kkt_route.hpp), or "mumps", Debian's sequential MUMPS (docs/performance.md compares them).
   std::string linearSolver = "ldl";
   // A user's Ipopt options file ("name value" per line), applied over core's options;
   // empty: none. The working directory's ipopt.opt is never read.
   std::string ipoptOptionsFile;
 
-  // MUMPS keeps global Fortran state, so its solves must not overlap; ldl's may.
-  bool solvesInParallel() const { return linearSolver != "mumps"; }
+  // Whether solves of different controllers may overlap in time. Debian's sequential MUMPS
+  // keeps global state: on Ipopt 3.11 core serializes its solves with a lock; Ipopt 3.14
+  // serializes its MUMPS calls itself, and ldl's solves never share state. (A user's
+  // options file may still choose MUMPS: core's lock follows the solver in use.)
+  bool solvesInParallel() const;
 };
 
 namespace nmpc {
