@@ -16,7 +16,8 @@ namespace wmr::cli {
 int reproduceVerb(const std::vector<std::string>& argv) {
   Args args(argv, {"out", "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options"}, {"no-figures", "quiet"});
   const std::string out = args.require("out");
-  const RunOptions ro = runOptionsFromArgs(args);
+  RunOptions ro = runOptionsFromArgs(args);
+  if (!args.value("tol")) ro.solver.tolerance = kReproductionTolerance;
   const bool quiet = args.flag("quiet");
   const auto t0 = std::chrono::steady_clock::now();
   const Reproduction rep = reproducePaper(ro, [quiet](int done, int total, const ReproducedRun& r) {

@@ -37,7 +37,9 @@ const std::vector<Verb>& verbs() {
        "summary, CSV logs and figures",
        "      --out DIR          output directory (created when missing)\n"
        "      --no-figures       skip the PNG figures\n"
-       "      --tol X, --max-iter N, --substeps N   solver settings\n"
+       "      --tol X            Ipopt's tolerance (default 1e-8 here: the results do not\n"
+       "                         depend on where a solve stops inside it)\n"
+       "      --max-iter N, --substeps N   solver settings\n"
        "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
        "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n"
        "      --ipopt-options FILE   Ipopt options over core's, as for run\n",

@@ -22,6 +22,12 @@ struct Reproduction {
   std::vector<ReproducedRun> runs;
 };
 
+// Ipopt's tolerance of a reproduction unless the user sets one. The terminal-region stall is
+// sensitive to where inside its tolerance a solve stops: at Ipopt's 1e-6 the region design
+// on parallel-270 ended at y_e = -7.2 mm on Ipopt 3.11 and -0.37 mm on 3.14; from 1e-8 on both
+// versions agree with each other and with any tighter tolerance (docs/reproduction.md).
+inline constexpr double kReproductionTolerance = 1e-8;
+
 // Runs the 10 cases x 3 designs. `progress(done, total, run)` is called after each run.
 Reproduction reproducePaper(const RunOptions& options,
                             const std::function<void(int, int, const ReproducedRun&)>& progress);
