@@ -32,7 +32,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption robot("robot", "Connect to a robot: tcp:HOST[:PORT] or serial:DEVICE[:BAUD].",
                                   "address");
   const QCommandLineOption run("run", "Start the run as soon as the window is up (with --robot: once connected).");
-  cl.addOptions({scenario, design, speed, robot, run});
+  const QCommandLineOption ipoptOptions("ipopt-options",
+                                        "An Ipopt options file (\"name value\" lines) applied over the app's "
+                                        "own options; ./ipopt.opt is never read.",
+                                        "file");
+  cl.addOptions({scenario, design, speed, robot, run, ipoptOptions});
   cl.process(app);
 
   wmr::gui::MainWindow w;
@@ -54,6 +58,11 @@ int main(int argc, char** argv) {
   if (cl.isSet(speed)) {
     if (!speeds.contains(cl.value(speed))) cl.showHelp(64);
     w.setSpeedIndex(int(speeds.indexOf(cl.value(speed))));
+  }
+  if (cl.isSet(ipoptOptions)) {
+    wmr::SolverOptions o = w.currentSolverOptions();
+    o.ipoptOptionsFile = cl.value(ipoptOptions).toStdString();
+    w.controllerPanel()->setSolverOptions(o);  // checked like a typed name: Run stays off if bad
   }
   w.show();
   if (cl.isSet(robot)) {
