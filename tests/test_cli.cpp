@@ -7,6 +7,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+
 namespace {
 
 struct Result {
@@ -106,6 +109,37 @@ class TestCli : public QObject {
     QVERIFY2(r.code == 64 || r.code == 65, qPrintable(QString::number(r.code) + r.err));
     QVERIFY2(r.err.contains(named), qPrintable(r.err));
     QVERIFY2(!r.out.contains("| equality |"), qPrintable(r.out));  // nothing ran
+  }
+
+  // Outputs are checked before the first step, writes are checked to the last byte, and a
+  // robot that cannot be reached is reported on stderr with no metrics of a run that never
+  // started.
+  void outputsAndFaults() {
+    Result r = cli({"run", "--scenario", "forward-90", "--quiet", "--csv", "/nonexistent/dir/run.csv"});
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains("--csv") && !r.err.contains("running"), qPrintable(r.err));
+    r = cli({"run", "--scenario", "forward-90", "--duration", "3", "--quiet", "--csv", "/dev/full"});
+    QCOMPARE(r.code, 70);
+    QVERIFY2(r.err.contains("/dev/full"), qPrintable(r.err));
+    QProcess full;
+    full.setStandardOutputFile("/dev/full");
+    full.start(QStringLiteral(WMR_CLI), {"run", "--scenario", "forward-90", "--duration", "3", "--quiet"});
+    QVERIFY(full.waitForFinished(300000));
+    QCOMPARE(full.exitCode(), 70);
+    // A port where nothing listens (bound, then released).
+    unsigned port = 0;
+    {
+      boost::asio::io_context io;
+      boost::asio::ip::tcp::acceptor probe(io, {boost::asio::ip::make_address("127.0.0.1"), 0});
+      port = probe.local_endpoint().port();
+    }
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("never.csv");
+    r = cli({"run", "--scenario", "forward-90", "--robot", QString("tcp:127.0.0.1:%1").arg(port), "--csv", csv, "--json"});
+    QCOMPARE(r.code, 3);
+    QVERIFY2(r.err.contains("fault: could not connect"), qPrintable(r.err));
+    QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
+    QVERIFY(!QFile::exists(csv));
   }
 
   // --ipopt-options: a bad file is refused before the first step, with the file, the line and

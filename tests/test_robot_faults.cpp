@@ -136,14 +136,18 @@ class TestRobotFaults : public QObject {
     PioneerPlant plant(client, InputBounds{});
     QVERIFY(plant.reset(Pose{}).ok);
     Measurement m = driveUntilFault(plant, Control(0.2, 0.1), t0);
+    const auto returned = Clock::now();
     const double detected = since(t0) - 1.5;
     QVERIFY(!m.ok);
     QVERIFY2(QString::fromStdString(m.error).contains("no SIP"), m.error.c_str());
-    // 500 ms of silence plus the stop sequence; the upper end leaves room for a loaded CI host.
-    QVERIFY2(detected > 0.35 && detected < 1.0, qPrintable(QString::number(detected)));
-    // Includes the stop sequence run before step() returns (ENABLE 0, 100 ms, CLOSE).
-    qInfo("silence: step() returned ok = false %.0f ms after the emulator went quiet: %s",
-          detected * 1000, m.error.c_str());
+    // The reaction time: from the last SIP that arrived to step() returning the fault, with
+    // the zero command, ENABLE 0 and CLOSE already sent. 500 ms of silence is the limit; the
+    // plant wakes when it expires and does not wait for a silent robot to hang up.
+    const double sinceLastSip = std::chrono::duration<double>(returned - client.latest().received).count();
+    QVERIFY2(sinceLastSip >= 0.5 && sinceLastSip < 0.6, qPrintable(QString::number(sinceLastSip)));
+    QVERIFY2(detected > 0.35 && detected < 0.7, qPrintable(QString::number(detected)));
+    qInfo("silence: step() returned the fault %.0f ms after the last SIP (%.0f ms after the emulator went quiet): %s",
+          sinceLastSip * 1000, detected * 1000, m.error.c_str());
     QCOMPARE(plant.lastCommand(), Control(0.0, 0.0));
     // The emulator handles the client's last packets on its own thread.
     QTRY_COMPARE_WITH_TIMEOUT(emu.statistics().closedByClient, std::uint64_t(1), 1000);

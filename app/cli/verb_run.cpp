@@ -1,5 +1,7 @@
 // `run`: one closed-loop experiment on the embedded simulator (or a robot), metrics at the end.
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -42,6 +44,15 @@ int runVerb(const std::vector<std::string>& argv) {
   const SimulatorOptions simOptions = simulatorOptionsFromArgs(args);
   RunOptions ro = runOptionsFromArgs(args);
 
+  // Every output is checked before the first step: for a robot run, the robot would
+  // already have driven when a write fails afterwards.
+  bool csvCreated = false;
+  if (auto path = args.value("csv")) {
+    csvCreated = !std::filesystem::exists(*path);
+    std::ofstream probe(*path, std::ios::app);  // appends nothing: an existing log stays
+    if (!probe) throw UsageError("--csv: cannot write " + *path);
+  }
+
   std::unique_ptr<Plant> plant = makePlant(args, s, simOptions);
   ClosedLoopRunner runner(s, *plant, ro);
   Progress progress(args.flag("quiet") || args.flag("json"));
@@ -49,6 +60,14 @@ int runVerb(const std::vector<std::string>& argv) {
   std::fprintf(stderr, "running %s, design %s, on %s\n", s.name.c_str(),
                std::string(toString(s.design)).c_str(), plant->name().c_str());
   const RunOutcome out = runner.run();
+  if (out.end == RunEnd::Faulted) std::fprintf(stderr, "fault: %s\n", out.message.c_str());
+  if (out.end == RunEnd::Faulted && out.steps == 0) {
+    // The plant never started (an unreachable robot, say): there are no metrics to report.
+    std::fprintf(stderr, "no step was run; nothing written\n");
+    std::error_code ignored;
+    if (csvCreated) std::filesystem::remove(*args.value("csv"), ignored);
+    return 3;
+  }
   const RunMetrics m = computeMetrics(s, runner.records(), out);
   if (auto path = args.value("csv")) writeCsvLog(*path, runner.records());
   if (args.flag("json")) {
@@ -56,6 +75,8 @@ int runVerb(const std::vector<std::string>& argv) {
   } else {
     printMetrics(std::cout, s, out, m);
   }
+  std::cout.flush();
+  if (!std::cout) throw std::runtime_error("error while writing the metrics to stdout");
   return out.end == RunEnd::Faulted ? 3 : 0;
 }
 

@@ -58,6 +58,7 @@ void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   writeCsvLog(out, records);
+  out.flush();  // the last buffer too: a full disk must not pass unseen
   if (!out) throw std::runtime_error("error while writing " + path);
 }
 

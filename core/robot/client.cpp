@@ -260,11 +260,15 @@ void PioneerClient::finishConnect(const RobotIdentity& id) {
 
 void PioneerClient::close() noexcept {
   try {
-    bool opened = false;
+    bool opened = false, silent = false;
     {
       std::lock_guard lock(mutex_);
       if (phase_ == Phase::Idle) return;
       opened = linkUp_ && phase_ == Phase::Opened;
+      // A robot that has stopped sending will not hang up on CLOSE either: waiting for it
+      // would only delay the report of the fault (by closeLinger, 1 s).
+      silent = sipTimeout_.count() > 0 && snapshot_.valid &&
+               Clock::now() - snapshot_.received > sipTimeout_;
       connected_ = false;
       closing_ = true;
       desired_ = VelocityCommand{};
@@ -275,14 +279,15 @@ void PioneerClient::close() noexcept {
         sendVelocity(VelocityCommand{});
         send(enableCommand(false));
       });
-      std::this_thread::sleep_for(100ms);
+      if (!silent) std::this_thread::sleep_for(100ms);
       send(closeCommand());
       // The bytes must leave before the stream closes; AMRISim and pioneer-emu hang up
-      // on CLOSE, which ends the wait early.
-      const auto until = Clock::now() + opt_.closeLinger;
+      // on CLOSE, which ends the wait early. For a silent robot, only until our bytes are
+      // in the socket (a stopped process's kernel still takes them).
+      const auto until = Clock::now() + (silent ? milliseconds(100) : opt_.closeLinger);
       std::unique_lock lock(mutex_);
       changed_.wait_until(lock, until, [&] { return pendingWrites_ == 0 || !linkUp_; });
-      changed_.wait_until(lock, until, [&] { return !linkUp_; });
+      if (!silent) changed_.wait_until(lock, until, [&] { return !linkUp_; });
     }
     shutdownStream();
   } catch (...) {

@@ -1,5 +1,6 @@
 #include "core/robot/pioneer_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -230,7 +231,10 @@ Measurement PioneerPlant::step(const Control& u, double dt) {
     const auto now = Clock::now();
     if (now >= deadline) break;
     client_->commandVelocity(cmd);  // renews it against the client's command expiry
-    s = client_->waitForSip(s.sequence, std::min(deadline, now + 50ms));
+    // Wake when the SIP timeout would expire too, so that a silent robot is reported as
+    // soon as it is silent for lostTimeout, not up to a polling interval later.
+    const auto silentAt = s.received + opt_.lostTimeout + 1ms;
+    s = client_->waitForSip(s.sequence, std::min({deadline, now + 50ms, silentAt}));
   }
   lastStepEnd_ = deadline;
   last_ = s;
