@@ -180,6 +180,8 @@ class TestScenarioIo : public QObject {
     QTest::newRow("positive v_min") << "\"v_min\": -0.25" << "\"v_min\": 0.25" << "bounds.v_min"
                                     << "out of range";
     QTest::newRow("syntax") << "\"name\":" << "\"name\" " << "" << "line";
+    QTest::newRow("leading zeros") << "\"N\": 30" << "\"N\": 0030" << "" << "leading zero";
+    QTest::newRow("lone surrogate") << "\"name\": \"" << "\"name\": \"\\uD83D" << "" << "surrogate";
   }
   void brokenFiles() {
     QFETCH(QString, from);
@@ -194,6 +196,59 @@ class TestScenarioIo : public QObject {
     } catch (const ScenarioError& e) {
       QCOMPARE(QString::fromStdString(e.field), field);
       QVERIFY2(QString::fromStdString(e.reason).contains(reason), e.what());
+    }
+  }
+
+  // Strings: UTF-8 passes through, \u escapes become UTF-8, surrogate pairs one character.
+  void unicodeNames() {
+    Scenario s = *findScenario("forward-90");
+    std::string text = scenarioToJson(s);
+    text = replaced(text, "\"name\": \"forward-90\"", "\"name\": \"Parken \\u00fcben \\ud83d\\ude97 \xC3\xA4\"");
+    QCOMPARE(scenarioFromJson(text).name, std::string("Parken \xC3\xBC" "ben \xF0\x9F\x9A\x97 \xC3\xA4"));
+  }
+
+  // Bytes that are not UTF-8 are refused (QString would repair them, so std::string here).
+  void invalidUtf8IsRefused() {
+    const std::string good = scenarioToJson(*findScenario("forward-0"));
+    for (const std::string bad : {"\xC3\x28", "\xC0\xAF", "\xED\xA0\x80", "\xF5\x80\x80\x80", "\xE2\x82"}) {
+      const std::string text = replaced(good, "\"name\": \"forward-0", "\"name\": \"forward-0" + bad);
+      try {
+        scenarioFromJson(text);
+        QFAIL("invalid UTF-8 was accepted");
+      } catch (const ScenarioError& e) {
+        QVERIFY2(QString(e.what()).contains("invalid UTF-8"), e.what());
+      }
+    }
+  }
+
+  // Many members are parsed in linear time (each checked against the others through a
+  // set), and a duplicate among them is still found.
+  void manyMembers() {
+    std::string text = "{";
+    for (int i = 0; i < 100000; ++i) text += "\"k" + std::to_string(i) + "\": " + std::to_string(i) + ",";
+    text += "\"k5\": 1}";
+    try {
+      scenarioFromJson(text);
+      QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+      QVERIFY2(QString(e.what()).contains("duplicate member \"k5\""), e.what());
+    }
+  }
+
+  // Not a scenario file: a folder, an endless device, a huge file.
+  void notAScenarioFile() {
+    QTemporaryDir dir;
+    try {
+      loadScenarioFile(dir.path().toStdString());
+      QFAIL("a directory was read");
+    } catch (const ScenarioError& e) {
+      QVERIFY2(QString(e.what()).contains("is a directory"), e.what());
+    }
+    try {
+      loadScenarioFile("/dev/zero");
+      QFAIL("/dev/zero was read");
+    } catch (const ScenarioError& e) {
+      QVERIFY2(QString(e.what()).contains("1 MiB"), e.what());
     }
   }
 

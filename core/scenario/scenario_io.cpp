@@ -1,6 +1,7 @@
 #include "core/scenario/scenario_io.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -232,12 +233,22 @@ std::string scenarioToJson(const Scenario& s) {
 }
 
 Scenario loadScenarioFile(const std::string& path) {
+  // A scenario is a few hundred bytes: anything far larger (or endless, as /dev/zero) is
+  // not one, and is refused after its first MiB.
+  constexpr std::size_t kMaxBytes = 1 << 20;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError("", path + " is a directory, not a scenario file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError("", "cannot open scenario file " + path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read at most one byte more than allowed: a pipe or a device has no size to ask for.
+  std::string text(kMaxBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxBytes)
+    throw ScenarioError("", path + " is larger than the 1 MiB a scenario file may have");
   try {
-    return scenarioFromJson(ss.str());
+    return scenarioFromJson(text);
   } catch (const ScenarioError& e) {
     throw ScenarioError(e.field, e.reason, path);
   }

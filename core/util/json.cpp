@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <unordered_set>
 
 namespace wmr::json {
 
@@ -93,6 +94,7 @@ class Parser {
   Value object(int depth) {
     ++pos_;
     Object o;
+    std::unordered_set<std::string> seen;
     skipSpace();
     if (peek() == '}') {
       ++pos_;
@@ -102,8 +104,9 @@ class Parser {
       skipSpace();
       if (peek() != '"') fail("expected a quoted member name");
       std::string key = string();
-      for (const auto& kv : o)
-        if (kv.first == key) fail("duplicate member \"" + key + "\"");
+      // A set beside the ordered members: one lookup per member, so that parsing stays
+      // linear in the number of members (a scan of the members made it quadratic).
+      if (!seen.insert(key).second) fail("duplicate member \"" + key + "\"");
       expect(':');
       o.emplace_back(std::move(key), value(depth + 1));
       skipSpace();
@@ -149,6 +152,10 @@ class Parser {
       const char c = s_[pos_++];
       if (c == '"') return out;
       if (static_cast<unsigned char>(c) < 0x20) fail("control character inside a string");
+      if (static_cast<unsigned char>(c) >= 0x80) {
+        utf8Sequence(c, out);
+        continue;
+      }
       if (c != '\\') {
         out.push_back(c);
         continue;
@@ -165,27 +172,17 @@ class Parser {
         case 'r': out.push_back('\r'); break;
         case 't': out.push_back('\t'); break;
         case 'u': {
-          if (pos_ + 4 > s_.size()) fail("short \\u escape");
-          unsigned cp = 0;
-          for (int i = 0; i < 4; ++i) {
-            const char h = s_[pos_++];
-            cp <<= 4;
-            if (h >= '0' && h <= '9') cp |= static_cast<unsigned>(h - '0');
-            else if (h >= 'a' && h <= 'f') cp |= static_cast<unsigned>(h - 'a' + 10);
-            else if (h >= 'A' && h <= 'F') cp |= static_cast<unsigned>(h - 'A' + 10);
-            else fail("bad hex digit in \\u escape");
+          unsigned cp = hex4();
+          if (cp >= 0xDC00 && cp <= 0xDFFF) fail("a low surrogate \\u escape without a high one");
+          if (cp >= 0xD800 && cp <= 0xDBFF) {  // a surrogate pair: one code point
+            if (pos_ + 2 > s_.size() || s_[pos_] != '\\' || s_[pos_ + 1] != 'u')
+              fail("a high surrogate \\u escape without a low one");
+            pos_ += 2;
+            const unsigned low = hex4();
+            if (low < 0xDC00 || low > 0xDFFF) fail("a high surrogate \\u escape without a low one");
+            cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
           }
-          // UTF-8 encode the basic plane; surrogate pairs are not needed by our files.
-          if (cp < 0x80) {
-            out.push_back(static_cast<char>(cp));
-          } else if (cp < 0x800) {
-            out.push_back(static_cast<char>(0xC0 | (cp >> 6)));
-            out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
-          } else {
-            out.push_back(static_cast<char>(0xE0 | (cp >> 12)));
-            out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3F)));
-            out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
-          }
+          appendUtf8(cp, out);
           break;
         }
         default: fail(std::string("unknown escape '\\") + e + "'");
@@ -194,10 +191,70 @@ class Parser {
     fail("unterminated string");
   }
 
+  unsigned hex4() {
+    if (pos_ + 4 > s_.size()) fail("short \\u escape");
+    unsigned cp = 0;
+    for (int i = 0; i < 4; ++i) {
+      const char h = s_[pos_++];
+      cp <<= 4;
+      if (h >= '0' && h <= '9') cp |= static_cast<unsigned>(h - '0');
+      else if (h >= 'a' && h <= 'f') cp |= static_cast<unsigned>(h - 'a' + 10);
+      else if (h >= 'A' && h <= 'F') cp |= static_cast<unsigned>(h - 'A' + 10);
+      else fail("bad hex digit in \\u escape");
+    }
+    return cp;
+  }
+
+  static void appendUtf8(unsigned cp, std::string& out) {
+    if (cp < 0x80) {
+      out.push_back(static_cast<char>(cp));
+    } else if (cp < 0x800) {
+      out.push_back(static_cast<char>(0xC0 | (cp >> 6)));
+      out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
+    } else if (cp < 0x10000) {
+      out.push_back(static_cast<char>(0xE0 | (cp >> 12)));
+      out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3F)));
+      out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
+    } else {
+      out.push_back(static_cast<char>(0xF0 | (cp >> 18)));
+      out.push_back(static_cast<char>(0x80 | ((cp >> 12) & 0x3F)));
+      out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3F)));
+      out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
+    }
+  }
+
+  // One multi-byte UTF-8 character whose lead byte is `lead`, checked (RFC 3629: no
+  // overlong forms, no surrogates, nothing above U+10FFFF) and copied, so that invalid
+  // bytes never reach a name that is echoed into JSON output.
+  void utf8Sequence(char lead, std::string& out) {
+    const auto b0 = static_cast<unsigned char>(lead);
+    int more = 0;
+    unsigned cp = 0;
+    if (b0 >= 0xC2 && b0 <= 0xDF) more = 1, cp = b0 & 0x1F;
+    else if (b0 >= 0xE0 && b0 <= 0xEF) more = 2, cp = b0 & 0x0F;
+    else if (b0 >= 0xF0 && b0 <= 0xF4) more = 3, cp = b0 & 0x07;
+    else fail("invalid UTF-8 in a string");
+    if (pos_ + more > s_.size()) fail("invalid UTF-8 in a string");
+    for (int i = 0; i < more; ++i) {
+      const auto b = static_cast<unsigned char>(s_[pos_ + i]);
+      if ((b & 0xC0) != 0x80) fail("invalid UTF-8 in a string");
+      cp = (cp << 6) | (b & 0x3F);
+    }
+    const unsigned minimum[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < minimum[more] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+      fail("invalid UTF-8 in a string");
+    out.push_back(lead);
+    out.append(s_, pos_, more);
+    pos_ += more;
+  }
+
   double number() {
     const std::size_t start = pos_;
     if (peek() == '-') ++pos_;
     if (!(peek() >= '0' && peek() <= '9')) fail("expected a digit");
+    // JSON has no leading zeros: 0030 is not thirty.
+    if (peek() == '0' && pos_ + 1 < s_.size() && s_[pos_ + 1] >= '0' && s_[pos_ + 1] <= '9')
+      fail("a number with a leading zero");
     while (peek() >= '0' && peek() <= '9') ++pos_;
     if (peek() == '.') {
       ++pos_;
