@@ -83,6 +83,9 @@ class TestCli : public QObject {
     QTest::newRow("speed 1e-300") << QStringList{"--paced", "--speed", "1e-300"} << "--speed";
     QTest::newRow("time limit 1e10") << QStringList{"--time-limit", "1e10"} << "--time-limit";
     QTest::newRow("N 100000") << QStringList{"--N", "100000"} << "--N";
+    // Messages that say what is wrong.
+    QTest::newRow("value on a flag") << QStringList{"--json=1"} << "--json takes no value";
+    QTest::newRow("bare --") << QStringList{"--"} << "'--' ends no option list";
   }
   void badSolverOptionsAreUsageErrors() {
     QFETCH(QStringList, args);

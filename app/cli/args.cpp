@@ -11,6 +11,7 @@ Args::Args(const std::vector<std::string>& argv, std::set<std::string> valued,
   for (std::size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
     if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
+    if (a == "--") throw UsageError("'--' ends no option list here: every argument is an --option");
     std::string name = a.substr(2);
     std::string inlineValue;
     bool hasInline = false;
@@ -26,7 +27,8 @@ Args::Args(const std::vector<std::string>& argv, std::set<std::string> valued,
         if (i + 1 >= argv.size()) throw UsageError("--" + name + " needs a value");
         values_.emplace_back(name, argv[++i]);
       }
-    } else if (flags.count(name) && !hasInline) {
+    } else if (flags.count(name)) {
+      if (hasInline) throw UsageError("--" + name + " takes no value (got '" + a + "')");
       flags_.insert(name);
     } else {
       throw UsageError("unknown option --" + name);

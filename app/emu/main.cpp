@@ -111,7 +111,9 @@ std::chrono::milliseconds ms(double v) { return std::chrono::milliseconds(std::l
 EmulatorOptions parse(const Options& o) {
   EmulatorOptions e;
   e.host = o.text("host", e.host);
-  e.port = static_cast<std::uint16_t>(o.number("port", e.port, 0, 65535));
+  const double port = o.number("port", e.port, 0, 65535);
+  if (port != std::floor(port)) throw UsageError("--port must be a whole number, got " + o.text("port", ""));
+  e.port = static_cast<std::uint16_t>(port);
   e.subclass = o.text("subclass", e.subclass);
   if (e.subclass != "p3at" && e.subclass != "p3at-sh")
     throw UsageError("--subclass must be p3at or p3at-sh, got '" + e.subclass + "'");
