@@ -1,6 +1,19 @@
 #!/bin/sh
-# Configures (once) and builds everything into build/ with Ninja and ccache.
+# Configures (once) and builds everything with Ninja and ccache:
+#   scripts/build.sh              the release build, in build/
+#   scripts/build.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer (with
+#                                 float-cast-overflow, which GCC's "undefined" leaves out),
+#                                 any report fatal, in build-sanitize/
 set -eu
 cd "$(dirname "$0")/.."
-[ -f build/build.ninja ] || cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build
+if [ "${1:-}" = "--sanitize" ]; then
+  dir=build-sanitize
+  flags="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
+  [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
+else
+  dir=build
+  [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release
+fi
+cmake --build "$dir"
