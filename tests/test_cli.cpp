@@ -43,7 +43,8 @@ class TestCli : public QObject {
     QTemporaryDir dir;
     const QString path = dir.filePath("bench.json");
     const Result r = cli({"bench", "--scenarios", "forward-90,circle", "--designs", "equality,region",
-                          "--N", "30", "--linear-solver", linearSolver, "--json", path});
+                          "--N", "30", "--linear-solver", linearSolver, "--json", path,
+                          "--time-limit", "3600"});  // no deadline: 0 failures on a slow machine too
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(r.out.startsWith("| design | scenario | N | steps | median (ms)"));
     QCOMPARE(r.out.count("\n| equality |") + r.out.count("\n| region |"), 4);
@@ -155,7 +156,8 @@ class TestCli : public QObject {
       f.write(text);
       return dir.filePath(name);
     };
-    const QStringList run{"run", "--scenario", "forward-90", "--design", "equality", "--duration", "3", "--json"};
+    const QStringList run{"run", "--scenario", "forward-90", "--design", "equality", "--duration", "3", "--json",
+                          "--time-limit", "3600"};
     Result r = cli(run + QStringList{"--ipopt-options", write("bad.opt", "tol 1e-7\nmax_iters 4\n")});
     QCOMPARE(r.code, 64);
     QVERIFY2(r.err.contains("--ipopt-options") && r.err.contains("bad.opt:2") && r.err.contains("max_iters"),

@@ -10,8 +10,10 @@
 #include "core/experiment/runner.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/simulation/simulator.hpp"
+#include "tests/untimed.hpp"
 
 using namespace wmr;
+using wmr::testing::untimedRun;
 
 namespace {
 
@@ -25,7 +27,7 @@ Run runScenario(const std::string& name, TerminalDesign d) {
   Scenario s = *findScenario(name);
   s.design = d;
   Simulator sim;
-  ClosedLoopRunner runner(s, sim);
+  ClosedLoopRunner runner(s, sim, untimedRun());
   Run r;
   r.out = runner.run();
   r.records = runner.records();
@@ -118,7 +120,7 @@ class TestClosedLoop : public QObject {
     o.noise = true;
     o.seed = 7;
     Simulator sim(o);
-    ClosedLoopRunner runner(s, sim);
+    ClosedLoopRunner runner(s, sim, untimedRun());
     const RunOutcome out = runner.run();
     const RunMetrics m = computeMetrics(s, runner.records(), out);
     QCOMPARE(int(out.end), int(RunEnd::Completed));
@@ -134,7 +136,7 @@ class TestClosedLoop : public QObject {
   void csvLogReadsBack() {
     Scenario s = *findScenario("forward-180");
     Simulator sim;
-    ClosedLoopRunner runner(s, sim);
+    ClosedLoopRunner runner(s, sim, untimedRun());
     const RunOutcome out = runner.run();
     const RunMetrics m = computeMetrics(s, runner.records(), out);
     QTemporaryDir dir;

@@ -12,8 +12,10 @@
 #include "core/nmpc/dual.hpp"
 #include "core/nmpc/warm_start.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "tests/untimed.hpp"
 
 using namespace wmr;
+using wmr::testing::untimed;
 
 namespace {
 
@@ -85,7 +87,7 @@ class TestNmpc : public QObject {
     const OcpSettings s = settingsFor("forward-90", TerminalDesign::Region);
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     const auto solveHere = [&] {
-      NmpcController c(s);
+      NmpcController c(s, untimed());
       return c.solve(State(0, 0, 0), 0.0, ref);
     };
     const StepResult before = solveHere();
@@ -116,7 +118,7 @@ class TestNmpc : public QObject {
       f.write(text);
       return dir.filePath(name).toStdString();
     };
-    SolverOptions o;
+    SolverOptions o = untimed();
     o.ipoptOptionsFile = write("iter.opt", "# three iterations at most\nmax_iter 3   # per solve\n");
     {
       NmpcController c(s, o);
@@ -189,8 +191,7 @@ class TestNmpc : public QObject {
     const auto ref = sc.reference.make();
     for (TerminalDesign d : {TerminalDesign::Region, TerminalDesign::None}) {
       const OcpSettings s = settingsFor(sc.name, d, 1);
-      SolverOptions o;
-      o.maxCpuTime = 3600.0;
+      SolverOptions o = untimed();
       NmpcController c(s, o);
       State x = sc.start.vector();
       for (int k = 0; k < 60; ++k) {
@@ -204,7 +205,7 @@ class TestNmpc : public QObject {
 
   void equalityMeetsTerminalConstraint() {
     const OcpSettings s = settingsFor("forward-90", TerminalDesign::Equality);
-    NmpcController c(s);
+    NmpcController c(s, untimed());
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
     QVERIFY2(r.success(), r.message.c_str());
@@ -219,7 +220,7 @@ class TestNmpc : public QObject {
 
   void regionMeetsRegion18AndIsOptimal() {
     const OcpSettings s = settingsFor("forward-90", TerminalDesign::Region);
-    NmpcController c(s);
+    NmpcController c(s, untimed());
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
     QVERIFY2(r.success(), r.message.c_str());
@@ -250,7 +251,7 @@ class TestNmpc : public QObject {
 
   void noneDesignIsOptimal() {
     const OcpSettings s = settingsFor("forward-0", TerminalDesign::None);
-    NmpcController c(s);
+    NmpcController c(s, untimed());
     ParkingReference ref(Pose{2, 2, 0});
     const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
     QVERIFY2(r.success(), r.message.c_str());
@@ -267,7 +268,7 @@ class TestNmpc : public QObject {
   // infeasible. The controller says so and stops.
   void infeasibleProblemFallsBackToStop() {
     const OcpSettings s = settingsFor("forward-90", TerminalDesign::Equality, 3);
-    NmpcController c(s);
+    NmpcController c(s, untimed());
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
     QVERIFY(!r.success());
@@ -283,7 +284,7 @@ class TestNmpc : public QObject {
   // After a good plan, a failed solve applies the plan's next control.
   void failureFallsBackToPreviousPlan() {
     const OcpSettings s = settingsFor("forward-90", TerminalDesign::Equality, 10);
-    NmpcController c(s);
+    NmpcController c(s, untimed());
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     const StepResult first = c.solve(State(1.0, 1.2, 0.8), 0.0, ref);
     QVERIFY2(first.success(), first.message.c_str());
@@ -299,14 +300,14 @@ class TestNmpc : public QObject {
     OcpSettings s = settingsFor("forward-90", TerminalDesign::Region, 10);
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     {
-      NmpcController c(s);
+      NmpcController c(s, untimed());
       const double nan = std::numeric_limits<double>::quiet_NaN();
       const StepResult r = c.solve(State(nan, 0, 0), 0.0, ref);
       QCOMPARE(int(r.status), int(SolveStatus::InvalidProblem));
       QCOMPARE(r.u, Control(0, 0));
     }
     s.weights.r22 = -1.0;
-    NmpcController c(s);
+    NmpcController c(s, untimed());
     const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
     QCOMPARE(int(r.status), int(SolveStatus::InvalidProblem));
     QVERIFY(QString::fromStdString(r.message).contains("weights"));
@@ -340,9 +341,8 @@ class TestNmpc : public QObject {
   }
   void concurrentControllers() {
     QFETCH(QString, linearSolver);
-    SolverOptions o;
+    SolverOptions o = untimed();
     o.linearSolver = linearSolver.toStdString();
-    o.maxCpuTime = 3600.0;  // a test of locking, not of speed
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     std::atomic<int> solved{0};
     const auto work = [&](TerminalDesign d) {
@@ -375,7 +375,7 @@ class TestNmpc : public QObject {
       const Scenario sc = *findScenario(c.scenario);
       const auto ref = sc.reference.make();
       const OcpSettings s = settingsFor(sc.name, c.design);
-      NmpcController ctl(s);
+      NmpcController ctl(s, untimed());
       State x = sc.start.vector();
       std::vector<Control> us;
       for (int k = 0; k < 40; ++k) {
@@ -418,8 +418,7 @@ class TestNmpc : public QObject {
     const Scenario sc = *findScenario(scenario.toStdString());
     const auto ref = sc.reference.make();
     const OcpSettings s = settingsFor(sc.name, *parseTerminalDesign(design.toStdString()));
-    SolverOptions withLdl, withMumps;
-    withLdl.maxCpuTime = withMumps.maxCpuTime = 3600.0;
+    SolverOptions withLdl = untimed(), withMumps = untimed();
     withMumps.linearSolver = "mumps";
     NmpcController ldl(s, withLdl), mumps(s, withMumps);
     QCOMPARE(ldl.options().linearSolver, std::string("ldl"));  // the default
@@ -453,7 +452,7 @@ class TestNmpc : public QObject {
   void horizonHeadingIsUnwrapped() {
     const Scenario sc = *findScenario("circle");
     const auto ref = sc.reference.make();
-    NmpcController c(OcpSettings::fromScenario(sc));
+    NmpcController c(OcpSettings::fromScenario(sc), untimed());
     const ReferenceSample r0 = ref->at(10.0);
     const StepResult r = c.solve(State(r0.x, r0.y, r0.theta + 4 * M_PI), 10.0, *ref);
     QVERIFY2(r.success(), r.message.c_str());

@@ -7,16 +7,18 @@
 
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/reproduction.hpp"
+#include "tests/untimed.hpp"
 #include "widgets/report/paper_figures.hpp"
 
 using namespace wmr;
+using wmr::testing::untimedRun;
 
 class TestReproduce : public QObject {
   Q_OBJECT
  private slots:
   void reproducesSectionV() {
     int calls = 0;
-    const Reproduction rep = reproducePaper({}, [&](int done, int total, const ReproducedRun&) {
+    const Reproduction rep = reproducePaper(untimedRun(), [&](int done, int total, const ReproducedRun&) {
       ++calls;
       QCOMPARE(total, 30);
       QCOMPARE(done, calls);

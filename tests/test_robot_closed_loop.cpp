@@ -8,8 +8,10 @@
 #include "core/robot/emulator.hpp"
 #include "core/robot/pioneer_plant.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "tests/untimed.hpp"
 
 using namespace wmr;
+using wmr::testing::untimedRun;
 
 class TestRobotClosedLoop : public QObject {
   Q_OBJECT
@@ -32,7 +34,7 @@ class TestRobotClosedLoop : public QObject {
     s.design = TerminalDesign(design);
     s.duration = 16.0;  // real time: the robot parks in about 12 s
     auto plant = pioneer::makePioneerPlant(emu.address(), s.bounds);
-    ClosedLoopRunner runner(s, *plant);
+    ClosedLoopRunner runner(s, *plant, untimedRun());
     const RunOutcome out = runner.run();
     QVERIFY2(out.end == RunEnd::Completed, out.message.c_str());
     const RunMetrics m = computeMetrics(s, runner.records(), out);

@@ -1,0 +1,21 @@
+#pragma once
+// Tests of mathematics must not depend on the speed of the machine (a sanitizer build, a
+// loaded CI host): their solves run without a wall-clock limit. Only the tests about the
+// deadline set one, and they miss it on purpose.
+#include "core/experiment/runner.hpp"
+#include "core/nmpc/solver_options.hpp"
+#include "core/scenario/limits.hpp"
+
+namespace wmr::testing {
+
+inline SolverOptions untimed(SolverOptions o = {}) {
+  o.maxCpuTime = limits::kTimeLimit.hi;
+  return o;
+}
+
+inline RunOptions untimedRun(RunOptions o = {}) {
+  o.solver = untimed(o.solver);
+  return o;
+}
+
+}  // namespace wmr::testing
