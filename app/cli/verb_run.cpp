@@ -1,4 +1,7 @@
 // `run`: one closed-loop experiment on the embedded simulator (or a robot), metrics at the end.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,21 +20,30 @@ namespace wmr::cli {
 
 namespace {
 
-// Prints one line per second of simulated time so a long run shows it is alive.
+// Prints a line every 5 s of simulated time, but never more than one a second and never
+// less than one every 3 s of wall-clock time, so that any run longer than a few seconds
+// shows it is alive and how far it is, and a fast one does not flood the terminal.
 class Progress final : public RunObserver {
  public:
-  explicit Progress(bool quiet) : quiet_(quiet) {}
+  Progress(bool quiet, int steps) : quiet_(quiet), steps_(steps) {}
   void onStep(const StepRecord& r) override {
-    if (quiet_ || r.t + 1e-9 < next_) return;
-    next_ += 5.0;
-    std::fprintf(stderr, "  t=%5.1f s  x=(%6.3f, %6.3f, %6.3f)  |e|=%.4f m  %s  %.2f ms\n", r.t,
-                 r.x(0), r.x(1), r.x(2), std::hypot(r.xe(0), r.xe(1)), toString(r.solve.status),
-                 r.solve.solveMs);
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double wall = std::chrono::duration<double>(now - last_).count();
+    const bool first = r.k == 0;
+    if (!first && !(r.t + 1e-9 >= next_ && wall >= 1.0) && wall < 3.0) return;
+    next_ = r.t + 5.0;
+    last_ = now;
+    std::fprintf(stderr, "  t=%5.1f s  step %d/%d (%3.0f %%)  x=(%6.3f, %6.3f, %6.3f)  |e|=%.4f m  %s  %.2f ms\n",
+                 r.t, r.k + 1, steps_, 100.0 * (r.k + 1) / std::max(1, steps_), r.x(0), r.x(1), r.x(2),
+                 std::hypot(r.xe(0), r.xe(1)), toString(r.solve.status), r.solve.solveMs);
   }
 
  private:
   bool quiet_;
+  int steps_;
   double next_ = 0.0;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace
@@ -55,7 +67,7 @@ int runVerb(const std::vector<std::string>& argv) {
 
   std::unique_ptr<Plant> plant = makePlant(args, s, simOptions);
   ClosedLoopRunner runner(s, *plant, ro);
-  Progress progress(args.flag("quiet") || args.flag("json"));
+  Progress progress(args.flag("quiet") || args.flag("json"), s.steps());
   runner.addObserver(&progress);
   std::fprintf(stderr, "running %s, design %s, on %s\n", s.name.c_str(),
                std::string(toString(s.design)).c_str(), plant->name().c_str());
