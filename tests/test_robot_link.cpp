@@ -183,6 +183,22 @@ class TestRobotLink : public QObject {
     QCOMPARE(es.takeovers, std::uint64_t(0));
   }
 
+  // A second client takes the emulator over: the first is told its link ended, with the
+  // hint that another client may have taken the robot.
+  void takeoverIsExplained() {
+    PioneerEmulator emu(emulatorOptions());
+    emu.start();
+    PioneerClient first(clientOptions());
+    first.connect(parseRobotEndpoint(emu.address()));
+    PioneerClient second(clientOptions());
+    second.connect(parseRobotEndpoint(emu.address()));
+    QTRY_VERIFY_WITH_TIMEOUT(!first.connected(), 2000);
+    QVERIFY2(QString::fromStdString(first.lastError()).contains("another client"), first.lastError().c_str());
+    QVERIFY(second.connected());
+    QCOMPARE(emu.statistics().takeovers, std::uint64_t(1));
+    second.close();
+  }
+
   // §2.6: PULSE while idle, VEL/RVEL re-sent every 500 ms so that a 600 ms watchdog does
   // not trip; and a command nobody renews expires to zero after 1 s.
   void keepAliveAndCommandExpiry() {

@@ -67,8 +67,13 @@ void PioneerClient::startRead(std::uint64_t generation) {
                                                                        std::size_t n) {
     if (generation != generation_) return;
     if (ec) {
-      linkDown(ec == asio::error::eof ? "the robot closed the connection"
-                                      : "read error: " + ec.message());
+      // A simulator serves one client at a time: a second client that connects takes the
+      // robot over and ends this connection, which looks the same from here as a robot that
+      // hung up. Say so, so that the user looks for the other client.
+      linkDown(ec == asio::error::eof
+                   ? "the robot closed the connection (if it is pioneer-emu, MobileSim or AMRISim, "
+                     "another client may have connected and taken it over)"
+                   : "read error: " + ec.message());
       return;
     }
     onBytes(n);
