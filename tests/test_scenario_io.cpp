@@ -207,6 +207,24 @@ class TestScenarioIo : public QObject {
     QCOMPARE(scenarioFromJson(text).name, std::string("Parken \xC3\xBC" "ben \xF0\x9F\x9A\x97 \xC3\xA4"));
   }
 
+  // A general sinusoid has no defaults: every parameter must be given, the phases too
+  // (docs/scenario-format.md).
+  void sinusoidNeedsEveryParameter() {
+    std::string text = scenarioToJson(*findScenario("circle"));
+    text = replaced(text, "\"type\": \"circle\"", "\"type\": \"sinusoid\"");
+    QCOMPARE(int(scenarioFromJson(text).reference.kind), int(ReferenceKind::Sinusoid));
+    const auto at = text.find("\"px\": ");
+    QVERIFY(at != std::string::npos);
+    const auto end = text.find(',', at);
+    const std::string without = text.substr(0, at) + text.substr(end + 1);
+    try {
+      scenarioFromJson(without);
+      QFAIL("a sinusoid without px was accepted");
+    } catch (const ScenarioError& e) {
+      QCOMPARE(QString::fromStdString(e.field), QString("reference.px"));
+    }
+  }
+
   // Bytes that are not UTF-8 are refused (QString would repair them, so std::string here).
   void invalidUtf8IsRefused() {
     const std::string good = scenarioToJson(*findScenario("forward-0"));
