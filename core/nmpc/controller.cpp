@@ -111,16 +111,21 @@ bool validWeights(const Weights& w) {
 
 }  // namespace
 
+// One Ipopt application per kind of start, each with its options set once: a
+// re-optimisation reuses the algorithm objects that the application's first solve built
+// (the iterate initializer, cold or warm, is one of them), so a cold solve between warm ones
+// rebuilds nothing and no option is set again per step.
+struct StartSolver {
+  std::unique_ptr<nmpc::IpoptSolver> solver;
+  bool optimizedOnce = false;
+};
+
 struct NmpcController::Memory {
   OcpSettings settings;
   SolverOptions options;
-  std::unique_ptr<nmpc::IpoptSolver> solver;
+  double timeLimit = 0.0;  // s per solve
+  StartSolver cold, warm;
   Ipopt::SmartPtr<nmpc::OcpNlp> nlp;
-  // A re-optimisation reuses the algorithm objects that the last full build made from the
-  // options of that time; the iterate initializer (cold or warm) is one of them, so a
-  // change between cold and warm starts must build again.
-  bool optimizedOnce = false;
-  bool builtWarm = false;
   // The last successful solution, shifted once per step since (the warm start), and the
   // controls of that plan still ahead of us (the fallback).
   PrimalDual previous;
@@ -129,12 +134,23 @@ struct NmpcController::Memory {
   std::size_t planIndex = 0;
   std::optional<nmpc::RegionSeed> seed;  // cold starts of the region design
 
-  bool usesMumps() const { return solver ? solver->usesMumps() : mayUseMumps(options); }
+  bool usesMumps() const {
+    if (!cold.solver || !warm.solver) return mayUseMumps(options);
+    return cold.solver->usesMumps() || warm.solver->usesMumps();
+  }
 
   void init() {
-    solver = std::make_unique<nmpc::IpoptSolver>(options);
+    // Capped at limits::kTimeLimit: a larger limit means "none", and the conversion to the
+    // clock's nanoseconds in solve() must not overflow (1e10 s made the deadline negative).
+    const double wanted = options.maxCpuTime > 0.0 ? options.maxCpuTime : 0.8 * settings.dt;
+    timeLimit = std::min(wanted, limits::kTimeLimit.hi);
+    for (const bool w : {false, true}) {
+      StartSolver& k = w ? warm : cold;
+      k.solver = std::make_unique<nmpc::IpoptSolver>(options);
+      k.solver->set(nmpc::startOptions(w));
+      k.solver->setTimeLimit(timeLimit);
+    }
     nlp = new nmpc::OcpNlp(settings);
-    optimizedOnce = false;
     if (settings.design == TerminalDesign::Region) seed.emplace(settings, options);
   }
 };
@@ -209,13 +225,8 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   // seed of a cold region solve is.
   auto ipoptLock = lockFor(m.usesMumps());
   const auto t0 = std::chrono::steady_clock::now();
-  // Capped at limits::kTimeLimit: a larger limit means "none", and the conversion to the
-  // clock's nanoseconds below must not overflow (1e10 s would make the deadline negative).
-  const double wanted = m.options.maxCpuTime > 0.0 ? m.options.maxCpuTime : 0.8 * s.dt;
-  const double limit = std::min(wanted, limits::kTimeLimit.hi);
   m.nlp->setDeadline(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(limit)));
-  m.solver->setTimeLimit(limit);
+                              std::chrono::duration<double>(m.timeLimit)));
 
   const bool warm = m.options.warmStart && m.havePrevious;
   PrimalDual start = warm ? nmpc::shifted(s, m.previous, refs) : nmpc::coldStart(s, x, refs);
@@ -223,14 +234,12 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
     if (auto seeded = m.seed->solve(x, refs, start)) start = std::move(*seeded);
   }
   m.nlp->setStart(start);
-  m.solver->set(nmpc::startOptions(warm));
+  StartSolver& k = warm ? m.warm : m.cold;
 
   Ipopt::ApplicationReturnStatus st;
   try {
-    const bool rebuild = !m.optimizedOnce || m.builtWarm != warm;
-    st = m.solver->optimize(m.nlp, rebuild);
-    m.optimizedOnce = true;
-    m.builtWarm = warm;
+    st = k.solver->optimize(m.nlp, !k.optimizedOnce);
+    k.optimizedOnce = true;
   } catch (const std::exception& e) {
     st = Ipopt::Internal_Error;
     r.message = std::string("Ipopt threw: ") + e.what();
@@ -242,7 +251,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
     r.status = SolveStatus::TimeLimit;
     r.message = "time limit of the step reached";
   }
-  r.iterations = m.solver->iterations();
+  r.iterations = k.solver->iterations();
 
   // The plan as Ipopt left it (the solution, or its last iterate on failure).
   const nmpc::Layout L = m.nlp->layout();
