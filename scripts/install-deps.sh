@@ -1,10 +1,14 @@
 #!/bin/sh
 # Installs the Debian 12 or 13 packages WMR-NMPC Lab builds, tests and runs with.
 # Only what is missing is installed; nothing is downloaded from outside Debian.
+# liblapack-dev and libblas-dev: Debian 12's ipopt.pc links -llapack -lblas, but
+# coinor-libipopt-dev does not pull in the development links (a fresh bookworm root failed
+# to link without them).
 set -eu
 PACKAGES="cmake ninja-build ccache g++ pkg-config \
   qt6-base-dev qt6-base-dev-tools libqcustomplot-dev libgl-dev \
   libeigen3-dev coinor-libipopt-dev libboost-dev \
+  liblapack-dev libblas-dev \
   xvfb xauth imagemagick"
 missing=""
 for p in $PACKAGES; do
