@@ -144,6 +144,14 @@ class TestCli : public QObject {
     QVERIFY2(r.err.contains("fault: could not connect"), qPrintable(r.err));
     QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
     QVERIFY(!QFile::exists(csv));
+
+    // reproduce onto a file: refused before its 30 runs.
+    QFile blocker(dir.filePath("afile"));
+    QVERIFY(blocker.open(QIODevice::WriteOnly));
+    blocker.close();
+    r = cli({"reproduce", "--out", dir.filePath("afile"), "--no-figures"});
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains("--out") && !r.err.contains("[1/30]"), qPrintable(r.err));
   }
 
   // --ipopt-options: a bad file is refused before the first step, with the file, the line and

@@ -18,6 +18,11 @@ int reproduceVerb(const std::vector<std::string>& argv) {
   const std::string out = args.require("out");
   RunOptions ro = runOptionsFromArgs(args);
   if (!args.value("tol")) ro.solver.tolerance = kReproductionTolerance;
+  try {
+    prepareReproductionDir(out);  // before 30 runs, not after them
+  } catch (const std::exception& e) {
+    throw UsageError(std::string("--out: ") + e.what());
+  }
   const bool quiet = args.flag("quiet");
   const auto t0 = std::chrono::steady_clock::now();
   const Reproduction rep = reproducePaper(ro, [quiet](int done, int total, const ReproducedRun& r) {

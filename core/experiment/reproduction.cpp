@@ -135,11 +135,22 @@ std::string trackingMarkdown(const Reproduction& r) {
   return os.str();
 }
 
-void writeReproduction(const Reproduction& r, const std::string& dir) {
+void prepareReproductionDir(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "logs", ec);
   if (ec) throw std::runtime_error("cannot create " + dir + "/logs: " + ec.message());
+  // Writable as well as present: a probe file, removed again.
+  const fs::path probe = fs::path(dir) / "logs" / ".write-test";
+  {
+    std::ofstream f(probe);
+    if (!f) throw std::runtime_error("cannot write into " + dir + "/logs");
+  }
+  fs::remove(probe, ec);
+}
+
+void writeReproduction(const Reproduction& r, const std::string& dir) {
+  prepareReproductionDir(dir);
   writeFile(dir + "/table1.md", table1Markdown(r));
   writeFile(dir + "/table1.csv", table1Csv(r));
   writeFile(dir + "/tracking.md", trackingMarkdown(r));

@@ -32,6 +32,10 @@ inline constexpr double kReproductionTolerance = 1e-8;
 Reproduction reproducePaper(const RunOptions& options,
                             const std::function<void(int, int, const ReproducedRun&)>& progress);
 
+// Creates `dir` and `dir`/logs and checks that they can be written; throws
+// std::runtime_error saying why not. reproduce calls it before the first run.
+void prepareReproductionDir(const std::string& dir);
+
 // Writes table1.md, table1.csv, tracking.md, tracking.csv and logs/*.csv under `dir`
 // (created when missing). Throws std::runtime_error naming the file that failed.
 void writeReproduction(const Reproduction& r, const std::string& dir);
