@@ -36,9 +36,11 @@ IpoptOptions startOptions(bool warm) {
   IpoptOptions o{
       {"warm_start_init_point", std::string(warm ? "yes" : "no")},
       // Profiled (callgrind, docs/performance.md): the default quality-function oracle makes
-      // extra solves and evaluations per iteration, LOQO's rule none; near the solution that
-      // is the cheaper trade. Cold solves keep the default, the more robust far from a
-      // solution (with LOQO the region design's cold start on parallel-270 failed).
+      // extra solves and evaluations per iteration, LOQO's rule none. Measured with the ldl
+      // KKT solver: quality-function saves region iterations (2.74 -> 2.09 per step on
+      // forward-90) but costs more per iteration (median 0.47 -> 0.65 ms). Cold solves keep
+      // the default, the more robust far from a solution (with LOQO the region design's cold
+      // start on parallel-270 did not converge).
       {"mu_oracle", std::string(warm ? "loqo" : "quality-function")},
       // Near the solution one refinement solve less per iteration is safe.
       {"min_refinement_steps", warm ? 0 : 1},

@@ -67,18 +67,12 @@ int IpoptSolver::iterations() const {
   return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
 }
 
-}  // namespace wmr::nmpc
-
-namespace wmr {
-
-bool SolverOptions::solvesInParallel() const {
-  return linearSolver != "mumps" || nmpc::KktRoute::ipoptSerializesMumps();
-}
-
-}  // namespace wmr
-
-namespace wmr::nmpc {
-
 void checkIpoptOptionsFile(const std::string& path) { (void)readUserOptions(path); }
 
 }  // namespace wmr::nmpc
+
+// Declared with SolverOptions (solver_options.hpp, which stays free of Ipopt's headers);
+// defined here, where the KKT route is known.
+bool wmr::SolverOptions::solvesInParallel() const {
+  return linearSolver != "mumps" || nmpc::KktRoute::ipoptSerializesMumps();
+}

@@ -155,7 +155,8 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                       new QLabel(tr("KKT")), linearSolver_}));
   ipoptOptionsFile_ = new QLineEdit;
   ipoptOptionsFile_->setObjectName("ipoptOptionsFile");
-  ipoptOptionsFile_->setPlaceholderText(tr("none"));
+  // Empty means no file of the user's: only the app's own Ipopt options apply.
+  ipoptOptionsFile_->setPlaceholderText(tr("none (the app's own options)"));
   ipoptOptionsFile_->setClearButtonEnabled(true);
   ipoptOptionsFile_->setToolTip(
       tr("An Ipopt options file, one \"name value\" pair per line ('#' starts a comment), "
