@@ -156,9 +156,9 @@ class TestGuiController : public QObject {
     gui::MainWindow w;
     widgets::NumberField* f = w.controllerPanel()->field("timeLimitMs");
     QVERIFY(f);
-    QCOMPARE(w.currentSolverOptions().maxCpuTime, 0.0);
+    QCOMPARE(w.currentSolverOptions().timeLimit, 0.0);
     test::typeInto(f, "50");
-    QCOMPARE(w.currentSolverOptions().maxCpuTime, 0.05);
+    QCOMPARE(w.currentSolverOptions().timeLimit, 0.05);
     QVERIFY(w.validationErrors().isEmpty());
     test::typeInto(f, "-5");
     QVERIFY(!w.validationErrors().isEmpty());

@@ -6,8 +6,9 @@
 #include <random>
 #include <thread>
 
+#include "core/experiment/controller_factory.hpp"
 #include "core/model/unicycle.hpp"
-#include "core/nmpc/controller.hpp"
+#include "core/nmpc/nmpc_controller.hpp"
 #include "core/nmpc/discretization.hpp"
 #include "core/nmpc/dual.hpp"
 #include "core/nmpc/warm_start.hpp"
@@ -23,7 +24,7 @@ OcpSettings settingsFor(const std::string& scenario, TerminalDesign d, int N = 0
   Scenario s = *findScenario(scenario);
   s.design = d;
   if (N > 0) s.N = N;
-  return OcpSettings::fromScenario(s);
+  return ocpSettings(s);
 }
 
 // The cost (7) (+ (12)) of a plan rolled out from x0 with controls u, and its terminal
@@ -321,7 +322,7 @@ class TestNmpc : public QObject {
   void timeLimitIsHonoured() {
     const OcpSettings s = settingsFor("parallel-0", TerminalDesign::Equality, 120);
     SolverOptions o;
-    o.maxCpuTime = 1e-4;
+    o.timeLimit = 1e-4;
     NmpcController c(s, o);
     ParkingReference ref(Pose{0, 2, 0});
     for (int i = 0; i < 3; ++i) {  // Ipopt 3.11's own limit would stay tripped after one hit
@@ -452,7 +453,7 @@ class TestNmpc : public QObject {
   void horizonHeadingIsUnwrapped() {
     const Scenario sc = *findScenario("circle");
     const auto ref = sc.reference.make();
-    NmpcController c(OcpSettings::fromScenario(sc), untimed());
+    NmpcController c(ocpSettings(sc), untimed());
     const ReferenceSample r0 = ref->at(10.0);
     const StepResult r = c.solve(State(r0.x, r0.y, r0.theta + 4 * M_PI), 10.0, *ref);
     QVERIFY2(r.success(), r.message.c_str());

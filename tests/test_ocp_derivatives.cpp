@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "core/experiment/controller_factory.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
 #include "core/scenario/catalogue.hpp"
 
@@ -25,7 +26,7 @@ Problem makeProblem(const std::string& scenario, TerminalDesign design, std::mt1
   Scenario sc = *findScenario(scenario);
   sc.design = design;
   sc.N = 6;
-  OcpSettings s = OcpSettings::fromScenario(sc);
+  OcpSettings s = ocpSettings(sc);
   s.substeps = 2;
   Problem p;
   p.nlp = new nmpc::OcpNlp(s);

@@ -9,7 +9,7 @@
 namespace wmr::testing {
 
 inline SolverOptions untimed(SolverOptions o = {}) {
-  o.maxCpuTime = limits::kTimeLimit.hi;
+  o.timeLimit = limits::kTimeLimit.hi;
   return o;
 }
 

@@ -72,8 +72,8 @@ RunOptions runOptionsFromArgs(const Args& args) {
   if (ro.solver.maxIterations < 1) throw UsageError("--max-iter must be >= 1");
   ro.solver.printLevel = args.integer("ipopt-print", 0);
   if (ro.solver.printLevel < 0 || ro.solver.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
-  ro.solver.maxCpuTime = args.number("time-limit", ro.solver.maxCpuTime);
-  if (!limits::kTimeLimit.contains(ro.solver.maxCpuTime))
+  ro.solver.timeLimit = args.number("time-limit", ro.solver.timeLimit);
+  if (!limits::kTimeLimit.contains(ro.solver.timeLimit))
     throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() + " s (0: 80 % of dt)");
   ro.solver.linearSolver = args.value("linear-solver").value_or(ro.solver.linearSolver);
   if (!isLinearSolver(ro.solver.linearSolver))

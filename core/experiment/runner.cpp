@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "core/model/unicycle.hpp"
-#include "core/nmpc/controller.hpp"
+#include "core/experiment/controller_factory.hpp"
 
 namespace wmr {
 
@@ -88,9 +88,9 @@ RunOutcome ClosedLoopRunner::run() {
   StopOnExit guard{plant_};
 
   const std::unique_ptr<Reference> ref = scenario_.reference.make();
-  OcpSettings ocp = OcpSettings::fromScenario(scenario_);
-  ocp.substeps = options_.substeps;
-  NmpcController controller(ocp, options_.solver);
+  const std::unique_ptr<Controller> controllerOwner =
+      makeController(scenario_, options_.solver, options_.substeps);
+  Controller& controller = *controllerOwner;
   for (RunObserver* o : observers_) o->onRunStarted(scenario_, plant_.name());
 
   Measurement meas = plant_.reset(scenario_.start);

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "core/model/types.hpp"
-#include "core/nmpc/step_result.hpp"
+#include "core/control/step_result.hpp"
 #include "core/reference/reference.hpp"
 
 namespace wmr {

@@ -15,8 +15,8 @@
 // pivot vanishes; the factorisation reports it and Ipopt raises delta_c, as it would with
 // any solver.
 //
-// The functions work on caller-owned arrays so that the MA27 adapter can keep the whole
-// factor in Ipopt's own work arrays (core/nmpc/ma27_adapter.cpp). The orders and their
+// The functions work on caller-owned arrays so that the Ipopt 3.11 route can keep the whole
+// factor in Ipopt's own work arrays (core/nmpc/kkt_route_ipopt311.cpp). The orders and their
 // symbolic factorisations are kept per pattern and thread.
 #include <span>
 

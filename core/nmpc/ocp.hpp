@@ -2,7 +2,9 @@
 // What the NMPC solves each step (the problem description, apart from how it is solved):
 // the optimal control problem (6)-(7) with one of the terminal designs, in direct multiple
 // shooting over N intervals of dt.
-#include "core/scenario/scenario.hpp"
+#include "core/problem/input_bounds.hpp"
+#include "core/problem/terminal_design.hpp"
+#include "core/problem/weights.hpp"
 
 namespace wmr {
 
@@ -26,7 +28,6 @@ struct OcpSettings {
   Weights weights;     // Q and R of the stage cost (7)
   InputBounds bounds;  // (21)
 
-  static OcpSettings fromScenario(const Scenario& s);
 };
 
 }  // namespace wmr

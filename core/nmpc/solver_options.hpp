@@ -9,7 +9,7 @@ struct SolverOptions {
   int maxIterations = 100;   // Ipopt `max_iter`
   // Time limit per solve (wall clock, checked every iteration), s; <= 0 means "80 % of
   // dt", so that a step never overruns its deadline.
-  double maxCpuTime = 0.0;
+  double timeLimit = 0.0;
   bool warmStart = true;     // shifted primal and dual start from the previous solve
   int printLevel = 0;        // Ipopt console output, 0..12
   // The KKT solver: "ldl", the stage-ordered LDL^T of core/nmpc/kkt_ldl.hpp (handed to

@@ -7,31 +7,6 @@
 
 namespace wmr {
 
-std::string_view toString(TerminalDesign d) {
-  switch (d) {
-    case TerminalDesign::Equality: return "equality";
-    case TerminalDesign::Region: return "region";
-    case TerminalDesign::None: return "none";
-  }
-  return "equality";
-}
-
-std::optional<TerminalDesign> parseTerminalDesign(std::string_view name) {
-  if (name == "equality") return TerminalDesign::Equality;
-  if (name == "region") return TerminalDesign::Region;
-  if (name == "none") return TerminalDesign::None;
-  return std::nullopt;
-}
-
-std::string_view describe(TerminalDesign d) {
-  switch (d) {
-    case TerminalDesign::Equality: return "terminal equality x_e(T) = 0 (8)-(9)";
-    case TerminalDesign::Region: return "terminal region (18) with terminal cost (12)";
-    case TerminalDesign::None: return "no terminal ingredient (baseline)";
-  }
-  return "";
-}
-
 std::string_view toString(ReferenceKind k) {
   switch (k) {
     case ReferenceKind::Parking: return "parking";
@@ -40,17 +15,6 @@ std::string_view toString(ReferenceKind k) {
     case ReferenceKind::Sinusoid: return "sinusoid";
   }
   return "parking";
-}
-
-Control InputBounds::clamp(const Control& u) const {
-  const double v = std::isfinite(u(0)) ? u(0) : 0.0;
-  const double w = std::isfinite(u(1)) ? u(1) : 0.0;
-  return Control(std::clamp(v, vMin, vMax), std::clamp(w, omegaMin, omegaMax));
-}
-
-bool InputBounds::contains(const Control& u, double tol) const {
-  return std::isfinite(u(0)) && std::isfinite(u(1)) && u(0) >= vMin - tol &&
-         u(0) <= vMax + tol && u(1) >= omegaMin - tol && u(1) <= omegaMax + tol;
 }
 
 std::unique_ptr<Reference> ReferenceSpec::make() const {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/model/types.hpp"
-#include "core/scenario/scenario.hpp"
+#include "core/problem/weights.hpp"
 
 namespace wmr {
 

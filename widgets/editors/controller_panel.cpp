@@ -217,7 +217,7 @@ void ControllerPanel::setSolverOptions(const SolverOptions& o) {
   loading_ = true;
   field("tolerance")->setValue(o.tolerance);
   field("maxIterations")->setValue(o.maxIterations);
-  field("timeLimitMs")->setValue(o.maxCpuTime * 1000.0);
+  field("timeLimitMs")->setValue(o.timeLimit * 1000.0);
   const int solver = linearSolver_->findData(QString::fromStdString(o.linearSolver));
   linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
   ipoptOptionsFile_->setText(QString::fromStdString(o.ipoptOptionsFile));
@@ -249,7 +249,7 @@ void ControllerPanel::applyTo(Scenario& s) const {
 void ControllerPanel::applyTo(SolverOptions& o) const {
   if (auto v = field("tolerance")->value()) o.tolerance = *v;
   if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
-  if (auto v = field("timeLimitMs")->value()) o.maxCpuTime = *v / 1000.0;
+  if (auto v = field("timeLimitMs")->value()) o.timeLimit = *v / 1000.0;
   o.linearSolver = linearSolver_->currentData().toString().toStdString();
   o.ipoptOptionsFile = ipoptOptionsFile_->text().trimmed().toStdString();
 }

@@ -1,6 +1,6 @@
 #pragma once
-// Everything one NMPC step produces: the control to apply, the predicted horizon, and the
-// solver's statistics. The runner records it, the GUI plots it.
+// Everything one controller step produces: the control to apply, the predicted horizon, and
+// the solver's statistics. The runner records it, the GUI plots it.
 #include <string>
 #include <vector>
 
@@ -10,8 +10,8 @@
 namespace wmr {
 
 enum class SolveStatus {
-  Solved,             // Ipopt converged to the tolerance
-  SolvedAcceptable,   // Ipopt stopped at its acceptable tolerance
+  Solved,             // converged to the tolerance
+  SolvedAcceptable,   // stopped at the solver's acceptable tolerance
   Infeasible,         // local infeasibility (for example a terminal equality out of reach)
   IterationLimit,
   TimeLimit,
@@ -28,7 +28,7 @@ struct StepResult {
   }
   // When the solve failed: where `u` came from.
   enum class Fallback { None, PreviousPlan, Stop } fallback = Fallback::None;
-  std::string message;  // Ipopt's status in words, or why the problem was refused
+  std::string message;  // the solver's status in words, or why the problem was refused
 
   // The plan, N + 1 states and N controls in the world frame, and its error states (3).
   std::vector<State> predictedStates;

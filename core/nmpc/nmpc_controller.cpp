@@ -1,4 +1,6 @@
-#include "core/nmpc/controller.hpp"
+#include "core/nmpc/nmpc_controller.hpp"
+
+#include <stdexcept>
 
 #include <algorithm>
 #include <chrono>
@@ -17,29 +19,6 @@ namespace wmr {
 
 using nmpc::PrimalDual;
 using nmpc::RefPoint;
-
-const char* toString(SolveStatus s) {
-  switch (s) {
-    case SolveStatus::Solved: return "solved";
-    case SolveStatus::SolvedAcceptable: return "solved (acceptable)";
-    case SolveStatus::Infeasible: return "infeasible";
-    case SolveStatus::IterationLimit: return "iteration limit";
-    case SolveStatus::TimeLimit: return "time limit";
-    case SolveStatus::NumericalError: return "numerical error";
-    case SolveStatus::InvalidProblem: return "invalid problem";
-  }
-  return "unknown";
-}
-
-OcpSettings OcpSettings::fromScenario(const Scenario& s) {
-  OcpSettings o;
-  o.design = s.design;
-  o.dt = s.dt;
-  o.dims.N = s.N;
-  o.weights = s.weights;
-  o.bounds = s.bounds;
-  return o;
-}
 
 namespace {
 
@@ -142,7 +121,7 @@ struct NmpcController::Memory {
   void init() {
     // Capped at limits::kTimeLimit: a larger limit means "none", and the conversion to the
     // clock's nanoseconds in solve() must not overflow (1e10 s made the deadline negative).
-    const double wanted = options.maxCpuTime > 0.0 ? options.maxCpuTime : 0.8 * settings.dt;
+    const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * settings.dt;
     timeLimit = std::min(wanted, limits::kTimeLimit.hi);
     for (const bool w : {false, true}) {
       StartSolver& k = w ? warm : cold;
@@ -179,6 +158,11 @@ void NmpcController::reset() {
   m_->havePrevious = false;
   m_->planAhead.clear();
   m_->planIndex = 0;
+}
+
+std::string NmpcController::describe() const {
+  return "NMPC, " + std::string(wmr::describe(m_->settings.design)) + ", Ipopt/" +
+         m_->options.linearSolver;
 }
 
 const OcpSettings& NmpcController::settings() const { return m_->settings; }

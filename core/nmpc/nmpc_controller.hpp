@@ -3,26 +3,26 @@
 // warm start from the previous plan and a safe fallback when a solve fails.
 #include <memory>
 
+#include "core/control/controller.hpp"
 #include "core/nmpc/ocp.hpp"
 #include "core/nmpc/solver_options.hpp"
-#include "core/nmpc/step_result.hpp"
-#include "core/reference/reference.hpp"
 
 namespace wmr {
 
-class NmpcController {
+class NmpcController final : public Controller {
  public:
   NmpcController(const OcpSettings& settings, const SolverOptions& options = {});
-  ~NmpcController();
+  ~NmpcController() override;
   NmpcController(const NmpcController&) = delete;
   NmpcController& operator=(const NmpcController&) = delete;
 
   // Solves the problem for measured state x at time t and returns the control to apply
   // (always finite and inside (21)) with the whole plan and the solver's statistics.
-  StepResult solve(const State& x, double t, const Reference& ref);
+  StepResult solve(const State& x, double t, const Reference& ref) override;
 
   // Forgets the previous plan: the next solve starts cold.
-  void reset();
+  void reset() override;
+  std::string describe() const override;
 
   const OcpSettings& settings() const;
   const SolverOptions& options() const;

@@ -1,0 +1,23 @@
+#include "core/experiment/controller_factory.hpp"
+
+#include "core/nmpc/nmpc_controller.hpp"
+
+namespace wmr {
+
+OcpSettings ocpSettings(const Scenario& s, int substeps) {
+  OcpSettings o;
+  o.design = s.design;
+  o.dt = s.dt;
+  o.dims.N = s.N;
+  o.substeps = substeps;
+  o.weights = s.weights;
+  o.bounds = s.bounds;
+  return o;
+}
+
+std::unique_ptr<Controller> makeController(const Scenario& s, const SolverOptions& options,
+                                           int substeps) {
+  return std::make_unique<NmpcController>(ocpSettings(s, substeps), options);
+}
+
+}  // namespace wmr
