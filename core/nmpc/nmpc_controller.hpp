@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "core/control/controller.hpp"
-#include "core/nmpc/ocp.hpp"
+#include "core/ocp/ocp.hpp"
 #include "core/nmpc/solver_options.hpp"
 
 namespace wmr {

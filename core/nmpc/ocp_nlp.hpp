@@ -8,7 +8,7 @@
 
 #include "core/model/types.hpp"
 #include "core/nmpc/discretization.hpp"
-#include "core/nmpc/ocp.hpp"
+#include "core/ocp/ocp.hpp"
 
 namespace wmr::nmpc {
 
