@@ -9,8 +9,7 @@
 #include "core/experiment/controller_factory.hpp"
 #include "core/model/unicycle.hpp"
 #include "core/nmpc/nmpc_controller.hpp"
-#include "core/nmpc/discretization.hpp"
-#include "core/nmpc/dual.hpp"
+#include "core/util/dual.hpp"
 #include "core/nmpc/warm_start.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "tests/untimed.hpp"
@@ -64,14 +63,14 @@ class TestNmpc : public QObject {
     std::uniform_real_distribution<double> d(-3, 3);
     using H5 = ad::Dual2<5>;
     for (int trial = 0; trial < 200; ++trial) {
-      const nmpc::RefPoint r{d(rng), d(rng), d(rng), d(rng) / 3, d(rng) / 3};
+      const ReferenceSample r{d(rng), d(rng), d(rng), d(rng) / 3, d(rng) / 3};
       const double x = d(rng), y = d(rng), th = d(rng), v = d(rng) / 3, w = d(rng) / 3;
       const double q[5] = {1 + d(rng), 1 + d(rng), 1 + d(rng), 1 + d(rng), 1 + d(rng)};
       double H[25];
-      nmpc::stageCostHessian(x, y, th, v, r, q[0], q[1], q[2], q[3], q[4], H);
-      const H5 l = nmpc::stageCost(ad::seed2<5>(x, 0), ad::seed2<5>(y, 1), ad::seed2<5>(th, 2),
-                                   ad::seed2<5>(v, 3), ad::seed2<5>(w, 4), r, q[0], q[1], q[2],
-                                   q[3], q[4]);
+      const StageCost cost{Weights{q[0], q[1], q[2], q[3], q[4]}};
+      cost.hessian(x, y, th, v, r, H);
+      const H5 l = cost.value(ad::seed2<5>(x, 0), ad::seed2<5>(y, 1), ad::seed2<5>(th, 2),
+                              ad::seed2<5>(v, 3), ad::seed2<5>(w, 4), r);
       for (int a = 0; a < 5; ++a)
         for (int b = 0; b < 5; ++b) {
           const double ref = ad::hessian(l, std::max(a, b), std::min(a, b));
@@ -167,14 +166,15 @@ class TestNmpc : public QObject {
   void warmStartShiftsThePlan() {
     QFETCH(int, N);
     const OcpSettings s = settingsFor("forward-90", TerminalDesign::Region, N);
-    const nmpc::Layout L{N};
+    const Ocp ocp = makeOcp(s);
+    const Layout L = ocp.layout();
     std::mt19937 rng(2);
     std::uniform_real_distribution<double> d(-0.5, 0.5);
     nmpc::PrimalDual prev;
-    for (int i = 0; i < L.size(); ++i) prev.z.push_back(d(rng));
-    std::vector<nmpc::RefPoint> refs(N + 1, nmpc::RefPoint{2, 2, M_PI / 2, 0.1, 0.2});
-    const nmpc::PrimalDual p = nmpc::shifted(s, prev, refs);
-    QCOMPARE(int(p.z.size()), L.size());
+    for (int i = 0; i < L.variables(); ++i) prev.z.push_back(d(rng));
+    std::vector<ReferenceSample> refs(N + 1, ReferenceSample{2, 2, M_PI / 2, 0.1, 0.2});
+    const nmpc::PrimalDual p = nmpc::shifted(ocp, prev, refs);
+    QCOMPARE(int(p.z.size()), L.variables());
     for (int k = 0; k + 1 < N; ++k)
       for (int i = 0; i < 2; ++i) QCOMPARE(p.z[L.u(k) + i], prev.z[L.u(k + 1) + i]);
     for (int k = 1; k < N; ++k)
@@ -182,7 +182,7 @@ class TestNmpc : public QObject {
     const State xOld(prev.z[L.x(N)], prev.z[L.x(N) + 1], prev.z[L.x(N) + 2]);
     const Control u(p.z[L.u(N - 1)], p.z[L.u(N - 1) + 1]);
     QCOMPARE(u, s.bounds.clamp(Control(0.1, 0.2)));
-    const State xN = nmpc::propagate(xOld, u, s.dt, s.substeps);
+    const State xN = integrateUnicycle(xOld, u, s.dt, s.substeps);
     for (int i = 0; i < 3; ++i) QCOMPARE(p.z[L.x(N) + i], xN(i));
   }
 

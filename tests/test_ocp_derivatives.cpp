@@ -29,15 +29,12 @@ Problem makeProblem(const std::string& scenario, TerminalDesign design, std::mt1
   OcpSettings s = ocpSettings(sc);
   s.substeps = 2;
   Problem p;
-  p.nlp = new nmpc::OcpNlp(s);
+  p.nlp = new nmpc::OcpNlp(makeOcp(s));
   const auto ref = sc.reference.make();
   std::uniform_real_distribution<double> pos(-2, 2), ang(-3, 3), time(0, 20);
   const double t0 = time(rng);
-  std::vector<nmpc::RefPoint> refs;
-  for (int k = 0; k <= s.dims.N; ++k) {
-    const ReferenceSample r = ref->at(t0 + k * s.dt);
-    refs.push_back({r.x, r.y, r.theta, r.v, r.omega});
-  }
+  std::vector<ReferenceSample> refs;
+  for (int k = 0; k <= s.dims.N; ++k) refs.push_back(ref->at(t0 + k * s.dt));
   p.nlp->setProblem(State(pos(rng), pos(rng), ang(rng)), refs);
   Ipopt::TNLP::IndexStyleEnum style;
   p.nlp->get_nlp_info(p.n, p.m, p.nnzJ, p.nnzH, style);

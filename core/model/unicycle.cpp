@@ -1,21 +1,19 @@
 #include "core/model/unicycle.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/model/angle.hpp"
 
 namespace wmr {
 
-State unicycle(const State& x, const Control& u) {
+State unicycleRhs(const State& x, const Control& u) {
   return State(u(0) * std::cos(x(2)), u(0) * std::sin(x(2)), u(1));
 }
 
 ErrorState errorStateUnwrapped(const State& x, const State& xr) {
-  const double c = std::cos(x(2));
-  const double s = std::sin(x(2));
-  const double dx = xr(0) - x(0);
-  const double dy = xr(1) - x(1);
-  return ErrorState(c * dx + s * dy, -s * dx + c * dy, xr(2) - x(2));
+  const auto e = unicycle::error(x(0), x(1), x(2), xr(0), xr(1), xr(2));
+  return ErrorState(e.xe, e.ye, e.the);
 }
 
 ErrorState errorState(const State& x, const State& xr) {
@@ -47,27 +45,13 @@ LinearErrorModel linearErrorModel(const Control& ur) {
 }
 
 State integrateUnicycle(const State& x, const Control& u, double h, int substeps) {
-  if (substeps < 1) substeps = 1;
-  const double hs = h / substeps;
-  State s = x;
-  for (int i = 0; i < substeps; ++i) {
-    const State k1 = unicycle(s, u);
-    const State k2 = unicycle(s + 0.5 * hs * k1, u);
-    const State k3 = unicycle(s + 0.5 * hs * k2, u);
-    const State k4 = unicycle(s + hs * k3, u);
-    s += hs / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  }
-  return s;
+  const auto d = unicycle::rk4(x(2), u(0), u(1), h, std::max(1, substeps));
+  return State(x(0) + d.dx, x(1) + d.dy, x(2) + d.dtheta);
 }
 
 State exactUnicycle(const State& x, const Control& u, double h) {
-  const double v = u(0), w = u(1), th = x(2);
-  if (std::abs(w) < 1e-9) {
-    return State(x(0) + v * h * std::cos(th), x(1) + v * h * std::sin(th), th + w * h);
-  }
-  const double th1 = th + w * h;
-  return State(x(0) + v / w * (std::sin(th1) - std::sin(th)),
-               x(1) - v / w * (std::cos(th1) - std::cos(th)), th1);
+  const auto d = unicycle::exact(x(2), u(0), u(1), h);
+  return State(x(0) + d.dx, x(1) + d.dy, x(2) + d.dtheta);
 }
 
 }  // namespace wmr

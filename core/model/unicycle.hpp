@@ -1,20 +1,81 @@
 #pragma once
-// The paper's robot model: unicycle kinematics (1), error state (3), error dynamics (4)
-// and the linearised error model (5).
+// The paper's robot model, once: unicycle kinematics (1), error state (3), error dynamics (4)
+// and the linearised error model (5). The functions the NMPC differentiates are templates on
+// the scalar (double, or ad::Dual for exact derivatives), so the simulator, the optimal
+// control problem, the warm start and the tests all run this one model.
 #include <Eigen/Core>
+#include <cmath>
 
 #include "core/model/types.hpp"
 
 namespace wmr {
 
+namespace unicycle {
+
+// The change of pose over one interval: the right-hand side of (1) does not depend on
+// (x, y), so a step from any pose is an increment that depends on (theta, v, omega) only.
+template <class T>
+struct Increment {
+  T dx, dy, dtheta;
+};
+
+// (1) integrated by RK4 over h in `substeps` parts with constant (v, omega), from heading
+// th0. theta' = omega is integrated exactly by every RK4 stage, so RK4 reduces to Simpson's
+// rule on the exact heading. This is the discrete model of the optimal control problem.
+template <class T>
+Increment<T> rk4(const T& th0, const T& v, const T& w, double h, int substeps) {
+  using std::cos;
+  using std::sin;
+  const double hs = h / substeps;
+  T th = th0;
+  Increment<T> d{T(0.0), T(0.0), T(0.0)};
+  T c0 = cos(th), s0 = sin(th);
+  for (int i = 0; i < substeps; ++i) {
+    const T thMid = th + (0.5 * hs) * w;
+    const T thEnd = th + hs * w;
+    const T cm = cos(thMid), sm = sin(thMid), c1 = cos(thEnd), s1 = sin(thEnd);
+    d.dx = d.dx + (hs / 6.0) * (v * (c0 + 4.0 * cm + c1));
+    d.dy = d.dy + (hs / 6.0) * (v * (s0 + 4.0 * sm + s1));
+    th = thEnd;
+    c0 = c1;
+    s0 = s1;
+  }
+  d.dtheta = h * w;
+  return d;
+}
+
+// The exact flow of (1) for constant (v, omega) over h: an arc of a circle, or a straight
+// line when omega vanishes. The embedded simulator's plant.
+inline Increment<double> exact(double th, double v, double w, double h) {
+  if (std::abs(w) < 1e-9) return {v * h * std::cos(th), v * h * std::sin(th), w * h};
+  const double th1 = th + w * h;
+  return {v / w * (std::sin(th1) - std::sin(th)), -v / w * (std::cos(th1) - std::cos(th)), w * h};
+}
+
+// The error state (3), the reference pose seen from the robot's frame, without wrapping
+// theta_e: the NMPC unwraps the reference heading to the robot's so theta_e stays smooth.
+template <class T>
+struct Error {
+  T xe, ye, the;
+};
+template <class T>
+Error<T> error(const T& x, const T& y, const T& th, double xr, double yr, double thr) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(th), s = sin(th);
+  const T dx = xr - x, dy = yr - y;
+  return {c * dx + s * dy, c * dy - s * dx, thr - th};
+}
+
+}  // namespace unicycle
+
 // (1): x' = v cos(theta), y' = v sin(theta), theta' = omega.
-State unicycle(const State& x, const Control& u);
+State unicycleRhs(const State& x, const Control& u);
 
 // (3): the reference pose seen from the robot frame. theta_e is wrapped to (-pi, pi].
 ErrorState errorState(const State& x, const State& xr);
 
-// (3) without wrapping theta_e, for callers that keep headings continuous themselves
-// (the NMPC horizon unwraps the reference to the robot's heading).
+// (3) without wrapping theta_e, for callers that keep headings continuous themselves.
 ErrorState errorStateUnwrapped(const State& x, const State& xr);
 
 // (4): the time derivative of the error state, given the robot's control u and the
@@ -31,11 +92,10 @@ struct LinearErrorModel {
 };
 LinearErrorModel linearErrorModel(const Control& ur);
 
-// One explicit RK4 step of (1) over h, split into `substeps` equal parts. Used by the
-// embedded simulator; the NMPC has its own templated copy for automatic differentiation.
+// x_{k+1} = F(x_k, u_k): unicycle::rk4 applied to a pose (the NMPC's discrete model).
 State integrateUnicycle(const State& x, const Control& u, double h, int substeps = 1);
 
-// The exact solution of (1) for constant u over h (arc of a circle, or a straight line).
+// unicycle::exact applied to a pose (the simulator's plant).
 State exactUnicycle(const State& x, const Control& u, double h);
 
 }  // namespace wmr

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/model/angle.hpp"
+#include "core/model/unicycle.hpp"
 #include "core/nmpc/ipopt_solver.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
 #include "core/nmpc/region_seed.hpp"
@@ -18,7 +19,6 @@
 namespace wmr {
 
 using nmpc::PrimalDual;
-using nmpc::RefPoint;
 
 namespace {
 
@@ -82,12 +82,6 @@ const char* describeIpopt(Ipopt::ApplicationReturnStatus st) {
   }
 }
 
-bool validWeights(const Weights& w) {
-  for (double v : {w.q11, w.q22, w.q33, w.r11, w.r22})
-    if (!std::isfinite(v) || v <= 0.0) return false;
-  return true;
-}
-
 }  // namespace
 
 // One Ipopt application per kind of start, each with its options set once: a
@@ -101,6 +95,7 @@ struct StartSolver {
 
 struct NmpcController::Memory {
   OcpSettings settings;
+  Ocp ocp;  // the problem the settings pose, built once
   SolverOptions options;
   double timeLimit = 0.0;  // s per solve
   StartSolver cold, warm;
@@ -111,7 +106,7 @@ struct NmpcController::Memory {
   bool havePrevious = false;
   std::vector<Control> planAhead;
   std::size_t planIndex = 0;
-  std::optional<nmpc::RegionSeed> seed;  // cold starts of the region design
+  std::optional<nmpc::RegionSeed> seed;  // cold starts where the terminal ingredient asks
 
   bool usesMumps() const {
     if (!cold.solver || !warm.solver) return mayUseMumps(options);
@@ -129,8 +124,9 @@ struct NmpcController::Memory {
       k.solver->set(nmpc::startOptions(w));
       k.solver->setTimeLimit(timeLimit);
     }
-    nlp = new nmpc::OcpNlp(settings);
-    if (settings.design == TerminalDesign::Region) seed.emplace(settings, options);
+    ocp = makeOcp(settings);
+    nlp = new nmpc::OcpNlp(ocp);
+    if (ocp.terminal->seedsColdStart()) seed.emplace(ocp, options);
   }
 };
 
@@ -186,7 +182,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
     }
   };
 
-  if (!x.allFinite() || !validWeights(s.weights)) {
+  if (!x.allFinite() || !m.ocp.stage.valid()) {
     r.status = SolveStatus::InvalidProblem;
     r.message = !x.allFinite() ? "the measured state is not finite"
                                : "the weights Q and R must be positive and finite";
@@ -196,12 +192,12 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
 
   // The reference over the horizon, its heading unwrapped to the robot's so that theta_e
   // is smooth along the plan (the reference itself is continuous in t).
-  std::vector<RefPoint> refs(N + 1);
+  std::vector<ReferenceSample> refs(N + 1);
   const ReferenceSample r0 = ref.at(t);
   const double shift = unwrapNear(r0.theta, x(2)) - r0.theta;
   for (int k = 0; k <= N; ++k) {
     const ReferenceSample rk = k == 0 ? r0 : ref.at(t + k * s.dt);
-    refs[k] = RefPoint{rk.x, rk.y, rk.theta + shift, rk.v, rk.omega};
+    refs[k] = ReferenceSample{rk.x, rk.y, rk.theta + shift, rk.v, rk.omega};
   }
   m.nlp->setProblem(x, refs);
 
@@ -213,7 +209,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
                               std::chrono::duration<double>(m.timeLimit)));
 
   const bool warm = m.options.warmStart && m.havePrevious;
-  PrimalDual start = warm ? nmpc::shifted(s, m.previous, refs) : nmpc::coldStart(s, x, refs);
+  PrimalDual start = warm ? nmpc::shifted(m.ocp, m.previous, refs) : nmpc::coldStart(m.ocp, x, refs);
   if (!warm && m.seed) {
     if (auto seeded = m.seed->solve(x, refs, start)) start = std::move(*seeded);
   }
@@ -238,9 +234,9 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   r.iterations = k.solver->iterations();
 
   // The plan as Ipopt left it (the solution, or its last iterate on failure).
-  const nmpc::Layout L = m.nlp->layout();
+  const Layout L = m.nlp->layout();
   const PrimalDual& sol = m.nlp->solution();
-  const bool havePlan = static_cast<int>(sol.z.size()) == L.size();
+  const bool havePlan = static_cast<int>(sol.z.size()) == L.variables();
   if (havePlan) {
     r.predictedStates.reserve(N + 1);
     r.predictedStates.push_back(x);
@@ -250,14 +246,12 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
     }
     for (int k = 0; k <= N; ++k) {
       const State& xk = r.predictedStates[k];
-      double xe, ye, the;
-      nmpc::errorState(xk(0), xk(1), xk(2), refs[k], xe, ye, the);
-      r.predictedErrors.emplace_back(xe, ye, the);
+      r.predictedErrors.push_back(errorStateUnwrapped(xk, refs[k].pose()));
       r.referenceStates.emplace_back(refs[k].x, refs[k].y, refs[k].theta);
     }
     r.terminalRegion = terminalRegionMembership(r.predictedErrors.back());
     r.cost = m.nlp->cost(sol.z.data());
-    std::vector<double> g(s.dims.constraints(s.design)), gl(g.size()), gu(g.size());
+    std::vector<double> g(L.constraints()), gl(g.size()), gu(g.size());
     m.nlp->constraints(sol.z.data(), g.data());
     m.nlp->constraintBounds(gl.data(), gu.data());
     for (std::size_t i = 0; i < g.size(); ++i)
@@ -278,7 +272,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
     }
     fallBack(r);
     // Keep the warm start aligned with time: the stored plan is shifted at the next solve.
-    if (m.havePrevious) m.previous = nmpc::shifted(s, m.previous, refs);
+    if (m.havePrevious) m.previous = nmpc::shifted(m.ocp, m.previous, refs);
   }
   return r;
 }

@@ -3,77 +3,102 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/nmpc/dual.hpp"
+#include "core/util/dual.hpp"
 
 namespace wmr::nmpc {
 
 namespace {
 
-constexpr double kInf = 1e20;  // beyond Ipopt's nlp_upper_bound_inf: no bound
+constexpr double kInf = TerminalIngredient::kNoBound;
 
 using D3 = ad::Dual<double, 3>;
 using D5 = ad::Dual<double, 5>;
-using H3 = ad::Dual2<3>;
-using H5 = ad::Dual2<5>;
 
 }  // namespace
 
-OcpNlp::OcpNlp(const OcpSettings& settings) : s_(settings), L_{settings.dims.N} {
-  m_ = s_.dims.constraints(s_.design);
-  refs_.assign(L_.N + 1, RefPoint{0, 0, 0, 0, 0});
-  buildSparsity();
+OcpNlp::OcpNlp(const Ocp& ocp) : ocp_(ocp), L_(ocp.layout()) {
+  refs_.assign(L_.N + 1, ReferenceSample{});
+  // The patterns, from the same functions that give the values (at any point: the patterns
+  // are structural).
+  const std::vector<double> z(L_.variables(), 0.0), lambda(L_.constraints(), 0.0);
+  TripletSink jac = TripletSink::pattern(jacRow_, jacCol_);
+  jacobian(z.data(), jac);
+  TripletSink hes = TripletSink::pattern(hesRow_, hesCol_);
+  hessian(z.data(), 1.0, lambda.data(), hes);
 }
 
-void OcpNlp::setProblem(const State& x0, const std::vector<RefPoint>& refs) {
+void OcpNlp::setProblem(const State& x0, const std::vector<ReferenceSample>& refs) {
   x0_ = x0;
   refs_ = refs;
 }
 
-void OcpNlp::stateAt(const double* z, int k, double& x, double& y, double& th) const {
-  if (k == 0) {
-    x = x0_(0), y = x0_(1), th = x0_(2);
-  } else {
-    const int i = L_.x(k);
-    x = z[i], y = z[i + 1], th = z[i + 2];
-  }
+State OcpNlp::stateAt(const double* z, int k) const {
+  if (k == 0) return x0_;
+  const int i = L_.x(k);
+  return State(z[i], z[i + 1], z[i + 2]);
 }
 
-// Jacobian: the true pattern of x_{k+1} - x_k - Delta(theta_k, v_k, omega_k) = 0, where the
-// increment Delta of (1) does not depend on (x_k, y_k) and its heading part only on omega_k;
-// then the terminal rows. Hessian: one dense lower triangle per stage on (x_k, u_k) (on u_0
-// alone for the first stage) and, for the region design, one on x_N.
-void OcpNlp::buildSparsity() {
-  const int N = L_.N;
-  jacRow_.clear(), jacCol_.clear(), hesRow_.clear(), hesCol_.clear();
-  const auto jac = [this](int r, int c) { jacRow_.push_back(r), jacCol_.push_back(c); };
-  for (int k = 0; k < N; ++k) {
-    const int r = 3 * k, u = L_.u(k), xn = L_.x(k + 1);
+// The continuity rows x_{k+1} - x_k - Delta(theta_k, v_k, omega_k) = 0 have their true
+// pattern: the increment Delta of (1) does not depend on (x_k, y_k), and its heading part
+// only on omega_k. Then the terminal ingredient's rows on x_N.
+void OcpNlp::jacobian(const double* z, TripletSink& out) const {
+  const DiscreteModel& model = ocp_.model;
+  for (int k = 0; k < L_.N; ++k) {
+    const State xk = stateAt(z, k);
+    const int r = L_.continuityRow(k), u = L_.u(k), xn = L_.x(k + 1);
+    const auto d = model.increment(ad::seed1<3>(xk(2), 0), ad::seed1<3>(z[u], 1),
+                                   ad::seed1<3>(z[u + 1], 2));
+    const D3* inc[2] = {&d.dx, &d.dy};
     for (int row = 0; row < 2; ++row) {
-      if (k > 0) jac(r + row, L_.x(k) + row), jac(r + row, L_.x(k) + 2);
-      jac(r + row, u), jac(r + row, u + 1), jac(r + row, xn + row);
+      if (k > 0) {
+        out.add(r + row, L_.x(k) + row, -1.0);
+        out.add(r + row, L_.x(k) + 2, -inc[row]->d[0]);
+      }
+      out.add(r + row, u, -inc[row]->d[1]);
+      out.add(r + row, u + 1, -inc[row]->d[2]);
+      out.add(r + row, xn + row, 1.0);
     }
-    if (k > 0) jac(r + 2, L_.x(k) + 2);
-    jac(r + 2, u + 1), jac(r + 2, xn + 2);
+    if (k > 0) out.add(r + 2, L_.x(k) + 2, -1.0);
+    out.add(r + 2, u + 1, -d.dtheta.d[2]);
+    out.add(r + 2, xn + 2, 1.0);
   }
-  if (s_.design == TerminalDesign::Equality)
-    for (int i = 0; i < 3; ++i) jac(3 * N + i, L_.x(N) + i);
-  if (s_.design == TerminalDesign::Region)
-    for (int row = 0; row < 2; ++row)
-      for (int i = 0; i < 3; ++i) jac(3 * N + row, L_.x(N) + i);
+  ocp_.terminal->jacobian(stateAt(z, L_.N), refs_[L_.N], L_.terminalRow(0), L_.x(L_.N), out);
+}
 
-  const auto block = [this](int first, int size) {
-    for (int i = 0; i < size; ++i)
-      for (int j = 0; j <= i; ++j) hesRow_.push_back(first + i), hesCol_.push_back(first + j);
-  };
-  block(L_.u(0), 2);
-  for (int k = 1; k < N; ++k) block(L_.x(k), 5);  // x_k and u_k are adjacent
-  if (s_.design == TerminalDesign::Region) block(L_.x(N), 3);
+// One dense lower triangle per stage on (x_k, u_k) (on u_0 alone for the first stage: x_0 is
+// data): sigma dt times the stage cost's Hessian, minus the continuity multipliers times the
+// increment's Hessian over (theta, v, omega); its heading part h omega is linear. Then the
+// terminal ingredient's block on x_N, if it curves.
+void OcpNlp::hessian(const double* z, double sigma, const double* lambda, TripletSink& out) const {
+  const double dt = ocp_.model.dt;
+  for (int k = 0; k < L_.N; ++k) {
+    const State xk = stateAt(z, k);
+    const int u = L_.u(k);
+    double l[25];
+    ocp_.stage.hessian(xk(0), xk(1), xk(2), z[u], refs_[k], l);
+    const auto d = ocp_.model.increment(ad::seed2<3>(xk(2), 0), ad::seed2<3>(z[u], 1),
+                                        ad::seed2<3>(z[u + 1], 2));
+    const double lx = lambda[L_.continuityRow(k)], ly = lambda[L_.continuityRow(k) + 1];
+    // Local index a: 0..2 the state x_k, 3..4 the control u_k.
+    const auto global = [&](int a) { return a < Layout::nx ? L_.x(k) + a : u + a - Layout::nx; };
+    const int first = k == 0 ? Layout::nx : 0;
+    for (int a = first; a < 5; ++a)
+      for (int b = first; b <= a; ++b) {
+        double h = sigma * dt * l[5 * a + b];
+        if (a >= 2 && b >= 2)
+          h -= lx * ad::hessian(d.dx, a - 2, b - 2) + ly * ad::hessian(d.dy, a - 2, b - 2);
+        out.add(global(a), global(b), h);
+      }
+  }
+  if (ocp_.terminal->curved())
+    ocp_.terminal->hessian(stateAt(z, L_.N), refs_[L_.N], sigma, lambda + L_.terminalRow(0),
+                           L_.x(L_.N), out);
 }
 
 bool OcpNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac,
                           Ipopt::Index& nnz_h, IndexStyleEnum& style) {
-  n = L_.size();
-  m = m_;
+  n = L_.variables();
+  m = L_.constraints();
   nnz_jac = static_cast<Ipopt::Index>(jacRow_.size());
   nnz_h = static_cast<Ipopt::Index>(hesRow_.size());
   style = C_STYLE;
@@ -81,22 +106,17 @@ bool OcpNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_ja
 }
 
 void OcpNlp::constraintBounds(double* gl, double* gu) const {
-  const int N = L_.N;
-  for (int i = 0; i < 3 * N; ++i) gl[i] = gu[i] = 0.0;
-  if (s_.design == TerminalDesign::Equality)
-    for (int i = 0; i < 3; ++i) gl[3 * N + i] = gu[3 * N + i] = 0.0;  // (8)-(9)
-  if (s_.design == TerminalDesign::Region) {
-    gl[3 * N] = 0.0, gu[3 * N] = kInf;       // (18) |x_eT| >= |y_eT|
-    gl[3 * N + 1] = -kInf, gu[3 * N + 1] = 0.0;  // (18) y_eT theta_eT <= 0 (closed form)
-  }
+  for (int i = 0; i < L_.terminalRow(0); ++i) gl[i] = gu[i] = 0.0;  // continuity
+  ocp_.terminal->bounds(gl + L_.terminalRow(0), gu + L_.terminalRow(0));
 }
 
 bool OcpNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u,
                              Ipopt::Index, Ipopt::Number* g_l, Ipopt::Number* g_u) {
   for (int i = 0; i < n; ++i) x_l[i] = -kInf, x_u[i] = kInf;
   for (int k = 0; k < L_.N; ++k) {  // (21)
-    x_l[L_.u(k)] = s_.bounds.vMin, x_u[L_.u(k)] = s_.bounds.vMax;
-    x_l[L_.u(k) + 1] = s_.bounds.omegaMin, x_u[L_.u(k) + 1] = s_.bounds.omegaMax;
+    const InputBounds& b = ocp_.bounds;
+    x_l[L_.u(k)] = b.vMin, x_u[L_.u(k)] = b.vMax;
+    x_l[L_.u(k) + 1] = b.omegaMin, x_u[L_.u(k) + 1] = b.omegaMax;
   }
   constraintBounds(g_l, g_u);
   return true;
@@ -119,19 +139,13 @@ bool OcpNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, b
 }
 
 double OcpNlp::cost(const double* z) const {
-  const Weights& w = s_.weights;
   double J = 0.0;
-  for (int k = 0; k < L_.N; ++k) {
-    double x, y, th;
-    stateAt(z, k, x, y, th);
+  for (int k = 0; k < L_.N; ++k) {  // (7)
+    const State xk = stateAt(z, k);
     const int u = L_.u(k);
-    J += s_.dt * stageCost(x, y, th, z[u], z[u + 1], refs_[k], w.q11, w.q22, w.q33, w.r11, w.r22);
+    J += ocp_.model.dt * ocp_.stage.value(xk(0), xk(1), xk(2), z[u], z[u + 1], refs_[k]);
   }
-  if (s_.design == TerminalDesign::Region) {
-    const int i = L_.x(L_.N);
-    J += terminalCost(z[i], z[i + 1], z[i + 2], refs_[L_.N]);  // (12)
-  }
-  return J;
+  return J + ocp_.terminal->cost(stateAt(z, L_.N), refs_[L_.N]);
 }
 
 bool OcpNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj) {
@@ -140,53 +154,35 @@ bool OcpNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& o
 }
 
 bool OcpNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* z, bool, Ipopt::Number* grad) {
-  const Weights& w = s_.weights;
+  const double dt = ocp_.model.dt;
   std::fill(grad, grad + n, 0.0);
   for (int k = 0; k < L_.N; ++k) {
-    double x, y, th;
-    stateAt(z, k, x, y, th);
+    const State xk = stateAt(z, k);
     const int u = L_.u(k);
-    const D5 l = stageCost(ad::seed1<5>(x, 0), ad::seed1<5>(y, 1), ad::seed1<5>(th, 2),
-                           ad::seed1<5>(z[u], 3), ad::seed1<5>(z[u + 1], 4), refs_[k], w.q11,
-                           w.q22, w.q33, w.r11, w.r22);
+    const D5 l = ocp_.stage.value(ad::seed1<5>(xk(0), 0), ad::seed1<5>(xk(1), 1),
+                                  ad::seed1<5>(xk(2), 2), ad::seed1<5>(z[u], 3),
+                                  ad::seed1<5>(z[u + 1], 4), refs_[k]);
     if (k > 0)
-      for (int i = 0; i < 3; ++i) grad[L_.x(k) + i] += s_.dt * l.d[i];
-    grad[u] += s_.dt * l.d[3];
-    grad[u + 1] += s_.dt * l.d[4];
+      for (int i = 0; i < 3; ++i) grad[L_.x(k) + i] += dt * l.d[i];
+    grad[u] += dt * l.d[3];
+    grad[u + 1] += dt * l.d[4];
   }
-  if (s_.design == TerminalDesign::Region) {
-    const int i = L_.x(L_.N);
-    const D3 g = terminalCost(ad::seed1<3>(z[i], 0), ad::seed1<3>(z[i + 1], 1),
-                              ad::seed1<3>(z[i + 2], 2), refs_[L_.N]);
-    for (int j = 0; j < 3; ++j) grad[i + j] += g.d[j];
-  }
+  ocp_.terminal->addCostGradient(stateAt(z, L_.N), refs_[L_.N], grad + L_.x(L_.N));
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(grad[i])) return false;
   return true;
 }
 
 void OcpNlp::constraints(const double* z, double* g) const {
-  const int N = L_.N;
-  for (int k = 0; k < N; ++k) {
-    double x, y, th, dx, dy, dth;
-    stateAt(z, k, x, y, th);
-    const int u = L_.u(k), xn = L_.x(k + 1);
-    rk4Increment(th, z[u], z[u + 1], s_.dt, s_.substeps, dx, dy, dth);
-    g[3 * k] = z[xn] - x - dx;
-    g[3 * k + 1] = z[xn + 1] - y - dy;
-    g[3 * k + 2] = z[xn + 2] - th - dth;
+  for (int k = 0; k < L_.N; ++k) {
+    const State xk = stateAt(z, k), xn = stateAt(z, k + 1);
+    const int u = L_.u(k), r = L_.continuityRow(k);
+    const auto d = ocp_.model.increment(xk(2), z[u], z[u + 1]);
+    g[r] = xn(0) - xk(0) - d.dx;
+    g[r + 1] = xn(1) - xk(1) - d.dy;
+    g[r + 2] = xn(2) - xk(2) - d.dtheta;
   }
-  const int i = L_.x(N);
-  const RefPoint& r = refs_[N];
-  if (s_.design == TerminalDesign::Equality) {
-    // x_e(T) = 0 (8)-(9): with the reference heading unwrapped, (3) vanishes exactly when
-    // x_N equals the reference pose, which keeps these rows linear.
-    g[3 * N] = z[i] - r.x;
-    g[3 * N + 1] = z[i + 1] - r.y;
-    g[3 * N + 2] = z[i + 2] - r.theta;
-  } else if (s_.design == TerminalDesign::Region) {
-    terminalRegion(z[i], z[i + 1], z[i + 2], r, g[3 * N], g[3 * N + 1]);
-  }
+  ocp_.terminal->constraints(stateAt(z, L_.N), refs_[L_.N], g + L_.terminalRow(0));
 }
 
 bool OcpNlp::eval_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index m, Ipopt::Number* g) {
@@ -204,39 +200,11 @@ bool OcpNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index
     std::copy(jacCol_.begin(), jacCol_.end(), jCol);
     return true;
   }
-  const int N = L_.N;
-  int p = 0;
-  for (int k = 0; k < N; ++k) {
-    double x, y, th;
-    stateAt(z, k, x, y, th);
-    const int u = L_.u(k);
-    D3 dx, dy, dth;
-    rk4Increment(ad::seed1<3>(th, 0), ad::seed1<3>(z[u], 1), ad::seed1<3>(z[u + 1], 2), s_.dt,
-                 s_.substeps, dx, dy, dth);
-    const D3* inc[2] = {&dx, &dy};
-    for (int row = 0; row < 2; ++row) {  // same order as buildSparsity()
-      if (k > 0) values[p++] = -1.0, values[p++] = -inc[row]->d[0];
-      values[p++] = -inc[row]->d[1];
-      values[p++] = -inc[row]->d[2];
-      values[p++] = 1.0;
-    }
-    if (k > 0) values[p++] = -1.0;
-    values[p++] = -dth.d[2];
-    values[p++] = 1.0;
-  }
-  const int i = L_.x(N);
-  if (s_.design == TerminalDesign::Equality)
-    for (int j = 0; j < 3; ++j) values[p++] = 1.0;
-  if (s_.design == TerminalDesign::Region) {
-    D3 h1, h2;
-    terminalRegion(ad::seed1<3>(z[i], 0), ad::seed1<3>(z[i + 1], 1), ad::seed1<3>(z[i + 2], 2),
-                   refs_[N], h1, h2);
-    for (int j = 0; j < 3; ++j) values[p++] = h1.d[j];
-    for (int j = 0; j < 3; ++j) values[p++] = h2.d[j];
-  }
+  TripletSink out = TripletSink::values(jacRow_, jacCol_, values, nele);
+  jacobian(z, out);
   for (int j = 0; j < nele; ++j)
     if (!std::isfinite(values[j])) return false;
-  return p == nele;
+  return out.ok();
 }
 
 bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number sigma,
@@ -247,47 +215,11 @@ bool OcpNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number si
     std::copy(hesCol_.begin(), hesCol_.end(), jCol);
     return true;
   }
-  const Weights& w = s_.weights;
-  const int N = L_.N;
-  int p = 0;
-  for (int k = 0; k < N; ++k) {
-    double x, y, th;
-    stateAt(z, k, x, y, th);
-    const int u = L_.u(k);
-    // sigma * dt * Hessian of l(x_k, u_k), over (x, y, theta, v, omega).
-    double l[25];
-    stageCostHessian(x, y, th, z[u], refs_[k], w.q11, w.q22, w.q33, w.r11, w.r22, l);
-    // minus the multipliers of the continuity rows times the Hessian of the increment,
-    // over (theta, v, omega) = local 2, 3, 4; its heading part h*omega is linear.
-    H3 dx, dy, dth;
-    rk4Increment(ad::seed2<3>(th, 0), ad::seed2<3>(z[u], 1), ad::seed2<3>(z[u + 1], 2), s_.dt,
-                 s_.substeps, dx, dy, dth);
-    const double lx = lambda[3 * k], ly = lambda[3 * k + 1];
-    const auto entry = [&](int a, int b) {
-      double h = sigma * s_.dt * l[5 * a + b];
-      if (a >= 2 && b >= 2)
-        h -= lx * ad::hessian(dx, a - 2, b - 2) + ly * ad::hessian(dy, a - 2, b - 2);
-      return h;
-    };
-    const int first = k == 0 ? 3 : 0;  // x_0 is data: only the u_0 block
-    for (int a = first; a < 5; ++a)
-      for (int b = first; b <= a; ++b) values[p++] = entry(a, b);
-  }
-  if (s_.design == TerminalDesign::Region) {
-    const int i = L_.x(N);
-    const H3 X = ad::seed2<3>(z[i], 0), Y = ad::seed2<3>(z[i + 1], 1), T = ad::seed2<3>(z[i + 2], 2);
-    const H3 g = terminalCost(X, Y, T, refs_[N]);
-    H3 h1, h2;
-    terminalRegion(X, Y, T, refs_[N], h1, h2);
-    const double m1 = lambda[3 * N], m2 = lambda[3 * N + 1];
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b <= a; ++b)
-        values[p++] = sigma * ad::hessian(g, a, b) + m1 * ad::hessian(h1, a, b) +
-                      m2 * ad::hessian(h2, a, b);
-  }
+  TripletSink out = TripletSink::values(hesRow_, hesCol_, values, nele);
+  hessian(z, sigma, lambda, out);
   for (int j = 0; j < nele; ++j)
     if (!std::isfinite(values[j])) return false;
-  return p == nele;
+  return out.ok();
 }
 
 bool OcpNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number,

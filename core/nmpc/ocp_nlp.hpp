@@ -1,24 +1,17 @@
 #pragma once
-// The optimal control problem as an Ipopt TNLP: direct multiple shooting with exact sparse
-// first and second derivatives from ad::Dual. This is the solver's workspace; only
-// core/nmpc/*.cpp include it, so Ipopt's headers stay out of the rest of the code.
+// The optimal control problem (core/ocp/ocp.hpp) as an Ipopt TNLP: direct multiple shooting
+// with exact sparse first and second derivatives. It reads the problem as data (the layout,
+// the stage cost, the model and the terminal ingredient) and never asks for the design.
+// This is the solver's workspace; only core/nmpc/*.cpp include it, so Ipopt's headers stay
+// out of the rest of the code.
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <vector>
 
-#include "core/model/types.hpp"
-#include "core/nmpc/discretization.hpp"
 #include "core/ocp/ocp.hpp"
+#include "core/ocp/triplets.hpp"
 
 namespace wmr::nmpc {
-
-// Where each block lives in the decision vector z = (u_0, x_1, u_1, ..., u_{N-1}, x_N).
-struct Layout {
-  int N;
-  int u(int k) const { return 5 * k; }      // k = 0 .. N-1
-  int x(int k) const { return 5 * k - 3; }  // k = 1 .. N
-  int size() const { return 5 * N; }
-};
 
 // A primal-dual point of the NLP: the warm start going in, the solution coming out.
 struct PrimalDual {
@@ -28,11 +21,11 @@ struct PrimalDual {
 
 class OcpNlp final : public Ipopt::TNLP {
  public:
-  explicit OcpNlp(const OcpSettings& settings);
+  explicit OcpNlp(const Ocp& ocp);
 
   // The data of one solve: the measured state x_0 and the reference at t + k dt,
   // k = 0 .. N, with the heading unwrapped to the robot's.
-  void setProblem(const State& x0, const std::vector<RefPoint>& refs);
+  void setProblem(const State& x0, const std::vector<ReferenceSample>& refs);
   void setStart(const PrimalDual& start) { start_ = start; }
   // A wall-clock deadline for the solve, checked once per iteration. Ipopt's own
   // max_cpu_time cannot serve: in 3.11 it stays tripped for every later ReOptimizeTNLP.
@@ -45,10 +38,10 @@ class OcpNlp final : public Ipopt::TNLP {
   double objective() const { return objective_; }
   Ipopt::SolverReturn solverReturn() const { return status_; }
 
-  const OcpSettings& settings() const { return s_; }
+  const Ocp& ocp() const { return ocp_; }
   const Layout& layout() const { return L_; }
   const State& x0() const { return x0_; }
-  const std::vector<RefPoint>& refs() const { return refs_; }
+  const std::vector<ReferenceSample>& refs() const { return refs_; }
 
   // Values of the NLP functions at z, for the plan's diagnostics.
   double cost(const double* z) const;
@@ -87,15 +80,17 @@ class OcpNlp final : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
-  void buildSparsity();
-  // (x, y, theta) of state k: the measurement for k = 0, decision variables otherwise.
-  void stateAt(const double* z, int k, double& x, double& y, double& th) const;
+  // The constraint Jacobian and the Hessian of the Lagrangian (lower triangle) at z, as
+  // triplets: run into a pattern sink once, into a values sink at every evaluation.
+  void jacobian(const double* z, TripletSink& out) const;
+  void hessian(const double* z, double sigma, const double* lambda, TripletSink& out) const;
+  // State k: the measurement for k = 0, decision variables otherwise.
+  State stateAt(const double* z, int k) const;
 
-  OcpSettings s_;
+  Ocp ocp_;
   Layout L_;
-  int m_ = 0;
   State x0_ = State::Zero();
-  std::vector<RefPoint> refs_;
+  std::vector<ReferenceSample> refs_;
   std::vector<int> jacRow_, jacCol_, hesRow_, hesCol_;
   PrimalDual start_, solution_;
   double objective_ = 0.0;

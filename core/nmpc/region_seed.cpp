@@ -7,11 +7,6 @@ namespace wmr::nmpc {
 
 namespace {
 
-OcpSettings withoutTerminal(OcpSettings s) {
-  s.design = TerminalDesign::None;
-  return s;
-}
-
 SolverOptions quiet(SolverOptions options) {
   options.printLevel = 0;
   return options;
@@ -19,13 +14,12 @@ SolverOptions quiet(SolverOptions options) {
 
 }  // namespace
 
-RegionSeed::RegionSeed(const OcpSettings& regionSettings, const SolverOptions& options)
-    : solver_(quiet(options)) {
+RegionSeed::RegionSeed(const Ocp& ocp, const SolverOptions& options) : solver_(quiet(options)) {
   solver_.set(startOptions(false));
-  nlp_ = new OcpNlp(withoutTerminal(regionSettings));
+  nlp_ = new OcpNlp(ocp.with(TerminalDesign::None));
 }
 
-std::optional<PrimalDual> RegionSeed::solve(const State& x0, const std::vector<RefPoint>& refs,
+std::optional<PrimalDual> RegionSeed::solve(const State& x0, const std::vector<ReferenceSample>& refs,
                                             const PrimalDual& start) {
   nlp_->setProblem(x0, refs);
   PrimalDual primal;

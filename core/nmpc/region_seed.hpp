@@ -1,5 +1,6 @@
 #pragma once
-// A cold start for the terminal-region design. Rolled out toward the goal, a cold start
+// A cold start for a terminal ingredient that asks for one (TerminalIngredient::
+// seedsColdStart(): the terminal region). Rolled out toward the goal, a cold start
 // ends at the vertex of the cone (18), where both region constraints are active with
 // vanishing gradients; Ipopt then often fails to converge (parallel-270, parallel-0 at
 // N = 60). Solving the same problem without terminal ingredients first gives a start whose
@@ -14,10 +15,10 @@ namespace wmr::nmpc {
 
 class RegionSeed {
  public:
-  RegionSeed(const OcpSettings& regionSettings, const SolverOptions& options);
+  RegionSeed(const Ocp& ocp, const SolverOptions& options);
   // The primal solution of the no-terminal problem from `start`, or nothing when that
   // solve failed too. The caller holds the MUMPS lock where one is needed.
-  std::optional<PrimalDual> solve(const State& x0, const std::vector<RefPoint>& refs,
+  std::optional<PrimalDual> solve(const State& x0, const std::vector<ReferenceSample>& refs,
                                   const PrimalDual& start);
 
  private:

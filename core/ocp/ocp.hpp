@@ -1,24 +1,19 @@
 #pragma once
-// What the NMPC solves each step (the problem description, apart from how it is solved):
-// the optimal control problem (6)-(7) with one of the terminal designs, in direct multiple
-// shooting over N intervals of dt.
+// What the NMPC solves each step, apart from how it is solved: the optimal control problem
+// (6)-(7) in direct multiple shooting over N intervals of dt, as data. OcpSettings is what a
+// user chooses; Ocp is the problem made of it: dims, the stage cost (13), one discrete model
+// and one terminal ingredient. A solver reads an Ocp and never asks which design it holds.
+#include <memory>
+
+#include "core/ocp/discrete_model.hpp"
+#include "core/ocp/layout.hpp"
+#include "core/ocp/stage_cost.hpp"
+#include "core/ocp/terminal_ingredient.hpp"
 #include "core/problem/input_bounds.hpp"
 #include "core/problem/terminal_design.hpp"
 #include "core/problem/weights.hpp"
 
 namespace wmr {
-
-struct OcpDims {
-  int N = 30;  // shooting intervals
-  static constexpr int nx = 3;
-  static constexpr int nu = 2;
-  // Decision variables: u_0, x_1, u_1, x_2, ..., u_{N-1}, x_N (x_0 is the measurement).
-  int variables() const { return N * (nx + nu); }
-  int terminalConstraints(TerminalDesign d) const {
-    return d == TerminalDesign::Equality ? 3 : d == TerminalDesign::Region ? 2 : 0;
-  }
-  int constraints(TerminalDesign d) const { return N * nx + terminalConstraints(d); }
-};
 
 struct OcpSettings {
   TerminalDesign design = TerminalDesign::Equality;
@@ -27,7 +22,20 @@ struct OcpSettings {
   int substeps = 1;    // RK4 steps per interval in the continuity constraints
   Weights weights;     // Q and R of the stage cost (7)
   InputBounds bounds;  // (21)
-
 };
+
+struct Ocp {
+  OcpDims dims;
+  StageCost stage;        // (7) with Q, R of (13), integrated as dt * l
+  DiscreteModel model;    // x_{k+1} = x_k + RK4 increment of (1)
+  InputBounds bounds;     // (21) on every u_k
+  std::shared_ptr<const TerminalIngredient> terminal;
+
+  Layout layout() const { return Layout(dims, terminal->rows()); }
+  // The same problem with another terminal ingredient (the region design's cold-start seed).
+  Ocp with(TerminalDesign d) const;
+};
+
+Ocp makeOcp(const OcpSettings& s);
 
 }  // namespace wmr

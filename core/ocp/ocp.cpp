@@ -1,0 +1,42 @@
+#include "core/ocp/ocp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/ocp/terminal_equality.hpp"
+#include "core/ocp/terminal_region.hpp"
+
+namespace wmr {
+
+bool StageCost::valid() const {
+  for (double v : {w.q11, w.q22, w.q33, w.r11, w.r22})
+    if (!std::isfinite(v) || v <= 0.0) return false;
+  return true;
+}
+
+std::shared_ptr<const TerminalIngredient> makeTerminalIngredient(TerminalDesign d) {
+  switch (d) {
+    case TerminalDesign::Equality: return std::make_shared<TerminalEquality>();
+    case TerminalDesign::Region: return std::make_shared<TerminalRegion>();
+    case TerminalDesign::None: break;
+  }
+  return std::make_shared<NoTerminal>();
+}
+
+Ocp makeOcp(const OcpSettings& s) {
+  Ocp o;
+  o.dims = s.dims;
+  o.stage.w = s.weights;
+  o.model = DiscreteModel{s.dt, std::max(1, s.substeps)};
+  o.bounds = s.bounds;
+  o.terminal = makeTerminalIngredient(s.design);
+  return o;
+}
+
+Ocp Ocp::with(TerminalDesign d) const {
+  Ocp o = *this;
+  o.terminal = makeTerminalIngredient(d);
+  return o;
+}
+
+}  // namespace wmr
