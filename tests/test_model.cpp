@@ -4,6 +4,7 @@
 
 #include "core/model/angle.hpp"
 #include "core/model/unicycle.hpp"
+#include "core/util/dual.hpp"
 
 using namespace wmr;
 
@@ -100,6 +101,49 @@ class TestModel : public QObject {
     // The straight-line limit of the exact solution.
     const State line = exactUnicycle(State(0, 0, 0), Control(0.5, 0.0), 2.0);
     QVERIFY((line - State(1, 0, 0)).norm() < 1e-12);
+  }
+
+  // The model's derivatives, as the optimal control problem takes them (ad::Dual through
+  // the same template), against central differences of the model itself; and the
+  // first-order duals agree with the second-order ones the Hessian uses.
+  void modelDerivativesMatchFiniteDifferences() {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI), v(-0.5, 0.6), w(-0.7, 0.7);
+    const double h = 1e-6;
+    for (int trial = 0; trial < 200; ++trial) {
+      const double in[3] = {ang(rng), v(rng), w(rng)};
+      const int substeps = 1 + trial % 4;
+      const auto d = unicycle::rk4(ad::seed1<3>(in[0], 0), ad::seed1<3>(in[1], 1),
+                                   ad::seed1<3>(in[2], 2), 0.3, substeps);
+      const auto d2 = unicycle::rk4(ad::seed2<3>(in[0], 0), ad::seed2<3>(in[1], 1),
+                                    ad::seed2<3>(in[2], 2), 0.3, substeps);
+      for (int i = 0; i < 3; ++i) {
+        double p[3] = {in[0], in[1], in[2]}, m[3] = {in[0], in[1], in[2]};
+        p[i] += h, m[i] -= h;
+        const auto fp = unicycle::rk4(p[0], p[1], p[2], 0.3, substeps);
+        const auto fm = unicycle::rk4(m[0], m[1], m[2], 0.3, substeps);
+        const double fd[3] = {(fp.dx - fm.dx) / (2 * h), (fp.dy - fm.dy) / (2 * h),
+                              (fp.dtheta - fm.dtheta) / (2 * h)};
+        const double ad1[3] = {d.dx.d[i], d.dy.d[i], d.dtheta.d[i]};
+        const double ad2[3] = {ad::gradient(d2.dx, i), ad::gradient(d2.dy, i),
+                               ad::gradient(d2.dtheta, i)};
+        for (int c = 0; c < 3; ++c) {
+          QVERIFY2(std::abs(ad1[c] - fd[c]) < 1e-8,
+                   qPrintable(QString("trial %1, d%2/din%3: %4 vs %5").arg(trial).arg(c).arg(i).arg(ad1[c]).arg(fd[c])));
+          QCOMPARE(ad2[c], ad1[c]);
+        }
+      }
+    }
+  }
+
+  // The simulator's exact flow and the NMPC's RK4 are the same model (1): they agree to
+  // RK4's order, and the exact flow is the closed-form solution of unicycleRhs.
+  void exactFlowSolvesTheRightHandSide() {
+    const State x0(0.3, -1.0, 2.0);
+    const Control u(0.4, -0.6);
+    const double h = 1e-6;
+    const State fd = (exactUnicycle(x0, u, h) - exactUnicycle(x0, u, -h)) / (2 * h);
+    QVERIFY((fd - unicycleRhs(x0, u)).norm() < 1e-8);
   }
 };
 

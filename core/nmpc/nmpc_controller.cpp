@@ -94,8 +94,7 @@ struct StartSolver {
 };
 
 struct NmpcController::Memory {
-  OcpSettings settings;
-  Ocp ocp;  // the problem the settings pose, built once
+  Ocp ocp;
   SolverOptions options;
   double timeLimit = 0.0;  // s per solve
   StartSolver cold, warm;
@@ -116,7 +115,7 @@ struct NmpcController::Memory {
   void init() {
     // Capped at limits::kTimeLimit: a larger limit means "none", and the conversion to the
     // clock's nanoseconds in solve() must not overflow (1e10 s made the deadline negative).
-    const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * settings.dt;
+    const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * ocp.model.dt;
     timeLimit = std::min(wanted, limits::kTimeLimit.hi);
     for (const bool w : {false, true}) {
       StartSolver& k = w ? warm : cold;
@@ -124,22 +123,25 @@ struct NmpcController::Memory {
       k.solver->set(nmpc::startOptions(w));
       k.solver->setTimeLimit(timeLimit);
     }
-    ocp = makeOcp(settings);
     nlp = new nmpc::OcpNlp(ocp);
     if (ocp.terminal->seedsColdStart()) seed.emplace(ocp, options);
   }
 };
 
 NmpcController::NmpcController(const OcpSettings& settings, const SolverOptions& options)
+    : NmpcController(makeOcp(settings), options) {}
+
+NmpcController::NmpcController(Ocp ocp, const SolverOptions& options)
     : m_(std::make_unique<Memory>()) {
-  m_->settings = settings;
-  m_->settings.substeps = std::max(1, settings.substeps);
+  m_->ocp = std::move(ocp);
+  m_->ocp.model.substeps = std::max(1, m_->ocp.model.substeps);
   m_->options = options;
-  if (m_->settings.dims.N < 1) throw std::invalid_argument("NMPC: N must be at least 1");
+  if (m_->ocp.dims.N < 1) throw std::invalid_argument("NMPC: N must be at least 1");
+  if (!m_->ocp.terminal) throw std::invalid_argument("NMPC: the problem has no terminal ingredient");
   if (!isLinearSolver(options.linearSolver))
     throw std::invalid_argument("NMPC: the KKT solver must be ldl or mumps, not \"" +
                                 options.linearSolver + "\"");
-  if (!(m_->settings.dt > 0.0) || !std::isfinite(m_->settings.dt))
+  if (!(m_->ocp.model.dt > 0.0) || !std::isfinite(m_->ocp.model.dt))
     throw std::invalid_argument("NMPC: dt must be a positive finite number");
   const auto lock = lockFor(m_->usesMumps());
   m_->init();
@@ -157,16 +159,16 @@ void NmpcController::reset() {
 }
 
 std::string NmpcController::describe() const {
-  return "NMPC, " + std::string(wmr::describe(m_->settings.design)) + ", Ipopt/" +
+  return "NMPC, " + std::string(wmr::describe(m_->ocp.terminal->design())) + ", Ipopt/" +
          m_->options.linearSolver;
 }
 
-const OcpSettings& NmpcController::settings() const { return m_->settings; }
+const Ocp& NmpcController::ocp() const { return m_->ocp; }
 const SolverOptions& NmpcController::options() const { return m_->options; }
 
 StepResult NmpcController::solve(const State& x, double t, const Reference& ref) {
   Memory& m = *m_;
-  const OcpSettings& s = m.settings;
+  const Ocp& s = m.ocp;
   const int N = s.dims.N;
   StepResult r;
 
@@ -196,7 +198,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   const ReferenceSample r0 = ref.at(t);
   const double shift = unwrapNear(r0.theta, x(2)) - r0.theta;
   for (int k = 0; k <= N; ++k) {
-    const ReferenceSample rk = k == 0 ? r0 : ref.at(t + k * s.dt);
+    const ReferenceSample rk = k == 0 ? r0 : ref.at(t + k * s.model.dt);
     refs[k] = ReferenceSample{rk.x, rk.y, rk.theta + shift, rk.v, rk.omega};
   }
   m.nlp->setProblem(x, refs);

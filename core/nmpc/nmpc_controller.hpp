@@ -12,6 +12,8 @@ namespace wmr {
 class NmpcController final : public Controller {
  public:
   NmpcController(const OcpSettings& settings, const SolverOptions& options = {});
+  // Any problem, a terminal ingredient of the caller's own included.
+  NmpcController(Ocp ocp, const SolverOptions& options = {});
   ~NmpcController() override;
   NmpcController(const NmpcController&) = delete;
   NmpcController& operator=(const NmpcController&) = delete;
@@ -24,7 +26,7 @@ class NmpcController final : public Controller {
   void reset() override;
   std::string describe() const override;
 
-  const OcpSettings& settings() const;
+  const Ocp& ocp() const;
   const SolverOptions& options() const;
 
  private:

@@ -1,6 +1,9 @@
 #pragma once
 // How the NMPC's optimal control problem is solved: Ipopt's knobs that a user may turn.
+#include <algorithm>
+#include <array>
 #include <string>
+#include <string_view>
 
 namespace wmr {
 
@@ -33,7 +36,10 @@ namespace nmpc {
 void checkIpoptOptionsFile(const std::string& path);
 }  // namespace nmpc
 
-// The KKT solvers core offers (SolverOptions::linearSolver).
-inline bool isLinearSolver(const std::string& name) { return name == "ldl" || name == "mumps"; }
+// The KKT solvers core offers (SolverOptions::linearSolver), the default first.
+inline constexpr std::array<std::string_view, 2> kLinearSolvers = {"ldl", "mumps"};
+inline bool isLinearSolver(std::string_view name) {
+  return std::find(kLinearSolvers.begin(), kLinearSolvers.end(), name) != kLinearSolvers.end();
+}
 
 }  // namespace wmr

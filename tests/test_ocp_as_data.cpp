@@ -1,0 +1,160 @@
+// The optimal control problem as data (core/ocp): the layout derived from the dims, a
+// terminal design added as one class, and Jacobian patterns that cannot drift from their
+// values.
+#include <QtTest>
+
+#include <set>
+
+#include "core/experiment/controller_factory.hpp"
+#include "core/model/unicycle.hpp"
+#include "core/nmpc/nmpc_controller.hpp"
+#include "core/nmpc/ocp_nlp.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/simulation/simulator.hpp"
+#include "core/util/dual.hpp"
+#include "tests/untimed.hpp"
+
+using namespace wmr;
+using wmr::testing::untimed;
+
+namespace {
+
+// A design the paper does not have: a terminal penalty (P/2) |x_e(T)|^2 alone, no terminal
+// rows (the quasi-infinite-horizon idea without its region). Written as a user would.
+class TerminalPenalty final : public TerminalIngredient {
+ public:
+  explicit TerminalPenalty(double p) : p_(p) {}
+  TerminalDesign design() const override { return TerminalDesign::None; }
+  int rows() const override { return 0; }
+  void bounds(double*, double*) const override {}
+  void constraints(const State&, const ReferenceSample&, double*) const override {}
+  void jacobian(const State&, const ReferenceSample&, int, int, TripletSink&) const override {}
+  double cost(const State& x, const ReferenceSample& r) const override {
+    return value(x(0), x(1), x(2), r);
+  }
+  void addCostGradient(const State& x, const ReferenceSample& r, double* g) const override {
+    using D = ad::Dual<double, 3>;
+    const D c = value(ad::seed1<3>(x(0), 0), ad::seed1<3>(x(1), 1), ad::seed1<3>(x(2), 2), r);
+    for (int i = 0; i < 3; ++i) g[i] += c.d[i];
+  }
+  bool curved() const override { return true; }
+  void hessian(const State& x, const ReferenceSample& r, double sigma, const double*, int col0,
+               TripletSink& out) const override {
+    const auto c = value(ad::seed2<3>(x(0), 0), ad::seed2<3>(x(1), 1), ad::seed2<3>(x(2), 2), r);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b <= a; ++b) out.add(col0 + a, col0 + b, sigma * ad::hessian(c, a, b));
+  }
+
+ private:
+  template <class T>
+  T value(const T& x, const T& y, const T& th, const ReferenceSample& r) const {
+    const auto e = unicycle::error(x, y, th, r.x, r.y, r.theta);
+    return 0.5 * p_ * (e.xe * e.xe + e.ye * e.ye + e.the * e.the);
+  }
+  double p_;
+};
+
+// A row whose Jacobian leaves out entries that happen to be zero: its pattern (taken at one
+// point) and its values (at another) disagree. The NLP must refuse it, not mis-assign values.
+class DriftingRow final : public TerminalIngredient {
+ public:
+  TerminalDesign design() const override { return TerminalDesign::None; }
+  int rows() const override { return 1; }
+  void bounds(double* lo, double* hi) const override { lo[0] = -kNoBound, hi[0] = kNoBound; }
+  void constraints(const State& x, const ReferenceSample&, double* h) const override {
+    h[0] = x(0) * x(1);
+  }
+  void jacobian(const State& x, const ReferenceSample&, int row0, int col0,
+                TripletSink& out) const override {
+    if (x(1) != 0.0) out.add(row0, col0, x(1));
+    if (x(0) != 0.0) out.add(row0, col0 + 1, x(0));
+  }
+};
+
+// The closed loop of a controller on the ideal simulator; the final error state (3).
+ErrorState finalError(Controller& c, const Scenario& sc) {
+  Simulator plant;
+  const auto ref = sc.reference.make();
+  Measurement m = plant.reset(sc.start);
+  for (int k = 0; k < sc.steps(); ++k) m = plant.step(c.solve(m.x, k * sc.dt, *ref).u, sc.dt);
+  return errorState(m.x, ref->at(sc.steps() * sc.dt).pose());
+}
+
+}  // namespace
+
+class TestOcpAsData : public QObject {
+  Q_OBJECT
+ private slots:
+  // Every decision variable has exactly one owner (a u_k or an x_k), every constraint row
+  // one interval or terminal row, for any N and design.
+  void layoutCoversTheVectorsOnce_data() {
+    QTest::addColumn<int>("N");
+    QTest::addColumn<int>("design");
+    for (int N : {1, 2, 30})
+      for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region, TerminalDesign::None})
+        QTest::newRow(qPrintable(QString("N=%1/%2").arg(N).arg(toString(d).data()))) << N << int(d);
+  }
+  void layoutCoversTheVectorsOnce() {
+    QFETCH(int, N);
+    QFETCH(int, design);
+    OcpSettings s;
+    s.dims.N = N;
+    s.design = TerminalDesign(design);
+    const Ocp ocp = makeOcp(s);
+    const Layout L = ocp.layout();
+    std::multiset<int> owned;
+    for (int k = 0; k < N; ++k)
+      for (int i = 0; i < Layout::nu; ++i) owned.insert(L.u(k) + i);
+    for (int k = 1; k <= N; ++k)
+      for (int i = 0; i < Layout::nx; ++i) owned.insert(L.x(k) + i);
+    QCOMPARE(int(owned.size()), L.variables());
+    QCOMPARE(int(std::set<int>(owned.begin(), owned.end()).size()), L.variables());
+    QCOMPARE(*owned.begin(), 0);
+    QCOMPARE(*owned.rbegin(), L.variables() - 1);
+    QCOMPARE(L.constraints(), Layout::nx * N + ocp.terminal->rows());
+    QCOMPARE(L.terminalRow(0), L.continuityRow(N - 1) + Layout::nx);
+    // What Ipopt is told agrees with the layout.
+    Ipopt::SmartPtr<nmpc::OcpNlp> nlp = new nmpc::OcpNlp(ocp);
+    Ipopt::Index n, m, nnzJ, nnzH;
+    Ipopt::TNLP::IndexStyleEnum style;
+    nlp->get_nlp_info(n, m, nnzJ, nnzH, style);
+    QCOMPARE(int(n), L.variables());
+    QCOMPARE(int(m), L.constraints());
+  }
+
+  // A fourth terminal design is one class: the controller, the warm start, the fallback and
+  // the Ipopt problem take it unchanged, and it does what its mathematics says. A strong
+  // terminal penalty pulls the end of the horizon to the goal, so forward-90 parks far
+  // closer than with no terminal ingredient at all.
+  void fourthDesignIsOneClass() {
+    Scenario sc = *findScenario("forward-90");
+    sc.design = TerminalDesign::None;
+    Ocp penalised = makeOcp(ocpSettings(sc));
+    penalised.terminal = std::make_shared<TerminalPenalty>(200.0);
+    NmpcController withPenalty(penalised, untimed());
+    NmpcController without(ocpSettings(sc), untimed());
+    const ErrorState ep = finalError(withPenalty, sc), en = finalError(without, sc);
+    const double dp = std::hypot(ep(0), ep(1)), dn = std::hypot(en(0), en(1));
+    qInfo("final position error: penalty %.4f m, none %.4f m", dp, dn);
+    QVERIFY2(dp < 0.25 * dn, qPrintable(QString("penalty %1 m, none %2 m").arg(dp).arg(dn)));
+  }
+
+  void patternAndValuesCannotDrift() {
+    OcpSettings s;
+    s.dims.N = 3;
+    Ocp ocp = makeOcp(s);
+    ocp.terminal = std::make_shared<DriftingRow>();
+    Ipopt::SmartPtr<nmpc::OcpNlp> nlp = new nmpc::OcpNlp(ocp);
+    Ipopt::Index n, m, nnzJ, nnzH;
+    Ipopt::TNLP::IndexStyleEnum style;
+    nlp->get_nlp_info(n, m, nnzJ, nnzH, style);
+    std::vector<double> z(n, 0.5), values(nnzJ + 2);
+    QVERIFY(!nlp->eval_jac_g(n, z.data(), true, m, nnzJ, nullptr, nullptr, values.data()));
+    // The same function at a point of the same pattern is accepted.
+    std::fill(z.begin(), z.end(), 0.0);
+    QVERIFY(nlp->eval_jac_g(n, z.data(), true, m, nnzJ, nullptr, nullptr, values.data()));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestOcpAsData)
+#include "test_ocp_as_data.moc"
