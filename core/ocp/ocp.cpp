@@ -8,12 +8,6 @@
 
 namespace wmr {
 
-bool StageCost::valid() const {
-  for (double v : {w.q11, w.q22, w.q33, w.r11, w.r22})
-    if (!std::isfinite(v) || v <= 0.0) return false;
-  return true;
-}
-
 std::shared_ptr<const TerminalIngredient> makeTerminalIngredient(TerminalDesign d) {
   switch (d) {
     case TerminalDesign::Equality: return std::make_shared<TerminalEquality>();

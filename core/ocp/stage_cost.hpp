@@ -55,7 +55,11 @@ struct StageCost {
   }
 
   // Q and R positive and finite: the stage cost is then positive definite in (x_e, u_e).
-  bool valid() const;
+  bool valid() const {
+    for (double v : {w.q11, w.q22, w.q33, w.r11, w.r22})
+      if (!std::isfinite(v) || v <= 0.0) return false;
+    return true;
+  }
 };
 
 }  // namespace wmr

@@ -1,10 +1,6 @@
 #include "core/reference/reference.hpp"
 
-#include <cmath>
 #include <sstream>
-
-#include "core/model/angle.hpp"
-#include "core/reference/parametric.hpp"
 
 namespace wmr {
 
@@ -13,72 +9,5 @@ std::string ParkingReference::describe() const {
   os << "parking pose (" << goal_.x << " m, " << goal_.y << " m, " << goal_.theta << " rad)";
   return os.str();
 }
-
-ParametricTrajectory::ParametricTrajectory(PathFunction path, std::string description,
-                                           double unwrapUntil)
-    : path_(std::move(path)), description_(std::move(description)) {
-  const auto rawHeading = [this](double t) {
-    const PathPoint p = path_(t);
-    return std::atan2(p.dy, p.dx);
-  };
-  const auto n = static_cast<std::size_t>(std::ceil(std::max(unwrapUntil, 0.0) / step_)) + 1;
-  table_.reserve(n);
-  table_.push_back(rawHeading(0.0));
-  for (std::size_t k = 1; k < n; ++k)
-    table_.push_back(unwrapNear(rawHeading(static_cast<double>(k) * step_), table_.back()));
-}
-
-double ParametricTrajectory::headingNear(double t, double near) const {
-  const PathPoint p = path_(t);
-  return unwrapNear(std::atan2(p.dy, p.dx), near);
-}
-
-ReferenceSample ParametricTrajectory::at(double t) const {
-  const PathPoint p = path_(t);
-  ReferenceSample s;
-  s.x = p.x;
-  s.y = p.y;
-  const double speed2 = p.dx * p.dx + p.dy * p.dy;
-  s.v = std::sqrt(speed2);
-  s.omega = speed2 > 1e-18 ? (p.dx * p.ddy - p.dy * p.ddx) / speed2 : 0.0;
-
-  // Continuous heading: start from the tabulated value at the grid point below t.
-  const double tc = std::max(t, 0.0);
-  auto k = static_cast<std::size_t>(tc / step_);
-  double base;
-  if (k < table_.size()) {
-    base = table_[k];
-  } else {
-    k = table_.size() - 1;
-    base = table_.back();
-    for (double tk = static_cast<double>(k) * step_ + step_; tk < tc; tk += step_)
-      base = headingNear(tk, base);
-  }
-  s.theta = headingNear(t, base);
-  return s;
-}
-
-double SinusoidParams::period() const {
-  // Both frequencies are rational multiples of each other in the paper's cases; search
-  // small integer ratios rather than assume one.
-  const double twoPi = 2.0 * 3.14159265358979323846;
-  const double tx = twoPi / std::abs(wx), ty = twoPi / std::abs(wy);
-  for (int a = 1; a <= 12; ++a)
-    for (int b = 1; b <= 12; ++b)
-      if (std::abs(a * tx - b * ty) < 1e-9 * a * tx) return a * tx;
-  return 0.0;
-}
-
-SinusoidTrajectory::SinusoidTrajectory(const SinusoidParams& p, std::string description)
-    : ParametricTrajectory(
-          [p](double t) {
-            const double sx = std::sin(p.wx * t + p.px), cx = std::cos(p.wx * t + p.px);
-            const double sy = std::sin(p.wy * t + p.py), cy = std::cos(p.wy * t + p.py);
-            return PathPoint{p.cx + p.ax * sx,           p.cy + p.ay * cy,
-                             p.ax * p.wx * cx,           -p.ay * p.wy * sy,
-                             -p.ax * p.wx * p.wx * sx,   -p.ay * p.wy * p.wy * cy};
-          },
-          std::move(description)),
-      p_(p) {}
 
 }  // namespace wmr

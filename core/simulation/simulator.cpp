@@ -9,27 +9,6 @@
 
 namespace wmr {
 
-std::string SimulatorOptions::describe() const {
-  std::ostringstream os;
-  const char* sep = "";
-  const auto add = [&](bool on, const auto& what) {
-    if (!on) return;
-    os << sep << what;
-    sep = ", ";
-  };
-  if (noise) {
-    std::ostringstream n;
-    n << "noise " << noisePosition * 1000 << " mm/" << noiseHeading << " rad";
-    add(true, n.str());
-  }
-  add(actuationDelay, "one-step delay");
-  add(accelerationLimits, "acceleration limits");
-  add(slip, "slip");
-  add(quantization, "quantisation");
-  const std::string s = os.str();
-  return s.empty() ? "ideal" : s;
-}
-
 Simulator::Simulator(SimulatorOptions options) : options_(options), rng_(options.seed) {
   options_.substeps = std::max(1, options_.substeps);
 }
