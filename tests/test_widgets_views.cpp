@@ -141,6 +141,44 @@ class TestWidgetsViews : public QObject {
     QVERIFY(p.yAxis->range().contains(0.25));
   }
 
+  // The value axis shows the data, however often a frame is redrawn: a constant series (a
+  // design that holds still after failed solves) keeps a small fixed range, a diverging one
+  // is shown whole, and a cleared plot forgets the last run's ranges.
+  void timePlotAxesFollowTheData() {
+    TimePlot p("position error", "m");
+    p.resize(600, 300);
+    QCPGraph* g = p.addSeries("x_e", QPen(Qt::blue));
+    for (int k = 0; k < 300; ++k) g->addData(0.1 * k, 0.0);
+    for (int frame = 0; frame < 500; ++frame) p.follow(30.0, 30.0);
+    QVERIFY2(p.yAxis->range().lower >= -0.01 && p.yAxis->range().upper <= 0.01,
+             qPrintable(QString("[%1, %2]").arg(p.yAxis->range().lower).arg(p.yAxis->range().upper)));
+    QVERIFY(p.yAxis->range().size() > 0.0);
+    const QCPRange constant = p.yAxis->range();
+    p.follow(30.0, 30.0);
+    QCOMPARE(p.yAxis->range(), constant);  // the same data, the same range
+
+    for (int k = 300; k < 400; ++k) g->addData(0.1 * k, std::pow(1.2, k - 300));  // diverging
+    p.fitAll();
+    const double top = std::pow(1.2, 99);
+    QVERIFY(p.yAxis->range().upper >= top && p.yAxis->range().upper < 1.2 * top);
+    p.fitAll();
+    QVERIFY(p.yAxis->range().upper < 1.2 * top);
+
+    // A constant non-zero level: a span of its own size.
+    p.clearAll();
+    QCPGraph* v = p.addSeries("v", QPen(Qt::red));
+    p.addLevel(0.6, QPen(Qt::gray), "v max");
+    for (int k = 0; k < 100; ++k) v->addData(0.1 * k, 0.6);
+    for (int frame = 0; frame < 100; ++frame) p.follow(10.0, 10.0);
+    QVERIFY(p.yAxis->range().lower > 0.5 && p.yAxis->range().upper < 0.7);
+
+    // Reset: the next run's empty plot does not keep the diverged range.
+    p.clearAll();
+    p.addSeries("x_e", QPen(Qt::blue))->addData(0.0, 0.01);
+    p.follow(0.0, 10.0);
+    QVERIFY(p.yAxis->range().upper < 1.0);
+  }
+
   void metricsTableShowsColumns() {
     MetricsTable t;
     RunMetrics m;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace wmr::widgets {
 
@@ -106,47 +107,66 @@ void TimePlot::clearAll() {
   levels_.clear();
   cursor_->setVisible(false);
   readout_->setVisible(false);
+  // A new run starts from the axes of a fresh plot, not from the last run's ranges.
+  xAxis->setRange(0, 10);
+  for (QCPAxis* a : {yAxis, yAxis2}) a->setRange(a->scaleType() == QCPAxis::stLogarithmic ? QCPRange(0.1, 10) : QCPRange(0, 5));
 }
 
-// The levels (bounds, deadline) stay in view; `fresh[side]` says whether that axis was just
-// rescaled to data, so that padding is applied once, not once per frame.
-void TimePlot::includeLevels(const bool fresh[2]) {
+namespace {
+
+// The value range to show for data spanning r: padded by 6 % a side, and computed from the
+// data alone, never from the axis' previous range, so that a frame redrawn with the same data
+// shows the same range. (Rescaling QCustomPlot's way kept the old span for a constant series
+// and the padding then grew it by 12 % a frame, to 10^85 within a run.)
+QCPRange paddedRange(QCPRange r, bool log) {
+  if (log) {
+    if (!(r.lower > 0.0)) r.lower = r.upper / 10.0;
+    if (r.upper <= r.lower) r = QCPRange(r.lower / 10.0, r.lower * 10.0);
+    return QCPRange(r.lower / 1.5, r.upper * 1.5);
+  }
+  // A constant series gets a span of its own size (10 % of its value, at least 1e-3).
+  const double span = std::max(r.size(), std::max(0.1 * std::abs(r.center()), 1e-3));
+  const double mid = r.center();
+  const double half = std::max(0.5 * r.size(), 0.5 * span);
+  return QCPRange(mid - half - 0.06 * span, mid + half + 0.06 * span);
+}
+
+bool finite(const QCPRange& r) { return std::isfinite(r.lower) && std::isfinite(r.upper); }
+
+}  // namespace
+
+// Each value axis shows the data in view and the levels (bounds, deadline) on it; without
+// data, the levels and zero (a decade below on a log axis).
+void TimePlot::rescaleValues(const QCPRange& keys) {
   for (int side = 0; side < 2; ++side) {
     QCPAxis* a = side ? yAxis2 : yAxis;
     const bool log = a->scaleType() == QCPAxis::stLogarithmic;
-    bool any = fresh[side];
-    QCPRange r = a->range();
+    std::optional<QCPRange> r;
+    const auto include = [&](const QCPRange& x) {
+      if (!finite(x)) return;
+      if (!r) r = x;
+      else r->expand(x);
+    };
+    for (int i = 0; i < graphCount(); ++i) {
+      QCPGraph* g = graph(i);
+      if (g->dataCount() == 0 || (g->valueAxis() == yAxis2) != bool(side)) continue;
+      bool found = false;
+      const QCPRange v = g->getValueRange(found, log ? QCP::sdPositive : QCP::sdBoth, keys);
+      if (found) include(v);
+    }
+    const bool data = r.has_value();
     for (const Level& l : levels_) {
       if (l.right != bool(side)) continue;
-      // Without data the axis shows the levels and zero (a decade below on a log axis).
-      if (!any) r = log ? QCPRange(l.y / 10.0, l.y) : QCPRange(std::min(0.0, l.y), std::max(0.0, l.y));
-      any = true;
-      r.expand(l.y);
+      if (!data && !r) include(log ? QCPRange(l.y / 10.0, l.y) : QCPRange(std::min(0.0, l.y), std::max(0.0, l.y)));
+      include(QCPRange(l.y, l.y));
     }
-    if (!any) continue;
-    if (log) {
-      a->setRange(r.lower / 1.5, r.upper * 1.5);
-    } else {
-      const double pad = std::max(0.06 * r.size(), 1e-3);
-      a->setRange(r.lower - pad, r.upper + pad);
-    }
+    if (r) a->setRange(paddedRange(*r, log));
   }
 }
 
 void TimePlot::follow(double now, double window) {
   xAxis->setRange(std::max(0.0, now - window), std::max(window, now));
-  bool fresh[2] = {false, false};
-  for (int i = 0; i < graphCount(); ++i) {
-    QCPGraph* g = graph(i);
-    if (g->dataCount() == 0) continue;
-    const int side = g->valueAxis() == yAxis2 ? 1 : 0;
-    bool found = false;
-    g->getValueRange(found, QCP::sdBoth, xAxis->range());
-    if (!found) continue;
-    g->rescaleValueAxis(fresh[side], true);
-    fresh[side] = true;
-  }
-  includeLevels(fresh);
+  rescaleValues(xAxis->range());
 }
 
 void TimePlot::fitAll() {

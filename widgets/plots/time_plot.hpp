@@ -34,7 +34,7 @@ class TimePlot : public QCustomPlot {
 
  private:
   void onMouseMove(QMouseEvent* e);
-  void includeLevels(const bool fresh[2]);
+  void rescaleValues(const QCPRange& keys);
 
   struct Level {
     double y;
