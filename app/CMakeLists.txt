@@ -14,7 +14,7 @@ target_link_libraries(pioneer-emu PRIVATE wmr_core)
 # library so that the GUI tests drive the same code as the executable.
 add_library(wmr_gui_lib STATIC
   gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
-  gui/run_session.cpp gui/solve_turnstile.cpp gui/lane_plant.cpp gui/plant_factory.cpp
+  gui/run_session.cpp gui/plant_factory.cpp
   gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp
   gui/preview.cpp gui/run_export.cpp gui/help.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)

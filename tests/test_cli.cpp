@@ -1,5 +1,6 @@
 // The command-line tool as a user runs it: bench's table and JSON records with both KKT
-// solvers, and usage errors (exit 64, the flag named) for bad solver options.
+// solvers, usage errors (exit 64, the flag named) for bad solver options, and run's compare
+// mode (two designs in lock step, each one's metrics and log as if it had run alone).
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -94,6 +95,69 @@ class TestCli : public QObject {
     const Result r = cli(QStringList{"run", "--scenario", "forward-90", "--quiet"} + args);
     QCOMPARE(r.code, 64);
     QVERIFY2(r.err.contains(named), qPrintable(r.err));
+  }
+
+  // --design compare: equality and region in lock step, a summary per lane, a JSON object
+  // per design and a log per design; each lane's numbers are those of its design run alone.
+  void runCompareMode() {
+    QTemporaryDir dir;
+    const QStringList base{"run", "--scenario", "forward-90", "--duration", "3", "--quiet",
+                           "--time-limit", "3600"};  // no deadline: the same on a loaded machine
+    const QString csv = dir.filePath("run.csv");
+    Result r = cli(base + QStringList{"--design", "compare", "--json", "--csv", csv});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QJsonObject both = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(both.keys(), QStringList({"equality", "region"}));
+    QVERIFY(!QFile::exists(csv));  // one file per design instead
+    for (const QString design : {"equality", "region"}) {
+      const QJsonObject lane = both[design].toObject();
+      QCOMPARE(lane["design"].toString(), design);
+      QCOMPARE(lane["scenario"].toString(), QString("forward-90"));
+      QCOMPARE(lane["end"].toString(), QString("completed"));
+      QCOMPARE(lane["steps"].toInt(), 10);  // 3 s at dt = 0.3 s
+
+      QFile log(dir.filePath("run-" + design + ".csv"));
+      QVERIFY2(log.open(QIODevice::ReadOnly), qPrintable(log.fileName()));
+      QCOMPARE(QString(log.readAll()).split('\n', Qt::SkipEmptyParts).size(), 1 + 10);
+
+      const QString alone = dir.filePath("alone-" + design + ".csv");
+      const Result one = cli(base + QStringList{"--design", design, "--json", "--csv", alone});
+      QVERIFY2(one.code == 0, qPrintable(one.err));
+      const QJsonObject single = QJsonDocument::fromJson(one.out.toUtf8()).object();
+      for (const char* key : {"xe_mm", "ye_mm", "thetae_rad", "final_v", "final_omega", "gamma",
+                              "failures", "steps", "controls_inside_bounds"})
+        QVERIFY2(lane[key] == single[key], qPrintable(design + ": " + key));
+      QCOMPARE(lane["iterations"].toObject()["mean"], single["iterations"].toObject()["mean"]);
+      // The logs agree in every column but the solve time, which is each lane's own.
+      QFile aloneLog(alone);
+      QVERIFY(aloneLog.open(QIODevice::ReadOnly) && log.seek(0));
+      const QStringList a = QString(log.readAll()).split('\n'), b = QString(aloneLog.readAll()).split('\n');
+      QCOMPARE(a.size(), b.size());
+      const int ms = a[0].split(',').indexOf("solve_ms");
+      for (int i = 0; i < a.size(); ++i) {
+        QStringList fa = a[i].split(','), fb = b[i].split(',');
+        if (ms >= 0 && i > 0 && fa.size() > ms && fb.size() > ms) fa.removeAt(ms), fb.removeAt(ms);
+        QCOMPARE(fa, fb);
+      }
+    }
+
+    // The human summary has both lanes.
+    r = cli(base + QStringList{"--design", "compare"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("forward-90 / equality: completed") && r.out.contains("forward-90 / region: completed"),
+             qPrintable(r.out));
+    QVERIFY(r.out.indexOf("/ equality:") < r.out.indexOf("/ region:"));
+
+    // One robot cannot run two designs; a design that is none of them is named.
+    r = cli(base + QStringList{"--design", "compare", "--robot", "tcp:127.0.0.1:8101"});
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains("--design compare"), qPrintable(r.err));
+    r = cli(base + QStringList{"--design", "both"});
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains("compare") && r.err.contains("'both'"), qPrintable(r.err));
+    // The help says how compare mode names its logs.
+    r = cli({"run", "--help"});
+    QVERIFY2(r.out.contains("compare") && r.out.contains("run-equality.csv"), qPrintable(r.out));
   }
 
   // bench checks every name, horizon and output before its first loop.

@@ -16,9 +16,9 @@ class Counter final : public RunObserver {
  public:
   std::atomic<int> steps{0};
   std::atomic<bool> started{false}, finished{false};
-  void onRunStarted(const Scenario&, const std::string&) override { started = true; }
-  void onStep(const StepRecord&) override { ++steps; }
-  void onRunFinished(const RunOutcome&) override { finished = true; }
+  void onRunStarted(int, const Scenario&, const std::string&) override { started = true; }
+  void onStep(int, const StepRecord&) override { ++steps; }
+  void onRunFinished(int, const RunOutcome&) override { finished = true; }
 };
 
 }  // namespace

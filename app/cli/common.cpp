@@ -42,11 +42,13 @@ SimulatorOptions simulatorOptionsFromArgs(const Args& args) {
   return o;
 }
 
-Scenario scenarioFromArgs(const Args& args) {
+std::vector<Scenario> scenariosFromArgs(const Args& args) {
   Scenario s = resolveScenario(args.require("scenario"));
-  if (auto d = args.value("design")) {
+  const bool compare = args.value("design") == "compare";
+  if (auto d = args.value("design"); d && !compare) {
     const auto design = parseTerminalDesign(*d);
-    if (!design) throw UsageError("--design must be equality, region or none, got '" + *d + "'");
+    if (!design)
+      throw UsageError("--design must be equality, region, none or compare, got '" + *d + "'");
     s.design = *design;
   }
   s.N = args.integer("N", s.N);
@@ -58,7 +60,14 @@ Scenario scenarioFromArgs(const Args& args) {
     throw UsageError("--duration must be in " + limits::kDuration.text() + " s");
   if (!(s.duration >= s.dt)) throw UsageError("--duration must be at least one dt");
   if (auto e = limits::runSizeError(s)) throw UsageError("--duration, --dt, --N: " + *e);
-  return s;
+  if (!compare) return {s};
+  // The GUI's compare mode: the two stabilizing designs of the paper side by side.
+  std::vector<Scenario> lanes;
+  for (const TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region}) {
+    lanes.push_back(s);
+    lanes.back().design = d;
+  }
+  return lanes;
 }
 
 RunOptions runOptionsFromArgs(const Args& args) {

@@ -4,6 +4,7 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "app/cli/args.hpp"
 #include "core/experiment/metrics.hpp"
@@ -20,8 +21,9 @@ std::set<std::string> withSimulatorFlags(std::set<std::string> flags);
 // --sim-noise, --sim-delay, --sim-accel, --sim-slip, --sim-quantize, --sim-seed
 SimulatorOptions simulatorOptionsFromArgs(const Args& args);
 
-// --scenario NAME|FILE with --design, --N, --dt, --duration overrides.
-Scenario scenarioFromArgs(const Args& args);
+// --scenario NAME|FILE with --design, --N, --dt, --duration overrides: one scenario, or
+// two with --design compare (equality, then region), which run as two lanes in lock step.
+std::vector<Scenario> scenariosFromArgs(const Args& args);
 // --paced, --speed, --tol, --max-iter, --substeps
 RunOptions runOptionsFromArgs(const Args& args);
 // The embedded simulator, or a robot given by --robot tcp:HOST:PORT | serial:DEV[:BAUD].

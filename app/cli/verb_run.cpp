@@ -1,4 +1,5 @@
-// `run`: one closed-loop experiment on the embedded simulator (or a robot), metrics at the end.
+// `run`: one closed-loop experiment on the embedded simulator (or a robot), metrics at the
+// end; with --design compare, the equality and region designs as two lanes in lock step.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,31 +21,61 @@ namespace wmr::cli {
 
 namespace {
 
+// "[equality] ": which lane a line of compare mode is about.
+std::string laneTag(const Scenario& s) {
+  std::string tag = "[";
+  tag += toString(s.design);
+  tag += "] ";
+  return tag;
+}
+
 // Prints a line every 5 s of simulated time, but never more than one a second and never
 // less than one every 3 s of wall-clock time, so that any run longer than a few seconds
-// shows it is alive and how far it is, and a fast one does not flood the terminal.
+// shows it is alive and how far it is, and a fast one does not flood the terminal. Each
+// lane keeps its own clock; in lock step they print at the same steps.
 class Progress final : public RunObserver {
  public:
-  Progress(bool quiet, int steps) : quiet_(quiet), steps_(steps) {}
-  void onStep(const StepRecord& r) override {
+  Progress(bool quiet, const std::vector<Scenario>& lanes) : quiet_(quiet) {
+    for (const Scenario& s : lanes)
+      lanes_.push_back({s.steps(), lanes.size() > 1 ? laneTag(s) : std::string()});
+  }
+  void onStep(int lane, const StepRecord& r) override {
     if (quiet_) return;
+    Lane& l = lanes_.at(std::size_t(lane));
     const auto now = std::chrono::steady_clock::now();
-    const double wall = std::chrono::duration<double>(now - last_).count();
+    const double wall = std::chrono::duration<double>(now - l.last).count();
     const bool first = r.k == 0;
-    if (!first && !(r.t + 1e-9 >= next_ && wall >= 1.0) && wall < 3.0) return;
-    next_ = r.t + 5.0;
-    last_ = now;
-    std::fprintf(stderr, "  t=%5.1f s  step %d/%d (%3.0f %%)  x=(%6.3f, %6.3f, %6.3f)  |e|=%.4f m  %s  %.2f ms\n",
-                 r.t, r.k + 1, steps_, 100.0 * (r.k + 1) / std::max(1, steps_), r.x(0), r.x(1), r.x(2),
-                 std::hypot(r.xe(0), r.xe(1)), toString(r.solve.status), r.solve.solveMs);
+    if (!first && !(r.t + 1e-9 >= l.next && wall >= 1.0) && wall < 3.0) return;
+    l.next = r.t + 5.0;
+    l.last = now;
+    std::fprintf(stderr, "  %st=%5.1f s  step %d/%d (%3.0f %%)  x=(%6.3f, %6.3f, %6.3f)  |e|=%.4f m  %s  %.2f ms\n",
+                 l.prefix.c_str(), r.t, r.k + 1, l.steps, 100.0 * (r.k + 1) / std::max(1, l.steps),
+                 r.x(0), r.x(1), r.x(2), std::hypot(r.xe(0), r.xe(1)), toString(r.solve.status),
+                 r.solve.solveMs);
   }
 
  private:
+  struct Lane {
+    int steps;
+    std::string prefix;
+    double next = 0.0;
+    std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+  };
   bool quiet_;
-  int steps_;
-  double next_ = 0.0;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::vector<Lane> lanes_;
 };
+
+// A lane's log in compare mode: FILE with "-DESIGN" before its extension (run.csv ->
+// run-equality.csv), as the GUI's Export CSV names them.
+std::string lanePath(const std::string& path, const Scenario& s, bool several) {
+  if (!several) return path;
+  const std::filesystem::path p(path);
+  std::filesystem::path out = p.parent_path() / p.stem();
+  out += "-";
+  out += std::string(toString(s.design));
+  out += p.extension();
+  return out.string();
+}
 
 }  // namespace
 
@@ -52,44 +83,79 @@ int runVerb(const std::vector<std::string>& argv) {
   Args args(argv, withSimulatorOptions({"scenario", "design", "N", "dt", "duration", "csv", "speed",
                                         "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options", "robot"}),
             withSimulatorFlags({"paced", "quiet", "json"}));
-  Scenario s = scenarioFromArgs(args);
+  const std::vector<Scenario> scenarios = scenariosFromArgs(args);
+  const bool several = scenarios.size() > 1;
+  if (several && args.value("robot"))
+    throw UsageError("--design compare runs two designs at once, which one robot cannot: "
+                     "run each design on its own");
   const SimulatorOptions simOptions = simulatorOptionsFromArgs(args);
   RunOptions ro = runOptionsFromArgs(args);
 
   // Every output is checked before the first step: for a robot run, the robot would
   // already have driven when a write fails afterwards.
-  bool csvCreated = false;
+  std::vector<std::string> csvPaths;
+  std::vector<std::string> csvCreated;
   if (auto path = args.value("csv")) {
-    csvCreated = !std::filesystem::exists(*path);
-    std::ofstream probe(*path, std::ios::app);  // appends nothing: an existing log stays
-    if (!probe) throw UsageError("--csv: cannot write " + *path);
+    for (const Scenario& s : scenarios) {
+      const std::string file = lanePath(*path, s, several);
+      if (!std::filesystem::exists(file)) csvCreated.push_back(file);
+      std::ofstream probe(file, std::ios::app);  // appends nothing: an existing log stays
+      if (!probe) throw UsageError("--csv: cannot write " + file);
+      csvPaths.push_back(file);
+    }
   }
 
-  std::unique_ptr<Plant> plant = makePlant(args, s, simOptions);
-  ClosedLoopRunner runner(s, *plant, ro);
-  Progress progress(args.flag("quiet") || args.flag("json"), s.steps());
+  // Each lane its own plant, so that the designs never share state.
+  std::vector<std::unique_ptr<Plant>> plants;
+  std::vector<RunLane> lanes;
+  for (const Scenario& s : scenarios) {
+    plants.push_back(makePlant(args, s, simOptions));
+    lanes.emplace_back(s, *plants.back());
+  }
+  ClosedLoopRunner runner(std::move(lanes), ro);
+  Progress progress(args.flag("quiet") || args.flag("json"), scenarios);
   runner.addObserver(&progress);
-  std::fprintf(stderr, "running %s, design %s, on %s\n", s.name.c_str(),
-               std::string(toString(s.design)).c_str(), plant->name().c_str());
-  const RunOutcome out = runner.run();
-  if (out.end == RunEnd::Faulted) std::fprintf(stderr, "fault: %s\n", out.message.c_str());
-  if (out.end == RunEnd::Faulted && out.steps == 0) {
+  for (std::size_t i = 0; i < scenarios.size(); ++i)
+    std::fprintf(stderr, "running %s, design %s, on %s\n", scenarios[i].name.c_str(),
+                 std::string(toString(scenarios[i].design)).c_str(), plants[i]->name().c_str());
+  if (several) std::fprintf(stderr, "the designs run in lock step, one step of each at a time\n");
+  const std::vector<RunOutcome> outs = runner.runAll();
+
+  bool faulted = false, anyStep = false;
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    if (outs[i].end == RunEnd::Faulted) {
+      faulted = true;
+      std::fprintf(stderr, "%sfault: %s\n",
+                   several ? laneTag(scenarios[i]).c_str() : "",
+                   outs[i].message.c_str());
+    }
+    anyStep = anyStep || outs[i].steps > 0;
+  }
+  if (faulted && !anyStep) {
     // The plant never started (an unreachable robot, say): there are no metrics to report.
     std::fprintf(stderr, "no step was run; nothing written\n");
     std::error_code ignored;
-    if (csvCreated) std::filesystem::remove(*args.value("csv"), ignored);
+    for (const std::string& f : csvCreated) std::filesystem::remove(f, ignored);
     return 3;
   }
-  const RunMetrics m = computeMetrics(s, runner.records(), out);
-  if (auto path = args.value("csv")) writeCsvLog(*path, runner.records());
-  if (args.flag("json")) {
-    std::cout << json::write(metricsToJson(s, out, m)) << "\n";
-  } else {
-    printMetrics(std::cout, s, out, m);
+  json::Object byDesign;
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    const Scenario& s = scenarios[i];
+    const RunMetrics m = computeMetrics(s, runner.records(int(i)), outs[i]);
+    if (!csvPaths.empty()) writeCsvLog(csvPaths[i], runner.records(int(i)));
+    if (args.flag("json")) {
+      if (several) byDesign.emplace_back(std::string(toString(s.design)), metricsToJson(s, outs[i], m));
+      else std::cout << json::write(metricsToJson(s, outs[i], m)) << "\n";
+    } else {
+      printMetrics(std::cout, s, outs[i], m);
+    }
   }
+  if (several && args.flag("json")) std::cout << json::write(byDesign) << "\n";
+  if (several && !csvPaths.empty())
+    for (const std::string& f : csvPaths) std::fprintf(stderr, "wrote %s\n", f.c_str());
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing the metrics to stdout");
-  return out.end == RunEnd::Faulted ? 3 : 0;
+  return faulted ? 3 : 0;
 }
 
 }  // namespace wmr::cli

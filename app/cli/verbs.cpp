@@ -12,10 +12,12 @@ const std::vector<Verb>& verbs() {
        "      --scenario NAME   catalogue name or scenario file\n"
        "      --json            machine-readable report\n",
        conditionsVerb},
-      {"run", "run --scenario NAME [--design NAME] [--robot tcp:HOST:PORT|serial:DEV[:BAUD]] [options]",
+      {"run", "run --scenario NAME [--design NAME|compare] [--robot tcp:HOST:PORT|serial:DEV[:BAUD]] [options]",
        "run one closed-loop experiment and print the paper's metrics",
        std::string("      --scenario NAME    catalogue name or scenario file\n"
-                   "      --design NAME      equality, region or none (default: the scenario's)\n"
+                   "      --design NAME      equality, region or none (default: the scenario's);\n"
+                   "                         compare: equality and region in lock step, one step of\n"
+                   "                         each at a time, metrics for both (not with --robot)\n"
                    "      --N N, --dt S, --duration S   override the scenario\n"
                    "      --tol X, --max-iter N, --substeps N   solver settings\n"
                    "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
@@ -27,8 +29,10 @@ const std::vector<Verb>& verbs() {
                    "                         tcp:HOST[:PORT] (port 8101 by default) or serial:DEVICE[:BAUD]\n"
                    "                         instead of the embedded simulator; paced by the robot\n"
                    "      --paced [--speed F]   pace the loop to the wall clock (F times real time)\n"
-                   "      --csv FILE         write the step log\n"
-                   "      --json             print the metrics as JSON\n"
+                   "      --csv FILE         write the step log; compare: one file per design, FILE with\n"
+                   "                         -equality or -region before its extension (run-equality.csv)\n"
+                   "      --json             print the metrics as JSON; compare: an object per design,\n"
+                   "                         keyed by design ({\"equality\": {...}, \"region\": {...}})\n"
                    "      --quiet            no progress lines\n") +
            kSimulatorHelp,
        runVerb},

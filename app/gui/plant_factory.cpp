@@ -1,7 +1,5 @@
 #include "app/gui/plant_factory.hpp"
 
-#include <atomic>
-
 #include "app/gui/robot_connection.hpp"
 #include "core/robot/pioneer_plant.hpp"
 #include "core/simulation/simulator.hpp"
@@ -28,31 +26,18 @@ class RobotRunPlant final : public Plant {
       m.error = "disconnected from the robot; Robot > Connect to robot... connects again";
       return m;
     }
-    stopped_ = false;
     return plant_->reset(start);
   }
-  Measurement step(const Control& u, double dt) override {
-    Measurement m = plant_->step(u, dt);
-    // A step cut short by Stop reports ok = false ("the plant was stopped"), which the
-    // runner would count as a fault. It is the user's stop: the runner sees it before the
-    // next step and ends the run as stopped, with the robot's last pose.
-    if (!m.ok && stopped_) {
-      m.ok = true;
-      m.error.clear();
-    }
-    return m;
-  }
+  // A step that Stop cuts short fails ("the plant was stopped"): the runner, whose stop()
+  // came first, ends the lane as stopped with the robot's last pose.
+  Measurement step(const Control& u, double dt) override { return plant_->step(u, dt); }
   // No lock: a stop must reach the robot at once, whatever else is going on.
-  void stop() noexcept override {
-    stopped_ = true;
-    plant_->stop();
-  }
+  void stop() noexcept override { plant_->stop(); }
   bool realTime() const override { return true; }
 
  private:
   std::shared_ptr<RobotConnection> robot_;
   std::shared_ptr<pioneer::PioneerPlant> plant_;
-  std::atomic<bool> stopped_{false};
 };
 
 }  // namespace

@@ -6,36 +6,36 @@
 
 namespace wmr::gui {
 
-struct RunSession::Lane {
+struct RunSession::Run {
   int generation = 0;
-  int index = 0;
-  Scenario scenario;
-  std::unique_ptr<Plant> plant;
-  std::unique_ptr<ClosedLoopRunner> runner;
-  int token = 0;  // the lane's id at the solve turnstile, unique across runs
-  LaneGate gate;
-  LanePlant* lanePlant = nullptr;  // owned by `plant`
-  std::unique_ptr<TurnstileObserver> turn;
+  std::vector<Scenario> scenarios;
+  std::vector<std::unique_ptr<Plant>> plants;  // one per lane
   std::unique_ptr<Forwarder> observer;
+  std::unique_ptr<ClosedLoopRunner> runner;    // after the plants: destroyed before them
   std::thread thread;
-  std::vector<StepRecord> pending;  // arrived, not yet in the traces
-  bool done = false;
-  RunOutcome outcome;
+  std::vector<std::vector<StepRecord>> pending;  // per lane: arrived, not yet in the traces
+  std::vector<RunOutcome> outcomes;
+  std::vector<bool> laneDone;
+  bool done = false;  // the thread has returned from runAll() and is joined
 };
 
 // Runs on the runner's thread: it only copies the record into a queued call and returns,
 // so the loop never waits for the GUI.
 class RunSession::Forwarder final : public RunObserver {
  public:
-  Forwarder(RunSession* s, int generation, int lane) : s_(s), gen_(generation), lane_(lane) {}
-  void onStep(const StepRecord& r) override {
+  Forwarder(RunSession* s, int generation) : s_(s), gen_(generation) {}
+  void onStep(int lane, const StepRecord& r) override {
     QMetaObject::invokeMethod(
-        s_, [s = s_, g = gen_, i = lane_, r] { s->deliver(g, i, r); }, Qt::QueuedConnection);
+        s_, [s = s_, g = gen_, lane, r] { s->deliver(g, lane, r); }, Qt::QueuedConnection);
+  }
+  void onRunFinished(int lane, const RunOutcome& out) override {
+    QMetaObject::invokeMethod(
+        s_, [s = s_, g = gen_, lane, out] { s->laneDone(g, lane, out); }, Qt::QueuedConnection);
   }
 
  private:
   RunSession* s_;
-  int gen_, lane_;
+  int gen_;
 };
 
 RunSession::RunSession(QObject* parent) : QObject(parent) {
@@ -46,11 +46,10 @@ RunSession::RunSession(QObject* parent) : QObject(parent) {
 
 // At exit the threads must end before the plants and runners they use go away.
 RunSession::~RunSession() {
-  for (auto* v : {&lanes_, &retired_})
-    for (auto& l : *v) l->gate.stop(), l->runner->stop();
-  for (auto* v : {&lanes_, &retired_})
-    for (auto& l : *v)
-      if (l->thread.joinable()) l->thread.join();
+  if (run_) retire();
+  for (auto& r : retired_) r->runner->stop();
+  for (auto& r : retired_)
+    if (r->thread.joinable()) r->thread.join();
 }
 
 void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions& options,
@@ -63,41 +62,35 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
   dt_ = scenarios.front().dt;
   speed_ = options.speed;
   lastT_ = 0.0;
-  // The runners run unpaced: each LanePlant paces its lane (see lane_plant.hpp).
-  RunOptions unpaced = options;
-  unpaced.paced = false;
-  for (int i = 0; i < int(scenarios.size()); ++i) {
-    auto lane = std::make_shared<Lane>();
-    lane->generation = gen;
-    lane->index = i;
-    lane->scenario = scenarios[i];
-    // Only MUMPS on Ipopt 3.11 needs the lanes to take turns (solve_turnstile.hpp); on 3.14
-    // Ipopt serializes each MUMPS call, fine-grained enough for both lanes to advance.
-    lane->token = options.solver.solvesInParallel() ? SolveTurnstile::kFree : gen * 64 + i;
-    auto lp = std::make_unique<LanePlant>(makePlant(plant), lane->gate, lane->token,
-                                          options.paced ? options.speed : 1e12);
-    lane->lanePlant = lp.get();
-    lane->plant = std::move(lp);
-    lane->runner = std::make_unique<ClosedLoopRunner>(lane->scenario, *lane->plant, unpaced);
-    lane->turn = std::make_unique<TurnstileObserver>(lane->token);
-    lane->observer = std::make_unique<Forwarder>(this, gen, i);
-    lane->runner->addObserver(lane->turn.get());  // first: the solve is over
-    lane->runner->addObserver(lane->observer.get());
-    if (paused) lane->runner->pause(), lane->gate.pause();
-    lanes_.push_back(lane);
+
+  auto run = std::make_unique<Run>();
+  run->generation = gen;
+  run->scenarios = scenarios;
+  std::vector<RunLane> lanes;
+  for (const Scenario& s : scenarios) {
+    run->plants.push_back(makePlant(plant));
+    lanes.emplace_back(s, *run->plants.back());
   }
-  for (auto& lane : lanes_) {
-    lane->thread = std::thread([this, lane] {
-      // The controller is built inside run(), before the first reset(): that needs the turn.
-      lane->gate.waitOpen();
-      SolveTurnstile::global().enter(lane->token);
-      const RunOutcome out = lane->runner->run();
-      SolveTurnstile::global().leave(lane->token);
-      QMetaObject::invokeMethod(
-          this, [this, g = lane->generation, i = lane->index, out] { laneDone(g, i, out); },
-          Qt::QueuedConnection);
-    });
-  }
+  const std::size_t n = scenarios.size();
+  run->pending.resize(n);
+  run->outcomes.resize(n);
+  run->laneDone.assign(n, false);
+  run->runner = std::make_unique<ClosedLoopRunner>(std::move(lanes), options);
+  run->observer = std::make_unique<Forwarder>(this, gen);
+  run->runner->addObserver(run->observer.get());
+  if (paused) run->runner->pause();
+  run->thread = std::thread([this, gen, runner = run->runner.get()] {
+    QString error;
+    try {
+      runner->runAll();
+    } catch (const std::exception& e) {
+      // Settings no controller takes (validation refuses them first): the lanes fault.
+      error = QString::fromUtf8(e.what());
+    }
+    QMetaObject::invokeMethod(
+        this, [this, gen, error] { runDone(gen, error.toStdString()); }, Qt::QueuedConnection);
+  });
+  run_ = std::move(run);
   sinceRecord_.start();
   timer_.start();
   setState(paused ? State::Paused : State::Running);
@@ -105,44 +98,39 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
 
 void RunSession::pause() {
   if (state_ != State::Running) return;
-  for (auto& l : lanes_) l->runner->pause(), l->gate.pause();
+  run_->runner->pause();
   setState(State::Paused);
 }
 
 void RunSession::resume() {
   if (state_ != State::Paused) return;
-  for (auto& l : lanes_) l->runner->resume(), l->gate.resume();
+  run_->runner->resume();
   sinceRecord_.restart();
   setState(State::Running);
 }
 
 void RunSession::stepOnce() {
   if (!active()) return;
-  // The runner first: when the lane passes its gate, the runner's grant is already there.
-  for (auto& l : lanes_) l->runner->stepOnce(), l->gate.grantStep();
+  run_->runner->stepOnce();  // one step of every lane
   setState(State::Paused);
 }
 
 void RunSession::stop() {
-  for (auto& l : lanes_) l->gate.stop(), l->runner->stop();
+  if (run_ && !run_->done) run_->runner->stop();
 }
 
 void RunSession::setSpeed(double speed) {
   speed_ = speed;
-  for (auto& l : lanes_) l->lanePlant->setSpeed(speed);
+  if (run_) run_->runner->setSpeed(speed);
 }
 
 void RunSession::retire() {
-  for (auto& l : lanes_) {
-    if (l->done) {
-      if (l->thread.joinable()) l->thread.join();  // already returned from run()
-    } else {
-      l->gate.stop();
-      l->runner->stop();
-      retired_.push_back(l);
-    }
+  if (!run_) return;
+  if (!run_->done) {
+    run_->runner->stop();
+    retired_.push_back(std::move(run_));
   }
-  lanes_.clear();
+  run_.reset();
 }
 
 void RunSession::reset(const std::vector<TerminalDesign>& designs) {
@@ -154,51 +142,78 @@ void RunSession::reset(const std::vector<TerminalDesign>& designs) {
   setState(State::Idle);
 }
 
-const Scenario& RunSession::scenario(int lane) const { return lanes_.at(lane)->scenario; }
-const std::vector<StepRecord>& RunSession::records(int lane) const {
-  return lanes_.at(lane)->runner->records();
+int RunSession::laneCount() const { return run_ ? int(run_->scenarios.size()) : 0; }
+
+namespace {
+template <class T>
+const T& laneAt(const std::vector<T>& v, int lane) {
+  return v.at(std::size_t(lane));
 }
-const RunOutcome& RunSession::outcome(int lane) const { return lanes_.at(lane)->outcome; }
+}  // namespace
+
+const Scenario& RunSession::scenario(int lane) const {
+  if (!run_) throw std::out_of_range("no run");
+  return laneAt(run_->scenarios, lane);
+}
+const std::vector<StepRecord>& RunSession::records(int lane) const {
+  if (!run_) throw std::out_of_range("no run");
+  return run_->runner->records(lane);
+}
+const RunOutcome& RunSession::outcome(int lane) const {
+  if (!run_) throw std::out_of_range("no run");
+  return laneAt(run_->outcomes, lane);
+}
 
 void RunSession::deliver(int generation, int lane, const StepRecord& rec) {
-  if (generation != generation_ || lane >= int(lanes_.size())) return;  // a reset run
-  lanes_[lane]->pending.push_back(rec);
+  if (generation != generation_ || !run_) return;  // a reset run
+  run_->pending.at(std::size_t(lane)).push_back(rec);
 }
 
 void RunSession::laneDone(int generation, int lane, const RunOutcome& out) {
-  if (generation != generation_) {
-    const auto it = std::find_if(retired_.begin(), retired_.end(), [&](const auto& l) {
-      return l->generation == generation && l->index == lane;
-    });
+  if (generation != generation_ || !run_) return;
+  run_->outcomes.at(std::size_t(lane)) = out;
+  run_->laneDone.at(std::size_t(lane)) = true;
+  tick();  // the lane's steps queued before this call are all in `pending` by now
+  traces_.traces[std::size_t(lane)].finished = true;
+}
+
+void RunSession::runDone(int generation, const std::string& error) {
+  if (generation != generation_ || !run_) {
+    const auto it = std::find_if(retired_.begin(), retired_.end(),
+                                 [&](const auto& r) { return r->generation == generation; });
     if (it != retired_.end()) {
-      (*it)->thread.join();
+      (*it)->thread.join();  // runAll() has returned: this waits for the last instruction only
       retired_.erase(it);
     }
     return;
   }
-  Lane& l = *lanes_.at(lane);
-  // run() has returned: this join only waits for the thread's last instruction.
-  if (l.thread.joinable()) l.thread.join();
-  l.done = true;
-  l.outcome = out;
-  tick();  // the steps queued before this call are all in `pending` by now
-  traces_.traces[lane].finished = true;
-  if (std::all_of(lanes_.begin(), lanes_.end(), [](const auto& x) { return x->done; })) {
-    timer_.stop();
-    setState(State::Finished);
-    emit finished();
+  Run& r = *run_;
+  r.thread.join();
+  r.done = true;
+  for (std::size_t i = 0; i < r.laneDone.size(); ++i) {
+    if (r.laneDone[i]) continue;  // every lane, unless runAll() threw before its first step
+    r.outcomes[i].end = RunEnd::Faulted;
+    r.outcomes[i].message = error.empty() ? "the run ended without an outcome" : error;
+    r.laneDone[i] = true;
+    traces_.traces[i].finished = true;
   }
+  tick();
+  timer_.stop();
+  setState(State::Finished);
+  emit finished();
 }
 
 void RunSession::tick() {
   bool any = false;
-  for (auto& l : lanes_) {
-    for (const StepRecord& r : l->pending) {
-      traces_.traces[l->index].append(r);
-      lastT_ = std::max(lastT_, r.t);
-      any = true;
+  if (run_) {
+    for (std::size_t i = 0; i < run_->pending.size(); ++i) {
+      for (const StepRecord& rec : run_->pending[i]) {
+        traces_.traces[i].append(rec);
+        lastT_ = std::max(lastT_, rec.t);
+        any = true;
+      }
+      run_->pending[i].clear();
     }
-    l->pending.clear();
   }
   if (any) sinceRecord_.restart();
   // While running the time axis scrolls even between records.

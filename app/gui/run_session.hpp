@@ -1,9 +1,10 @@
 #pragma once
 // One run of the closed loop from the GUI: one lane per design (two in compare mode), each
-// with its own plant and its own ClosedLoopRunner on its own thread. Observers hand every
+// with its own plant, all driven in lock step by one core ClosedLoopRunner on one thread:
+// pausing, stepping, pacing and stopping are the runner's. An observer hands every
 // StepRecord to the GUI thread through the event queue; a ~30 fps timer moves them into the
-// traces and emits frame(), so the views redraw at a bounded rate however fast the loops go.
-// Nothing here blocks the GUI thread: a stopped lane is joined when it reports back.
+// traces and emits frame(), so the views redraw at a bounded rate however fast the loop
+// goes. Nothing here blocks the GUI thread: a stopped run is joined when it reports back.
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
@@ -11,7 +12,6 @@
 #include <vector>
 
 #include "app/gui/plant_factory.hpp"
-#include "app/gui/lane_plant.hpp"
 #include "core/experiment/runner.hpp"
 #include "widgets/model/run_trace.hpp"
 
@@ -40,7 +40,7 @@ class RunSession : public QObject {
   State state() const { return state_; }
   bool active() const { return state_ == State::Running || state_ == State::Paused; }
   const widgets::TraceSet& traces() const { return traces_; }
-  int laneCount() const { return int(lanes_.size()); }
+  int laneCount() const;
   const Scenario& scenario(int lane) const;
   // Final once finished() was emitted.
   const std::vector<StepRecord>& records(int lane) const;
@@ -56,16 +56,17 @@ class RunSession : public QObject {
   void stateChanged();
 
  private:
-  struct Lane;
+  struct Run;
   class Forwarder;
   void deliver(int generation, int lane, const StepRecord& rec);
   void laneDone(int generation, int lane, const RunOutcome& out);
+  void runDone(int generation, const std::string& error);
   void tick();
   void setState(State s);
   void retire();
 
-  std::vector<std::shared_ptr<Lane>> lanes_;
-  std::vector<std::shared_ptr<Lane>> retired_;  // stopped, not yet reported back
+  std::unique_ptr<Run> run_;                  // the current run, null before the first
+  std::vector<std::unique_ptr<Run>> retired_;  // stopped, not yet reported back
   widgets::TraceSet traces_;
   QTimer timer_;
   QElapsedTimer sinceRecord_;

@@ -1,6 +1,9 @@
 #pragma once
-// Receives a run as it happens. Called on the runner's thread: an observer that feeds a
-// GUI must hand the data over (for example through a queued signal) and return quickly.
+// Receives a run as it happens, lane by lane (a lane is one closed loop of the run: compare
+// mode has one per design; `lane` is its index in the order the runner was given them).
+// Called on the runner's thread, one call at a time and in lane order, even when the lanes
+// solve in parallel: an observer needs no lock of its own, but one that feeds a GUI must hand
+// the data over (for example through a queued signal) and return quickly.
 #include <string>
 
 #include "core/experiment/step_record.hpp"
@@ -11,9 +14,13 @@ namespace wmr {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  virtual void onRunStarted(const Scenario& /*scenario*/, const std::string& /*plantName*/) {}
-  virtual void onStep(const StepRecord& /*record*/) {}
-  virtual void onRunFinished(const RunOutcome& /*outcome*/) {}
+  // Once per lane, before any plant is reset.
+  virtual void onRunStarted(int /*lane*/, const Scenario& /*scenario*/,
+                            const std::string& /*plantName*/) {}
+  // Every step of every lane, before its control is applied to the lane's plant.
+  virtual void onStep(int /*lane*/, const StepRecord& /*record*/) {}
+  // When that lane ends: a lane that faults or completes early reports before the others.
+  virtual void onRunFinished(int /*lane*/, const RunOutcome& /*outcome*/) {}
 };
 
 }  // namespace wmr

@@ -1,11 +1,14 @@
 #include "core/experiment/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <thread>
 
-#include "core/model/unicycle.hpp"
 #include "core/experiment/controller_factory.hpp"
+#include "core/experiment/lane_workers.hpp"
+#include "core/model/unicycle.hpp"
 
 namespace wmr {
 
@@ -18,9 +21,76 @@ const char* toString(RunEnd e) {
   return "unknown";
 }
 
+namespace {
+
+constexpr const char* kStoppedByUser = "stopped by the user";
+
+// Whatever happens in the loop (an exception included), every plant ends at a standstill
+// and the runner reports itself finished.
+struct EndOnExit {
+  std::vector<RunLane>& lanes;
+  std::atomic<RunnerState>& state;
+  ~EndOnExit() {
+    for (RunLane& l : lanes) l.plant->stop();
+    state = RunnerState::Finished;
+  }
+};
+
+}  // namespace
+
+// One step per dt / speed of wall clock, against a moving origin, so that a change of
+// speed or a pause does not make the loop sprint to catch up.
+class ClosedLoopRunner::Pacer {
+ public:
+  using Clock = std::chrono::steady_clock;
+  void restart() {
+    origin_ = Clock::now();
+    pacedTime_ = 0.0;
+  }
+  // When step k (0-based) of length dt ends.
+  Clock::time_point due(double dt, double speed, int k) {
+    pacedTime_ += dt / speed;
+    // Capped before the conversion to nanoseconds, which overflows past 292 years (a
+    // speed of 1e-300 would otherwise not pace at all); an hour per step is already
+    // more than a user can mean (limits::kSpeed).
+    const double wait = std::min(pacedTime_, 3600.0 * (k + 1));
+    return origin_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait));
+  }
+
+ private:
+  Clock::time_point origin_ = Clock::now();
+  double pacedTime_ = 0.0;  // simulated seconds, scaled by speed, since origin_
+};
+
+// A lane while run() runs.
+struct ClosedLoopRunner::LaneRun {
+  std::unique_ptr<Controller> made;  // when the lane brought none
+  Controller* controller = nullptr;
+  std::unique_ptr<Reference> ref;
+  Measurement meas;
+  StepRecord rec;  // the current step's, until it moves into the records
+  Control u = Control::Zero();  // the current step's control, finite and inside (21)
+  RunOutcome out;
+  bool running = true;
+};
+
 ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, Plant& plant, RunOptions options)
-    : scenario_(std::move(scenario)), plant_(plant), options_(options) {
-  setSpeed(options.speed);
+    : ClosedLoopRunner([&] {
+        std::vector<RunLane> one;
+        one.emplace_back(std::move(scenario), plant);
+        return one;
+      }(), options) {}
+
+ClosedLoopRunner::ClosedLoopRunner(std::vector<RunLane> lanes, RunOptions options)
+    : lanes_(std::move(lanes)), options_(std::move(options)), records_(lanes_.size()) {
+  if (lanes_.empty()) throw std::invalid_argument("a run needs at least one lane");
+  for (const RunLane& l : lanes_)
+    if (!l.plant) throw std::invalid_argument("a lane needs a plant");
+  setSpeed(options_.speed);
+}
+
+bool ClosedLoopRunner::solvesInParallel() const {
+  return lanes_.size() > 1 && options_.parallelLanes && options_.solver.solvesInParallel();
 }
 
 void ClosedLoopRunner::pause() {
@@ -47,13 +117,24 @@ void ClosedLoopRunner::stepOnce() {
 }
 
 void ClosedLoopRunner::stop() {
-  stop_ = true;
+  {
+    // Under the lock: a waiter between its check and its wait would miss the notification.
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
   cv_.notify_all();
-  plant_.stop();  // a robot stops now, not at the end of the current step
+  // A robot stops now, not at the end of the current step. lanes_ never changes after
+  // construction, so reading it from this thread is safe.
+  for (RunLane& l : lanes_) l.plant->stop();
 }
 
 void ClosedLoopRunner::setSpeed(double speed) {
-  speed_ = std::isfinite(speed) && speed > 0.0 ? speed : 1.0;
+  {
+    std::lock_guard lock(mutex_);
+    speed_ = std::isfinite(speed) && speed > 0.0 ? speed : 1.0;
+    ++speedChanges_;
+  }
+  cv_.notify_all();  // a step waiting out a slow speed takes the new one at once
 }
 
 bool ClosedLoopRunner::waitToProceed(bool& waited) {
@@ -70,104 +151,150 @@ bool ClosedLoopRunner::waitToProceed(bool& waited) {
   return true;
 }
 
-namespace {
-
-// Whatever happens in the loop, the plant ends at a standstill.
-struct StopOnExit {
-  Plant& plant;
-  ~StopOnExit() { plant.stop(); }
-};
-
-}  // namespace
-
-RunOutcome ClosedLoopRunner::run() {
-  using Clock = std::chrono::steady_clock;
-  state_ = RunnerState::Running;
-  records_.clear();
-  RunOutcome out;
-  StopOnExit guard{plant_};
-
-  const std::unique_ptr<Reference> ref = scenario_.reference.make();
-  const std::unique_ptr<Controller> controllerOwner =
-      makeController(scenario_, options_.solver, options_.substeps);
-  Controller& controller = *controllerOwner;
-  for (RunObserver* o : observers_) o->onRunStarted(scenario_, plant_.name());
-
-  Measurement meas = plant_.reset(scenario_.start);
-  const double dt = scenario_.dt;
-  const int steps = scenario_.steps();
-  if (!meas.ok) {
-    out.end = RunEnd::Faulted;
-    out.message = meas.error.empty() ? "the plant failed to start" : meas.error;
+void ClosedLoopRunner::paceUntil(Pacer& pacer, std::chrono::steady_clock::time_point due) {
+  const auto now = std::chrono::steady_clock::now();
+  if (due <= now) {
+    if (now - due > std::chrono::milliseconds(200)) pacer.restart();  // late steps are not caught up
+    return;
   }
-  Control lastU = Control::Zero();
-  auto wallStart = Clock::now();
-  double pacedTime = 0.0;  // simulated seconds covered since wallStart
-  for (int k = 0; k < steps && meas.ok; ++k) {
+  // A wait, not a sleep: stop() and setSpeed() end it (at speed 0.1 a step waits 3 s).
+  std::unique_lock lock(mutex_);
+  const int changes = speedChanges_;
+  cv_.wait_until(lock, due, [&] { return stop_ || speedChanges_ != changes; });
+  if (speedChanges_ != changes) pacer.restart();  // the new speed counts from now
+}
+
+void ClosedLoopRunner::finish(int lane, LaneRun& r, RunEnd end, std::string message) {
+  r.running = false;
+  r.out.end = end;
+  r.out.message = std::move(message);
+  r.out.finalTime = r.out.steps * lanes_[lane].scenario.dt;
+  r.out.finalState = r.meas.x;
+  r.out.finalVelocity = r.meas.velocity;
+  lanes_[lane].plant->stop();  // at once: the other lanes may go on for long
+  for (RunObserver* o : observers_) o->onRunFinished(lane, r.out);
+}
+
+std::vector<RunOutcome> ClosedLoopRunner::runAll() {
+  const int n = laneCount();
+  state_ = RunnerState::Running;
+  EndOnExit guard{lanes_, state_};
+  for (auto& r : records_) r.clear();
+
+  std::vector<LaneRun> runs(n);
+  for (int i = 0; i < n; ++i) {
+    RunLane& l = lanes_[i];
+    LaneRun& r = runs[i];
+    r.ref = l.scenario.reference.make();
+    if (l.controller) {
+      l.controller->reset();
+      r.controller = l.controller.get();
+    } else {
+      r.made = makeController(l.scenario, options_.solver, options_.substeps);
+      r.controller = r.made.get();
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    for (RunObserver* o : observers_) o->onRunStarted(i, lanes_[i].scenario,
+                                                      lanes_[i].plant->name());
+
+  int realTime = 0;
+  for (const RunLane& l : lanes_) realTime += l.plant->realTime() ? 1 : 0;
+  const bool parallelSolves = solvesInParallel();
+  // A simulator's step takes microseconds: handing it to a thread costs more. Robots step in
+  // parallel, each waiting out its own dt, or two of them would take 2 dt per step.
+  const bool parallelPlants = realTime > 1;
+  LaneWorkers workers(parallelSolves || parallelPlants ? n - 1 : 0);
+  std::vector<int> active;  // the lanes still running at this step
+  const auto forActive = [&](bool parallel, const auto& job) {
+    if (parallel && active.size() > 1) {
+      workers.forEach(int(active.size()), [&](int j) { job(active[j]); });
+    } else {
+      for (int i : active) job(i);
+    }
+  };
+
+  for (int i = 0; i < n; ++i) {
+    LaneRun& r = runs[i];
+    r.meas = lanes_[i].plant->reset(lanes_[i].scenario.start);
+    if (!r.meas.ok)
+      finish(i, r, RunEnd::Faulted, r.meas.error.empty() ? "the plant failed to start" : r.meas.error);
+  }
+
+  Pacer pacer;
+  for (int k = 0;; ++k) {
+    active.clear();
+    for (int i = 0; i < n; ++i) {
+      LaneRun& r = runs[i];
+      if (!r.running) continue;
+      if (k >= lanes_[i].scenario.steps()) finish(i, r, RunEnd::Completed, {});
+      else active.push_back(i);
+    }
+    if (active.empty()) break;
+
     bool waited = false;
     if (!waitToProceed(waited)) {
-      out.end = RunEnd::Stopped;
-      out.message = "stopped by the user";
+      for (int i : active) finish(i, runs[i], RunEnd::Stopped, kStoppedByUser);
       break;
     }
-    if (waited) wallStart = Clock::now(), pacedTime = 0.0;  // a pause is not lateness
-    const double t = k * dt;
-    StepRecord rec;
-    rec.k = k;
-    rec.t = t;
-    rec.x = meas.x;
-    rec.ref = ref->at(t);
-    rec.xe = errorState(meas.x, rec.ref.pose());
-    rec.solve = controller.solve(meas.x, t, *ref);
-    // The NMPC already guarantees (21); the runner checks again because the plant must
-    // never see anything else.
-    rec.u = scenario_.bounds.clamp(rec.solve.u);
-    lastU = rec.u;
-    for (RunObserver* o : observers_) o->onStep(rec);
-    records_.push_back(std::move(rec));
+    if (waited) pacer.restart();  // a pause is not lateness
+
+    forActive(parallelSolves, [&](int i) {
+      const Scenario& s = lanes_[i].scenario;
+      LaneRun& r = runs[i];
+      StepRecord& rec = r.rec;
+      rec = StepRecord{};
+      rec.k = k;
+      rec.t = k * s.dt;
+      rec.x = r.meas.x;
+      rec.ref = r.ref->at(rec.t);
+      rec.xe = errorState(r.meas.x, rec.ref.pose());
+      rec.solve = r.controller->solve(r.meas.x, rec.t, *r.ref);
+      // The NMPC already guarantees (21); the runner checks again because the plant must
+      // never see anything else.
+      rec.u = s.bounds.clamp(rec.solve.u);
+      r.u = rec.u;
+    });
+    // On this thread, in lane order: observers see the same sequence however the lanes solved.
+    for (int i : active) {
+      for (RunObserver* o : observers_) o->onStep(i, runs[i].rec);
+      records_[i].push_back(std::move(runs[i].rec));
+    }
 
     if (stop_) {
-      out.end = RunEnd::Stopped;
-      out.message = "stopped by the user";
-      out.steps = k + 1;
-      break;
-    }
-    meas = plant_.step(lastU, dt);
-    out.steps = k + 1;
-    if (!meas.ok) {
-      // A robot's step that stop() cut short fails by design: that is the user's stop.
-      out.end = stop_ ? RunEnd::Stopped : RunEnd::Faulted;
-      out.message = stop_ ? "stopped by the user"
-                          : meas.error.empty() ? "the plant reported a fault" : meas.error;
-      break;
-    }
-    if (options_.paced && !plant_.realTime()) {
-      // Pace against a moving origin so that a change of speed or a pause does not make
-      // the loop sprint to catch up.
-      const double speed = speed_.load();
-      pacedTime += dt / speed;
-      // Capped before the conversion to nanoseconds, which overflows past 292 years (a
-      // speed of 1e-300 would otherwise not pace at all); an hour per step is already
-      // more than a user can mean (limits::kSpeed).
-      const double wait = std::min(pacedTime, 3600.0 * (k + 1));
-      const auto due = wallStart + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(wait));
-      const auto now = Clock::now();
-      if (due > now) {
-        std::this_thread::sleep_until(due);
-      } else if (now - due > std::chrono::milliseconds(200)) {
-        wallStart = now;
-        pacedTime = 0.0;
+      for (int i : active) {
+        LaneRun& r = runs[i];
+        r.out.steps = k + 1;
+        finish(i, r, RunEnd::Stopped, kStoppedByUser);
       }
+      break;
     }
+    forActive(parallelPlants, [&](int i) {
+      LaneRun& r = runs[i];
+      r.meas = lanes_[i].plant->step(r.u, lanes_[i].scenario.dt);
+      r.out.steps = k + 1;
+    });
+    double dt = 0.0;
+    bool paceable = true, going = false;
+    for (int i : active) {
+      LaneRun& r = runs[i];
+      dt = std::max(dt, lanes_[i].scenario.dt);
+      paceable = paceable && !lanes_[i].plant->realTime();
+      if (r.meas.ok) {
+        going = true;
+        continue;
+      }
+      // A robot's step that stop() cut short fails by design: that is the user's stop.
+      if (stop_) finish(i, r, RunEnd::Stopped, kStoppedByUser);
+      else finish(i, r, RunEnd::Faulted, r.meas.error.empty() ? "the plant reported a fault" : r.meas.error);
+    }
+    // A robot paces itself; with lanes of different dt, none runs faster than its own.
+    if (options_.paced && paceable && going) paceUntil(pacer, pacer.due(dt, speed_.load(), k));
   }
-  out.finalTime = out.steps * dt;
-  out.finalState = meas.x;
-  out.finalVelocity = meas.velocity;
-  state_ = RunnerState::Finished;
-  plant_.stop();
-  for (RunObserver* o : observers_) o->onRunFinished(out);
-  return out;
+
+  std::vector<RunOutcome> outcomes;
+  for (LaneRun& r : runs) outcomes.push_back(std::move(r.out));
+  return outcomes;
 }
 
 }  // namespace wmr

@@ -1,13 +1,23 @@
 #pragma once
-// The closed loop: at every dt, measure, solve the NMPC, apply the control to the plant.
-// One runner serves the CLI, the benchmark, the tests and the GUI. run() blocks on the
-// calling thread; pause(), resume(), stepOnce(), stop() and setSpeed() may be called from
-// any other thread.
+// The closed loop: at every dt, measure, solve the NMPC, apply the control to the plant. A
+// run has one lane or several (compare mode: one per design), each a scenario, its plant
+// and its controller, advanced in lock step: every lane's step k before any lane's step
+// k + 1, so that pausing, stepping, pacing and stopping act on all of them at once. The one
+// runner of the CLI, the benchmark, the studies, the tests and the GUI.
+//
+// run() blocks on the calling thread; pause(), resume(), stepOnce(), stop() and setSpeed()
+// may be called from any other thread. When every lane's solver may run in parallel
+// (SolverOptions::solvesInParallel()) the lanes of a step solve at the same time on the
+// runner's own threads, otherwise one after the other; either way each lane's records are
+// bit for bit those of that lane run alone, since no lane reads another's state.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <vector>
 
+#include "core/control/controller.hpp"
 #include "core/experiment/run_observer.hpp"
 #include "core/experiment/step_record.hpp"
 #include "core/nmpc/solver_options.hpp"
@@ -23,37 +33,66 @@ struct RunOptions {
   double speed = 1.0;
   SolverOptions solver;
   int substeps = 1;        // RK4 substeps of the NMPC's model
+  // False: the lanes solve one after the other even where they could overlap (the tests
+  // compare both ways; results do not depend on it).
+  bool parallelLanes = true;
+};
+
+// One closed loop of a run. The plant is borrowed and must outlive the runner.
+struct RunLane {
+  RunLane(Scenario s, Plant& p, std::unique_ptr<Controller> c = nullptr)
+      : scenario(std::move(s)), plant(&p), controller(std::move(c)) {}
+  Scenario scenario;
+  Plant* plant;
+  // Null: run() builds makeController(scenario, options.solver, options.substeps) anew.
+  // Given: run() reset()s it first; it must solve as options.solver says, whose
+  // solvesInParallel() decides whether the lanes may overlap.
+  std::unique_ptr<Controller> controller;
 };
 
 enum class RunnerState { Idle, Running, Paused, Finished };
 
 class ClosedLoopRunner {
  public:
+  // The ordinary run: one lane.
   ClosedLoopRunner(Scenario scenario, Plant& plant, RunOptions options = {});
+  // Several lanes in lock step; at least one.
+  explicit ClosedLoopRunner(std::vector<RunLane> lanes, RunOptions options = {});
 
   void addObserver(RunObserver* o) { observers_.push_back(o); }
-  RunOutcome run();
+  // Runs every lane to its end: one outcome per lane, in lane order. Throws what building a
+  // controller throws (std::invalid_argument), before any plant moved.
+  std::vector<RunOutcome> runAll();
+  // runAll() for one lane: lane 0's outcome.
+  RunOutcome run() { return runAll().front(); }
 
   void pause();
   void resume();
-  void stepOnce();  // while paused: run exactly one more step
-  void stop();
+  void stepOnce();  // while paused: run exactly one more step of every lane still running
+  void stop();      // every lane still running ends as Stopped
   void setSpeed(double speed);
   RunnerState state() const { return state_.load(); }
 
-  const Scenario& scenario() const { return scenario_; }
-  // The recorded steps; read them after run() returned (or from an observer).
-  const std::vector<StepRecord>& records() const { return records_; }
+  int laneCount() const { return int(lanes_.size()); }
+  const Scenario& scenario(int lane = 0) const { return lanes_.at(lane).scenario; }
+  // A lane's recorded steps; read them after run() returned (or from an observer).
+  const std::vector<StepRecord>& records(int lane = 0) const { return records_.at(lane); }
+  // Whether the lanes' solves overlap in time (the options allow it and so does the solver).
+  bool solvesInParallel() const;
 
  private:
+  struct LaneRun;
+  class Pacer;
   // Blocks while paused (then sets `waited`); false when the run must stop.
   bool waitToProceed(bool& waited);
+  void finish(int lane, LaneRun& r, RunEnd end, std::string message);
+  // Waits for the paced end of a step; stop() and setSpeed() cut the wait short.
+  void paceUntil(Pacer& pacer, std::chrono::steady_clock::time_point due);
 
-  Scenario scenario_;
-  Plant& plant_;
+  std::vector<RunLane> lanes_;
   RunOptions options_;
   std::vector<RunObserver*> observers_;
-  std::vector<StepRecord> records_;
+  std::vector<std::vector<StepRecord>> records_;
 
   std::mutex mutex_;
   std::condition_variable cv_;
@@ -61,6 +100,7 @@ class ClosedLoopRunner {
   int stepsGranted_ = 0;
   std::atomic<bool> stop_{false};
   std::atomic<double> speed_{1.0};
+  int speedChanges_ = 0;  // under mutex_
   std::atomic<RunnerState> state_{RunnerState::Idle};
 };
 
