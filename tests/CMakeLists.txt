@@ -22,6 +22,7 @@ wmr_add_test(test_ocp_derivatives SOURCES test_ocp_derivatives.cpp LIBS PkgConfi
 wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS PkgConfig::IPOPT)
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp)
 wmr_add_test(test_simulation SOURCES test_simulation.cpp)
+wmr_add_test(test_lockstep SOURCES test_lockstep.cpp)
 wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets)
 wmr_add_test(test_robot_codec SOURCES test_robot_codec.cpp)
 wmr_add_test(test_robot_sip SOURCES test_robot_sip.cpp)
