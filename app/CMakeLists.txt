@@ -1,14 +1,27 @@
 # app: executables, wiring and threads.
+
+# wmr-nmpc-cli: the headless front end. It needs no Qt: the figures of `reproduce` are drawn
+# behind cli/figures.hpp, by widgets/report when the GUI is built and by nobody otherwise.
 add_executable(wmr-nmpc-cli
   cli/main.cpp cli/args.cpp cli/verbs.cpp cli/verb_catalogue.cpp
   cli/common.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/verb_bench.cpp)
 target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core wmr_widgets)
+target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core)
+if(WMR_BUILD_GUI)
+  target_sources(wmr-nmpc-cli PRIVATE cli/figures_qt.cpp)
+  target_link_libraries(wmr-nmpc-cli PRIVATE wmr_widgets)
+else()
+  target_sources(wmr-nmpc-cli PRIVATE cli/figures_none.cpp)
+endif()
 
 # pioneer-emu: the Pioneer protocol over the embedded simulator (core/robot/emulator.*).
 add_executable(pioneer-emu emu/main.cpp)
 target_include_directories(pioneer-emu PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(pioneer-emu PRIVATE wmr_core)
+target_link_libraries(pioneer-emu PRIVATE wmr_robot)
+
+if(NOT WMR_BUILD_GUI)
+  return()
+endif()
 
 # wmr-nmpc: the desktop app. Its wiring (window, run session, plant factory, exports) is a
 # library so that the GUI tests drive the same code as the executable.

@@ -1,13 +1,76 @@
-# core: the Qt-free library. Everything that computes or talks to a robot lives here.
-file(GLOB_RECURSE WMR_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# The KKT solver reaches Ipopt by the route of the version found (core/nmpc/kkt_route.hpp):
-# exactly one of the route files is compiled.
-list(FILTER WMR_CORE_SOURCES EXCLUDE REGEX "/nmpc/kkt_route_ipopt[0-9]+\\.cpp$")
-list(APPEND WMR_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/nmpc/kkt_route_ipopt${WMR_IPOPT_ROUTE}.cpp)
-add_library(wmr_core STATIC ${WMR_CORE_SOURCES})
-target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(wmr_core
-  PUBLIC Eigen3::Eigen Boost::headers Threads::Threads
-  PRIVATE PkgConfig::IPOPT)
-target_compile_definitions(wmr_core PUBLIC BOOST_ASIO_NO_DEPRECATED)
+# core: the Qt-free layers, one library per folder (docs/architecture.md draws the graph).
+#
+# Each folder's headers are published through an include root of their own (a link in the
+# build tree, core/layers/<folder>/core/<folder>), and the project root is on no core
+# library's include path: a file sees only the folders its library links, so an include
+# that goes the wrong way fails to compile instead of quietly tangling the layers.
+#
+# wmr_layer(<folder> [DEPS ...] [PRIVATE_DEPS ...]) makes wmr_<folder> from the folder's
+# *.cpp, globbed with CONFIGURE_DEPENDS so that a file added to the folder joins its layer
+# at the next build. A folder without sources is an INTERFACE library; it becomes a static
+# one by itself when its first .cpp arrives. Extra sources (SOURCES) and glob exclusions
+# (EXCLUDE_REGEX) are for nmpc's KKT route.
+function(wmr_layer folder)
+  cmake_parse_arguments(L "" "EXCLUDE_REGEX" "DEPS;PRIVATE_DEPS;SOURCES" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(L_EXCLUDE_REGEX)
+    list(FILTER sources EXCLUDE REGEX "${L_EXCLUDE_REGEX}")
+  endif()
+  list(APPEND sources ${L_SOURCES})
+  set(root ${CMAKE_CURRENT_BINARY_DIR}/layers/${folder})
+  if(NOT IS_SYMLINK ${root}/core/${folder})
+    file(MAKE_DIRECTORY ${root}/core)
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${root}/core/${folder} SYMBOLIC)
+  endif()
+  set(target wmr_${folder})
+  if(sources)
+    add_library(${target} STATIC ${sources})
+    target_include_directories(${target} PUBLIC ${root})
+    target_link_libraries(${target} PUBLIC ${L_DEPS} PRIVATE ${L_PRIVATE_DEPS})
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${root})
+    target_link_libraries(${target} INTERFACE ${L_DEPS} ${L_PRIVATE_DEPS})
+  endif()
+endfunction()
+
+# util: a small JSON reader and writer (Debian 12's Boost 1.74 has no Boost.JSON).
+wmr_layer(util)
+# model: the unicycle (1), its error state and dynamics (3)-(5), angles.
+wmr_layer(model DEPS Eigen3::Eigen)
+# problem: what a design is made of: terminal design, weights, gains, input bounds (21).
+wmr_layer(problem DEPS wmr_model)
+# reference: the parking pose and the parametric trajectories (19), (20).
+wmr_layer(reference DEPS wmr_model)
+# stability: conditions (17a)/(17b), admissible alpha/beta, region (18), their JSON form.
+wmr_layer(stability DEPS wmr_model wmr_problem wmr_util)
+# ocp: the optimal control problem as a description, apart from any solver.
+wmr_layer(ocp DEPS wmr_problem)
+# control: what a closed loop asks of a controller, and what one step returns.
+wmr_layer(control DEPS wmr_model wmr_reference wmr_stability)
+# nmpc: the NMPC on Ipopt, the only layer that sees Ipopt. Exactly one KKT route is
+# compiled, the one of the Ipopt version found (core/nmpc/kkt_route.hpp).
+# wmr_scenario is a wrong-way edge: nmpc_controller.cpp caps the time limit with
+# scenario/limits.hpp; it goes once that cap lives below scenario.
+wmr_layer(nmpc
+  DEPS wmr_control wmr_ocp wmr_model
+  PRIVATE_DEPS PkgConfig::IPOPT wmr_scenario
+  EXCLUDE_REGEX "/nmpc/kkt_route_ipopt[0-9]+\\.cpp$"
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/nmpc/kkt_route_ipopt${WMR_IPOPT_ROUTE}.cpp)
+# scenario: one experiment as a value, the paper's catalogue, files, the limits table.
+wmr_layer(scenario DEPS wmr_model wmr_problem wmr_reference wmr_util)
+# simulation: the Plant interface and the embedded simulator.
+wmr_layer(simulation DEPS wmr_model)
+# robot: the Pioneer protocol, its Boost.Asio client, PioneerPlant and the emulator.
+wmr_layer(robot DEPS wmr_model wmr_problem wmr_simulation Boost::headers Threads::Threads)
+target_compile_definitions(wmr_robot PUBLIC BOOST_ASIO_NO_DEPRECATED)
+# experiment: the closed-loop runner, metrics, logs and the reproduction of section V.
+wmr_layer(experiment
+  DEPS wmr_control wmr_nmpc wmr_ocp wmr_scenario wmr_simulation wmr_model wmr_reference
+       wmr_util)
+
+# wmr_core: every layer, for the executables and the widgets, which sit above all of them.
+add_library(wmr_core INTERFACE)
+target_link_libraries(wmr_core INTERFACE
+  wmr_util wmr_model wmr_problem wmr_reference wmr_stability wmr_ocp wmr_control wmr_nmpc
+  wmr_scenario wmr_simulation wmr_robot wmr_experiment)

@@ -1,17 +1,41 @@
 // `reproduce`: the paper's section V in one command: Table I, the tracking summary, one
 // CSV log per run and figures like Figs. 2-5.
-#include <QApplication>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <stdexcept>
+#include <system_error>
 
 #include "app/cli/args.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/figures.hpp"
 #include "app/cli/verbs.hpp"
 #include "core/experiment/reproduction.hpp"
-#include "widgets/report/paper_figures.hpp"
 
 namespace wmr::cli {
+
+namespace {
+
+// Where a headless build says, beside the tables, why the figures are missing: whoever
+// opens the folder later did not see stderr.
+constexpr const char* kFiguresNote = "FIGURES.md";
+
+void writeFiguresNote(const std::string& dir, const std::string& why) {
+  const std::string path = dir + "/" + kFiguresNote;
+  std::ofstream f(path);
+  f << "# No figures\n\n"
+    << "`wmr-nmpc-cli reproduce` wrote Table I (table1.md, table1.csv), the tracking summary\n"
+    << "(tracking.md) and one CSV log per run (logs/), but no figures: " << why << ".\n\n"
+    << "A build with the GUI (WMR_BUILD_GUI=ON, Qt 6 and QCustomPlot) draws fig2-forward.png,\n"
+    << "fig2-parallel.png, fig3-controls.png, fig4-tracking-paths.png and fig5-tracking-errors.png\n"
+    << "when it runs `wmr-nmpc-cli reproduce --out DIR`.\n";
+  f.close();
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
 
 int reproduceVerb(const std::vector<std::string>& argv) {
   Args args(argv, {"out", "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options"}, {"no-figures", "quiet"});
@@ -36,14 +60,19 @@ int reproduceVerb(const std::vector<std::string>& argv) {
   std::cout << "wrote " << out << "/table1.md, table1.csv, tracking.md and " << rep.runs.size()
             << " logs in " << out << "/logs\n";
   if (!args.flag("no-figures")) {
-    // QCustomPlot renders through QWidget: an off-screen platform needs no display.
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    int qargc = 1;
-    char name[] = "wmr-nmpc-cli";
-    char* qargv[] = {name, nullptr};
-    QApplication app(qargc, qargv);
-    const QStringList files = widgets::renderPaperFigures(rep, QString::fromStdString(out));
-    std::cout << "wrote " << files.size() << " figures: " << files.join(", ").toStdString() << "\n";
+    if (const std::string why = figuresUnavailable(); !why.empty()) {
+      writeFiguresNote(out, why);
+      std::cerr << "wmr-nmpc-cli reproduce: no figures: " << why << "\n";
+      std::cout << "wrote no figures (" << why << "); " << out << "/" << kFiguresNote
+                << " says so\n";
+    } else {
+      const std::vector<std::string> files = renderFigures(rep, out);
+      std::error_code ignored;  // a headless run's note, now untrue; the figures are what matters
+      std::filesystem::remove(out + "/" + kFiguresNote, ignored);
+      std::cout << "wrote " << files.size() << " figures: ";
+      for (std::size_t i = 0; i < files.size(); ++i) std::cout << (i ? ", " : "") << files[i];
+      std::cout << "\n";
+    }
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

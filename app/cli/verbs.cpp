@@ -36,7 +36,8 @@ const std::vector<Verb>& verbs() {
        "run all of the paper's experiments under the three designs; write Table I, the tracking "
        "summary, CSV logs and figures",
        "      --out DIR          output directory (created when missing)\n"
-       "      --no-figures       skip the PNG figures\n"
+       "      --no-figures       skip the PNG figures (a build without Qt always skips them,\n"
+       "                         and says so on stderr and in DIR/FIGURES.md)\n"
        "      --tol X            Ipopt's tolerance (default 1e-8 here: the results do not\n"
        "                         depend on where a solve stops inside it)\n"
        "      --max-iter N, --substeps N   solver settings\n"

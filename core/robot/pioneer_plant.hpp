@@ -8,8 +8,8 @@
 #include <optional>
 #include <string_view>
 
+#include "core/problem/input_bounds.hpp"
 #include "core/robot/client.hpp"
-#include "core/scenario/scenario.hpp"
 #include "core/simulation/plant.hpp"
 
 namespace wmr::pioneer {

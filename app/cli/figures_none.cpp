@@ -1,0 +1,16 @@
+// A build without Qt (WMR_BUILD_GUI=OFF): reproduce writes its tables and logs, no figures.
+#include <stdexcept>
+
+#include "app/cli/figures.hpp"
+
+namespace wmr::cli {
+
+std::string figuresUnavailable() {
+  return "this wmr-nmpc-cli was built without Qt (WMR_BUILD_GUI=OFF), and Qt draws them";
+}
+
+std::vector<std::string> renderFigures(const Reproduction&, const std::string&) {
+  throw std::runtime_error("no figures: " + figuresUnavailable());
+}
+
+}  // namespace wmr::cli
