@@ -1,15 +1,21 @@
 #!/bin/sh
 # Installs the Debian 12 or 13 packages WMR-NMPC Lab builds, tests and runs with.
 # Only what is missing is installed; nothing is downloaded from outside Debian.
+#   scripts/install-deps.sh              everything: the desktop app, the figures, the Qt suites
+#   scripts/install-deps.sh --headless   core, the CLI and the emulator only, no Qt (a robot's PC)
 # liblapack-dev and libblas-dev: Debian 12's ipopt.pc links -llapack -lblas, but
 # coinor-libipopt-dev does not pull in the development links (a fresh bookworm root failed
 # to link without them).
 set -eu
 PACKAGES="cmake ninja-build ccache g++ pkg-config \
-  qt6-base-dev qt6-base-dev-tools libqcustomplot-dev libgl-dev \
   libeigen3-dev coinor-libipopt-dev libboost-dev \
-  liblapack-dev libblas-dev \
-  xvfb xauth imagemagick"
+  liblapack-dev libblas-dev"
+case "${1:-}" in
+  --headless) ;;
+  "") PACKAGES="$PACKAGES qt6-base-dev qt6-base-dev-tools libqcustomplot-dev libgl-dev \
+        xvfb xauth imagemagick" ;;
+  *) echo "usage: $0 [--headless]" >&2; exit 64 ;;
+esac
 missing=""
 for p in $PACKAGES; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -3,13 +3,20 @@
 # as a user of that release would: `./scripts/test.sh` installs that release's packages.
 #
 #   scripts/test-in-debian.sh SUITE [ctest args...]     SUITE: bookworm | trixie
+#   scripts/test-in-debian.sh --headless SUITE [...]    a robot's PC: a root of its own with
+#       the headless packages only (`./scripts/test.sh --headless`), checked to hold no Qt
 #
 # The root is made once with debootstrap from Debian's own mirror and cached outside the
 # repository (WMR_ROOT_CACHE, default /var/cache/wmr-nmpc-lab/roots); later runs reuse it,
 # along with its apt cache and a ccache folder, so a second run only rebuilds what changed.
 # Needs root (debootstrap, mount, chroot).
 set -eu
-[ $# -ge 1 ] || { echo "usage: $0 bookworm|trixie [ctest args...]" >&2; exit 64; }
+headless=""
+if [ "${1:-}" = "--headless" ]; then
+  headless=--headless
+  shift
+fi
+[ $# -ge 1 ] || { echo "usage: $0 [--headless] bookworm|trixie [ctest args...]" >&2; exit 64; }
 suite=$1; shift
 case "$suite" in
   bookworm|trixie) ;;
@@ -19,7 +26,7 @@ esac
 
 repo=$(cd "$(dirname "$0")/.." && pwd)
 cache=${WMR_ROOT_CACHE:-/var/cache/wmr-nmpc-lab/roots}
-root=$cache/$suite
+root=$cache/$suite${headless:+-headless}
 mirror=${WMR_DEBIAN_MIRROR:-http://deb.debian.org/debian}
 
 if ! command -v debootstrap >/dev/null 2>&1; then
@@ -67,4 +74,11 @@ mkdir -p "$root/var/cache/wmr-ccache"
 chroot "$root" /usr/bin/env -i \
   HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
   CCACHE_DIR=/var/cache/wmr-ccache \
-  /bin/sh -c "cd $src && ./scripts/test.sh \"\$@\"" wmr-test "$@"
+  /bin/sh -c "cd $src && ./scripts/test.sh $headless \"\$@\"" wmr-test "$@"
+
+if [ -n "$headless" ]; then
+  # The point of the headless root: nothing of Qt came in, not even by a dependency.
+  qt=$(chroot "$root" dpkg-query -W -f='${Package}\n' | grep -i -E '^(lib)?qt' || true)
+  [ -z "$qt" ] || { echo "$0: the headless root holds Qt packages:" $qt >&2; exit 1; }
+  echo "headless: the $suite root holds no Qt package"
+fi

@@ -4,8 +4,25 @@
 #   scripts/test.sh [ctest args...]              the release build
 #   scripts/test.sh --sanitize [ctest args...]   the same suites under ASan and UBSan, leak
 #                                                detection on (scripts/sanitizer.supp)
+#   scripts/test.sh --headless [ctest args...]   WMR_BUILD_GUI=OFF with the headless packages
+#                                                only; then checks that the CLI and the
+#                                                emulator link no Qt library
 set -eu
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--headless" ]; then
+  shift
+  ./scripts/install-deps.sh --headless
+  ./scripts/build.sh --headless
+  QT_QPA_PLATFORM=offscreen ctest --test-dir build-headless --output-on-failure "$@"
+  for exe in build-headless/app/wmr-nmpc-cli build-headless/app/pioneer-emu; do
+    if ldd "$exe" | grep -i 'libQt'; then
+      echo "$0: $exe links Qt" >&2
+      exit 1
+    fi
+  done
+  echo "headless: wmr-nmpc-cli and pioneer-emu link no Qt library"
+  exit 0
+fi
 ./scripts/install-deps.sh
 if [ "${1:-}" = "--sanitize" ]; then
   shift
