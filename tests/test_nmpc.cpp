@@ -56,6 +56,12 @@ bool insideBounds(const InputBounds& b, const Control& u) { return u.allFinite()
 class TestNmpc : public QObject {
   Q_OBJECT
  private slots:
+  // The controller's own cap of the time limit and the range that files, the CLI and the
+  // app's fields accept are one number (the controller may not see scenario's table).
+  void timeLimitCapMatchesTheLimitsTable() {
+    QCOMPARE(limits::kTimeLimit.hi, SolverOptions::kLongestTimeLimit);
+  }
+
   // The hand-written Hessian of the stage cost (7) against second-order duals of the same
   // function, at random states, controls and references (tracking: v_r != 0).
   void stageCostHessianMatchesDuals() {

@@ -14,7 +14,6 @@
 #include "core/nmpc/ocp_nlp.hpp"
 #include "core/nmpc/region_seed.hpp"
 #include "core/nmpc/warm_start.hpp"
-#include "core/scenario/limits.hpp"
 
 namespace wmr {
 
@@ -113,10 +112,10 @@ struct NmpcController::Memory {
   }
 
   void init() {
-    // Capped at limits::kTimeLimit: a larger limit means "none", and the conversion to the
+    // Capped at kLongestTimeLimit: a larger limit means "none", and the conversion to the
     // clock's nanoseconds in solve() must not overflow (1e10 s made the deadline negative).
     const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * ocp.model.dt;
-    timeLimit = std::min(wanted, limits::kTimeLimit.hi);
+    timeLimit = std::min(wanted, SolverOptions::kLongestTimeLimit);
     for (const bool w : {false, true}) {
       StartSolver& k = w ? warm : cold;
       k.solver = std::make_unique<nmpc::IpoptSolver>(options);

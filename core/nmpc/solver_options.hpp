@@ -13,6 +13,10 @@ struct SolverOptions {
   // Time limit per solve (wall clock, checked every iteration), s; <= 0 means "80 % of
   // dt", so that a step never overruns its deadline.
   double timeLimit = 0.0;
+  // The longest limit that still means one: longer means none (an hour; also the top of the
+  // scenario files' and the fields' range, limits::kTimeLimit, which a test holds equal).
+  // Capping keeps the conversion to the clock's nanoseconds from overflowing.
+  static constexpr double kLongestTimeLimit = 3600.0;
   bool warmStart = true;     // shifted primal and dual start from the previous solve
   int printLevel = 0;        // Ipopt console output, 0..12
   // The KKT solver: "ldl", the stage-ordered LDL^T of core/nmpc/kkt_ldl.hpp (handed to
