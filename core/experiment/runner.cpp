@@ -12,15 +12,6 @@
 
 namespace wmr {
 
-const char* toString(RunEnd e) {
-  switch (e) {
-    case RunEnd::Completed: return "completed";
-    case RunEnd::Stopped: return "stopped";
-    case RunEnd::Faulted: return "faulted";
-  }
-  return "unknown";
-}
-
 namespace {
 
 constexpr const char* kStoppedByUser = "stopped by the user";
