@@ -4,11 +4,13 @@
 #include <QtTest>
 
 #include "core/scenario/catalogue.hpp"
+#include "widgets/common/number_format.hpp"
 #include "widgets/editors/number_field.hpp"
 #include "widgets/map/map_view.hpp"
 #include "widgets/metrics/metrics_table.hpp"
 #include "widgets/model/run_trace.hpp"
 #include "widgets/plots/time_plot.hpp"
+#include "widgets/stability/interval_bar.hpp"
 #include "widgets/stability/region_view.hpp"
 
 using namespace wmr;
@@ -177,6 +179,31 @@ class TestWidgetsViews : public QObject {
     p.addSeries("x_e", QPen(Qt::blue))->addData(0.0, 0.01);
     p.follow(0.0, 10.0);
     QVERIFY(p.yAxis->range().upper < 1.0);
+  }
+
+  // Numbers as a reader wants them (no "-0.0", no rounding noise, a click rounded to a pixel).
+  void numbersReadAsMeant() {
+    QCOMPARE(fixedText(-1e-5, 1), QString("0.0"));
+    QCOMPARE(fixedText(-0.04, 1), QString("0.0"));
+    QCOMPARE(fixedText(-0.06, 1), QString("-0.1"));
+    QCOMPARE(fixedText(33.44, 1), QString("33.4"));
+    QCOMPARE(significantText(8.88178e-16), QString("0"));
+    QCOMPARE(significantText(-2.5e-3), QString("-0.0025"));
+    QCOMPARE(roundToResolution(2.2598997359646504, 0.013, 0.0, 4.0), 2.26);
+    QCOMPARE(roundToResolution(0.25001, 0.004, 0.25, 1.0), 0.25);
+    QCOMPARE(roundToResolution(3.99999, 0.02, 0.0, 4.0), 4.0);
+
+    // A click on a gain bar picks a value with no more digits than the pixel can mean.
+    IntervalBar bar;
+    bar.resize(317, 30);
+    bar.setInterval(false, 0.25, 1.0);
+    bar.setValue(1.0);
+    QSignalSpy picked(&bar, &IntervalBar::valuePicked);
+    QTest::mouseClick(&bar, Qt::LeftButton, {}, QPoint(123, 15));
+    QCOMPARE(picked.count(), 1);
+    const double v = picked.first().first().toDouble();
+    const QString text = QString::number(v, 'g', QLocale::FloatingPointShortest);
+    QVERIFY2(text.size() <= 6, qPrintable(text));
   }
 
   void metricsTableShowsColumns() {

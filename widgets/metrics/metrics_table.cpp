@@ -1,5 +1,7 @@
 #include "widgets/metrics/metrics_table.hpp"
 
+#include "widgets/common/number_format.hpp"
+
 #include <QHeaderView>
 
 namespace wmr::widgets {
@@ -51,7 +53,7 @@ void MetricsTable::setColumns(const std::vector<MetricsColumn>& cols) {
     auto* head = new QTableWidgetItem(mc.label);
     head->setForeground(mc.color);
     setHorizontalHeaderItem(c, head);
-    const auto num = [](double v, int prec) { return QString::number(v, 'f', prec); };
+    const auto num = [](double v, int prec) { return fixedText(v, prec); };
     const QString dash = QStringLiteral("—");
     const QString cells[kRowCount] = {
         mc.outcome,

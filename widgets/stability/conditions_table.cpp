@@ -1,5 +1,7 @@
 #include "widgets/stability/conditions_table.hpp"
 
+#include "widgets/common/number_format.hpp"
+
 #include <QHeaderView>
 
 namespace wmr::widgets {
@@ -36,8 +38,8 @@ QSize ConditionsTable::sizeHint() const {
 }
 
 static QString num(double v) {
-  // Rounding noise shows as 0, not as 1e-17: the report already zeroes tight margins.
-  return QString::number(v, 'g', 6);
+  // Rounding noise shows as 0, not as 8.9e-16: the conditions' sides are of order one.
+  return significantText(v, 6, 1e-12);
 }
 
 void ConditionsTable::setRow(Row r, const ConditionCheck& c) {

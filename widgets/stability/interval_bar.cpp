@@ -1,5 +1,7 @@
 #include "widgets/stability/interval_bar.hpp"
 
+#include "widgets/common/number_format.hpp"
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <algorithm>
@@ -80,8 +82,11 @@ void IntervalBar::mousePressEvent(QMouseEvent* e) {
   double a, b;
   axisRange(a, b);
   const int margin = 8;
-  const double t = (e->position().x() - margin) / std::max(1.0, double(width() - 2 * margin));
-  emit valuePicked(a + std::clamp(t, 0.0, 1.0) * (b - a));
+  const double span = std::max(1.0, double(width() - 2 * margin));
+  const double t = (e->position().x() - margin) / span;
+  const double v = a + std::clamp(t, 0.0, 1.0) * (b - a);
+  // A click means the value under the pixel: beta = 2.26, not 2.2598997359646504.
+  emit valuePicked(roundToResolution(v, (b - a) / span, a, b));
 }
 
 }  // namespace wmr::widgets
