@@ -34,6 +34,17 @@ Result cli(const QStringList& args) {
 class TestCli : public QObject {
   Q_OBJECT
  private slots:
+  // A run whose every solve failed still completes, and its summary says what that means.
+  void everySolveFailedIsAWarning() {
+    const Result r = cli({"run", "--scenario", "forward-90", "--design", "equality", "--N", "2",
+                          "--duration", "3", "--quiet", "--time-limit", "3600"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("WARNING: every solve failed (10 of 10)"), qPrintable(r.out));
+    const Result ok = cli({"run", "--scenario", "forward-90", "--design", "equality",
+                           "--duration", "3", "--quiet", "--time-limit", "3600"});
+    QVERIFY2(!ok.out.contains("WARNING"), qPrintable(ok.out));
+  }
+
   void benchWritesOneRecordPerCase_data() {
     QTest::addColumn<QString>("linearSolver");
     QTest::newRow("ldl") << "ldl";

@@ -11,7 +11,11 @@
 #include "app/gui/main_window.hpp"
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/metrics.hpp"
+#include "widgets/common/number_format.hpp"
+#include "widgets/editors/experiment_panel.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "widgets/common/number_format.hpp"
+#include "widgets/editors/experiment_panel.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/map/map_view.hpp"
 #include "widgets/metrics/metrics_table.hpp"
@@ -69,10 +73,11 @@ class TestGuiRun : public QObject {
     const RunMetrics m = computeMetrics(s, records, w.session()->outcome(0));
     const MetricsTable* t = w.metricsTable();
     QCOMPARE(t->columnCount(), 1);
-    QCOMPARE(t->text(MetricsTable::kFinalX, 0), QString::number(m.finalError(0) * 1000.0, 'f', 1));
-    QCOMPARE(t->text(MetricsTable::kFinalY, 0), QString::number(m.finalError(1) * 1000.0, 'f', 1));
-    QCOMPARE(t->text(MetricsTable::kFinalTheta, 0), QString::number(m.finalError(2), 'f', 4));
-    QCOMPARE(t->text(MetricsTable::kGamma, 0), QString::number(m.gamma, 'f', 3));
+    QCOMPARE(t->text(MetricsTable::kFinalX, 0), widgets::fixedText(m.finalError(0) * 1000.0, 1));
+    QCOMPARE(t->text(MetricsTable::kFinalY, 0), widgets::fixedText(m.finalError(1) * 1000.0, 1));
+    QCOMPARE(t->text(MetricsTable::kFinalTheta, 0), widgets::fixedText(m.finalError(2), 4));
+    QCOMPARE(t->text(MetricsTable::kGamma, 0), widgets::fixedText(m.gamma, 3));
+    QVERIFY(!t->text(MetricsTable::kOutcome, 0).contains("warning"));
     QCOMPARE(t->text(MetricsTable::kSolveMedian, 0), QString::number(m.solveMs.median, 'f', 2));
     // Forward parking reaches the goal (Table I: a few mm).
     QVERIFY(std::abs(t->text(MetricsTable::kFinalX, 0).toDouble()) < 20.0);
@@ -84,6 +89,23 @@ class TestGuiRun : public QObject {
     const widgets::TimePlot* heading = plots->plots()[1];
     QVERIFY(heading->hoverEnabled());
     QVERIFY(heading->readoutAt(records[5].t).contains(QString::number(records[5].xe(2), 'g', 4)));
+  }
+
+  // A design that fails every solve (a terminal equality two steps ahead of a goal 2.8 m
+  // away) does not read as a normal finish: the outcome and the status bar say so.
+  void everySolveFailedIsAWarning() {
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
+    w.controllerPanel()->field("N")->setValue(2);
+    w.experimentPanel()->field("duration")->setValue(3.0);
+    w.show();
+    runToEnd(w);
+    const RunMetrics m = computeMetrics(w.session()->scenario(0), w.session()->records(0),
+                                        w.session()->outcome(0));
+    QCOMPARE(m.failures, m.steps);
+    const QString outcome = w.metricsTable()->text(MetricsTable::kOutcome, 0);
+    QVERIFY2(outcome.contains("warning: every solve failed"), qPrintable(outcome));
+    QVERIFY(w.statusBar()->currentMessage().contains("failed solves"));
   }
 
   void compareModeOneTracePerDesign() {

@@ -126,6 +126,7 @@ void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, co
      << "  gamma = sum ||u||^2 dt = " << m.gamma << "\n"
      << "  deadline misses " << m.deadlineMisses << ", solver failures " << m.failures
      << ", controls inside (21): " << (m.controlsInsideBounds ? "yes" : "NO") << "\n";
+  if (const std::string w = failureWarning(m); !w.empty()) os << "  WARNING: " << w << "\n";
   if (m.tracking)
     os << "  settling time " << std::setprecision(1) << m.settlingTime << " s; after it: position "
        << std::setprecision(1) << m.positionBand * 1000 << " mm, orientation "

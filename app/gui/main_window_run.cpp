@@ -101,7 +101,7 @@ void MainWindow::onFinished() {
   onFrame();
   plots_->finish();
   std::vector<MetricsColumn> cols;
-  QStringList summary;
+  QStringList summary, warnings;
   for (int i = 0; i < session_->laneCount(); ++i) {
     const Scenario& s = session_->scenario(i);
     const RunOutcome& out = session_->outcome(i);
@@ -109,12 +109,19 @@ void MainWindow::onFinished() {
     const RunMetrics m = computeMetrics(s, session_->records(i), out);
     QString outcome = QString::fromUtf8(toString(out.end));
     if (!out.message.empty()) outcome += ": " + QString::fromStdString(out.message);
+    if (const std::string w = failureWarning(m); !w.empty()) {
+      outcome += QStringLiteral(" — warning: ") + QString::fromStdString(w);
+      warnings << QStringLiteral("%1: %2").arg(tr.label, QString::fromStdString(w));
+    }
     cols.push_back({designLabel(tr.design), tr.color, m, outcome});
     summary << QStringLiteral("%1 |e| = %2 mm").arg(tr.label).arg(m.finalPositionError * 1000.0, 0, 'f', 1);
   }
   metrics_->setColumns(cols);
   if (auto* d = findChild<QDockWidget*>("dock-metrics")) d->raise();
-  statusBar()->showMessage(tr("Run finished: %1").arg(summary.join(", ")), 10000);
+  if (warnings.isEmpty())
+    statusBar()->showMessage(tr("Run finished: %1").arg(summary.join(", ")), 10000);
+  else
+    statusBar()->showMessage(tr("Run finished with failed solves. %1").arg(warnings.join("; ")));
   updateActions();
 }
 

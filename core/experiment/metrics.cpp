@@ -86,4 +86,13 @@ RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord
   return m;
 }
 
+std::string failureWarning(const RunMetrics& m) {
+  if (m.failures == 0) return {};
+  const std::string counts = std::to_string(m.failures) + " of " + std::to_string(m.steps);
+  if (m.failures >= m.steps)
+    return "every solve failed (" + counts + "): the robot got the fallback (a stop) all "
+           "run long, not the design's control";
+  return counts + " solves failed: those steps applied the previous plan's control or a stop";
+}
+
 }  // namespace wmr

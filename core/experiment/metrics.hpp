@@ -1,5 +1,6 @@
 #pragma once
 // The paper's figures of merit (Table I and section V) computed from a recorded run.
+#include <string>
 #include <vector>
 
 #include "core/experiment/step_record.hpp"
@@ -40,5 +41,10 @@ struct RunMetrics {
 
 RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord>& records,
                           const RunOutcome& outcome);
+
+// A run that "completed" while its solves failed did not do what the design promises: the
+// warning that says so, in the same words in the CLI and the app; empty when every solve
+// succeeded.
+std::string failureWarning(const RunMetrics& m);
 
 }  // namespace wmr

@@ -74,6 +74,13 @@ void MetricsTable::setColumns(const std::vector<MetricsColumn>& cols) {
     for (int r = 0; r < kRowCount; ++r) {
       auto* it = new QTableWidgetItem(cells[r]);
       it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      if (r == 0) {
+        // The outcome is a sentence that a narrow column cuts: the whole of it on hover, and
+        // a run that did not do what its design promises stands out.
+        it->setToolTip(cells[r]);
+        if (!mc.outcome.startsWith(QStringLiteral("completed")) || mc.metrics.failures > 0)
+          it->setForeground(QColor(198, 40, 40));
+      }
       setItem(r, c, it);
     }
   }
