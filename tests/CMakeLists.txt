@@ -41,3 +41,11 @@ wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib)
 wmr_add_test(test_cli SOURCES test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
 add_dependencies(test_cli wmr-nmpc-cli)
+
+# The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.
+wmr_add_test(test_riccati SOURCES test_riccati.cpp)
+
+# A benchmark, not a test: bench-riccati prints the per-step solve times of both solvers.
+add_executable(bench-riccati bench_riccati.cpp)
+target_include_directories(bench-riccati PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench-riccati PRIVATE wmr_core)

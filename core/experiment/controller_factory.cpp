@@ -1,6 +1,9 @@
 #include "core/experiment/controller_factory.hpp"
 
+#include <stdexcept>
+
 #include "core/nmpc/nmpc_controller.hpp"
+#include "core/riccati/riccati_controller.hpp"
 
 namespace wmr {
 
@@ -17,6 +20,11 @@ OcpSettings ocpSettings(const Scenario& s, int substeps) {
 
 std::unique_ptr<Controller> makeController(const Scenario& s, const SolverOptions& options,
                                            int substeps) {
+  if (!isSolver(options.solver))
+    throw std::invalid_argument("NMPC: the solver must be ipopt or riccati, not \"" +
+                                options.solver + "\"");
+  if (options.solver == "riccati")
+    return std::make_unique<RiccatiController>(ocpSettings(s, substeps), options);
   return std::make_unique<NmpcController>(ocpSettings(s, substeps), options);
 }
 

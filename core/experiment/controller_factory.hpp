@@ -13,8 +13,9 @@ namespace wmr {
 // The optimal control problem (6)-(7) that the scenario's design, dt, N, Q, R and (21) pose.
 OcpSettings ocpSettings(const Scenario& s, int substeps = 1);
 
-// The NMPC on Ipopt for the scenario. Throws std::invalid_argument for settings no solver
-// can take (N < 1, an unknown KKT solver).
+// The NMPC for the scenario, on Ipopt or on the structured Riccati solver
+// (SolverOptions::solver). Throws std::invalid_argument for settings no solver can take
+// (N < 1, an unknown solver or KKT solver).
 std::unique_ptr<Controller> makeController(const Scenario& s, const SolverOptions& options,
                                            int substeps = 1);
 

@@ -8,6 +8,9 @@
 namespace wmr {
 
 struct SolverOptions {
+  // Which solver: "ipopt" (core/nmpc, through Ipopt) or "riccati" (core/riccati, the
+  // structured interior point method with a Riccati recursion per Newton step).
+  std::string solver = "ipopt";
   double tolerance = 1e-6;   // Ipopt `tol`
   int maxIterations = 100;   // Ipopt `max_iter`
   // Time limit per solve (wall clock, checked every iteration), s; <= 0 means "80 % of
@@ -35,6 +38,12 @@ namespace nmpc {
 // refused before its first step.
 void checkIpoptOptionsFile(const std::string& path);
 }  // namespace nmpc
+
+// The solvers core offers (SolverOptions::solver), the default first.
+inline constexpr std::array<std::string_view, 2> kSolvers = {"ipopt", "riccati"};
+inline bool isSolver(std::string_view name) {
+  return std::find(kSolvers.begin(), kSolvers.end(), name) != kSolvers.end();
+}
 
 // The KKT solvers core offers (SolverOptions::linearSolver), the default first.
 inline constexpr std::array<std::string_view, 2> kLinearSolvers = {"ldl", "mumps"};

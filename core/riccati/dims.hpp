@@ -1,0 +1,61 @@
+#pragma once
+// The sizes and the knobs of the structured interior point solver, apart from its memory
+// (ipm_memory.hpp) and its workspace (lq_solver.hpp): acados' split of dims, options, memory
+// and workspace. Everything a solve touches is sized from RiccatiDims once, at construction,
+// so that no solve after the first allocates.
+#include <Eigen/Core>
+
+#include "core/ocp/layout.hpp"
+
+namespace wmr::riccati {
+
+// The terminal ingredient may have at most this many rows (equality (8)-(9): 3, region
+// (18): 2): the terminal blocks are fixed-capacity Eigen matrices, never on the heap.
+inline constexpr int kMaxTerminalRows = 6;
+
+using TermVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxTerminalRows, 1>;
+using TermMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTerminalRows,
+                              kMaxTerminalRows>;
+using TermJac = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxTerminalRows, 3>;
+using TermPi = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxTerminalRows>;
+
+struct RiccatiDims {
+  int N = 30;                           // shooting intervals
+  static constexpr int nx = OcpDims::nx;  // 3
+  static constexpr int nu = OcpDims::nu;  // 2
+  int ne = 0;  // terminal rows with lo = hi: a terminal multiplier in the last stage
+  int ni = 0;  // finite sides of the other terminal rows: one slack and barrier each
+};
+
+enum class HessianKind {
+  Exact,        // the Hessian of the Lagrangian, curvature of the dynamics and rows included
+  GaussNewton,  // the cost's Hessian alone: no multiplier terms (cheaper, PSD, linear rate)
+};
+
+enum class LineSearch {
+  Filter,   // Waechter & Biegler's filter on (violation, barrier objective), as Ipopt
+  L1Merit,  // Armijo on the l1 exact penalty function (Nocedal & Wright (19.26))
+};
+
+struct RiccatiOptions {
+  double tolerance = 1e-6;  // on the dual residual and the complementarity (unscaled)
+  double feasTolerance = 1e-8;  // on the continuity and terminal rows
+  int maxIterations = 100;
+  HessianKind hessian = HessianKind::Exact;
+  double muInitCold = 0.1;   // barrier parameter of a cold start
+  double muInitWarm = 1e-4;  // ... of a warm start (the shifted plan is nearly optimal)
+  double muMin = 1e-11;      // below tolerance: the final iterates are centred tightly
+  double tauMin = 0.99;      // fraction to the boundary, tau = max(tauMin, 1 - mu)
+  LineSearch lineSearch = LineSearch::Filter;
+  double armijo = 1e-4;
+  double alphaMin = 1e-10;   // line search failure below
+  // Inertia control: delta I added to every stage Hessian until every R + B'PB is positive
+  // definite (checked by LLT); the first trial after a success starts from delta / 3.
+  double deltaFirst = 1e-4, deltaMin = 1e-20, deltaMax = 1e20;
+  double deltaC = 1e-9;  // dual regularisation of a rank-deficient terminal Schur block
+  // A step is declared infeasible when the primal infeasibility above feasTolerance has not
+  // fallen by 1 % over this many iterations while the step lengths collapse.
+  int stallIterations = 8;
+};
+
+}  // namespace wmr::riccati

@@ -1,0 +1,296 @@
+#include "core/riccati/ipm_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace wmr::riccati {
+
+namespace {
+
+constexpr double kHalfInf = 0.5 * TerminalIngredient::kNoBound;
+
+}  // namespace
+
+RiccatiDims dimsOf(const Ocp& ocp) {
+  RiccatiDims d;
+  d.N = ocp.dims.N;
+  const int m = ocp.terminal->rows();
+  if (m > kMaxTerminalRows)
+    throw std::invalid_argument("Riccati: the terminal ingredient has more than 6 rows");
+  double lo[kMaxTerminalRows], hi[kMaxTerminalRows];
+  ocp.terminal->bounds(lo, hi);
+  for (int i = 0; i < m; ++i) {
+    if (lo[i] == hi[i]) {
+      ++d.ne;
+      continue;
+    }
+    d.ni += (lo[i] > -kHalfInf) + (hi[i] < kHalfInf);
+  }
+  if (d.ni > kMaxTerminalRows)
+    throw std::invalid_argument("Riccati: the terminal ingredient has more than 6 inequality sides");
+  return d;
+}
+
+IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options)
+    : ocp_(ocp), d_(dimsOf(ocp)), o_(options), fn_(ocp), refs_(ocp.dims.N + 1), it_(d_),
+      trial_(d_), ev_(d_.N), lq_(d_), solver_(d_), sol_(d_), dzl_(d_.N), dzu_(d_.N), ds_(d_.ni),
+      dy_(d_.ni), dd_(d_.ni) {
+  lo_ = Vec2(ocp.bounds.vMin, ocp.bounds.omegaMin);
+  hi_ = Vec2(ocp.bounds.vMax, ocp.bounds.omegaMax);
+  const int m = ocp.terminal->rows();
+  ocp.terminal->bounds(rowLo_, rowHi_);
+  int e = 0, n = 0;
+  for (int i = 0; i < m; ++i) {
+    if (rowLo_[i] == rowHi_[i]) {
+      eqRow_[e++] = i;
+      continue;
+    }
+    if (rowLo_[i] > -kHalfInf) inRow_[n] = i, inSign_[n] = 1.0, inBound_[n++] = rowLo_[i];
+    if (rowHi_[i] < kHalfInf) inRow_[n] = i, inSign_[n] = -1.0, inBound_[n++] = rowHi_[i];
+  }
+  term_.h.setZero(m);
+  term_.J.setZero(m, 3);
+  ds_.setZero(), dy_.setZero(), dd_.setZero();
+}
+
+void IpmSolver::setProblem(const State& x0, const std::vector<ReferenceSample>& refs) {
+  std::copy_n(refs.begin(), std::min(refs.size(), refs_.size()), refs_.begin());
+  it_.x[0] = x0;
+}
+
+double IpmSolver::cost() const {
+  double J = 0.0;
+  for (int k = 0; k < d_.N; ++k) J += fn_.stageCost(it_.x[k], it_.u[k], refs_[k]);
+  return J + fn_.terminalCost(it_.x[d_.N], refs_[d_.N]);
+}
+
+double IpmSolver::constraintViolation() const {
+  double v = 0.0;
+  for (int k = 0; k < d_.N; ++k)
+    v = std::max(v, (it_.x[k + 1] - fn_.next(it_.x[k], it_.u[k])).lpNorm<Eigen::Infinity>());
+  TermVec h;
+  fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
+  for (int i = 0; i < h.size(); ++i) v = std::max({v, rowLo_[i] - h(i), h(i) - rowHi_[i]});
+  return v;
+}
+
+// The derivatives at `it`: per stage the cost's gradient (and Hessian), the dynamics'
+// linearisation A_k, B_k (and curvature); at x_N the rows, their Jacobian, the terminal
+// cost's gradient and the Hessian of sigma V_f + mu' h with the rows' multipliers
+// mu = nu (equalities) and -sign y (inequality sides: the Lagrangian has -y' d).
+bool IpmSolver::evaluate(const Iterate& it, bool second) {
+  for (int k = 0; k < d_.N; ++k) fn_.stage(it.x[k], it.u[k], refs_[k], second, ev_[k]);
+  const State& xN = it.x[d_.N];
+  const ReferenceSample& rN = refs_[d_.N];
+  term_.cost = fn_.terminalCost(xN, rN);
+  fn_.terminalGradient(xN, rN, term_.grad);
+  fn_.terminalRows(xN, rN, term_.h);
+  bool ok = fn_.terminalJacobian(xN, rN, term_.J);
+  if (second) {
+    TermVec mu = TermVec::Zero(fn_.terminalRows());
+    if (o_.hessian == HessianKind::Exact) {
+      for (int j = 0; j < d_.ne; ++j) mu(eqRow_[j]) += it.nu(j);
+      for (int j = 0; j < d_.ni; ++j) mu(inRow_[j]) -= inSign_[j] * it.y(j);
+    }
+    ok = fn_.terminalHessian(xN, rN, 1.0, mu, term_.W) && ok;
+  }
+  bool finite = std::isfinite(term_.cost) && term_.grad.allFinite() && term_.h.allFinite() &&
+                term_.J.allFinite() && (!second || term_.W.allFinite());
+  for (int k = 0; k < d_.N && finite; ++k) {
+    const StageEval& e = ev_[k];
+    finite = std::isfinite(e.cost) && e.lx.allFinite() && e.lu.allFinite() &&
+             e.inc.allFinite() && e.A.allFinite() && e.B.allFinite();
+    if (second)
+      for (double h : e.H) finite = finite && std::isfinite(h);
+  }
+  return ok && finite;
+}
+
+// The optimality residuals of the barrier problem (6)-(7) with (21) at `it` (from ev_):
+// dual = |grad of the Lagrangian|, primal = |continuity, terminal rows, d - s|, and the
+// complementarity of bounds and slacks against 0 and against mu.
+IpmSolver::Residuals IpmSolver::residuals(const Iterate& it, double mu) const {
+  Residuals r;
+  const int N = d_.N;
+  const auto complementarity = [&](double slack, double z) {
+    r.compl0 = std::max(r.compl0, std::abs(slack * z));
+    r.complMu = std::max(r.complMu, std::abs(slack * z - mu));
+  };
+  for (int k = 0; k < N; ++k) {
+    const StageEval& e = ev_[k];
+    const Vec3 c = it.x[k + 1] - it.x[k] - e.inc;
+    r.primal = std::max(r.primal, c.lpNorm<Eigen::Infinity>());
+    r.l1 += c.lpNorm<1>();
+    const Vec2 ru = e.lu - e.B.transpose() * it.lambda[k] - it.zl[k] + it.zu[k];
+    r.dual = std::max(r.dual, ru.lpNorm<Eigen::Infinity>());
+    if (k > 0) {
+      const Vec3 rx = e.lx + it.lambda[k - 1] - e.A.transpose() * it.lambda[k];
+      r.dual = std::max(r.dual, rx.lpNorm<Eigen::Infinity>());
+    }
+    for (int i = 0; i < 2; ++i) {
+      complementarity(it.u[k](i) - lo_(i), it.zl[k](i));
+      complementarity(hi_(i) - it.u[k](i), it.zu[k](i));
+    }
+  }
+  Vec3 rxN = term_.grad + it.lambda[N - 1];
+  for (int j = 0; j < d_.ne; ++j) {
+    const int i = eqRow_[j];
+    const double e = term_.h(i) - rowLo_[i];
+    r.primal = std::max(r.primal, std::abs(e));
+    r.l1 += std::abs(e);
+    rxN += term_.J.row(i).transpose() * it.nu(j);
+  }
+  for (int j = 0; j < d_.ni; ++j) {
+    const int i = inRow_[j];
+    const double dres = inSign_[j] * (term_.h(i) - inBound_[j]) - it.s(j);
+    r.primal = std::max(r.primal, std::abs(dres));
+    r.l1 += std::abs(dres);
+    rxN -= inSign_[j] * term_.J.row(i).transpose() * it.y(j);
+    complementarity(it.s(j), it.y(j));
+  }
+  r.dual = std::max(r.dual, rxN.lpNorm<Eigen::Infinity>());
+  return r;
+}
+
+// The Newton step of the primal-dual barrier KKT conditions as an LQ problem (docs/theory.md
+// (B1)-(B4)): the bound multipliers condensed into R as Sigma = z / slack, the barrier's
+// gradient into r, the inequality slacks condensed into Q_N and q_N; the QP's multipliers
+// are the new lambda and nu.
+void IpmSolver::buildLq(const Iterate& it, double mu) {
+  const int N = d_.N;
+  const bool exact = o_.hessian == HessianKind::Exact;
+  for (int k = 0; k < N; ++k) {
+    const StageEval& e = ev_[k];
+    LqStage& s = lq_.stage[k];
+    Eigen::Matrix<double, 5, 5> H = Eigen::Map<const Eigen::Matrix<double, 5, 5, Eigen::RowMajor>>(e.H);
+    if (exact) {  // -lambda' d2 F over (theta, v, omega): the curvature of the continuity rows
+      const Vec3& l = it.lambda[k];
+      H.bottomRightCorner<3, 3>() -= l(0) * e.d2x + l(1) * e.d2y;
+    }
+    s.Q = H.topLeftCorner<3, 3>();
+    s.S = H.bottomLeftCorner<2, 3>();
+    s.R = H.bottomRightCorner<2, 2>();
+    s.q = e.lx;
+    s.r = e.lu;
+    for (int i = 0; i < 2; ++i) {
+      const double sl = it.u[k](i) - lo_(i), su = hi_(i) - it.u[k](i);
+      s.R(i, i) += it.zl[k](i) / sl + it.zu[k](i) / su;  // (21) through the barrier
+      s.r(i) += -mu / sl + mu / su;
+    }
+    s.A = e.A;
+    s.B = e.B;
+    s.b = it.x[k] + e.inc - it.x[k + 1];
+  }
+  lq_.QN = term_.W;
+  lq_.qN = term_.grad;
+  for (int j = 0; j < d_.ne; ++j) {
+    const int i = eqRow_[j];
+    lq_.E.row(j) = term_.J.row(i);
+    lq_.e(j) = term_.h(i) - rowLo_[i];
+  }
+  for (int j = 0; j < d_.ni; ++j) {
+    const int i = inRow_[j];
+    const Vec3 Jd = inSign_[j] * term_.J.row(i).transpose();
+    const double sigma = it.y(j) / it.s(j);
+    dd_(j) = inSign_[j] * (term_.h(i) - inBound_[j]) - it.s(j);
+    lq_.QN += sigma * Jd * Jd.transpose();
+    lq_.qN -= Jd * (mu / it.s(j) - sigma * dd_(j));
+  }
+}
+
+// Inertia control (Ipopt's rule): the smallest delta, first 1e-4 or a third of the last
+// one, then up by 8 (or 100 without history), for which the KKT matrix has the inertia of a
+// minimum; the terminal multiplier's Schur block gets a small dual regularisation deltaC
+// only when the rows are (numerically) dependent, where the constraint qualification fails.
+bool IpmSolver::factorRegularised(double mu) {
+  delta_ = 0.0;
+  deltaC_ = 0.0;
+  LqSolver::Factor f = solver_.factor(lq_, 0.0, 0.0);
+  if (f == LqSolver::Factor::Ok) return true;
+  const double deltaC = o_.deltaC * std::pow(std::max(mu, 1e-20), 0.25);
+  if (f == LqSolver::Factor::SchurSingular || f == LqSolver::Factor::Singular) {
+    deltaC_ = deltaC;
+    if ((f = solver_.factor(lq_, 0.0, deltaC_)) == LqSolver::Factor::Ok) return true;
+  }
+  delta_ = lastGoodDelta_ > 0.0 ? std::max(o_.deltaMin, lastGoodDelta_ / 3.0) : o_.deltaFirst;
+  const double grow = lastGoodDelta_ > 0.0 ? 8.0 : 100.0;
+  while (delta_ <= o_.deltaMax) {
+    f = solver_.factor(lq_, delta_, deltaC_);
+    if (f == LqSolver::Factor::Ok) {
+      lastGoodDelta_ = delta_;
+      return true;
+    }
+    if (f == LqSolver::Factor::SchurSingular) deltaC_ = deltaC;
+    delta_ *= grow;
+  }
+  return false;
+}
+
+bool IpmSolver::newtonStep(double mu) {
+  if (!evaluate(it_, true)) return false;
+  buildLq(it_, mu);
+  if (!factorRegularised(mu)) return false;
+  solver_.solve(lq_, sol_);
+  return true;
+}
+
+// The steps of what the LQ problem condensed away (docs/theory.md (B5)).
+void IpmSolver::recoverSteps(const Iterate& it, double mu) {
+  for (int k = 0; k < d_.N; ++k)
+    for (int i = 0; i < 2; ++i) {
+      const double sl = it.u[k](i) - lo_(i), su = hi_(i) - it.u[k](i);
+      const double du = sol_.du[k](i);
+      dzl_[k](i) = mu / sl - it.zl[k](i) - it.zl[k](i) / sl * du;
+      dzu_[k](i) = mu / su - it.zu[k](i) + it.zu[k](i) / su * du;
+    }
+  const Vec3& dxN = sol_.dx[d_.N];
+  for (int j = 0; j < d_.ni; ++j) {
+    const Vec3 Jd = inSign_[j] * term_.J.row(inRow_[j]).transpose();
+    ds_(j) = Jd.dot(dxN) + dd_(j);
+    dy_(j) = mu / it.s(j) - it.y(j) - it.y(j) / it.s(j) * ds_(j);
+  }
+}
+
+// The barrier objective of the barrier problem: the cost minus mu times the logarithms of
+// every slack; and theta, the l1 norm of the continuity rows, the terminal equalities and
+// d - s. The filter reads both; the l1 merit is phi + rho theta (Nocedal & Wright (19.26)).
+bool IpmSolver::meritParts(const Iterate& it, double mu, double& phi, double& theta) const {
+  const int N = d_.N;
+  double f = 0.0, barrier = 0.0, l1 = 0.0;
+  for (int k = 0; k < N; ++k) {
+    f += fn_.stageCost(it.x[k], it.u[k], refs_[k]);
+    l1 += (it.x[k + 1] - fn_.next(it.x[k], it.u[k])).lpNorm<1>();
+    for (int i = 0; i < 2; ++i)
+      barrier += std::log(it.u[k](i) - lo_(i)) + std::log(hi_(i) - it.u[k](i));
+  }
+  const State& xN = it.x[N];
+  f += fn_.terminalCost(xN, refs_[N]);
+  TermVec h;
+  fn_.terminalRows(xN, refs_[N], h);
+  for (int j = 0; j < d_.ne; ++j) l1 += std::abs(h(eqRow_[j]) - rowLo_[eqRow_[j]]);
+  for (int j = 0; j < d_.ni; ++j) {
+    l1 += std::abs(inSign_[j] * (h(inRow_[j]) - inBound_[j]) - it.s(j));
+    barrier += std::log(it.s(j));
+  }
+  phi = f - mu * barrier;
+  theta = l1;
+  return std::isfinite(phi) && std::isfinite(theta);
+}
+
+// The slope of the barrier objective along the step (the merit's slope without its
+// penalty term, which is -rho |c|_1 for a step that satisfies the linearised rows).
+double IpmSolver::barrierSlopeAndGradient(const Iterate& it, double mu) const {
+  double g = 0.0;
+  for (int k = 0; k < d_.N; ++k) {
+    g += ev_[k].lu.dot(sol_.du[k]);
+    if (k > 0) g += ev_[k].lx.dot(sol_.dx[k]);
+    for (int i = 0; i < 2; ++i)
+      g -= mu * sol_.du[k](i) * (1.0 / (it.u[k](i) - lo_(i)) - 1.0 / (hi_(i) - it.u[k](i)));
+  }
+  g += term_.grad.dot(sol_.dx[d_.N]);
+  for (int j = 0; j < d_.ni; ++j) g -= mu * ds_(j) / it.s(j);
+  return g;
+}
+
+}  // namespace wmr::riccati

@@ -1,0 +1,109 @@
+#pragma once
+// A primal-dual interior point method specialised to the stage-wise optimal control problem
+// (6)-(7) of core/ocp (Rao, Wright & Rawlings 1998; Nocedal & Wright ch. 18-19): exact
+// Hessian of the Lagrangian, the box (21) on u_k by a log-barrier with its multipliers
+// condensed into the stage's R block, the terminal ingredient's equality rows by a terminal
+// multiplier and its inequality rows by slacks and barrier, every Newton step one backward
+// Riccati recursion (lq_solver.hpp), inertia by regularisation, a monotone barrier rule,
+// fraction to the boundary and a filter (or l1 exact-penalty merit) line search. Qt-free and
+// Ipopt-free; no allocation in solve().
+#include <chrono>
+#include <vector>
+
+#include "core/ocp/ocp.hpp"
+#include "core/riccati/dims.hpp"
+#include "core/riccati/filter.hpp"
+#include "core/riccati/ipm_memory.hpp"
+#include "core/riccati/lq_solver.hpp"
+#include "core/riccati/ocp_functions.hpp"
+
+namespace wmr::riccati {
+
+enum class IpmStatus { Solved, IterationLimit, TimeLimit, Infeasible, NumericalError };
+
+struct IpmResult {
+  IpmStatus status = IpmStatus::NumericalError;
+  int iterations = 0;
+  const char* message = "";
+  double primal = 0.0, dual = 0.0, compl_ = 0.0;  // the last iterate's residuals
+  double mu = 0.0;
+  int regularisations = 0;  // Newton steps that needed delta > 0
+};
+
+RiccatiDims dimsOf(const Ocp& ocp);
+
+class IpmSolver {
+ public:
+  IpmSolver(const Ocp& ocp, const RiccatiOptions& options);
+
+  const RiccatiDims& dims() const { return d_; }
+  const RiccatiOptions& options() const { return o_; }
+  void setOptions(const RiccatiOptions& o) { o_ = o; }
+  // x_0 and the reference at t + k dt (k = 0 .. N), heading unwrapped to the robot's.
+  void setProblem(const State& x0, const std::vector<ReferenceSample>& refs);
+  // The start going in (x[0] is overwritten by the measurement), the solution coming out.
+  Iterate& iterate() { return it_; }
+  const Iterate& iterate() const { return it_; }
+
+  // Solves from iterate(); warm: trust its multipliers and start with a small barrier.
+  IpmResult solve(bool warm, std::chrono::steady_clock::time_point deadline =
+                                 std::chrono::steady_clock::time_point::max());
+
+  // The plan's cost (7) (+ the terminal cost) and its largest violation of the continuity
+  // and terminal rows (bounds included), at iterate().
+  double cost() const;
+  double constraintViolation() const;
+
+  // For tests: the Newton system at iterate() with barrier mu, factored with the smallest
+  // regularisation that passes the inertia test, and its Riccati solution.
+  bool newtonStep(double mu);
+  const LqProblem& lq() const { return lq_; }
+  const LqSolution& lqSolution() const { return sol_; }
+  double lastDelta() const { return delta_; }
+  double lastDeltaC() const { return deltaC_; }
+
+ private:
+  struct Residuals {
+    double primal = 0.0, dual = 0.0, compl0 = 0.0, complMu = 0.0, l1 = 0.0;
+  };
+  void initialize(bool warm, double mu);
+  bool evaluate(const Iterate& it, bool second);  // derivatives at `it` into ev_ and term_
+  Residuals residuals(const Iterate& it, double mu) const;
+  void buildLq(const Iterate& it, double mu);
+  bool factorRegularised(double mu);
+  void recoverSteps(const Iterate& it, double mu);
+  // The barrier objective phi and the l1 violation theta at `it`; false if not finite.
+  bool meritParts(const Iterate& it, double mu, double& phi, double& theta) const;
+  double barrierSlopeAndGradient(const Iterate& it, double mu) const;
+
+  Ocp ocp_;
+  RiccatiDims d_;
+  RiccatiOptions o_;
+  OcpFunctions fn_;
+  Vec2 lo_, hi_;  // (21)
+  // The terminal rows: which are equalities, which sides are inequalities d = sign (h - b) >= 0.
+  int eqRow_[kMaxTerminalRows] = {}, inRow_[kMaxTerminalRows] = {};
+  double inSign_[kMaxTerminalRows] = {}, inBound_[kMaxTerminalRows] = {};
+  double rowLo_[kMaxTerminalRows] = {}, rowHi_[kMaxTerminalRows] = {};
+
+  std::vector<ReferenceSample> refs_;
+  Iterate it_, trial_;
+  // Workspace: derivatives, the Newton system, its solution and the steps of the rest.
+  std::vector<StageEval> ev_;
+  struct Terminal {
+    double cost = 0.0;
+    Vec3 grad = Vec3::Zero();
+    TermVec h;
+    TermJac J;
+    Mat3 W = Mat3::Zero();
+  } term_;
+  LqProblem lq_;
+  LqSolver solver_;
+  LqSolution sol_;
+  std::vector<Vec2> dzl_, dzu_;
+  TermVec ds_, dy_, dd_;
+  Filter filter_;
+  double delta_ = 0.0, deltaC_ = 0.0, lastGoodDelta_ = 0.0;
+};
+
+}  // namespace wmr::riccati

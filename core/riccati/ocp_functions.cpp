@@ -1,0 +1,106 @@
+#include "core/riccati/ocp_functions.hpp"
+
+#include "core/util/dual.hpp"
+
+namespace wmr::riccati {
+
+namespace {
+using D5 = ad::Dual<double, 5>;
+using H3 = ad::Dual2<3>;
+}  // namespace
+
+OcpFunctions::OcpFunctions(const Ocp& ocp) : ocp_(ocp), rows_(ocp.terminal->rows()) {
+  // The patterns are structural: record them once at any point, with row0 = col0 = 0 so
+  // that positions are local to x_N.
+  const State z = State::Zero();
+  const ReferenceSample r{};
+  TripletSink jac = TripletSink::pattern(jacRow_, jacCol_);
+  ocp_.terminal->jacobian(z, r, 0, 0, jac);
+  mu_.assign(std::max(rows_, 1), 0.0);
+  TripletSink hes = TripletSink::pattern(hesRow_, hesCol_);
+  if (ocp_.terminal->curved()) ocp_.terminal->hessian(z, r, 1.0, mu_.data(), 0, hes);
+  jacVal_.assign(jacRow_.size(), 0.0);
+  hesVal_.assign(hesRow_.size(), 0.0);
+}
+
+double OcpFunctions::stageCost(const State& x, const Control& u, const ReferenceSample& r) const {
+  return ocp_.model.dt * ocp_.stage.value(x(0), x(1), x(2), u(0), u(1), r);
+}
+
+Vec3 OcpFunctions::next(const State& x, const Control& u) const {
+  const auto d = ocp_.model.increment(x(2), u(0), u(1));
+  return Vec3(x(0) + d.dx, x(1) + d.dy, x(2) + d.dtheta);
+}
+
+void OcpFunctions::stage(const State& x, const Control& u, const ReferenceSample& r,
+                         bool second, StageEval& out) const {
+  const double dt = ocp_.model.dt;
+  const D5 l = ocp_.stage.value(ad::seed1<5>(x(0), 0), ad::seed1<5>(x(1), 1),
+                                ad::seed1<5>(x(2), 2), ad::seed1<5>(u(0), 3),
+                                ad::seed1<5>(u(1), 4), r);
+  out.cost = dt * l.v;
+  out.lx = dt * Vec3(l.d[0], l.d[1], l.d[2]);
+  out.lu = dt * Vec2(l.d[3], l.d[4]);
+  // The increment depends on (theta, v, omega) only: (x, y) enter x_{k+1} with identity.
+  const auto d = ocp_.model.increment(ad::seed2<3>(x(2), 0), ad::seed2<3>(u(0), 1),
+                                      ad::seed2<3>(u(1), 2));
+  out.inc = Vec3(d.dx.v.v, d.dy.v.v, d.dtheta.v.v);
+  out.A.setIdentity();
+  out.A(0, 2) += ad::gradient(d.dx, 0);
+  out.A(1, 2) += ad::gradient(d.dy, 0);
+  out.A(2, 2) += ad::gradient(d.dtheta, 0);
+  for (int j = 0; j < 2; ++j) {
+    out.B(0, j) = ad::gradient(d.dx, j + 1);
+    out.B(1, j) = ad::gradient(d.dy, j + 1);
+    out.B(2, j) = ad::gradient(d.dtheta, j + 1);
+  }
+  if (!second) return;
+  ocp_.stage.hessian(x(0), x(1), x(2), u(0), r, out.H);
+  for (double& h : out.H) h *= dt;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      out.d2x(a, b) = ad::hessian(d.dx, a, b);
+      out.d2y(a, b) = ad::hessian(d.dy, a, b);
+    }
+}
+
+double OcpFunctions::terminalCost(const State& xN, const ReferenceSample& r) const {
+  return ocp_.terminal->cost(xN, r);
+}
+
+void OcpFunctions::terminalRows(const State& xN, const ReferenceSample& r, TermVec& h) const {
+  h.resize(rows_);
+  if (rows_ > 0) ocp_.terminal->constraints(xN, r, h.data());
+}
+
+void OcpFunctions::terminalGradient(const State& xN, const ReferenceSample& r, Vec3& g) const {
+  g.setZero();
+  ocp_.terminal->addCostGradient(xN, r, g.data());
+}
+
+bool OcpFunctions::terminalJacobian(const State& xN, const ReferenceSample& r, TermJac& J) {
+  J.setZero(rows_, 3);
+  if (jacVal_.empty()) return true;
+  TripletSink out = TripletSink::values(jacRow_, jacCol_, jacVal_.data(), int(jacVal_.size()));
+  ocp_.terminal->jacobian(xN, r, 0, 0, out);
+  if (!out.ok()) return false;
+  for (std::size_t i = 0; i < jacVal_.size(); ++i) J(jacRow_[i], jacCol_[i]) += jacVal_[i];
+  return true;
+}
+
+bool OcpFunctions::terminalHessian(const State& xN, const ReferenceSample& r, double sigma,
+                                   const TermVec& mu, Mat3& W) {
+  W.setZero();
+  if (hesVal_.empty()) return true;
+  for (int i = 0; i < rows_; ++i) mu_[i] = mu(i);
+  TripletSink out = TripletSink::values(hesRow_, hesCol_, hesVal_.data(), int(hesVal_.size()));
+  ocp_.terminal->hessian(xN, r, sigma, mu_.data(), 0, out);
+  if (!out.ok()) return false;
+  for (std::size_t i = 0; i < hesVal_.size(); ++i) {  // a lower triangle: mirror it
+    W(hesRow_[i], hesCol_[i]) += hesVal_[i];
+    if (hesRow_[i] != hesCol_[i]) W(hesCol_[i], hesRow_[i]) += hesVal_[i];
+  }
+  return true;
+}
+
+}  // namespace wmr::riccati

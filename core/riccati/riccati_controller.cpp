@@ -1,0 +1,197 @@
+#include "core/riccati/riccati_controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "core/model/angle.hpp"
+#include "core/model/unicycle.hpp"
+#include "core/riccati/cold_start.hpp"
+#include "core/riccati/ipm_solver.hpp"
+#include "core/scenario/limits.hpp"
+
+namespace wmr {
+
+using riccati::Iterate;
+using riccati::IpmSolver;
+using riccati::IpmStatus;
+
+riccati::RiccatiOptions toRiccatiOptions(const SolverOptions& o) {
+  riccati::RiccatiOptions r;
+  r.tolerance = o.tolerance;
+  r.maxIterations = o.maxIterations;
+  return r;
+}
+
+namespace {
+
+SolveStatus mapStatus(IpmStatus s) {
+  switch (s) {
+    case IpmStatus::Solved: return SolveStatus::Solved;
+    case IpmStatus::IterationLimit: return SolveStatus::IterationLimit;
+    case IpmStatus::TimeLimit: return SolveStatus::TimeLimit;
+    case IpmStatus::Infeasible: return SolveStatus::Infeasible;
+    case IpmStatus::NumericalError: break;
+  }
+  return SolveStatus::NumericalError;
+}
+
+}  // namespace
+
+struct RiccatiController::Memory {
+  Ocp ocp;
+  SolverOptions options;
+  double timeLimit = 0.0;
+  IpmSolver solver;
+  // A cold start of a terminal ingredient that asks for it (the region's cone (18) and its
+  // vertex) is first solved without the ingredient, as core/nmpc/region_seed.hpp does.
+  std::optional<IpmSolver> seed;
+  std::vector<ReferenceSample> refs;
+  Iterate previous;  // the last good solution, shifted once per step since
+  bool havePrevious = false;
+  std::vector<Control> planAhead;
+  std::size_t planIndex = 0;
+
+  Memory(Ocp o, const SolverOptions& opt)
+      : ocp(std::move(o)), options(opt), solver(ocp, toRiccatiOptions(opt)),
+        refs(ocp.dims.N + 1), previous(solver.dims()) {
+    const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * ocp.model.dt;
+    timeLimit = std::min(wanted, limits::kTimeLimit.hi);
+    if (ocp.terminal->seedsColdStart()) seed.emplace(ocp.with(TerminalDesign::None), toRiccatiOptions(opt));
+  }
+};
+
+namespace {
+
+Ocp checked(Ocp ocp) {
+  ocp.model.substeps = std::max(1, ocp.model.substeps);
+  if (ocp.dims.N < 1) throw std::invalid_argument("NMPC: N must be at least 1");
+  if (!ocp.terminal) throw std::invalid_argument("NMPC: the problem has no terminal ingredient");
+  if (!(ocp.model.dt > 0.0) || !std::isfinite(ocp.model.dt))
+    throw std::invalid_argument("NMPC: dt must be a positive finite number");
+  return ocp;
+}
+
+}  // namespace
+
+RiccatiController::RiccatiController(const OcpSettings& settings, const SolverOptions& options)
+    : RiccatiController(makeOcp(settings), options) {}
+
+RiccatiController::RiccatiController(Ocp ocp, const SolverOptions& options)
+    : m_(std::make_unique<Memory>(checked(std::move(ocp)), options)) {}
+
+RiccatiController::~RiccatiController() = default;
+
+void RiccatiController::reset() {
+  m_->havePrevious = false;
+  m_->planAhead.clear();
+  m_->planIndex = 0;
+}
+
+std::string RiccatiController::describe() const {
+  return "NMPC, " + std::string(wmr::describe(m_->ocp.terminal->design())) + ", Riccati IPM";
+}
+
+const Ocp& RiccatiController::ocp() const { return m_->ocp; }
+const SolverOptions& RiccatiController::options() const { return m_->options; }
+const riccati::RiccatiOptions& RiccatiController::riccatiOptions() const { return m_->solver.options(); }
+void RiccatiController::setRiccatiOptions(const riccati::RiccatiOptions& o) {
+  m_->solver.setOptions(o);
+  if (m_->seed) m_->seed->setOptions(o);
+}
+
+StepResult RiccatiController::solve(const State& x, double t, const Reference& ref) {
+  Memory& m = *m_;
+  const Ocp& s = m.ocp;
+  const int N = s.dims.N;
+  StepResult r;
+
+  const auto fallBack = [&](StepResult& res) {
+    ++m.planIndex;
+    if (m.planIndex < m.planAhead.size()) {
+      res.u = s.bounds.clamp(m.planAhead[m.planIndex]);
+      res.fallback = StepResult::Fallback::PreviousPlan;
+    } else {
+      res.u = Control::Zero();
+      res.fallback = StepResult::Fallback::Stop;
+    }
+  };
+
+  if (!x.allFinite() || !s.stage.valid()) {
+    r.status = SolveStatus::InvalidProblem;
+    r.message = !x.allFinite() ? "the measured state is not finite"
+                               : "the weights Q and R must be positive and finite";
+    fallBack(r);
+    return r;
+  }
+
+  // The reference over the horizon with its heading unwrapped to the robot's (theta_e
+  // smooth along the plan), exactly as NmpcController samples it.
+  const ReferenceSample r0 = ref.at(t);
+  const double shift = unwrapNear(r0.theta, x(2)) - r0.theta;
+  for (int k = 0; k <= N; ++k) {
+    const ReferenceSample rk = k == 0 ? r0 : ref.at(t + k * s.model.dt);
+    m.refs[k] = ReferenceSample{rk.x, rk.y, rk.theta + shift, rk.v, rk.omega};
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(m.timeLimit));
+  const bool warm = m.options.warmStart && m.havePrevious;
+  Iterate& it = m.solver.iterate();
+  if (warm) {
+    it = m.previous;
+    riccati::shiftForWarmStart(s, m.refs, it);
+  } else {
+    riccati::coldStart(s, x, m.refs, it);
+    if (m.seed) {
+      riccati::coldStart(s, x, m.refs, m.seed->iterate());
+      m.seed->setProblem(x, m.refs);
+      if (m.seed->solve(false, deadline).status == IpmStatus::Solved) {
+        it.u = m.seed->iterate().u;  // primal only: its multipliers belong to other rows
+        it.x = m.seed->iterate().x;
+      }
+    }
+  }
+  m.solver.setProblem(x, m.refs);
+  const riccati::IpmResult res = m.solver.solve(warm, deadline);
+  r.solveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.status = mapStatus(res.status);
+  r.message = res.message;
+  r.iterations = res.iterations;
+
+  r.predictedStates.reserve(N + 1);
+  r.predictedControls.reserve(N);
+  for (int k = 0; k <= N; ++k) r.predictedStates.push_back(it.x[k]);
+  for (int k = 0; k < N; ++k) r.predictedControls.push_back(it.u[k]);
+  r.predictedErrors.reserve(N + 1);
+  r.referenceStates.reserve(N + 1);
+  for (int k = 0; k <= N; ++k) {
+    r.predictedErrors.push_back(errorStateUnwrapped(r.predictedStates[k], m.refs[k].pose()));
+    r.referenceStates.emplace_back(m.refs[k].x, m.refs[k].y, m.refs[k].theta);
+  }
+  r.terminalRegion = terminalRegionMembership(r.predictedErrors.back());
+  r.cost = m.solver.cost();
+  r.constraintViolation = m.solver.constraintViolation();
+
+  const bool good = r.success() && r.predictedControls.front().allFinite() && std::isfinite(r.cost);
+  if (good) {
+    r.u = s.bounds.clamp(r.predictedControls.front());
+    m.previous = it;
+    m.havePrevious = true;
+    m.planAhead = r.predictedControls;
+    m.planIndex = 0;
+  } else {
+    if (r.success()) {
+      r.status = SolveStatus::NumericalError;
+      r.message = "the solution contains non-finite values";
+    }
+    fallBack(r);
+    if (m.havePrevious) riccati::shiftForWarmStart(s, m.refs, m.previous);
+  }
+  return r;
+}
+
+}  // namespace wmr

@@ -1,0 +1,91 @@
+// bench-riccati: the per-step solve time of the structured Riccati solver against Ipopt in
+// the same run, on the four bench scenarios x {equality, region} at N = 30 and N = 120.
+// A benchmark, not a test: it prints, it asserts nothing. Usage: bench-riccati [N ...]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/experiment/runner.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/scenario/limits.hpp"
+#include "core/simulation/simulator.hpp"
+
+using namespace wmr;
+
+namespace {
+
+struct Figures {
+  double median = 0.0, p99 = 0.0, iterations = 0.0;
+  int steps = 0, failed = 0;
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+// One closed loop; the times of the converged steps.
+Figures run(Scenario sc, const std::string& solver) {
+  Simulator plant;
+  RunOptions o;
+  o.solver.solver = solver;
+  o.solver.timeLimit = limits::kTimeLimit.hi;  // measure, do not cut
+  ClosedLoopRunner runner(sc, plant, o);
+  runner.run();
+  std::vector<double> ms;
+  Figures f;
+  long iters = 0;
+  for (const StepRecord& r : runner.records()) {
+    ++f.steps;
+    if (!r.solve.success()) {
+      ++f.failed;
+      continue;
+    }
+    ms.push_back(r.solve.solveMs);
+    iters += r.solve.iterations;
+  }
+  f.median = quantile(ms, 0.5);
+  f.p99 = quantile(ms, 0.99);
+  f.iterations = ms.empty() ? 0.0 : double(iters) / ms.size();
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> Ns;
+  for (int i = 1; i < argc; ++i) Ns.push_back(std::atoi(argv[i]));
+  if (Ns.empty()) Ns = {30, 120};
+  std::printf("%-12s %-8s %4s | %-31s | %-31s | %-13s\n", "scenario", "design", "N",
+              "ipopt median/p99 ms (it, fail)", "riccati median/p99 ms (it, fail)",
+              "ratio med/p99");
+  std::vector<std::vector<double>> riccatiMedian(Ns.size());
+  for (const char* name : {"forward-90", "parallel-0", "circle", "eight"})
+    for (const TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region})
+      for (std::size_t n = 0; n < Ns.size(); ++n) {
+        Scenario sc = *findScenario(name);
+        sc.design = d;
+        sc.N = Ns[n];
+        const Figures ip = run(sc, "ipopt"), rc = run(sc, "riccati");
+        riccatiMedian[n].push_back(rc.median);
+        std::printf("%-12s %-8s %4d | %7.3f %7.3f (%4.2f, %3d)     | %7.4f %7.4f (%4.2f, %3d)   "
+                    "  | %5.3f %5.3f\n",
+                    name, std::string(toString(d)).c_str(), sc.N, ip.median, ip.p99,
+                    ip.iterations, ip.failed, rc.median, rc.p99, rc.iterations, rc.failed,
+                    rc.median / ip.median, rc.p99 / ip.p99);
+        std::fflush(stdout);
+      }
+  for (std::size_t n = 1; n < Ns.size(); ++n) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < riccatiMedian[n].size(); ++i)
+      worst = std::max(worst, riccatiMedian[n][i] / riccatiMedian[0][i]);
+    std::printf("riccati growth of the median N = %d -> %d: at most %.2fx\n", Ns[0], Ns[n], worst);
+  }
+  return 0;
+}

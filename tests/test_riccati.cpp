@@ -1,0 +1,350 @@
+// The structured solver of core/riccati: (a) its Riccati recursion solves the Newton system
+// exactly (against Eigen's dense LU of the same KKT matrix), (b) its controller agrees with
+// the Ipopt controller step by step on every catalogue scenario x design, (c) no solve after
+// the first allocates, (d) failures are data.
+#include <QtTest>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "core/experiment/controller_factory.hpp"
+#include "core/experiment/runner.hpp"
+#include "core/riccati/cold_start.hpp"
+#include "core/riccati/ipm_solver.hpp"
+#include "core/riccati/riccati_controller.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/simulation/simulator.hpp"
+#include "tests/untimed.hpp"
+
+// Every allocation of the test executable, counted while gCounting is set.
+namespace {
+std::atomic<bool> gCounting{false};
+std::atomic<long> gNews{0};
+void* allocate(std::size_t n, std::size_t align) {
+  if (gCounting.load(std::memory_order_relaxed)) gNews.fetch_add(1, std::memory_order_relaxed);
+  n = n ? n : 1;
+  void* p = align > alignof(std::max_align_t) ? std::aligned_alloc(align, (n + align - 1) / align * align)
+                                              : std::malloc(n);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+}  // namespace
+void* operator new(std::size_t n) { return allocate(n, 0); }
+void* operator new[](std::size_t n) { return allocate(n, 0); }
+void* operator new(std::size_t n, std::align_val_t a) { return allocate(n, std::size_t(a)); }
+void* operator new[](std::size_t n, std::align_val_t a) { return allocate(n, std::size_t(a)); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace wmr;
+using namespace wmr::riccati;
+using wmr::testing::untimed;
+using wmr::testing::untimedRun;
+
+namespace {
+
+constexpr double kTightTolerance = 1e-9;
+
+constexpr TerminalDesign kDesigns[] = {TerminalDesign::Equality, TerminalDesign::Region,
+                                       TerminalDesign::None};
+
+Ocp ocpFor(const std::string& scenario, TerminalDesign d, int N = 0) {
+  Scenario s = *findScenario(scenario);
+  s.design = d;
+  if (N > 0) s.N = N;
+  return makeOcp(ocpSettings(s));
+}
+
+std::vector<ReferenceSample> horizon(const Ocp& ocp, const Reference& ref, double t, const State& x) {
+  std::vector<ReferenceSample> r(ocp.dims.N + 1);
+  const ReferenceSample r0 = ref.at(t);
+  const double shift = std::remainder(r0.theta - x(2), 2 * M_PI) + x(2) - r0.theta;
+  for (int k = 0; k <= ocp.dims.N; ++k) {
+    ReferenceSample rk = ref.at(t + k * ocp.model.dt);
+    rk.theta += shift;
+    r[k] = rk;
+  }
+  return r;
+}
+
+QString describeStep(const StepRecord& r) {
+  return QString("step %1 (t = %2 s): %3").arg(r.k).arg(r.t).arg(toString(r.solve.status));
+}
+
+}  // namespace
+
+class TestRiccati : public QObject {
+  Q_OBJECT
+ private slots:
+  // (a) One Newton system, at random primal-dual points of every design, parking and
+  // tracking: the Riccati recursion's step and multipliers equal Eigen's dense LU solution
+  // of the KKT matrix [H J' E'; J 0 0; E 0 -deltaC I] assembled from the same blocks.
+  void riccatiEqualsDenseKkt_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    for (const char* s : {"forward-90", "eight"})
+      for (TerminalDesign d : kDesigns)
+        QTest::newRow(qPrintable(QString("%1/%2").arg(s, QString::fromUtf8(toString(d).data()))))
+            << QString(s) << int(d);
+  }
+  void riccatiEqualsDenseKkt() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    const Ocp ocp = ocpFor(scenario.toStdString(), TerminalDesign(design), 12);
+    IpmSolver solver(ocp, RiccatiOptions{});
+    const RiccatiDims d = solver.dims();
+    const int N = d.N, nw = 5 * N, nl = 3 * N, n = nw + nl + d.ne;
+    const auto ref = findScenario(scenario.toStdString())->reference.make();
+    std::mt19937 rng(11 + design);
+    std::uniform_real_distribution<double> U(-1, 1), P(0.05, 2);
+    for (int trial = 0; trial < 20; ++trial) {
+      const State x0(U(rng), U(rng), 3 * U(rng));
+      solver.setProblem(x0, horizon(ocp, *ref, 5 * P(rng), x0));
+      Iterate& it = solver.iterate();
+      for (int k = 0; k < N; ++k) {
+        it.u[k] = Vec2(0.175 + 0.4 * U(rng), 0.69 * U(rng));
+        it.x[k + 1] = it.x[k] + Vec3(0.2 * U(rng), 0.2 * U(rng), 0.3 * U(rng));
+        it.lambda[k] = Vec3(U(rng), U(rng), U(rng));
+        it.zl[k] = Vec2(P(rng), P(rng));
+        it.zu[k] = Vec2(P(rng), P(rng));
+      }
+      for (int j = 0; j < d.ne; ++j) it.nu(j) = U(rng);
+      for (int j = 0; j < d.ni; ++j) it.s(j) = P(rng), it.y(j) = P(rng);
+      QVERIFY(solver.newtonStep(1e-2 * P(rng)));
+      const LqProblem& p = solver.lq();
+      const LqSolution& s = solver.lqSolution();
+      const double delta = solver.lastDelta(), deltaC = solver.lastDeltaC();
+      // Unknowns: w = (du_0, dx_1, du_1, ..., du_{N-1}, dx_N), then lambda_0.., then nu.
+      const auto iu = [](int k) { return 5 * k; };
+      const auto ix = [](int k) { return 5 * k - 3; };
+      Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+      for (int k = 0; k < N; ++k) {
+        const LqStage& q = p.stage[k];
+        K.block<2, 2>(iu(k), iu(k)) = q.R + delta * Mat2::Identity();
+        rhs.segment<2>(iu(k)) = -q.r;
+        if (k > 0) {
+          K.block<3, 3>(ix(k), ix(k)) = q.Q + delta * Mat3::Identity();
+          K.block<2, 3>(iu(k), ix(k)) = q.S;
+          K.block<3, 2>(ix(k), iu(k)) = q.S.transpose();
+          rhs.segment<3>(ix(k)) = -q.q;
+        }
+        // The row dx_{k+1} - A dx_k - B du_k = b_k and its column.
+        const int row = nw + 3 * k;
+        K.block<3, 3>(row, ix(k + 1)) = Mat3::Identity();
+        K.block<3, 2>(row, iu(k)) = -q.B;
+        if (k > 0) K.block<3, 3>(row, ix(k)) = -q.A;
+        rhs.segment<3>(row) = q.b;
+      }
+      K.block<3, 3>(ix(N), ix(N)) = p.QN + delta * Mat3::Identity();
+      rhs.segment<3>(ix(N)) = -p.qN;
+      for (int j = 0; j < d.ne; ++j) {
+        K.block<1, 3>(nw + nl + j, ix(N)) = p.E.row(j);
+        K(nw + nl + j, nw + nl + j) = -deltaC;
+        rhs(nw + nl + j) = -p.e(j);
+      }
+      const Eigen::MatrixXd Kt = K.triangularView<Eigen::StrictlyLower>().transpose();
+      K.triangularView<Eigen::StrictlyUpper>() = Kt;
+      const Eigen::VectorXd z = K.partialPivLu().solve(rhs);
+      double err = 0.0, scale = 1.0;
+      for (int k = 0; k < N; ++k) {
+        err = std::max(err, (z.segment<2>(iu(k)) - s.du[k]).lpNorm<Eigen::Infinity>());
+        err = std::max(err, (z.segment<3>(ix(k + 1)) - s.dx[k + 1]).lpNorm<Eigen::Infinity>());
+        err = std::max(err, (z.segment<3>(nw + 3 * k) - s.lambda[k]).lpNorm<Eigen::Infinity>());
+      }
+      for (int j = 0; j < d.ne; ++j) err = std::max(err, std::abs(z(nw + nl + j) - s.nu(j)));
+      scale = std::max(scale, z.lpNorm<Eigen::Infinity>());
+      QVERIFY2(err <= 1e-9 * scale, qPrintable(QString("trial %1: |riccati - dense| = %2 (scale %3, delta %4)")
+                                                   .arg(trial).arg(err).arg(scale).arg(delta)));
+    }
+  }
+
+  // (b) Every catalogue scenario x design: the closed loop of the Ipopt controller (untimed)
+  // and, at every step, the Riccati controller solving from the same measured state, fed in
+  // order so that its warm starts follow the same history. Where both converge, controls
+  // agree to 1e-6 and costs to 1e-6 relative; where only one converges the step is printed.
+  void agreesWithIpopt_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    for (const Scenario& s : paperScenarios())
+      for (TerminalDesign d : kDesigns)
+        QTest::newRow(qPrintable(QString("%1/%2").arg(QString::fromStdString(s.name),
+                                                    QString::fromUtf8(toString(d).data()))))
+            << QString::fromStdString(s.name) << int(d);
+  }
+  void agreesWithIpopt() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    Scenario sc = *findScenario(scenario.toStdString());
+    sc.design = TerminalDesign(design);
+    // Both solve to 1e-9: at Ipopt's default 1e-6 its own controls lie up to 3.5e-4 from
+    // its tight solution (circle, step 0: a weakly curved direction), so agreement to 1e-6
+    // is a property of the solutions, not of two stopping rules.
+    Simulator plant;
+    RunOptions run = untimedRun();
+    run.solver.tolerance = kTightTolerance;
+    ClosedLoopRunner runner(sc, plant, run);
+    const RunOutcome out = runner.run();
+    QCOMPARE(int(out.end), int(RunEnd::Completed));
+
+    SolverOptions o = run.solver;
+    o.solver = "riccati";
+    const auto riccati = makeController(sc, o);
+    const auto ref = sc.reference.make();
+    int both = 0, onlyIpopt = 0, onlyRiccati = 0, iterI = 0, iterR = 0;
+    double worstU = 0.0, worstCost = 0.0;
+    for (const StepRecord& r : runner.records()) {
+      const StepResult& s = r.solve;
+      const StepResult q = riccati->solve(r.x, r.t, *ref);
+      QVERIFY2(q.u.allFinite() && sc.bounds.contains(q.u), qPrintable(describeStep(r)));
+      if (q.success() != s.success()) {
+        (s.success() ? onlyIpopt : onlyRiccati) += 1;
+        qInfo("%s: Ipopt %s after %d iterations, Riccati %s after %d (%s)",
+              qPrintable(describeStep(r)), toString(s.status), s.iterations, toString(q.status),
+              q.iterations, q.message.c_str());
+        continue;
+      }
+      if (!s.success()) continue;
+      ++both;
+      iterI += s.iterations, iterR += q.iterations;
+      const double du = (q.u - s.u).norm();
+      const double dc = std::abs(q.cost - s.cost) / std::max(1.0, std::abs(s.cost));
+      worstU = std::max(worstU, du), worstCost = std::max(worstCost, dc);
+      QVERIFY2(du < 1e-6, qPrintable(describeStep(r) + QString(": |du| = %1").arg(du)));
+      QVERIFY2(dc < 1e-6, qPrintable(describeStep(r) + QString(": cost %1 vs %2").arg(q.cost).arg(s.cost)));
+      QVERIFY2(q.constraintViolation < 1e-6, qPrintable(describeStep(r)));
+      for (const Control& u : q.predictedControls) QVERIFY(sc.bounds.contains(u));
+      QCOMPARE(int(q.predictedStates.size()), sc.N + 1);
+      QCOMPARE(int(q.predictedErrors.size()), sc.N + 1);
+      QCOMPARE(int(q.referenceStates.size()), sc.N + 1);
+    }
+    qInfo("%d steps both solved (iterations %.2f Ipopt, %.2f Riccati per step), max |du| %.1e, "
+          "max cost rel. %.1e; only Ipopt %d, only Riccati %d",
+          both, both ? double(iterI) / both : 0.0, both ? double(iterR) / both : 0.0, worstU,
+          worstCost, onlyIpopt, onlyRiccati);
+    // Only at the region's cone (18), whose vertex breaks the constraint qualification, may
+    // one solver converge where the other does not.
+    if (sc.design != TerminalDesign::Region) QCOMPARE(onlyIpopt + onlyRiccati, 0);
+    else QVERIFY(onlyIpopt <= out.steps / 20);
+  }
+
+  // (c) After the first solve, IpmSolver::solve allocates nothing: every buffer is sized
+  // from the dims at construction (a warm start, a cold start and the seedless region).
+  void noAllocationAfterTheFirstSolve_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    for (const char* s : {"forward-90", "circle"})
+      for (TerminalDesign d : kDesigns)
+        QTest::newRow(qPrintable(QString("%1/%2").arg(s, QString::fromUtf8(toString(d).data()))))
+            << QString(s) << int(d);
+  }
+  void noAllocationAfterTheFirstSolve() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    const Scenario sc = *findScenario(scenario.toStdString());
+    const Ocp ocp = ocpFor(sc.name, TerminalDesign(design));
+    const auto ref = sc.reference.make();
+    IpmSolver solver(ocp, RiccatiOptions{});
+    State x = sc.start.vector();
+    long news = 0;
+    int solved = 0;
+    for (int step = 0; step < 12; ++step) {
+      const double t = step * ocp.model.dt;
+      const auto refs = horizon(ocp, *ref, t, x);
+      const bool warm = step > 0 && step != 6;  // one cold start in between
+      if (warm) shiftForWarmStart(ocp, refs, solver.iterate());
+      else coldStart(ocp, x, refs, solver.iterate());
+      solver.setProblem(x, refs);
+      if (step > 0) gNews = 0, gCounting = true;
+      const IpmResult r = solver.solve(warm);
+      gCounting = false;
+      if (step > 0) news += gNews;
+      solved += r.status == IpmStatus::Solved;
+      x = ocp.model.next(x, solver.iterate().u[0]);
+    }
+    QCOMPARE(news, 0L);
+    QVERIFY(solved >= 10);
+  }
+
+  // (d) Failures are data: a status and a finite control inside (21).
+  void nanStateIsInvalidProblem() {
+    RiccatiController c(ocpFor("forward-90", TerminalDesign::Region, 10), untimed());
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const StepResult r = c.solve(State(nan, 0, 0), 0.0, ref);
+    QCOMPARE(int(r.status), int(SolveStatus::InvalidProblem));
+    QCOMPARE(r.u, Control(0, 0));
+    QCOMPARE(int(r.fallback), int(StepResult::Fallback::Stop));
+  }
+
+  void unreachableEqualityIsInfeasible() {
+    const Ocp ocp = ocpFor("forward-90", TerminalDesign::Equality, 2);
+    RiccatiController c(ocp, untimed());
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+    QVERIFY2(r.status == SolveStatus::Infeasible, toString(r.status));
+    QCOMPARE(int(r.fallback), int(StepResult::Fallback::Stop));
+    QVERIFY(r.u.allFinite() && ocp.bounds.contains(r.u));
+    QVERIFY(!r.message.empty());
+    // After a good plan, the same failure falls back to the plan's next control.
+    RiccatiController d(ocpFor("forward-90", TerminalDesign::Equality, 10), untimed());
+    const StepResult first = d.solve(State(1.0, 1.2, 0.8), 0.0, ref);
+    QVERIFY2(first.success(), first.message.c_str());
+    const StepResult second = d.solve(State(-6, -6, 0), 0.3, ref);
+    QVERIFY2(second.status == SolveStatus::Infeasible, toString(second.status));
+    QCOMPARE(int(second.fallback), int(StepResult::Fallback::PreviousPlan));
+    QVERIFY((second.u - ocp.bounds.clamp(first.predictedControls[1])).norm() < 1e-12);
+  }
+
+  void iterationLimitIsReported() {
+    SolverOptions o = untimed();
+    o.maxIterations = 1;
+    const Ocp ocp = ocpFor("parallel-0", TerminalDesign::Region);
+    RiccatiController c(ocp, o);
+    ParkingReference ref(Pose{0, 2, 0});
+    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+    QCOMPARE(int(r.status), int(SolveStatus::IterationLimit));
+    QCOMPARE(r.iterations, 1);
+    QVERIFY(r.u.allFinite() && ocp.bounds.contains(r.u));
+    QCOMPARE(int(r.predictedStates.size()), ocp.dims.N + 1);
+  }
+
+  void timeLimitIsReported() {
+    SolverOptions o;
+    o.timeLimit = 1e-7;
+    const Ocp ocp = ocpFor("parallel-0", TerminalDesign::Equality, 120);
+    RiccatiController c(ocp, o);
+    ParkingReference ref(Pose{0, 2, 0});
+    for (int i = 0; i < 2; ++i) {
+      const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+      QCOMPARE(int(r.status), int(SolveStatus::TimeLimit));
+      QVERIFY(r.u.allFinite() && ocp.bounds.contains(r.u));
+    }
+  }
+
+  void factoryBuildsTheChosenSolver() {
+    Scenario sc = *findScenario("circle");
+    SolverOptions o;
+    o.solver = "riccati";
+    QVERIFY(QString::fromStdString(makeController(sc, o)->describe()).contains("Riccati"));
+    o.solver = "ipopt";
+    QVERIFY(QString::fromStdString(makeController(sc, o)->describe()).contains("Ipopt"));
+    o.solver = "qpoases";
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, makeController(sc, o));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestRiccati)
+#include "test_riccati.moc"
