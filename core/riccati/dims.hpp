@@ -43,7 +43,8 @@ struct RiccatiOptions {
   int maxIterations = 100;
   HessianKind hessian = HessianKind::Exact;
   double muInitCold = 0.1;   // barrier parameter of a cold start
-  double muInitWarm = 1e-4;  // ... of a warm start (the shifted plan is nearly optimal)
+  double muInitWarm = 1e-4;  // ... of a warm start at most (the shifted plan is nearly optimal)
+  double muInitSeeded = 1e-4;  // ... of a cold start from the plan without terminal rows
   double muMin = 1e-11;      // below tolerance: the final iterates are centred tightly
   double tauMin = 0.99;      // fraction to the boundary, tau = max(tauMin, 1 - mu)
   LineSearch lineSearch = LineSearch::Filter;
@@ -55,7 +56,7 @@ struct RiccatiOptions {
   double deltaC = 1e-9;  // dual regularisation of a rank-deficient terminal Schur block
   // A step is declared infeasible when the primal infeasibility above feasTolerance has not
   // fallen by 1 % over this many iterations while the step lengths collapse.
-  int stallIterations = 8;
+  int stallIterations = 20;
 };
 
 }  // namespace wmr::riccati

@@ -32,41 +32,52 @@ double toBoundary(double v, double dv, double tau, double alpha) {
 // z slack starts at zero) and pushes only by 1e-9, like Ipopt's warm start options.
 void IpmSolver::initialize(bool warm, double mu) {
   const double kappa = warm ? 1e-9 : 1e-2;
+  const bool keep = warm && it_.hasDuals;
+  // A kept multiplier within a factor kKappaSigma of mu / slack; a missing one (not
+  // positive: a row the previous solve did not have) mu / slack.
+  const auto startDual = [&](double z, double slack) {
+    return keep && z > 0.0 ? std::clamp(z, mu / (kKappaSigma * slack), kKappaSigma * mu / slack)
+                           : mu / slack;
+  };
   for (int k = 0; k < d_.N; ++k)
     for (int i = 0; i < 2; ++i) {
       const double p = push(lo_(i), hi_(i) - lo_(i), kappa), q = push(hi_(i), hi_(i) - lo_(i), kappa);
       double& u = it_.u[k](i);
       u = std::clamp(std::isfinite(u) ? u : 0.0, lo_(i) + p, hi_(i) - q);
       const double sl = u - lo_(i), su = hi_(i) - u;
-      if (warm && it_.hasDuals) {
-        it_.zl[k](i) = std::clamp(it_.zl[k](i), mu / (kKappaSigma * sl), kKappaSigma * mu / sl);
-        it_.zu[k](i) = std::clamp(it_.zu[k](i), mu / (kKappaSigma * su), kKappaSigma * mu / su);
-      } else {
-        it_.zl[k](i) = mu / sl;
-        it_.zu[k](i) = mu / su;
-      }
+      it_.zl[k](i) = startDual(it_.zl[k](i), sl);
+      it_.zu[k](i) = startDual(it_.zu[k](i), su);
     }
   TermVec h;
   fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
   for (int j = 0; j < d_.ni; ++j) {
     const double dj = inSign_[j] * (h(inRow_[j]) - inBound_[j]);
     it_.s(j) = std::max(std::isfinite(dj) ? dj : 0.0, warm ? 1e-8 : 1e-2);
-    if (warm && it_.hasDuals)
-      it_.y(j) = std::clamp(it_.y(j), mu / (kKappaSigma * it_.s(j)), kKappaSigma * mu / it_.s(j));
-    else
-      it_.y(j) = mu / it_.s(j);
+    it_.y(j) = startDual(it_.y(j), it_.s(j));
   }
-  if (!(warm && it_.hasDuals)) {
+  if (!keep) {
     for (Vec3& l : it_.lambda) l.setZero();
     it_.nu.setZero();
   }
 }
 
-IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point deadline) {
+IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point deadline,
+                           double muStart) {
   IpmResult res;
   const int N = d_.N;
-  double mu = warm ? o_.muInitWarm : o_.muInitCold;
+  double mu = muStart > 0.0 ? muStart : warm ? o_.muInitWarm : o_.muInitCold;
   initialize(warm, mu);
+  if (warm && it_.hasDuals && !(muStart > 0.0)) {
+    // A shifted optimum is nearly centred already: restart the barrier where its
+    // complementarity is (at most muInitWarm), not higher, or the first steps undo it.
+    double sum = 0.0;
+    int n = 0;
+    for (int k = 0; k < N; ++k)
+      for (int i = 0; i < 2; ++i, n += 2)
+        sum += (it_.u[k](i) - lo_(i)) * it_.zl[k](i) + (hi_(i) - it_.u[k](i)) * it_.zu[k](i);
+    for (int j = 0; j < d_.ni; ++j, ++n) sum += it_.s(j) * it_.y(j);
+    mu = std::clamp(sum / n, o_.muMin, o_.muInitWarm);
+  }
   it_.hasDuals = true;
   lastGoodDelta_ = 0.0;
   double rho = 0.0;  // the l1 merit's penalty
@@ -155,6 +166,13 @@ IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point dead
     }
     double alpha = aP;
     bool accepted = false, fType = false;
+    // A step below the precision of the iterate is taken whole (Ipopt's tiny step).
+    double stepNorm = 0.0, pointNorm = 1.0;
+    for (int k = 0; k < N; ++k) {
+      stepNorm = std::max({stepNorm, sol_.du[k].lpNorm<Eigen::Infinity>(), sol_.dx[k + 1].lpNorm<Eigen::Infinity>()});
+      pointNorm = std::max({pointNorm, it_.u[k].lpNorm<Eigen::Infinity>(), it_.x[k + 1].lpNorm<Eigen::Infinity>()});
+    }
+    const bool tiny = stepNorm <= 1e-13 * pointNorm;
     while (alpha >= o_.alphaMin) {
       for (int k = 0; k < N; ++k) {
         trial_.u[k] = it_.u[k] + alpha * sol_.du[k];
@@ -167,6 +185,10 @@ IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point dead
         alpha *= 0.5;
         continue;
       }
+      // Rounding: near a solution phi and theta change below their own precision, and a
+      // comparison must not reject a step for that (Ipopt's Compare_le does the same).
+      const double eps = 1e-14 * std::max(1.0, std::abs(phi0));
+      phi -= eps;
       if (o_.lineSearch == LineSearch::L1Merit) {
         accepted = phi + rho * theta <=
                    phi0 + rho * theta0 + o_.armijo * alpha * std::min(slope0 - rho * theta0, 0.0);
@@ -181,7 +203,10 @@ IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point dead
           accepted = theta <= (1.0 - 1e-5) * theta0 || phi <= phi0 - 1e-8 * theta0;
         }
       }
-      if (accepted) break;
+      if (accepted || tiny) {
+        accepted = true;
+        break;
+      }
       alpha *= 0.5;
     }
     if (accepted && !fType && o_.lineSearch == LineSearch::Filter)

@@ -45,9 +45,12 @@ class IpmSolver {
   Iterate& iterate() { return it_; }
   const Iterate& iterate() const { return it_; }
 
-  // Solves from iterate(); warm: trust its multipliers and start with a small barrier.
-  IpmResult solve(bool warm, std::chrono::steady_clock::time_point deadline =
-                                 std::chrono::steady_clock::time_point::max());
+  // Solves from iterate(); warm: trust its multipliers (those not positive are restarted)
+  // and restart the barrier at the start's complementarity, or at muStart when given.
+  IpmResult solve(bool warm,
+                  std::chrono::steady_clock::time_point deadline =
+                      std::chrono::steady_clock::time_point::max(),
+                  double muStart = 0.0);
 
   // The plan's cost (7) (+ the terminal cost) and its largest violation of the continuity
   // and terminal rows (bounds included), at iterate().

@@ -139,7 +139,8 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
   const auto t0 = std::chrono::steady_clock::now();
   const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(m.timeLimit));
-  const bool warm = m.options.warmStart && m.havePrevious;
+  bool warm = m.options.warmStart && m.havePrevious;
+  double muStart = 0.0;
   Iterate& it = m.solver.iterate();
   if (warm) {
     it = m.previous;
@@ -150,13 +151,21 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
       riccati::coldStart(s, x, m.refs, m.seed->iterate());
       m.seed->setProblem(x, m.refs);
       if (m.seed->solve(false, deadline).status == IpmStatus::Solved) {
-        it.u = m.seed->iterate().u;  // primal only: its multipliers belong to other rows
-        it.x = m.seed->iterate().x;
+        // The seed's plan and the multipliers of the rows both problems share (continuity,
+        // (21)); the terminal rows' multipliers start from the barrier. A barrier restarted
+        // small (muInitSeeded), not at a cold start's 0.1, keeps the seed's plan: from 0.1
+        // the first steps left it and some solves ended at the vertex of (18).
+        const Iterate& seed = m.seed->iterate();
+        it.u = seed.u, it.x = seed.x, it.lambda = seed.lambda, it.zl = seed.zl, it.zu = seed.zu;
+        it.nu.setZero(), it.s.setZero(), it.y.setZero();
+        it.hasDuals = true;
+        warm = true;
+        muStart = m.solver.options().muInitSeeded;
       }
     }
   }
   m.solver.setProblem(x, m.refs);
-  const riccati::IpmResult res = m.solver.solve(warm, deadline);
+  const riccati::IpmResult res = m.solver.solve(warm, deadline, muStart);
   r.solveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.status = mapStatus(res.status);
   r.message = res.message;
