@@ -41,6 +41,9 @@ struct RiccatiOptions {
   double tolerance = 1e-6;  // on the dual residual and the complementarity (unscaled)
   double feasTolerance = 1e-8;  // on the continuity and terminal rows
   int maxIterations = 100;
+  // Ipopt's acceptable level: max(100 tolerance, 1e-6), held this many iterations in a row.
+  int acceptableIterations = 10;
+  double acceptableTolerance() const { return tolerance * 100.0 > 1e-6 ? tolerance * 100.0 : 1e-6; }
   HessianKind hessian = HessianKind::Exact;
   double muInitCold = 0.1;   // barrier parameter of a cold start
   double muInitWarm = 1e-4;  // ... of a warm start at most (the shifted plan is nearly optimal)
@@ -48,6 +51,11 @@ struct RiccatiOptions {
   double muMin = 1e-11;      // below tolerance: the final iterates are centred tightly
   double tauMin = 0.99;      // fraction to the boundary, tau = max(tauMin, 1 - mu)
   LineSearch lineSearch = LineSearch::Filter;
+  // The bounds (21) and the terminal inequality sides relaxed by this factor times
+  // max(1, |bound|), as Ipopt's bound_relax_factor: the iterates stay strictly inside a box
+  // that a solution may touch, and both solvers solve the same relaxed problem (near the
+  // vertex of (18) the multipliers are large and 1e-8 of slack moves the plan by 1e-5).
+  double boundRelaxFactor = 1e-8;
   double armijo = 1e-4;
   double alphaMin = 1e-10;   // line search failure below
   // Inertia control: delta I added to every stage Hessian until every R + B'PB is positive

@@ -63,6 +63,14 @@ void IpmSolver::initialize(bool warm, double mu) {
 
 IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point deadline,
                            double muStart) {
+  const IpmResult res = iterate(warm, deadline, muStart);
+  // As Ipopt's honor_original_bounds: the plan inside the unrelaxed box (21).
+  for (Vec2& u : it_.u) u = ocp_.bounds.clamp(u);
+  return res;
+}
+
+IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point deadline,
+                             double muStart) {
   IpmResult res;
   const int N = d_.N;
   double mu = muStart > 0.0 ? muStart : warm ? o_.muInitWarm : o_.muInitCold;
@@ -84,6 +92,7 @@ IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point dead
   double filterMu = -1.0, thetaMax = 0.0;
   double stallRef = -1.0;  // the primal infeasibility stallIterations ago
   int stallCount = 0;
+  int acceptableCount = 0;
 
   for (int iter = 0;; ++iter) {
     res.iterations = iter;
@@ -95,9 +104,22 @@ IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point dead
     }
     Residuals r = residuals(it_, mu);
     res.primal = r.primal, res.dual = r.dual, res.compl_ = r.compl0;
-    if (r.primal <= o_.feasTolerance && r.dual <= o_.tolerance && r.compl0 <= o_.tolerance) {
+    if (r.primal <= o_.feasTolerance && r.dual <= o_.tolerance * r.sd &&
+        r.compl0 <= o_.tolerance * r.sc) {
       res.status = IpmStatus::Solved;
       res.message = "Riccati IPM: optimal solution found";
+      return res;
+    }
+    // Ipopt's acceptable level: where a degenerate point (at rest the linearised unicycle
+    // cannot move sideways and the terminal rows' Schur block is singular) keeps the
+    // residuals just above tolerance, several iterations in a row within 100 times it.
+    const bool acceptable = r.primal <= std::max(1e-6, 100.0 * o_.feasTolerance) &&
+                            r.dual <= o_.acceptableTolerance() * r.sd &&
+                            r.compl0 <= o_.acceptableTolerance() * r.sc;
+    acceptableCount = acceptable ? acceptableCount + 1 : 0;
+    if (acceptableCount > o_.acceptableIterations || (acceptable && iter >= o_.maxIterations)) {
+      res.status = IpmStatus::SolvedAcceptable;
+      res.message = "Riccati IPM: solved to acceptable level";
       return res;
     }
     if (iter >= o_.maxIterations) {
@@ -114,7 +136,7 @@ IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point dead
     // problem is solved to kKappaEps mu, mu falls superlinearly, possibly several times at
     // one iterate.
     while (mu > o_.muMin &&
-           std::max({r.primal, r.dual, r.complMu}) <= kKappaEps * mu) {
+           std::max({r.primal, r.dual / r.sd, r.complMu / r.sc}) <= kKappaEps * mu) {
       mu = std::max(o_.muMin, std::min(0.2 * mu, std::pow(mu, 1.5)));
       r = residuals(it_, mu);
     }

@@ -36,8 +36,11 @@ IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options)
     : ocp_(ocp), d_(dimsOf(ocp)), o_(options), fn_(ocp), refs_(ocp.dims.N + 1), it_(d_),
       trial_(d_), ev_(d_.N), lq_(d_), solver_(d_), sol_(d_), dzl_(d_.N), dzu_(d_.N), ds_(d_.ni),
       dy_(d_.ni), dd_(d_.ni) {
-  lo_ = Vec2(ocp.bounds.vMin, ocp.bounds.omegaMin);
-  hi_ = Vec2(ocp.bounds.vMax, ocp.bounds.omegaMax);
+  const auto relaxed = [&](double b, double side) {
+    return b + side * o_.boundRelaxFactor * std::max(1.0, std::abs(b));
+  };
+  lo_ = Vec2(relaxed(ocp.bounds.vMin, -1), relaxed(ocp.bounds.omegaMin, -1));
+  hi_ = Vec2(relaxed(ocp.bounds.vMax, 1), relaxed(ocp.bounds.omegaMax, 1));
   const int m = ocp.terminal->rows();
   ocp.terminal->bounds(rowLo_, rowHi_);
   int e = 0, n = 0;
@@ -46,8 +49,8 @@ IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options)
       eqRow_[e++] = i;
       continue;
     }
-    if (rowLo_[i] > -kHalfInf) inRow_[n] = i, inSign_[n] = 1.0, inBound_[n++] = rowLo_[i];
-    if (rowHi_[i] < kHalfInf) inRow_[n] = i, inSign_[n] = -1.0, inBound_[n++] = rowHi_[i];
+    if (rowLo_[i] > -kHalfInf) inRow_[n] = i, inSign_[n] = 1.0, inBound_[n++] = relaxed(rowLo_[i], -1);
+    if (rowHi_[i] < kHalfInf) inRow_[n] = i, inSign_[n] = -1.0, inBound_[n++] = relaxed(rowHi_[i], 1);
   }
   term_.h.setZero(m);
   term_.J.setZero(m, 3);
@@ -150,6 +153,15 @@ IpmSolver::Residuals IpmSolver::residuals(const Iterate& it, double mu) const {
     complementarity(it.s(j), it.y(j));
   }
   r.dual = std::max(r.dual, rxN.lpNorm<Eigen::Infinity>());
+  constexpr double sMax = 100.0;
+  double sumY = it.nu.lpNorm<1>() + it.y.lpNorm<1>(), sumZ = it.y.lpNorm<1>();
+  for (int k = 0; k < N; ++k) {
+    sumY += it.lambda[k].lpNorm<1>();
+    sumZ += it.zl[k].lpNorm<1>() + it.zu[k].lpNorm<1>();
+  }
+  const double nz = 4.0 * N + d_.ni, ny = 3.0 * N + d_.ne + d_.ni;
+  r.sd = std::max(sMax, (sumY + sumZ) / (ny + nz)) / sMax;
+  r.sc = std::max(sMax, sumZ / nz) / sMax;
   return r;
 }
 

@@ -19,7 +19,7 @@
 
 namespace wmr::riccati {
 
-enum class IpmStatus { Solved, IterationLimit, TimeLimit, Infeasible, NumericalError };
+enum class IpmStatus { Solved, SolvedAcceptable, IterationLimit, TimeLimit, Infeasible, NumericalError };
 
 struct IpmResult {
   IpmStatus status = IpmStatus::NumericalError;
@@ -68,8 +68,13 @@ class IpmSolver {
  private:
   struct Residuals {
     double primal = 0.0, dual = 0.0, compl0 = 0.0, complMu = 0.0, l1 = 0.0;
+    // Ipopt's scaling of the dual residual and the complementarity by the multipliers' mean
+    // size (at least 1): where the rows are nearly dependent (at rest, the unicycle cannot
+    // move sideways) the multipliers grow and the residual's rounding floor with them.
+    double sd = 1.0, sc = 1.0;
   };
   void initialize(bool warm, double mu);
+  IpmResult iterate(bool warm, std::chrono::steady_clock::time_point deadline, double muStart);
   bool evaluate(const Iterate& it, bool second);  // derivatives at `it` into ev_ and term_
   Residuals residuals(const Iterate& it, double mu) const;
   void buildLq(const Iterate& it, double mu);

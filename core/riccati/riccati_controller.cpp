@@ -30,6 +30,7 @@ namespace {
 SolveStatus mapStatus(IpmStatus s) {
   switch (s) {
     case IpmStatus::Solved: return SolveStatus::Solved;
+    case IpmStatus::SolvedAcceptable: return SolveStatus::SolvedAcceptable;
     case IpmStatus::IterationLimit: return SolveStatus::IterationLimit;
     case IpmStatus::TimeLimit: return SolveStatus::TimeLimit;
     case IpmStatus::Infeasible: return SolveStatus::Infeasible;
@@ -150,7 +151,8 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
     if (m.seed) {
       riccati::coldStart(s, x, m.refs, m.seed->iterate());
       m.seed->setProblem(x, m.refs);
-      if (m.seed->solve(false, deadline).status == IpmStatus::Solved) {
+      const IpmStatus seeded = m.seed->solve(false, deadline).status;
+      if (seeded == IpmStatus::Solved || seeded == IpmStatus::SolvedAcceptable) {
         // The seed's plan and the multipliers of the rows both problems share (continuity,
         // (21)); the terminal rows' multipliers start from the barrier. A barrier restarted
         // small (muInitSeeded), not at a cold start's 0.1, keeps the seed's plan: from 0.1
