@@ -180,12 +180,10 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
       thetaMax = 1e4 * std::max(1.0, theta0);
     }
     const double thetaMin = 1e-4 * std::max(1.0, theta0);
-    if (o_.lineSearch == LineSearch::L1Merit && r.l1 > 0.0) {
-      // The penalty parameter large enough for a descent direction (Nocedal & Wright (18.36)).
-      const double curv = std::max(0.0, solver_.curvature(lq_, sol_));
-      const double need = (slope0 + 0.5 * curv) / ((1.0 - 0.1) * r.l1);
-      if (rho < need) rho = need + 1e-6;
-    }
+    // The filter (or the l1 merit function); when the filter rejects every step length,
+    // the l1 merit function once more before giving up: a fallback instead of Ipopt's
+    // restoration phase, which this solver does not have.
+    LineSearch mode = o_.lineSearch;
     double alpha = aP;
     bool accepted = false, fType = false;
     // A step below the precision of the iterate is taken whole (Ipopt's tiny step).
@@ -195,43 +193,56 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
       pointNorm = std::max({pointNorm, it_.u[k].lpNorm<Eigen::Infinity>(), it_.x[k + 1].lpNorm<Eigen::Infinity>()});
     }
     const bool tiny = stepNorm <= 1e-13 * pointNorm;
-    while (alpha >= o_.alphaMin) {
-      for (int k = 0; k < N; ++k) {
-        trial_.u[k] = it_.u[k] + alpha * sol_.du[k];
-        trial_.x[k + 1] = it_.x[k + 1] + alpha * sol_.dx[k + 1];
+    for (int attempt = 0; attempt < 2 && !accepted; ++attempt) {
+      if (attempt == 1) {
+        if (mode == LineSearch::L1Merit) break;
+        mode = LineSearch::L1Merit;
+        alpha = aP;
       }
-      trial_.x[0] = it_.x[0];
-      trial_.s = it_.s + alpha * ds_;
-      double phi = 0.0, theta = 0.0;
-      if (!meritParts(trial_, mu, phi, theta)) {
-        alpha *= 0.5;
-        continue;
+      if (mode == LineSearch::L1Merit && r.l1 > 0.0) {
+        // The penalty parameter large enough for a descent direction (Nocedal & Wright (18.36)).
+        const double curv = std::max(0.0, solver_.curvature(lq_, sol_));
+        const double need = (slope0 + 0.5 * curv) / ((1.0 - 0.1) * r.l1);
+        if (rho < need) rho = need + 1e-6;
       }
-      // Rounding: near a solution phi and theta change below their own precision, and a
-      // comparison must not reject a step for that (Ipopt's Compare_le does the same).
-      const double eps = 1e-14 * std::max(1.0, std::abs(phi0));
-      phi -= eps;
-      if (o_.lineSearch == LineSearch::L1Merit) {
-        accepted = phi + rho * theta <=
-                   phi0 + rho * theta0 + o_.armijo * alpha * std::min(slope0 - rho * theta0, 0.0);
-      } else if (theta <= thetaMax && !filter_.rejects(theta, phi)) {
-        // Waechter & Biegler: an objective (f-type) step when the violation is small and
-        // the predicted decrease dominates it, Armijo on phi then; otherwise enough
-        // decrease in theta or phi against the current point.
-        const bool switching = slope0 < 0.0 && alpha * std::pow(-slope0, 2.3) > std::pow(theta0, 1.1);
-        if (theta0 <= thetaMin && switching) {
-          fType = accepted = phi <= phi0 + o_.armijo * alpha * slope0;
-        } else {
-          accepted = theta <= (1.0 - 1e-5) * theta0 || phi <= phi0 - 1e-8 * theta0;
+      while (alpha >= o_.alphaMin) {
+        for (int k = 0; k < N; ++k) {
+          trial_.u[k] = it_.u[k] + alpha * sol_.du[k];
+          trial_.x[k + 1] = it_.x[k + 1] + alpha * sol_.dx[k + 1];
         }
+        trial_.x[0] = it_.x[0];
+        trial_.s = it_.s + alpha * ds_;
+        double phi = 0.0, theta = 0.0;
+        if (!meritParts(trial_, mu, phi, theta)) {
+          alpha *= 0.5;
+          continue;
+        }
+        // Rounding: near a solution phi and theta change below their own precision, and a
+        // comparison must not reject a step for that (Ipopt's Compare_le does the same).
+        phi -= 1e-14 * std::max(1.0, std::abs(phi0));
+        if (mode == LineSearch::L1Merit) {
+          accepted = phi + rho * theta <=
+                     phi0 + rho * theta0 + o_.armijo * alpha * std::min(slope0 - rho * theta0, 0.0);
+        } else if (theta <= thetaMax && !filter_.rejects(theta, phi)) {
+          // Waechter & Biegler: an objective (f-type) step when the violation is small and
+          // the predicted decrease dominates it, Armijo on phi then; otherwise enough
+          // decrease in theta or phi against the current point.
+          const bool switching =
+              slope0 < 0.0 && alpha * std::pow(-slope0, 2.3) > std::pow(theta0, 1.1);
+          if (theta0 <= thetaMin && switching) {
+            fType = accepted = phi <= phi0 + o_.armijo * alpha * slope0;
+          } else {
+            accepted = theta <= (1.0 - 1e-5) * theta0 || phi <= phi0 - 1e-8 * theta0;
+          }
+        }
+        if (accepted || tiny) {
+          accepted = true;
+          break;
+        }
+        alpha *= 0.5;
       }
-      if (accepted || tiny) {
-        accepted = true;
-        break;
-      }
-      alpha *= 0.5;
     }
-    if (accepted && !fType && o_.lineSearch == LineSearch::Filter)
+    if (accepted && !fType && mode == LineSearch::Filter)
       filter_.add((1.0 - 1e-5) * theta0, phi0 - 1e-8 * theta0);
     if (trace) std::fprintf(stderr, " delta %.1e aP %.2e aD %.2e alpha %.2e rho %.1e\n", delta_, aP, aD, alpha, rho);
     if (!accepted) {
