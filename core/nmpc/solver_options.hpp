@@ -8,9 +8,6 @@
 namespace wmr {
 
 struct SolverOptions {
-  // Which solver: "ipopt" (core/nmpc, through Ipopt) or "riccati" (core/riccati, the
-  // structured interior point method with a Riccati recursion per Newton step).
-  std::string solver = "ipopt";
   double tolerance = 1e-6;   // Ipopt `tol`
   int maxIterations = 100;   // Ipopt `max_iter`
   // Time limit per solve (wall clock, checked every iteration), s; <= 0 means "80 % of
@@ -24,6 +21,10 @@ struct SolverOptions {
   // A user's Ipopt options file ("name value" per line), applied over core's options;
   // empty: none. The working directory's ipopt.opt is never read.
   std::string ipoptOptionsFile;
+  // Which solver: "ipopt" (core/nmpc, through Ipopt) or "riccati" (core/riccati, the
+  // structured interior point method with a Riccati recursion per Newton step; it reads
+  // tolerance, maxIterations, timeLimit and warmStart, not the Ipopt-only fields above).
+  std::string solver = "ipopt";
 
   // Whether solves of different controllers may overlap in time. Debian's sequential MUMPS
   // keeps global state: on Ipopt 3.11 core serializes its solves with a lock; Ipopt 3.14

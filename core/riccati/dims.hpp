@@ -29,7 +29,10 @@ struct RiccatiDims {
 
 enum class HessianKind {
   Exact,        // the Hessian of the Lagrangian, curvature of the dynamics and rows included
-  GaussNewton,  // the cost's Hessian alone: no multiplier terms (cheaper, PSD, linear rate)
+  // The stage and terminal costs' exact Hessians without the constraints' curvature (the
+  // multiplier terms of the dynamics and the terminal rows): a Gauss-Newton-like variant,
+  // cheaper and more often correct in inertia, linearly convergent where the rows curve.
+  GaussNewton,
 };
 
 enum class LineSearch {

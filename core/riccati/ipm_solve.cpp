@@ -2,8 +2,6 @@
 // merit line search, multiplier update. The pieces live in ipm_solver.cpp.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/riccati/ipm_solver.hpp"
 
@@ -52,7 +50,9 @@ void IpmSolver::initialize(bool warm, double mu) {
   fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
   for (int j = 0; j < d_.ni; ++j) {
     const double dj = inSign_[j] * (h(inRow_[j]) - inBound_[j]);
-    it_.s(j) = std::max(std::isfinite(dj) ? dj : 0.0, warm ? 1e-8 : 1e-2);
+    // A restarted multiplier (a seeded start) needs its slack away from zero: y = mu / s.
+    const bool kept = keep && it_.y(j) > 0.0;
+    it_.s(j) = std::max(std::isfinite(dj) ? dj : 0.0, kept ? 1e-8 : 1e-2);
     it_.y(j) = startDual(it_.y(j), it_.s(j));
   }
   if (!keep) {
@@ -141,9 +141,6 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
       r = residuals(it_, mu);
     }
     res.mu = mu;
-    static const bool trace = std::getenv("WMR_RICCATI_TRACE") != nullptr;
-    if (trace)
-      std::fprintf(stderr, "it %2d mu %.1e pr %.2e du %.2e co %.2e", iter, mu, r.primal, r.dual, r.compl0);
 
     buildLq(it_, mu);
     if (!factorRegularised(mu)) {
@@ -244,7 +241,6 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
     }
     if (accepted && !fType && mode == LineSearch::Filter)
       filter_.add((1.0 - 1e-5) * theta0, phi0 - 1e-8 * theta0);
-    if (trace) std::fprintf(stderr, " delta %.1e aP %.2e aD %.2e alpha %.2e rho %.1e\n", delta_, aP, aD, alpha, rho);
     if (!accepted) {
       res.iterations = iter + 1;
       const bool infeasible = r.primal > 1e-4;
