@@ -352,6 +352,28 @@ class TestRiccati : public QObject {
     }
   }
 
+  // The Gauss-Newton-like option (no constraint curvature) reaches the same solutions as
+  // the exact Hessian, in more iterations.
+  void gaussNewtonReachesTheSameSolution() {
+    for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region}) {
+      const Ocp ocp = ocpFor("forward-90", d);
+      SolverOptions o = untimed();
+      o.tolerance = kTightTolerance;
+      RiccatiController exact(ocp, o), gn(ocp, o);
+      RiccatiOptions g = gn.riccatiOptions();
+      g.hessian = HessianKind::GaussNewton;
+      gn.setRiccatiOptions(g);
+      ParkingReference ref(Pose{2, 2, M_PI / 2});
+      State x(0, 0, 0);
+      for (int step = 0; step < 5; ++step) {
+        const StepResult a = exact.solve(x, step * 0.3, ref), b = gn.solve(x, step * 0.3, ref);
+        QVERIFY2(a.success() && b.success(), toString(b.status));
+        QVERIFY2((a.u - b.u).norm() < 1e-6, qPrintable(QString::number((a.u - b.u).norm())));
+        x = ocp.model.next(x, a.u);
+      }
+    }
+  }
+
   void factoryBuildsTheChosenSolver() {
     Scenario sc = *findScenario("circle");
     SolverOptions o;
