@@ -57,6 +57,9 @@ wmr_layer(nmpc
   PRIVATE_DEPS PkgConfig::IPOPT
   EXCLUDE_REGEX "/nmpc/kkt_route_ipopt[0-9]+\\.cpp$"
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/nmpc/kkt_route_ipopt${WMR_IPOPT_ROUTE}.cpp)
+# riccati: the structured interior point method for the same Ocp, a Riccati recursion per
+# Newton step over fixed-size stage blocks; no Ipopt.
+wmr_layer(riccati DEPS wmr_control wmr_ocp wmr_model wmr_util wmr_nmpc)
 # scenario: one experiment as a value, the paper's catalogue, files, the limits table.
 wmr_layer(scenario DEPS wmr_model wmr_problem wmr_reference wmr_util)
 # simulation: the Plant interface and the embedded simulator.
@@ -66,11 +69,11 @@ wmr_layer(robot DEPS wmr_model wmr_problem wmr_simulation Boost::headers Threads
 target_compile_definitions(wmr_robot PUBLIC BOOST_ASIO_NO_DEPRECATED)
 # experiment: the closed-loop runner, metrics, logs and the reproduction of section V.
 wmr_layer(experiment
-  DEPS wmr_control wmr_nmpc wmr_ocp wmr_scenario wmr_simulation wmr_model wmr_reference
+  DEPS wmr_control wmr_nmpc wmr_riccati wmr_ocp wmr_scenario wmr_simulation wmr_model wmr_reference
        wmr_util)
 
 # wmr_core: every layer, for the executables and the widgets, which sit above all of them.
 add_library(wmr_core INTERFACE)
 target_link_libraries(wmr_core INTERFACE
   wmr_util wmr_model wmr_problem wmr_reference wmr_stability wmr_ocp wmr_control wmr_nmpc
-  wmr_scenario wmr_simulation wmr_robot wmr_experiment)
+  wmr_riccati wmr_scenario wmr_simulation wmr_robot wmr_experiment)

@@ -47,3 +47,11 @@ if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_bench SOURCES test_gui_bench.cpp LIBS wmr_gui_lib)
   wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib)
 endif()
+
+# The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.
+wmr_add_test(test_riccati SOURCES test_riccati.cpp LIBS wmr_experiment wmr_riccati)
+
+# A benchmark, not a test: bench-riccati prints the per-step solve times of both solvers.
+add_executable(bench-riccati bench_riccati.cpp)
+target_include_directories(bench-riccati PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench-riccati PRIVATE wmr_experiment wmr_riccati)

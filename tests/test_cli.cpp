@@ -34,6 +34,49 @@ Result cli(const QStringList& args) {
 class TestCli : public QObject {
   Q_OBJECT
  private slots:
+  // The structured solver is a choice on the command line: the same closed loop as Ipopt's
+  // (Table I's numbers to 0.1 mm and 1e-4 rad), and bench says which solver it timed.
+  void riccatiSolverMatchesIpopt_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<QString>("design");
+    QTest::newRow("forward-90/equality") << "forward-90" << "equality";
+    QTest::newRow("forward-90/region") << "forward-90" << "region";
+    QTest::newRow("parallel-0/region") << "parallel-0" << "region";
+    QTest::newRow("eight/equality") << "eight" << "equality";
+  }
+  void riccatiSolverMatchesIpopt() {
+    QFETCH(QString, scenario);
+    QFETCH(QString, design);
+    QJsonObject m[2];
+    for (int i = 0; i < 2; ++i) {
+      const Result r = cli({"run", "--scenario", scenario, "--design", design, "--json", "--quiet",
+                            "--time-limit", "3600", "--tol", "1e-8", "--solver", i ? "riccati" : "ipopt"});
+      QCOMPARE(r.code, 0);
+      m[i] = QJsonDocument::fromJson(r.out.toUtf8()).object();
+      QCOMPARE(m[i]["failures"].toInt(), 0);
+    }
+    for (const char* k : {"xe_mm", "ye_mm"})
+      QVERIFY2(std::abs(m[0][k].toDouble() - m[1][k].toDouble()) < 0.1, k);
+    QVERIFY(std::abs(m[0]["thetae_rad"].toDouble() - m[1]["thetae_rad"].toDouble()) < 1e-4);
+    QVERIFY(std::abs(m[0]["gamma"].toDouble() - m[1]["gamma"].toDouble()) < 1e-3);
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath("bench.json");
+    const Result b = cli({"bench", "--scenarios", scenario, "--designs", design, "--N", "30",
+                          "--solver", "riccati", "--json", path, "--time-limit", "3600"});
+    QCOMPARE(b.code, 0);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(QJsonDocument::fromJson(f.readAll()).array().first().toObject()["solver"].toString(),
+             QString("riccati"));
+  }
+
+  void unknownSolverIsAUsageError() {
+    const Result r = cli({"run", "--scenario", "forward-90", "--solver", "acados"});
+    QCOMPARE(r.code, 64);
+    QVERIFY(r.err.contains("--solver"));
+  }
+
   // A run whose every solve failed still completes, and its summary says what that means.
   void everySolveFailedIsAWarning() {
     const Result r = cli({"run", "--scenario", "forward-90", "--design", "equality", "--N", "2",

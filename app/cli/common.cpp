@@ -84,6 +84,8 @@ RunOptions runOptionsFromArgs(const Args& args) {
   ro.solver.timeLimit = args.number("time-limit", ro.solver.timeLimit);
   if (!limits::kTimeLimit.contains(ro.solver.timeLimit))
     throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() + " s (0: 80 % of dt)");
+  ro.solver.solver = args.value("solver").value_or(ro.solver.solver);
+  if (!isSolver(ro.solver.solver)) throw UsageError("--solver must be ipopt or riccati");
   ro.solver.linearSolver = args.value("linear-solver").value_or(ro.solver.linearSolver);
   if (!isLinearSolver(ro.solver.linearSolver))
     throw UsageError("--linear-solver must be ldl or mumps");

@@ -32,7 +32,7 @@ std::vector<std::string> splitList(const std::string& s) {
 
 int benchVerb(const std::vector<std::string>& argv) {
   Args args(argv,
-            {"scenarios", "designs", "N", "json", "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options",
+            {"scenarios", "designs", "N", "json", "tol", "max-iter", "substeps", "ipopt-print", "solver", "linear-solver", "time-limit", "ipopt-options",
              "repeat"},
             {"quiet"});
   // On a shared, noisy machine one loop's percentiles move by tens of per cent; repeating
@@ -69,7 +69,9 @@ int benchVerb(const std::vector<std::string>& argv) {
   }
 
   json::Array records;
-  std::cerr << "KKT solver " << ro.solver.linearSolver << ", " << repeat
+  std::cerr << "solver " << ro.solver.solver
+            << (ro.solver.solver == "ipopt" ? ", KKT solver " + ro.solver.linearSolver : std::string())
+            << ", " << repeat
             << (repeat == 1 ? " loop" : " loops") << " per case\n";
   std::cout << "| design | scenario | N | steps | median (ms) | p95 (ms) | p99 (ms) | max (ms) | "
                "mean iterations | failures |\n|---|---|---|---|---|---|---|---|---|---|\n";
@@ -110,6 +112,7 @@ int benchVerb(const std::vector<std::string>& argv) {
                                           {"N", N},
                                           {"steps", m.steps},
                                           {"repeat", repeat},
+                                          {"solver", ro.solver.solver},
                                           {"linear_solver", ro.solver.linearSolver},
                                           {"median_ms", m.solveMs.median},
                                           {"mean_ms", m.solveMs.mean},

@@ -38,7 +38,7 @@ void writeFiguresNote(const std::string& dir, const std::string& why) {
 }  // namespace
 
 int reproduceVerb(const std::vector<std::string>& argv) {
-  Args args(argv, {"out", "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options"}, {"no-figures", "quiet"});
+  Args args(argv, {"out", "tol", "max-iter", "substeps", "ipopt-print", "solver", "linear-solver", "time-limit", "ipopt-options"}, {"no-figures", "quiet"});
   const std::string out = args.require("out");
   RunOptions ro = runOptionsFromArgs(args);
   if (!args.value("tol")) ro.solver.tolerance = kReproductionTolerance;

@@ -81,7 +81,7 @@ std::string lanePath(const std::string& path, const Scenario& s, bool several) {
 
 int runVerb(const std::vector<std::string>& argv) {
   Args args(argv, withSimulatorOptions({"scenario", "design", "N", "dt", "duration", "csv", "speed",
-                                        "tol", "max-iter", "substeps", "ipopt-print", "linear-solver", "time-limit", "ipopt-options", "robot"}),
+                                        "tol", "max-iter", "substeps", "ipopt-print", "solver", "linear-solver", "time-limit", "ipopt-options", "robot"}),
             withSimulatorFlags({"paced", "quiet", "json"}));
   const std::vector<Scenario> scenarios = scenariosFromArgs(args);
   const bool several = scenarios.size() > 1;

@@ -20,7 +20,10 @@ const std::vector<Verb>& verbs() {
                    "                         each at a time, metrics for both (not with --robot)\n"
                    "      --N N, --dt S, --duration S   override the scenario\n"
                    "      --tol X, --max-iter N, --substeps N   solver settings\n"
-                   "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
+                   "      --solver ipopt|riccati  the NLP solver: Ipopt (default) or the structured\n"
+                   "                         Riccati interior point method (reads --tol, --max-iter,\n"
+                   "                         --time-limit; the Ipopt options below do not apply)\n"
+                   "      --linear-solver ldl|mumps           Ipopt's KKT solver (default ldl)\n"
                    "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n"
                    "      --ipopt-options FILE   Ipopt options (\"name value\" lines) over core's;\n"
                    "                         ./ipopt.opt is never read\n"
@@ -45,7 +48,8 @@ const std::vector<Verb>& verbs() {
        "      --tol X            Ipopt's tolerance (default 1e-8 here: the results do not\n"
        "                         depend on where a solve stops inside it)\n"
        "      --max-iter N, --substeps N   solver settings\n"
-       "      --linear-solver ldl|mumps           KKT solver (default ldl)\n"
+       "      --solver ipopt|riccati  the NLP solver, as for run\n"
+       "      --linear-solver ldl|mumps           Ipopt's KKT solver (default ldl)\n"
        "      --time-limit S     wall-clock limit per solve (default 0.8 dt)\n"
        "      --ipopt-options FILE   Ipopt options over core's, as for run\n",
        reproduceVerb},
@@ -55,10 +59,11 @@ const std::vector<Verb>& verbs() {
        "      --designs LIST     default equality,region,none\n"
        "      --N LIST           horizons, default 10,30,60,120\n"
        "      --repeat R         run each loop R times and pool the solve times (default 1)\n"
-       "      --linear-solver ldl|mumps, --tol X, --max-iter N, --substeps N, --time-limit S,\n"
+       "      --solver ipopt|riccati, --linear-solver ldl|mumps, --tol X, --max-iter N,\n"
+       "      --substeps N, --time-limit S,\n"
        "      --ipopt-options FILE   solver settings, as for run\n"
        "      --json FILE        also write one JSON record per case: design, scenario, N, steps,\n"
-       "                         repeat, linear_solver, median_ms, mean_ms, p95_ms, p99_ms,\n"
+       "                         repeat, solver, linear_solver, median_ms, mean_ms, p95_ms, p99_ms,\n"
        "                         max_ms, mean_iterations, failures, deadline_misses\n",
        benchVerb},
   };

@@ -25,6 +25,10 @@ struct SolverOptions {
   // A user's Ipopt options file ("name value" per line), applied over core's options;
   // empty: none. The working directory's ipopt.opt is never read.
   std::string ipoptOptionsFile;
+  // Which solver: "ipopt" (core/nmpc, through Ipopt) or "riccati" (core/riccati, the
+  // structured interior point method with a Riccati recursion per Newton step; it reads
+  // tolerance, maxIterations, timeLimit and warmStart, not the Ipopt-only fields above).
+  std::string solver = "ipopt";
 
   // Whether solves of different controllers may overlap in time. Debian's sequential MUMPS
   // keeps global state: on Ipopt 3.11 core serializes its solves with a lock; Ipopt 3.14
@@ -39,6 +43,12 @@ namespace nmpc {
 // refused before its first step.
 void checkIpoptOptionsFile(const std::string& path);
 }  // namespace nmpc
+
+// The solvers core offers (SolverOptions::solver), the default first.
+inline constexpr std::array<std::string_view, 2> kSolvers = {"ipopt", "riccati"};
+inline bool isSolver(std::string_view name) {
+  return std::find(kSolvers.begin(), kSolvers.end(), name) != kSolvers.end();
+}
 
 // The KKT solvers core offers (SolverOptions::linearSolver), the default first.
 inline constexpr std::array<std::string_view, 2> kLinearSolvers = {"ldl", "mumps"};
