@@ -48,8 +48,9 @@ wmr_layer(stability DEPS wmr_model wmr_problem wmr_util)
 # ocp: the optimal control problem as data (dims, stage cost, model, terminal ingredient),
 # apart from any solver.
 wmr_layer(ocp DEPS wmr_model wmr_problem wmr_reference wmr_util)
-# control: what a closed loop asks of a controller, and what one step returns.
-wmr_layer(control DEPS wmr_model wmr_reference wmr_stability)
+# control: what a closed loop asks of a controller, what one step returns, and the fallback
+# and reference sampling every controller shares.
+wmr_layer(control DEPS wmr_model wmr_problem wmr_reference wmr_stability)
 # nmpc: the NMPC on Ipopt, the only layer that sees Ipopt. Exactly one KKT route is
 # compiled, the one of the Ipopt version found (core/nmpc/kkt_route.hpp).
 wmr_layer(nmpc

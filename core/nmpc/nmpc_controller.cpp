@@ -8,7 +8,7 @@
 #include <mutex>
 #include <optional>
 
-#include "core/model/angle.hpp"
+#include "core/control/fallback_plan.hpp"
 #include "core/model/unicycle.hpp"
 #include "core/nmpc/ipopt_solver.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
@@ -102,8 +102,7 @@ struct NmpcController::Memory {
   // controls of that plan still ahead of us (the fallback).
   PrimalDual previous;
   bool havePrevious = false;
-  std::vector<Control> planAhead;
-  std::size_t planIndex = 0;
+  FallbackPlan fallback;
   std::optional<nmpc::RegionSeed> seed;  // cold starts where the terminal ingredient asks
 
   bool usesMumps() const {
@@ -153,8 +152,7 @@ NmpcController::~NmpcController() {
 
 void NmpcController::reset() {
   m_->havePrevious = false;
-  m_->planAhead.clear();
-  m_->planIndex = 0;
+  m_->fallback.clear();
 }
 
 std::string NmpcController::describe() const {
@@ -172,16 +170,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   StepResult r;
 
   // The fallback of every failure: the next control of the last good plan, else a stop.
-  const auto fallBack = [&](StepResult& res) {
-    ++m.planIndex;
-    if (m.planIndex < m.planAhead.size()) {
-      res.u = s.bounds.clamp(m.planAhead[m.planIndex]);
-      res.fallback = StepResult::Fallback::PreviousPlan;
-    } else {
-      res.u = Control::Zero();
-      res.fallback = StepResult::Fallback::Stop;
-    }
-  };
+  const auto fallBack = [&](StepResult& res) { m.fallback.apply(s.bounds, res); };
 
   if (!x.allFinite() || !m.ocp.stage.valid()) {
     r.status = SolveStatus::InvalidProblem;
@@ -194,12 +183,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   // The reference over the horizon, its heading unwrapped to the robot's so that theta_e
   // is smooth along the plan (the reference itself is continuous in t).
   std::vector<ReferenceSample> refs(N + 1);
-  const ReferenceSample r0 = ref.at(t);
-  const double shift = unwrapNear(r0.theta, x(2)) - r0.theta;
-  for (int k = 0; k <= N; ++k) {
-    const ReferenceSample rk = k == 0 ? r0 : ref.at(t + k * s.model.dt);
-    refs[k] = ReferenceSample{rk.x, rk.y, rk.theta + shift, rk.v, rk.omega};
-  }
+  sampleHorizon(ref, t, s.model.dt, x, refs);
   m.nlp->setProblem(x, refs);
 
   // Waiting for another controller's solve is not part of this one's solve time; the
@@ -264,8 +248,7 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
     r.u = s.bounds.clamp(r.predictedControls.front());
     m.previous = sol;
     m.havePrevious = true;
-    m.planAhead = r.predictedControls;
-    m.planIndex = 0;
+    m.fallback.remember(r.predictedControls);
   } else {
     if (r.success()) {  // converged but unusable (NaN in the plan)
       r.status = SolveStatus::NumericalError;

@@ -1,37 +1,12 @@
 #include "core/nmpc/warm_start.hpp"
 
+#include "core/ocp/go_to_pose.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace wmr::nmpc {
 
-namespace {
-
-// A smooth go-to-pose feedback (Aicardi et al., 1995) in polar coordinates: rho the
-// distance to the goal, a the bearing of the goal from the robot's heading, b the goal's
-// heading from the bearing line. Rolled out, it gives the parking problem a start that
-// already turns toward the goal; the roll-out of u_r = 0 would leave a pure sideways goal
-// (parallel-0) on a symmetric saddle that Ipopt needs 100+ iterations to leave.
-Control goToPose(const State& x, const ReferenceSample& r) {
-  const double dx = r.x - x(0), dy = r.y - x(1);
-  const double rho = std::hypot(dx, dy);
-  if (rho < 1e-9) return Control(0.0, 0.5 * std::remainder(r.theta - x(2), 2.0 * M_PI));
-  const double bearing = std::atan2(dy, dx);
-  double a = std::remainder(bearing - x(2), 2.0 * M_PI);
-  double sign = 1.0;
-  if (std::abs(a) > M_PI / 2) {  // the goal is behind: reverse toward it
-    a = std::remainder(a + M_PI, 2.0 * M_PI);
-    sign = -1.0;
-  }
-  const double b = std::remainder(r.theta - x(2) - a, 2.0 * M_PI);
-  const double gamma = 0.5, k = 1.2, h = 1.0;
-  const double sinc = std::abs(a) < 1e-6 ? 1.0 : std::sin(a) / a;
-  const double v = sign * gamma * std::cos(a) * rho;
-  const double w = k * a + gamma * std::cos(a) * sinc * (a + h * b);
-  return Control(v, w);
-}
-
-}  // namespace
 
 PrimalDual coldStart(const Ocp& ocp, const State& x0, const std::vector<ReferenceSample>& refs) {
   const Layout L = ocp.layout();

@@ -1,32 +1,12 @@
 #include "core/riccati/cold_start.hpp"
 
+#include "core/ocp/go_to_pose.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace wmr::riccati {
 
-namespace {
-
-// The go-to-pose feedback (Aicardi et al., 1995) of core/nmpc/warm_start.cpp, the same
-// formula so that both solvers start a parking problem from the same plan.
-Control goToPose(const State& x, const ReferenceSample& r) {
-  const double dx = r.x - x(0), dy = r.y - x(1);
-  const double rho = std::hypot(dx, dy);
-  if (rho < 1e-9) return Control(0.0, 0.5 * std::remainder(r.theta - x(2), 2.0 * M_PI));
-  const double bearing = std::atan2(dy, dx);
-  double a = std::remainder(bearing - x(2), 2.0 * M_PI);
-  double sign = 1.0;
-  if (std::abs(a) > M_PI / 2) {
-    a = std::remainder(a + M_PI, 2.0 * M_PI);
-    sign = -1.0;
-  }
-  const double b = std::remainder(r.theta - x(2) - a, 2.0 * M_PI);
-  const double gamma = 0.5, k = 1.2, h = 1.0;
-  const double sinc = std::abs(a) < 1e-6 ? 1.0 : std::sin(a) / a;
-  return Control(sign * gamma * std::cos(a) * rho, k * a + gamma * std::cos(a) * sinc * (a + h * b));
-}
-
-}  // namespace
 
 void coldStart(const Ocp& ocp, const State& x0, const std::vector<ReferenceSample>& refs,
                Iterate& it) {

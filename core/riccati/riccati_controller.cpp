@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/model/angle.hpp"
+#include "core/control/fallback_plan.hpp"
 #include "core/model/unicycle.hpp"
 #include "core/riccati/cold_start.hpp"
 #include "core/riccati/ipm_solver.hpp"
@@ -51,8 +51,7 @@ struct RiccatiController::Memory {
   std::vector<ReferenceSample> refs;
   Iterate previous;  // the last good solution, shifted once per step since
   bool havePrevious = false;
-  std::vector<Control> planAhead;
-  std::size_t planIndex = 0;
+  FallbackPlan fallback;
 
   Memory(Ocp o, const SolverOptions& opt)
       : ocp(std::move(o)), options(opt), solver(ocp, toRiccatiOptions(opt)),
@@ -86,8 +85,7 @@ RiccatiController::~RiccatiController() = default;
 
 void RiccatiController::reset() {
   m_->havePrevious = false;
-  m_->planAhead.clear();
-  m_->planIndex = 0;
+  m_->fallback.clear();
 }
 
 std::string RiccatiController::describe() const {
@@ -108,16 +106,8 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
   const int N = s.dims.N;
   StepResult r;
 
-  const auto fallBack = [&](StepResult& res) {
-    ++m.planIndex;
-    if (m.planIndex < m.planAhead.size()) {
-      res.u = s.bounds.clamp(m.planAhead[m.planIndex]);
-      res.fallback = StepResult::Fallback::PreviousPlan;
-    } else {
-      res.u = Control::Zero();
-      res.fallback = StepResult::Fallback::Stop;
-    }
-  };
+  // The fallback of every failure: the next control of the last good plan, else a stop.
+  const auto fallBack = [&](StepResult& res) { m.fallback.apply(s.bounds, res); };
 
   if (!x.allFinite() || !s.stage.valid()) {
     r.status = SolveStatus::InvalidProblem;
@@ -129,12 +119,7 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
 
   // The reference over the horizon with its heading unwrapped to the robot's (theta_e
   // smooth along the plan), exactly as NmpcController samples it.
-  const ReferenceSample r0 = ref.at(t);
-  const double shift = unwrapNear(r0.theta, x(2)) - r0.theta;
-  for (int k = 0; k <= N; ++k) {
-    const ReferenceSample rk = k == 0 ? r0 : ref.at(t + k * s.model.dt);
-    m.refs[k] = ReferenceSample{rk.x, rk.y, rk.theta + shift, rk.v, rk.omega};
-  }
+  sampleHorizon(ref, t, s.model.dt, x, m.refs);
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -191,8 +176,7 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
     r.u = s.bounds.clamp(r.predictedControls.front());
     m.previous = it;
     m.havePrevious = true;
-    m.planAhead = r.predictedControls;
-    m.planIndex = 0;
+    m.fallback.remember(r.predictedControls);
   } else {
     if (r.success()) {
       r.status = SolveStatus::NumericalError;
