@@ -103,7 +103,9 @@ class TestCatalogueMatrix : public QObject {
         const State next = integrateUnicycle(s.predictedStates[k], s.predictedControls[k], sc.dt);
         QVERIFY2((next - s.predictedStates[k + 1]).lpNorm<Eigen::Infinity>() < 1e-6,
                  qPrintable(describeStep(r)));
-        QVERIFY(sc.bounds.contains(s.predictedControls[k]));  // (21) along the plan
+        // (21) along the plan, to Ipopt's bound relaxation (bound_relax_factor 1e-8): the
+        // applied control is clamped exactly.
+        QVERIFY(sc.bounds.contains(s.predictedControls[k], 1e-7));
       }
       const ErrorState& eT = s.predictedErrors.back();
       if (sc.design == TerminalDesign::Equality)  // (8)-(9)
