@@ -71,3 +71,8 @@ if(WMR_BUILD_TESTS)
     add_subdirectory(tests/headless)
   endif()
 endif()
+
+# Installing and packaging: cmake/Install.cmake (install rules, desktop integration, docs)
+# and cmake/Packaging.cmake (the Debian package, scripts/package.sh).
+include(cmake/Install.cmake)
+include(cmake/Packaging.cmake)

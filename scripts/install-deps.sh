@@ -3,6 +3,8 @@
 # Only what is missing is installed; nothing is downloaded from outside Debian.
 #   scripts/install-deps.sh              everything: the desktop app, the figures, the Qt suites
 #   scripts/install-deps.sh --headless   core, the CLI and the emulator only, no Qt (a robot's PC)
+#   scripts/install-deps.sh --package    everything, and what CPack's DEB generator runs:
+#                                        dpkg-dev (dpkg-shlibdeps) and file (scripts/package.sh)
 # liblapack-dev and libblas-dev: Debian 12's ipopt.pc links -llapack -lblas, but
 # coinor-libipopt-dev does not pull in the development links (a fresh bookworm root failed
 # to link without them).
@@ -10,11 +12,12 @@ set -eu
 PACKAGES="cmake ninja-build ccache g++ pkg-config \
   libeigen3-dev coinor-libipopt-dev libboost-dev \
   liblapack-dev libblas-dev"
+GUI_PACKAGES="qt6-base-dev qt6-base-dev-tools libqcustomplot-dev libgl-dev xvfb xauth imagemagick"
 case "${1:-}" in
   --headless) ;;
-  "") PACKAGES="$PACKAGES qt6-base-dev qt6-base-dev-tools libqcustomplot-dev libgl-dev \
-        xvfb xauth imagemagick" ;;
-  *) echo "usage: $0 [--headless]" >&2; exit 64 ;;
+  "") PACKAGES="$PACKAGES $GUI_PACKAGES" ;;
+  --package) PACKAGES="$PACKAGES $GUI_PACKAGES dpkg-dev file" ;;
+  *) echo "usage: $0 [--headless|--package]" >&2; exit 64 ;;
 esac
 missing=""
 for p in $PACKAGES; do

@@ -1,7 +1,16 @@
 # Qt Test suites, one executable per concern, all headless. Each links the layers it tests
-# (LIBS), not the whole of core, so that a suite states what it depends on.
+# (LIBS), not the whole of core, so that a suite states what it depends on, and carries one
+# or more CTest LABELS, so that a part of the suite runs alone (`ctest -L unit`):
+#   unit         one layer's functions and objects, no closed loop, seconds in all
+#   integration  closed loops, several layers, the CLI run as a process, the fuzzers
+#   realtime     sockets, threads and the wall clock: the robot link against the emulator
+#   gui          the widgets and the desktop app (off screen)
+#   bench        benchmarks (bench-*), registered only with -DWMR_BENCHMARKS_IN_CTEST=ON
 function(wmr_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_LABELS)
+    message(FATAL_ERROR "wmr_add_test(${name}): give it LABELS (unit, integration, realtime, gui)")
+  endif()
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -9,49 +18,69 @@ function(wmr_add_test name)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    TIMEOUT 600)
+    TIMEOUT 600 LABELS "${T_LABELS}")
 endfunction()
 
-wmr_add_test(test_model SOURCES test_model.cpp LIBS wmr_model)
-wmr_add_test(test_reference SOURCES test_reference.cpp LIBS wmr_reference wmr_scenario)
-wmr_add_test(test_stability SOURCES test_stability.cpp LIBS wmr_stability wmr_scenario)
-wmr_add_test(test_scenario_io SOURCES test_scenario_io.cpp LIBS wmr_scenario)
-wmr_add_test(test_fuzz_scenario SOURCES test_fuzz_scenario.cpp LIBS wmr_experiment)
-wmr_add_test(test_widgets_stability SOURCES test_widgets_stability.cpp LIBS wmr_widgets)
-wmr_add_test(test_nmpc SOURCES test_nmpc.cpp LIBS wmr_experiment PkgConfig::IPOPT)
-wmr_add_test(test_ocp_derivatives SOURCES test_ocp_derivatives.cpp LIBS wmr_experiment PkgConfig::IPOPT)
-wmr_add_test(test_catalogue_matrix SOURCES test_catalogue_matrix.cpp LIBS wmr_experiment)
-wmr_add_test(test_ocp_as_data SOURCES test_ocp_as_data.cpp LIBS wmr_experiment PkgConfig::IPOPT)
-wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS wmr_nmpc PkgConfig::IPOPT)
-wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment)
-wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment)
-wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment)
-wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets)
-wmr_add_test(test_robot_codec SOURCES test_robot_codec.cpp LIBS wmr_robot)
-wmr_add_test(test_robot_sip SOURCES test_robot_sip.cpp LIBS wmr_robot)
-wmr_add_test(test_robot_link SOURCES test_robot_link.cpp LIBS wmr_robot)
-wmr_add_test(test_widgets_views SOURCES test_widgets_views.cpp LIBS wmr_widgets)
-wmr_add_test(test_robot_faults SOURCES test_robot_faults.cpp LIBS wmr_robot)
-wmr_add_test(test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS wmr_robot)
-wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_robot wmr_experiment)
+wmr_add_test(test_model SOURCES test_model.cpp LIBS wmr_model LABELS unit)
+wmr_add_test(test_reference SOURCES test_reference.cpp LIBS wmr_reference wmr_scenario LABELS unit)
+wmr_add_test(test_stability SOURCES test_stability.cpp LIBS wmr_stability wmr_scenario LABELS unit)
+wmr_add_test(test_scenario_io SOURCES test_scenario_io.cpp LIBS wmr_scenario LABELS unit)
+wmr_add_test(test_fuzz_scenario SOURCES test_fuzz_scenario.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_widgets_stability SOURCES test_widgets_stability.cpp LIBS wmr_widgets LABELS gui)
+wmr_add_test(test_nmpc SOURCES test_nmpc.cpp LIBS wmr_experiment PkgConfig::IPOPT LABELS unit)
+wmr_add_test(test_ocp_derivatives SOURCES test_ocp_derivatives.cpp LIBS wmr_experiment PkgConfig::IPOPT LABELS unit)
+wmr_add_test(test_catalogue_matrix SOURCES test_catalogue_matrix.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_ocp_as_data SOURCES test_ocp_as_data.cpp LIBS wmr_experiment PkgConfig::IPOPT LABELS unit)
+wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS wmr_nmpc PkgConfig::IPOPT LABELS unit)
+wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment LABELS unit)
+wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets LABELS integration;gui)
+wmr_add_test(test_robot_codec SOURCES test_robot_codec.cpp LIBS wmr_robot LABELS unit)
+wmr_add_test(test_robot_sip SOURCES test_robot_sip.cpp LIBS wmr_robot LABELS unit)
+wmr_add_test(test_robot_link SOURCES test_robot_link.cpp LIBS wmr_robot LABELS realtime)
+wmr_add_test(test_widgets_views SOURCES test_widgets_views.cpp LIBS wmr_widgets LABELS gui)
+wmr_add_test(test_robot_faults SOURCES test_robot_faults.cpp LIBS wmr_robot LABELS realtime)
+wmr_add_test(test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS wmr_robot LABELS integration)
+wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration)
 
 # The command-line tool, run as a user runs it.
-wmr_add_test(test_cli SOURCES test_cli.cpp LIBS Boost::headers Threads::Threads)
+wmr_add_test(test_cli SOURCES test_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/out_dir.cpp
+  LIBS Boost::headers Threads::Threads LABELS integration)
 target_compile_definitions(test_cli PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
 add_dependencies(test_cli wmr-nmpc-cli)
 
 # The desktop app's suites, when it is built (WMR_BUILD_GUI).
 if(TARGET wmr_gui_lib)
-  wmr_add_test(test_gui_controller SOURCES test_gui_controller.cpp LIBS wmr_gui_lib)
-  wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib)
-  wmr_add_test(test_gui_bench SOURCES test_gui_bench.cpp LIBS wmr_gui_lib)
-  wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib)
+  wmr_add_test(test_gui_controller SOURCES test_gui_controller.cpp LIBS wmr_gui_lib LABELS gui)
+  wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib LABELS gui;integration)
+  wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib LABELS gui;realtime)
 endif()
 
 # The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.
-wmr_add_test(test_riccati SOURCES test_riccati.cpp LIBS wmr_experiment wmr_riccati)
+wmr_add_test(test_riccati SOURCES test_riccati.cpp LIBS wmr_experiment wmr_riccati LABELS integration)
 
-# A benchmark, not a test: bench-riccati prints the per-step solve times of both solvers.
+# Benchmarks, not tests: they print figures and assert nothing about time
+# (docs/performance.md). bench-riccati: the per-step solve times of both solvers;
+# bench-gui: the desktop app fed by closed loops at full speed, frames per second and
+# event-loop stalls. CI never runs them; -DWMR_BENCHMARKS_IN_CTEST=ON registers them under
+# the label bench, for `ctest -L bench` on a quiet machine.
+option(WMR_BENCHMARKS_IN_CTEST "Register the benchmarks as CTest tests labelled bench" OFF)
 add_executable(bench-riccati bench_riccati.cpp)
 target_include_directories(bench-riccati PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-riccati PRIVATE wmr_experiment wmr_riccati)
+set(wmr_benchmarks bench-riccati)
+if(TARGET wmr_gui_lib)
+  add_executable(bench-gui bench_gui.cpp)
+  set_target_properties(bench-gui PROPERTIES AUTOMOC ON)
+  target_include_directories(bench-gui PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(bench-gui PRIVATE Qt6::Test wmr_gui_lib)
+  list(APPEND wmr_benchmarks bench-gui)
+endif()
+if(WMR_BENCHMARKS_IN_CTEST)
+  foreach(bench ${wmr_benchmarks})
+    add_test(NAME ${bench} COMMAND ${bench})
+    set_tests_properties(${bench} PROPERTIES LABELS bench TIMEOUT 3600 RUN_SERIAL ON
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endforeach()
+endif()

@@ -11,6 +11,10 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 
+#include <stdexcept>
+
+#include "app/cli/out_dir.hpp"
+
 namespace {
 
 struct Result {
@@ -18,8 +22,9 @@ struct Result {
   QString out, err;
 };
 
-Result cli(const QStringList& args) {
+Result cli(const QStringList& args, const QString& workingDir = {}) {
   QProcess p;
+  if (!workingDir.isEmpty()) p.setWorkingDirectory(workingDir);
   p.start(QStringLiteral(WMR_CLI), args);
   Result r;
   if (!p.waitForFinished(300000)) return r;
@@ -270,6 +275,35 @@ class TestCli : public QObject {
     r = cli({"reproduce", "--out", dir.filePath("afile"), "--no-figures"});
     QCOMPARE(r.code, 64);
     QVERIFY2(r.err.contains("--out") && !r.err.contains("[1/30]"), qPrintable(r.err));
+  }
+
+  // reproduce without --out: the current directory when it is writable, else $HOME, else a
+  // usage error naming both (an installed tool started from `/` as a user).
+  void reproduceDefaultsToAWritableFolder() {
+    QTemporaryDir cwd, home;
+    const std::string c = cwd.path().toStdString(), h = home.path().toStdString();
+    const std::string missing = c + "/no-such-dir";
+    const auto dir = [](const std::string& cwd, const std::string& home) {
+      return QString::fromStdString(wmr::cli::defaultReproductionDir(cwd, home));
+    };
+    QCOMPARE(dir(c, h), cwd.filePath("wmr-nmpc-reproduction"));
+    QCOMPARE(dir(missing, h), home.filePath("wmr-nmpc-reproduction"));
+    QCOMPARE(dir("", h), home.filePath("wmr-nmpc-reproduction"));
+    try {
+      wmr::cli::defaultReproductionDir(missing, "");
+      QFAIL("no writable folder, and no error");
+    } catch (const std::runtime_error& e) {
+      const QString what = e.what();
+      QVERIFY2(what.contains("--out") && what.contains(QString::fromStdString(missing)) && what.contains("unset"),
+               e.what());
+    }
+
+    // The whole tool, from a directory that is no source tree.
+    const Result r = cli({"reproduce", "--no-figures", "--quiet"}, cwd.path());
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains(cwd.filePath("wmr-nmpc-reproduction") + "/table1.md"), qPrintable(r.out));
+    for (const char* f : {"table1.md", "table1.csv", "tracking.md"})
+      QVERIFY2(QFile::exists(cwd.filePath(QString("wmr-nmpc-reproduction/") + f)), f);
   }
 
   // --ipopt-options: a bad file is refused before the first step, with the file, the line and

@@ -1,5 +1,5 @@
 // The paper's experiments in closed loop on the ideal simulator: every parking case and
-// both tracking cases, under each stabilizing design (issue: experiments).
+// both tracking cases, under each stabilizing design (Table I and section V, docs/reproduction.md).
 #include <QtTest>
 
 #include <QFile>

@@ -1,4 +1,4 @@
-// Pioneer packet codec (pioneer-protocol.md §1, §3, §7): checksums and command packets
+// Pioneer packet codec (docs/protocol.md §1, §3, §7): checksums and command packets
 // against byte vectors worked out by hand from the protocol document, argument types,
 // velocity quantisation inside (21), and the streaming decoder fed bad input.
 #include <QtTest>

@@ -1,4 +1,4 @@
-// Robot → client packets (pioneer-protocol.md §2, §4, §8): the observed SIP and SYNC2
+// Robot → client packets (docs/protocol.md §2, §4, §8): the observed SIP and SYNC2
 // reply byte for byte, SIP optional tails, odometry accumulation across the 15-bit
 // wrap-around, the CONFIG layout, conversion factors by subclass, robot addresses.
 #include <QtTest>

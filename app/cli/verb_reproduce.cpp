@@ -11,6 +11,7 @@
 #include "app/cli/args.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/figures.hpp"
+#include "app/cli/out_dir.hpp"
 #include "app/cli/verbs.hpp"
 #include "core/experiment/reproduction.hpp"
 
@@ -39,7 +40,12 @@ void writeFiguresNote(const std::string& dir, const std::string& why) {
 
 int reproduceVerb(const std::vector<std::string>& argv) {
   Args args(argv, {"out", "tol", "max-iter", "substeps", "ipopt-print", "solver", "linear-solver", "time-limit", "ipopt-options"}, {"no-figures", "quiet"});
-  const std::string out = args.require("out");
+  std::string out;
+  try {
+    out = args.value("out").value_or(defaultReproductionDir());
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
   RunOptions ro = runOptionsFromArgs(args);
   if (!args.value("tol")) ro.solver.tolerance = kReproductionTolerance;
   try {

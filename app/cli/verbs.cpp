@@ -39,10 +39,12 @@ const std::vector<Verb>& verbs() {
                    "      --quiet            no progress lines\n") +
            kSimulatorHelp,
        runVerb},
-      {"reproduce", "reproduce --out DIR [--no-figures] [--quiet]",
+      {"reproduce", "reproduce [--out DIR] [--no-figures] [--quiet]",
        "run all of the paper's experiments under the three designs; write Table I, the tracking "
        "summary, CSV logs and figures",
-       "      --out DIR          output directory (created when missing)\n"
+       "      --out DIR          output directory (created when missing); default\n"
+       "                         ./wmr-nmpc-reproduction, or $HOME/wmr-nmpc-reproduction when\n"
+       "                         the current directory is not writable\n"
        "      --no-figures       skip the PNG figures (a build without Qt always skips them,\n"
        "                         and says so on stderr and in DIR/FIGURES.md)\n"
        "      --tol X            Ipopt's tolerance (default 1e-8 here: the results do not\n"

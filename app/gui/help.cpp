@@ -14,8 +14,10 @@ QString userGuidePath() {
   QStringList candidates = {
       exe + "/../../docs/user-guide.md",          // <build>/app/wmr-nmpc
       exe + "/../docs/user-guide.md",
-      exe + "/../share/doc/wmr-nmpc/user-guide.md",  // installed
   };
+#ifdef WMR_DOCDIR_FROM_BINDIR
+  candidates << exe + "/" WMR_DOCDIR_FROM_BINDIR "/user-guide.md";  // installed (cmake/Install.cmake)
+#endif
   const QString env = qEnvironmentVariable("WMR_SOURCE_DIR");
   if (!env.isEmpty()) candidates << env + "/docs/user-guide.md";
 #ifdef WMR_SOURCE_DIR

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("wmr-nmpc");
   QApplication::setApplicationVersion(WMR_VERSION);
   QApplication::setWindowIcon(QIcon(":/icons/wmr-nmpc.png"));
+  QGuiApplication::setDesktopFileName("org.wmrnmpclab.WmrNmpcLab");  // resources/linux
 
   QCommandLineParser cl;
   cl.setApplicationDescription("WMR-NMPC Lab: stabilizing NMPC for wheeled mobile robots");
@@ -37,11 +38,16 @@ int main(int argc, char** argv) {
                                         "own options; ./ipopt.opt is never read.",
                                         "file");
   cl.addOptions({scenario, design, speed, robot, run, ipoptOptions});
+  // A file opened from the desktop (Exec=wmr-nmpc %f in the .desktop entry).
+  cl.addPositionalArgument("file", "A scenario file to open, as --scenario FILE.", "[file]");
   cl.process(app);
+  const QStringList files = cl.positionalArguments();
+  if (files.size() > 1 || (files.size() == 1 && cl.isSet(scenario))) cl.showHelp(64);
+  const QString scenarioToOpen = files.isEmpty() ? cl.value(scenario) : files.first();
 
   wmr::gui::MainWindow w;
   try {
-    if (cl.isSet(scenario)) w.applyScenario(wmr::resolveScenario(cl.value(scenario).toStdString()));
+    if (!scenarioToOpen.isEmpty()) w.applyScenario(wmr::resolveScenario(scenarioToOpen.toStdString()));
   } catch (const std::exception& e) {
     QMessageBox::warning(&w, "wmr-nmpc", QString::fromUtf8(e.what()));
   }

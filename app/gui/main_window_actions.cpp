@@ -110,7 +110,7 @@ void MainWindow::loadScenario() {
   QSettings settings;
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open scenario"), settings.value("files/dir", QDir::homePath()).toString(),
-      tr("Scenario files (*.json);;All files (*)"));
+      tr("Scenario files (*.wmr.json *.json);;All files (*)"));
   if (path.isEmpty()) return;
   settings.setValue("files/dir", QFileInfo(path).absolutePath());
   try {
@@ -143,8 +143,8 @@ void MainWindow::saveScenario() {
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Save scenario"),
       settings.value("files/dir", QDir::homePath()).toString() + "/" +
-          QString::fromStdString(base_.name.empty() ? "scenario" : base_.name) + ".json",
-      tr("Scenario files (*.json)"));
+          QString::fromStdString(base_.name.empty() ? "scenario" : base_.name) + ".wmr.json",
+      tr("Scenario files (*.wmr.json *.json)"));  // .wmr.json: the desktop's MIME type
   if (path.isEmpty()) return;
   settings.setValue("files/dir", QFileInfo(path).absolutePath());
   try {

@@ -1,5 +1,5 @@
 #pragma once
-// A Pioneer client (ARCOS / P2OS, /work/shared/pioneer-protocol.md) for velocity control.
+// A Pioneer client (ARCOS / P2OS, docs/protocol.md) for velocity control.
 // The byte stream runs asynchronously on an io_context thread the client owns; the public
 // methods may be called from any thread, except that connect() and close() must not race
 // each other.

@@ -1,5 +1,5 @@
 #pragma once
-// Client → robot commands as complete framed packets (§1-§3, §7 of pioneer-protocol.md),
+// Client → robot commands as complete framed packets (§1-§3, §7 of docs/protocol.md),
 // and the velocity quantisation of §3/§9: VEL carries whole mm/s, RVEL whole deg/s.
 #include "core/model/types.hpp"
 #include "core/problem/input_bounds.hpp"

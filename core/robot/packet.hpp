@@ -1,5 +1,5 @@
 #pragma once
-// Pioneer packets (§1 of pioneer-protocol.md): framing, checksum and the argument types of
+// Pioneer packets (§1 of docs/protocol.md): framing, checksum and the argument types of
 // client commands. Pure functions over byte vectors; nothing here knows about sockets.
 #include <cstdint>
 #include <optional>

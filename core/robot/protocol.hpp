@@ -1,5 +1,5 @@
 #pragma once
-// Numbers of the Pioneer (ARCOS / P2OS) protocol, /work/shared/pioneer-protocol.md. Kept in
+// Numbers of the Pioneer (ARCOS / P2OS) protocol, docs/protocol.md. Kept in
 // one place so that the client, the emulator and the tests cannot disagree about them.
 #include <cstddef>
 #include <cstdint>

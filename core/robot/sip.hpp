@@ -1,6 +1,6 @@
 #pragma once
 // The standard server information packet, SIP, types 0x32/0x33 (§4 of
-// pioneer-protocol.md): the raw fields as they travel, and their physical meaning.
+// docs/protocol.md): the raw fields as they travel, and their physical meaning.
 #include <cstdint>
 #include <optional>
 #include <vector>

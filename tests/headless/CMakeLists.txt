@@ -17,10 +17,10 @@ function(wmr_check name)
     "-DEXIT=${C_EXIT}" "-DSTDOUT=${C_STDOUT}" "-DSTDERR=${C_STDERR}"
     "-DFILES=${files}" "-DABSENT=${absent}" "-DSCRATCH=${C_SCRATCH}"
     -P ${WMR_CHECK} -- ${C_COMMAND})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS integration)  # processes, as run
 endfunction()
 
-wmr_check(cli_help EXIT 0 STDOUT "usage: wmr-nmpc-cli VERB.*reproduce --out DIR"
+wmr_check(cli_help EXIT 0 STDOUT "usage: wmr-nmpc-cli VERB.*reproduce .--out DIR"
   COMMAND ${WMR_CLI} --help)
 wmr_check(cli_scenarios EXIT 0 STDOUT "forward-90.*parallel-270.*circle.*eight"
   COMMAND ${WMR_CLI} scenarios)
@@ -53,4 +53,4 @@ wmr_check(emu_unknown_option EXIT 64 STDERR "unknown option" COMMAND ${WMR_EMU} 
 add_test(NAME cli_run_on_emulator
   COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/run_on_emulator.sh ${WMR_EMU} ${WMR_CLI}
           ${WMR_SCRATCH}/emulator)
-set_tests_properties(cli_run_on_emulator PROPERTIES TIMEOUT 120)
+set_tests_properties(cli_run_on_emulator PROPERTIES TIMEOUT 120 LABELS "integration;realtime")

@@ -1,6 +1,8 @@
-// Measures the GUI fed by closed loops at full speed: frames per second of the views and
-// the longest event-loop stall. It prints figures and asserts only that the run happened;
-// a time depends on the machine and is no test verdict.
+// bench-gui: the desktop app fed by closed loops at full speed: frames per second of the
+// views and the longest event-loop stall, one BENCH line per case (docs/performance.md).
+// A benchmark, not a test (no CTest suite runs it): a time depends on the machine and is no
+// verdict. It stops only when a run did not finish, since then there is nothing to measure.
+// Usage: QT_QPA_PLATFORM=offscreen bench-gui [Qt Test options, e.g. a case's tag]
 #include <QAction>
 #include <QElapsedTimer>
 #include <QSignalSpy>
@@ -59,7 +61,7 @@ Figures measure(gui::MainWindow& w) {
 }
 }  // namespace
 
-class TestGuiBench : public QObject {
+class BenchGui : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() { test::isolateSettings(); }
@@ -87,8 +89,7 @@ class TestGuiBench : public QObject {
     w.controllerPanel()->setDesignChoice(widgets::DesignChoice(design));
     w.setSpeedIndex(4);  // as fast as possible
     const Figures f = measure(w);
-    QVERIFY(w.session()->state() == gui::RunSession::State::Finished);
-    QVERIFY(f.frames > 0);
+    QVERIFY2(w.session()->state() == gui::RunSession::State::Finished, "the run did not finish");
     std::printf("BENCH %-28s steps %6d  wall %6.2f s  steps/s %7.0f  frames %5d  fps %5.1f  "
                 "max stall %6.1f ms  p99 stall %5.1f ms  platform %s\n",
                 qPrintable(QString(QTest::currentDataTag())), f.steps, f.seconds, f.steps / f.seconds,
@@ -98,5 +99,5 @@ class TestGuiBench : public QObject {
   }
 };
 
-QTEST_MAIN(TestGuiBench)
-#include "test_gui_bench.moc"
+QTEST_MAIN(BenchGui)
+#include "bench_gui.moc"

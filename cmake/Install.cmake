@@ -1,0 +1,62 @@
+# Install rules (GNUInstallDirs): the three programs, the desktop integration (entry, AppStream
+# metadata, icons, the scenario files' MIME type), the example scenarios and the docs. An
+# installed program needs nothing from the source or build tree: the app's resources are
+# compiled in (resources/wmr-nmpc.qrc) and it finds the user guide relative to its own
+# binary (WMR_DOCDIR_FROM_BINDIR below). cmake/Packaging.cmake makes the .deb from these rules.
+
+# The docs' folder is named after the package, as Debian has it (share/doc/wmr-nmpc-lab),
+# not after the CMake project; a folder given on the command line is kept.
+if("$CACHE{CMAKE_INSTALL_DOCDIR}" STREQUAL "")
+  set(CMAKE_INSTALL_DOCDIR "share/doc/wmr-nmpc-lab" CACHE PATH
+      "Documentation root (DATAROOTDIR/doc/wmr-nmpc-lab)" FORCE)
+  unset(CMAKE_INSTALL_DOCDIR)  # a value GNUInstallDirs set earlier, now from the cache
+endif()
+include(GNUInstallDirs)
+
+# Where the repository is published: the AppStream homepage and the screenshots' URLs
+# (AppStream accepts only web URLs for screenshots; software centres download them).
+set(WMR_PUBLIC_URL "https://example.org/wmr-nmpc-lab" CACHE STRING
+    "Web address of the published repository, for the AppStream homepage and screenshots")
+set(WMR_RELEASE_DATE "2026-12-16" CACHE STRING "Date of release ${PROJECT_VERSION} (AppStream)")
+set(WMR_APP_ID "org.wmrnmpclab.WmrNmpcLab")  # AppStream id and desktop file name
+set(WMR_SCENARIO_DIR "${CMAKE_INSTALL_DATADIR}/wmr-nmpc/scenarios")
+
+install(TARGETS wmr-nmpc-cli pioneer-emu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Example scenario files (docs/scenario-format.md), named NAME.wmr.json for the MIME type.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenarios/
+        DESTINATION ${WMR_SCENARIO_DIR} FILES_MATCHING PATTERN "*.wmr.json")
+
+# The docs with their screenshots and figures, as in docs/ (their links are relative), and
+# the README with its links to docs/ made relative to the folder they now share.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
+file(READ ${PROJECT_SOURCE_DIR}/README.md wmr_readme)
+string(REPLACE "](docs/" "](" wmr_readme "${wmr_readme}")
+file(WRITE ${PROJECT_BINARY_DIR}/install/README.md "${wmr_readme}")
+install(FILES ${PROJECT_BINARY_DIR}/install/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+if(NOT TARGET wmr-nmpc)
+  return()  # a headless build: no desktop app, no desktop integration
+endif()
+
+install(TARGETS wmr-nmpc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The user guide, found from the installed binary whatever the prefix (app/gui/help.cpp).
+file(RELATIVE_PATH wmr_docdir_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DOCDIR})
+target_compile_definitions(wmr_gui_lib PRIVATE WMR_DOCDIR_FROM_BINDIR="${wmr_docdir_from_bindir}")
+
+install(FILES ${PROJECT_SOURCE_DIR}/resources/linux/${WMR_APP_ID}.desktop
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+configure_file(${PROJECT_SOURCE_DIR}/resources/linux/${WMR_APP_ID}.metainfo.xml.in
+               ${PROJECT_BINARY_DIR}/install/${WMR_APP_ID}.metainfo.xml @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/install/${WMR_APP_ID}.metainfo.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/linux/wmr-nmpc-scenario.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
+# The icon: PNGs rendered from the SVG (scripts/render-icons.sh) and the SVG itself.
+foreach(size 16 22 24 32 48 64 128 256)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/hicolor/${size}x${size}/wmr-nmpc.png
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps)
+endforeach()
+install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/wmr-nmpc.svg
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)

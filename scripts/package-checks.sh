@@ -1,0 +1,125 @@
+#!/bin/sh
+# Run by scripts/test-package.sh inside a fresh copy of a pristine Debian root, as root:
+# installs the package DEB as a user would, uses what it installed, purges it, and fails at
+# the first thing that is not as documented.
+#   package-checks.sh DEB
+set -eu
+deb=$1
+export DEBIAN_FRONTEND=noninteractive
+say() { echo "package-checks: $*"; }
+fail() { echo "package-checks: FAILED: $*" >&2; exit 1; }
+
+apt-get update -qq
+find /usr -xdev | sort >/tmp/usr-before
+
+# 1. The install, with the Depends alone (shlibdeps): nothing else is there to help.
+apt-get install -y --no-install-recommends "$deb"
+pkg=$(dpkg-deb --field "$deb" Package)
+version=$(dpkg-deb --field "$deb" Version)
+dpkg-query -L "$pkg" | sort >/tmp/pkg-files
+say "installed $pkg $version: $(wc -l </tmp/pkg-files) paths"
+
+# 2. The programs, from a directory that is no source tree.
+cd /
+for exe in wmr-nmpc wmr-nmpc-cli pioneer-emu; do
+  [ -x "/usr/bin/$exe" ] || fail "/usr/bin/$exe is missing"
+done
+wmr-nmpc-cli --help >/tmp/help.txt || fail "wmr-nmpc-cli --help"
+grep -q "reproduce" /tmp/help.txt || fail "wmr-nmpc-cli --help lists no reproduce"
+pioneer-emu --help >/dev/null || fail "pioneer-emu --help"
+QT_QPA_PLATFORM=offscreen wmr-nmpc --help >/dev/null || fail "wmr-nmpc --help"
+if out=$(wmr-nmpc-cli --version 2>&1); then
+  echo "$out" | grep -qF "${version%%-*}" || fail "wmr-nmpc-cli --version says '$out', not $version"
+  say "wmr-nmpc-cli --version: $out"
+else
+  say "wmr-nmpc-cli has no --version yet ($out)"
+fi
+wmr-nmpc-cli conditions --scenario /usr/share/wmr-nmpc/scenarios/parallel-0-lateral.wmr.json >/dev/null ||
+  fail "the installed example scenario"
+
+# 3. reproduce from /, with no --out: as root into /wmr-nmpc-reproduction, as a user (who
+#    cannot write into /) into $HOME/wmr-nmpc-reproduction; with the figures (Qt off screen).
+useradd --create-home --shell /bin/sh wmr-user
+ids="$(id -u wmr-user):$(id -g wmr-user)"  # chroot --userspec: coreutils, in every root (setpriv is not)
+chroot --userspec="$ids" / \
+  env HOME=/home/wmr-user sh -c 'cd / && wmr-nmpc-cli reproduce --quiet' >/tmp/reproduce.txt 2>&1 ||
+  fail "reproduce from / as a user: $(tail -5 /tmp/reproduce.txt)"
+for f in table1.md table1.csv tracking.md fig2-forward.png fig5-tracking-errors.png; do
+  [ -s "/home/wmr-user/wmr-nmpc-reproduction/$f" ] || fail "reproduce wrote no $f"
+done
+[ ! -e /wmr-nmpc-reproduction ] || fail "reproduce as a user wrote into /"
+say "reproduce from / as a user: $(grep -c . /home/wmr-user/wmr-nmpc-reproduction/table1.csv) lines of Table I, $(ls /home/wmr-user/wmr-nmpc-reproduction/*.png | wc -l) figures in ~/wmr-nmpc-reproduction"
+
+# 4. The desktop integration, with the tools a desktop has.
+apt-get install -y --no-install-recommends desktop-file-utils appstream shared-mime-info \
+  hicolor-icon-theme xvfb xauth x11-utils dex procps >/dev/null
+app=/usr/share/applications/org.wmrnmpclab.WmrNmpcLab.desktop
+meta=/usr/share/metainfo/org.wmrnmpclab.WmrNmpcLab.metainfo.xml
+desktop-file-validate "$app" || fail "desktop-file-validate $app"
+appstreamcli validate --no-net "$meta" || fail "appstreamcli validate --no-net $meta"
+for size in 16 22 24 32 48 64 128 256; do
+  [ -s "/usr/share/icons/hicolor/${size}x${size}/apps/wmr-nmpc.png" ] || fail "no ${size}x${size} icon"
+done
+[ -s /usr/share/icons/hicolor/scalable/apps/wmr-nmpc.svg ] || fail "no scalable icon"
+grep -q 'application/x-wmr-nmpc-scenario+json:\*\.wmr\.json' /usr/share/mime/globs2 ||
+  fail "the MIME database has no *.wmr.json"
+grep -q 'application/x-wmr-nmpc-scenario+json=org.wmrnmpclab.WmrNmpcLab.desktop' \
+  /usr/share/applications/mimeinfo.cache || fail "the desktop database does not open *.wmr.json with the app"
+[ -s /usr/share/doc/wmr-nmpc-lab/user-guide.md ] || fail "no user guide in /usr/share/doc/wmr-nmpc-lab"
+say "desktop entry, AppStream metadata, icons, MIME type and docs in place and valid"
+
+# 5. The app started from its desktop entry, on a virtual display: its window must come up.
+#    A scenario file given on its command line (Exec=wmr-nmpc %f) opens the same way; a bad
+#    one brings up the app's warning box (a window named "wmr-nmpc" of class wmr-nmpc),
+#    which shows that the check for it can see one.
+# windows CMD...: runs CMD under Xvfb until the main window is up, then 2 s more, and leaves
+# the display's window tree in /tmp/windows.txt; fails when no main window came in 60 s.
+# In a network namespace of its own: X's abstract sockets are per network namespace, so
+# this Xvfb cannot collide with a display of the host's.
+windows() {
+  unshare --net xvfb-run -a -s "-screen 0 1280x800x24" sh -c '
+    "$@" 2>/tmp/app.err &
+    for i in $(seq 60); do
+      sleep 1
+      if xwininfo -root -tree | grep -q "\"WMR-NMPC Lab\": (\"wmr-nmpc\""; then
+        sleep 2
+        xwininfo -root -tree >/tmp/windows.txt
+        pgrep -x wmr-nmpc >/dev/null
+        exit
+      fi
+    done
+    exit 1' windows "$@"
+  status=$?
+  pkill -x wmr-nmpc || true  # this PID namespace's app, the only one it can see
+  return $status
+}
+warning_box() { grep -q '"wmr-nmpc": ("wmr-nmpc"' /tmp/windows.txt; }
+windows dex "$app" || fail "the app did not come up from its desktop entry: $(cat /tmp/app.err)"
+say "the app started from its desktop entry (dex) and showed its window"
+example=/usr/share/wmr-nmpc/scenarios/parallel-0-lateral.wmr.json
+windows wmr-nmpc "$example" || fail "the app did not start with $example"
+! warning_box || fail "the app could not open $example"
+echo '{"name": 1}' >/tmp/bad.wmr.json
+windows wmr-nmpc /tmp/bad.wmr.json || fail "the app did not start with a bad scenario file"
+warning_box || fail "no warning box for a bad scenario file"
+say "the app opened a scenario file given on its command line, and refused a bad one"
+
+# 6. The purge: the package's files are gone, and so is every folder it brought.
+apt-get purge -y "$pkg" >/dev/null
+status=$(dpkg-query -W -f='${db:Status-Abbrev}' "$pkg" 2>/dev/null || true)
+case "$status" in
+  ""|un*|pn*) ;;
+  *) fail "dpkg still has $pkg: $status" ;;
+esac
+left=""
+while read -r path; do
+  case "$path" in /usr/*) ;; *) continue ;; esac
+  [ -e "$path" ] || continue
+  grep -qxF "$path" /tmp/usr-before && continue  # there before the install (/usr/bin, ...)
+  left="$left $path"
+done </tmp/pkg-files
+[ -z "$left" ] || fail "left after apt purge:$left"
+! grep -q 'wmr-nmpc' /usr/share/mime/globs2 || fail "the MIME database still has the scenario type"
+! grep -q 'WmrNmpcLab' /usr/share/applications/mimeinfo.cache 2>/dev/null ||
+  fail "the desktop database still names the app"
+say "apt purge left nothing of $pkg in /usr"
