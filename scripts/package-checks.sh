@@ -6,7 +6,8 @@
 set -eu
 deb=$1
 export DEBIAN_FRONTEND=noninteractive
-say() { echo "package-checks: $*"; }
+t0=$(date +%s)
+say() { echo "package-checks: [$(( $(date +%s) - t0 )) s] $*"; }
 fail() { echo "package-checks: FAILED: $*" >&2; exit 1; }
 
 apt-get update -qq
@@ -104,7 +105,8 @@ windows wmr-nmpc /tmp/bad.wmr.json || fail "the app did not start with a bad sce
 warning_box || fail "no warning box for a bad scenario file"
 say "the app opened a scenario file given on its command line, and refused a bad one"
 
-# 6. The purge: the package's files are gone, and so is every folder it brought.
+# 6. The purge: the package's files are gone, and so is every folder it brought that no other
+#    package holds.
 apt-get purge -y "$pkg" >/dev/null
 status=$(dpkg-query -W -f='${db:Status-Abbrev}' "$pkg" 2>/dev/null || true)
 case "$status" in
@@ -116,6 +118,7 @@ while read -r path; do
   case "$path" in /usr/*) ;; *) continue ;; esac
   [ -e "$path" ] || continue
   grep -qxF "$path" /tmp/usr-before && continue  # there before the install (/usr/bin, ...)
+  dpkg-query -S "$path" >/dev/null 2>&1 && continue  # another package's now (hicolor-icon-theme's folders)
   left="$left $path"
 done </tmp/pkg-files
 [ -z "$left" ] || fail "left after apt purge:$left"
