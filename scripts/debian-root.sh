@@ -1,14 +1,18 @@
 # Sourced by scripts/test-in-debian.sh and scripts/test-package.sh: minimal Debian roots
 # made with debootstrap and cached, and the mounts a chroot into one needs. Needs root.
-#   make_root SUITE DIR    debootstrap --variant=minbase into DIR once (DIR/.wmr-root-ready
-#                          marks a finished root; an interrupted one starts over), with the
-#                          release's updates and security suites, as a default install has
-#                          them
-#   mount_root DIR         proc, sys and dev in DIR, undone by umount_roots (on exit)
+#   make_pristine SUITE DIR  debootstrap --variant=minbase into DIR once, with the release's
+#                            updates and security suites, as a default install has them;
+#                            nothing is ever installed into it (scripts/test-package.sh
+#                            works in copies)
+#   make_root SUITE DIR      a root to build in: a copy of the pristine root beside DIR
+#                            (SUITE-pristine, made first if need be), so that an empty cache
+#                            costs one debootstrap per release, not one per root
+#   mount_root DIR           proc, sys and dev in DIR, undone by umount_roots (on exit)
+# DIR/.wmr-root-ready marks a finished root; an interrupted one starts over.
 # WMR_DEBIAN_MIRROR: the mirror (default http://deb.debian.org/debian).
 mirror=${WMR_DEBIAN_MIRROR:-http://deb.debian.org/debian}
 
-make_root() {
+make_pristine() {
   if ! command -v debootstrap >/dev/null 2>&1; then
     apt-get update
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends debootstrap
@@ -23,6 +27,16 @@ deb $mirror $1-updates main
 deb http://deb.debian.org/debian-security $1-security main
 EOS
     touch "$2/.wmr-root-ready"
+  fi
+}
+
+make_root() {
+  if [ ! -f "$2/.wmr-root-ready" ]; then
+    _pristine=$(dirname "$2")/$1-pristine
+    make_pristine "$1" "$_pristine"
+    rm -rf "$2"
+    cp -a "$_pristine" "$2.partial"
+    mv "$2.partial" "$2"
   fi
 }
 

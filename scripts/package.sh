@@ -18,8 +18,12 @@ if [ -z "$maintainer" ] && name=$(git config user.name 2>/dev/null) &&
    email=$(git config user.email 2>/dev/null); then
   maintainer="$name <$email>"
 fi
-[ -z "$maintainer" ] || cmake build -DWMR_PACKAGE_MAINTAINER="$maintainer" >/dev/null
-cmake --build build  # again, in case the line above changed the configuration
+# Configured only when it changes: a configure run costs more than CPack itself.
+if [ -n "$maintainer" ] &&
+   ! grep -qxF "WMR_PACKAGE_MAINTAINER:STRING=$maintainer" build/CMakeCache.txt; then
+  cmake build -DWMR_PACKAGE_MAINTAINER="$maintainer" >/dev/null
+  cmake --build build
+fi
 rm -f build/package/wmr-nmpc-lab_*.deb
 (cd build && cpack -G DEB)
 deb=$(ls build/package/wmr-nmpc-lab_*.deb)

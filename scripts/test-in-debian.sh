@@ -10,9 +10,11 @@
 #       (`./scripts/package.sh`), copied out to build/packages/SUITE/, and installed, used
 #       and purged in a pristine root of that release (scripts/test-package.sh)
 #
-# The root is made once with debootstrap from Debian's own mirror and cached outside the
-# repository (WMR_ROOT_CACHE, default /var/cache/wmr-nmpc-lab/roots); later runs reuse it,
-# along with its apt cache and a ccache folder, so a second run only rebuilds what changed.
+# The root is made once, as a copy of the release's pristine root (made with debootstrap
+# from Debian's own mirror, scripts/debian-root.sh, and kept for scripts/test-package.sh),
+# and cached outside the repository (WMR_ROOT_CACHE, default /var/cache/wmr-nmpc-lab/roots);
+# later runs reuse it, along with its apt cache and a ccache folder, so a second run only
+# rebuilds what changed.
 # Needs root (debootstrap, mount, chroot).
 set -eu
 mode=""

@@ -29,7 +29,7 @@ pristine=$cache/$suite-pristine
 work=$cache/$suite-install
 archives=$cache/$suite-archives
 
-make_root "$suite" "$pristine"
+make_pristine "$suite" "$pristine"
 cleanup() {
   umount_roots
   rm -rf "${work:?}"
