@@ -23,8 +23,21 @@ set(WMR_SCENARIO_DIR "${CMAKE_INSTALL_DATADIR}/wmr-nmpc/scenarios")
 
 install(TARGETS wmr-nmpc-cli pioneer-emu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# Example scenario files (docs/scenario-format.md), named NAME.wmr.json for the MIME type.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenarios/
+# Example scenario files (docs/scenario-format.md), named NAME.wmr.json for the MIME type:
+# the catalogue's, written at build time from its code by a build tool
+# (app/tools/export_scenarios.cpp), and those in resources/scenarios.
+add_executable(wmr-export-scenarios ${PROJECT_SOURCE_DIR}/app/tools/export_scenarios.cpp)
+target_include_directories(wmr-export-scenarios PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(wmr-export-scenarios PRIVATE wmr_scenario)
+set(wmr_catalogue_dir ${PROJECT_BINARY_DIR}/install/scenarios)
+add_custom_command(OUTPUT ${wmr_catalogue_dir}/.written
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${wmr_catalogue_dir}
+  COMMAND wmr-export-scenarios ${wmr_catalogue_dir}
+  COMMAND ${CMAKE_COMMAND} -E touch ${wmr_catalogue_dir}/.written
+  DEPENDS wmr-export-scenarios
+  COMMENT "Writing the catalogue's scenario files")
+add_custom_target(wmr-catalogue-files ALL DEPENDS ${wmr_catalogue_dir}/.written)
+install(DIRECTORY ${wmr_catalogue_dir}/ ${PROJECT_SOURCE_DIR}/resources/scenarios/
         DESTINATION ${WMR_SCENARIO_DIR} FILES_MATCHING PATTERN "*.wmr.json")
 
 # The docs with their screenshots and figures, as in docs/ (their links are relative), and

@@ -35,8 +35,17 @@ if out=$(wmr-nmpc-cli --version 2>&1); then
 else
   say "wmr-nmpc-cli has no --version yet ($out)"
 fi
-wmr-nmpc-cli conditions --scenario /usr/share/wmr-nmpc/scenarios/parallel-0-lateral.wmr.json >/dev/null ||
-  fail "the installed example scenario"
+# The example scenarios: the catalogue's, each the same as its catalogue name, and ours.
+scenarios=/usr/share/wmr-nmpc/scenarios
+[ "$(ls "$scenarios"/*.wmr.json | wc -l)" -ge 11 ] || fail "fewer than 11 example scenarios in $scenarios"
+for f in "$scenarios"/*.wmr.json; do
+  wmr-nmpc-cli conditions --scenario "$f" >/tmp/conditions.txt || fail "the installed example $f"
+  name=$(basename "$f" .wmr.json)
+  if wmr-nmpc-cli conditions --scenario "$name" >/tmp/conditions-catalogue.txt 2>/dev/null; then
+    cmp -s /tmp/conditions.txt /tmp/conditions-catalogue.txt || fail "$f is not the catalogue's $name"
+  fi
+done
+say "$(ls "$scenarios"/*.wmr.json | wc -l) example scenarios load; those named after the catalogue match it"
 
 # 3. reproduce from /, with no --out: as root into /wmr-nmpc-reproduction, as a user (who
 #    cannot write into /) into $HOME/wmr-nmpc-reproduction; with the figures (Qt off screen).
