@@ -141,6 +141,8 @@ void MainWindow::applyScenario(const Scenario& s) {
   base_ = s;
   experiment_->setScenario(s);
   controller_->setScenario(s);
+  // A run of the previous scenario must not stay on screen (or be exported) as this one's.
+  if (!session_->active()) resetRun();
   map_->fitAll();
 }
 

@@ -105,6 +105,7 @@ class MainWindow : public QMainWindow {
   void loadScenario();
   void saveScenario();
   void exportCsvDialog();
+  std::string runName() const;  // the scenario of the run on screen, for export file names
   void exportPlotsDialog();
   void restoreLayout();
   void saveLayout() const;

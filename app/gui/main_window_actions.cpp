@@ -57,6 +57,7 @@ void MainWindow::buildActions() {
   connect(toggleAct_, &QAction::triggered, this, &MainWindow::toggleRun);
 
   exportCsvAct_ = new QAction(tr("Export run as CSV…"), this);
+  exportCsvAct_->setObjectName("exportCsvAction");
   exportPlotsAct_ = new QAction(tr("Export plots as PNG and PDF…"), this);
   connect(exportCsvAct_, &QAction::triggered, this, &MainWindow::exportCsvDialog);
   connect(exportPlotsAct_, &QAction::triggered, this, &MainWindow::exportPlotsDialog);
@@ -157,12 +158,18 @@ void MainWindow::saveScenario() {
   }
 }
 
+// Exports are of the run, whatever the panels show now.
+std::string MainWindow::runName() const {
+  const std::string& n = session_->laneCount() > 0 ? session_->scenario(0).name : base_.name;
+  return n.empty() ? "run" : n;
+}
+
 void MainWindow::exportCsvDialog() {
   QSettings settings;
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Export run as CSV"),
       settings.value("files/dir", QDir::homePath()).toString() + "/" +
-          QString::fromStdString(base_.name) + ".csv",
+          QString::fromStdString(runName()) + ".csv",
       tr("CSV files (*.csv)"));
   if (path.isEmpty()) return;
   settings.setValue("files/dir", QFileInfo(path).absolutePath());
@@ -180,7 +187,7 @@ void MainWindow::exportPlotsDialog() {
   if (dir.isEmpty()) return;
   settings.setValue("files/dir", dir);
   try {
-    const QStringList files = exportPlots(dir, QString::fromStdString(base_.name));
+    const QStringList files = exportPlots(dir, QString::fromStdString(runName()));
     statusBar()->showMessage(tr("Wrote %1 files into %2").arg(files.size()).arg(dir), 8000);
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Export failed"), QString::fromUtf8(e.what()));

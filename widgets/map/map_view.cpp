@@ -138,6 +138,8 @@ void MapView::keepInView(double x, double y) {
 }
 
 void MapView::fitAll() {
+  // A refit under a dragged goal would move the map beneath the cursor, and the goal with it.
+  if (dragging_) return;
   double x0 = start_.x, x1 = start_.x, y0 = start_.y, y1 = start_.y;
   const auto take = [&](double x, double y) {
     x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);

@@ -107,6 +107,7 @@ void TimePlotsPanel::configure(const TraceSet& set, double dt, const InputBounds
 void TimePlotsPanel::refresh(const TraceSet& set, double now, bool running) {
   if (set.generation != generation_ || set.traces.size() != lanes_.size()) return;
   const int traces = int(set.traces.size());
+  bool added = false;
   for (int i = 0; i < traces; ++i) {
     const RunTrace& tr = set.traces[i];
     const int from = lanes_[i].drawn;
@@ -129,8 +130,11 @@ void TimePlotsPanel::refresh(const TraceSet& set, double now, bool running) {
       put(kOmega, traces, tr.omegaRef);
     }
     lanes_[i].drawn = tr.size();
+    added = true;
   }
-  if (!running) return;
+  // A paused run still moves on by Step: follow it then too, but leave a paused view
+  // that the user zoomed alone while nothing new arrives.
+  if (!running && !added) return;
   for (TimePlot* p : plots_) {
     p->follow(now, window_);
     p->replot(QCustomPlot::rpQueuedReplot);

@@ -1,0 +1,117 @@
+// What the window shows is what it holds: a scenario change clears the previous run, Step
+// moves the time plots as Run does, and a dragged goal stays under the cursor.
+#include <QAction>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "app/gui/main_window.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/editors/experiment_panel.hpp"
+#include "widgets/map/map_view.hpp"
+#include "widgets/metrics/metrics_table.hpp"
+#include "widgets/plots/time_plot.hpp"
+#include "widgets/plots/time_plots_panel.hpp"
+
+#include "tests/gui_test_support.hpp"
+
+using namespace wmr;
+using gui::RunSession;
+
+namespace {
+constexpr int kFullSpeed = 4;
+
+void runToEnd(gui::MainWindow& w) {
+  QSignalSpy done(w.session(), &RunSession::finished);
+  w.setSpeedIndex(kFullSpeed);
+  QVERIFY(w.runAction()->isEnabled());
+  w.runAction()->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+}
+
+QPointF goalPixel(const widgets::MapView* m) {
+  const Pose g = *m->goal();
+  return {m->xAxis->coordToPixel(g.x), m->yAxis->coordToPixel(g.y)};
+}
+
+void sendMouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, at, w->mapToGlobal(at), Qt::LeftButton, buttons, Qt::NoModifier);
+  QCoreApplication::sendEvent(w, &e);
+}
+}  // namespace
+
+class TestGuiConsistency : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { test::isolateSettings(); }
+
+  // Issue: the finished forward-90 run stayed on screen after a preset change, and Export
+  // then wrote it under the new scenario's name.
+  void scenarioChangeClearsTheRun() {
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
+    w.show();
+    runToEnd(w);
+    QVERIFY(w.mapView()->travelledPoints(0) > 0);
+    QCOMPARE(w.metricsTable()->columnCount(), 1);
+    w.applyScenario(*findScenario("parallel-0"));
+    QVERIFY(w.session()->state() == RunSession::State::Idle);
+    QCOMPARE(w.session()->traces().traces[0].size(), 0);
+    QCOMPARE(w.mapView()->travelledPoints(0), 0);
+    QCOMPARE(w.metricsTable()->columnCount(), 0);
+    QCOMPARE(w.timePlots()->seriesPoints(0, 0), 0);
+    auto* exportCsv = w.findChild<QAction*>("exportCsvAction");
+    QVERIFY(exportCsv);
+    QVERIFY(!exportCsv->isEnabled());
+  }
+
+  // Issue: Step moved the map and the horizon, but the time plots only caught up on Resume.
+  void stepUpdatesThePlots() {
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Region);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    widgets::TimePlot* position = w.timePlots()->plots()[0];
+    for (int k = 1; k <= 3; ++k) {
+      QSignalSpy replotted(position, &QCustomPlot::afterReplot);
+      w.stepAction()->trigger();
+      QTRY_COMPARE_WITH_TIMEOUT(w.session()->traces().traces[0].size(), k, 30000);
+      QTRY_VERIFY_WITH_TIMEOUT(replotted.count() > 0, 5000);
+      QCOMPARE(w.timePlots()->seriesPoints(0, 0), k);
+      // The window follows the run: the latest step is in view.
+      const double t = w.session()->traces().traces[0].t.back();
+      QVERIFY2(position->xAxis->range().contains(t), qPrintable(QString::number(t)));
+    }
+    w.stopAction()->trigger();
+  }
+
+  // Issue: the map refitted during the drag, so a 1 m drag moved the goal 2.1 m and in y.
+  void draggedGoalFollowsTheCursor() {
+    gui::MainWindow w;
+    w.resize(1280, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    widgets::MapView* map = w.mapView();
+    map->replot();
+    QPointF at = goalPixel(map);
+    sendMouse(map, QEvent::MouseButtonPress, at, Qt::LeftButton);
+    for (int k = 1; k <= 12; ++k) {
+      at += QPointF(12.0, 7.0);
+      sendMouse(map, QEvent::MouseMove, at, Qt::LeftButton);
+      QCoreApplication::processEvents();  // the panels' echo and any refit happen here
+      const QPointF g = goalPixel(map);
+      QVERIFY2(QLineF(g, at).length() <= 1.0,
+               qPrintable(QString("goal at (%1, %2) px, cursor at (%3, %4)")
+                              .arg(g.x()).arg(g.y()).arg(at.x()).arg(at.y())));
+    }
+    sendMouse(map, QEvent::MouseButtonRelease, at, Qt::NoButton);
+    // The panels took the goal the map shows.
+    const Pose g = *map->goal();
+    const Scenario s = w.currentScenario();
+    QVERIFY(std::abs(s.reference.goal.x - g.x) < 1e-3 && std::abs(s.reference.goal.y - g.y) < 1e-3);
+  }
+};
+
+QTEST_MAIN(TestGuiConsistency)
+#include "test_gui_consistency.moc"
