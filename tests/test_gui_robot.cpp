@@ -20,6 +20,7 @@
 #include "widgets/editors/experiment_panel.hpp"
 #include "widgets/editors/number_field.hpp"
 #include "widgets/map/map_view.hpp"
+#include "widgets/metrics/metrics_table.hpp"
 #include "tests/gui_test_support.hpp"
 
 using namespace wmr;
@@ -48,13 +49,14 @@ class TestGuiRobot : public QObject {
 
   // Connects as the dialog's Connect button does: fields in, address out, through the
   // dialog's own validation, then the window's connectToRobot().
-  void connectWindow(gui::MainWindow& w) {
+  void connectWindow(gui::MainWindow& w) { connectWindow(w, *emu_); }
+  void connectWindow(gui::MainWindow& w, pioneer::PioneerEmulator& emu) {
     gui::RobotConnectDialog d({}, &w);
     QCOMPARE(d.address(), QString("tcp:127.0.0.1:8101"));  // pioneer-emu's, MobileSim's port
-    d.setTcp("127.0.0.1", emu_->port());
+    d.setTcp("127.0.0.1", emu.port());
     d.accept();
     QCOMPARE(d.result(), int(QDialog::Accepted));
-    QCOMPARE(d.address(), QString::fromStdString(emu_->address()));
+    QCOMPARE(d.address(), QString::fromStdString(emu.address()));
     QCOMPARE(w.connectToRobot(d.address()), QString());
     QTRY_VERIFY_WITH_TIMEOUT(w.robotLink()->connected(), 5000);
   }
@@ -163,6 +165,34 @@ class TestGuiRobot : public QObject {
     QVERIFY(!w.robotLink()->active());
     QVERIFY(w.robotStatusLine()->fullText().contains("not connected"));
     QTRY_VERIFY_WITH_TIMEOUT(!emu_->statistics().clientConnected, 3000);
+  }
+
+  // Issue: a robot that fell silent mid-run read like a normal finish ("Run finished"), the
+  // outcome was cut off without a tooltip, and the status line said "no reason given".
+  void lostRobotReadsAsAFault() {
+    pioneer::EmulatorOptions o;
+    o.port = 0;
+    o.muteAfter = std::chrono::milliseconds(1500);
+    pioneer::PioneerEmulator muted(o);
+    muted.start();
+    gui::MainWindow w;
+    w.show();
+    connectWindow(w, muted);
+    prepareRun(w, "30");
+    QSignalSpy done(w.session(), &RunSession::finished);
+    w.runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 10000);
+    const RunOutcome& out = w.session()->outcome(0);
+    QVERIFY(out.end == RunEnd::Faulted);
+    const QString reason = QString::fromStdString(out.message);
+    QVERIFY2(reason.contains("no SIP"), qPrintable(reason));
+    const QString bar = w.statusBar()->currentMessage();
+    QVERIFY2(bar.contains("fault") && bar.contains(reason) && !bar.contains("Run finished"), qPrintable(bar));
+    const QString cell = w.metricsTable()->toolTipOf(widgets::MetricsTable::kOutcome, 0);
+    QVERIFY2(cell.contains(reason), qPrintable(cell));
+    QTRY_VERIFY_WITH_TIMEOUT(w.robotStatusLine()->fullText().contains("lost"), 3000);
+    const QString line = w.robotStatusLine()->fullText();
+    QVERIFY2(line.contains("no SIP") && !line.contains("no reason given"), qPrintable(line));
   }
 
   void stopAndCloseStopTheRobotAtOnce() {

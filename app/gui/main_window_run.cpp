@@ -101,7 +101,7 @@ void MainWindow::onFinished() {
   onFrame();
   plots_->finish();
   std::vector<MetricsColumn> cols;
-  QStringList summary, warnings;
+  QStringList summary, warnings, faults;
   for (int i = 0; i < session_->laneCount(); ++i) {
     const Scenario& s = session_->scenario(i);
     const RunOutcome& out = session_->outcome(i);
@@ -113,12 +113,18 @@ void MainWindow::onFinished() {
       outcome += QStringLiteral(" — warning: ") + QString::fromStdString(w);
       warnings << QStringLiteral("%1: %2").arg(tr.label, QString::fromStdString(w));
     }
+    if (out.end == RunEnd::Faulted)
+      faults << QStringLiteral("%1: %2").arg(tr.label, QString::fromStdString(out.message));
     cols.push_back({designLabel(tr.design), tr.color, m, outcome});
     summary << QStringLiteral("%1 |e| = %2 mm").arg(tr.label).arg(m.finalPositionError * 1000.0, 0, 'f', 1);
   }
   metrics_->setColumns(cols);
   if (auto* d = findChild<QDockWidget*>("dock-metrics")) d->raise();
-  if (warnings.isEmpty())
+  // A fault is never "finished": it stays in the status bar until the next message.
+  if (!faults.isEmpty()) {
+    if (robot_->active()) robot_->noteRunFault(QString::fromStdString(session_->outcome(0).message));
+    statusBar()->showMessage(tr("Run stopped by a fault. %1").arg(faults.join("; ")));
+  } else if (warnings.isEmpty())
     statusBar()->showMessage(tr("Run finished: %1").arg(summary.join(", ")), 10000);
   else
     statusBar()->showMessage(tr("Run finished with failed solves. %1").arg(warnings.join("; ")));

@@ -50,6 +50,7 @@ QString RobotLink::connectTo(const QString& address) {
   conn_ = std::make_shared<RobotConnection>(endpoint);
   address_ = QString::fromStdString(endpoint.describe());
   lastError_.clear();
+  runFault_.clear();
   state_ = State::Connecting;
   launch([this, gen, c = conn_] {
     QString error;
@@ -86,6 +87,12 @@ void RobotLink::disconnectRobot() {
   launch([c = std::move(conn_)] { c->close(); });
   state_ = State::Disconnected;
   lastError_.clear();
+  runFault_.clear();
+  emit stateChanged();
+}
+
+void RobotLink::noteRunFault(const QString& reason) {
+  runFault_ = reason;
   emit stateChanged();
 }
 
@@ -118,7 +125,7 @@ RobotStatus RobotLink::status() const {
   s.battery = snap.reading.battery;
   s.motorsEnabled = snap.reading.motorsEnabled;
   s.packetsPerSecond = st.packetsPerSecond;
-  s.lastError = QString::fromStdString(st.lastError);
+  s.lastError = st.lastError.empty() ? runFault_ : QString::fromStdString(st.lastError);
   return s;
 }
 

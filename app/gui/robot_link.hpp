@@ -43,6 +43,9 @@ class RobotLink : public QObject {
   void disconnectRobot();
   // Zero velocities now; the link stays.
   void stopRobot();
+  // Why the last run on the robot faulted (the plant's reason, e.g. no SIP for 500 ms):
+  // the status line shows it when the link itself recorded none.
+  void noteRunFault(const QString& reason);
 
   bool connecting() const { return state_ == State::Connecting; }
   bool connected() const { return state_ == State::Connected; }
@@ -62,7 +65,7 @@ class RobotLink : public QObject {
 
   State state_ = State::Disconnected;
   std::shared_ptr<RobotConnection> conn_;
-  QString address_, lastError_;
+  QString address_, lastError_, runFault_;
   int generation_ = 0;  // a result for an older attempt is ignored
   struct Worker {
     std::thread thread;

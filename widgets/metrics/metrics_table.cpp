@@ -84,11 +84,18 @@ void MetricsTable::setColumns(const std::vector<MetricsColumn>& cols) {
       setItem(r, c, it);
     }
   }
+  // A new run's outcome is the first row: never left scrolled out of sight by the last one.
+  scrollToTop();
 }
 
 QString MetricsTable::text(Row r, int column) const {
   const QTableWidgetItem* it = item(r, column);
   return it ? it->text() : QString();
+}
+
+QString MetricsTable::toolTipOf(Row r, int column) const {
+  const QTableWidgetItem* it = item(r, column);
+  return it ? it->toolTip() : QString();
 }
 
 }  // namespace wmr::widgets

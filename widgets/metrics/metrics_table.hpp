@@ -29,6 +29,7 @@ class MetricsTable : public QTableWidget {
   void setColumns(const std::vector<MetricsColumn>& cols);
   void clearColumns();
   QString text(Row r, int column) const;
+  QString toolTipOf(Row r, int column) const;
 };
 
 }  // namespace wmr::widgets
