@@ -1,6 +1,10 @@
 // What the window shows is what it holds: a scenario change clears the previous run, Step
-// moves the time plots as Run does, and a dragged goal stays under the cursor.
+// moves the time plots as Run does, a dragged goal stays under the cursor, fields stay put,
+// the status bar describes the scenario on the panels, a task switch keeps its preset.
 #include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QStatusBar>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QtTest>
@@ -110,6 +114,75 @@ class TestGuiConsistency : public QObject {
     const Pose g = *map->goal();
     const Scenario s = w.currentScenario();
     QVERIFY(std::abs(s.reference.goal.x - g.x) < 1e-3 && std::abs(s.reference.goal.y - g.y) < 1e-3);
+  }
+
+  // Issue: the dt and N fields shifted when the horizon's hint "(needs valid dt and N)"
+  // appeared, so that clicks missed them.
+  void horizonTextDoesNotMoveTheFields() {
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* cp = w.controllerPanel();
+    const auto where = [&](const char* name) {
+      QWidget* f = cp->field(name);
+      return QRect(f->mapTo(&w, QPoint(0, 0)), f->size());
+    };
+    const QRect dt = where("dt"), n = where("N");
+    test::typeInto(cp->field("dt"), "");
+    QCoreApplication::processEvents();
+    QVERIFY(cp->findChild<QLabel*>("horizonLabel")->text().contains("?"));
+    QCOMPARE(where("dt"), dt);
+    QCOMPARE(where("N"), n);
+    test::typeInto(cp->field("dt"), "0.3");
+    test::typeInto(cp->field("N"), "2000");  // the longest horizon text
+    QCoreApplication::processEvents();
+    QCOMPARE(where("N"), n);
+  }
+
+  // Issue: after a drag, a file load or a preset change the status bar still described the
+  // previous scenario, and the last run's verdict stayed.
+  void statusTextFollowsTheScenario() {
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
+    w.show();
+    QVERIFY(w.validationMessage().contains("Forward parking to (2 m, 2 m, 90 deg)"));
+    w.experimentPanel()->setGoal(Pose{1.5, 2.5, 0.0});
+    QVERIFY2(w.validationMessage().contains("Parking to (1.5 m, 2.5 m, 0 deg)") &&
+                 !w.validationMessage().contains("Forward parking"),
+             qPrintable(w.validationMessage()));
+    runToEnd(w);
+    QVERIFY(w.statusBar()->currentMessage().contains("Run finished"));
+    w.applyScenario(*findScenario("parallel-180"));
+    QCOMPARE(w.statusBar()->currentMessage(), QString());
+    // Headings are typed in degrees, checked against the file's limit in radians: the
+    // paper's 180 and 270 deg goals are valid (they were refused as > 100).
+    QVERIFY2(w.runAction()->isEnabled(), qPrintable(w.validationMessage()));
+    QVERIFY2(w.validationMessage().contains("Parallel parking to (0 m, 2 m, 180 deg)"),
+             qPrintable(w.validationMessage()));
+    // A file's "Loaded" message is about the file, not a later preset.
+    w.experimentPanel()->setFileMessage("Loaded mine.json", false);
+    test::typeInto(w.controllerPanel()->field("q11"), "2");
+    QVERIFY(w.experimentPanel()->fileMessage().contains("edited since"));
+    w.applyScenario(*findScenario("forward-0"));
+    QCOMPARE(w.experimentPanel()->fileMessage(), QString());
+  }
+
+  // Issue: switching the task to tracking and back forgot the parking preset.
+  void taskSwitchKeepsTheParkingPreset() {
+    gui::MainWindow w;
+    auto* task = w.experimentPanel()->findChild<QComboBox*>("task");
+    QVERIFY(task);
+    w.applyScenario(*findScenario("parallel-270"));
+    task->setCurrentIndex(1);
+    emit task->activated(1);
+    QVERIFY(w.currentScenario().reference.kind == ReferenceKind::Circle);
+    task->setCurrentIndex(0);
+    emit task->activated(0);
+    const Scenario s = w.currentScenario();
+    QVERIFY(s.reference.kind == ReferenceKind::Parking);
+    QCOMPARE(s.name, std::string("parallel-270"));
+    QCOMPARE(s.reference.goal.x, 0.0);
+    QVERIFY(std::abs(s.reference.goal.theta - 1.5 * 3.14159265358979) < 1e-9);
   }
 };
 

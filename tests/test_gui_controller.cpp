@@ -116,7 +116,9 @@ class TestGuiController : public QObject {
     QTest::newRow("zero") << "0" << "must be > 0";
     QTest::newRow("empty") << "" << "empty";
     QTest::newRow("nan") << "nan" << "not a finite number";
-    QTest::newRow("letters") << "abc" << "not a finite number";
+    QTest::newRow("letters") << "abc" << "is not a number";
+    QTest::newRow("underflow") << "1e-400" << "too small for a double";
+    QTest::newRow("overflow") << "1e400" << "too large for a double";
   }
 
   void invalidWeightDisablesRun() {
@@ -224,14 +226,16 @@ class TestGuiController : public QObject {
     QVERIFY(w.runAction()->isEnabled());
     test::typeInto(cp->field("vMax"), "-0.1");  // 0 must lie in (21)
     QVERIFY(!w.runAction()->isEnabled());
-    QVERIFY(w.validationMessage().contains("vMax"));
+    // Messages name the field as the panel does, not by its code name.
+    QVERIFY2(w.validationMessage().contains("v max (m/s)") && !w.validationMessage().contains("vMax"),
+             qPrintable(w.validationMessage()));
     test::typeInto(cp->field("vMax"), "0.6");
     test::typeInto(w.experimentPanel()->field("duration"), "-3");
     QVERIFY(!w.runAction()->isEnabled());
     QVERIFY(w.validationMessage().contains("duration"));
     test::typeInto(w.experimentPanel()->field("duration"), "30");
     QVERIFY(w.runAction()->isEnabled());
-    QVERIFY(w.controllerPanel()->findChild<QLabel*>("horizonLabel")->text().startsWith("9.00"));
+    QVERIFY(w.controllerPanel()->findChild<QLabel*>("horizonLabel")->text().startsWith("T = 9.00"));
   }
 };
 

@@ -13,6 +13,7 @@
 
 #include "app/gui/preview.hpp"
 #include "app/gui/robot_link.hpp"
+#include "app/gui/scenario_summary.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/stability/conditions.hpp"
@@ -139,6 +140,7 @@ void MainWindow::buildDocks() {
 
 void MainWindow::applyScenario(const Scenario& s) {
   base_ = s;
+  experiment_->setFileMessage({}, false);  // a file's "Loaded" is not this scenario's
   experiment_->setScenario(s);
   controller_->setScenario(s);
   // A run of the previous scenario must not stay on screen (or be exported) as this one's.
@@ -199,6 +201,7 @@ QStringList MainWindow::validationErrors() const { return settingsErrors() + rob
 QString MainWindow::validationMessage() const { return validation_->text(); }
 
 void MainWindow::onSettingsEdited() {
+  experiment_->markFileEdited();
   updateStability();
   if (!session_->active()) updatePreview();
   updateActions();
@@ -264,11 +267,11 @@ void MainWindow::updateActions() {
     validation_->setText(tr("Run disabled: %1").arg(errors.join("; ")));
     validation_->setStyleSheet("color: #b71c1c;");
   } else {
-    const Scenario s = currentScenario();
     const QString where = robot_->connected() ? tr(" on the robot") : QString();
-    validation_->setText(active ? tr("Running %1%2").arg(QString::fromStdString(s.description), where)
-                                : tr("Ready: %1. Space runs%2, Esc stops.")
-                                      .arg(QString::fromStdString(s.description), where));
+    const QString what = active ? scenarioSummary(session_->scenario(0), session_->scenario(0))
+                                : scenarioSummary(currentScenario(), base_);
+    validation_->setText(active ? tr("Running %1%2").arg(what, where)
+                                : tr("Ready: %1. Space runs%2, Esc stops.").arg(what, where));
     validation_->setStyleSheet({});
   }
   static const char* names[] = {"idle", "running", "paused", "finished"};

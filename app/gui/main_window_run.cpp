@@ -51,6 +51,7 @@ bool MainWindow::startRun(bool paused) {
   // A robot runs in real time (PioneerPlant::realTime()); the speed is the views' only.
   ro.speed = robot_->connected() ? 1.0 : speeds()[std::max(0, speed_->currentIndex())];
   ro.solver = currentSolverOptions();
+  statusBar()->clearMessage();  // the last run's verdict is not this one's
   session_->start(lanes, ro, currentPlant(), paused);
   std::vector<TerminalDesign> designs;
   for (const Scenario& s : lanes) designs.push_back(s.design);
@@ -80,6 +81,7 @@ void MainWindow::resetRun() {
   const auto designs = designsOf(controller_->designChoice());
   session_->reset(designs);
   prepareViews(designs);
+  statusBar()->clearMessage();
   updatePreview();
   updateActions();
 }

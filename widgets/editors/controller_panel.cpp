@@ -91,7 +91,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   auto* hzForm = new QFormLayout(hz);
   horizon_ = new QLabel;
   horizon_->setObjectName("horizonLabel");
-  horizon_->setToolTip(tr("Prediction horizon T = N dt of the cost (7)."));
+  horizon_->setToolTip(tr("Prediction horizon T = N dt of the cost (7); \"?\" until dt and N are valid."));
+  // A fixed width for the longest horizon the limits allow, so that the fields beside it
+  // never move under the cursor when the text changes.
+  horizon_->setFixedWidth(horizon_->fontMetrics().horizontalAdvance(QStringLiteral("T = 20000.00 s")) + 4);
   hzForm->addRow(tr("dt (s)"),
                  row({add("dt", kPositive, tr("Controller sample time dt (s): the "
                                               "discretisation step of (7).")),
@@ -292,7 +295,7 @@ void ControllerPanel::onEdited() {
   crossCheck();
   const auto dt = field("dt")->value();
   const auto n = field("N")->value();
-  horizon_->setText(dt && n ? tr("%1 s").arg(*dt * *n, 0, 'f', 2) : tr("(needs valid dt and N)"));
+  horizon_->setText(dt && n ? tr("T = %1 s").arg(*dt * *n, 0, 'f', 2) : tr("T = ?"));
   errorLabel_->setText(errors().join('\n'));
   emit changed();
 }

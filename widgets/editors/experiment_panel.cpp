@@ -28,7 +28,9 @@ namespace {
 // that the app never saves a file it then refuses to open.
 NumberRule ruleFor(const QString& name) {
   if (name == "duration") return NumberRule::within(limits::kDuration, {});
-  if (name.endsWith("Theta") || name == "px" || name == "py") return NumberRule::within(limits::kAngle, {});
+  // Headings are typed in degrees: the file's limit in radians, scaled to what is shown.
+  if (name.endsWith("Theta")) return NumberRule::within(limits::kAngle, {}, false, 1.0 / kDeg);
+  if (name == "px" || name == "py") return NumberRule::within(limits::kAngle, {});
   if (name == "wx" || name == "wy") return NumberRule::within(limits::kFrequency, {});
   return NumberRule::within(limits::kPosition, {});
 }
@@ -136,6 +138,8 @@ ExperimentPanel::ExperimentPanel(QWidget* parent) : QWidget(parent) {
   connect(trajectory_, &QComboBox::activated, this, &ExperimentPanel::emitPreset);
   for (const char* g : {"goalX", "goalY", "goalTheta"})
     connect(field(g), &NumberField::edited, this, &ExperimentPanel::onGoalEdited);
+  // Both pages filled: the tracking page with the circle, the parking page shown.
+  setScenario(paperTracking(ReferenceKind::Circle));
   setScenario(paperParking(true, 90));
 }
 
@@ -170,7 +174,29 @@ void ExperimentPanel::setScenario(const Scenario& s) {
   const bool trk = s.reference.kind != ReferenceKind::Parking;
   task_->setCurrentIndex(trk ? 1 : 0);
   pages_->setCurrentIndex(trk ? 1 : 0);
-  const Pose& g = s.reference.goal;
+  // Each task's page keeps what it had while the other task's scenario is shown, so that
+  // switching the task back finds its last preset again.
+  if (trk) {
+    trajectory_->setCurrentIndex(s.reference.kind == ReferenceKind::Eight      ? 1
+                                 : s.reference.kind == ReferenceKind::Sinusoid ? 2
+                                                                               : 0);
+    const SinusoidParams& p = s.reference.sinusoid;
+    const std::pair<const char*, double> sin[] = {{"cx", p.cx}, {"ax", p.ax}, {"wx", p.wx},
+                                                  {"px", p.px}, {"cy", p.cy}, {"ay", p.ay},
+                                                  {"wy", p.wy}, {"py", p.py}};
+    for (const auto& [name, v] : sin) field(name)->setValue(v);
+  } else {
+    setParkingGoal(s.reference.goal);
+  }
+  field("startX")->setValue(s.start.x);
+  field("startY")->setValue(s.start.y);
+  field("startTheta")->setValue(s.start.theta / kDeg);
+  field("duration")->setValue(s.duration);
+  loading_ = false;
+  onEdited();
+}
+
+void ExperimentPanel::setParkingGoal(const Pose& g) {
   field("goalX")->setValue(g.x);
   field("goalY")->setValue(g.y);
   field("goalTheta")->setValue(g.theta / kDeg);
@@ -182,20 +208,6 @@ void ExperimentPanel::setScenario(const Scenario& s) {
   parking_->setCurrentIndex(preset);
   if (quarter) thetaR_->setCurrentIndex(int(std::round(k)));
   thetaR_->setEnabled(preset != kCustom);
-  trajectory_->setCurrentIndex(s.reference.kind == ReferenceKind::Eight      ? 1
-                               : s.reference.kind == ReferenceKind::Sinusoid ? 2
-                                                                             : 0);
-  const SinusoidParams& p = s.reference.sinusoid;
-  const std::pair<const char*, double> sin[] = {{"cx", p.cx}, {"ax", p.ax}, {"wx", p.wx},
-                                                {"px", p.px}, {"cy", p.cy}, {"ay", p.ay},
-                                                {"wy", p.wy}, {"py", p.py}};
-  for (const auto& [name, v] : sin) field(name)->setValue(v);
-  field("startX")->setValue(s.start.x);
-  field("startY")->setValue(s.start.y);
-  field("startTheta")->setValue(s.start.theta / kDeg);
-  field("duration")->setValue(s.duration);
-  loading_ = false;
-  onEdited();
 }
 
 void ExperimentPanel::applyTo(Scenario& s) const {
@@ -255,8 +267,20 @@ void ExperimentPanel::onEdited() {
 }
 
 void ExperimentPanel::setFileMessage(const QString& text, bool error) {
+  fileMessage_ = text;
+  fileError_ = error;
+  fileEdited_ = false;
   fileLabel_->setText(text);
   fileLabel_->setStyleSheet(error ? "color: #b71c1c;" : "color: #1b5e20;");
+}
+
+QString ExperimentPanel::fileMessage() const { return fileLabel_->text(); }
+
+void ExperimentPanel::markFileEdited() {
+  if (fileEdited_ || fileError_ || fileMessage_.isEmpty()) return;
+  fileEdited_ = true;
+  fileLabel_->setText(tr("%1, edited since").arg(fileMessage_));
+  fileLabel_->setStyleSheet({});
 }
 
 }  // namespace wmr::widgets

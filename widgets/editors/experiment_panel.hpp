@@ -30,6 +30,9 @@ class ExperimentPanel : public QWidget {
   void setGoal(const Pose& goal);
   // Result of the last file operation, shown under the buttons (red when an error).
   void setFileMessage(const QString& text, bool error);
+  // The settings moved on from the file last loaded or saved: its message says so.
+  void markFileEdited();
+  QString fileMessage() const;
   NumberField* field(const QString& name) const;
   bool tracking() const;
 
@@ -41,6 +44,7 @@ class ExperimentPanel : public QWidget {
   void saveRequested();
 
  private:
+  void setParkingGoal(const Pose& g);
   NumberField* add(const QString& name, const QString& help);
   void emitPreset();
   void onGoalEdited();
@@ -52,6 +56,8 @@ class ExperimentPanel : public QWidget {
   QComboBox* trajectory_ = nullptr;
   QStackedWidget* pages_ = nullptr;
   QLabel* fileLabel_ = nullptr;
+  QString fileMessage_;
+  bool fileError_ = false, fileEdited_ = false;
   QLabel* errorLabel_ = nullptr;
   std::map<QString, NumberField*> fields_;
   bool loading_ = false;

@@ -1,8 +1,13 @@
 #include "widgets/editors/number_field.hpp"
 
+#include <cerrno>
+#include <cstdlib>
+
 #include <QApplication>
 #include <QLocale>
 #include <cmath>
+
+#include "widgets/editors/field_labels.hpp"
 
 namespace wmr::widgets {
 
@@ -42,6 +47,22 @@ void NumberField::setHelp(const QString& help) {
   restyle();
 }
 
+// Why a text is no value, in the words of the problem: "1e-400" is a number, only too
+// small for a double, and "nan" is one that is not finite.
+QString NumberField::unreadable(const QString& text) {
+  const QByteArray latin = text.toLatin1();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(latin.constData(), &end);
+  const bool whole = end && *end == '\0' && end != latin.constData();
+  if (whole && errno == ERANGE && std::abs(v) < 1.0)
+    return tr("\"%1\" is too small for a double (below about 1e-308); type 0 for zero").arg(text);
+  if (whole && errno == ERANGE)
+    return tr("\"%1\" is too large for a double (above about 1.8e308)").arg(text);
+  if (whole && !std::isfinite(v)) return tr("\"%1\" is not a finite number").arg(text);
+  return tr("\"%1\" is not a number").arg(text);
+}
+
 void NumberField::revalidate() {
   value_.reset();
   ruleError_.clear();
@@ -52,7 +73,7 @@ void NumberField::revalidate() {
   if (text.isEmpty()) {
     ruleError_ = tr("empty");
   } else if (!ok || !std::isfinite(v)) {
-    ruleError_ = tr("\"%1\" is not a finite number").arg(text);
+    ruleError_ = unreadable(text);
   } else if (rule_.integer && v != std::round(v)) {
     ruleError_ = tr("must be a whole number");
   } else {
@@ -81,7 +102,7 @@ void NumberField::revalidate() {
   }
   if (ruleError_.isEmpty()) value_ = v;
   const QString reason = !ruleError_.isEmpty() ? ruleError_ : extraError_;
-  error_ = reason.isEmpty() ? QString() : name_ + ": " + reason;
+  error_ = reason.isEmpty() ? QString() : fieldLabel(name_) + ": " + reason;
   restyle();
 }
 

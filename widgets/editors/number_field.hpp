@@ -57,6 +57,7 @@ class NumberField : public QLineEdit {
  private:
   void revalidate();
   void restyle();
+  static QString unreadable(const QString& text);
 
   QString name_;
   NumberRule rule_;

@@ -15,9 +15,17 @@ IntervalBar::IntervalBar(QWidget* parent) : QWidget(parent) {
 }
 
 void IntervalBar::setInterval(bool empty, double lo, double hi) {
+  known_ = true;
   empty_ = empty;
   lo_ = lo;
   hi_ = hi;
+  setCursor(Qt::PointingHandCursor);
+  update();
+}
+
+void IntervalBar::setUnknown() {
+  known_ = false;
+  unsetCursor();
   update();
 }
 
@@ -47,6 +55,11 @@ void IntervalBar::paintEvent(QPaintEvent*) {
   const int cy = height() / 2;
   p.setPen(QPen(palette().color(QPalette::Mid), 2));
   p.drawLine(QPointF(margin, cy), QPointF(width() - margin, cy));
+  if (!known_) {
+    p.setPen(palette().color(QPalette::PlaceholderText));
+    p.drawText(rect().adjusted(0, 0, 0, -height() / 2), Qt::AlignCenter, tr("needs valid Q, R and gains"));
+    return;
+  }
   if (empty_) {
     p.setPen(palette().color(QPalette::WindowText));
     p.drawText(rect().adjusted(0, 0, 0, -height() / 2), Qt::AlignCenter, tr("no admissible value"));
@@ -79,6 +92,7 @@ void IntervalBar::paintEvent(QPaintEvent*) {
 }
 
 void IntervalBar::mousePressEvent(QMouseEvent* e) {
+  if (!known_) return;
   double a, b;
   axisRange(a, b);
   const int margin = 8;

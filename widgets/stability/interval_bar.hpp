@@ -15,6 +15,10 @@ class IntervalBar : public QWidget {
   // An empty interval is drawn as a hatched axis with the words "no admissible value".
   void setInterval(bool empty, double lo, double hi);
   void setValue(double v);
+  // No interval can be computed (a weight or gain is not a valid number): the bar shows
+  // none rather than the last one, and takes no clicks.
+  void setUnknown();
+  bool known() const { return known_; }
   double value() const { return value_; }
   bool intervalEmpty() const { return empty_; }
   double lo() const { return lo_; }
@@ -22,7 +26,7 @@ class IntervalBar : public QWidget {
   // With the same rounding allowance as wmr::Interval::contains(): the ends are computed roots.
   bool valueInside() const {
     const double tol = 1e-9 * std::max(1.0, std::abs(value_));
-    return !empty_ && value_ >= lo_ - tol && value_ <= hi_ + tol;
+    return known_ && !empty_ && value_ >= lo_ - tol && value_ <= hi_ + tol;
   }
 
   QSize sizeHint() const override { return {240, 34}; }
@@ -39,6 +43,7 @@ class IntervalBar : public QWidget {
 
  private:
   void axisRange(double& a, double& b) const;
+  bool known_ = true;
   bool empty_ = true;
   double lo_ = 0.0, hi_ = 0.0, value_ = 0.0;
 };

@@ -102,6 +102,11 @@ void StabilityPanel::setInvalid(const QStringList& errors) {
   table_->setInvalid(errors.join('\n'));
   summary_->setText(tr("Cannot evaluate (17): %1").arg(errors.join("; ")));
   summary_->setStyleSheet("color: #b71c1c;");
+  // The intervals of the last valid input no longer describe this one.
+  alphaBar_->setUnknown();
+  betaBar_->setUnknown();
+  alphaText_->setText(tr("alpha: no interval without valid Q, R"));
+  betaText_->setText(tr("beta: no interval without valid Q, R"));
   alphaFix_->setEnabled(false);
   betaFix_->setEnabled(false);
 }
