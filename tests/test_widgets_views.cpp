@@ -1,6 +1,7 @@
 // The views on their own: number fields, the region (18) view, the map's goal drag and
 // horizon, the time plot's read-out, the metrics table.
 #include <QSignalSpy>
+#include <QToolTip>
 #include <QtTest>
 
 #include "core/scenario/catalogue.hpp"
@@ -90,6 +91,45 @@ class TestWidgetsViews : public QObject {
     QVERIFY(v.findChild<QLabel*>("regionSign")->text().contains("needs y_eT < 0"));
   }
 
+  // Issue: the exported region plot had four unlabeled legend entries, and its PDF made
+  // poppler report "No current point in closepath" (zero-area halves at theta_eT = 0).
+  void regionLegendNamesEveryEntry() {
+    TraceSet set;
+    set.reset({TerminalDesign::Equality, TerminalDesign::Region});
+    RegionView v;
+    v.configure(set);
+    QCustomPlot* p = v.plot();
+    const auto names = [p] {
+      QStringList n;
+      for (int i = 0; i < p->legend->itemCount(); ++i)
+        if (auto* item = qobject_cast<QCPPlottableLegendItem*>(p->legend->item(i)))
+          n << item->plottable()->name();
+      return n;
+    };
+    // theta_eT = 0: the halves have no area, so they are neither drawn nor listed.
+    const QString eq = set.traces[0].label, reg = set.traces[1].label;
+    QCOMPARE(names(), (QStringList{"|x_eT| >= |y_eT| (18)", eq, reg}));
+    for (int i = 0; i < p->plottableCount(); ++i) {
+      auto* c = qobject_cast<QCPCurve*>(p->plottable(i));
+      if (c && c->visible() && c->brush() != Qt::NoBrush) {
+        double area = 0.0;  // shoelace: every drawn polygon has an inside
+        for (auto a = c->data()->constBegin(); a != c->data()->constEnd(); ++a) {
+          auto b = a + 1 == c->data()->constEnd() ? c->data()->constBegin() : a + 1;
+          area += a->key * b->value - b->key * a->value;
+        }
+        QVERIFY(std::abs(area) > 0.0);
+      }
+    }
+    set.traces[1].append(step(0, ErrorState(0.2, -0.05, 0.1)));
+    v.refresh(set);
+    QStringList shown = names();
+    shown.sort();
+    QStringList expected{"|x_eT| >= |y_eT| (18)", "and y_eT theta_eT < 0 (18)", eq, reg};
+    expected.sort();
+    QCOMPARE(shown, expected);
+    QVERIFY(!names().contains(QString()));
+  }
+
   void mapShowsHorizonAndDragsGoal() {
     MapView m;
     m.resize(600, 600);
@@ -137,6 +177,22 @@ class TestWidgetsViews : public QObject {
     const QString at = p.readoutAt(0.32);
     QVERIFY2(at.contains("theta_e region = 0.5"), qPrintable(at));
     QVERIFY(p.readoutAt(10.0).contains("= 0.25"));
+    // Issue: the readout stayed after the mouse left, and the tooltip covered it.
+    p.resize(400, 300);
+    p.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&p));
+    p.setHoverEnabled(true);
+    p.fitAll();
+    p.replot();
+    const QPoint inside = p.axisRect()->rect().center();
+    QTest::mouseMove(&p, inside);
+    QTRY_VERIFY(p.readoutShown());
+    QHelpEvent tip(QEvent::ToolTip, inside, p.mapToGlobal(inside));
+    QCoreApplication::sendEvent(&p, &tip);
+    QVERIFY(!QToolTip::isVisible());
+    QEvent leave(QEvent::Leave);
+    QCoreApplication::sendEvent(&p, &leave);
+    QVERIFY(!p.readoutShown());
     p.fitAll();
     QCOMPARE(p.xAxis->range().upper, 0.6);
     QVERIFY(p.yAxis->range().contains(0.7));  // the level stays in view

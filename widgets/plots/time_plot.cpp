@@ -212,6 +212,27 @@ QString TimePlot::readoutAt(double t) const {
   return lines.join('\n');
 }
 
+bool TimePlot::readoutShown() const { return readout_->visible(); }
+
+// The readout belongs to the cursor: it goes when the mouse leaves the plot.
+void TimePlot::leaveEvent(QEvent* e) {
+  if (readout_->visible() || cursor_->visible()) {
+    cursor_->setVisible(false);
+    readout_->setVisible(false);
+    replot(rpQueuedReplot);
+  }
+  QCustomPlot::leaveEvent(e);
+}
+
+// While the readout answers "what is here", the plot's description would cover it.
+bool TimePlot::event(QEvent* e) {
+  if (e->type() == QEvent::ToolTip && readout_->visible()) {
+    e->ignore();
+    return true;
+  }
+  return QCustomPlot::event(e);
+}
+
 void TimePlot::onMouseMove(QMouseEvent* e) {
   if (!hover_) return;
   if (!axisRect()->rect().contains(e->position().toPoint())) {

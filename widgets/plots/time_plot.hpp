@@ -25,12 +25,15 @@ class TimePlot : public QCustomPlot {
 
   // "t = 3.30 s  x_e equality = 0.012 ..." for the series at time t (nearest sample).
   QString readoutAt(double t) const;
+  bool readoutShown() const;
   QString title() const;
   // A log value axis, for times that span the solve (~1 ms) and the deadline (~300 ms).
   void setLogarithmic(bool on);
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
+  void leaveEvent(QEvent* e) override;
+  bool event(QEvent* e) override;
 
  private:
   void onMouseMove(QMouseEvent* e);

@@ -12,13 +12,17 @@ namespace {
 constexpr double kFar = 1e3;  // the cones reach beyond any zoom
 constexpr int kTrail = 60;    // solves kept in the trail
 
+// A shaded part of (18); only the first of each kind names itself in the legend, so that an
+// exported figure has one entry per meaning and none without a name.
 QCPCurve* polygon(QCustomPlot* p, const QVector<double>& xs, const QVector<double>& ys,
-                  const QColor& fill) {
+                  const QColor& fill, const QString& name = {}) {
   auto* c = new QCPCurve(p->xAxis, p->yAxis);
   c->setData(xs, ys);
   c->setPen(Qt::NoPen);
   c->setBrush(fill);
   c->setSelectable(QCP::stNone);
+  c->setName(name);
+  if (name.isEmpty()) c->removeFromLegend();
   return c;
 }
 }  // namespace
@@ -37,9 +41,9 @@ RegionView::RegionView(QWidget* parent) : QWidget(parent) {
                        "The optimizer imposes the closed form y theta <= 0; the origin "
                        "(the equality design's target) lies on its boundary."));
   const QColor cone(76, 175, 80, 60);
-  polygon(plot_, {0, kFar, kFar, 0}, {0, kFar, -kFar, 0}, cone);
+  polygon(plot_, {0, kFar, kFar, 0}, {0, kFar, -kFar, 0}, cone, tr("|x_eT| >= |y_eT| (18)"));
   polygon(plot_, {0, -kFar, -kFar, 0}, {0, kFar, -kFar, 0}, cone);
-  halfRight_ = polygon(plot_, {}, {}, QColor(46, 125, 50, 90));
+  halfRight_ = polygon(plot_, {}, {}, QColor(46, 125, 50, 90), tr("and y_eT theta_eT < 0 (18)"));
   halfLeft_ = polygon(plot_, {}, {}, QColor(46, 125, 50, 90));
   for (double s : {1.0, -1.0}) {
     auto* diag = new QCPItemStraightLine(plot_);
@@ -67,6 +71,10 @@ void RegionView::shadeSign(double thetaE) {
   const double s = thetaE > 0 ? -kFar : thetaE < 0 ? kFar : 0.0;
   halfRight_->setData(QVector<double>{0, kFar, kFar, 0}, QVector<double>{0, 0, s, 0});
   halfLeft_->setData(QVector<double>{0, -kFar, -kFar, 0}, QVector<double>{0, 0, s, 0});
+  // With theta_eT = 0 the halves have no area: a polygon of zero area is no shape to draw
+  // (its PDF path closes without a current point), so it is hidden, and so is its entry.
+  for (QCPCurve* h : {halfRight_, halfLeft_}) h->setVisible(s != 0.0);
+  if (s != 0.0) halfRight_->addToLegend(); else halfRight_->removeFromLegend();
   if (thetaE > 0)
     sign_->setText(tr("theta_eT > 0 (%1 rad): (18) needs y_eT < 0").arg(thetaE, 0, 'g', 3));
   else if (thetaE < 0)
@@ -88,6 +96,7 @@ void RegionView::configure(const TraceSet& set) {
     faded.setAlpha(110);
     l.trail->setPen(QPen(faded, 1.2));
     l.trail->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, faded, 3));
+    l.trail->removeFromLegend();
     l.point = new QCPCurve(plot_->xAxis, plot_->yAxis);
     l.point->setLineStyle(QCPCurve::lsNone);
     l.point->setName(rt.label);
