@@ -1,6 +1,7 @@
 // The views on their own: number fields, the region (18) view, the map's goal drag and
 // horizon, the time plot's read-out, the metrics table.
 #include <QSignalSpy>
+#include <numbers>
 #include <QToolTip>
 #include <QtTest>
 
@@ -128,6 +129,36 @@ class TestWidgetsViews : public QObject {
     expected.sort();
     QCOMPARE(shown, expected);
     QVERIFY(!names().contains(QString()));
+  }
+
+  // Issue: in compare mode the two robots blended into one brown shape, and in parallel
+  // parking the legend covered the goal at (0, 2).
+  void mapKeepsRobotsAndGoalVisible() {
+    MapView m;
+    m.resize(600, 600);
+    m.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&m));
+    m.setStart(Pose{0, 0, 0});
+    m.setGoal(Pose{0.0, 2.0, std::numbers::pi / 2});
+    TraceSet set;
+    set.reset({TerminalDesign::Equality, TerminalDesign::Region});
+    m.configure(set);
+    m.replot();
+    QVERIFY(!m.legend->outerRect().intersects(m.axisRect()->rect()));
+    const QPointF goal(m.xAxis->coordToPixel(0.0), m.yAxis->coordToPixel(2.0));
+    QVERIFY(m.axisRect()->rect().contains(goal.toPoint()));
+    // Both robots stand on the start pose: each colour must still be seen there.
+    const QImage img = m.grab().toImage();
+    const QPoint c(int(m.xAxis->coordToPixel(0.0)), int(m.yAxis->coordToPixel(0.0)));
+    const int r = int(std::abs(m.xAxis->coordToPixel(0.3) - c.x()));
+    int blue = 0, orange = 0;
+    for (int y = c.y() - r; y <= c.y() + r; ++y)
+      for (int x = c.x() - r; x <= c.x() + r; ++x) {
+        const QColor p = img.pixelColor(x * img.width() / m.width(), y * img.height() / m.height());
+        if (p.blue() - p.red() > 40) ++blue;
+        if (p.red() - p.blue() > 80 && p.green() < p.red()) ++orange;
+      }
+    QVERIFY2(blue > 50 && orange > 20, qPrintable(QString("blue %1, orange %2").arg(blue).arg(orange)));
   }
 
   void mapShowsHorizonAndDragsGoal() {

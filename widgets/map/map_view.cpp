@@ -25,9 +25,16 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   yAxis->setLabel("y (m)");
   setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   setNoAntialiasingOnDrag(true);
+  // The legend sits in a row of its own under the axes: inside them it covered the goal
+  // (parallel parking's (0, 2) is at the top left of the fitted view).
   legend->setVisible(true);
-  legend->setBrush(QColor(255, 255, 255, 210));
-  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  legend->setBrush(Qt::NoBrush);
+  legend->setBorderPen(Qt::NoPen);
+  legend->setFillOrder(QCPLegend::foColumnsFirst);
+  axisRect()->insetLayout()->take(legend);
+  plotLayout()->addElement(1, 0, legend);
+  plotLayout()->setRowStretchFactor(1, 0.001);
+  plotLayout()->setRowSpacing(0);
   setToolTip(tr("Workspace of the unicycle (1): reference path (2), goal x_r, path travelled, "
                 "and the predicted horizon of the latest solve (N + 1 states of (7); the "
                 "square marks x(t+T), where (8)-(9) or (18) apply).\nWheel: zoom, drag: pan, "
@@ -87,10 +94,13 @@ void MapView::configure(const TraceSet& set) {
   for (const RunTrace& tr : set.traces) {
     Lane l;
     l.path = curve(this, QPen(tr.color, 2.0), tr.label);
+    // In compare mode the robots start on one pose: the first is filled, the others are bold
+    // dashed outlines, so that two overlapping robots read as two and not as one blend.
+    const bool first = lanes_.empty();
     QColor fill = tr.color;
-    fill.setAlpha(90);
-    l.robot = curve(this, QPen(tr.color.darker(130), 1.5));
-    l.robot->setBrush(fill);
+    fill.setAlpha(first ? 110 : 0);
+    l.robot = curve(this, first ? QPen(tr.color.darker(130), 1.5) : QPen(tr.color, 2.5, Qt::DashLine));
+    l.robot->setBrush(first ? QBrush(fill) : QBrush(Qt::NoBrush));
     l.horizon = curve(this, QPen(tr.color, 1.0, Qt::DotLine));
     l.horizon->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, tr.color, 5));
     l.terminal = curve(this, Qt::NoPen);
