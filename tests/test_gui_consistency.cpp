@@ -3,6 +3,11 @@
 // the status bar describes the scenario on the panels, a task switch keeps its preset.
 #include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QScreen>
+#include <QSettings>
 #include <QLabel>
 #include <QStatusBar>
 #include <QMouseEvent>
@@ -32,6 +37,14 @@ void runToEnd(gui::MainWindow& w) {
   QVERIFY(w.runAction()->isEnabled());
   w.runAction()->trigger();
   QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+}
+
+// Shown, and the layout settled (the window fits its panels once after the first show).
+bool showSettled(QWidget& w) {
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return false;
+  QTest::qWait(100);
+  return true;
 }
 
 QPointF goalPixel(const widgets::MapView* m) {
@@ -94,8 +107,7 @@ class TestGuiConsistency : public QObject {
   void draggedGoalFollowsTheCursor() {
     gui::MainWindow w;
     w.resize(1280, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showSettled(w));
     widgets::MapView* map = w.mapView();
     map->replot();
     QPointF at = goalPixel(map);
@@ -120,8 +132,7 @@ class TestGuiConsistency : public QObject {
   // appeared, so that clicks missed them.
   void horizonTextDoesNotMoveTheFields() {
     gui::MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showSettled(w));
     auto* cp = w.controllerPanel();
     const auto where = [&](const char* name) {
       QWidget* f = cp->field(name);
@@ -183,6 +194,38 @@ class TestGuiConsistency : public QObject {
     QCOMPARE(s.name, std::string("parallel-270"));
     QCOMPARE(s.reference.goal.x, 0.0);
     QVERIFY(std::abs(s.reference.goal.theta - 1.5 * 3.14159265358979) < 1e-9);
+  }
+
+  // Issue: at 1280 x 800 the plot titles were clipped, and growing the window back from a
+  // small size left the panels clipped until View > Reset layout. (The offscreen screen of
+  // the tests is 800 x 800, so the window starts small here; the real 1280 x 800 layout is in
+  // docs/screenshots, looked at.)
+  void growingTheWindowUnclipsThePanels() {
+    QSettings().clear();  // the default layout, not one an earlier test saved
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const auto clipped = [&w] {
+      QStringList out;
+      for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
+        auto* area = qobject_cast<QScrollArea*>(d->widget());
+        // A dock behind another's tab is not on screen.
+        if (!area || !d->isVisible() || d->visibleRegion().isEmpty()) continue;
+        if (area->verticalScrollBar()->maximum() > 0 || area->horizontalScrollBar()->maximum() > 0)
+          out << QString("%1 short by %2 x %3 px")
+                     .arg(d->objectName())
+                     .arg(area->horizontalScrollBar()->maximum())
+                     .arg(area->verticalScrollBar()->maximum());
+      }
+      for (widgets::TimePlot* p : w.timePlots()->plots())
+        if (QFontMetrics(p->font()).horizontalAdvance(p->shownTitle()) > p->width())
+          out << p->objectName() + " title";
+      return out;
+    };
+    w.resize(1024, 700);
+    QCoreApplication::processEvents();
+    w.resize(1600, 1000);
+    QTRY_VERIFY2(clipped().isEmpty(), qPrintable(clipped().join(", ")));
   }
 };
 

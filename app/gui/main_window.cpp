@@ -2,13 +2,17 @@
 
 #include <QGuiApplication>
 #include <algorithm>
+#include <map>
 #include <QScreen>
 
 #include <QAction>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QScrollArea>
+#include <QScrollBar>
+#include <QTimer>
 #include <QStatusBar>
 
 #include "app/gui/preview.hpp"
@@ -84,6 +88,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() = default;
 
+// Grown back from a small size, panels that scroll take the room they need again, as far as
+// the window has it; shrinking leaves the user's sizes alone.
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  if (e->oldSize().isValid() && (e->size().width() > e->oldSize().width() ||
+                                 e->size().height() > e->oldSize().height()))
+    QTimer::singleShot(0, this, &MainWindow::unclipDocks);
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  QTimer::singleShot(0, this, &MainWindow::unclipDocks);  // a restored geometry may be larger
+}
+
+void MainWindow::unclipDocks() {
+  // What each panel misses of its content (its scroll bars' ranges); docks that share a tab
+  // group share one size, so the group takes the largest need of its members.
+  std::map<QDockWidget*, QSize> need;
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    auto* area = qobject_cast<QScrollArea*>(d->widget());
+    if (!area || !area->widget() || d->isFloating() || d->isHidden()) continue;
+    need[d] = {area->horizontalScrollBar()->maximum(), area->verticalScrollBar()->maximum()};
+  }
+  QList<QDockWidget*> wide, tall;
+  QList<int> widths, heights;
+  for (auto [d, n] : need) {
+    for (QDockWidget* other : tabifiedDockWidgets(d))
+      if (auto it = need.find(other); it != need.end()) n = n.expandedTo(it->second);
+    if (n.width() > 0) wide << d, widths << d->width() + n.width() + 2;
+    if (n.height() > 0) tall << d, heights << d->height() + n.height() + 2;
+  }
+  if (!wide.isEmpty()) resizeDocks(wide, widths, Qt::Horizontal);
+  if (!tall.isEmpty()) resizeDocks(tall, heights, Qt::Vertical);
+}
+
 void MainWindow::buildDocks() {
   map_ = new MapView;
   setCentralWidget(map_);
@@ -114,10 +153,26 @@ void MainWindow::buildDocks() {
   // Side panels in proportion to the window, so the map and the plots keep room on a
   // 1280 x 800 screen.
   const int w = width();
-  resizeDocks({dExp, dStab}, {std::min(400, w * 28 / 100), std::min(430, w * 31 / 100)},
-              Qt::Horizontal);
+  // Never narrower than the controller's fields (a 1024 px screen cut them), never more
+  // than 400 px.
+  const int left = std::clamp(w * 28 / 100, controller_->minimumSizeHint().width() + 24, 400);
+  resizeDocks({dExp, dStab}, {left, std::min(430, w * 31 / 100)}, Qt::Horizontal);
   resizeDocks({dStab, dMet}, {700, 300}, Qt::Vertical);
   resizeDocks({dPlots}, {400}, Qt::Vertical);
+  // A short screen (a 1280 x 800 laptop) has no height for the stability panel above the
+  // metrics: they share the right side as tabs, stability in front, the metrics raised at the
+  // end of a run (onFinished).
+  if (height() < kTallEnough) {
+    tabifyDockWidget(dStab, dMet);
+    dStab->raise();
+    // Likewise on the left: the experiment, controller and simulator panels each get the
+    // whole height, the controller in front (the weights are what a session tunes).
+    tabifyDockWidget(dExp, dCtl);
+    tabifyDockWidget(dCtl, dSim);
+    dCtl->raise();
+    resizeDocks({dPlots}, {height() * 40 / 100}, Qt::Vertical);
+  }
+
 
   validation_ = new QLabel;
   validation_->setObjectName("validationMessage");

@@ -91,10 +91,14 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  void showEvent(QShowEvent* e) override;
 
  private:
   // main_window.cpp: panels and their wiring.
+  static constexpr int kTallEnough = 900;  // px of window height for stability above metrics
   void buildDocks();
+  void unclipDocks();
   void onSettingsEdited();
   void updateStability();
   void updatePreview();

@@ -102,6 +102,13 @@ ExperimentPanel::ExperimentPanel(QWidget* parent) : QWidget(parent) {
                                               add("wy", sHelp), add("py", sHelp)}));
   pages_->addWidget(track);
   top->addWidget(pages_);
+  // The stack is as tall as the page shown, not as its tallest page: the parking page
+  // leaves no gap on a short screen.
+  connect(pages_, &QStackedWidget::currentChanged, this, [this](int shown) {
+    for (int i = 0; i < pages_->count(); ++i)
+      pages_->widget(i)->setSizePolicy(QSizePolicy::Preferred,
+                                       i == shown ? QSizePolicy::Preferred : QSizePolicy::Ignored);
+  });
 
   auto* run = new QGroupBox(tr("Run (start pose in m, m, deg)"));
   auto* runForm = new QFormLayout(run);

@@ -16,26 +16,26 @@ MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(kRowCount, 0, parent)
                             tr("C median (ms)"),
                             tr("C mean (ms)"),
                             tr("C max (ms)"),
-                            tr("Ipopt iterations, median"),
-                            tr("gamma = sum ||u||^2 dt"),
+                            tr("iterations, median"),
+                            tr("gamma (control energy)"),
                             tr("deadline misses (C > dt)"),
                             tr("solver fallbacks"),
                             tr("settling time (s)"),
-                            tr("steady-state position band (cm)"),
-                            tr("steady-state orientation band (rad)")};
+                            tr("position band (cm)"),
+                            tr("orientation band (rad)")};
   setVerticalHeaderLabels(rows);
   const QString tips[] = {
       tr("How the run ended."),
       tr("Final error state (3) after the run, as in Table I."), tr("Final error state (3), Table I."),
       tr("Final error state (3), Table I (theta_e wrapped)."), tr("Distance to the reference at the end."),
       tr("Computation per control step C (Table I: 41-51 ms with ACADO)."), tr("Mean of C."),
-      tr("Longest solve."), tr("Median Ipopt iterations per solve."),
+      tr("Longest solve."), tr("Median solver iterations per solve (Ipopt or the Riccati interior point method)."),
       tr("Control energy gamma = sum over steps of ||u||^2 dt (Table I)."),
       tr("Steps whose solve took longer than dt."),
       tr("Steps that fell back to the previous plan or a stop."),
       tr("Tracking: the time after which the position error stays settled (section V)."),
-      tr("Tracking: max |(x_e, y_e)| after settling; paper: 2.5/3 cm circle, 3.5/5 cm eight."),
-      tr("Tracking: max |theta_e| after settling; paper: 0.02/0.03 rad circle, 0.075/0.085 rad eight.")};
+      tr("Tracking, steady-state position band: max |(x_e, y_e)| after settling; paper: 2.5/3 cm circle, 3.5/5 cm eight."),
+      tr("Tracking, steady-state orientation band: max |theta_e| after settling; paper: 0.02/0.03 rad circle, 0.075/0.085 rad eight.")};
   for (int r = 0; r < kRowCount; ++r) verticalHeaderItem(r)->setToolTip(tips[r]);
   horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   setEditTriggers(QAbstractItemView::NoEditTriggers);

@@ -14,6 +14,7 @@ TimePlot::TimePlot(const QString& title, const QString& yLabel, const QString& y
   QFont tf = font();
   tf.setBold(true);
   title_ = new QCPTextElement(this, title, tf);
+  titles_ = {title};
   plotLayout()->addElement(0, 0, title_);
   xAxis->setLabel("t (s)");
   yAxis->setLabel(yLabel);
@@ -51,7 +52,24 @@ TimePlot::TimePlot(const QString& title, const QString& yLabel, const QString& y
   xAxis->setRange(0, 10);
 }
 
-QString TimePlot::title() const { return title_->text(); }
+QString TimePlot::title() const { return titles_.front(); }
+QString TimePlot::shownTitle() const { return title_->text(); }
+
+void TimePlot::setShortTitles(const QStringList& titles) {
+  titles_ = QStringList{titles_.front()} + titles;
+  fitTitle(width());
+}
+
+void TimePlot::fitTitle(int width) {
+  const QFontMetrics fm(title_->font());
+  QString shown = titles_.back();
+  for (const QString& t : titles_)
+    if (fm.horizontalAdvance(t) <= width - 8) {
+      shown = t;
+      break;
+    }
+  title_->setText(shown);
+}
 
 void TimePlot::setLogarithmic(bool on) {
   yAxis->setScaleType(on ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
@@ -70,6 +88,7 @@ void TimePlot::resizeEvent(QResizeEvent* e) {
   QFont tf = f;
   tf.setBold(true);
   title_->setFont(tf);
+  fitTitle(e->size().width());
   for (QCPAxis* a : {xAxis, yAxis, yAxis2}) {
     a->setTickLabelFont(f);
     a->setLabelFont(f);

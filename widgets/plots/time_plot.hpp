@@ -26,7 +26,11 @@ class TimePlot : public QCustomPlot {
   // "t = 3.30 s  x_e equality = 0.012 ..." for the series at time t (nearest sample).
   QString readoutAt(double t) const;
   bool readoutShown() const;
-  QString title() const;
+  QString title() const;  // the full title, whatever the width shows
+  QString shownTitle() const;
+  // Shorter forms of the title, longest first: a narrow plot shows the longest that fits
+  // rather than a title cut at both ends.
+  void setShortTitles(const QStringList& titles);
   // A log value axis, for times that span the solve (~1 ms) and the deadline (~300 ms).
   void setLogarithmic(bool on);
 
@@ -45,6 +49,8 @@ class TimePlot : public QCustomPlot {
     QCPItemStraightLine* line;
   };
   QCPTextElement* title_ = nullptr;
+  QStringList titles_;  // the full title, then its shorter forms
+  void fitTitle(int width);
   std::vector<Level> levels_;
   QCPItemStraightLine* cursor_ = nullptr;
   QCPItemText* readout_ = nullptr;

@@ -47,7 +47,14 @@ TimePlotsPanel::TimePlotsPanel(QWidget* parent) : QWidget(parent) {
          "iterations on the right axis (dotted)."),
       tr("Optimal cost J of (7) at each step (plus the terminal cost (12) for the region "
          "design); it decreases along a stabilizing closed loop.")};
+  const QStringList shorter[] = {{tr("x_e, y_e (3)")},
+                                 {tr("theta_e (3)")},
+                                 {tr("v, bounds (21)"), tr("v (21)")},
+                                 {tr("omega, bounds (21)"), tr("omega (21)")},
+                                 {tr("Computation C, deadline dt"), tr("C per step")},
+                                 {tr("J (7)")}};
   for (int i = 0; i < kCount; ++i) {
+    plots_[i]->setShortTitles(shorter[i]);
     plots_[i]->setObjectName("plot-" + plotNames()[i]);
     plots_[i]->setToolTip(tips[i]);
     grid->addWidget(plots_[i], i / 3, i % 3);
