@@ -4,9 +4,11 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QtTest>
 
 #include "app/gui/main_window.hpp"
+#include "core/experiment/metrics.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/stability/conditions.hpp"
 #include "widgets/editors/controller_panel.hpp"
@@ -150,6 +152,35 @@ class TestGuiController : public QObject {
     QVERIFY(combo);
     combo->setCurrentIndex(combo->findData(QStringLiteral("mumps")));
     QCOMPARE(w.currentSolverOptions().linearSolver, std::string("mumps"));
+  }
+
+  // The structured solver is a choice of the panel like the KKT solver: Ipopt's own
+  // settings grey out, and a run on it parks as the Ipopt run does.
+  void structuredSolverChoiceRunsTheLoop() {
+    gui::MainWindow w;
+    QCOMPARE(w.currentSolverOptions().solver, std::string("ipopt"));
+    auto* combo = w.findChild<QComboBox*>("solver");
+    QVERIFY(combo);
+    QCOMPARE(combo->count(), int(kSolvers.size()));
+    combo->setCurrentIndex(combo->findData(QStringLiteral("riccati")));
+    QCOMPARE(w.currentSolverOptions().solver, std::string("riccati"));
+    QVERIFY(!w.findChild<QComboBox*>("linearSolver")->isEnabled());
+    QVERIFY(!w.findChild<QLineEdit*>("ipoptOptionsFile")->isEnabled());
+    // An options file of Ipopt's is no reason to refuse a Riccati run.
+    w.findChild<QLineEdit*>("ipoptOptionsFile")->setText("/nonexistent/ipopt.opt");
+    QVERIFY2(w.runAction()->isEnabled(), qPrintable(w.validationMessage()));
+    w.findChild<QLineEdit*>("ipoptOptionsFile")->clear();
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
+    QSignalSpy done(w.session(), &gui::RunSession::finished);
+    w.setSpeedIndex(4);
+    w.runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+    QVERIFY(w.session()->scenario(0).design == TerminalDesign::Equality);
+    const RunMetrics m = computeMetrics(w.session()->scenario(0), w.session()->records(0), w.session()->outcome(0));
+    QCOMPARE(m.failures, 0);
+    QVERIFY2(m.finalPositionError < 1e-3, qPrintable(QString::number(m.finalPositionError)));
+    combo->setCurrentIndex(combo->findData(QStringLiteral("ipopt")));
+    QVERIFY(w.findChild<QComboBox*>("linearSolver")->isEnabled());
   }
 
   // The time limit per solve is typed in ms; 0 leaves core's default (80 % of dt), a

@@ -237,8 +237,9 @@ QStringList MainWindow::settingsErrors() const {
 // The user's Ipopt options file, checked by core against the options Ipopt registers; again
 // only when its name or its modification time changes, since this runs on every keystroke.
 QString MainWindow::ipoptOptionsError() const {
-  const QString path = QString::fromStdString(currentSolverOptions().ipoptOptionsFile);
-  if (path.isEmpty()) return {};
+  const SolverOptions o = currentSolverOptions();
+  const QString path = QString::fromStdString(o.ipoptOptionsFile);
+  if (path.isEmpty() || o.solver != "ipopt") return {};  // the file is Ipopt's alone
   const QDateTime modified = QFileInfo(path).lastModified();
   if (path != ipoptCheck_.path || modified != ipoptCheck_.modified) {
     ipoptCheck_ = {path, modified, {}};

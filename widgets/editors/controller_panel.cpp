@@ -133,8 +133,25 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                  row({add("omegaMin", kAny, bHelp), add("omegaMax", kAny, bHelp)}));
   top->addWidget(bd);
 
-  auto* sv = new QGroupBox(tr("Solver (Ipopt)"));
+  auto* sv = new QGroupBox(tr("Solver"));
   auto* svForm = new QFormLayout(sv);
+  solver_ = new QComboBox;
+  solver_->setObjectName("solver");
+  // The names are core's (kSolvers); the words are the panel's.
+  for (std::string_view name : kSolvers)
+    solver_->addItem(name == "ipopt" ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured)"),
+                     QString::fromUtf8(name.data(), int(name.size())));
+  solver_->setToolTip(
+      tr("Ipopt: the general NLP solver, with the app's own KKT solve (the reference).\n"
+         "Riccati: the interior point method that knows the stage structure of (7); each Newton "
+         "step is one backward Riccati recursion over the N stages, a few per cent of Ipopt's "
+         "time per step (docs/performance.md). The KKT choice and an Ipopt options file apply "
+         "to Ipopt only."));
+  connect(solver_, &QComboBox::currentIndexChanged, this, [this] {
+    updateSolverFields();
+    onEdited();
+  });
+  svForm->addRow(tr("solver"), solver_);
   svForm->addRow(tr("tolerance"),
                  row({add("tolerance", kPositive,
                           tr("Ipopt's convergence tolerance `tol` for the NLP of (7).")),
@@ -168,6 +185,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
          "directory is never read."));
   connect(ipoptOptionsFile_, &QLineEdit::textChanged, this, &ControllerPanel::onEdited);
   auto* browse = new QToolButton;
+  ipoptBrowse_ = browse;
   browse->setObjectName("ipoptOptionsBrowse");
   browse->setText(QStringLiteral("…"));
   browse->setToolTip(tr("Choose an Ipopt options file"));
@@ -190,6 +208,14 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   Scenario defaults;
   setScenario(defaults);
   setSolverOptions(SolverOptions{});
+}
+
+// Ipopt's own settings wait, greyed, while the structured solver is chosen.
+void ControllerPanel::updateSolverFields() {
+  const bool ipopt = solver_->currentData().toString() == QStringLiteral("ipopt");
+  linearSolver_->setEnabled(ipopt);
+  ipoptOptionsFile_->setEnabled(ipopt);
+  if (ipoptBrowse_) ipoptBrowse_->setEnabled(ipopt);
 }
 
 NumberField* ControllerPanel::field(const QString& name) const {
@@ -223,6 +249,9 @@ void ControllerPanel::setSolverOptions(const SolverOptions& o) {
   field("timeLimitMs")->setValue(o.timeLimit * 1000.0);
   const int solver = linearSolver_->findData(QString::fromStdString(o.linearSolver));
   linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
+  const int method = solver_->findData(QString::fromStdString(o.solver));
+  solver_->setCurrentIndex(method < 0 ? 0 : method);
+  updateSolverFields();
   ipoptOptionsFile_->setText(QString::fromStdString(o.ipoptOptionsFile));
   loading_ = false;
   onEdited();
@@ -254,6 +283,7 @@ void ControllerPanel::applyTo(SolverOptions& o) const {
   if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
   if (auto v = field("timeLimitMs")->value()) o.timeLimit = *v / 1000.0;
   o.linearSolver = linearSolver_->currentData().toString().toStdString();
+  o.solver = solver_->currentData().toString().toStdString();
   o.ipoptOptionsFile = ipoptOptionsFile_->text().trimmed().toStdString();
 }
 

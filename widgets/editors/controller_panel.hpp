@@ -53,6 +53,9 @@ class ControllerPanel : public QWidget {
 
   QComboBox* design_ = nullptr;
   QComboBox* linearSolver_ = nullptr;
+  QComboBox* solver_ = nullptr;  // ipopt or riccati (kSolvers)
+  QWidget* ipoptBrowse_ = nullptr;
+  void updateSolverFields();
   QLineEdit* ipoptOptionsFile_ = nullptr;  // checked by the app, which owns the solver
   QLabel* horizon_ = nullptr;
   QLabel* errorLabel_ = nullptr;

@@ -92,7 +92,7 @@ void TimePlotsPanel::configure(const TraceSet& set, double dt, const InputBounds
     key << QStringLiteral("<span style='color:%1'><b>&#9472;&#9472;</b> %2</span>").arg(tr.color.name(), tr.label);
   key << tr("solid x_e, dashed y_e") << tr("<span style='color:#c62828'>-·- bounds (21), deadline dt</span>");
   if (tracking) key << tr("grey dashed: reference u_r (2)");
-  key << tr("dotted: Ipopt iterations (right axis)");
+  key << tr("dotted: solver iterations (right axis)");
   key_->setText(key.join(QStringLiteral(" &nbsp;&nbsp; ")));
   if (tracking && !set.traces.empty()) {
     plots_[kV]->addSeries("v_r", QPen(kRef, 1.4, Qt::DashLine));
