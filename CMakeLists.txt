@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -37,6 +38,11 @@ endif()
 message(STATUS "Ipopt ${IPOPT_VERSION}: KKT solver route kkt_route_ipopt${WMR_IPOPT_ROUTE}.cpp")
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+# JSON (core/util/json_io.hpp) and the command lines of the three programs (app/common):
+# Debian's nlohmann-json3-dev (3.11 in Debian 12 and 13) and libcli11-dev (2.1.2 in Debian 12;
+# only API present in 2.1.2 is used).
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
 
 option(WMR_BUILD_GUI "Build the Qt widgets library, the desktop app and the CLI's figures" ON)
 option(WMR_BUILD_TESTS "Build the tests: the Qt Test suites, or without Qt the CLI and emulator checks" ON)
@@ -60,6 +66,8 @@ if(Qt6_FOUND AND QCustomPlotQt6_FOUND)
 else()
   set(WMR_HAVE_QT OFF)
 endif()
+# The man pages the programs generate at build time (app/CMakeLists.txt), read by test_cli.
+set(WMR_MAN_DIR ${PROJECT_BINARY_DIR}/man)
 add_subdirectory(app)
 
 if(WMR_BUILD_TESTS)

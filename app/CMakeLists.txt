@@ -1,12 +1,33 @@
 # app: executables, wiring and threads.
 
+# What the three programs' command lines share (CLI11): the help's layout, --version, usage
+# errors, the man pages, the exit codes (common/exit_codes.hpp). Qt-free.
+add_library(wmr_command_line STATIC common/command_line.cpp)
+target_include_directories(wmr_command_line PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wmr_command_line PUBLIC CLI11::CLI11 wmr_util)
+
+# Each program's man page, made at build time by the program itself (the hidden
+# --write-man FILE) from the CLI11 definitions its --help prints: they cannot drift.
+# WMR_MAN_DIR: ${PROJECT_BINARY_DIR}/man, set in the top-level CMakeLists.txt for the tests.
+function(wmr_man_page program)
+  set(page ${WMR_MAN_DIR}/${program}.1)
+  add_custom_command(OUTPUT ${page}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${WMR_MAN_DIR}
+    COMMAND $<TARGET_FILE:${program}> --write-man ${page}
+    DEPENDS ${program}
+    COMMENT "Man page ${program}.1"
+    VERBATIM)
+  add_custom_target(${program}-man ALL DEPENDS ${page})
+  install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endfunction()
+
 # wmr-nmpc-cli: the headless front end. It needs no Qt: the figures of `reproduce` are drawn
 # behind cli/figures.hpp, by widgets/report when the GUI is built and by nobody otherwise.
 add_executable(wmr-nmpc-cli
-  cli/main.cpp cli/args.cpp cli/verbs.cpp cli/verb_catalogue.cpp
+  cli/main.cpp cli/verbs.cpp cli/verb_catalogue.cpp
   cli/common.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/verb_bench.cpp)
 target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core)
+target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core wmr_command_line)
 if(WMR_BUILD_GUI)
   target_sources(wmr-nmpc-cli PRIVATE cli/figures_qt.cpp)
   target_link_libraries(wmr-nmpc-cli PRIVATE wmr_widgets)
@@ -17,7 +38,9 @@ endif()
 # pioneer-emu: the Pioneer protocol over the embedded simulator (core/robot/emulator.*).
 add_executable(pioneer-emu emu/main.cpp)
 target_include_directories(pioneer-emu PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(pioneer-emu PRIVATE wmr_robot)
+target_link_libraries(pioneer-emu PRIVATE wmr_robot wmr_command_line)
+wmr_man_page(wmr-nmpc-cli)
+wmr_man_page(pioneer-emu)
 
 if(NOT WMR_BUILD_GUI)
   return()
@@ -29,12 +52,12 @@ add_library(wmr_gui_lib STATIC
   gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
   gui/run_session.cpp gui/plant_factory.cpp
   gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp
-  gui/preview.cpp gui/run_export.cpp gui/help.cpp
+  gui/preview.cpp gui/run_export.cpp gui/help.cpp gui/settings_json.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wmr_gui_lib PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(wmr_gui_lib PUBLIC wmr_widgets)
 add_executable(wmr-nmpc gui/main.cpp)
-target_compile_definitions(wmr-nmpc PRIVATE WMR_VERSION="${PROJECT_VERSION}")
-target_link_libraries(wmr-nmpc PRIVATE wmr_gui_lib)
+target_link_libraries(wmr-nmpc PRIVATE wmr_gui_lib wmr_command_line)
+wmr_man_page(wmr-nmpc)

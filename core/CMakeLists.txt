@@ -34,9 +34,13 @@ function(wmr_layer folder)
   endif()
 endfunction()
 
-# util: a small JSON reader and writer (Debian 12's Boost 1.74 has no Boost.JSON), and the
-# forward-mode automatic differentiation of dual.hpp.
-wmr_layer(util)
+# util: strict JSON reading and the layout of written files over nlohmann-json, the version
+# header generated from project(... VERSION), and the forward-mode automatic differentiation
+# of dual.hpp. The version header is generated into an include root of its own in the build
+# tree (the layer's root is a link to the source folder, which stays free of build outputs).
+wmr_layer(util DEPS nlohmann_json::nlohmann_json)
+configure_file(util/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/util/version.hpp @ONLY)
+target_include_directories(wmr_util PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # model: the unicycle (1), its error state and dynamics (3)-(5), angles.
 wmr_layer(model DEPS Eigen3::Eigen)
 # problem: what a design is made of: terminal design, weights, gains, input bounds (21).

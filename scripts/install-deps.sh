@@ -9,7 +9,7 @@
 set -eu
 PACKAGES="cmake ninja-build ccache g++ pkg-config \
   libeigen3-dev coinor-libipopt-dev libboost-dev \
-  liblapack-dev libblas-dev"
+  liblapack-dev libblas-dev nlohmann-json3-dev libcli11-dev"
 case "${1:-}" in
   --headless) ;;
   "") PACKAGES="$PACKAGES qt6-base-dev qt6-base-dev-tools libqcustomplot-dev libgl-dev \

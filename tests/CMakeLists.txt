@@ -37,8 +37,13 @@ wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_
 
 # The command-line tool, run as a user runs it.
 wmr_add_test(test_cli SOURCES test_cli.cpp LIBS Boost::headers Threads::Threads)
-target_compile_definitions(test_cli PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
-add_dependencies(test_cli wmr-nmpc-cli)
+target_compile_definitions(test_cli PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
+  WMR_EMU="$<TARGET_FILE:pioneer-emu>" WMR_MAN_DIR="${WMR_MAN_DIR}" WMR_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(test_cli wmr-nmpc-cli pioneer-emu wmr-nmpc-cli-man pioneer-emu-man)
+if(TARGET wmr-nmpc)
+  target_compile_definitions(test_cli PRIVATE WMR_GUI="$<TARGET_FILE:wmr-nmpc>")
+  add_dependencies(test_cli wmr-nmpc wmr-nmpc-man)
+endif()
 
 # The desktop app's suites, when it is built (WMR_BUILD_GUI).
 if(TARGET wmr_gui_lib)
@@ -46,6 +51,7 @@ if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib)
   wmr_add_test(test_gui_bench SOURCES test_gui_bench.cpp LIBS wmr_gui_lib)
   wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib)
+  wmr_add_test(test_gui_settings SOURCES test_gui_settings.cpp LIBS wmr_gui_lib)
 endif()
 
 # The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.

@@ -1,12 +1,16 @@
 // The command-line tool as a user runs it: bench's table and JSON records with both KKT
 // solvers, usage errors (exit 64, the flag named) for bad solver options, and run's compare
-// mode (two designs in lock step, each one's metrics and log as if it had run alone).
+// mode (two designs in lock step, each one's metrics and log as if it had run alone); the
+// exit-code table, --version, and each verb's --help against its generated man page.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "app/common/exit_codes.hpp"
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -18,15 +22,58 @@ struct Result {
   QString out, err;
 };
 
-Result cli(const QStringList& args) {
+Result runProgram(const QString& program, const QStringList& args,
+                  const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
   QProcess p;
-  p.start(QStringLiteral(WMR_CLI), args);
+  p.setProcessEnvironment(env);
+  p.start(program, args);
   Result r;
   if (!p.waitForFinished(300000)) return r;
   r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
   r.out = QString::fromUtf8(p.readAllStandardOutput());
   r.err = QString::fromUtf8(p.readAllStandardError());
   return r;
+}
+
+Result cli(const QStringList& args) { return runProgram(QStringLiteral(WMR_CLI), args); }
+
+QString readFile(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+// A man page's text as words: roff's macro lines dropped, its escapes undone.
+QStringList roffWords(const QStringList& lines) {
+  QStringList words;
+  for (QString line : lines) {
+    if (line.startsWith('.')) continue;
+    line.replace("\\fB", "").replace("\\fR", "").replace("\\fI", "").replace("\\-", "-");
+    line.replace("\\&", "").replace("\\e", "\\");
+    words += line.split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
+  }
+  return words;
+}
+
+// The man page's section of one verb: from its marker to the next verb's or section's.
+QStringList manSection(const QString& page, const QString& verb) {
+  const QStringList lines = page.split('\n');
+  const qsizetype from = lines.indexOf(".\\\" verb: " + verb);
+  if (from < 0) return {};
+  QStringList out;
+  for (qsizetype i = from + 1; i < lines.size(); ++i) {
+    if (lines[i].startsWith(".\\\" verb: ") || lines[i].startsWith(".SH")) break;
+    out << lines[i];
+  }
+  return out;
+}
+
+QStringList optionNames(const QString& text) {
+  QStringList names;
+  static const QRegularExpression option("(?<![\\w-])--[a-z][a-z0-9-]*");
+  for (auto it = option.globalMatch(text); it.hasNext();) names << it.next().captured(0);
+  names.removeDuplicates();
+  names.sort();
+  return names;
 }
 
 }  // namespace
@@ -258,7 +305,7 @@ class TestCli : public QObject {
     QTemporaryDir dir;
     const QString csv = dir.filePath("never.csv");
     r = cli({"run", "--scenario", "forward-90", "--robot", QString("tcp:127.0.0.1:%1").arg(port), "--csv", csv, "--json"});
-    QCOMPARE(r.code, 3);
+    QCOMPARE(r.code, wmr::exitcode::kRobotFault);
     QVERIFY2(r.err.contains("fault: could not connect"), qPrintable(r.err));
     QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
     QVERIFY(!QFile::exists(csv));
@@ -310,6 +357,119 @@ class TestCli : public QObject {
     for (const char* key : {"xe_mm", "ye_mm", "thetae_rad", "gamma", "failures", "steps"})
       QVERIFY2(there[key] == free[key], key);
     QCOMPARE(there["iterations"].toObject()["mean"], free["iterations"].toObject()["mean"]);
+  }
+
+  // Each verb's --help and its part of the man page the build generated (build/man) say
+  // the same, word for word, and list the same verbs: both come from one CLI11 definition.
+  void helpMatchesTheManPage() {
+    const QString page = readFile(QStringLiteral(WMR_MAN_DIR "/wmr-nmpc-cli.1"));
+    QVERIFY2(!page.isEmpty(), WMR_MAN_DIR "/wmr-nmpc-cli.1");
+    const Result top = cli({"--help"});
+    QCOMPARE(top.code, 0);
+    QStringList verbs;
+    static const QRegularExpression verbLine("^  ([a-z]+)\\b", QRegularExpression::MultilineOption);
+    for (auto it = verbLine.globalMatch(top.out.mid(top.out.indexOf("Verbs:"))); it.hasNext();)
+      verbs << it.next().captured(1);
+    QStringList inPage;
+    static const QRegularExpression marker("^\\.\\\\\" verb: (\\S+)$", QRegularExpression::MultilineOption);
+    for (auto it = marker.globalMatch(page); it.hasNext();) inPage << it.next().captured(1);
+    QCOMPARE(inPage, verbs);
+    QVERIFY(verbs.contains("run") && verbs.contains("bench") && verbs.size() >= 5);
+    for (const QString& verb : verbs) {
+      const Result help = cli({verb, "--help"});
+      QCOMPARE(help.code, 0);
+      QStringList lines = help.out.split('\n');
+      QVERIFY2(lines.first().startsWith("usage: wmr-nmpc-cli " + verb), qPrintable(lines.first()));
+      lines.removeFirst();
+      const QStringList helpWords = lines.join(' ').split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
+      const QStringList manWords = roffWords(manSection(page, verb));
+      QVERIFY2(helpWords.size() > 10, qPrintable(verb));
+      QCOMPARE(manWords.join(' '), helpWords.join(' '));
+    }
+    // The synopsis line of each verb is its usage line.
+    QVERIFY(page.contains(".SS \"wmr\\-nmpc\\-cli reproduce \\-\\-out DIR [options]\""));
+  }
+
+  // The other two programs' man pages list exactly the options their help does.
+  void otherProgramsMatchTheirManPages() {
+    const QStringList programs{QStringLiteral(WMR_EMU)
+#ifdef WMR_GUI
+                               , QStringLiteral(WMR_GUI)
+#endif
+    };
+    for (const QString& program : programs) {
+      const QString name = QFileInfo(program).fileName();
+      const QString page = readFile(QStringLiteral(WMR_MAN_DIR "/") + name + ".1");
+      QVERIFY2(!page.isEmpty(), qPrintable(name));
+      const Result help = runProgram(program, {"--help"});
+      QCOMPARE(help.code, 0);
+      QVERIFY2(help.out.startsWith("usage: " + name), qPrintable(help.out));
+      const QString man = roffWords(page.split('\n')).join(' ');
+      QCOMPARE(optionNames(man), optionNames(help.out));
+      QVERIFY2(optionNames(help.out).size() >= 6, qPrintable(help.out));
+    }
+  }
+
+  // One exit-code table: every code it lists is what its case exits with, and the man
+  // page's EXIT STATUS lists exactly the table.
+  void exitCodesAreTheTable() {
+    namespace X = wmr::exitcode;
+    QCOMPARE(cli({"scenarios"}).code, X::kOk);
+    QCOMPARE(cli({"conditions", "--scenario", "circle"}).code, X::kOk);  // FAILs are a report
+    QCOMPARE(cli({"run", "--scenario", "forward-90", "--no-such-option"}).code, X::kUsage);
+    QCOMPARE(cli({"no-such-verb"}).code, X::kUsage);
+    QCOMPARE(cli({}).code, X::kUsage);
+    QCOMPARE(cli({"run"}).code, X::kUsage);  // --scenario is required
+    QCOMPARE(cli({"bench", "--quiet", "--N", "abc"}).code, X::kUsage);
+    const Result data = cli({"conditions", "--scenario", "no-such-scenario"});
+    QCOMPARE(data.code, X::kDataError);
+    QVERIFY2(data.err.contains("scenario error") && data.err.contains("no-such-scenario"), qPrintable(data.err));
+    // kRobotFault and kFailure: outputsAndFaults.
+    const QString page = readFile(QStringLiteral(WMR_MAN_DIR "/wmr-nmpc-cli.1"));
+    const QString status = page.mid(page.indexOf(".SH \"EXIT STATUS\""));
+    QList<int> listed, table;
+    static const QRegularExpression code("^\\.B (\\d+)$", QRegularExpression::MultilineOption);
+    for (auto it = code.globalMatch(status); it.hasNext();) listed << it.next().captured(1).toInt();
+    for (const auto& e : X::kTable) table << e.code;
+    QCOMPARE(listed, table);
+    QCOMPARE(table, (QList<int>{0, 64, 65, 69, 70}));
+  }
+
+  // bench --quiet keeps stderr quiet (it was accepted and never read); the table stays.
+  void benchQuiet() {
+    const QStringList args{"bench", "--scenarios", "forward-90", "--designs", "equality", "--N", "10",
+                           "--time-limit", "3600"};
+    const Result loud = cli(args);
+    const Result quiet = cli(args + QStringList{"--quiet"});
+    QCOMPARE(loud.code, 0);
+    QCOMPARE(quiet.code, 0);
+    QVERIFY2(loud.err.contains("solver ipopt"), qPrintable(loud.err));
+    QVERIFY2(quiet.err.isEmpty(), qPrintable(quiet.err));
+    QVERIFY(quiet.out.contains("| equality | forward-90 | 10 |"));
+  }
+
+  // --version of every program is project()'s VERSION, and the desktop app answers --help,
+  // --version and a bad --scenario without a display (its command line is read before Qt).
+  void versions() {
+    QCOMPARE(cli({"--version"}).out.trimmed(), QString("wmr-nmpc-cli " WMR_PROJECT_VERSION));
+    QCOMPARE(runProgram(QStringLiteral(WMR_EMU), {"--version"}).out.trimmed(),
+             QString("pioneer-emu " WMR_PROJECT_VERSION));
+#ifdef WMR_GUI
+    QProcessEnvironment bare;  // no DISPLAY, no WAYLAND_DISPLAY, no QT_QPA_PLATFORM
+    bare.insert("PATH", qEnvironmentVariable("PATH"));
+    const Result version = runProgram(QStringLiteral(WMR_GUI), {"--version"}, bare);
+    QCOMPARE(version.code, 0);
+    QCOMPARE(version.out.trimmed(), QString("wmr-nmpc " WMR_PROJECT_VERSION));
+    const Result help = runProgram(QStringLiteral(WMR_GUI), {"--help"}, bare);
+    QCOMPARE(help.code, 0);
+    QVERIFY2(help.out.contains("--scenario NAME") && help.out.contains("--robot ADDRESS"), qPrintable(help.out));
+    const Result bogus = runProgram(QStringLiteral(WMR_GUI), {"--scenario", "bogus"}, bare);
+    QCOMPARE(bogus.code, wmr::exitcode::kDataError);
+    QVERIFY2(bogus.err.contains("bogus") && !bogus.err.contains("platform"), qPrintable(bogus.err));
+    const Result design = runProgram(QStringLiteral(WMR_GUI), {"--design", "both"}, bare);
+    QCOMPARE(design.code, wmr::exitcode::kUsage);
+    QVERIFY2(design.err.contains("--design"), qPrintable(design.err));
+#endif
   }
 };
 

@@ -207,6 +207,64 @@ class TestScenarioIo : public QObject {
     QCOMPARE(scenarioFromJson(text).name, std::string("Parken \xC3\xBC" "ben \xF0\x9F\x9A\x97 \xC3\xA4"));
   }
 
+  // Written and read back: characters beyond the BMP (a surrogate pair in \u form on the
+  // way in) are UTF-8 in the file, one character each, and survive a save and a load.
+  void surrogatePairsRoundTrip() {
+    Scenario s = *findScenario("eight");
+    std::string text = replaced(scenarioToJson(s), "\"name\": \"eight\"", "\"name\": \"\\uD83D\\uDE97 \\ud834\\udd1e\"");
+    const Scenario read = scenarioFromJson(text);
+    QCOMPARE(read.name, std::string("\xF0\x9F\x9A\x97 \xF0\x9D\x84\x9E"));
+    const std::string written = scenarioToJson(read);
+    QVERIFY2(written.find("\"name\": \"\xF0\x9F\x9A\x97 \xF0\x9D\x84\x9E\"") != std::string::npos, written.c_str());
+    QCOMPARE(scenarioFromJson(written).name, read.name);
+    // A high surrogate followed by anything but a low one is not a character.
+    QVERIFY_THROWS_EXCEPTION(ScenarioError, scenarioFromJson(replaced(text, "\\uDE97", "\\u0041")));
+  }
+
+  // What nlohmann-json would accept but a scenario file must not: each refused with where
+  // (the JSON path, or the line and column) and why.
+  void strictJson_data() {
+    QTest::addColumn<QString>("from");
+    QTest::addColumn<QString>("to");
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("duplicate, nested") << "\"N\": 30" << "\"N\": 30, \"N\": 31" << "controller.N"
+                                       << "duplicate member \"N\"";
+    QTest::newRow("duplicate, top") << "\"duration\"" << "\"start\": 1, \"duration\"" << "start"
+                                    << "duplicate member \"start\"";
+    QTest::newRow("NaN") << "\"alpha\": 4" << "\"alpha\": NaN" << "" << "line";
+    QTest::newRow("huge number") << "\"alpha\": 4" << "\"alpha\": 1e999" << "" << "1e999";
+    QTest::newRow("trailing garbage") << "\"format\"" << "\"format\"" << "" << "end of input";
+    QTest::newRow("comment") << "\"format\"" << "/* c */ \"format\"" << "" << "line";
+  }
+  void strictJson() {
+    QFETCH(QString, from);
+    QFETCH(QString, to);
+    QFETCH(QString, field);
+    QFETCH(QString, reason);
+    std::string bad = replaced(scenarioToJson(*findScenario("forward-90")), from.toStdString(), to.toStdString());
+    if (QByteArray(QTest::currentDataTag()) == "trailing garbage") bad += " {\"more\": 1}";
+    try {
+      scenarioFromJson(bad);
+      QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+      QCOMPARE(QString::fromStdString(e.field), field);
+      QVERIFY2(QString::fromStdString(e.reason).contains(reason), e.what());
+    }
+  }
+
+  // Nesting is bounded (64 levels), so that a hostile file cannot exhaust the stack.
+  void deepNestingIsRefused() {
+    const std::string deep = "{\"name\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+    try {
+      scenarioFromJson(deep);
+      QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+      QVERIFY2(QString(e.what()).contains("nested deeper than 64"), e.what());
+      QVERIFY2(QString::fromStdString(e.field).startsWith("name[0][0]"), e.what());
+    }
+  }
+
   // A general sinusoid has no defaults: every parameter must be given, the phases too
   // (docs/scenario-format.md).
   void sinusoidNeedsEveryParameter() {

@@ -1,61 +1,58 @@
 #include "app/cli/common.hpp"
 
+#include <CLI/CLI.hpp>
 #include <iomanip>
 
 #include "core/nmpc/solver_options.hpp"
+#include "core/robot/pioneer_plant.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
-#include "core/robot/pioneer_plant.hpp"
 #include "core/simulation/simulator.hpp"
 
 namespace wmr::cli {
 
-const char* const kSimulatorHelp =
-    "      --sim-noise        measurement noise (5 mm, 0.005 rad)\n"
-    "      --sim-delay        one-step actuation delay\n"
-    "      --sim-accel        Pioneer 3-AT acceleration limits (0.3 m/s^2, 100 deg/s^2)\n"
-    "      --sim-slip         wheel slip (95 % of v, 90 % of omega achieved)\n"
-    "      --sim-quantize     commands in whole mm/s and whole deg/s\n"
-    "      --sim-seed N       seed of the random effects (default 1)\n";
+namespace {
 
-std::set<std::string> withSimulatorOptions(std::set<std::string> valued) {
-  valued.insert("sim-seed");
-  return valued;
+// "ipopt|riccati" and "ipopt or riccati" from core's one list of names.
+template <class Names>
+std::string joined(const Names& names, const std::string& separator) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : separator) + std::string(n);
+  return out;
 }
 
-std::set<std::string> withSimulatorFlags(std::set<std::string> flags) {
-  for (const char* f : {"sim-noise", "sim-delay", "sim-accel", "sim-slip", "sim-quantize"})
-    flags.insert(f);
-  return flags;
+}  // namespace
+
+void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare) {
+  verb.add_option("--scenario", a.scenario, "catalogue name (see `scenarios`) or scenario file")
+      ->type_name("NAME")
+      ->required();
+  if (compare)
+    verb.add_option("--design", a.design,
+                    "equality, region or none (default: the scenario's);\n"
+                    "compare: equality and region in lock step, one step of\n"
+                    "each at a time, metrics for both (not with --robot)")
+        ->type_name("NAME");
+  a.givenN = verb.add_option("--N", a.N, "horizon, overrides the scenario's")->type_name("N");
+  a.givenDt = verb.add_option("--dt", a.dt, "sampling time, overrides the scenario's")->type_name("S");
+  a.givenDuration = verb.add_option("--duration", a.duration, "length of the run, overrides the scenario's")
+                        ->type_name("S");
 }
 
-SimulatorOptions simulatorOptionsFromArgs(const Args& args) {
-  SimulatorOptions o;
-  o.noise = args.flag("sim-noise");
-  o.actuationDelay = args.flag("sim-delay");
-  o.accelerationLimits = args.flag("sim-accel");
-  o.slip = args.flag("sim-slip");
-  o.quantization = args.flag("sim-quantize");
-  const int seed = args.integer("sim-seed", 1);
-  if (seed < 0) throw UsageError("--sim-seed must be >= 0");
-  o.seed = static_cast<std::uint32_t>(seed);
-  return o;
-}
-
-std::vector<Scenario> scenariosFromArgs(const Args& args) {
-  Scenario s = resolveScenario(args.require("scenario"));
-  const bool compare = args.value("design") == "compare";
-  if (auto d = args.value("design"); d && !compare) {
-    const auto design = parseTerminalDesign(*d);
+std::vector<Scenario> scenariosFrom(const ScenarioArgs& a) {
+  Scenario s = resolveScenario(a.scenario);
+  const bool compare = a.design == "compare";
+  if (!a.design.empty() && !compare) {
+    const auto design = parseTerminalDesign(a.design);
     if (!design)
-      throw UsageError("--design must be equality, region, none or compare, got '" + *d + "'");
+      throw UsageError("--design must be equality, region, none or compare, got '" + a.design + "'");
     s.design = *design;
   }
-  s.N = args.integer("N", s.N);
+  if (a.givenN->count()) s.N = a.N;
   if (!limits::kN.contains(s.N)) throw UsageError("--N must be in " + limits::kN.text());
-  s.dt = args.number("dt", s.dt);
+  if (a.givenDt->count()) s.dt = a.dt;
   if (!limits::kDt.contains(s.dt)) throw UsageError("--dt must be in " + limits::kDt.text() + " s");
-  s.duration = args.number("duration", s.duration);
+  if (a.givenDuration->count()) s.duration = a.duration;
   if (!limits::kDuration.contains(s.duration))
     throw UsageError("--duration must be in " + limits::kDuration.text() + " s");
   if (!(s.duration >= s.dt)) throw UsageError("--duration must be at least one dt");
@@ -70,43 +67,82 @@ std::vector<Scenario> scenariosFromArgs(const Args& args) {
   return lanes;
 }
 
-RunOptions runOptionsFromArgs(const Args& args) {
-  RunOptions ro;
-  ro.paced = args.flag("paced");
-  ro.speed = args.number("speed", 1.0);
+void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp) {
+  SolverOptions& o = a.run.solver;
+  verb.add_option("--solver", o.solver,
+                  "the NLP solver: " + std::string(kSolvers[0]) +
+                      " (default) or the structured Riccati interior\n"
+                      "point method (reads --tol, --max-iter, --time-limit;\n"
+                      "the Ipopt options do not apply)")
+      ->type_name(joined(kSolvers, "|"));
+  verb.add_option("--linear-solver", o.linearSolver,
+                  "Ipopt's KKT solver (default " + std::string(kLinearSolvers[0]) + ")")
+      ->type_name(joined(kLinearSolvers, "|"));
+  a.givenTol = verb.add_option("--tol", o.tolerance, tolHelp)->type_name("X");
+  verb.add_option("--max-iter", o.maxIterations, "iterations per solve (default 100)")->type_name("N");
+  verb.add_option("--substeps", a.run.substeps, "RK4 substeps of the NMPC's model per dt (default 1)")
+      ->type_name("N");
+  verb.add_option("--time-limit", o.timeLimit, "wall-clock limit per solve (default 0: 80 % of dt)")
+      ->type_name("S");
+  verb.add_option("--ipopt-options", a.ipoptOptions,
+                  "Ipopt options (\"name value\" lines) over core's;\n./ipopt.opt is never read")
+      ->type_name("FILE");
+  verb.add_option("--ipopt-print", o.printLevel, "Ipopt's console output level (0-12, default 0)")
+      ->type_name("N");
+}
+
+void addPacingOptions(CLI::App& verb, SolverArgs& a) {
+  verb.add_flag("--paced", a.run.paced, "pace the loop to the wall clock");
+  verb.add_option("--speed", a.run.speed, "with --paced: F times real time (default 1)")->type_name("F");
+}
+
+RunOptions runOptionsFrom(const SolverArgs& a) {
+  RunOptions ro = a.run;
   if (!limits::kSpeed.contains(ro.speed)) throw UsageError("--speed must be in " + limits::kSpeed.text());
-  ro.solver.tolerance = args.number("tol", ro.solver.tolerance);
   if (!(ro.solver.tolerance > 0.0)) throw UsageError("--tol must be > 0");
-  ro.solver.maxIterations = args.integer("max-iter", ro.solver.maxIterations);
   if (ro.solver.maxIterations < 1) throw UsageError("--max-iter must be >= 1");
-  ro.solver.printLevel = args.integer("ipopt-print", 0);
   if (ro.solver.printLevel < 0 || ro.solver.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
-  ro.solver.timeLimit = args.number("time-limit", ro.solver.timeLimit);
   if (!limits::kTimeLimit.contains(ro.solver.timeLimit))
     throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() + " s (0: 80 % of dt)");
-  ro.solver.solver = args.value("solver").value_or(ro.solver.solver);
-  if (!isSolver(ro.solver.solver)) throw UsageError("--solver must be ipopt or riccati");
-  ro.solver.linearSolver = args.value("linear-solver").value_or(ro.solver.linearSolver);
+  if (!isSolver(ro.solver.solver)) throw UsageError("--solver must be " + joined(kSolvers, " or "));
   if (!isLinearSolver(ro.solver.linearSolver))
-    throw UsageError("--linear-solver must be ldl or mumps");
-  if (auto file = args.value("ipopt-options")) {
-    // Checked now, so that a typo in the file stops the run before its first step.
+    throw UsageError("--linear-solver must be " + joined(kLinearSolvers, " or "));
+  if (!a.ipoptOptions.empty()) {
     try {
-      nmpc::checkIpoptOptionsFile(*file);
+      nmpc::checkIpoptOptionsFile(a.ipoptOptions);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--ipopt-options: ") + e.what());
     }
-    ro.solver.ipoptOptionsFile = *file;
+    ro.solver.ipoptOptionsFile = a.ipoptOptions;
   }
-  ro.substeps = args.integer("substeps", 1);
   if (ro.substeps < 1 || ro.substeps > 100) throw UsageError("--substeps must be in [1, 100]");
   return ro;
 }
 
-std::unique_ptr<Plant> makePlant(const Args& args, const Scenario& s, const SimulatorOptions& o) {
-  if (auto robot = args.value("robot")) {
+void addSimulatorOptions(CLI::App& verb, SimulatorArgs& a) {
+  SimulatorOptions& o = a.options;
+  const std::string group = "Simulator (not with --robot)";
+  verb.add_flag("--sim-noise", o.noise, "measurement noise (5 mm, 0.005 rad)")->group(group);
+  verb.add_flag("--sim-delay", o.actuationDelay, "one-step actuation delay")->group(group);
+  verb.add_flag("--sim-accel", o.accelerationLimits,
+                "Pioneer 3-AT acceleration limits (0.3 m/s^2, 100 deg/s^2)")
+      ->group(group);
+  verb.add_flag("--sim-slip", o.slip, "wheel slip (95 % of v, 90 % of omega achieved)")->group(group);
+  verb.add_flag("--sim-quantize", o.quantization, "commands in whole mm/s and whole deg/s")->group(group);
+  verb.add_option("--sim-seed", a.seed, "seed of the random effects (default 1)")->type_name("N")->group(group);
+}
+
+SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a) {
+  SimulatorOptions o = a.options;
+  if (a.seed < 0 || a.seed > 4294967295LL) throw UsageError("--sim-seed must be in [0, 4294967295]");
+  o.seed = static_cast<std::uint32_t>(a.seed);
+  return o;
+}
+
+std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, const SimulatorOptions& o) {
+  if (!robot.empty()) {
     try {
-      return pioneer::makePioneerPlant(*robot, s.bounds);
+      return pioneer::makePioneerPlant(robot, s.bounds);
     } catch (const std::exception& e) {
       throw UsageError(std::string("--robot: ") + e.what());
     }

@@ -1,56 +1,46 @@
 // wmr-nmpc-cli: the headless front end. Every verb drives the same core objects as the GUI.
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 
-#include "app/cli/args.hpp"
 #include "app/cli/verbs.hpp"
+#include "app/common/command_line.hpp"
+#include "app/common/exit_codes.hpp"
 #include "core/scenario/scenario_io.hpp"
 
-namespace {
-
-void printHelp() {
-  std::cout << "wmr-nmpc-cli: stabilizing NMPC for wheeled mobile robots, headless\n\n"
-               "usage: wmr-nmpc-cli VERB [options]\n\n";
-  for (const auto& v : wmr::cli::verbs()) {
-    std::cout << "  " << v.synopsis << "\n      " << v.summary << "\n";
-    if (!v.details.empty()) std::cout << v.details;
-    std::cout << "\n";
-  }
-  std::cout << "NAME is a catalogue name (see `scenarios`) or the path of a scenario file.\n"
-               "Run `wmr-nmpc-cli VERB --help` for one verb.\n";
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    printHelp();
-    return args.empty() ? 1 : 0;
+  using namespace wmr;
+  CLI::App app("stabilizing NMPC for wheeled mobile robots, headless", "wmr-nmpc-cli");
+  cli::Program program(
+      app, {"stabilizing NMPC for wheeled mobile robots, headless",
+            "The command-line front end of WMR-NMPC Lab: the paper's experiments by name, their "
+            "stability conditions (17), closed loops on the embedded simulator or a Pioneer "
+            "3-AT, the reproduction of section V and solve-time benchmarks. Each verb has its "
+            "own options, listed below and by `wmr-nmpc-cli VERB --help`.",
+            "wmr-nmpc(1), pioneer-emu(1)"});
+  app.footer("NAME is a catalogue name (see `scenarios`) or the path of a scenario file.\n"
+             "Run `wmr-nmpc-cli VERB --help` for one verb.");
+  std::vector<std::pair<CLI::App*, cli::VerbAction>> actions;
+  for (const cli::Verb& v : cli::verbs()) {
+    CLI::App* sub = app.add_subcommand(v.name, v.summary);
+    actions.emplace_back(sub, v.define(*sub));
   }
-  const std::string name = args[0];
-  args.erase(args.begin());
-  for (const auto& v : wmr::cli::verbs()) {
-    if (v.name != name) continue;
-    if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-      std::cout << "usage: wmr-nmpc-cli " << v.synopsis << "\n  " << v.summary << "\n"
-                << v.details;
-      return 0;
-    }
+  if (const int code = program.parse(argc, argv); code >= 0) return code;
+  for (const auto& [sub, action] : actions) {
+    if (!sub->parsed()) continue;
+    const std::string name = "wmr-nmpc-cli " + sub->get_name();
     try {
-      return v.run(args);
-    } catch (const wmr::cli::UsageError& e) {
-      std::cerr << "wmr-nmpc-cli " << name << ": " << e.what() << "\nusage: wmr-nmpc-cli "
-                << v.synopsis << "\n";
-      return 64;
-    } catch (const wmr::ScenarioError& e) {
-      std::cerr << "wmr-nmpc-cli " << name << ": scenario error: " << e.what() << "\n";
-      return 65;
+      return action();
+    } catch (const cli::UsageError& e) {
+      return program.usageError(*sub, e.what());
+    } catch (const ScenarioError& e) {
+      std::cerr << name << ": scenario error: " << e.what() << "\n";
+      return exitcode::kDataError;
     } catch (const std::exception& e) {
-      std::cerr << "wmr-nmpc-cli " << name << ": " << e.what() << "\n";
-      return 70;
+      std::cerr << name << ": " << e.what() << "\n";
+      return exitcode::kFailure;
     }
   }
-  std::cerr << "wmr-nmpc-cli: unknown verb '" << name << "' (try --help)\n";
-  return 64;
+  std::cerr << app.help();
+  return program.usageError(app, "no verb given");
 }

@@ -1,19 +1,23 @@
 // `bench`: per-step solve times of the closed loops (the runner on the ideal simulator),
 // for each design, scenario and horizon. A benchmark, not a test: it reports medians and
 // percentiles and leaves judging to people.
+#include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/cli/args.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/verbs.hpp"
+#include "app/common/exit_codes.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/simulation/simulator.hpp"
+#include "core/util/json_io.hpp"
 
 namespace wmr::cli {
 
@@ -28,21 +32,36 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
-}  // namespace
+// "10,30,60": positive integers separated by commas.
+std::vector<int> horizonList(const std::string& text) {
+  std::vector<int> out;
+  for (const std::string& item : splitList(text)) {
+    int n = 0;
+    auto [p, ec] = std::from_chars(item.data(), item.data() + item.size(), n);
+    if (ec != std::errc() || p != item.data() + item.size() || n <= 0)
+      throw UsageError("--N expects positive integers separated by commas");
+    out.push_back(n);
+  }
+  return out;
+}
 
-int benchVerb(const std::vector<std::string>& argv) {
-  Args args(argv,
-            {"scenarios", "designs", "N", "json", "tol", "max-iter", "substeps", "ipopt-print", "solver", "linear-solver", "time-limit", "ipopt-options",
-             "repeat"},
-            {"quiet"});
-  // On a shared, noisy machine one loop's percentiles move by tens of per cent; repeating
-  // the identical loop and pooling its steps gives steadier figures.
-  const int repeat = args.integer("repeat", 1);
+struct BenchArgs {
+  std::string scenarios = "forward-90,parallel-0,circle,eight";
+  std::string designs = "equality,region,none";
+  std::string horizons = "10,30,60,120";
+  std::string json;
+  int repeat = 1;
+  bool quiet = false;
+  SolverArgs solver;
+};
+
+int bench(const BenchArgs& args) {
+  const int repeat = args.repeat;
   if (repeat < 1 || repeat > 100) throw UsageError("--repeat must be in [1, 100]");
-  const auto scenarios = splitList(args.value("scenarios").value_or("forward-90,parallel-0,circle,eight"));
-  const auto designNames = splitList(args.value("designs").value_or("equality,region,none"));
-  const std::vector<int> horizons = args.integers("N", {10, 30, 60, 120});
-  const RunOptions ro = runOptionsFromArgs(args);
+  const auto scenarios = splitList(args.scenarios);
+  const auto designNames = splitList(args.designs);
+  const std::vector<int> horizons = horizonList(args.horizons);
+  const RunOptions ro = runOptionsFrom(args.solver);
   std::vector<TerminalDesign> designs;
   for (const auto& d : designNames) {
     const auto td = parseTerminalDesign(d);
@@ -63,13 +82,14 @@ int benchVerb(const std::vector<std::string>& argv) {
     }
   }
   std::ofstream jsonOut;
-  if (auto path = args.value("json")) {
-    jsonOut.open(*path, std::ios::trunc);
-    if (!jsonOut) throw UsageError("--json: cannot write " + *path);
+  if (!args.json.empty()) {
+    jsonOut.open(args.json, std::ios::trunc);
+    if (!jsonOut) throw UsageError("--json: cannot write " + args.json);
   }
 
-  json::Array records;
-  std::cerr << "solver " << ro.solver.solver
+  json::Ordered records = json::Ordered::array();
+  if (!args.quiet)
+    std::cerr << "solver " << ro.solver.solver
             << (ro.solver.solver == "ipopt" ? ", KKT solver " + ro.solver.linearSolver : std::string())
             << ", " << repeat
             << (repeat == 1 ? " loop" : " loops") << " per case\n";
@@ -107,7 +127,7 @@ int benchVerb(const std::vector<std::string>& argv) {
                   << m.solveMs.p95 << " | " << m.solveMs.p99 << " | " << m.solveMs.max << " | "
                   << std::setprecision(2) << m.iterations.mean << " | " << m.failures << " |"
                   << std::endl;
-        records.emplace_back(json::Object{{"design", std::string(toString(d))},
+        records.push_back({{"design", std::string(toString(d))},
                                           {"scenario", s.name},
                                           {"N", N},
                                           {"steps", m.steps},
@@ -123,15 +143,34 @@ int benchVerb(const std::vector<std::string>& argv) {
                                           {"failures", m.failures},
                                           {"deadline_misses", m.deadlineMisses}});
       }
-  if (auto path = args.value("json")) {
+  if (!args.json.empty()) {
     jsonOut << json::write(records) << "\n";
     jsonOut.flush();
-    if (!jsonOut) throw std::runtime_error("error while writing " + *path);
-    std::cerr << "wrote " << records.size() << " records to " << *path << "\n";
+    if (!jsonOut) throw std::runtime_error("error while writing " + args.json);
+    if (!args.quiet) std::cerr << "wrote " << records.size() << " records to " << args.json << "\n";
   }
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing the table to stdout");
-  return 0;
+  return exitcode::kOk;
+}
+
+}  // namespace
+
+VerbAction defineBench(CLI::App& verb) {
+  auto a = std::make_shared<BenchArgs>();
+  verb.add_option("--scenarios", a->scenarios, "scenarios, default " + a->scenarios)->type_name("LIST");
+  verb.add_option("--designs", a->designs, "designs, default " + a->designs)->type_name("LIST");
+  verb.add_option("--N", a->horizons, "horizons, default " + a->horizons)->type_name("LIST");
+  verb.add_option("--repeat", a->repeat, "run each loop R times and pool the solve times (default 1)")
+      ->type_name("R");
+  verb.add_option("--json", a->json,
+                  "also write one JSON record per case: design, scenario, N, steps,\n"
+                  "repeat, solver, linear_solver, median_ms, mean_ms, p95_ms, p99_ms,\n"
+                  "max_ms, mean_iterations, failures, deadline_misses")
+      ->type_name("FILE");
+  verb.add_flag("--quiet", a->quiet, "no lines on stderr (the table still goes to stdout)");
+  addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");
+  return [a] { return bench(*a); };
 }
 
 }  // namespace wmr::cli

@@ -1,10 +1,12 @@
 // `scenarios` and `conditions`: the catalogue and the stability report (17)-(18).
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
-#include "app/cli/args.hpp"
 #include "app/cli/verbs.hpp"
+#include "app/common/exit_codes.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/stability/conditions.hpp"
@@ -12,18 +14,20 @@
 
 namespace wmr::cli {
 
-int scenariosVerb(const std::vector<std::string>& argv) {
-  Args args(argv, {}, {"json"});
-  if (args.flag("json")) {
-    json::Array list;
+VerbAction defineScenarios(CLI::App& verb) {
+  auto json = std::make_shared<bool>(false);
+  verb.add_flag("--json", *json, "the list as JSON: name and description of each");
+  return [json] {
+    if (*json) {
+      json::Ordered list = json::Ordered::array();
+      for (const auto& s : paperScenarios()) list.push_back({{"name", s.name}, {"description", s.description}});
+      std::cout << json::write(list) << "\n";
+      return exitcode::kOk;
+    }
     for (const auto& s : paperScenarios())
-      list.emplace_back(json::Object{{"name", s.name}, {"description", s.description}});
-    std::cout << json::write(list) << "\n";
-    return 0;
-  }
-  for (const auto& s : paperScenarios())
-    std::cout << std::left << std::setw(14) << s.name << s.description << "\n";
-  return 0;
+      std::cout << std::left << std::setw(14) << s.name << s.description << "\n";
+    return exitcode::kOk;
+  };
 }
 
 namespace {
@@ -45,19 +49,26 @@ void printInterval(const char* name, const Interval& iv, double value) {
 
 }  // namespace
 
-int conditionsVerb(const std::vector<std::string>& argv) {
-  Args args(argv, {"scenario"}, {"json"});
-  const Scenario s = resolveScenario(args.require("scenario"));
+namespace {
+
+struct ConditionsArgs {
+  std::string scenario;
+  bool json = false;
+};
+
+int conditions(const ConditionsArgs& a) {
+  const Scenario s = resolveScenario(a.scenario);
   const StabilityReport r = checkStability(s.weights, s.gains);
-  if (args.flag("json")) {
-    json::Object o{{"scenario", s.name},
-                   {"q", json::Array{s.weights.q11, s.weights.q22, s.weights.q33}},
-                   {"r", json::Array{s.weights.r11, s.weights.r22}},
-                   {"alpha", s.gains.alpha},
-                   {"beta", s.gains.beta},
-                   {"report", toJson(r)}};
+  const int code = r.valid() ? exitcode::kOk : exitcode::kDataError;
+  if (a.json) {
+    const json::Ordered o{{"scenario", s.name},
+                          {"q", json::Ordered::array({s.weights.q11, s.weights.q22, s.weights.q33})},
+                          {"r", json::Ordered::array({s.weights.r11, s.weights.r22})},
+                          {"alpha", s.gains.alpha},
+                          {"beta", s.gains.beta},
+                          {"report", toJson(r)}};
     std::cout << json::write(o) << "\n";
-    return r.valid() ? 0 : 2;
+    return code;
   }
   std::cout << "Stability conditions for " << s.name << "\n"
             << "  Q = diag(" << s.weights.q11 << ", " << s.weights.q22 << ", " << s.weights.q33
@@ -65,7 +76,7 @@ int conditionsVerb(const std::vector<std::string>& argv) {
             << s.gains.alpha << ", beta " << s.gains.beta << "\n";
   if (!r.valid()) {
     std::cout << "  " << r.summary() << "\n";
-    return 2;
+    return code;
   }
   printCheck("(17a)", "alpha - q11 - r11 alpha^2 >= q22", r.c17a);
   printCheck("(17b)", "beta - q33 - r22 beta^2 >= 0", r.c17b);
@@ -74,7 +85,18 @@ int conditionsVerb(const std::vector<std::string>& argv) {
   std::cout << "  region (18): |x_eT| >= |y_eT| and y_eT theta_eT < 0 (the solver imposes "
                "y_eT theta_eT <= 0)\n"
             << "  " << r.summary() << "\n";
-  return 0;
+  return code;
+}
+
+}  // namespace
+
+VerbAction defineConditions(CLI::App& verb) {
+  auto a = std::make_shared<ConditionsArgs>();
+  verb.add_option("--scenario", a->scenario, "catalogue name (see `scenarios`) or scenario file")
+      ->type_name("NAME")
+      ->required();
+  verb.add_flag("--json", a->json, "machine-readable report");
+  return [a] { return conditions(*a); };
 }
 
 }  // namespace wmr::cli

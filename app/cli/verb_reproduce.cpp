@@ -1,17 +1,19 @@
 // `reproduce`: the paper's section V in one command: Table I, the tracking summary, one
 // CSV log per run and figures like Figs. 2-5.
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
-#include "app/cli/args.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/figures.hpp"
 #include "app/cli/verbs.hpp"
+#include "app/common/exit_codes.hpp"
 #include "core/experiment/reproduction.hpp"
 
 namespace wmr::cli {
@@ -35,19 +37,21 @@ void writeFiguresNote(const std::string& dir, const std::string& why) {
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-}  // namespace
+struct ReproduceArgs {
+  std::string out;
+  SolverArgs solver;
+  bool noFigures = false, quiet = false;
+};
 
-int reproduceVerb(const std::vector<std::string>& argv) {
-  Args args(argv, {"out", "tol", "max-iter", "substeps", "ipopt-print", "solver", "linear-solver", "time-limit", "ipopt-options"}, {"no-figures", "quiet"});
-  const std::string out = args.require("out");
-  RunOptions ro = runOptionsFromArgs(args);
-  if (!args.value("tol")) ro.solver.tolerance = kReproductionTolerance;
+int reproduce(const ReproduceArgs& args) {
+  const std::string& out = args.out;
+  const RunOptions ro = runOptionsFrom(args.solver);
   try {
     prepareReproductionDir(out);  // before 30 runs, not after them
   } catch (const std::exception& e) {
     throw UsageError(std::string("--out: ") + e.what());
   }
-  const bool quiet = args.flag("quiet");
+  const bool quiet = args.quiet;
   const auto t0 = std::chrono::steady_clock::now();
   const Reproduction rep = reproducePaper(ro, [quiet](int done, int total, const ReproducedRun& r) {
     if (quiet) return;
@@ -59,7 +63,7 @@ int reproduceVerb(const std::vector<std::string>& argv) {
   writeReproduction(rep, out);
   std::cout << "wrote " << out << "/table1.md, table1.csv, tracking.md and " << rep.runs.size()
             << " logs in " << out << "/logs\n";
-  if (!args.flag("no-figures")) {
+  if (!args.noFigures) {
     if (const std::string why = figuresUnavailable(); !why.empty()) {
       writeFiguresNote(out, why);
       std::cerr << "wmr-nmpc-cli reproduce: no figures: " << why << "\n";
@@ -78,7 +82,25 @@ int reproduceVerb(const std::vector<std::string>& argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "\n" << table1Markdown(rep) << "\n" << trackingMarkdown(rep) << "\nreproduced "
             << rep.runs.size() << " runs in " << seconds << " s\n";
-  return 0;
+  return exitcode::kOk;
+}
+
+}  // namespace
+
+VerbAction defineReproduce(CLI::App& verb) {
+  auto a = std::make_shared<ReproduceArgs>();
+  // The results do not depend on where a solve stops inside this tolerance.
+  a->solver.run.solver.tolerance = kReproductionTolerance;
+  verb.add_option("--out", a->out, "output directory (created when missing)")->type_name("DIR")->required();
+  verb.add_flag("--no-figures", a->noFigures,
+                "skip the PNG figures (a build without Qt always skips them,\n"
+                "and says so on stderr and in DIR/FIGURES.md)");
+  verb.add_flag("--quiet", a->quiet, "no progress line per run");
+  std::ostringstream tol;
+  tol << "solver tolerance (default " << kReproductionTolerance << " here: the results\n"
+      << "do not depend on where a solve stops inside it)";
+  addSolverOptions(verb, a->solver, tol.str());
+  return [a] { return reproduce(*a); };
 }
 
 }  // namespace wmr::cli

@@ -1,5 +1,6 @@
 // `run`: one closed-loop experiment on the embedded simulator (or a robot), metrics at the
 // end; with --design compare, the equality and region designs as two lanes in lock step.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -8,12 +9,14 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
-#include "app/cli/args.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/verbs.hpp"
+#include "app/common/exit_codes.hpp"
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/metrics_json.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/simulation/simulator.hpp"
 
@@ -77,27 +80,30 @@ std::string lanePath(const std::string& path, const Scenario& s, bool several) {
   return out.string();
 }
 
-}  // namespace
+struct RunArgs {
+  ScenarioArgs scenario;
+  SolverArgs solver;
+  SimulatorArgs simulator;
+  std::string robot, csv;
+  bool json = false, quiet = false;
+};
 
-int runVerb(const std::vector<std::string>& argv) {
-  Args args(argv, withSimulatorOptions({"scenario", "design", "N", "dt", "duration", "csv", "speed",
-                                        "tol", "max-iter", "substeps", "ipopt-print", "solver", "linear-solver", "time-limit", "ipopt-options", "robot"}),
-            withSimulatorFlags({"paced", "quiet", "json"}));
-  const std::vector<Scenario> scenarios = scenariosFromArgs(args);
+int run(const RunArgs& args) {
+  const std::vector<Scenario> scenarios = scenariosFrom(args.scenario);
   const bool several = scenarios.size() > 1;
-  if (several && args.value("robot"))
+  if (several && !args.robot.empty())
     throw UsageError("--design compare runs two designs at once, which one robot cannot: "
                      "run each design on its own");
-  const SimulatorOptions simOptions = simulatorOptionsFromArgs(args);
-  RunOptions ro = runOptionsFromArgs(args);
+  const SimulatorOptions simOptions = simulatorOptionsFrom(args.simulator);
+  RunOptions ro = runOptionsFrom(args.solver);
 
   // Every output is checked before the first step: for a robot run, the robot would
   // already have driven when a write fails afterwards.
   std::vector<std::string> csvPaths;
   std::vector<std::string> csvCreated;
-  if (auto path = args.value("csv")) {
+  if (!args.csv.empty()) {
     for (const Scenario& s : scenarios) {
-      const std::string file = lanePath(*path, s, several);
+      const std::string file = lanePath(args.csv, s, several);
       if (!std::filesystem::exists(file)) csvCreated.push_back(file);
       std::ofstream probe(file, std::ios::app);  // appends nothing: an existing log stays
       if (!probe) throw UsageError("--csv: cannot write " + file);
@@ -109,11 +115,11 @@ int runVerb(const std::vector<std::string>& argv) {
   std::vector<std::unique_ptr<Plant>> plants;
   std::vector<RunLane> lanes;
   for (const Scenario& s : scenarios) {
-    plants.push_back(makePlant(args, s, simOptions));
+    plants.push_back(makePlant(args.robot, s, simOptions));
     lanes.emplace_back(s, *plants.back());
   }
   ClosedLoopRunner runner(std::move(lanes), ro);
-  Progress progress(args.flag("quiet") || args.flag("json"), scenarios);
+  Progress progress(args.quiet || args.json, scenarios);
   runner.addObserver(&progress);
   for (std::size_t i = 0; i < scenarios.size(); ++i)
     std::fprintf(stderr, "running %s, design %s, on %s\n", scenarios[i].name.c_str(),
@@ -136,26 +142,51 @@ int runVerb(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "no step was run; nothing written\n");
     std::error_code ignored;
     for (const std::string& f : csvCreated) std::filesystem::remove(f, ignored);
-    return 3;
+    return exitcode::kRobotFault;
   }
-  json::Object byDesign;
+  json::Ordered byDesign = json::Ordered::object();
   for (std::size_t i = 0; i < outs.size(); ++i) {
     const Scenario& s = scenarios[i];
     const RunMetrics m = computeMetrics(s, runner.records(int(i)), outs[i]);
     if (!csvPaths.empty()) writeCsvLog(csvPaths[i], runner.records(int(i)));
-    if (args.flag("json")) {
-      if (several) byDesign.emplace_back(std::string(toString(s.design)), metricsToJson(s, outs[i], m));
+    if (args.json) {
+      if (several) byDesign[std::string(toString(s.design))] = metricsToJson(s, outs[i], m);
       else std::cout << json::write(metricsToJson(s, outs[i], m)) << "\n";
     } else {
       printMetrics(std::cout, s, outs[i], m);
     }
   }
-  if (several && args.flag("json")) std::cout << json::write(byDesign) << "\n";
+  if (several && args.json) std::cout << json::write(byDesign) << "\n";
   if (several && !csvPaths.empty())
     for (const std::string& f : csvPaths) std::fprintf(stderr, "wrote %s\n", f.c_str());
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing the metrics to stdout");
-  return faulted ? 3 : 0;
+  return faulted ? exitcode::kRobotFault : exitcode::kOk;
+}
+
+}  // namespace
+
+VerbAction defineRun(CLI::App& verb) {
+  auto a = std::make_shared<RunArgs>();
+  addScenarioOptions(verb, a->scenario, true);
+  verb.add_option("--robot", a->robot,
+                  "run on a Pioneer (or MobileSim, AMRISim, pioneer-emu) at\n"
+                  "tcp:HOST[:PORT] (port 8101 by default) or serial:DEVICE[:BAUD]\n"
+                  "instead of the embedded simulator; paced by the robot")
+      ->type_name("ADDRESS");
+  verb.add_option("--csv", a->csv,
+                  "write the step log; compare: one file per design, FILE with\n"
+                  "-equality or -region before its extension (run-equality.csv)")
+      ->type_name("FILE");
+  verb.add_flag("--json", a->json,
+                "print the metrics as JSON; compare: an object per design,\n"
+                "keyed by design ({\"equality\": {...}, \"region\": {...}})");
+  verb.add_flag("--quiet", a->quiet, "no progress lines");
+  addPacingOptions(verb, a->solver);
+  addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");
+  addSimulatorOptions(verb, a->simulator);
+  verb.footer("Exits with 69 when the robot cannot be reached or faults during the run.");
+  return [a] { return run(*a); };
 }
 
 }  // namespace wmr::cli

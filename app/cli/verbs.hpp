@@ -1,26 +1,34 @@
 #pragma once
-// The verbs of wmr-nmpc-cli. Each returns the process exit code.
+// The verbs of wmr-nmpc-cli. A verb's define function puts its options on the verb's CLI11
+// subcommand (which makes its --help and its part of the man page too) and returns the
+// action that runs it once the command line has been parsed; the action returns the exit
+// code (app/common/exit_codes.hpp). Adding a verb takes a verb_NAME.cpp with its define
+// function, its declaration below, a line in verbs() (verbs.cpp) and the file in
+// app/CMakeLists.txt.
 #include <functional>
-#include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace wmr::cli {
 
+using VerbAction = std::function<int()>;
+
 struct Verb {
-  std::string name;
-  std::string synopsis;  // the usage line shown by --help
-  std::string summary;   // one line
-  std::string details;   // options, one per line
-  std::function<int(const std::vector<std::string>&)> run;
+  const char* name;
+  const char* summary;  // one line, in the help's verb list and the man page
+  VerbAction (*define)(CLI::App& verb);
 };
 
-// Verbs are registered in one list so that --help can never miss one.
+// Every verb, in the order the help lists them.
 const std::vector<Verb>& verbs();
 
-int scenariosVerb(const std::vector<std::string>& args);
-int conditionsVerb(const std::vector<std::string>& args);
-int runVerb(const std::vector<std::string>& args);
-int reproduceVerb(const std::vector<std::string>& args);
-int benchVerb(const std::vector<std::string>& args);
+VerbAction defineScenarios(CLI::App& verb);
+VerbAction defineConditions(CLI::App& verb);
+VerbAction defineRun(CLI::App& verb);
+VerbAction defineReproduce(CLI::App& verb);
+VerbAction defineBench(CLI::App& verb);
 
 }  // namespace wmr::cli

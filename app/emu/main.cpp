@@ -1,21 +1,19 @@
 // pioneer-emu: a Pioneer 3-AT on a TCP port, speaking the ARCOS protocol over the embedded
 // simulator, for trying clients (ours or ARIA's) without a robot, MobileSim or AMRISim.
+#include <CLI/CLI.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <mutex>
-#include <set>
 #include <sstream>
-#include <stdexcept>
 #include <string>
-#include <vector>
 
+#include "app/common/command_line.hpp"
+#include "app/common/exit_codes.hpp"
 #include "core/robot/emulator.hpp"
 
 namespace {
@@ -23,119 +21,93 @@ namespace {
 using wmr::pioneer::EmulatorOptions;
 using wmr::pioneer::PioneerEmulator;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// The command line: every option writes into EmulatorOptions (or a value converted into
+// it after parsing); CLI11 checks the ranges, so the help, the man page and the checks are
+// one list.
+struct Arguments {
+  EmulatorOptions e;
+  double cycleMs = 100, watchdogMs = 2000, latencyMs = 0, disconnectAfterS = 0, muteAfterS = 0;
+  std::uint32_t seed = 1;
+  bool silent = false, quiet = false;
 };
 
-const char* const kHelp =
-    "pioneer-emu: a Pioneer 3-AT emulator speaking the ARCOS/P2OS protocol over TCP\n"
-    "\n"
-    "usage: pioneer-emu [options]\n"
-    "\n"
-    "Serves one client at a time (a new connection takes over) with the sync exchange,\n"
-    "OPEN, SIPs every cycle, ENABLE, SETO, VEL/RVEL, CONFIG, the watchdog and CLOSE.\n"
-    "Connect with: wmr-nmpc-cli run --robot tcp:HOST:PORT (or any ARIA client: -rh HOST -rrtp PORT)\n"
-    "\n"
-    "  --host HOST           address to listen on (default 127.0.0.1)\n"
-    "  --port PORT           TCP port (default 8101, as MobileSim/AMRISim; 0 = any free)\n"
-    "  --subclass NAME       p3at (DistConv 0.465 mm) or p3at-sh (1.0 mm) (default p3at)\n"
-    "  --name NAME           robot name in the SYNC2 reply (default pioneer-emu)\n"
-    "  --cycle MS            SIP cycle (default 100)\n"
-    "  --watchdog MS         stop after MS without a command, 0 = never (default 2000)\n"
-    "simulator:\n"
-    "  --noise               Gaussian noise on the reported pose (5 mm, 0.005 rad)\n"
-    "  --delay               commands take effect one cycle late\n"
-    "  --accel-limits        velocities ramp at 300 mm/s^2 and 100 deg/s^2\n"
-    "  --slip                wheel slip (95 % of v, 90 % of omega, 2 % spread)\n"
-    "  --quantize            report pose in whole mm and degrees, as AMRISim does\n"
-    "  --seed N              seed of the simulator and of the faults (default 1)\n"
-    "faults:\n"
-    "  --drop-rate P         drop each outgoing packet with probability P\n"
-    "  --corrupt-rate P      flip one byte of each outgoing packet with probability P\n"
-    "  --latency MS          send every packet MS late\n"
-    "  --disconnect-after S  hang up S seconds after a client connects\n"
-    "  --mute-after S        stop sending S seconds after a client connects (socket stays open)\n"
-    "  --silent              never answer the sync exchange\n"
-    "\n"
-    "  --quiet               no log lines on stderr\n"
-    "  --help                this text\n";
-
-class Options {
- public:
-  Options(const std::vector<std::string>& args, const std::set<std::string>& valued,
-          const std::set<std::string>& flags) {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
-      const std::string name = a.substr(2);
-      if (flags.count(name)) {
-        flags_.insert(name);
-      } else if (valued.count(name)) {
-        if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-        values_[name] = args[++i];
-      } else {
-        throw UsageError("unknown option " + a);
-      }
-    }
-  }
-  bool flag(const std::string& n) const { return flags_.count(n) > 0; }
-  std::string text(const std::string& n, const std::string& fallback) const {
-    auto it = values_.find(n);
-    return it == values_.end() ? fallback : it->second;
-  }
-  double number(const std::string& n, double fallback, double lo, double hi) const {
-    auto it = values_.find(n);
-    if (it == values_.end()) return fallback;
-    const std::string& v = it->second;
-    double d = 0.0;
-    auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), d);
-    if (ec != std::errc() || p != v.data() + v.size() || !std::isfinite(d))
-      throw UsageError("--" + n + " expects a number, got '" + v + "'");
-    if (d < lo || d > hi)
-      throw UsageError("--" + n + " must lie in [" + trim(lo) + ", " + trim(hi) + "], got " + v);
-    return d;
-  }
-
- private:
-  static std::string trim(double d) {
-    std::ostringstream os;
-    os << d;
-    return os.str();
-  }
-  std::map<std::string, std::string> values_;
-  std::set<std::string> flags_;
-};
+// A range check that leaves the help's value names alone (the range is in the text).
+template <class T>
+CLI::Validator range(T lo, T hi) {
+  CLI::Validator v = CLI::Range(lo, hi);
+  v.description("");
+  return v;
+}
 
 std::chrono::milliseconds ms(double v) { return std::chrono::milliseconds(std::llround(v)); }
 
-EmulatorOptions parse(const Options& o) {
-  EmulatorOptions e;
-  e.host = o.text("host", e.host);
-  const double port = o.number("port", e.port, 0, 65535);
-  if (port != std::floor(port)) throw UsageError("--port must be a whole number, got " + o.text("port", ""));
-  e.port = static_cast<std::uint16_t>(port);
-  e.subclass = o.text("subclass", e.subclass);
-  if (e.subclass != "p3at" && e.subclass != "p3at-sh")
-    throw UsageError("--subclass must be p3at or p3at-sh, got '" + e.subclass + "'");
-  e.name = o.text("name", e.name);
-  if (e.name.empty() || e.name.size() > 60) throw UsageError("--name must have 1 to 60 characters");
-  e.robot.cycle = ms(o.number("cycle", 100, 10, 255));  // CONFIG carries it in one byte
-  e.robot.watchdog = ms(o.number("watchdog", 2000, 0, 65535));
+void define(CLI::App& app, Arguments& a) {
+  EmulatorOptions& e = a.e;
+  app.add_option("--host", e.host, "address to listen on (default 127.0.0.1)")->type_name("HOST");
+  app.add_option("--port", e.port, "TCP port, 0-65535 (default 8101, as MobileSim/AMRISim; 0 = any free)")
+      ->type_name("PORT")
+      ->check(range(0, 65535));
+  app.add_option("--subclass", e.subclass, "p3at (DistConv 0.465 mm) or p3at-sh (1.0 mm) (default p3at)")
+      ->type_name("NAME")
+      ->check(CLI::IsMember({"p3at", "p3at-sh"}).description(""));
+  app.add_option("--name", e.name, "robot name in the SYNC2 reply (default pioneer-emu)")
+      ->type_name("NAME")
+      ->check([](const std::string& n) {
+        return n.empty() || n.size() > 60 ? std::string("must have 1 to 60 characters") : std::string();
+      });
+  // CONFIG carries the cycle in one byte.
+  app.add_option("--cycle", a.cycleMs, "SIP cycle, 10-255 (default 100)")->type_name("MS")->check(range(10, 255));
+  app.add_option("--watchdog", a.watchdogMs, "stop after MS (up to 65535) without a command, 0 = never (default 2000)")
+      ->type_name("MS")
+      ->check(range(0, 65535));
+  const std::string sim = "Simulator";
   auto& s = e.robot.simulator;
-  s.noise = o.flag("noise");
-  s.actuationDelay = o.flag("delay");
-  s.accelerationLimits = o.flag("accel-limits");
-  s.slip = o.flag("slip");
-  e.robot.reportQuantized = o.flag("quantize");
-  s.quantization = e.robot.reportQuantized;
-  s.seed = static_cast<std::uint32_t>(o.number("seed", 1, 0, 4294967295.0));
-  e.faultSeed = s.seed;
-  e.dropRate = o.number("drop-rate", 0, 0, 1);
-  e.corruptRate = o.number("corrupt-rate", 0, 0, 1);
-  e.latency = ms(o.number("latency", 0, 0, 60000));
-  e.disconnectAfter = ms(1000.0 * o.number("disconnect-after", 0, 0, 86400));
-  e.muteAfter = ms(1000.0 * o.number("mute-after", 0, 0, 86400));
-  e.answerSync = !o.flag("silent");
+  app.add_flag("--noise", s.noise, "Gaussian noise on the reported pose (5 mm, 0.005 rad)")->group(sim);
+  app.add_flag("--delay", s.actuationDelay, "commands take effect one cycle late")->group(sim);
+  app.add_flag("--accel-limits", s.accelerationLimits, "velocities ramp at 300 mm/s^2 and 100 deg/s^2")
+      ->group(sim);
+  app.add_flag("--slip", s.slip, "wheel slip (95 % of v, 90 % of omega, 2 % spread)")->group(sim);
+  app.add_flag("--quantize", e.robot.reportQuantized, "report pose in whole mm and degrees, as AMRISim does")
+      ->group(sim);
+  app.add_option("--seed", a.seed, "seed of the simulator and of the faults (default 1)")
+      ->type_name("N")
+      ->group(sim);
+  const std::string faults = "Faults";
+  app.add_option("--drop-rate", e.dropRate, "drop each outgoing packet with probability P (0-1)")
+      ->type_name("P")
+      ->check(range(0.0, 1.0))
+      ->group(faults);
+  app.add_option("--corrupt-rate", e.corruptRate, "flip one byte of each outgoing packet with probability P (0-1)")
+      ->type_name("P")
+      ->check(range(0.0, 1.0))
+      ->group(faults);
+  app.add_option("--latency", a.latencyMs, "send every packet MS late (up to 60000)")
+      ->type_name("MS")
+      ->check(range(0, 60000))
+      ->group(faults);
+  app.add_option("--disconnect-after", a.disconnectAfterS, "hang up S seconds (up to 86400) after a client connects")
+      ->type_name("S")
+      ->check(range(0, 86400))
+      ->group(faults);
+  app.add_option("--mute-after", a.muteAfterS, "stop sending S seconds (up to 86400) after a client connects\n(socket stays open)")
+      ->type_name("S")
+      ->check(range(0, 86400))
+      ->group(faults);
+  app.add_flag("--silent", a.silent, "never answer the sync exchange")->group(faults);
+  app.add_flag("--quiet", a.quiet, "no log lines on stderr");
+}
+
+EmulatorOptions finish(Arguments a) {
+  EmulatorOptions e = std::move(a.e);
+  e.robot.cycle = ms(a.cycleMs);
+  e.robot.watchdog = ms(a.watchdogMs);
+  e.robot.simulator.quantization = e.robot.reportQuantized;
+  e.robot.simulator.seed = a.seed;
+  e.faultSeed = a.seed;
+  e.latency = ms(a.latencyMs);
+  e.disconnectAfter = ms(1000.0 * a.disconnectAfterS);
+  e.muteAfter = ms(1000.0 * a.muteAfterS);
+  e.answerSync = !a.silent;
   return e;
 }
 
@@ -162,24 +134,21 @@ void summary(const wmr::pioneer::EmulatorStatistics& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  EmulatorOptions options;
-  bool quiet = false;
-  try {
-    const Options o(args,
-                    {"host", "port", "subclass", "name", "cycle", "watchdog", "seed", "drop-rate",
-                     "corrupt-rate", "latency", "disconnect-after", "mute-after"},
-                    {"noise", "delay", "accel-limits", "slip", "quantize", "silent", "quiet", "help"});
-    if (o.flag("help")) {
-      std::cout << kHelp;
-      return 0;
-    }
-    options = parse(o);
-    quiet = o.flag("quiet");
-  } catch (const UsageError& e) {
-    std::cerr << "pioneer-emu: " << e.what() << "\n(try --help)\n";
-    return 64;
-  }
+  CLI::App app("a Pioneer 3-AT emulator speaking the ARCOS/P2OS protocol over TCP", "pioneer-emu");
+  wmr::cli::Program program(
+      app, {"a Pioneer 3-AT emulator speaking the ARCOS/P2OS protocol over TCP",
+            "Serves one client at a time (a new connection takes over) with the sync exchange, "
+            "OPEN, SIPs every cycle, ENABLE, SETO, VEL/RVEL, CONFIG, the watchdog and CLOSE, "
+            "over the embedded simulator, for trying clients (ours or ARIA's) without a robot, "
+            "MobileSim or AMRISim. SIGINT or SIGTERM stops it and logs a summary.",
+            "wmr-nmpc-cli(1), wmr-nmpc(1)"});
+  app.footer("Serves one client at a time (a new connection takes over).\n"
+             "Connect with: wmr-nmpc-cli run --robot tcp:HOST:PORT (or any ARIA client: -rh HOST -rrtp PORT)");
+  Arguments args;
+  define(app, args);
+  if (const int code = program.parse(argc, argv); code >= 0) return code;
+  const bool quiet = args.quiet;
+  EmulatorOptions options = finish(args);
   if (!quiet) options.log = logLine;
   try {
     PioneerEmulator emulator(options);
@@ -192,9 +161,9 @@ int main(int argc, char** argv) {
     signals.run();
     emulator.stop();
     if (!quiet) summary(emulator.statistics());
-    return 0;
+    return wmr::exitcode::kOk;
   } catch (const std::exception& e) {
-    std::cerr << "pioneer-emu: " << e.what() << "\n";
-    return 70;
+    std::cerr << "pioneer-emu: " << e.what() << "\n";  // most often a port in use
+    return wmr::exitcode::kFailure;
   }
 }

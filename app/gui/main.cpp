@@ -1,74 +1,113 @@
 // wmr-nmpc: the desktop app. Opens on the paper's forward parking to (2, 2, pi/2) with the
 // two stabilizing designs side by side, ready to run with Space. The options open another
 // scenario, pick the design and the speed, connect to a robot, and start at once (for demos
-// and screenshots).
+// and screenshots). The command line is read before QApplication exists, so that --help,
+// --version and a bad option need no display.
+#include <CLI/CLI.hpp>
 #include <QApplication>
-#include <QCommandLineParser>
 #include <QIcon>
 #include <QMessageBox>
 #include <QTimer>
 
+#include <algorithm>
+#include <iostream>
+#include <map>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "app/common/command_line.hpp"
+#include "app/common/exit_codes.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/robot_link.hpp"
+#include "app/gui/settings_json.hpp"
 #include "core/scenario/scenario_io.hpp"
+#include "core/util/version.hpp"
 #include "widgets/editors/controller_panel.hpp"
 
+namespace {
+
+using wmr::widgets::DesignChoice;
+
+const std::map<std::string, DesignChoice> kDesigns = {{"compare", DesignChoice::Compare},
+                                                      {"equality", DesignChoice::Equality},
+                                                      {"region", DesignChoice::Region},
+                                                      {"none", DesignChoice::None}};
+// The speed box's entries, in its order.
+const std::vector<std::string> kSpeeds = {"1", "2", "5", "10", "max"};
+
+struct Arguments {
+  std::string scenario, design, speed, robot, ipoptOptions;
+  bool run = false;
+};
+
+void define(CLI::App& app, Arguments& a) {
+  app.add_option("--scenario", a.scenario, "catalogue name (forward-90, circle, ...) or scenario file")
+      ->type_name("NAME");
+  app.add_option("--design", a.design, "compare, equality, region or none")
+      ->type_name("DESIGN")
+      ->check(CLI::IsMember({"compare", "equality", "region", "none"}));
+  app.add_option("--speed", a.speed, "1, 2, 5, 10 or max")
+      ->type_name("SPEED")
+      ->check(CLI::IsMember(kSpeeds));
+  app.add_option("--robot", a.robot, "connect to a robot: tcp:HOST[:PORT] or serial:DEVICE[:BAUD]")
+      ->type_name("ADDRESS");
+  app.add_flag("--run", a.run, "start the run as soon as the window is up (with --robot: once connected)");
+  app.add_option("--ipopt-options", a.ipoptOptions,
+                 "an Ipopt options file (\"name value\" lines) applied over the\n"
+                 "app's own options; ./ipopt.opt is never read")
+      ->type_name("FILE");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  CLI::App cl("the desktop app of WMR-NMPC Lab: stabilizing NMPC for wheeled mobile robots", "wmr-nmpc");
+  wmr::cli::Program program(
+      cl, {"stabilizing NMPC for wheeled mobile robots, the desktop app",
+           "Opens on the paper's forward parking to (2, 2, pi/2) with the terminal-equality and "
+           "the terminal-region designs side by side; Space runs. Q, R, alpha and beta are edited "
+           "with the stability conditions (17a), (17b) and the admissible intervals updated as "
+           "you type; a run shows the predicted terminal error in region (18). The app drives the "
+           "embedded simulator or a Pioneer 3-AT (Robot menu, or --robot).",
+           "wmr-nmpc-cli(1), pioneer-emu(1)"});
+  Arguments args;
+  define(cl, args);
+  if (const int code = program.parse(argc, argv); code >= 0) return code;
+  // A scenario is resolved before the window, so that a typo is said where it was typed.
+  std::optional<wmr::Scenario> scenario;
+  if (!args.scenario.empty()) {
+    try {
+      scenario = wmr::resolveScenario(args.scenario);
+    } catch (const wmr::ScenarioError& e) {
+      std::cerr << "wmr-nmpc: scenario error: " << e.what() << "\n";
+      return wmr::exitcode::kDataError;
+    }
+  }
+
   QApplication app(argc, argv);
   QApplication::setOrganizationName("WMR-NMPC Lab");
   QApplication::setApplicationName("wmr-nmpc");
-  QApplication::setApplicationVersion(WMR_VERSION);
+  QApplication::setApplicationVersion(wmr::kVersion);
   QApplication::setWindowIcon(QIcon(":/icons/wmr-nmpc.png"));
-
-  QCommandLineParser cl;
-  cl.setApplicationDescription("WMR-NMPC Lab: stabilizing NMPC for wheeled mobile robots");
-  cl.addHelpOption();
-  cl.addVersionOption();
-  const QCommandLineOption scenario("scenario", "Catalogue name (forward-90, circle, ...) or scenario file.", "name");
-  const QCommandLineOption design("design", "compare, equality, region or none.", "design");
-  const QCommandLineOption speed("speed", "1, 2, 5, 10 or max.", "speed");
-  const QCommandLineOption robot("robot", "Connect to a robot: tcp:HOST[:PORT] or serial:DEVICE[:BAUD].",
-                                  "address");
-  const QCommandLineOption run("run", "Start the run as soon as the window is up (with --robot: once connected).");
-  const QCommandLineOption ipoptOptions("ipopt-options",
-                                        "An Ipopt options file (\"name value\" lines) applied over the app's "
-                                        "own options; ./ipopt.opt is never read.",
-                                        "file");
-  cl.addOptions({scenario, design, speed, robot, run, ipoptOptions});
-  cl.process(app);
+  wmr::gui::useJsonSettings();
 
   wmr::gui::MainWindow w;
-  try {
-    if (cl.isSet(scenario)) w.applyScenario(wmr::resolveScenario(cl.value(scenario).toStdString()));
-  } catch (const std::exception& e) {
-    QMessageBox::warning(&w, "wmr-nmpc", QString::fromUtf8(e.what()));
-  }
-  using wmr::widgets::DesignChoice;
-  const QMap<QString, DesignChoice> designs = {{"compare", DesignChoice::Compare},
-                                               {"equality", DesignChoice::Equality},
-                                               {"region", DesignChoice::Region},
-                                               {"none", DesignChoice::None}};
-  if (cl.isSet(design)) {
-    if (!designs.contains(cl.value(design))) cl.showHelp(64);
-    w.controllerPanel()->setDesignChoice(designs.value(cl.value(design)));
-  }
-  const QStringList speeds = {"1", "2", "5", "10", "max"};
-  if (cl.isSet(speed)) {
-    if (!speeds.contains(cl.value(speed))) cl.showHelp(64);
-    w.setSpeedIndex(int(speeds.indexOf(cl.value(speed))));
-  }
-  if (cl.isSet(ipoptOptions)) {
+  if (scenario) w.applyScenario(*scenario);
+  if (!args.design.empty()) w.controllerPanel()->setDesignChoice(kDesigns.at(args.design));
+  if (!args.speed.empty())
+    w.setSpeedIndex(int(std::find(kSpeeds.begin(), kSpeeds.end(), args.speed) - kSpeeds.begin()));
+  if (!args.ipoptOptions.empty()) {
     wmr::SolverOptions o = w.currentSolverOptions();
-    o.ipoptOptionsFile = cl.value(ipoptOptions).toStdString();
+    o.ipoptOptionsFile = args.ipoptOptions;
     w.controllerPanel()->setSolverOptions(o);  // checked like a typed name: Run stays off if bad
   }
   w.show();
-  if (cl.isSet(robot)) {
-    if (const QString e = w.connectToRobot(cl.value(robot)); !e.isEmpty()) {
+  if (!args.robot.empty()) {
+    if (const QString e = w.connectToRobot(QString::fromStdString(args.robot)); !e.isEmpty()) {
       QMessageBox::warning(&w, "wmr-nmpc", e);
-    } else if (cl.isSet(run)) {
+    } else if (args.run) {
       // Once, when the link is up; a failed connect leaves the window idle with the reason.
       auto* link = w.robotLink();
       auto once = std::make_shared<QMetaObject::Connection>();
@@ -78,7 +117,7 @@ int main(int argc, char** argv) {
         if (link->connected()) w.run();
       });
     }
-  } else if (cl.isSet(run)) {
+  } else if (args.run) {
     QTimer::singleShot(300, &w, &wmr::gui::MainWindow::run);
   }
   return app.exec();

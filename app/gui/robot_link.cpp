@@ -9,7 +9,10 @@ namespace wmr::gui {
 
 using namespace wmr::pioneer;
 
-RobotLink::RobotLink(QObject* parent) : QObject(parent) {}
+RobotLink::RobotLink(QObject* parent) : QObject(parent) {
+  // A connect that waits out its timeouts must not hold up the close of the one before it.
+  pool_.setMaxThreadCount(4);
+}
 
 RobotLink::~RobotLink() {
   if (conn_) {
@@ -18,24 +21,13 @@ RobotLink::~RobotLink() {
   }
   // A connect attempt still under way ends within its timeouts; its queued result is
   // dropped with this object.
-  for (Worker& w : workers_) w.thread.join();
+  pool_.waitForDone();
 }
 
 void RobotLink::launch(std::function<void()> job) {
-  // Threads that have finished are joined here, so that they do not pile up.
-  std::erase_if(workers_, [](Worker& w) {
-    if (!w.done->load()) return false;
-    w.thread.join();
-    return true;
-  });
-  auto done = std::make_shared<std::atomic<bool>>(false);
-  // The job (and what it captured) is destroyed on its own thread, before `done` is set.
-  workers_.push_back({std::thread([job = std::move(job), done]() mutable {
-                        job();
-                        job = nullptr;
-                        done->store(true);
-                      }),
-                      done});
+  // The pool deletes the job (and what it captured: a connection whose destructor may
+  // block) on the worker thread, after it ran.
+  pool_.start(std::move(job));
 }
 
 QString RobotLink::connectTo(const QString& address) {

@@ -4,11 +4,9 @@
 // snapshot for the status line. Results come back to the GUI thread as queued calls.
 #include <QObject>
 #include <QString>
-#include <atomic>
+#include <QThreadPool>
 #include <functional>
 #include <memory>
-#include <thread>
-#include <vector>
 
 namespace wmr::gui {
 
@@ -64,11 +62,9 @@ class RobotLink : public QObject {
   std::shared_ptr<RobotConnection> conn_;
   QString address_, lastError_;
   int generation_ = 0;  // a result for an older attempt is ignored
-  struct Worker {
-    std::thread thread;
-    std::shared_ptr<std::atomic<bool>> done;
-  };
-  std::vector<Worker> workers_;
+  // Connects and close sequences block for up to seconds each; a pool of the link's own
+  // keeps them off the GUI thread and off the application's global pool.
+  QThreadPool pool_;
 };
 
 }  // namespace wmr::gui

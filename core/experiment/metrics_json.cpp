@@ -1,14 +1,16 @@
 #include "core/experiment/metrics_json.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace wmr {
 
-json::Value toJson(const Summary& s) {
-  return json::Object{{"count", s.count}, {"mean", s.mean}, {"median", s.median},
+json::Ordered toJson(const Summary& s) {
+  return {{"count", s.count}, {"mean", s.mean}, {"median", s.median},
                       {"p95", s.p95},     {"p99", s.p99},   {"max", s.max}};
 }
 
-json::Value metricsToJson(const Scenario& s, const RunOutcome& out, const RunMetrics& m) {
-  json::Object o{{"scenario", s.name},
+json::Ordered metricsToJson(const Scenario& s, const RunOutcome& out, const RunMetrics& m) {
+  json::Ordered o{{"scenario", s.name},
                  {"design", std::string(toString(s.design))},
                  {"end", toString(out.end)},
                  {"message", out.message},
@@ -25,9 +27,9 @@ json::Value metricsToJson(const Scenario& s, const RunOutcome& out, const RunMet
                  {"failures", m.failures},
                  {"controls_inside_bounds", m.controlsInsideBounds}};
   if (m.tracking) {
-    o.emplace_back("settling_time_s", m.settlingTime);
-    o.emplace_back("position_band_m", m.positionBand);
-    o.emplace_back("orientation_band_rad", m.orientationBand);
+    o["settling_time_s"] = m.settlingTime;
+    o["position_band_m"] = m.positionBand;
+    o["orientation_band_rad"] = m.orientationBand;
   }
   return o;
 }

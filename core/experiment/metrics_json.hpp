@@ -1,11 +1,11 @@
 #pragma once
 #include "core/experiment/metrics.hpp"
-#include "core/util/json.hpp"
+#include "core/util/json_io.hpp"
 
 namespace wmr {
 
-json::Value toJson(const Summary& s);
+json::Ordered toJson(const Summary& s);
 // The metrics of one run with its scenario's name and design, for --json outputs.
-json::Value metricsToJson(const Scenario& s, const RunOutcome& out, const RunMetrics& m);
+json::Ordered metricsToJson(const Scenario& s, const RunOutcome& out, const RunMetrics& m);
 
 }  // namespace wmr

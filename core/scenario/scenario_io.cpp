@@ -8,7 +8,9 @@
 
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
-#include "core/util/json.hpp"
+#include "core/util/json_io.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace wmr {
 
@@ -21,47 +23,48 @@ constexpr int kVersion = 1;
 // misspelt key is an error rather than a silently ignored setting.
 class Reader {
  public:
-  Reader(const json::Value& v, std::string path) : v_(v), path_(std::move(path)) {
-    if (!v_.isObject()) throw ScenarioError(path_.empty() ? "(document)" : path_,
-                                            std::string("must be an object, got ") + v_.typeName());
+  Reader(const json::Document& v, std::string path) : v_(v), path_(std::move(path)) {
+    if (!v_.is_object()) throw ScenarioError(path_.empty() ? "(document)" : path_,
+                                             std::string("must be an object, got ") + v_.type_name());
   }
   ~Reader() noexcept(false) {
     if (std::uncaught_exceptions() > 0) return;
-    for (const auto& [k, val] : v_.asObject())
+    for (const auto& [k, val] : v_.items())
       if (!used_.count(k)) throw ScenarioError(field(k), "unknown member");
   }
 
   std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
-  const json::Value* optional(const std::string& key) {
+  const json::Document* optional(const std::string& key) {
     used_.insert(key);
-    return v_.find(key);
+    const auto it = v_.find(key);
+    return it == v_.end() ? nullptr : &*it;
   }
-  const json::Value& required(const std::string& key) {
-    const json::Value* m = optional(key);
+  const json::Document& required(const std::string& key) {
+    const json::Document* m = optional(key);
     if (!m) throw ScenarioError(field(key), "missing");
     return *m;
   }
 
   std::string string(const std::string& key, const std::string& fallback, bool isRequired) {
-    const json::Value* m = isRequired ? &required(key) : optional(key);
+    const json::Document* m = isRequired ? &required(key) : optional(key);
     if (!m) return fallback;
-    if (!m->isString())
-      throw ScenarioError(field(key), std::string("must be a string, got ") + m->typeName());
-    return m->asString();
+    if (!m->is_string())
+      throw ScenarioError(field(key), std::string("must be a string, got ") + m->type_name());
+    return m->get<std::string>();
   }
 
   // A finite number inside one of the ranges of limits.hpp.
   double number(const std::string& key, double fallback, bool isRequired, const limits::Range& range) {
-    const json::Value* m = isRequired ? &required(key) : optional(key);
+    const json::Document* m = isRequired ? &required(key) : optional(key);
     if (!m) return fallback;
     return checkNumber(*m, field(key), range);
   }
 
-  static double checkNumber(const json::Value& m, const std::string& name, const limits::Range& range) {
-    if (!m.isNumber())
-      throw ScenarioError(name, std::string("must be a number, got ") + m.typeName());
-    const double d = m.asNumber();
+  static double checkNumber(const json::Document& m, const std::string& name, const limits::Range& range) {
+    if (!m.is_number())
+      throw ScenarioError(name, std::string("must be a number, got ") + m.type_name());
+    const double d = m.get<double>();
     if (!std::isfinite(d)) throw ScenarioError(name, "must be finite");
     if (!range.contains(d)) {
       std::ostringstream os;
@@ -73,12 +76,12 @@ class Reader {
   }
 
  private:
-  const json::Value& v_;
+  const json::Document& v_;
   std::string path_;
   std::set<std::string> used_;
 };
 
-Pose readPose(const json::Value& v, const std::string& path) {
+Pose readPose(const json::Document& v, const std::string& path) {
   Reader r(v, path);
   Pose p;
   p.x = r.number("x", 0, true, limits::kPosition);
@@ -87,14 +90,13 @@ Pose readPose(const json::Value& v, const std::string& path) {
   return p;
 }
 
-json::Value writePose(const Pose& p) {
-  return json::Object{{"x", p.x}, {"y", p.y}, {"theta", p.theta}};
+json::Ordered writePose(const Pose& p) {
+  return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}};
 }
 
-std::vector<double> readVector(const json::Value& v, const std::string& path, std::size_t n,
+std::vector<double> readVector(const json::Document& a, const std::string& path, std::size_t n,
                                const limits::Range& range) {
-  if (!v.isArray()) throw ScenarioError(path, std::string("must be an array, got ") + v.typeName());
-  const json::Array& a = v.asArray();
+  if (!a.is_array()) throw ScenarioError(path, std::string("must be an array, got ") + a.type_name());
   if (a.size() != n)
     throw ScenarioError(path, "must have " + std::to_string(n) + " entries, got " +
                                   std::to_string(a.size()));
@@ -104,7 +106,7 @@ std::vector<double> readVector(const json::Value& v, const std::string& path, st
   return out;
 }
 
-ReferenceSpec readReference(const json::Value& v, const std::string& path) {
+ReferenceSpec readReference(const json::Document& v, const std::string& path) {
   Reader r(v, path);
   ReferenceSpec spec;
   const std::string type = r.string("type", "", true);
@@ -141,11 +143,10 @@ ReferenceSpec readReference(const json::Value& v, const std::string& path) {
   return spec;
 }
 
-json::Value writeReference(const ReferenceSpec& spec) {
-  if (spec.kind == ReferenceKind::Parking)
-    return json::Object{{"type", "parking"}, {"goal", writePose(spec.goal)}};
+json::Ordered writeReference(const ReferenceSpec& spec) {
+  if (spec.kind == ReferenceKind::Parking) return {{"type", "parking"}, {"goal", writePose(spec.goal)}};
   const SinusoidParams& p = spec.sinusoid;
-  return json::Object{{"type", std::string(toString(spec.kind))},
+  return {{"type", std::string(toString(spec.kind))},
                       {"cx", p.cx}, {"ax", p.ax}, {"wx", p.wx}, {"px", p.px},
                       {"cy", p.cy}, {"ay", p.ay}, {"wy", p.wy}, {"py", p.py}};
 }
@@ -153,11 +154,11 @@ json::Value writeReference(const ReferenceSpec& spec) {
 }  // namespace
 
 Scenario scenarioFromJson(const std::string& text) {
-  json::Value doc;
+  json::Document doc;
   try {
     doc = json::parse(text);
   } catch (const json::ParseError& e) {
-    throw ScenarioError("", e.what());
+    throw ScenarioError(e.path, e.reason);
   }
   Scenario s;
   Reader r(doc, "");
@@ -194,7 +195,7 @@ Scenario scenarioFromJson(const std::string& text) {
     s.gains.alpha = c.number("alpha", 0, true, limits::kGain);
     s.gains.beta = c.number("beta", 0, true, limits::kGain);
   }
-  if (const json::Value* b = r.optional("bounds")) {
+  if (const json::Document* b = r.optional("bounds")) {
     Reader br(*b, "bounds");
     InputBounds& bo = s.bounds;
     bo.vMin = br.number("v_min", bo.vMin, true, limits::kVMin);
@@ -209,7 +210,7 @@ Scenario scenarioFromJson(const std::string& text) {
 
 std::string scenarioToJson(const Scenario& s) {
   const Weights& w = s.weights;
-  json::Value doc = json::Object{
+  const json::Ordered doc = {
       {"format", kFormat},
       {"version", kVersion},
       {"name", s.name},
@@ -217,14 +218,14 @@ std::string scenarioToJson(const Scenario& s) {
       {"reference", writeReference(s.reference)},
       {"start", writePose(s.start)},
       {"duration", s.duration},
-      {"controller", json::Object{{"design", std::string(toString(s.design))},
+      {"controller", json::Ordered{{"design", std::string(toString(s.design))},
                                   {"dt", s.dt},
                                   {"N", s.N},
-                                  {"Q", json::Array{w.q11, w.q22, w.q33}},
-                                  {"R", json::Array{w.r11, w.r22}},
+                                  {"Q", json::Ordered::array({w.q11, w.q22, w.q33})},
+                                  {"R", json::Ordered::array({w.r11, w.r22})},
                                   {"alpha", s.gains.alpha},
                                   {"beta", s.gains.beta}}},
-      {"bounds", json::Object{{"v_min", s.bounds.vMin},
+      {"bounds", json::Ordered{{"v_min", s.bounds.vMin},
                               {"v_max", s.bounds.vMax},
                               {"omega_min", s.bounds.omegaMin},
                               {"omega_max", s.bounds.omegaMax}}},

@@ -1,0 +1,34 @@
+#pragma once
+// The exit codes of wmr-nmpc-cli, pioneer-emu and wmr-nmpc: one table, shown in each
+// program's man page (EXIT STATUS) and in docs/cli.md. 64 and above are sysexits.h's.
+#include <array>
+
+namespace wmr::exitcode {
+
+inline constexpr int kOk = 0;
+// A bad command line: an unknown verb or option, a value out of range, a missing option,
+// an output that cannot be written (checked before anything runs).
+inline constexpr int kUsage = 64;  // EX_USAGE
+// A scenario that is not one: an unknown catalogue name, a file that is not a scenario,
+// weights and gains that admit no stability report. (A report whose (17a) or (17b) fails
+// is a report: `conditions` exits 0 and says FAIL.)
+inline constexpr int kDataError = 65;  // EX_DATAERR
+// The robot (or the emulator, MobileSim, AMRISim) could not be reached, or failed during
+// the run: the run ended with a fault.
+inline constexpr int kRobotFault = 69;  // EX_UNAVAILABLE
+// Anything else that failed while running, e.g. a write that did not reach the disk.
+inline constexpr int kFailure = 70;  // EX_SOFTWARE
+
+struct Entry {
+  int code;
+  const char* meaning;
+};
+inline constexpr std::array<Entry, 5> kTable = {{
+    {kOk, "success"},
+    {kUsage, "usage error: unknown verb or option, a value out of range, a missing option, an output that cannot be written"},
+    {kDataError, "data error: an unknown scenario name, a file that is not a valid scenario, weights that admit no stability report"},
+    {kRobotFault, "robot fault: the robot could not be reached or failed during the run"},
+    {kFailure, "failure while running, e.g. a write that did not complete"},
+}};
+
+}  // namespace wmr::exitcode
