@@ -18,13 +18,14 @@ int main(int argc, char** argv) {
             "3-AT, the reproduction of section V and solve-time benchmarks. Each verb has its "
             "own options, listed below and by `wmr-nmpc-cli VERB --help`.",
             "wmr-nmpc(1), pioneer-emu(1)"});
-  app.footer("NAME is a catalogue name (see `scenarios`) or the path of a scenario file.\n"
-             "Run `wmr-nmpc-cli VERB --help` for one verb.");
   std::vector<std::pair<CLI::App*, cli::VerbAction>> actions;
   for (const cli::Verb& v : cli::verbs()) {
     CLI::App* sub = app.add_subcommand(v.name, v.summary);
     actions.emplace_back(sub, v.define(*sub));
   }
+  // After the verbs, which would take it over otherwise.
+  app.footer("NAME is a catalogue name (see `scenarios`) or the path of a scenario file.\n"
+             "Run `wmr-nmpc-cli VERB --help` for one verb.");
   if (const int code = program.parse(argc, argv); code >= 0) return code;
   for (const auto& [sub, action] : actions) {
     if (!sub->parsed()) continue;

@@ -45,12 +45,12 @@ struct Arguments {
 void define(CLI::App& app, Arguments& a) {
   app.add_option("--scenario", a.scenario, "catalogue name (forward-90, circle, ...) or scenario file")
       ->type_name("NAME");
-  app.add_option("--design", a.design, "compare, equality, region or none")
-      ->type_name("DESIGN")
-      ->check(CLI::IsMember({"compare", "equality", "region", "none"}));
-  app.add_option("--speed", a.speed, "1, 2, 5, 10 or max")
-      ->type_name("SPEED")
-      ->check(CLI::IsMember(kSpeeds));
+  app.add_option("--design", a.design, "the design(s) to run (default compare)")
+      ->type_name("compare|equality|region|none")
+      ->check(CLI::IsMember({"compare", "equality", "region", "none"}).description(""));
+  app.add_option("--speed", a.speed, "times real time (default 1)")
+      ->type_name("1|2|5|10|max")
+      ->check(CLI::IsMember(kSpeeds).description(""));
   app.add_option("--robot", a.robot, "connect to a robot: tcp:HOST[:PORT] or serial:DEVICE[:BAUD]")
       ->type_name("ADDRESS");
   app.add_flag("--run", a.run, "start the run as soon as the window is up (with --robot: once connected)");

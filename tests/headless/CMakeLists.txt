@@ -46,6 +46,11 @@ wmr_check(cli_unknown_option EXIT 64 STDERR "unknown option"
 wmr_check(cli_unknown_verb EXIT 64 COMMAND ${WMR_CLI} no-such-verb)
 wmr_check(cli_scenario_error EXIT 65 STDERR "scenario error"
   COMMAND ${WMR_CLI} conditions --scenario ${CMAKE_CURRENT_SOURCE_DIR}/no-such-scenario.json)
+# --version from project(... VERSION); the exit codes of app/common/exit_codes.hpp.
+wmr_check(cli_version EXIT 0 STDOUT "^wmr-nmpc-cli ${PROJECT_VERSION}" COMMAND ${WMR_CLI} --version)
+wmr_check(emu_version EXIT 0 STDOUT "^pioneer-emu ${PROJECT_VERSION}" COMMAND ${WMR_EMU} --version)
+wmr_check(cli_robot_unreachable EXIT 69 STDERR "fault: could not connect"
+  COMMAND ${WMR_CLI} run --scenario forward-90 --duration 1 --quiet --robot tcp:127.0.0.1:1)
 wmr_check(emu_help EXIT 0 STDOUT "usage: pioneer-emu" COMMAND ${WMR_EMU} --help)
 wmr_check(emu_unknown_option EXIT 64 STDERR "unknown option" COMMAND ${WMR_EMU} --no-such-option)
 
