@@ -20,9 +20,11 @@ OcpSettings ocpSettings(const Scenario& s, int substeps) {
 
 std::unique_ptr<Controller> makeController(const Scenario& s, const SolverOptions& options,
                                            int substeps) {
-  if (!isSolver(options.solver))
-    throw std::invalid_argument("NMPC: the solver must be ipopt or riccati, not \"" +
-                                options.solver + "\"");
+  if (!isSolver(options.solver)) {
+    std::string names;
+    for (const std::string_view n : kSolvers) names += (names.empty() ? "" : " or ") + std::string(n);
+    throw std::invalid_argument("NMPC: the solver must be " + names + ", not \"" + options.solver + "\"");
+  }
   if (options.solver == "riccati")
     return std::make_unique<RiccatiController>(ocpSettings(s, substeps), options);
   return std::make_unique<NmpcController>(ocpSettings(s, substeps), options);
