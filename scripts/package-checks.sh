@@ -79,9 +79,9 @@ grep -q 'application/x-wmr-nmpc-scenario+json=org.wmrnmpclab.WmrNmpcLab.desktop'
 say "desktop entry, AppStream metadata, icons, MIME type and docs in place and valid"
 
 # 5. The app started from its desktop entry, on a virtual display: its window must come up.
-#    A scenario file given on its command line (Exec=wmr-nmpc %f) opens the same way; a bad
-#    one brings up the app's warning box (a window named "wmr-nmpc" of class wmr-nmpc),
-#    which shows that the check for it can see one.
+#    A scenario file given on its command line (Exec=wmr-nmpc %f) opens the same way, with
+#    no warning box (a window named "wmr-nmpc" of class wmr-nmpc); a bad one is refused on
+#    stderr with exit 65 before any window opens.
 # windows CMD...: runs CMD under Xvfb until the main window is up, then 2 s more, and leaves
 # the display's window tree in /tmp/windows.txt; fails when no main window came in 60 s.
 # In a network namespace of its own: X's abstract sockets are per network namespace, so
@@ -110,8 +110,10 @@ example=/usr/share/wmr-nmpc/scenarios/parallel-0-lateral.wmr.json
 windows wmr-nmpc "$example" || fail "the app did not start with $example"
 ! warning_box || fail "the app could not open $example"
 echo '{"name": 1}' >/tmp/bad.wmr.json
-windows wmr-nmpc /tmp/bad.wmr.json || fail "the app did not start with a bad scenario file"
-warning_box || fail "no warning box for a bad scenario file"
+status=0
+QT_QPA_PLATFORM=offscreen wmr-nmpc /tmp/bad.wmr.json 2>/tmp/app.err || status=$?
+[ "$status" -eq 65 ] && grep -q "scenario error" /tmp/app.err ||
+  fail "a bad scenario file: exit $status, $(cat /tmp/app.err)"
 say "the app opened a scenario file given on its command line, and refused a bad one"
 
 # 6. The purge: the package's files are gone, and so is every folder it brought that no other
