@@ -43,10 +43,10 @@ struct Arguments {
 };
 
 void define(CLI::App& app, Arguments& a) {
-  auto* scenario = app.add_option("--scenario", a.scenario, "catalogue name (forward-90, circle, ...) or scenario file")
-                       ->type_name("NAME");
+  app.add_option("--scenario", a.scenario, "catalogue name (forward-90, circle, ...) or scenario file")
+      ->type_name("NAME");
   // A file opened from the desktop: Exec=wmr-nmpc %f (resources/linux/*.desktop).
-  app.add_option("file", a.file, "a scenario file to open, as --scenario FILE")->type_name("FILE")->excludes(scenario);
+  app.add_option("file", a.file, "a scenario file to open, as --scenario FILE")->type_name("FILE");
   app.add_option("--design", a.design, "the design(s) to run (default compare)")
       ->type_name("compare|equality|region|none")
       ->check(CLI::IsMember({"compare", "equality", "region", "none"}).description(""));
@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
   Arguments args;
   define(cl, args);
   if (const int code = program.parse(argc, argv); code >= 0) return code;
+  if (!args.file.empty() && !args.scenario.empty())
+    return program.usageError(cl, "a scenario file or --scenario, not both");
   if (!args.file.empty()) args.scenario = args.file;
   // A scenario is resolved before the window, so that a typo is said where it was typed.
   std::optional<wmr::Scenario> scenario;
