@@ -12,6 +12,7 @@
 
 #include "app/cli/common.hpp"
 #include "app/cli/figures.hpp"
+#include "app/cli/out_dir.hpp"
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
 #include "core/experiment/reproduction.hpp"
@@ -44,7 +45,12 @@ struct ReproduceArgs {
 };
 
 int reproduce(const ReproduceArgs& args) {
-  const std::string& out = args.out;
+  std::string out = args.out;
+  try {
+    if (out.empty()) out = defaultReproductionDir();  // app/cli/out_dir.hpp
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
   const RunOptions ro = runOptionsFrom(args.solver);
   try {
     prepareReproductionDir(out);  // before 30 runs, not after them
@@ -91,7 +97,11 @@ VerbAction defineReproduce(CLI::App& verb) {
   auto a = std::make_shared<ReproduceArgs>();
   // The results do not depend on where a solve stops inside this tolerance.
   a->solver.run.solver.tolerance = kReproductionTolerance;
-  verb.add_option("--out", a->out, "output directory (created when missing)")->type_name("DIR")->required();
+  verb.add_option("--out", a->out,
+                  "output directory (created when missing); default\n"
+                  "./wmr-nmpc-reproduction, or $HOME/wmr-nmpc-reproduction when\n"
+                  "the current directory is not writable")
+      ->type_name("DIR");
   verb.add_flag("--no-figures", a->noFigures,
                 "skip the PNG figures (a build without Qt always skips them,\n"
                 "and says so on stderr and in DIR/FIGURES.md)");

@@ -38,13 +38,15 @@ const std::map<std::string, DesignChoice> kDesigns = {{"compare", DesignChoice::
 const std::vector<std::string> kSpeeds = {"1", "2", "5", "10", "max"};
 
 struct Arguments {
-  std::string scenario, design, speed, robot, ipoptOptions;
+  std::string file, scenario, design, speed, robot, ipoptOptions;
   bool run = false;
 };
 
 void define(CLI::App& app, Arguments& a) {
   app.add_option("--scenario", a.scenario, "catalogue name (forward-90, circle, ...) or scenario file")
       ->type_name("NAME");
+  // A file opened from the desktop: Exec=wmr-nmpc %f (resources/linux/*.desktop).
+  app.add_option("file", a.file, "a scenario file to open, as --scenario FILE")->type_name("FILE");
   app.add_option("--design", a.design, "the design(s) to run (default compare)")
       ->type_name("compare|equality|region|none")
       ->check(CLI::IsMember({"compare", "equality", "region", "none"}).description(""));
@@ -75,6 +77,9 @@ int main(int argc, char** argv) {
   Arguments args;
   define(cl, args);
   if (const int code = program.parse(argc, argv); code >= 0) return code;
+  if (!args.file.empty() && !args.scenario.empty())
+    return program.usageError(cl, "a scenario file or --scenario, not both");
+  if (!args.file.empty()) args.scenario = args.file;
   // A scenario is resolved before the window, so that a typo is said where it was typed.
   std::optional<wmr::Scenario> scenario;
   if (!args.scenario.empty()) {
@@ -91,6 +96,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("wmr-nmpc");
   QApplication::setApplicationVersion(wmr::kVersion);
   QApplication::setWindowIcon(QIcon(":/icons/wmr-nmpc.png"));
+  QGuiApplication::setDesktopFileName("org.wmrnmpclab.WmrNmpcLab");  // resources/linux
   wmr::gui::useJsonSettings();
 
   wmr::gui::MainWindow w;
