@@ -7,6 +7,7 @@ add_executable(wmr-nmpc-cli
   cli/common.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/verb_bench.cpp)
 target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core)
+target_compile_definitions(wmr-nmpc-cli PRIVATE WMR_VERSION="${PROJECT_VERSION}")
 if(WMR_BUILD_GUI)
   target_sources(wmr-nmpc-cli PRIVATE cli/figures_qt.cpp)
   target_link_libraries(wmr-nmpc-cli PRIVATE wmr_widgets)
@@ -29,11 +30,13 @@ add_library(wmr_gui_lib STATIC
   gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
   gui/run_session.cpp gui/plant_factory.cpp
   gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp
-  gui/preview.cpp gui/run_export.cpp gui/help.cpp
+  gui/preview.cpp gui/run_export.cpp gui/help.cpp gui/help_browser.cpp
+  gui/main_window_files.cpp gui/run_files.cpp gui/scrubber.cpp gui/recent_files.cpp gui/settings_undo.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(wmr_gui_lib PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(wmr_gui_lib PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WMR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(wmr_gui_lib PUBLIC wmr_widgets)
 add_executable(wmr-nmpc gui/main.cpp)
 target_compile_definitions(wmr-nmpc PRIVATE WMR_VERSION="${PROJECT_VERSION}")

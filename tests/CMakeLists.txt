@@ -23,6 +23,7 @@ wmr_add_test(test_ocp_derivatives SOURCES test_ocp_derivatives.cpp LIBS wmr_expe
 wmr_add_test(test_catalogue_matrix SOURCES test_catalogue_matrix.cpp LIBS wmr_experiment)
 wmr_add_test(test_ocp_as_data SOURCES test_ocp_as_data.cpp LIBS wmr_experiment PkgConfig::IPOPT)
 wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS wmr_nmpc PkgConfig::IPOPT)
+wmr_add_test(test_csv_log SOURCES test_csv_log.cpp LIBS wmr_experiment)
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment)
 wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment)
 wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment)
@@ -46,6 +47,9 @@ if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib)
   wmr_add_test(test_gui_bench SOURCES test_gui_bench.cpp LIBS wmr_gui_lib)
   wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib)
+  wmr_add_test(test_gui_scrub SOURCES test_gui_scrub.cpp LIBS wmr_gui_lib)
+  wmr_add_test(test_gui_files SOURCES test_gui_files.cpp LIBS wmr_gui_lib)
+  target_compile_definitions(test_gui_files PRIVATE WMR_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.

@@ -14,6 +14,7 @@
 #include "app/cli/verbs.hpp"
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/run_metadata.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/simulation/simulator.hpp"
 
@@ -142,7 +143,13 @@ int runVerb(const std::vector<std::string>& argv) {
   for (std::size_t i = 0; i < outs.size(); ++i) {
     const Scenario& s = scenarios[i];
     const RunMetrics m = computeMetrics(s, runner.records(int(i)), outs[i]);
-    if (!csvPaths.empty()) writeCsvLog(csvPaths[i], runner.records(int(i)));
+    if (!csvPaths.empty()) {
+      // The log says what produced it (docs/log-format.md), so that the app can open it.
+      RunDescription d{"wmr-nmpc-cli", WMR_VERSION, s, ro.solver, ro.substeps, std::nullopt,
+                       plants[i]->name(), outs[i]};
+      if (!args.value("robot")) d.simulator = simOptions;
+      writeCsvLog(csvPaths[i], runner.records(int(i)), runMetadata(d));
+    }
     if (args.flag("json")) {
       if (several) byDesign.emplace_back(std::string(toString(s.design)), metricsToJson(s, outs[i], m));
       else std::cout << json::write(metricsToJson(s, outs[i], m)) << "\n";

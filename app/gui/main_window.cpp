@@ -10,9 +10,11 @@
 #include <QLabel>
 #include <QScrollArea>
 #include <QStatusBar>
+#include <QUndoStack>
 
 #include "app/gui/preview.hpp"
 #include "app/gui/robot_link.hpp"
+#include "app/gui/settings_undo.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/stability/conditions.hpp"
@@ -55,7 +57,6 @@ QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWi
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle(tr("WMR-NMPC Lab"));
   setObjectName("mainWindow");
   session_ = new RunSession(this);
   robot_ = new RobotLink(this);
@@ -68,6 +69,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildDocks();
   buildActions();
   buildRobotActions();
+  buildFileSupport();
   buildMenus();
   connect(session_, &RunSession::frame, this, &MainWindow::onFrame);
   connect(session_, &RunSession::finished, this, &MainWindow::onFinished);
@@ -77,6 +79,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   controller_->setDesignChoice(DesignChoice::Compare);
   applyScenario(*findScenario("forward-90"));
   resetRun();
+  undo_->stack()->clear();  // the start is no edit to undo
+  undo_->markClean();
   defaultLayout_ = saveState();
   restoreLayout();
 }
@@ -138,10 +142,16 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::applyScenario(const Scenario& s) {
-  base_ = s;
-  experiment_->setScenario(s);
-  controller_->setScenario(s);
-  map_->fitAll();
+  {
+    // One undoable step; the new scenario is the clean state of the unsaved-changes mark.
+    SettingsUndo::Batch batch(undo_, tr("Scenario %1").arg(QString::fromStdString(s.name)));
+    base_ = s;
+    experiment_->setScenario(s);
+    controller_->setScenario(s);
+    map_->fitAll();
+  }
+  undo_->markClean();
+  setDocument(QString::fromStdString(s.name));
 }
 
 Scenario MainWindow::currentScenario() const {
@@ -226,7 +236,7 @@ void MainWindow::updatePreview() {
     // A new design choice shows its robots at the start before anything runs.
     const auto designs = designsOf(controller_->designChoice());
     const auto& traces = session_->traces().traces;
-    bool same = traces.size() == designs.size();
+    bool same = std::size_t(session_->traces().lanes()) == designs.size();
     for (std::size_t i = 0; same && i < designs.size(); ++i) same = traces[i].design == designs[i];
     if (!same) {
       session_->reset(designs);

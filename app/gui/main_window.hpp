@@ -28,8 +28,12 @@ class TimePlotsPanel;
 
 namespace wmr::gui {
 
+class HelpBrowser;
+class RecentFiles;
 class RobotLink;
 class RobotStatusLine;
+class Scrubber;
+class SettingsUndo;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -79,6 +83,28 @@ class MainWindow : public QMainWindow {
   // status line follows it. While connected, runs go to the robot.
   QString connectToRobot(const QString& address);
 
+  // main_window_files.cpp: files, recent files, undo, help, scrubbing.
+  // A scenario file into the panels; false (and the reason shown) when it cannot be read.
+  bool openScenarioFile(const QString& path);
+  bool saveScenarioFile(const QString& path);
+  // Saved runs (CSV logs, one per lane) into the views, as a run that just ended; an error
+  // message naming the file and line when one cannot be read, and nothing changed then.
+  QString openRun(const QStringList& paths);
+  // Saved runs drawn beside the current run for comparison; they stay until cleared.
+  QString overlayRun(const QStringList& paths);
+  void clearOverlays();
+  // The user guide at the section of the focused panel (F1), or at `section`.
+  void showHelp(const QString& section = {});
+  Scrubber* scrubber() const { return scrub_; }
+  RecentFiles* recentFiles() const { return recent_; }
+  SettingsUndo* settingsUndo() const { return undo_; }
+  HelpBrowser* helpBrowser() const { return help_; }
+  QAction* undoAction() const { return undoAct_; }
+  QAction* redoAction() const { return redoAct_; }
+  QAction* exportCsvAction() const { return exportCsvAct_; }
+  QAction* exportPlotsAction() const { return exportPlotsAct_; }
+  QAction* helpAction() const { return helpAct_; }
+
  public slots:
   void run();          // starts a run, or resumes a paused one
   void pause();
@@ -114,6 +140,11 @@ class MainWindow : public QMainWindow {
   void prepareViews(const std::vector<TerminalDesign>& designs);
   std::vector<Scenario> laneScenarios() const;
   bool startRun(bool paused);
+  // main_window_files.cpp
+  void buildFileSupport();  // scrubber, recent files, undo stack, title, shortcuts
+  void openRunDialog(bool overlay);
+  void setDocument(const QString& name);
+  void updateTitle();
   // main_window_robot.cpp: the robot's menu, toolbar actions, status line and run rules.
   void buildRobotActions();
   QStringList settingsErrors() const;  // the panels' own, robot or not
@@ -142,6 +173,13 @@ class MainWindow : public QMainWindow {
           *exportPlotsAct_ = nullptr, *connectAct_ = nullptr, *disconnectAct_ = nullptr;
   RobotLink* robot_ = nullptr;
   RobotStatusLine* robotStatus_ = nullptr;
+  QAction *undoAct_ = nullptr, *redoAct_ = nullptr, *helpAct_ = nullptr, *openRunAct_ = nullptr,
+          *overlayAct_ = nullptr, *clearOverlayAct_ = nullptr;
+  Scrubber* scrub_ = nullptr;
+  RecentFiles* recent_ = nullptr;
+  SettingsUndo* undo_ = nullptr;
+  HelpBrowser* help_ = nullptr;
+  QString document_;  // the scenario, file or run the title names
   QByteArray defaultLayout_;
   RunSession* session_ = nullptr;
   Scenario base_;  // name and description of the preset or file the panels started from

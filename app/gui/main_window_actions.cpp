@@ -15,6 +15,7 @@
 #include <QToolBar>
 
 #include "app/gui/help.hpp"
+#include "app/gui/recent_files.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/robot_link.hpp"
 #include "core/scenario/scenario_io.hpp"
@@ -82,10 +83,16 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Open scenario…"), QKeySequence::Open, this, &MainWindow::loadScenario);
   file->addAction(tr("&Save scenario…"), QKeySequence::Save, this, &MainWindow::saveScenario);
   file->addSeparator();
+  file->addActions({openRunAct_, overlayAct_, clearOverlayAct_});
+  file->addMenu(recent_->menu());
+  file->addSeparator();
   file->addAction(exportCsvAct_);
   file->addAction(exportPlotsAct_);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addActions({undoAct_, redoAct_});
 
   QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
   runMenu->addActions({runAct_, pauseAct_, stepAct_, stopAct_, resetAct_});
@@ -101,7 +108,7 @@ void MainWindow::buildMenus() {
   view->addAction(tr("Reset layout"), this, [this] { restoreState(defaultLayout_); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&User guide"), QKeySequence::HelpContents, this, [this] { openUserGuide(this); });
+  help->addAction(helpAct_);
   help->addAction(tr("&About WMR-NMPC Lab"), this, [this] { showAbout(this); });
   help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }
@@ -113,24 +120,7 @@ void MainWindow::loadScenario() {
       tr("Scenario files (*.json);;All files (*)"));
   if (path.isEmpty()) return;
   settings.setValue("files/dir", QFileInfo(path).absolutePath());
-  try {
-    const Scenario s = loadScenarioFile(path.toStdString());
-    applyScenario(s);
-    controller_->setDesignChoice(s.design == TerminalDesign::Equality ? DesignChoice::Equality
-                                 : s.design == TerminalDesign::Region ? DesignChoice::Region
-                                                                      : DesignChoice::None);
-    experiment_->setFileMessage(tr("Loaded %1").arg(QFileInfo(path).fileName()), false);
-  } catch (const ScenarioError& e) {
-    // Field and reason apart, so the user knows which member of the file to fix.
-    const QString field = e.field.empty() ? tr("(syntax)") : QString::fromStdString(e.field);
-    const QString msg = tr("%1\nfield: %2\nreason: %3")
-                            .arg(QFileInfo(path).fileName(), field, QString::fromStdString(e.reason));
-    experiment_->setFileMessage(msg, true);
-    QMessageBox::warning(this, tr("Cannot load scenario"), msg);
-  } catch (const std::exception& e) {
-    experiment_->setFileMessage(QString::fromUtf8(e.what()), true);
-    QMessageBox::warning(this, tr("Cannot load scenario"), QString::fromUtf8(e.what()));
-  }
+  openScenarioFile(path);  // main_window_files.cpp
 }
 
 void MainWindow::saveScenario() {
@@ -147,14 +137,7 @@ void MainWindow::saveScenario() {
       tr("Scenario files (*.json)"));
   if (path.isEmpty()) return;
   settings.setValue("files/dir", QFileInfo(path).absolutePath());
-  try {
-    // A file holds one design; compare mode saves the first of the two (equality).
-    saveScenarioFile(currentScenario(), path.toStdString());
-    experiment_->setFileMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), false);
-  } catch (const std::exception& e) {
-    experiment_->setFileMessage(QString::fromUtf8(e.what()), true);
-    QMessageBox::warning(this, tr("Cannot save scenario"), QString::fromUtf8(e.what()));
-  }
+  saveScenarioFile(path);  // main_window_files.cpp
 }
 
 void MainWindow::exportCsvDialog() {

@@ -6,6 +6,7 @@
 
 #include "app/gui/run_session.hpp"
 #include "core/experiment/csv_log.hpp"
+#include "core/experiment/run_metadata.hpp"
 
 namespace wmr::gui {
 
@@ -20,7 +21,10 @@ QStringList exportCsv(const RunSession& session, const QString& path) {
       file = fi.dir().filePath(fi.completeBaseName() + "-" +
                                QString::fromUtf8(toString(s.design).data()) + "." + suffix);
     }
-    writeCsvLog(file.toStdString(), session.records(i));
+    RunDescription d = session.description(i);
+    d.app = "wmr-nmpc";
+    d.version = WMR_VERSION;
+    writeCsvLog(file.toStdString(), session.records(i), runMetadata(d));
     written << file;
   }
   return written;

@@ -11,7 +11,8 @@ namespace wmr::gui {
 
 class RunSession;
 
-// `path` for a single lane; "<stem>-<design>.csv" beside it for several lanes.
+// `path` for a single lane; "<stem>-<design>.csv" beside it for several lanes. Each log
+// starts with its lane's metadata (docs/log-format.md).
 QStringList exportCsv(const RunSession& session, const QString& path);
 
 // Each plot as <dir>/<stem>-<name>.png and .pdf, at a size that reads well in a report.

@@ -14,7 +14,9 @@ struct RunSession::Run {
   std::unique_ptr<ClosedLoopRunner> runner;    // after the plants: destroyed before them
   std::thread thread;
   std::vector<std::vector<StepRecord>> pending;  // per lane: arrived, not yet in the traces
+  std::vector<std::vector<StepRecord>> recorded;  // a loaded run's records (no runner)
   std::vector<RunOutcome> outcomes;
+  std::vector<RunDescription> described;  // outcome filled in by description()
   std::vector<bool> laneDone;
   bool done = false;  // the thread has returned from runAll() and is joined
 };
@@ -70,6 +72,13 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
   for (const Scenario& s : scenarios) {
     run->plants.push_back(makePlant(plant));
     lanes.emplace_back(s, *run->plants.back());
+    RunDescription d;
+    d.scenario = s;
+    d.solver = options.solver;
+    d.substeps = options.substeps;
+    if (!plant.robot) d.simulator = plant.simulator;
+    d.plant = run->plants.back()->name();
+    run->described.push_back(std::move(d));
   }
   const std::size_t n = scenarios.size();
   run->pending.resize(n);
@@ -121,7 +130,7 @@ void RunSession::stop() {
 
 void RunSession::setSpeed(double speed) {
   speed_ = speed;
-  if (run_) run_->runner->setSpeed(speed);
+  if (run_ && run_->runner) run_->runner->setSpeed(speed);
 }
 
 void RunSession::retire() {
@@ -138,8 +147,44 @@ void RunSession::reset(const std::vector<TerminalDesign>& designs) {
   ++generation_;
   timer_.stop();
   traces_.reset(designs);
+  for (const widgets::RunTrace& o : overlays_) traces_.traces.push_back(o);
   lastT_ = 0.0;
   setState(State::Idle);
+}
+
+void RunSession::load(std::vector<RecordedLane> lanes) {
+  if (lanes.empty()) throw std::invalid_argument("a run needs at least one lane");
+  std::vector<TerminalDesign> designs;
+  for (const RecordedLane& l : lanes) designs.push_back(l.description.scenario.design);
+  reset(designs);
+  auto run = std::make_unique<Run>();
+  run->generation = generation_;
+  run->done = true;
+  for (std::size_t i = 0; i < lanes.size(); ++i) {
+    RecordedLane& l = lanes[i];
+    for (const StepRecord& r : l.records) {
+      traces_.traces[i].append(r);
+      lastT_ = std::max(lastT_, r.t);
+    }
+    traces_.traces[i].finished = true;
+    run->scenarios.push_back(l.description.scenario);
+    run->outcomes.push_back(l.description.outcome);
+    run->described.push_back(std::move(l.description));
+    run->recorded.push_back(std::move(l.records));
+  }
+  run->laneDone.assign(lanes.size(), true);
+  run->pending.resize(lanes.size());
+  dt_ = run->scenarios.front().dt;
+  run_ = std::move(run);
+  setState(State::Finished);
+}
+
+void RunSession::setOverlays(std::vector<widgets::RunTrace> overlays) {
+  overlays_ = std::move(overlays);
+  auto& t = traces_.traces;
+  t.erase(std::remove_if(t.begin(), t.end(), [](const widgets::RunTrace& r) { return r.overlay; }), t.end());
+  for (const widgets::RunTrace& o : overlays_) t.push_back(o);
+  ++traces_.generation;  // the views redraw every trace
 }
 
 int RunSession::laneCount() const { return run_ ? int(run_->scenarios.size()) : 0; }
@@ -157,11 +202,19 @@ const Scenario& RunSession::scenario(int lane) const {
 }
 const std::vector<StepRecord>& RunSession::records(int lane) const {
   if (!run_) throw std::out_of_range("no run");
+  if (!run_->runner) return laneAt(run_->recorded, lane);
   return run_->runner->records(lane);
 }
 const RunOutcome& RunSession::outcome(int lane) const {
   if (!run_) throw std::out_of_range("no run");
   return laneAt(run_->outcomes, lane);
+}
+
+RunDescription RunSession::description(int lane) const {
+  if (!run_) throw std::out_of_range("no run");
+  RunDescription d = laneAt(run_->described, lane);
+  d.outcome = laneAt(run_->outcomes, lane);
+  return d;
 }
 
 void RunSession::deliver(int generation, int lane, const StepRecord& rec) {

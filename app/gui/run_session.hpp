@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/gui/plant_factory.hpp"
+#include "core/experiment/run_metadata.hpp"
 #include "core/experiment/runner.hpp"
 #include "widgets/model/run_trace.hpp"
 
@@ -37,6 +38,19 @@ class RunSession : public QObject {
   // Stops whatever runs and forgets it; the traces become empty ones for `designs`.
   void reset(const std::vector<TerminalDesign>& designs);
 
+  // A recorded run (File > Open run) in place of a live one: one lane per log, finished at
+  // once, so that the views, the metrics, scrubbing and the exports treat it as a run
+  // that just ended. Emits stateChanged() only: the window draws it as it draws a run's end.
+  struct RecordedLane {
+    RunDescription description;  // its scenario, settings, plant and outcome
+    std::vector<StepRecord> records;
+  };
+  void load(std::vector<RecordedLane> lanes);
+  // Runs drawn beside the session's lanes for comparison, after them in traces(); they stay
+  // across runs and resets until replaced (an empty list removes them).
+  void setOverlays(std::vector<widgets::RunTrace> overlays);
+  const std::vector<widgets::RunTrace>& overlays() const { return overlays_; }
+
   State state() const { return state_; }
   bool active() const { return state_ == State::Running || state_ == State::Paused; }
   const widgets::TraceSet& traces() const { return traces_; }
@@ -45,6 +59,9 @@ class RunSession : public QObject {
   // Final once finished() was emitted.
   const std::vector<StepRecord>& records(int lane) const;
   const RunOutcome& outcome(int lane) const;
+  // What ran in the lane (scenario, solver and simulator settings, plant, outcome so far),
+  // for the metadata of its log; `app` and `version` are left to the caller.
+  RunDescription description(int lane) const;
   // Simulated time for the views: between two records it advances with the wall clock, so
   // that the time axis scrolls smoothly instead of jumping by dt.
   double displayTime() const;
@@ -68,6 +85,7 @@ class RunSession : public QObject {
   std::unique_ptr<Run> run_;                  // the current run, null before the first
   std::vector<std::unique_ptr<Run>> retired_;  // stopped, not yet reported back
   widgets::TraceSet traces_;
+  std::vector<widgets::RunTrace> overlays_;
   QTimer timer_;
   QElapsedTimer sinceRecord_;
   State state_ = State::Idle;

@@ -1,8 +1,11 @@
 #include "core/experiment/csv_log.hpp"
 
 #include <charconv>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <stdexcept>
+#include <map>
+#include <sstream>
 
 namespace wmr {
 
@@ -11,8 +14,26 @@ const std::vector<std::string>& csvColumns() {
       "t",        "x",         "y",          "theta",      "x_r",        "y_r",
       "theta_r",  "v_r",       "omega_r",    "x_e",        "y_e",        "theta_e",
       "v",        "omega",     "cost",       "iterations", "solve_ms",   "status",
-      "fallback", "violation", "x_eT",       "y_eT",       "theta_eT",   "terminal_in_region"};
+      "fallback", "violation", "x_eT",       "y_eT",       "theta_eT",   "terminal_in_region",
+      // The predicted horizon of the step, N + 1 states, space-separated in one cell each,
+      // so that a loaded run shows what the controller planned at every step.
+      "plan_x",   "plan_y",    "plan_theta"};
   return cols;
+}
+
+const std::string* CsvMetadata::find(const std::string& key) const {
+  for (const auto& [k, v] : entries)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+void CsvMetadata::set(const std::string& key, std::string value) {
+  for (auto& [k, v] : entries)
+    if (k == key) {
+      v = std::move(value);
+      return;
+    }
+  entries.emplace_back(key, std::move(value));
 }
 
 namespace {
@@ -23,9 +44,26 @@ void num(std::ostream& os, double v) {
   os.write(buf, r.ptr - buf);
 }
 
+const char* fallbackName(StepResult::Fallback f) {
+  switch (f) {
+    case StepResult::Fallback::None: return "none";
+    case StepResult::Fallback::PreviousPlan: return "previous-plan";
+    case StepResult::Fallback::Stop: return "stop";
+  }
+  return "none";
+}
+
+// One line per value: a newline in a value would end the comment.
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
 }  // namespace
 
-void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records) {
+void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records, const CsvMetadata& meta) {
+  for (const auto& [k, v] : meta.entries) os << "# " << oneLine(k) << ": " << oneLine(v) << "\n";
   const auto& cols = csvColumns();
   for (std::size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
   os << "\n";
@@ -40,26 +78,214 @@ void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records) {
     os << s.iterations << ",";
     num(os, s.solveMs);
     // Status words contain spaces but no commas: no quoting needed.
-    os << "," << toString(s.status) << ","
-       << (s.fallback == StepResult::Fallback::None
-               ? "none"
-               : s.fallback == StepResult::Fallback::PreviousPlan ? "previous-plan" : "stop")
-       << ",";
+    os << "," << toString(s.status) << "," << fallbackName(s.fallback) << ",";
     num(os, s.constraintViolation);
     for (int i = 0; i < 3; ++i) {
       os << ",";
       num(os, xeT(i));
     }
-    os << "," << (s.terminalRegion.insideClosed() ? 1 : 0) << "\n";
+    os << "," << (s.terminalRegion.insideClosed() ? 1 : 0);
+    for (int c = 0; c < 3; ++c) {
+      os << ",";
+      for (std::size_t j = 0; j < s.predictedStates.size(); ++j) {
+        if (j) os << " ";
+        num(os, s.predictedStates[j](c));
+      }
+    }
+    os << "\n";
   }
 }
 
-void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records) {
+void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records,
+                 const CsvMetadata& meta) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  writeCsvLog(out, records);
+  writeCsvLog(out, records, meta);
   out.flush();  // the last buffer too: a full disk must not pass unseen
   if (!out) throw std::runtime_error("error while writing " + path);
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string::size_type from = 0;
+  while (true) {
+    const auto at = line.find(sep, from);
+    out.push_back(line.substr(from, at == std::string::npos ? std::string::npos : at - from));
+    if (at == std::string::npos) return out;
+    from = at + 1;
+  }
+}
+
+// std::getline with a bound: a file without newlines (or /dev/zero) is no run log, and must
+// not fill the memory before saying so.
+bool readLine(std::istream& in, std::string& line, int lineNo, const std::string& file) {
+  constexpr std::size_t kMaxLine = std::size_t(64) << 20;  // a plan of N = 2000 is ~0.2 MB
+  line.clear();
+  char c;
+  bool any = false;
+  while (in.get(c)) {
+    any = true;
+    if (c == '\n') break;
+    if (c == '\0') throw CsvLogError(file, lineNo, "binary data: this is not a run log");
+    line.push_back(c);
+    if (line.size() > kMaxLine) throw CsvLogError(file, lineNo, "a line longer than 64 MiB: this is not a run log");
+  }
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return any;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return {};
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+struct RowReader {
+  const std::string& file;
+  int line;
+  const std::vector<std::string>& cells;
+  const std::map<std::string, int>& index;
+
+  [[noreturn]] void fail(const std::string& column, const std::string& why) const {
+    throw CsvLogError(file, line, "column " + column + ": " + why);
+  }
+  const std::string& cell(const std::string& column) const { return cells[std::size_t(index.at(column))]; }
+  double number(const std::string& column) const {
+    const std::string c = trim(cell(column));
+    double v = 0.0;
+    const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
+    if (c.empty() || r.ec != std::errc() || r.ptr != c.data() + c.size())
+      fail(column, "\"" + c + "\" is not a number");
+    if (!std::isfinite(v)) fail(column, "\"" + c + "\" is not a finite number");
+    return v;
+  }
+  std::vector<double> list(const std::string& column) const {
+    std::vector<double> out;
+    std::istringstream is(cell(column));
+    std::string word;
+    while (is >> word) {
+      double v = 0.0;
+      const auto r = std::from_chars(word.data(), word.data() + word.size(), v);
+      if (r.ec != std::errc() || r.ptr != word.data() + word.size() || !std::isfinite(v))
+        fail(column, "\"" + word + "\" is not a finite number");
+      out.push_back(v);
+    }
+    return out;
+  }
+};
+
+SolveStatus parseStatus(const RowReader& r) {
+  const std::string s = trim(r.cell("status"));
+  for (SolveStatus st : {SolveStatus::Solved, SolveStatus::SolvedAcceptable, SolveStatus::Infeasible,
+                         SolveStatus::IterationLimit, SolveStatus::TimeLimit,
+                         SolveStatus::NumericalError, SolveStatus::InvalidProblem})
+    if (s == toString(st)) return st;
+  r.fail("status", "unknown solver status \"" + s + "\"");
+}
+
+StepResult::Fallback parseFallback(const RowReader& r) {
+  const std::string s = trim(r.cell("fallback"));
+  for (auto f : {StepResult::Fallback::None, StepResult::Fallback::PreviousPlan, StepResult::Fallback::Stop})
+    if (s == fallbackName(f)) return f;
+  r.fail("fallback", "unknown fallback \"" + s + "\" (none, previous-plan or stop)");
+}
+
+}  // namespace
+
+CsvLog readCsvLog(std::istream& in, const std::string& file) {
+  CsvLog log;
+  std::string line;
+  int lineNo = 0;
+  std::vector<std::string> header;
+  // Metadata: the comment lines before the header.
+  while (readLine(in, line, lineNo + 1, file)) {
+    ++lineNo;
+    if (trim(line).empty()) continue;
+    if (line[0] != '#') {
+      header = split(line, ',');
+      for (std::string& h : header) h = trim(h);
+      break;
+    }
+    const std::string body = line.substr(1);
+    const auto colon = body.find(':');
+    if (colon == std::string::npos)
+      throw CsvLogError(file, lineNo, "a metadata line reads \"# key: value\"");
+    const std::string key = trim(body.substr(0, colon));
+    if (key.empty()) throw CsvLogError(file, lineNo, "a metadata line without a key");
+    log.metadata.set(key, trim(body.substr(colon + 1)));
+  }
+  if (header.empty()) throw CsvLogError(file, 0, "no header row: this is not a run log (empty file?)");
+  std::map<std::string, int> index;
+  for (std::size_t i = 0; i < header.size(); ++i) index.emplace(header[i], int(i));
+  const auto& cols = csvColumns();
+  // The plan columns are the newest; a log without them loads without the horizon.
+  const bool hasPlan = index.count("plan_x") && index.count("plan_y") && index.count("plan_theta");
+  for (const std::string& c : cols) {
+    if (c.rfind("plan_", 0) == 0) continue;
+    if (!index.count(c))
+      throw CsvLogError(file, lineNo, "the header has no column \"" + c + "\": this is not a run log of WMR-NMPC Lab");
+  }
+  while (readLine(in, line, lineNo + 1, file)) {
+    ++lineNo;
+    if (trim(line).empty() || line[0] == '#') continue;
+    const std::vector<std::string> cells = split(line, ',');
+    if (cells.size() != header.size())
+      throw CsvLogError(file, lineNo, std::to_string(cells.size()) + " cells where the header has " +
+                                          std::to_string(header.size()));
+    const RowReader r{file, lineNo, cells, index};
+    StepRecord rec;
+    rec.k = int(log.records.size());
+    rec.t = r.number("t");
+    rec.x = State(r.number("x"), r.number("y"), r.number("theta"));
+    rec.ref.x = r.number("x_r");
+    rec.ref.y = r.number("y_r");
+    rec.ref.theta = r.number("theta_r");
+    rec.ref.v = r.number("v_r");
+    rec.ref.omega = r.number("omega_r");
+    rec.xe = ErrorState(r.number("x_e"), r.number("y_e"), r.number("theta_e"));
+    rec.u = Control(r.number("v"), r.number("omega"));
+    StepResult& s = rec.solve;
+    s.u = rec.u;
+    s.cost = r.number("cost");
+    const double it = r.number("iterations");
+    if (it != std::floor(it) || it < 0) r.fail("iterations", "not a whole number >= 0");
+    s.iterations = int(it);
+    s.solveMs = r.number("solve_ms");
+    s.status = parseStatus(r);
+    s.fallback = parseFallback(r);
+    s.constraintViolation = r.number("violation");
+    const ErrorState xeT(r.number("x_eT"), r.number("y_eT"), r.number("theta_eT"));
+    const std::string inside = trim(r.cell("terminal_in_region"));
+    if (inside != "0" && inside != "1") r.fail("terminal_in_region", "is \"" + inside + "\", not 0 or 1");
+    if (hasPlan) {
+      const std::vector<double> px = r.list("plan_x"), py = r.list("plan_y"), pt = r.list("plan_theta");
+      if (px.size() != py.size() || px.size() != pt.size())
+        r.fail("plan_x", "plan_x, plan_y and plan_theta hold " + std::to_string(px.size()) + ", " +
+                             std::to_string(py.size()) + " and " + std::to_string(pt.size()) + " values");
+      for (std::size_t j = 0; j < px.size(); ++j) s.predictedStates.push_back(State(px[j], py[j], pt[j]));
+    }
+    // A step without a plan (a refused problem) logged a zero terminal error it never had.
+    if (!hasPlan || !s.predictedStates.empty()) s.predictedErrors.push_back(xeT);
+    s.terminalRegion = terminalRegionMembership(xeT);
+    if (s.terminalRegion.insideClosed() != (inside == "1")) {
+      // The log's flag is what the controller decided; keep it.
+      s.terminalRegion.xDominates = s.terminalRegion.signClosed = inside == "1";
+    }
+    log.records.push_back(std::move(rec));
+  }
+  if (in.bad()) throw CsvLogError(file, lineNo, "read error");
+  return log;
+}
+
+CsvLog readCsvLog(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw CsvLogError(path, 0, "is a folder, not a run log");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CsvLogError(path, 0, "cannot open the file");
+  return readCsvLog(in, path);
 }
 
 }  // namespace wmr

@@ -1,8 +1,14 @@
 #pragma once
-// One CSV log per run: a header row, SI units, one row per step. pandas reads it with
-// read_csv(); PlotJuggler opens it with its CSV loader and `t` as the time column.
+// One CSV log per run: leading "# key: value" comment lines with the run's metadata
+// (docs/log-format.md), a header row, SI units, one row per step. pandas reads it with
+// read_csv(comment='#'); spreadsheets and PlotJuggler skip or show the comment lines and
+// take `t` as the time column. readCsvLog() reads every log this file writes, and logs
+// without metadata or without the plan columns (older ones), back into StepRecords.
+#include <istream>
 #include <ostream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/experiment/step_record.hpp"
@@ -11,8 +17,46 @@ namespace wmr {
 
 // The header's column names, in order.
 const std::vector<std::string>& csvColumns();
-void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records);
+
+// Ordered key/value pairs; keys are words with dots ("solver.tolerance"), values one line.
+struct CsvMetadata {
+  std::vector<std::pair<std::string, std::string>> entries;
+  const std::string* find(const std::string& key) const;
+  void set(const std::string& key, std::string value);  // replaces, or appends
+  bool operator==(const CsvMetadata&) const = default;
+};
+
+void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records,
+                 const CsvMetadata& meta = {});
 // Throws std::runtime_error naming the path when it cannot be written.
-void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records);
+void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records,
+                 const CsvMetadata& meta = {});
+
+// A log that cannot be read: the file, the 1-based line (0: the file as a whole) and why.
+struct CsvLogError : std::runtime_error {
+  CsvLogError(std::string file, int line, std::string reason)
+      : std::runtime_error((file.empty() ? std::string() : file + ":") +
+                           (line > 0 ? std::to_string(line) + ": " : std::string(file.empty() ? "" : " ")) +
+                           reason),
+        file(std::move(file)),
+        line(line),
+        reason(std::move(reason)) {}
+  std::string file;
+  int line;
+  std::string reason;
+};
+
+struct CsvLog {
+  CsvMetadata metadata;
+  // What a row holds: k (the row's index), t, x, ref, xe, u, cost, iterations, solveMs,
+  // status, fallback, constraintViolation, the predicted terminal error (as the one entry
+  // of predictedErrors), terminalRegion (recomputed from it, matching the logged flag) and,
+  // when the plan columns are present, predictedStates.
+  std::vector<StepRecord> records;
+};
+
+// Throws CsvLogError; `file` names the source in messages.
+CsvLog readCsvLog(std::istream& in, const std::string& file = {});
+CsvLog readCsvLog(const std::string& path);
 
 }  // namespace wmr

@@ -86,7 +86,8 @@ void MapView::configure(const TraceSet& set) {
   lanes_.clear();
   for (const RunTrace& tr : set.traces) {
     Lane l;
-    l.path = curve(this, QPen(tr.color, 2.0), tr.label);
+    // An overlaid run (a saved one, for comparison) is dashed.
+    l.path = curve(this, QPen(tr.color, 2.0, tr.overlay ? Qt::DashLine : Qt::SolidLine), tr.label);
     QColor fill = tr.color;
     fill.setAlpha(90);
     l.robot = curve(this, QPen(tr.color.darker(130), 1.5));

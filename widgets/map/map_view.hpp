@@ -28,10 +28,14 @@ class MapView : public QCustomPlot {
   // Appends what is new in every trace and moves robot and horizon to the latest step.
   void refresh(const TraceSet& set);
   void fitAll();
+  // Scrubbing (map_view_scrub.cpp): every robot, its predicted horizon and the reference
+  // point at step k (each trace's last step when it has fewer), the paths left whole.
+  void showStep(const TraceSet& set, int k);
 
   int travelledPoints(int trace) const;
   int horizonPoints(int trace) const;
   bool terminalMarked(int trace) const;
+  QVector<QPointF> horizon(int trace) const;  // the horizon drawn for trace i
   std::optional<Pose> goal() const { return goal_; }
 
  signals:

@@ -1,5 +1,7 @@
 #include "widgets/model/run_trace.hpp"
 
+#include <algorithm>
+
 #include "widgets/common/design_style.hpp"
 
 namespace wmr::widgets {
@@ -21,6 +23,13 @@ void RunTrace::append(const StepRecord& r) {
   solveMs.push_back(r.solve.solveMs);
   iterations.push_back(r.solve.iterations);
   cost.push_back(r.solve.cost);
+  termAt.push_back(r.solve.predictedErrors.empty() ? -1 : int(termX.size()));
+  QVector<double> px, py;
+  px.reserve(qsizetype(r.solve.predictedStates.size()));
+  py.reserve(qsizetype(r.solve.predictedStates.size()));
+  for (const State& s : r.solve.predictedStates) px.push_back(s(0)), py.push_back(s(1));
+  planX.push_back(std::move(px));
+  planY.push_back(std::move(py));
   if (!r.solve.predictedErrors.empty()) {
     const ErrorState& e = r.solve.predictedErrors.back();
     termX.push_back(e(0));
@@ -37,8 +46,30 @@ void RunTrace::clear() {
                              &termTheta})
     c->clear();
   termInside.clear();
+  termAt.clear();
+  planX.clear();
+  planY.clear();
   last.reset();
   finished = false;
+}
+
+int RunTrace::stepAt(double time) const {
+  if (t.isEmpty()) return -1;
+  const auto it = std::lower_bound(t.begin(), t.end(), time);
+  if (it == t.end()) return int(t.size()) - 1;
+  const int k = int(it - t.begin());
+  if (k > 0 && time - t[k - 1] < *it - time) return k - 1;
+  return k;
+}
+
+int TraceSet::steps() const {
+  int n = 0;
+  for (const RunTrace& tr : traces) n = std::max(n, tr.size());
+  return n;
+}
+
+int TraceSet::lanes() const {
+  return int(std::count_if(traces.begin(), traces.end(), [](const RunTrace& t) { return !t.overlay; }));
 }
 
 void TraceSet::reset(const std::vector<TerminalDesign>& designs) {

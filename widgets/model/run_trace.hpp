@@ -18,6 +18,9 @@ struct RunTrace {
   TerminalDesign design = TerminalDesign::Equality;
   QString label;
   QColor color;
+  // A run opened for comparison (File > Overlay run), drawn in its own colour and with
+  // dashed lines; never a lane of the session.
+  bool overlay = false;
 
   QVector<double> t;
   QVector<double> x, y, theta;      // measured pose (1)
@@ -28,12 +31,18 @@ struct RunTrace {
   QVector<double> solveMs, iterations, cost;
   QVector<double> termX, termY, termTheta;  // predicted terminal error x_e(t+T)
   QVector<bool> termInside;                 // (18), closed form, at each step
+  // Per step: the index into termX.. of its predicted terminal error, -1 for a step
+  // without a plan; and the predicted horizon (N + 1 positions), for scrubbing.
+  QVector<int> termAt;
+  QVector<QVector<double>> planX, planY;
 
   std::optional<StepRecord> last;  // the latest step, with its predicted horizon
   bool finished = false;
 
   int size() const { return int(t.size()); }
   void append(const StepRecord& r);
+  // The step whose time is nearest t (lanes in lock step share their times); -1 if empty.
+  int stepAt(double time) const;
   void clear();
 };
 
@@ -43,6 +52,10 @@ struct TraceSet {
   // Bumped on every clear, so that views notice a restart even when sizes coincide.
   int generation = 0;
   void reset(const std::vector<TerminalDesign>& designs);
+  // Steps of the longest trace (0 when none has any).
+  int steps() const;
+  // Traces of the session's own lanes, overlays not counted (they come after the lanes).
+  int lanes() const;
 };
 
 }  // namespace wmr::widgets

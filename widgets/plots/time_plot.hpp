@@ -2,6 +2,8 @@
 // One time plot: named series over t, horizontal levels (bounds (21), the deadline dt),
 // a view that scrolls with the run while it goes, and zoom, pan and a hover read-out of
 // every series at the cursor's time once it is over.
+#include <optional>
+
 #include <qcustomplot.h>
 
 namespace wmr::widgets {
@@ -29,8 +31,21 @@ class TimePlot : public QCustomPlot {
   // A log value axis, for times that span the solve (~1 ms) and the deadline (~300 ms).
   void setLogarithmic(bool on);
 
+  // Scrubbing (time_plot_scrub.cpp): a solid line at the step shown; while seeking is on,
+  // a click or a drag in the plot asks for the step at the cursor's time (Ctrl+drag pans).
+  void setStepLine(std::optional<double> t);
+  std::optional<double> stepLine() const;
+  void setSeeking(bool on) { seeking_ = on; }
+  bool seeking() const { return seeking_; }
+
+ signals:
+  void seekRequested(double t);
+
  protected:
   void resizeEvent(QResizeEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
 
  private:
   void onMouseMove(QMouseEvent* e);
@@ -46,6 +61,9 @@ class TimePlot : public QCustomPlot {
   QCPItemStraightLine* cursor_ = nullptr;
   QCPItemText* readout_ = nullptr;
   bool hover_ = false;
+  QCPItemStraightLine* stepLine_ = nullptr;  // made on first use
+  bool seeking_ = false;
+  bool seekDrag_ = false;
 };
 
 }  // namespace wmr::widgets

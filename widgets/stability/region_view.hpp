@@ -3,7 +3,9 @@
 // y_e theta_e < 0 for the current sign of theta_e shaded darker, and the predicted terminal
 // error x_e(t+T) of each design's latest solve moving in it, with a trail. A banner says
 // plainly when a predicted terminal state has left the region.
+#include <QPointF>
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 #include "widgets/model/run_trace.hpp"
@@ -23,6 +25,11 @@ class RegionView : public QWidget {
   void configure(const TraceSet& set);
   // Draws the latest terminal error of every trace.
   void refresh(const TraceSet& set);
+  // Scrubbing (region_view_scrub.cpp): the terminal error that step k predicted, with the
+  // trail that led to it.
+  void showStep(const TraceSet& set, int k);
+  // The point drawn for trace i, none before its first solve.
+  std::optional<QPointF> shownTerminal(int trace) const;
 
   // For tests and the status line: the state shown for trace i.
   bool inside(int trace) const;
@@ -40,6 +47,8 @@ class RegionView : public QWidget {
     bool any = false;
   };
   void shadeSign(double thetaE);
+  QString bannerLine(const RunTrace& rt, const Lane& l, int term, int solves) const;
+  void drawPoint(const RunTrace& rt, Lane& l, int term);
 
   QCustomPlot* plot_ = nullptr;
   QCPCurve* halfRight_ = nullptr;

@@ -1,0 +1,252 @@
+// The window's files and helpers around them: scenario files and run logs opened and saved,
+// recent files, the title with its unsaved-changes mark, undo and redo of setting edits,
+// scrubbing, the built-in help and the window icon.
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QMenu>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QIcon>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QUndoStack>
+#include <algorithm>
+
+#include "app/gui/help_browser.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/recent_files.hpp"
+#include "app/gui/run_files.hpp"
+#include "app/gui/scrubber.hpp"
+#include "app/gui/settings_undo.hpp"
+#include "core/scenario/scenario_io.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/editors/experiment_panel.hpp"
+#include "widgets/editors/simulator_panel.hpp"
+#include "widgets/plots/time_plots_panel.hpp"
+#include "widgets/stability/stability_panel.hpp"
+
+namespace wmr::gui {
+
+using namespace wmr::widgets;
+
+void MainWindow::buildFileSupport() {
+  setWindowIcon(QIcon(QStringLiteral(":/icons/wmr-nmpc.png")));
+
+  scrub_ = new Scrubber(this, session_, map_, plots_, stability_->region());
+  addToolBar(Qt::BottomToolBarArea, scrub_->toolBar());
+
+  undo_ = new SettingsUndo({experiment_, controller_, simulator_}, this);
+  connect(experiment_, &ExperimentPanel::changed, undo_, [this] { undo_->capture(); });
+  connect(controller_, &ControllerPanel::changed, undo_, [this] { undo_->capture(); });
+  connect(simulator_, &SimulatorPanel::changed, undo_, [this] { undo_->capture(); });
+  connect(undo_, &SettingsUndo::restored, this, &MainWindow::onSettingsEdited);
+  connect(undo_->stack(), &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
+  undoAct_ = undo_->stack()->createUndoAction(this, tr("&Undo"));
+  undoAct_->setObjectName("undoAction");
+  undoAct_->setShortcut(QKeySequence::Undo);
+  redoAct_ = undo_->stack()->createRedoAction(this, tr("&Redo"));
+  redoAct_->setObjectName("redoAction");
+  redoAct_->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+
+  recent_ = new RecentFiles(new QMenu(tr("Open &recent"), this), this);
+  connect(recent_, &RecentFiles::openRequested, this, [this](const QString& path, RecentFiles::Kind kind) {
+    if (!QFileInfo::exists(path)) {
+      QMessageBox::warning(this, tr("Open recent"), tr("%1 no longer exists.").arg(path));
+      recent_->remove(path);
+      return;
+    }
+    if (kind == RecentFiles::Kind::Scenario) {
+      openScenarioFile(path);
+    } else if (const QString e = openRun({path}); !e.isEmpty()) {
+      QMessageBox::warning(this, tr("Cannot open run"), e);
+    }
+  });
+
+  openRunAct_ = new QAction(tr("Open &run…"), this);
+  openRunAct_->setObjectName("openRunAction");
+  openRunAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  openRunAct_->setToolTip(tr("View a saved run (CSV log of the app, the CLI or a robot run); "
+                             "select both logs of a compare run"));
+  connect(openRunAct_, &QAction::triggered, this, [this] { openRunDialog(false); });
+  overlayAct_ = new QAction(tr("&Overlay run…"), this);
+  overlayAct_->setObjectName("overlayRunAction");
+  overlayAct_->setToolTip(tr("Draw a saved run beside the current one, dashed and in its own colours"));
+  connect(overlayAct_, &QAction::triggered, this, [this] { openRunDialog(true); });
+  clearOverlayAct_ = new QAction(tr("Remove overlays"), this);
+  clearOverlayAct_->setEnabled(false);
+  connect(clearOverlayAct_, &QAction::triggered, this, &MainWindow::clearOverlays);
+
+  // Shortcuts for the actions made in main_window_actions.cpp.
+  resetAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  resetAct_->setToolTip(tr("Forget the run and put the robots back at the start pose (Ctrl+R)"));
+  exportCsvAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  exportPlotsAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+
+  helpAct_ = new QAction(tr("&User guide"), this);
+  helpAct_->setObjectName("helpAction");
+  helpAct_->setShortcut(QKeySequence::HelpContents);
+  helpAct_->setShortcutContext(Qt::ApplicationShortcut);
+  connect(helpAct_, &QAction::triggered, this, [this] { showHelp(); });
+  addAction(helpAct_);
+}
+
+void MainWindow::setDocument(const QString& name) {
+  document_ = name;
+  updateTitle();
+}
+
+void MainWindow::updateTitle() {
+  // "[*]" is where Qt draws the unsaved-changes mark (setWindowModified).
+  setWindowTitle(document_.isEmpty() ? tr("WMR-NMPC Lab[*]") : tr("%1[*] — WMR-NMPC Lab").arg(document_));
+}
+
+bool MainWindow::openScenarioFile(const QString& path) {
+  try {
+    const Scenario s = loadScenarioFile(path.toStdString());
+    {
+      SettingsUndo::Batch batch(undo_, tr("Open %1").arg(QFileInfo(path).fileName()));
+      applyScenario(s);
+      controller_->setDesignChoice(s.design == TerminalDesign::Equality ? DesignChoice::Equality
+                                   : s.design == TerminalDesign::Region ? DesignChoice::Region
+                                                                        : DesignChoice::None);
+    }
+    undo_->markClean();
+    experiment_->setFileMessage(tr("Loaded %1").arg(QFileInfo(path).fileName()), false);
+    recent_->add(path);
+    setDocument(QFileInfo(path).fileName());
+    return true;
+  } catch (const ScenarioError& e) {
+    // Field and reason apart, so the user knows which member of the file to fix.
+    const QString field = e.field.empty() ? tr("(syntax)") : QString::fromStdString(e.field);
+    const QString msg = tr("%1\nfield: %2\nreason: %3")
+                            .arg(QFileInfo(path).fileName(), field, QString::fromStdString(e.reason));
+    experiment_->setFileMessage(msg, true);
+    QMessageBox::warning(this, tr("Cannot load scenario"), msg);
+  } catch (const std::exception& e) {
+    experiment_->setFileMessage(QString::fromUtf8(e.what()), true);
+    QMessageBox::warning(this, tr("Cannot load scenario"), QString::fromUtf8(e.what()));
+  }
+  return false;
+}
+
+bool MainWindow::saveScenarioFile(const QString& path) {
+  try {
+    // A file holds one design; compare mode saves the first of the two (equality).
+    wmr::saveScenarioFile(currentScenario(), path.toStdString());
+    experiment_->setFileMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), false);
+    undo_->markClean();
+    recent_->add(path);
+    setDocument(QFileInfo(path).fileName());
+    return true;
+  } catch (const std::exception& e) {
+    experiment_->setFileMessage(QString::fromUtf8(e.what()), true);
+    QMessageBox::warning(this, tr("Cannot save scenario"), QString::fromUtf8(e.what()));
+  }
+  return false;
+}
+
+void MainWindow::openRunDialog(bool overlay) {
+  QSettings settings;
+  const QStringList paths = QFileDialog::getOpenFileNames(
+      this, overlay ? tr("Overlay run") : tr("Open run"),
+      settings.value("files/dir", QDir::homePath()).toString(),
+      tr("Run logs (*.csv);;All files (*)"));
+  if (paths.isEmpty()) return;
+  settings.setValue("files/dir", QFileInfo(paths.first()).absolutePath());
+  const QString e = overlay ? overlayRun(paths) : openRun(paths);
+  if (!e.isEmpty()) QMessageBox::warning(this, overlay ? tr("Cannot overlay run") : tr("Cannot open run"), e);
+}
+
+QString MainWindow::openRun(const QStringList& paths) {
+  std::vector<OpenedRun> runs;
+  try {
+    runs = readRunFiles(paths);
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot open run: %1").arg(QString::fromUtf8(e.what())), 10000);
+    return QString::fromUtf8(e.what());
+  }
+  if (runs.empty()) return tr("no file given");
+  // Equality before region, as compare mode runs them.
+  std::stable_sort(runs.begin(), runs.end(), [](const OpenedRun& a, const OpenedRun& b) {
+    return a.lane.description.scenario.design < b.lane.description.scenario.design;
+  });
+  const OpenedRun& first = runs.front();
+  {
+    SettingsUndo::Batch batch(undo_, tr("Open run %1").arg(QFileInfo(first.path).fileName()));
+    applyScenario(first.lane.description.scenario);
+    const bool compare = runs.size() == 2 && runs[0].lane.description.scenario.design == TerminalDesign::Equality &&
+                         runs[1].lane.description.scenario.design == TerminalDesign::Region;
+    const TerminalDesign d = first.lane.description.scenario.design;
+    controller_->setDesignChoice(compare ? DesignChoice::Compare
+                                 : d == TerminalDesign::Equality ? DesignChoice::Equality
+                                 : d == TerminalDesign::Region   ? DesignChoice::Region
+                                                                 : DesignChoice::None);
+    controller_->setSolverOptions(first.lane.description.solver);
+    if (first.lane.description.simulator) simulator_->setOptions(*first.lane.description.simulator);
+  }
+  undo_->markClean();
+  std::vector<RunSession::RecordedLane> lanes;
+  for (OpenedRun& r : runs) lanes.push_back(std::move(r.lane));
+  session_->load(std::move(lanes));
+  prepareViews({});
+  onFinished();
+  scrub_->sync();
+  QStringList names;
+  for (const QString& p : paths) {
+    names << QFileInfo(p).fileName();
+    recent_->add(p);
+  }
+  setDocument(names.join(", "));
+  QString from = first.info.app.empty() ? tr("a log without metadata")
+                                        : QStringLiteral("%1 %2").arg(QString::fromStdString(first.info.app),
+                                                                      QString::fromStdString(first.info.version));
+  if (!first.info.date.empty()) from += tr(", %1").arg(QString::fromStdString(first.info.date));
+  statusBar()->showMessage(tr("Opened %1 (%2): use the slider or the arrow keys to scrub")
+                               .arg(names.join(", "), from), 10000);
+  return {};
+}
+
+QString MainWindow::overlayRun(const QStringList& paths) {
+  std::vector<OpenedRun> runs;
+  try {
+    runs = readRunFiles(paths);
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot overlay run: %1").arg(QString::fromUtf8(e.what())), 10000);
+    return QString::fromUtf8(e.what());
+  }
+  std::vector<RunTrace> traces = session_->overlays();
+  for (RunTrace& t : overlayTraces(runs)) traces.push_back(std::move(t));
+  session_->setOverlays(std::move(traces));
+  prepareViews({});
+  onFrame();
+  if (session_->state() == RunSession::State::Finished) plots_->finish();
+  scrub_->sync();
+  clearOverlayAct_->setEnabled(true);
+  for (const QString& p : paths) recent_->add(p);
+  statusBar()->showMessage(tr("Overlaid %1 (dashed)").arg(paths.join(", ")), 10000);
+  return {};
+}
+
+void MainWindow::clearOverlays() {
+  session_->setOverlays({});
+  prepareViews({});
+  onFrame();
+  if (session_->state() == RunSession::State::Finished) plots_->finish();
+  scrub_->sync();
+  clearOverlayAct_->setEnabled(false);
+}
+
+void MainWindow::showHelp(const QString& section) {
+  // The focus in this window: the help window itself may be the active one.
+  QWidget* focus = QApplication::focusWidget();
+  if (!focus || focus->window() != this) focus = focusWidget();
+  const QString at = section.isEmpty() ? helpSectionFor(focus) : section;
+  if (!help_) help_ = new HelpBrowser(this);
+  help_->show();
+  help_->raise();
+  help_->showSection(at);
+}
+
+}  // namespace wmr::gui

@@ -1,0 +1,228 @@
+#include "core/experiment/run_metadata.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <ctime>
+#include <limits>
+
+#include "core/scenario/scenario_io.hpp"
+#include "core/util/json.hpp"
+
+namespace wmr {
+
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+std::string flag(bool b) { return b ? "on" : "off"; }
+
+std::string nowUtc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace
+
+CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
+  const Scenario& s = d.scenario;
+  CsvMetadata m;
+  m.set("format", kLogFormat);
+  m.set("app", d.app);
+  m.set("version", d.version);
+  m.set("date", date.empty() ? nowUtc() : date);
+  m.set("scenario", s.name);
+  m.set("description", s.description);
+  m.set("design", std::string(toString(s.design)));
+  m.set("plant", d.plant);
+  std::string outcome = toString(d.outcome.end);
+  if (!d.outcome.message.empty()) outcome += ": " + d.outcome.message;
+  m.set("outcome", outcome);
+  // The measurement after the last step, which the final error of Table I is taken from.
+  const RunOutcome& oc = d.outcome;
+  m.set("outcome.steps", std::to_string(oc.steps));
+  m.set("outcome.final_time", num(oc.finalTime));
+  m.set("outcome.final_state", num(oc.finalState(0)) + " " + num(oc.finalState(1)) + " " + num(oc.finalState(2)));
+  m.set("outcome.final_velocity", num(oc.finalVelocity(0)) + " " + num(oc.finalVelocity(1)));
+  // For the reader of the file; the program reads them from scenario.json.
+  m.set("controller.dt", num(s.dt));
+  m.set("controller.N", std::to_string(s.N));
+  m.set("controller.Q", num(s.weights.q11) + " " + num(s.weights.q22) + " " + num(s.weights.q33));
+  m.set("controller.R", num(s.weights.r11) + " " + num(s.weights.r22));
+  m.set("controller.alpha", num(s.gains.alpha));
+  m.set("controller.beta", num(s.gains.beta));
+  m.set("controller.substeps", std::to_string(d.substeps));
+  m.set("bounds.v", num(s.bounds.vMin) + " " + num(s.bounds.vMax));
+  m.set("bounds.omega", num(s.bounds.omegaMin) + " " + num(s.bounds.omegaMax));
+  const SolverOptions& o = d.solver;
+  m.set("solver.solver", o.solver);
+  m.set("solver.tolerance", num(o.tolerance));
+  m.set("solver.max_iterations", std::to_string(o.maxIterations));
+  m.set("solver.time_limit", num(o.timeLimit));
+  m.set("solver.warm_start", flag(o.warmStart));
+  m.set("solver.linear_solver", o.linearSolver);
+  m.set("solver.ipopt_options", o.ipoptOptionsFile);
+  if (d.simulator) {
+    const SimulatorOptions& so = *d.simulator;
+    m.set("simulator.noise", flag(so.noise));
+    m.set("simulator.noise_position", num(so.noisePosition));
+    m.set("simulator.noise_heading", num(so.noiseHeading));
+    m.set("simulator.actuation_delay", flag(so.actuationDelay));
+    m.set("simulator.acceleration_limits", flag(so.accelerationLimits));
+    m.set("simulator.max_linear_acceleration", num(so.maxLinearAcceleration));
+    m.set("simulator.max_angular_acceleration", num(so.maxAngularAcceleration));
+    m.set("simulator.slip", flag(so.slip));
+    m.set("simulator.slip_linear", num(so.slipLinear));
+    m.set("simulator.slip_angular", num(so.slipAngular));
+    m.set("simulator.slip_spread", num(so.slipSpread));
+    m.set("simulator.quantization", flag(so.quantization));
+    m.set("simulator.seed", std::to_string(so.seed));
+    m.set("simulator.substeps", std::to_string(so.substeps));
+  }
+  m.set("scenario.json", json::write(json::parse(scenarioToJson(s)), 0));
+  return m;
+}
+
+namespace {
+
+struct Reader {
+  const CsvMetadata& m;
+  const std::string& file;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
+    throw CsvLogError(file, 0, "metadata " + key + ": " + why);
+  }
+  void number(const std::string& key, double& out) const {
+    const std::string* v = m.find(key);
+    if (!v) return;
+    double x = 0.0;
+    const auto r = std::from_chars(v->data(), v->data() + v->size(), x);
+    if (v->empty() || r.ec != std::errc() || r.ptr != v->data() + v->size() || !std::isfinite(x))
+      fail(key, "\"" + *v + "\" is not a finite number");
+    out = x;
+  }
+  template <class Int>
+  void integer(const std::string& key, Int& out) const {
+    double x = double(out);
+    number(key, x);
+    if (x != std::floor(x) || x < double(std::numeric_limits<Int>::min()) ||
+        x > double(std::numeric_limits<Int>::max()))
+      fail(key, "\"" + *m.find(key) + "\" is not a whole number in range");
+    out = Int(x);
+  }
+  // n numbers separated by spaces.
+  bool numbers(const std::string& key, double* out, int n) const {
+    const std::string* v = m.find(key);
+    if (!v) return false;
+    std::size_t at = 0;
+    for (int i = 0; i < n; ++i) {
+      while (at < v->size() && (*v)[at] == ' ') ++at;
+      const auto r = std::from_chars(v->data() + at, v->data() + v->size(), out[i]);
+      if (r.ec != std::errc() || !std::isfinite(out[i]))
+        fail(key, "\"" + *v + "\" is not " + std::to_string(n) + " finite numbers");
+      at = std::size_t(r.ptr - v->data());
+    }
+    if (v->find_first_not_of(' ', at) != std::string::npos)
+      fail(key, "\"" + *v + "\" is not " + std::to_string(n) + " finite numbers");
+    return true;
+  }
+  void onOff(const std::string& key, bool& out) const {
+    const std::string* v = m.find(key);
+    if (!v) return;
+    if (*v != "on" && *v != "off") fail(key, "\"" + *v + "\" is neither on nor off");
+    out = *v == "on";
+  }
+  void text(const std::string& key, std::string& out) const {
+    if (const std::string* v = m.find(key)) out = *v;
+  }
+};
+
+}  // namespace
+
+LoggedRun describeLog(const CsvLog& log, const std::string& file) {
+  const CsvMetadata& m = log.metadata;
+  const Reader r{m, file};
+  LoggedRun out;
+  if (const std::string* f = m.find("format"); f && f->rfind("wmr-nmpc-log ", 0) == 0 && *f != kLogFormat)
+    r.fail("format", "\"" + *f + "\" is newer than this program reads (" + kLogFormat + ")");
+  r.text("app", out.app);
+  r.text("version", out.version);
+  r.text("date", out.date);
+  r.text("plant", out.plant);
+  if (const std::string* d = m.find("design")) {
+    out.design = parseTerminalDesign(*d);
+    if (!out.design) r.fail("design", "\"" + *d + "\" is not equality, region or none");
+  }
+  if (const std::string* j = m.find("scenario.json")) {
+    try {
+      out.scenario = scenarioFromJson(*j);
+    } catch (const ScenarioError& e) {
+      r.fail("scenario.json", e.what());
+    } catch (const std::exception& e) {
+      r.fail("scenario.json", e.what());
+    }
+    if (out.design) out.scenario->design = *out.design;
+    else out.design = out.scenario->design;
+  }
+  r.integer("controller.substeps", out.substeps);
+  SolverOptions& o = out.solver;
+  r.text("solver.solver", o.solver);
+  if (!isSolver(o.solver)) r.fail("solver.solver", "\"" + o.solver + "\" is not ipopt or riccati");
+  r.number("solver.tolerance", o.tolerance);
+  r.integer("solver.max_iterations", o.maxIterations);
+  r.number("solver.time_limit", o.timeLimit);
+  r.onOff("solver.warm_start", o.warmStart);
+  r.text("solver.linear_solver", o.linearSolver);
+  if (!isLinearSolver(o.linearSolver)) r.fail("solver.linear_solver", "\"" + o.linearSolver + "\" is not ldl or mumps");
+  r.text("solver.ipopt_options", o.ipoptOptionsFile);
+  if (m.find("simulator.noise")) {
+    SimulatorOptions so;
+    r.onOff("simulator.noise", so.noise);
+    r.number("simulator.noise_position", so.noisePosition);
+    r.number("simulator.noise_heading", so.noiseHeading);
+    r.onOff("simulator.actuation_delay", so.actuationDelay);
+    r.onOff("simulator.acceleration_limits", so.accelerationLimits);
+    r.number("simulator.max_linear_acceleration", so.maxLinearAcceleration);
+    r.number("simulator.max_angular_acceleration", so.maxAngularAcceleration);
+    r.onOff("simulator.slip", so.slip);
+    r.number("simulator.slip_linear", so.slipLinear);
+    r.number("simulator.slip_angular", so.slipAngular);
+    r.number("simulator.slip_spread", so.slipSpread);
+    r.onOff("simulator.quantization", so.quantization);
+    r.integer("simulator.seed", so.seed);
+    r.integer("simulator.substeps", so.substeps);
+    out.simulator = so;
+  }
+  RunOutcome& oc = out.outcome;
+  if (const std::string* e = m.find("outcome")) {
+    const std::string word = e->substr(0, e->find(':'));
+    bool known = false;
+    for (RunEnd end : {RunEnd::Completed, RunEnd::Stopped, RunEnd::Faulted})
+      if (word == toString(end)) oc.end = end, known = true;
+    if (!known) r.fail("outcome", "\"" + *e + "\" starts with neither completed, stopped nor faulted");
+    if (const auto colon = e->find(':'); colon != std::string::npos) {
+      const auto from = e->find_first_not_of(' ', colon + 1);
+      oc.message = from == std::string::npos ? std::string() : e->substr(from);
+    }
+  }
+  oc.steps = int(log.records.size());
+  if (!log.records.empty()) {
+    oc.finalTime = log.records.back().t;
+    oc.finalState = log.records.back().x;
+    oc.finalVelocity = log.records.back().u;
+  }
+  r.integer("outcome.steps", oc.steps);
+  r.number("outcome.final_time", oc.finalTime);
+  double xs[3], us[2];
+  if (r.numbers("outcome.final_state", xs, 3)) oc.finalState = State(xs[0], xs[1], xs[2]);
+  if (r.numbers("outcome.final_velocity", us, 2)) oc.finalVelocity = Control(us[0], us[1]);
+  return out;
+}
+
+}  // namespace wmr

@@ -1,0 +1,47 @@
+#pragma once
+// The metadata a run log carries (docs/log-format.md): which program and version wrote it
+// when, the scenario with all its controller settings, the solver's and the simulator's
+// settings, the plant and how the run ended; and the way back from a log to those values.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/experiment/csv_log.hpp"
+#include "core/nmpc/solver_options.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/simulation/simulator_options.hpp"
+
+namespace wmr {
+
+inline constexpr const char* kLogFormat = "wmr-nmpc-log 1";
+
+struct RunDescription {
+  std::string app;      // "wmr-nmpc", "wmr-nmpc-cli"
+  std::string version;  // the project's version (WMR_VERSION)
+  Scenario scenario;    // with the lane's design
+  SolverOptions solver;
+  int substeps = 1;     // RK4 substeps of the NMPC's model (RunOptions::substeps)
+  // The simulator's settings; none for a robot run.
+  std::optional<SimulatorOptions> simulator;
+  std::string plant;    // Plant::name(): "simulator (ideal)", "Pioneer at tcp:..."
+  RunOutcome outcome;
+};
+
+// The metadata of `d`, dated now (UTC, ISO 8601) unless `date` is given.
+CsvMetadata runMetadata(const RunDescription& d, const std::string& date = {});
+
+// Back from a log's metadata. Throws CsvLogError (line 0) for metadata that names a key
+// but holds a value the key cannot take; absent keys leave the defaults (a log written
+// before metadata existed loads with the default scenario of its design).
+struct LoggedRun {
+  std::optional<Scenario> scenario;  // from scenario.json; none in a log without it
+  std::optional<TerminalDesign> design;
+  SolverOptions solver;
+  int substeps = 1;
+  std::optional<SimulatorOptions> simulator;
+  std::string app, version, date, plant;
+  RunOutcome outcome;  // end and message from the metadata; steps and the final state from the records
+};
+LoggedRun describeLog(const CsvLog& log, const std::string& file = {});
+
+}  // namespace wmr

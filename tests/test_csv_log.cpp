@@ -1,0 +1,327 @@
+// Run logs (core/experiment/csv_log, run_metadata; docs/log-format.md): a run written with
+// its metadata reads back field for field, metadata included, and malformed logs are refused
+// with the line and the reason.
+#include <QtTest>
+
+#include <QTemporaryDir>
+#include <fstream>
+#include <sstream>
+
+#include "core/experiment/csv_log.hpp"
+#include "core/experiment/metrics.hpp"
+#include "core/experiment/run_metadata.hpp"
+#include "core/experiment/runner.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/scenario/scenario_io.hpp"
+#include "core/simulation/simulator.hpp"
+#include "tests/untimed.hpp"
+
+using namespace wmr;
+
+namespace {
+
+struct Recorded {
+  Scenario scenario;
+  SolverOptions solver;
+  SimulatorOptions sim;
+  std::vector<StepRecord> records;
+  RunOutcome outcome;
+};
+
+// A short run with every simulator effect on, so that no field is a default by accident.
+Recorded record(TerminalDesign d) {
+  Recorded r;
+  r.scenario = *findScenario("forward-90");
+  r.scenario.design = d;
+  r.scenario.duration = 3.0;
+  r.sim.noise = r.sim.actuationDelay = r.sim.accelerationLimits = r.sim.slip = r.sim.quantization = true;
+  r.sim.seed = 7;
+  r.sim.substeps = 13;
+  RunOptions ro = testing::untimedRun();
+  ro.solver.tolerance = 2.5e-7;
+  ro.solver.maxIterations = 77;
+  r.solver = ro.solver;
+  Simulator plant(r.sim);
+  ClosedLoopRunner runner(r.scenario, plant, ro);
+  r.outcome = runner.run();
+  r.records = runner.records();
+  return r;
+}
+
+RunDescription describe(const Recorded& r) {
+  RunDescription d;
+  d.app = "test";
+  d.version = "9.8.7";
+  d.scenario = r.scenario;
+  d.solver = r.solver;
+  d.substeps = 3;
+  d.simulator = r.sim;
+  d.plant = "simulator (test)";
+  d.outcome = r.outcome;
+  return d;
+}
+
+std::string write(const std::vector<StepRecord>& recs, const CsvMetadata& m) {
+  std::ostringstream os;
+  writeCsvLog(os, recs, m);
+  return os.str();
+}
+
+CsvLog read(const std::string& text) {
+  std::istringstream is(text);
+  return readCsvLog(is, "log.csv");
+}
+
+// Every field a log row holds.
+void compareRecords(const std::vector<StepRecord>& a, const std::vector<StepRecord>& b) {
+  QCOMPARE(b.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const StepRecord &x = a[i], &y = b[i];
+    QCOMPARE(y.k, x.k);
+    QCOMPARE(y.t, x.t);
+    QVERIFY(y.x == x.x);
+    QCOMPARE(y.ref.x, x.ref.x);
+    QCOMPARE(y.ref.y, x.ref.y);
+    QCOMPARE(y.ref.theta, x.ref.theta);
+    QCOMPARE(y.ref.v, x.ref.v);
+    QCOMPARE(y.ref.omega, x.ref.omega);
+    QVERIFY(y.xe == x.xe);
+    QVERIFY(y.u == x.u);
+    QCOMPARE(y.solve.cost, x.solve.cost);
+    QCOMPARE(y.solve.iterations, x.solve.iterations);
+    QCOMPARE(y.solve.solveMs, x.solve.solveMs);
+    QVERIFY(y.solve.status == x.solve.status);
+    QVERIFY(y.solve.fallback == x.solve.fallback);
+    QCOMPARE(y.solve.constraintViolation, x.solve.constraintViolation);
+    QCOMPARE(y.solve.predictedErrors.size(), std::size_t(1));
+    QVERIFY(y.solve.predictedErrors.back() == x.solve.predictedErrors.back());
+    QCOMPARE(y.solve.terminalRegion.insideClosed(), x.solve.terminalRegion.insideClosed());
+    QCOMPARE(y.solve.predictedStates.size(), x.solve.predictedStates.size());
+    for (std::size_t j = 0; j < x.solve.predictedStates.size(); ++j)
+      QVERIFY(y.solve.predictedStates[j] == x.solve.predictedStates[j]);
+  }
+}
+
+}  // namespace
+
+class TestCsvLog : public QObject {
+  Q_OBJECT
+ private slots:
+  void roundTripOfRecordsAndMetadata_data() {
+    QTest::addColumn<int>("design");
+    QTest::newRow("equality") << int(TerminalDesign::Equality);
+    QTest::newRow("region") << int(TerminalDesign::Region);
+  }
+  void roundTripOfRecordsAndMetadata() {
+    QFETCH(int, design);
+    const Recorded r = record(TerminalDesign(design));
+    QVERIFY(r.records.size() == 10);
+    const CsvMetadata meta = runMetadata(describe(r), "2026-12-16T09:00:00Z");
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("run.csv").toStdString();
+    writeCsvLog(path, r.records, meta);
+    const CsvLog log = readCsvLog(path);
+    QVERIFY(log.metadata == meta);
+    compareRecords(r.records, log.records);
+    // Written again, the log is the same bytes.
+    std::ifstream in(path);
+    std::stringstream original;
+    original << in.rdbuf();
+    QCOMPARE(write(log.records, log.metadata), original.str());
+
+    const LoggedRun info = describeLog(log, path);
+    QCOMPARE(info.app, std::string("test"));
+    QCOMPARE(info.version, std::string("9.8.7"));
+    QCOMPARE(info.date, std::string("2026-12-16T09:00:00Z"));
+    QCOMPARE(info.plant, std::string("simulator (test)"));
+    QVERIFY(info.scenario.has_value());
+    QCOMPARE(scenarioToJson(*info.scenario), scenarioToJson(r.scenario));
+    QVERIFY(info.design == r.scenario.design);
+    QCOMPARE(info.substeps, 3);
+    QCOMPARE(info.solver.tolerance, r.solver.tolerance);
+    QCOMPARE(info.solver.maxIterations, r.solver.maxIterations);
+    QCOMPARE(info.solver.timeLimit, r.solver.timeLimit);
+    QCOMPARE(info.solver.warmStart, r.solver.warmStart);
+    QCOMPARE(info.solver.linearSolver, r.solver.linearSolver);
+    QCOMPARE(info.solver.solver, r.solver.solver);
+    QCOMPARE(info.solver.ipoptOptionsFile, r.solver.ipoptOptionsFile);
+    QVERIFY(info.simulator.has_value());
+    const SimulatorOptions& s = *info.simulator;
+    QCOMPARE(s.noise, r.sim.noise);
+    QCOMPARE(s.noisePosition, r.sim.noisePosition);
+    QCOMPARE(s.noiseHeading, r.sim.noiseHeading);
+    QCOMPARE(s.actuationDelay, r.sim.actuationDelay);
+    QCOMPARE(s.accelerationLimits, r.sim.accelerationLimits);
+    QCOMPARE(s.maxLinearAcceleration, r.sim.maxLinearAcceleration);
+    QCOMPARE(s.maxAngularAcceleration, r.sim.maxAngularAcceleration);
+    QCOMPARE(s.slip, r.sim.slip);
+    QCOMPARE(s.slipLinear, r.sim.slipLinear);
+    QCOMPARE(s.slipAngular, r.sim.slipAngular);
+    QCOMPARE(s.slipSpread, r.sim.slipSpread);
+    QCOMPARE(s.quantization, r.sim.quantization);
+    QCOMPARE(s.seed, r.sim.seed);
+    QCOMPARE(s.substeps, r.sim.substeps);
+    QVERIFY(info.outcome.end == r.outcome.end);
+    QCOMPARE(info.outcome.message, r.outcome.message);
+    QCOMPARE(info.outcome.steps, r.outcome.steps);
+    QCOMPARE(info.outcome.finalTime, r.outcome.finalTime);
+    QVERIFY(info.outcome.finalState == r.outcome.finalState);
+    QVERIFY(info.outcome.finalVelocity == r.outcome.finalVelocity);
+    // Table I from the log is Table I of the run.
+    const RunMetrics a = computeMetrics(r.scenario, r.records, r.outcome);
+    const RunMetrics b = computeMetrics(*info.scenario, log.records, info.outcome);
+    QCOMPARE(b.gamma, a.gamma);
+    QCOMPARE(b.finalPositionError, a.finalPositionError);
+    QCOMPARE(b.failures, a.failures);
+  }
+
+  // Metadata lines come first and start with '#'; the body is plain CSV with one header.
+  void bodyStaysPlainCsv() {
+    const Recorded r = record(TerminalDesign::Equality);
+    const std::string text = write(r.records, runMetadata(describe(r)));
+    std::istringstream is(text);
+    std::string line;
+    int comments = 0, rows = 0;
+    bool header = false;
+    while (std::getline(is, line)) {
+      if (line[0] == '#') {
+        QVERIFY2(!header, "metadata after the header");
+        QVERIFY(line.rfind("# ", 0) == 0 && line.find(": ") != std::string::npos);
+        ++comments;
+        continue;
+      }
+      const auto cells = std::count(line.begin(), line.end(), ',') + 1;
+      QCOMPARE(std::size_t(cells), csvColumns().size());
+      if (!header) {
+        QVERIFY(line.rfind("t,x,y,theta,", 0) == 0);
+        header = true;
+      } else {
+        ++rows;
+      }
+    }
+    QVERIFY(comments >= 20);
+    QCOMPARE(rows, int(r.records.size()));
+    QVERIFY(text.find("# format: wmr-nmpc-log 1\n") == 0);
+    QVERIFY(text.find("# scenario: forward-90\n") != std::string::npos);
+    QVERIFY(text.find("# solver.max_iterations: 77\n") != std::string::npos);
+  }
+
+  // A log of the old format (no metadata, no plan columns) still loads.
+  void logWithoutMetadataOrPlan() {
+    const Recorded r = record(TerminalDesign::Region);
+    std::string text = write(r.records, {});
+    std::string old;
+    std::istringstream is(text);
+    std::string line;
+    while (std::getline(is, line)) {
+      // Cut the three plan columns.
+      for (int i = 0; i < 3; ++i) line.erase(line.rfind(','));
+      old += line + "\n";
+    }
+    const CsvLog log = read(old);
+    QVERIFY(log.metadata.entries.empty());
+    QCOMPARE(log.records.size(), r.records.size());
+    QCOMPARE(log.records[4].t, r.records[4].t);
+    QVERIFY(log.records[4].solve.predictedStates.empty());
+    QCOMPARE(log.records[4].solve.predictedErrors.size(), std::size_t(1));
+    const LoggedRun info = describeLog(log);
+    QVERIFY(!info.scenario);
+    QCOMPARE(info.outcome.steps, int(r.records.size()));
+  }
+
+  void malformedLogsAreRefused_data() {
+    QTest::addColumn<QString>("edit");   // what is done to a good log
+    QTest::addColumn<int>("line");       // the line the error names (0: none)
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("empty") << "empty" << 0 << "no header row";
+    QTest::newRow("not a log") << "header:a,b,c" << 0 << "has no column \"t\"";
+    QTest::newRow("bad number") << "cell:x=abc" << 0 << "column x: \"abc\" is not a number";
+    QTest::newRow("infinite") << "cell:cost=inf" << 0 << "not a finite number";
+    QTest::newRow("few cells") << "cut" << 0 << "cells where the header has";
+    QTest::newRow("status") << "cell:status=melted" << 0 << "unknown solver status";
+    QTest::newRow("fallback") << "cell:fallback=maybe" << 0 << "unknown fallback";
+    QTest::newRow("flag") << "cell:terminal_in_region=2" << 0 << "not 0 or 1";
+    QTest::newRow("plan") << "cell:plan_x=1 2" << 0 << "plan_x, plan_y and plan_theta hold 2";
+    QTest::newRow("metadata line") << "meta:nonsense" << 2 << "# key: value";
+    QTest::newRow("binary") << "binary" << 0 << "binary data";
+  }
+  void malformedLogsAreRefused() {
+    QFETCH(QString, edit);
+    QFETCH(int, line);
+    QFETCH(QString, reason);
+    const Recorded r = record(TerminalDesign::Equality);
+    std::vector<std::string> lines;
+    {
+      std::istringstream is(write(r.records, {{{"format", kLogFormat}}}));
+      std::string l;
+      while (std::getline(is, l)) lines.push_back(l);
+    }
+    // lines[0] metadata, [1] header, [2..] rows; a row edit hits the third row (file line 5).
+    const int row = 4;
+    const std::string e = edit.toStdString();
+    int expectLine = line;
+    if (e == "empty") lines.clear();
+    else if (e.rfind("header:", 0) == 0) lines[1] = e.substr(7), expectLine = 2;
+    else if (e == "cut") lines[row] = lines[row].substr(0, lines[row].find(',', 10)), expectLine = row + 1;
+    else if (e.rfind("meta:", 0) == 0) lines.insert(lines.begin() + 1, "# " + e.substr(5));
+    else if (e == "binary") lines[row] += std::string(1, '\0'), expectLine = row + 1;
+    else {
+      const auto eq = e.find('=');
+      const std::string col = e.substr(5, eq - 5), value = e.substr(eq + 1);
+      std::vector<std::string> header, cells;
+      std::istringstream h(lines[1]), c(lines[row]);
+      for (std::string x; std::getline(h, x, ',');) header.push_back(x);
+      for (std::string x; std::getline(c, x, ',');) cells.push_back(x);
+      cells[std::size_t(std::find(header.begin(), header.end(), col) - header.begin())] = value;
+      lines[row].clear();
+      for (std::size_t i = 0; i < cells.size(); ++i) lines[row] += (i ? "," : "") + cells[i];
+      expectLine = row + 1;
+    }
+    std::string text;
+    for (const std::string& l : lines) text += l + "\n";
+    try {
+      read(text);
+      QFAIL("a malformed log was read");
+    } catch (const CsvLogError& err) {
+      QVERIFY2(QString::fromStdString(err.reason).contains(reason), err.what());
+      QCOMPARE(err.line, expectLine);
+      QCOMPARE(err.file, std::string("log.csv"));
+    }
+  }
+
+  void malformedMetadataIsRefused_data() {
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QString>("value");
+    QTest::newRow("tolerance") << "solver.tolerance" << "small";
+    QTest::newRow("iterations") << "solver.max_iterations" << "1.5";
+    QTest::newRow("solver") << "solver.solver" << "magic";
+    QTest::newRow("switch") << "simulator.noise" << "maybe";
+    QTest::newRow("design") << "design" << "square";
+    QTest::newRow("scenario") << "scenario.json" << "{\"format\": 1";
+    QTest::newRow("outcome") << "outcome" << "exploded";
+    QTest::newRow("final state") << "outcome.final_state" << "1 2";
+    QTest::newRow("newer format") << "format" << "wmr-nmpc-log 2";
+  }
+  void malformedMetadataIsRefused() {
+    QFETCH(QString, key);
+    QFETCH(QString, value);
+    const Recorded r = record(TerminalDesign::Equality);
+    CsvLog log = read(write(r.records, runMetadata(describe(r))));
+    log.metadata.set(key.toStdString(), value.toStdString());
+    try {
+      describeLog(log, "log.csv");
+      QFAIL("malformed metadata was accepted");
+    } catch (const CsvLogError& e) {
+      QVERIFY2(QString::fromStdString(e.reason).contains(key), e.what());
+    }
+  }
+
+  void missingFileAndFolder() {
+    QTemporaryDir dir;
+    QVERIFY_THROWS_EXCEPTION(CsvLogError, readCsvLog(dir.filePath("none.csv").toStdString()));
+    QVERIFY_THROWS_EXCEPTION(CsvLogError, readCsvLog(dir.path().toStdString()));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCsvLog)
+#include "test_csv_log.moc"

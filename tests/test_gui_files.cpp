@@ -1,0 +1,394 @@
+// What a user expects of a desktop app's files and helpers (issue 13): opening a saved run
+// with its metadata (scrubbing included) and overlaying a second one, recent files, the
+// window title with its unsaved-changes mark, shortcuts, undo and redo of setting edits,
+// the built-in help at the focused panel's section, and the window icon.
+#include <QAction>
+#include <QFile>
+#include <QMenu>
+#include <QMenuBar>
+#include <QRegularExpression>
+#include <QScrollBar>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTextBrowser>
+#include <QTextBlock>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "app/gui/help_browser.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/recent_files.hpp"
+#include "app/gui/scrubber.hpp"
+#include "app/gui/settings_undo.hpp"
+#include "core/experiment/csv_log.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/scenario/scenario_io.hpp"
+#include "widgets/editors/controller_panel.hpp"
+#include "widgets/editors/experiment_panel.hpp"
+#include "widgets/editors/number_field.hpp"
+#include "widgets/editors/simulator_panel.hpp"
+#include "widgets/map/map_view.hpp"
+#include "widgets/metrics/metrics_table.hpp"
+#include "widgets/model/step_cursor.hpp"
+#include "widgets/plots/time_plot.hpp"
+#include "widgets/plots/time_plots_panel.hpp"
+#include "widgets/stability/conditions_table.hpp"
+#include "widgets/stability/stability_panel.hpp"
+
+#include "tests/gui_test_support.hpp"
+
+using namespace wmr;
+using gui::RunSession;
+using widgets::ConditionsTable;
+
+namespace {
+
+void runToEnd(gui::MainWindow& w) {
+  QSignalSpy done(w.session(), &RunSession::finished);
+  w.setSpeedIndex(4);
+  QVERIFY(w.runAction()->isEnabled());
+  w.runAction()->trigger();
+  QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+}
+
+// A short compare run with a simulator effect on, exported as CSV: run-equality.csv and
+// run-region.csv in `dir`.
+QStringList exportedRun(gui::MainWindow& w, const QTemporaryDir& dir) {
+  w.experimentPanel()->field("duration")->setValue(4.5);
+  test::typeInto(w.experimentPanel()->field("duration"), "4.5");
+  w.simulatorPanel()->setOptions([] {
+    SimulatorOptions o;
+    o.accelerationLimits = true;
+    return o;
+  }());
+  runToEnd(w);
+  return w.exportCsv(dir.filePath("run.csv"));
+}
+
+QMenu* menuNamed(QMainWindow& w, const QString& title) {
+  for (QAction* a : w.menuBar()->actions())
+    if (a->menu() && a->text().remove('&') == title) return a->menu();
+  return nullptr;
+}
+
+}  // namespace
+
+class TestGuiFiles : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() {
+    test::isolateSettings();
+    QSettings().clear();
+  }
+
+  void openRunShowsItAsARunThatJustEnded() {
+    QTemporaryDir dir;
+    std::vector<std::vector<StepRecord>> original;
+    QStringList files;
+    Scenario ran;
+    {
+      gui::MainWindow w;
+      w.show();
+      files = exportedRun(w, dir);
+      QCOMPARE(files.size(), 2);
+      for (int i = 0; i < 2; ++i) original.push_back(w.session()->records(i));
+      ran = w.session()->scenario(0);
+    }
+    gui::MainWindow w;
+    w.show();
+    test::typeInto(w.controllerPanel()->field("q11"), "3");  // the panels change to the run's
+    QCOMPARE(w.openRun(files), QString());
+    QVERIFY(w.session()->state() == RunSession::State::Finished);
+    QCOMPARE(w.session()->laneCount(), 2);
+    QVERIFY(w.controllerPanel()->designChoice() == widgets::DesignChoice::Compare);
+    QCOMPARE(w.controllerPanel()->field("q11")->value().value_or(0), ran.weights.q11);
+    QCOMPARE(w.experimentPanel()->field("duration")->value().value_or(0), 4.5);
+    QVERIFY(w.simulatorPanel()->options().accelerationLimits);
+    for (int i = 0; i < 2; ++i) {
+      const auto& rec = w.session()->records(i);
+      QCOMPARE(rec.size(), original[std::size_t(i)].size());
+      for (std::size_t k = 0; k < rec.size(); ++k) {
+        QCOMPARE(rec[k].t, original[std::size_t(i)][k].t);
+        QVERIFY(rec[k].x == original[std::size_t(i)][k].x);
+        QVERIFY(rec[k].u == original[std::size_t(i)][k].u);
+        QCOMPARE(rec[k].solve.cost, original[std::size_t(i)][k].solve.cost);
+      }
+      QVERIFY(w.session()->scenario(i).design == (i == 0 ? TerminalDesign::Equality : TerminalDesign::Region));
+      QCOMPARE(w.mapView()->travelledPoints(i), int(rec.size()));
+    }
+    QCOMPARE(w.metricsTable()->columnCount(), 2);
+    QVERIFY(w.windowTitle().startsWith("run-equality.csv, run-region.csv"));
+    QVERIFY(!w.isWindowModified());
+    // Scrubbing a loaded run: step k shows record k's plan.
+    gui::Scrubber* s = w.scrubber();
+    QVERIFY(s->enabled());
+    s->slider()->setValue(6);
+    const auto& plan = w.session()->records(1)[6].solve.predictedStates;
+    QCOMPARE(w.mapView()->horizon(1).size(), qsizetype(plan.size()));
+    QCOMPARE(w.mapView()->horizon(1).back().x(), plan.back()(0));
+    QCOMPARE(*w.timePlots()->plots()[0]->stepLine(), w.session()->records(1)[6].t);
+    // Exported again, the logs hold the same rows.
+    const QStringList again = w.exportCsv(dir.filePath("again.csv"));
+    for (int i = 0; i < 2; ++i) {
+      const CsvLog a = readCsvLog(files[i].toStdString()), b = readCsvLog(again[i].toStdString());
+      QCOMPARE(b.records.size(), a.records.size());
+      std::ostringstream x, y;
+      writeCsvLog(x, a.records);
+      writeCsvLog(y, b.records);
+      QVERIFY(x.str() == y.str());
+      QCOMPARE(*b.metadata.find("scenario.json"), *a.metadata.find("scenario.json"));
+      QCOMPARE(*b.metadata.find("simulator.acceleration_limits"), std::string("on"));
+    }
+    // Both files are recent now.
+    QVERIFY(w.recentFiles()->paths().contains(QFileInfo(files[0]).absoluteFilePath()));
+  }
+
+  void malformedRunLosesNothing() {
+    QTemporaryDir dir;
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
+    w.show();
+    w.experimentPanel()->field("duration")->setValue(3);
+    test::typeInto(w.experimentPanel()->field("duration"), "3");
+    runToEnd(w);
+    const QString good = w.exportCsv(dir.filePath("good.csv")).front();
+    const auto before = w.session()->records(0).size();
+    const QString title = w.windowTitle();
+    QFile in(good);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QList<QByteArray> lines = in.readAll().split('\n');
+    int header = 0;
+    while (lines[header].startsWith('#')) ++header;
+    lines[header + 3].replace(0, lines[header + 3].indexOf(','), "three");
+    QFile bad(dir.filePath("bad.csv"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write(lines.join('\n'));
+    bad.close();
+    const QString e = w.openRun({bad.fileName()});
+    QVERIFY2(e.contains("bad.csv") && e.contains(QString("line %1").arg(header + 4)) && e.contains("column t"),
+             qPrintable(e));
+    // The run on screen is untouched.
+    QCOMPARE(w.session()->records(0).size(), before);
+    QCOMPARE(w.windowTitle(), title);
+    QVERIFY(w.session()->state() == RunSession::State::Finished);
+    QVERIFY(!w.recentFiles()->paths().contains(QFileInfo(bad.fileName()).absoluteFilePath()));
+    // Not a log at all, and a missing file.
+    QVERIFY(!w.openRun({dir.filePath("none.csv")}).isEmpty());
+    QFile text(dir.filePath("notes.csv"));
+    QVERIFY(text.open(QIODevice::WriteOnly));
+    text.write("name,score\nada,3\n");
+    text.close();
+    QVERIFY(w.openRun({text.fileName()}).contains("not a run log"));
+    QCOMPARE(w.session()->records(0).size(), before);
+  }
+
+  void overlayIsDrawnBesideTheRun() {
+    QTemporaryDir dir;
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Region);
+    w.show();
+    w.experimentPanel()->field("duration")->setValue(3);
+    test::typeInto(w.experimentPanel()->field("duration"), "3");
+    runToEnd(w);
+    const QString saved = w.exportCsv(dir.filePath("saved.csv")).front();
+    test::typeInto(w.controllerPanel()->field("q11"), "4");
+    w.resetRun();
+    runToEnd(w);
+    QCOMPARE(w.overlayRun({saved}), QString());
+    const auto& traces = w.session()->traces().traces;
+    QCOMPARE(int(traces.size()), 2);
+    QVERIFY(!traces[0].overlay && traces[1].overlay);
+    QCOMPARE(traces[1].label, QString("saved region"));
+    QVERIFY(traces[1].color != traces[0].color);
+    QCOMPARE(w.mapView()->travelledPoints(1), traces[1].size());
+    // In the map's legend, and in the plots' key.
+    bool inLegend = false;
+    for (int i = 0; i < w.mapView()->legend->itemCount(); ++i)
+      if (auto* item = qobject_cast<QCPPlottableLegendItem*>(w.mapView()->legend->item(i)))
+        inLegend = inLegend || item->plottable()->name() == "saved region";
+    QVERIFY(inLegend);
+    QCOMPARE(w.timePlots()->seriesPoints(0, 2), traces[1].size());
+    // It stays over the next run, and scrubbing moves it too.
+    w.resetRun();
+    QCOMPARE(int(w.session()->traces().traces.size()), 2);
+    runToEnd(w);
+    QCOMPARE(w.mapView()->travelledPoints(1), traces[1].size());
+    w.scrubber()->cursor()->seek(4);
+    QCOMPARE(w.mapView()->horizon(1).front().x(), w.session()->traces().traces[1].planX[4].front());
+    QCOMPARE(w.metricsTable()->columnCount(), 1);
+    w.clearOverlays();
+    QCOMPARE(int(w.session()->traces().traces.size()), 1);
+  }
+
+  void recentFilesTitleAndModifiedMark() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("mine.json");
+    Scenario s = *findScenario("circle");
+    s.name = "mine";
+    saveScenarioFile(s, path.toStdString());
+    {
+      gui::MainWindow w;
+      w.show();
+      QVERIFY(w.windowTitle().startsWith("forward-90"));
+      QVERIFY(!w.isWindowModified());
+      QVERIFY(w.openScenarioFile(path));
+      QVERIFY2(w.windowTitle().startsWith("mine.json[*]"), qPrintable(w.windowTitle()));
+      QVERIFY(!w.isWindowModified());
+      test::typeInto(w.controllerPanel()->field("q33"), "0.3");
+      QVERIFY(w.isWindowModified());
+      QVERIFY(w.saveScenarioFile(dir.filePath("mine2.json")));
+      QVERIFY(!w.isWindowModified());
+      QVERIFY(w.windowTitle().startsWith("mine2.json"));
+      QCOMPARE(w.recentFiles()->paths(), QStringList({dir.filePath("mine2.json"), path}));
+    }
+    // Kept across sessions, newest first, in File > Open recent.
+    gui::MainWindow w;
+    w.show();
+    QMenu* file = menuNamed(w, "File");
+    QVERIFY(file);
+    QMenu* recent = w.recentFiles()->menu();
+    QVERIFY(file->actions().contains(recent->menuAction()));
+    QList<QAction*> entries;
+    for (QAction* a : recent->actions())
+      if (a->data().isValid()) entries << a;
+    QCOMPARE(entries.size(), 2);
+    QVERIFY(entries[0]->text().contains("mine2.json"));
+    QVERIFY(entries[1]->text().contains("mine.json"));
+    entries[1]->trigger();
+    QVERIFY(w.currentScenario().reference.kind == ReferenceKind::Circle);
+    QVERIFY(w.windowTitle().startsWith("mine.json"));
+    QCOMPARE(w.recentFiles()->paths().first(), path);  // moved to the top
+    // At most kMax, and Clear empties the list.
+    for (int i = 0; i < 12; ++i) w.recentFiles()->add(dir.filePath(QString("f%1.json").arg(i)));
+    QCOMPARE(w.recentFiles()->paths().size(), gui::RecentFiles::kMax);
+    w.recentFiles()->clear();
+    QVERIFY(w.recentFiles()->paths().isEmpty());
+  }
+
+  void shortcuts() {
+    gui::MainWindow w;
+    QCOMPARE(w.resetAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_R));
+    QCOMPARE(w.exportCsvAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_E));
+    QCOMPARE(w.exportPlotsAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+    QCOMPARE(w.undoAction()->shortcut(), QKeySequence(QKeySequence::Undo));
+    QVERIFY(w.redoAction()->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+    // Ctrl+R resets a finished run.
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.experimentPanel()->field("duration")->setValue(1.5);
+    test::typeInto(w.experimentPanel()->field("duration"), "1.5");
+    runToEnd(w);
+    w.mapView()->setFocus();
+    QTest::keyClick(w.mapView(), Qt::Key_R, Qt::ControlModifier);
+    QVERIFY(w.session()->state() == RunSession::State::Idle);
+    QCOMPARE(w.session()->traces().traces[0].size(), 0);
+  }
+
+  void undoRedoOfAWeightEdit() {
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* q22 = w.controllerPanel()->field("q22");
+    const ConditionsTable* t = w.stabilityPanel()->conditions();
+    const QString before = q22->text();
+    const QString passed = t->text(ConditionsTable::k17a, ConditionsTable::kStatus);
+    QVERIFY(!w.undoAction()->isEnabled());
+    test::typeInto(q22, "-1");  // three keystrokes, one edit
+    QCOMPARE(t->text(ConditionsTable::k17a, ConditionsTable::kStatus), QString("invalid input"));
+    QVERIFY(!w.runAction()->isEnabled());
+    QCOMPARE(w.settingsUndo()->stack()->count(), 1);
+    QVERIFY(w.isWindowModified());
+    // Ctrl+Z with the focus still in the field: the window's undo, not the field's.
+    QTest::keyClick(q22, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(q22->text(), before);
+    QVERIFY(q22->valid());
+    QCOMPARE(t->text(ConditionsTable::k17a, ConditionsTable::kStatus), passed);
+    QVERIFY(w.runAction()->isEnabled());
+    QVERIFY(!w.isWindowModified());
+    QTest::keyClick(q22, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(q22->text(), QString("-1"));
+    QCOMPARE(t->text(ConditionsTable::k17a, ConditionsTable::kStatus), QString("invalid input"));
+    QVERIFY(!w.runAction()->isEnabled());
+    // Two fields, two edits; a preset is one more, undone at once.
+    test::typeInto(q22, "1");
+    test::typeInto(w.controllerPanel()->field("alpha"), "5");
+    const int edits = w.settingsUndo()->stack()->count();
+    w.applyScenario(*findScenario("circle"));
+    QCOMPARE(w.settingsUndo()->stack()->count(), edits + 1);
+    QVERIFY(w.currentScenario().reference.kind == ReferenceKind::Circle);
+    w.undoAction()->trigger();
+    QVERIFY(w.currentScenario().reference.kind == ReferenceKind::Parking);
+    QCOMPARE(w.controllerPanel()->field("alpha")->text(), QString("5"));
+    w.undoAction()->trigger();
+    QCOMPARE(w.controllerPanel()->field("alpha")->text(), QString("4"));
+    QVERIFY(w.undoAction()->text().contains("alpha") || w.redoAction()->text().contains("alpha"));
+    // In the Edit menu.
+    QMenu* edit = menuNamed(w, "Edit");
+    QVERIFY(edit && edit->actions().contains(w.undoAction()) && edit->actions().contains(w.redoAction()));
+  }
+
+  void helpOpensAtTheFocusedPanelsSection() {
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* q11 = w.controllerPanel()->field("q11");
+    q11->setFocus();
+    QTest::keyClick(q11, Qt::Key_F1);
+    gui::HelpBrowser* h = w.helpBrowser();
+    QVERIFY(h && h->isVisible());
+    QCOMPARE(h->section(), QString("Controller panel"));
+    QCOMPARE(h->browser()->textCursor().block().text(), QString("Controller panel"));
+    QVERIFY(h->browser()->verticalScrollBar()->value() > 0);
+    const int controllerAt = h->browser()->verticalScrollBar()->value();
+    w.activateWindow();
+    w.mapView()->setFocus();
+    QTest::keyClick(w.mapView(), Qt::Key_F1);
+    QCOMPARE(h->section(), QString("Map"));
+    QVERIFY(h->browser()->verticalScrollBar()->value() > controllerAt);
+    // Every panel's section exists in the guide.
+    const QStringList headings = h->headings();
+    for (const char* dock : {"dock-experiment", "dock-controller", "dock-simulator", "dock-stability",
+                             "dock-plots", "dock-metrics", "mapView", "toolbar-scrub", "toolbar-run"}) {
+      QWidget* target = w.findChild<QWidget*>(dock);
+      QVERIFY2(target, dock);
+      const QString section = gui::helpSectionFor(target);
+      QVERIFY2(headings.contains(section), qPrintable(section));
+    }
+  }
+
+  // The guide is compiled in with every screenshot it shows, and renders them.
+  void guideAndScreenshotsAreResources() {
+    QFile guide(":/docs/user-guide.md");
+    QVERIFY(guide.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(guide.readAll());
+    QFile source(QStringLiteral(WMR_SOURCE_DIR_FOR_TESTS "/docs/user-guide.md"));
+    QVERIFY(source.open(QIODevice::ReadOnly));
+    QCOMPARE(text, QString::fromUtf8(source.readAll()));
+    const QRegularExpression image(R"(!\[[^\]]*\]\(([^)]+)\))");
+    int images = 0;
+    gui::HelpBrowser h;
+    for (auto m = image.globalMatch(text); m.hasNext();) {
+      const QString path = m.next().captured(1);
+      QVERIFY2(QFile::exists(":/docs/" + path), qPrintable(path + " is not in resources/wmr-nmpc.qrc"));
+      const QVariant img = h.browser()->document()->resource(QTextDocument::ImageResource, QUrl(path));
+      QVERIFY2(img.isValid(), qPrintable(path));
+      ++images;
+    }
+    QVERIFY(images >= 8);
+  }
+
+  void windowIcon() {
+    gui::MainWindow w;
+    QVERIFY(!w.windowIcon().isNull());
+    const QImage expected(":/icons/wmr-nmpc.png");
+    QVERIFY(!expected.isNull());
+    QCOMPARE(w.windowIcon().pixmap(expected.size()).toImage().convertToFormat(QImage::Format_ARGB32),
+             expected.convertToFormat(QImage::Format_ARGB32));
+  }
+};
+
+QTEST_MAIN(TestGuiFiles)
+#include "test_gui_files.moc"
