@@ -217,8 +217,11 @@ class TestGuiFiles : public QObject {
     QCOMPARE(w.mapView()->travelledPoints(1), traces[1].size());
     w.scrubber()->cursor()->seek(4);
     QCOMPARE(w.mapView()->horizon(1).front().x(), w.session()->traces().traces[1].planX[4].front());
-    QCOMPARE(w.metricsTable()->columnCount(), 1);
+    // Table I of both, side by side.
+    QCOMPARE(w.metricsTable()->columnCount(), 2);
+    QVERIFY(w.metricsTable()->horizontalHeaderItem(1)->text().startsWith("saved region"));
     w.clearOverlays();
+    QCOMPARE(w.metricsTable()->columnCount(), 1);
     QCOMPARE(int(w.session()->traces().traces.size()), 1);
   }
 
@@ -385,8 +388,8 @@ class TestGuiFiles : public QObject {
     QVERIFY(!w.windowIcon().isNull());
     const QImage expected(":/icons/wmr-nmpc.png");
     QVERIFY(!expected.isNull());
-    QCOMPARE(w.windowIcon().pixmap(expected.size()).toImage().convertToFormat(QImage::Format_ARGB32),
-             expected.convertToFormat(QImage::Format_ARGB32));
+    QCOMPARE(w.windowIcon().pixmap(expected.size()).toImage().convertToFormat(QImage::Format_ARGB32_Premultiplied),
+             expected.convertToFormat(QImage::Format_ARGB32_Premultiplied));
   }
 };
 

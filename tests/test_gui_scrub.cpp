@@ -114,12 +114,12 @@ class TestGuiScrub : public QObject {
     widgets::TimePlot* plot = w.timePlots()->plots()[2];
     plot->replot();
     const double t = w.session()->records(0)[20].t;
-    const QPoint at(int(plot->xAxis->coordToPixel(t)), plot->axisRect()->rect().center().y());
+    const QPoint at(qRound(plot->xAxis->coordToPixel(t)), plot->axisRect()->rect().center().y());
     QTest::mouseClick(plot, Qt::LeftButton, {}, at);
     QCOMPARE(s->cursor()->step(), 20);
     showsRecord(w, 0, 20);
     const double t2 = w.session()->records(0)[8].t;
-    const QPoint to(int(plot->xAxis->coordToPixel(t2)), at.y());
+    const QPoint to(qRound(plot->xAxis->coordToPixel(t2)), at.y());
     QTest::mousePress(plot, Qt::LeftButton, {}, at);
     QMouseEvent move(QEvent::MouseMove, QPointF(to), plot->mapToGlobal(QPointF(to)), Qt::NoButton,
                      Qt::LeftButton, Qt::NoModifier);
@@ -183,7 +183,7 @@ class TestGuiScrub : public QObject {
     c.follow();
     QVERIFY(c.live());
     QCOMPARE(c.step(), 3);
-    QVERIFY(moved.count() >= 5);
+    QCOMPARE(moved.count(), 4);  // setSteps(3), seek(-5), seek(99), setSteps(4)
   }
 };
 

@@ -21,6 +21,7 @@ class ControllerPanel;
 class ExperimentPanel;
 class MapView;
 class MetricsTable;
+struct MetricsColumn;
 class SimulatorPanel;
 class StabilityPanel;
 class TimePlotsPanel;
@@ -143,6 +144,7 @@ class MainWindow : public QMainWindow {
   // main_window_files.cpp
   void buildFileSupport();  // scrubber, recent files, undo stack, title, shortcuts
   void openRunDialog(bool overlay);
+  void redrawWithOverlays();
   void setDocument(const QString& name);
   void updateTitle();
   // main_window_robot.cpp: the robot's menu, toolbar actions, status line and run rules.
@@ -180,6 +182,7 @@ class MainWindow : public QMainWindow {
   SettingsUndo* undo_ = nullptr;
   HelpBrowser* help_ = nullptr;
   QString document_;  // the scenario, file or run the title names
+  std::vector<widgets::MetricsColumn> overlayColumns_;  // Table I of the overlaid runs
   QByteArray defaultLayout_;
   RunSession* session_ = nullptr;
   Scenario base_;  // name and description of the preset or file the panels started from

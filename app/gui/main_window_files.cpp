@@ -20,18 +20,27 @@
 #include "app/gui/run_files.hpp"
 #include "app/gui/scrubber.hpp"
 #include "app/gui/settings_undo.hpp"
+#include "core/experiment/metrics.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
 #include "widgets/editors/simulator_panel.hpp"
+#include "widgets/metrics/metrics_table.hpp"
+#include "widgets/model/step_cursor.hpp"
 #include "widgets/plots/time_plots_panel.hpp"
 #include "widgets/stability/stability_panel.hpp"
+
+// The resources (resources/wmr-nmpc.qrc: the icon, the user guide and its screenshots) are
+// compiled into the static wmr_gui_lib, whose resource object nothing names: without this
+// call the linker leaves them out of the program.
+static void initResources() { Q_INIT_RESOURCE(wmr_nmpc); }
 
 namespace wmr::gui {
 
 using namespace wmr::widgets;
 
 void MainWindow::buildFileSupport() {
+  initResources();
   setWindowIcon(QIcon(QStringLiteral(":/icons/wmr-nmpc.png")));
 
   scrub_ = new Scrubber(this, session_, map_, plots_, stability_->region());
@@ -217,12 +226,17 @@ QString MainWindow::overlayRun(const QStringList& paths) {
     return QString::fromUtf8(e.what());
   }
   std::vector<RunTrace> traces = session_->overlays();
-  for (RunTrace& t : overlayTraces(runs)) traces.push_back(std::move(t));
+  std::vector<RunTrace> added = overlayTraces(runs);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunDescription& d = runs[i].lane.description;
+    const RunMetrics m = computeMetrics(d.scenario, runs[i].lane.records, d.outcome);
+    QString outcome = QString::fromUtf8(toString(d.outcome.end));
+    if (!d.outcome.message.empty()) outcome += ": " + QString::fromStdString(d.outcome.message);
+    overlayColumns_.push_back({added[i].label, added[i].color, m, outcome});
+    traces.push_back(std::move(added[i]));
+  }
   session_->setOverlays(std::move(traces));
-  prepareViews({});
-  onFrame();
-  if (session_->state() == RunSession::State::Finished) plots_->finish();
-  scrub_->sync();
+  redrawWithOverlays();
   clearOverlayAct_->setEnabled(true);
   for (const QString& p : paths) recent_->add(p);
   statusBar()->showMessage(tr("Overlaid %1 (dashed)").arg(paths.join(", ")), 10000);
@@ -231,11 +245,25 @@ QString MainWindow::overlayRun(const QStringList& paths) {
 
 void MainWindow::clearOverlays() {
   session_->setOverlays({});
-  prepareViews({});
-  onFrame();
-  if (session_->state() == RunSession::State::Finished) plots_->finish();
-  scrub_->sync();
+  overlayColumns_.clear();
+  redrawWithOverlays();
   clearOverlayAct_->setEnabled(false);
+}
+
+// Every view anew with the session's traces and the overlays; a finished run keeps its end
+// (metrics, fitted plots) and the step shown.
+void MainWindow::redrawWithOverlays() {
+  const int step = scrub_->cursor()->live() ? -1 : scrub_->cursor()->step();
+  prepareViews({});
+  if (session_->state() == RunSession::State::Finished) {
+    const QString message = statusBar()->currentMessage();
+    onFinished();
+    statusBar()->showMessage(message);
+  } else {
+    onFrame();
+  }
+  scrub_->sync();
+  if (step >= 0) scrub_->cursor()->seek(step);
 }
 
 void MainWindow::showHelp(const QString& section) {

@@ -116,6 +116,7 @@ void MainWindow::onFinished() {
     cols.push_back({designLabel(tr.design), tr.color, m, outcome});
     summary << QStringLiteral("%1 |e| = %2 mm").arg(tr.label).arg(m.finalPositionError * 1000.0, 0, 'f', 1);
   }
+  cols.insert(cols.end(), overlayColumns_.begin(), overlayColumns_.end());  // beside, to compare
   metrics_->setColumns(cols);
   if (auto* d = findChild<QDockWidget*>("dock-metrics")) d->raise();
   if (warnings.isEmpty())

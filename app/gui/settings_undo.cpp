@@ -102,7 +102,8 @@ SettingsUndo::Snapshot SettingsUndo::snapshot() const {
   s.reserve(qsizetype(widgets_.size()));
   for (QWidget* w : widgets_) {
     if (auto* e = qobject_cast<QLineEdit*>(w)) s << e->text();
-    else if (auto* c = qobject_cast<QComboBox*>(w)) s << QVariantList{c->currentIndex(), c->isEnabled()};
+    // One entry per widget (a list appended as such would add its elements).
+    else if (auto* c = qobject_cast<QComboBox*>(w)) s << QVariant(QVariantList{c->currentIndex(), c->isEnabled()});
     else if (auto* k = qobject_cast<QStackedWidget*>(w)) s << k->currentIndex();
     else if (auto* b = qobject_cast<QAbstractButton*>(w)) s << b->isChecked();
     else if (auto* g = qobject_cast<QGroupBox*>(w)) s << g->isChecked();
