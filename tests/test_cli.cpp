@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QRegularExpression>
 #include <QtTest>
 
 #include <boost/asio/io_context.hpp>
@@ -172,7 +173,11 @@ class TestCli : public QObject {
 
       QFile log(dir.filePath("run-" + design + ".csv"));
       QVERIFY2(log.open(QIODevice::ReadOnly), qPrintable(log.fileName()));
-      QCOMPARE(QString(log.readAll()).split('\n', Qt::SkipEmptyParts).size(), 1 + 10);
+      // The metadata lines (docs/log-format.md), the header, one row per step.
+      const QStringList lines = QString(log.readAll()).split('\n', Qt::SkipEmptyParts);
+      QCOMPARE(lines.filter(QRegularExpression("^[^#]")).size(), 1 + 10);
+      QVERIFY(lines.contains("# design: " + design));
+      QVERIFY(lines.contains("# app: wmr-nmpc-cli"));
 
       const QString alone = dir.filePath("alone-" + design + ".csv");
       const Result one = cli(base + QStringList{"--design", design, "--json", "--csv", alone});
@@ -185,7 +190,15 @@ class TestCli : public QObject {
       // The logs agree in every column but the solve time, which is each lane's own.
       QFile aloneLog(alone);
       QVERIFY(aloneLog.open(QIODevice::ReadOnly) && log.seek(0));
-      const QStringList a = QString(log.readAll()).split('\n'), b = QString(aloneLog.readAll()).split('\n');
+      QStringList a = QString(log.readAll()).split('\n'), b = QString(aloneLog.readAll()).split('\n');
+      // The same metadata but for the time of writing; then the rows.
+      const QRegularExpression comment("^#"), date("^# date: ");
+      QStringList ma = a.filter(comment), mb = b.filter(comment);
+      ma.removeIf([&](const QString& l) { return date.match(l).hasMatch(); });
+      mb.removeIf([&](const QString& l) { return date.match(l).hasMatch(); });
+      QCOMPARE(ma, mb);
+      a.removeIf([&](const QString& l) { return comment.match(l).hasMatch(); });
+      b.removeIf([&](const QString& l) { return comment.match(l).hasMatch(); });
       QCOMPARE(a.size(), b.size());
       const int ms = a[0].split(',').indexOf("solve_ms");
       for (int i = 0; i < a.size(); ++i) {

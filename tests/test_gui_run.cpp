@@ -139,7 +139,11 @@ class TestGuiRun : public QObject {
       QVERIFY(csv[i].endsWith(i == 0 ? "run-equality.csv" : "run-region.csv"));
       QFile f(csv[i]);
       QVERIFY(f.open(QIODevice::ReadOnly));
-      const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+      QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+      // The metadata first (docs/log-format.md): comment lines, one of them the design.
+      QVERIFY(lines.first().startsWith("# format: wmr-nmpc-log"));
+      QVERIFY(lines.contains(QByteArray("# design: ") + (i == 0 ? "equality" : "region")));
+      while (lines.first().startsWith('#')) lines.removeFirst();
       const QList<QByteArray> header = lines.first().trimmed().split(',');
       QCOMPARE(header.size(), int(csvColumns().size()));
       QCOMPARE(header.first().toStdString(), csvColumns().front());

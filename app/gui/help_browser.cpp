@@ -3,6 +3,14 @@
 #include <QAbstractTextDocumentLayout>
 #include <QDesktopServices>
 #include <QDir>
+#include <QImage>
+#include <QPixmap>
+#include <QTextCursor>
+#include <QTextFragment>
+#include <QTextImageFormat>
+#include <algorithm>
+#include <cmath>
+#include <vector>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
@@ -66,6 +74,44 @@ HelpBrowser::HelpBrowser(QWidget* parent) : QDialog(parent) {
     browser_->setPlainText(tr("docs/user-guide.md is neither compiled in nor beside the program."));
   else
     browser_->setSource(source, QTextDocument::MarkdownResource);
+  fitImages();
+}
+
+void HelpBrowser::resizeEvent(QResizeEvent* e) {
+  QDialog::resizeEvent(e);
+  fitImages();
+  if (!section_.isEmpty()) showSection(section_);
+}
+
+void HelpBrowser::fitImages() {
+  QTextDocument* doc = browser_->document();
+  const int page = std::max(240, std::max(browser_->viewport()->width(), width() - 60) - 30);
+  struct Image {
+    int from, length;
+    QTextImageFormat format;
+  };
+  std::vector<Image> images;
+  for (QTextBlock b = doc->begin(); b.isValid(); b = b.next())
+    for (auto it = b.begin(); !it.atEnd(); ++it) {
+      const QTextFragment f = it.fragment();
+      if (f.charFormat().isImageFormat())
+        images.push_back({f.position(), f.length(), f.charFormat().toImageFormat()});
+    }
+  for (Image& im : images) {
+    const QVariant data = doc->resource(QTextDocument::ImageResource, QUrl(im.format.name()));
+    QImage img = data.value<QImage>();
+    if (img.isNull() && data.canConvert<QPixmap>()) img = data.value<QPixmap>().toImage();
+    if (img.isNull()) img = QImage::fromData(data.toByteArray());
+    if (img.isNull() || img.width() <= 0) continue;
+    const double w = std::min<double>(page, img.width());
+    if (std::abs(im.format.width() - w) < 1.0) continue;
+    im.format.setWidth(w);
+    im.format.setHeight(w * img.height() / img.width());
+    QTextCursor c(doc);
+    c.setPosition(im.from);
+    c.setPosition(im.from + im.length, QTextCursor::KeepAnchor);
+    c.setCharFormat(im.format);
+  }
 }
 
 QStringList HelpBrowser::headings() const {

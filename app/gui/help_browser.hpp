@@ -24,8 +24,13 @@ class HelpBrowser : public QDialog {
   // Headings of the guide, in order.
   QStringList headings() const;
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
   void follow(const QUrl& url);
+  // Screenshots as wide as the page, not as wide as the screen they were taken on.
+  void fitImages();
 
   QTextBrowser* browser_;
   QString section_;
