@@ -7,6 +7,7 @@
 
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/reproduction.hpp"
+#include "core/experiment/run_metadata.hpp"
 #include "tests/untimed.hpp"
 #include "widgets/report/paper_figures.hpp"
 
@@ -25,7 +26,11 @@ class TestReproduce : public QObject {
     });
     QCOMPARE(int(rep.runs.size()), 30);
     QTemporaryDir dir;
-    writeReproduction(rep, dir.path().toStdString());
+    RunDescription how;
+    how.app = "test";
+    how.version = "1.2.3";
+    how.solver.tolerance = 1e-8;
+    writeReproduction(rep, dir.path().toStdString(), how);
 
     QFile table(dir.filePath("table1.csv"));
     QVERIFY(table.open(QIODevice::ReadOnly));
@@ -47,9 +52,19 @@ class TestReproduce : public QObject {
 
     QFile log(dir.filePath("logs/circle-region.csv"));
     QVERIFY(log.open(QIODevice::ReadOnly));
-    const QStringList rows = QString(log.readAll()).split('\n', Qt::SkipEmptyParts);
+    QStringList rows = QString(log.readAll()).split('\n', Qt::SkipEmptyParts);
+    rows.removeIf([](const QString& r) { return r.startsWith('#'); });  // the metadata
     QCOMPARE(rows[0].split(',').size(), int(csvColumns().size()));
     QCOMPARE(rows.size(), 1 + 125);  // 25 s at 0.2 s
+    // Each log says which run it is, for File > Open run.
+    const CsvLog read = readCsvLog(dir.filePath("logs/circle-region.csv").toStdString());
+    const LoggedRun info = describeLog(read);
+    QVERIFY(info.scenario && info.scenario->name == "circle");
+    QVERIFY(info.design == TerminalDesign::Region);
+    QCOMPARE(info.solver.tolerance, 1e-8);
+    QCOMPARE(info.app, std::string("test"));
+    QVERIFY(info.simulator.has_value());
+    QCOMPARE(info.outcome.steps, 125);
     QVERIFY(QFile::exists(dir.filePath("tracking.md")));
 
     const QStringList figures = widgets::renderPaperFigures(rep, dir.path());

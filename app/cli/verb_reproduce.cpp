@@ -13,6 +13,7 @@
 #include "app/cli/figures.hpp"
 #include "app/cli/verbs.hpp"
 #include "core/experiment/reproduction.hpp"
+#include "core/experiment/run_metadata.hpp"
 
 namespace wmr::cli {
 
@@ -56,7 +57,12 @@ int reproduceVerb(const std::vector<std::string>& argv) {
                  total, r.scenario.name.c_str(), std::string(toString(r.scenario.design)).c_str(),
                  m.finalError(0) * 1000, m.finalError(1) * 1000, m.finalError(2), m.solveMs.median);
   });
-  writeReproduction(rep, out);
+  RunDescription how;
+  how.app = "wmr-nmpc-cli";
+  how.version = WMR_VERSION;
+  how.solver = ro.solver;
+  how.substeps = ro.substeps;
+  writeReproduction(rep, out, how);
   std::cout << "wrote " << out << "/table1.md, table1.csv, tracking.md and " << rep.runs.size()
             << " logs in " << out << "/logs\n";
   if (!args.flag("no-figures")) {

@@ -1,11 +1,9 @@
 #include "app/gui/help.hpp"
 
 #include <QCoreApplication>
-#include <QDesktopServices>
 #include <QDir>
 #include <QFileInfo>
 #include <QMessageBox>
-#include <QUrl>
 
 namespace wmr::gui {
 
@@ -24,20 +22,6 @@ QString userGuidePath() {
   for (const QString& c : candidates)
     if (QFileInfo::exists(c)) return QFileInfo(c).canonicalFilePath();
   return {};
-}
-
-void openUserGuide(QWidget* parent) {
-  const QString path = userGuidePath();
-  if (path.isEmpty()) {
-    QMessageBox::warning(parent, QObject::tr("User guide"),
-                         QObject::tr("docs/user-guide.md was not found beside the program or "
-                                     "in the source tree."));
-    return;
-  }
-  if (!QDesktopServices::openUrl(QUrl::fromLocalFile(path)))
-    QMessageBox::information(parent, QObject::tr("User guide"),
-                             QObject::tr("No viewer for Markdown files is configured; the "
-                                         "guide is at\n%1").arg(path));
 }
 
 void showAbout(QWidget* parent) {

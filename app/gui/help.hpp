@@ -1,6 +1,6 @@
 #pragma once
-// The Help menu: the user guide (docs/user-guide.md, opened with the desktop's viewer) and
-// the About box.
+// The Help menu's About box, and where the user guide is on disk (the built-in help,
+// help_browser.*, shows the copy compiled into the resources and falls back to this one).
 #include <QString>
 
 class QWidget;
@@ -9,7 +9,6 @@ namespace wmr::gui {
 
 // The guide beside the build tree or the installed app; empty when none is found.
 QString userGuidePath();
-void openUserGuide(QWidget* parent);
 void showAbout(QWidget* parent);
 
 }  // namespace wmr::gui

@@ -1,4 +1,5 @@
 #include "core/experiment/reproduction.hpp"
+#include "core/experiment/run_metadata.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -149,12 +150,31 @@ void prepareReproductionDir(const std::string& dir) {
   fs::remove(probe, ec);
 }
 
-void writeReproduction(const Reproduction& r, const std::string& dir) {
+namespace {
+void writeAll(const Reproduction& r, const std::string& dir, const RunDescription* how) {
   prepareReproductionDir(dir);
   writeFile(dir + "/table1.md", table1Markdown(r));
   writeFile(dir + "/table1.csv", table1Csv(r));
   writeFile(dir + "/tracking.md", trackingMarkdown(r));
-  for (const auto& run : r.runs) writeCsvLog(dir + "/" + run.logFile, run.records);
+  for (const auto& run : r.runs) {
+    CsvMetadata meta;
+    if (how) {
+      RunDescription d = *how;
+      d.scenario = run.scenario;
+      d.outcome = run.outcome;
+      d.simulator = SimulatorOptions{};  // section V runs on the ideal simulator
+      d.plant = Simulator(*d.simulator).name();
+      meta = runMetadata(d);
+    }
+    writeCsvLog(dir + "/" + run.logFile, run.records, meta);
+  }
+}
+}  // namespace
+
+void writeReproduction(const Reproduction& r, const std::string& dir) { writeAll(r, dir, nullptr); }
+
+void writeReproduction(const Reproduction& r, const std::string& dir, const RunDescription& how) {
+  writeAll(r, dir, &how);
 }
 
 }  // namespace wmr

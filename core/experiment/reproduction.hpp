@@ -37,8 +37,12 @@ Reproduction reproducePaper(const RunOptions& options,
 void prepareReproductionDir(const std::string& dir);
 
 // Writes table1.md, table1.csv, tracking.md, tracking.csv and logs/*.csv under `dir`
-// (created when missing). Throws std::runtime_error naming the file that failed.
+// (created when missing). Throws std::runtime_error naming the file that failed. With
+// `how` (the program, its version and the run options), each log starts with its run's
+// metadata (docs/log-format.md), so that the app can open it.
 void writeReproduction(const Reproduction& r, const std::string& dir);
+struct RunDescription;
+void writeReproduction(const Reproduction& r, const std::string& dir, const RunDescription& how);
 
 std::string table1Markdown(const Reproduction& r);
 std::string table1Csv(const Reproduction& r);
