@@ -2,19 +2,24 @@
 
 #include <QGuiApplication>
 #include <algorithm>
+#include <map>
 #include <QScreen>
 
 #include <QAction>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QScrollArea>
+#include <QScrollBar>
+#include <QTimer>
 #include <QStatusBar>
 #include <QUndoStack>
 
 #include "app/gui/preview.hpp"
 #include "app/gui/robot_link.hpp"
 #include "app/gui/settings_undo.hpp"
+#include "app/gui/scenario_summary.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/stability/conditions.hpp"
@@ -87,6 +92,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() = default;
 
+// Grown back from a small size, panels that scroll take the room they need again, as far as
+// the window has it; shrinking leaves the user's sizes alone.
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  if (e->oldSize().isValid() && (e->size().width() > e->oldSize().width() ||
+                                 e->size().height() > e->oldSize().height()))
+    QTimer::singleShot(0, this, &MainWindow::unclipDocks);
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  QTimer::singleShot(0, this, &MainWindow::unclipDocks);  // a restored geometry may be larger
+}
+
+void MainWindow::unclipDocks() {
+  // What each panel misses of its content (its scroll bars' ranges); docks that share a tab
+  // group share one size, so the group takes the largest need of its members.
+  std::map<QDockWidget*, QSize> need;
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    auto* area = qobject_cast<QScrollArea*>(d->widget());
+    if (!area || !area->widget() || d->isFloating() || d->isHidden()) continue;
+    need[d] = {area->horizontalScrollBar()->maximum(), area->verticalScrollBar()->maximum()};
+  }
+  QList<QDockWidget*> wide, tall;
+  QList<int> widths, heights;
+  for (auto [d, n] : need) {
+    for (QDockWidget* other : tabifiedDockWidgets(d))
+      if (auto it = need.find(other); it != need.end()) n = n.expandedTo(it->second);
+    if (n.width() > 0) wide << d, widths << d->width() + n.width() + 2;
+    if (n.height() > 0) tall << d, heights << d->height() + n.height() + 2;
+  }
+  if (!wide.isEmpty()) resizeDocks(wide, widths, Qt::Horizontal);
+  if (!tall.isEmpty()) resizeDocks(tall, heights, Qt::Vertical);
+}
+
 void MainWindow::buildDocks() {
   map_ = new MapView;
   setCentralWidget(map_);
@@ -117,10 +157,26 @@ void MainWindow::buildDocks() {
   // Side panels in proportion to the window, so the map and the plots keep room on a
   // 1280 x 800 screen.
   const int w = width();
-  resizeDocks({dExp, dStab}, {std::min(400, w * 28 / 100), std::min(430, w * 31 / 100)},
-              Qt::Horizontal);
+  // Never narrower than the controller's fields (a 1024 px screen cut them), never more
+  // than 400 px.
+  const int left = std::clamp(w * 28 / 100, controller_->minimumSizeHint().width() + 24, 400);
+  resizeDocks({dExp, dStab}, {left, std::min(430, w * 31 / 100)}, Qt::Horizontal);
   resizeDocks({dStab, dMet}, {700, 300}, Qt::Vertical);
   resizeDocks({dPlots}, {400}, Qt::Vertical);
+  // A short screen (a 1280 x 800 laptop) has no height for the stability panel above the
+  // metrics: they share the right side as tabs, stability in front, the metrics raised at the
+  // end of a run (onFinished).
+  if (height() < kTallEnough) {
+    tabifyDockWidget(dStab, dMet);
+    dStab->raise();
+    // Likewise on the left: the experiment, controller and simulator panels each get the
+    // whole height, the controller in front (the weights are what a session tunes).
+    tabifyDockWidget(dExp, dCtl);
+    tabifyDockWidget(dCtl, dSim);
+    dCtl->raise();
+    resizeDocks({dPlots}, {height() * 40 / 100}, Qt::Vertical);
+  }
+
 
   validation_ = new QLabel;
   validation_->setObjectName("validationMessage");
@@ -146,8 +202,11 @@ void MainWindow::applyScenario(const Scenario& s) {
     // One undoable step; the new scenario is the clean state of the unsaved-changes mark.
     SettingsUndo::Batch batch(undo_, tr("Scenario %1").arg(QString::fromStdString(s.name)));
     base_ = s;
+    experiment_->setFileMessage({}, false);  // a file's "Loaded" is not this scenario's
     experiment_->setScenario(s);
     controller_->setScenario(s);
+    // A run of the previous scenario must not stay on screen (or be exported) as this one's.
+    if (!session_->active()) resetRun();
     map_->fitAll();
   }
   undo_->markClean();
@@ -188,8 +247,9 @@ QStringList MainWindow::settingsErrors() const {
 // The user's Ipopt options file, checked by core against the options Ipopt registers; again
 // only when its name or its modification time changes, since this runs on every keystroke.
 QString MainWindow::ipoptOptionsError() const {
-  const QString path = QString::fromStdString(currentSolverOptions().ipoptOptionsFile);
-  if (path.isEmpty()) return {};
+  const SolverOptions o = currentSolverOptions();
+  const QString path = QString::fromStdString(o.ipoptOptionsFile);
+  if (path.isEmpty() || o.solver != "ipopt") return {};  // the file is Ipopt's alone
   const QDateTime modified = QFileInfo(path).lastModified();
   if (path != ipoptCheck_.path || modified != ipoptCheck_.modified) {
     ipoptCheck_ = {path, modified, {}};
@@ -207,6 +267,7 @@ QStringList MainWindow::validationErrors() const { return settingsErrors() + rob
 QString MainWindow::validationMessage() const { return validation_->text(); }
 
 void MainWindow::onSettingsEdited() {
+  experiment_->markFileEdited();
   updateStability();
   if (!session_->active()) updatePreview();
   updateActions();
@@ -272,11 +333,11 @@ void MainWindow::updateActions() {
     validation_->setText(tr("Run disabled: %1").arg(errors.join("; ")));
     validation_->setStyleSheet("color: #b71c1c;");
   } else {
-    const Scenario s = currentScenario();
     const QString where = robot_->connected() ? tr(" on the robot") : QString();
-    validation_->setText(active ? tr("Running %1%2").arg(QString::fromStdString(s.description), where)
-                                : tr("Ready: %1. Space runs%2, Esc stops.")
-                                      .arg(QString::fromStdString(s.description), where));
+    const QString what = active ? scenarioSummary(session_->scenario(0), session_->scenario(0))
+                                : scenarioSummary(currentScenario(), base_);
+    validation_->setText(active ? tr("Running %1%2").arg(what, where)
+                                : tr("Ready: %1. Space runs%2, Esc stops.").arg(what, where));
     validation_->setStyleSheet({});
   }
   static const char* names[] = {"idle", "running", "paused", "finished"};

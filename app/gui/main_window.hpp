@@ -118,10 +118,14 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  void showEvent(QShowEvent* e) override;
 
  private:
   // main_window.cpp: panels and their wiring.
+  static constexpr int kTallEnough = 900;  // px of window height for stability above metrics
   void buildDocks();
+  void unclipDocks();
   void onSettingsEdited();
   void updateStability();
   void updatePreview();
@@ -132,6 +136,7 @@ class MainWindow : public QMainWindow {
   void loadScenario();
   void saveScenario();
   void exportCsvDialog();
+  std::string runName() const;  // the scenario of the run on screen, for export file names
   void exportPlotsDialog();
   void restoreLayout();
   void saveLayout() const;
