@@ -42,7 +42,10 @@ Scrubber::Scrubber(QMainWindow* window, RunSession* session, MapView* map, TimeP
   slider_->setMinimumWidth(200);
   label_ = new QLabel;
   label_->setObjectName("scrubLabel");
-  label_->setMinimumWidth(label_->fontMetrics().horizontalAdvance("t = 0000.00 s   step 00000 / 00000  "));
+  // A fixed size: the text changes every frame of a run, and a label whose size hint moves
+  // makes the whole window lay itself out again each time.
+  label_->setFixedSize(label_->fontMetrics().horizontalAdvance("t = 0000.00 s   step 00000 / 00000  (latest)  "),
+                       label_->sizeHint().height());
   bar_->addWidget(new QLabel(tr(" Step ")));
   bar_->addWidget(slider_);
   bar_->addWidget(label_);

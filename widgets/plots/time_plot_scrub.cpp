@@ -10,6 +10,8 @@ void TimePlot::setStepLine(std::optional<double> t) {
     stepLine_->setSelectable(false);
     stepLine_->setVisible(false);
   }
+  // Called every frame of a run (to keep it hidden): nothing to redraw then.
+  if (stepLine() == t) return;
   stepLine_->setVisible(t.has_value());
   if (t) {
     stepLine_->point1->setCoords(*t, 0);
