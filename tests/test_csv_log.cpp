@@ -175,6 +175,20 @@ class TestCsvLog : public QObject {
     QCOMPARE(b.failures, a.failures);
   }
 
+  // A robot run's log names the robot and has no simulator settings.
+  void robotRunHasNoSimulatorSettings() {
+    const Recorded r = record(TerminalDesign::Equality);
+    RunDescription d = describe(r);
+    d.simulator.reset();
+    d.plant = "Pioneer robot 'emu' (p3at) at tcp:127.0.0.1:8101";
+    const CsvLog log = read(write(r.records, runMetadata(d)));
+    for (const auto& [k, v] : log.metadata.entries) QVERIFY2(k.rfind("simulator.", 0) != 0, k.c_str());
+    const LoggedRun info = describeLog(log);
+    QVERIFY(!info.simulator);
+    QCOMPARE(info.plant, d.plant);
+    compareRecords(r.records, log.records);
+  }
+
   // Metadata lines come first and start with '#'; the body is plain CSV with one header.
   void bodyStaysPlainCsv() {
     const Recorded r = record(TerminalDesign::Equality);
