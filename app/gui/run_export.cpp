@@ -7,6 +7,7 @@
 #include "app/gui/run_session.hpp"
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/run_metadata.hpp"
+#include "core/util/version.hpp"
 
 namespace wmr::gui {
 
@@ -23,7 +24,7 @@ QStringList exportCsv(const RunSession& session, const QString& path) {
     }
     RunDescription d = session.description(i);
     d.app = "wmr-nmpc";
-    d.version = WMR_VERSION;
+    d.version = kVersion;
     writeCsvLog(file.toStdString(), session.records(i), runMetadata(d));
     written << file;
   }

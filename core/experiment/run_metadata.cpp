@@ -4,9 +4,9 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "core/scenario/scenario_io.hpp"
-#include "core/util/json.hpp"
 
 namespace wmr {
 
@@ -85,7 +85,8 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
     m.set("simulator.seed", std::to_string(so.seed));
     m.set("simulator.substeps", std::to_string(so.substeps));
   }
-  m.set("scenario.json", json::write(json::parse(scenarioToJson(s)), 0));
+  // The scenario file's text on one line, its members in their order.
+  m.set("scenario.json", nlohmann::ordered_json::parse(scenarioToJson(s)).dump());
   return m;
 }
 
