@@ -16,6 +16,8 @@
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
 #include "core/experiment/reproduction.hpp"
+#include "core/experiment/run_metadata.hpp"
+#include "core/util/version.hpp"
 
 namespace wmr::cli {
 
@@ -66,7 +68,12 @@ int reproduce(const ReproduceArgs& args) {
                  total, r.scenario.name.c_str(), std::string(toString(r.scenario.design)).c_str(),
                  m.finalError(0) * 1000, m.finalError(1) * 1000, m.finalError(2), m.solveMs.median);
   });
-  writeReproduction(rep, out);
+  RunDescription how;
+  how.app = "wmr-nmpc-cli";
+  how.version = kVersion;
+  how.solver = ro.solver;
+  how.substeps = ro.substeps;
+  writeReproduction(rep, out, how);
   std::cout << "wrote " << out << "/table1.md, table1.csv, tracking.md and " << rep.runs.size()
             << " logs in " << out << "/logs\n";
   if (!args.noFigures) {

@@ -16,9 +16,11 @@
 #include "app/common/exit_codes.hpp"
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/run_metadata.hpp"
 #include "core/experiment/metrics_json.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/simulation/simulator.hpp"
+#include "core/util/version.hpp"
 
 namespace wmr::cli {
 
@@ -148,7 +150,13 @@ int run(const RunArgs& args) {
   for (std::size_t i = 0; i < outs.size(); ++i) {
     const Scenario& s = scenarios[i];
     const RunMetrics m = computeMetrics(s, runner.records(int(i)), outs[i]);
-    if (!csvPaths.empty()) writeCsvLog(csvPaths[i], runner.records(int(i)));
+    if (!csvPaths.empty()) {
+      // The log says what produced it (docs/log-format.md), so that the app can open it.
+      RunDescription d{"wmr-nmpc-cli", kVersion, s, ro.solver, ro.substeps, std::nullopt,
+                       plants[i]->name(), outs[i]};
+      if (args.robot.empty()) d.simulator = simOptions;
+      writeCsvLog(csvPaths[i], runner.records(int(i)), runMetadata(d));
+    }
     if (args.json) {
       if (several) byDesign[std::string(toString(s.design))] = metricsToJson(s, outs[i], m);
       else std::cout << json::write(metricsToJson(s, outs[i], m)) << "\n";

@@ -93,7 +93,8 @@ void MapView::configure(const TraceSet& set) {
   lanes_.clear();
   for (const RunTrace& tr : set.traces) {
     Lane l;
-    l.path = curve(this, QPen(tr.color, 2.0), tr.label);
+    // An overlaid run (a saved one, for comparison) is dashed.
+    l.path = curve(this, QPen(tr.color, 2.0, tr.overlay ? Qt::DashLine : Qt::SolidLine), tr.label);
     // In compare mode the robots start on one pose: the first is filled, the others are bold
     // dashed outlines, so that two overlapping robots read as two and not as one blend.
     const bool first = lanes_.empty();
