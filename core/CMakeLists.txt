@@ -68,10 +68,13 @@ wmr_layer(simulation DEPS wmr_model)
 # robot: the Pioneer protocol, its Boost.Asio client, PioneerPlant and the emulator.
 wmr_layer(robot DEPS wmr_model wmr_problem wmr_simulation Boost::headers Threads::Threads)
 target_compile_definitions(wmr_robot PUBLIC BOOST_ASIO_NO_DEPRECATED)
-# experiment: the closed-loop runner, metrics, logs and the reproduction of section V.
+# experiment: the closed-loop runner, metrics, logs and the reproduction of section V; its
+# study/ folder, the parameter studies over grids of closed loops, joins the same library.
+file(GLOB WMR_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiment/study/*.cpp)
 wmr_layer(experiment
   DEPS wmr_control wmr_nmpc wmr_riccati wmr_ocp wmr_scenario wmr_simulation wmr_model wmr_reference
-       wmr_util)
+       wmr_util wmr_stability
+  SOURCES ${WMR_STUDY_SOURCES})
 
 # wmr_core: every layer, for the executables and the widgets, which sit above all of them.
 add_library(wmr_core INTERFACE)

@@ -26,6 +26,7 @@ wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS wmr_nmpc PkgConfig::IPOP
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment)
 wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment)
 wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment)
+wmr_add_test(test_study SOURCES test_study.cpp LIBS wmr_experiment)
 wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets)
 wmr_add_test(test_robot_codec SOURCES test_robot_codec.cpp LIBS wmr_robot)
 wmr_add_test(test_robot_sip SOURCES test_robot_sip.cpp LIBS wmr_robot)

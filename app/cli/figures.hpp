@@ -1,11 +1,12 @@
 #pragma once
-// The figures of `reproduce` are the CLI's only use of Qt. A build with the GUI draws them
+// The figures of `reproduce` and the map of `sweep --png` are the CLI's only use of Qt. A build with the GUI draws them
 // (figures_qt.cpp, through widgets/report); a headless build, on a robot's PC without Qt,
 // links figures_none.cpp and still writes every table and log.
 #include <string>
 #include <vector>
 
 #include "core/experiment/reproduction.hpp"
+#include "core/experiment/study/study.hpp"
 
 namespace wmr::cli {
 
@@ -15,5 +16,11 @@ std::string figuresUnavailable();
 // Writes the figures like Figs. 2-5 into `dir` and returns the files written. Throws
 // std::runtime_error when one cannot be saved, or when figuresUnavailable() is not empty.
 std::vector<std::string> renderFigures(const Reproduction& r, const std::string& dir);
+
+// The heat map of a study's metric for the design in lane `lane`, with its colour bar, the
+// axes' units and the boundary of (17), saved as a PNG at `path`. Throws std::runtime_error
+// like renderFigures().
+void renderStudyMap(const study::StudyConfig& c, const std::vector<study::CellResult>& cells,
+                    const std::string& metric, int lane, const std::string& path);
 
 }  // namespace wmr::cli

@@ -13,4 +13,9 @@ std::vector<std::string> renderFigures(const Reproduction&, const std::string&) 
   throw std::runtime_error("no figures: " + figuresUnavailable());
 }
 
+void renderStudyMap(const study::StudyConfig&, const std::vector<study::CellResult>&,
+                    const std::string&, int, const std::string&) {
+  throw std::runtime_error("no map: " + figuresUnavailable());
+}
+
 }  // namespace wmr::cli

@@ -4,17 +4,40 @@
 
 #include "app/cli/figures.hpp"
 #include "widgets/report/paper_figures.hpp"
+#include "widgets/study/study_map.hpp"
 
 namespace wmr::cli {
 
 std::string figuresUnavailable() { return {}; }
 
+namespace {
+// QCustomPlot renders through QWidget and needs a QApplication, for as long as it draws.
+struct Application {
+  // The off-screen platform unless the user chose one, set before the application exists.
+  bool platform = qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") ? qputenv("QT_QPA_PLATFORM", "offscreen") : true;
+  int argc = 1;
+  char name[13] = "wmr-nmpc-cli";
+  char* argv[2] = {name, nullptr};
+  QApplication app{argc, argv};
+};
+}  // namespace
+
+void renderStudyMap(const study::StudyConfig& c, const std::vector<study::CellResult>& cells,
+                    const std::string& metric, int lane, const std::string& path) {
+  Application app;
+  widgets::StudyMap map;
+  map.resize(900, 700);
+  map.setStudy(c);
+  map.setMetric(QString::fromStdString(metric));
+  map.setLane(lane);
+  map.setCells(cells);
+  map.replot();
+  if (!map.savePng(QString::fromStdString(path), 900, 700))
+    throw std::runtime_error("cannot save " + path);
+}
+
 std::vector<std::string> renderFigures(const Reproduction& r, const std::string& dir) {
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  int qargc = 1;
-  char name[] = "wmr-nmpc-cli";
-  char* qargv[] = {name, nullptr};
-  QApplication app(qargc, qargv);
+  Application app;
   std::vector<std::string> files;
   for (const QString& f : widgets::renderPaperFigures(r, QString::fromStdString(dir)))
     files.push_back(f.toStdString());

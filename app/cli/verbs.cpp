@@ -66,6 +66,41 @@ const std::vector<Verb>& verbs() {
        "                         repeat, solver, linear_solver, median_ms, mean_ms, p95_ms, p99_ms,\n"
        "                         max_ms, mean_iterations, failures, deadline_misses\n",
        benchVerb},
+      {"sweep",
+       "sweep (--scenario NAME | --preset NAME) --param NAME=SPEC [--param NAME=SPEC] [--design NAME|compare] "
+       "[--metric M] [--csv FILE] [--png FILE] [--json]",
+       "a parameter study: one or two settings swept over a grid of closed loops, one row per grid point",
+       std::string("      --scenario NAME    catalogue name or scenario file\n"
+                   "      --preset NAME      a study that answers one of the paper's questions:\n"
+                   "                         stall-map, feasible-horizon, remove-the-stall, robustness\n"
+                   "                         (--param, --design and the rest override it)\n"
+                   "      --param NAME=SPEC  a swept setting, once per axis (x, then y). SPEC is\n"
+                   "                         LO:HI:COUNT (evenly spaced), log:LO:HI:COUNT or V1,V2,...\n"
+                   "                         NAME: q11 q22 q33 r11 r22 alpha beta N dt theta_r x_r y_r\n"
+                   "                         start_x start_y start_theta v_min v_max omega_min omega_max\n"
+                   "                         noise (sigma, m and rad; 0 off) delay (0 or 1) accel (m/s^2)\n"
+                   "      --design NAME      equality, region or none (default: the scenario's);\n"
+                   "                         compare: both stabilizing designs in every cell\n"
+                   "      --keep-admissible  move alpha and beta of each cell into (17a), (17b)\n"
+                   "      --N N, --dt S, --duration S   override the scenario\n"
+                   "      --metric M         the map's metric (default e_mm): e_mm xe_mm ye_mm abs_ye_mm\n"
+                   "                         theta_e gamma failures iterations at_rest margin_17a\n"
+                   "                         margin_17b c_median_ms c_p99_ms deadline_misses\n"
+                   "      --show DESIGN      compare: the design the map shows (default equality)\n"
+                   "      --csv FILE         the table (default: stdout unless --json), one row per\n"
+                   "                         grid point and design, finished cells only\n"
+                   "      --png FILE         the heat map with a colour bar and the (17) boundary\n"
+                   "      --json             print the study as JSON\n"
+                   "      --threads N        worker threads (default 0: every core); the numbers do\n"
+                   "                         not depend on it\n"
+                   "      --speedup          run the study on one thread, then on --threads, and\n"
+                   "                         report both wall times and their ratio\n"
+                   "      --solver ipopt|riccati, --linear-solver ldl|mumps, --tol X, --max-iter N,\n"
+                   "      --substeps N, --time-limit S, --ipopt-options FILE   as for run\n"
+                   "      --quiet            no progress lines on stderr\n"
+                   "      Ctrl-C stops the study and writes the cells finished so far (exit 130).\n") +
+           kSimulatorHelp,
+       sweepVerb},
   };
   return list;
 }

@@ -22,5 +22,6 @@ int conditionsVerb(const std::vector<std::string>& args);
 int runVerb(const std::vector<std::string>& args);
 int reproduceVerb(const std::vector<std::string>& args);
 int benchVerb(const std::vector<std::string>& args);
+int sweepVerb(const std::vector<std::string>& args);
 
 }  // namespace wmr::cli

@@ -1,0 +1,99 @@
+#pragma once
+// A parameter study: one scenario, a design (or the equality and region designs side by
+// side), one or two swept parameters, and a closed loop for every point of their grid.
+// The paper's questions are about regions of parameter space (which alpha and beta make the
+// terminal region stabilizing, how short N can be before the terminal equality becomes
+// infeasible, where the region design stalls); a study answers one in a single view.
+//
+// The cells run on a pool of threads, each cell its own simulator and controller, so a
+// cell's numbers are those of the same settings run alone, whatever the thread count or the
+// order the cells finish in (the timing metrics C and deadline misses excepted).
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/experiment/runner.hpp"
+#include "core/experiment/study/param_spec.hpp"
+#include "core/experiment/study/study_metrics.hpp"
+
+namespace wmr::study {
+
+struct StudyConfig {
+  CellSettings base;        // the scenario and simulator every cell starts from
+  bool compare = false;     // each cell runs equality and region in lock step
+  std::vector<StudyAxis> axes;  // one (x) or two (x, y)
+  // Each cell's alpha and beta moved to the nearest point of their admissible intervals of
+  // (17a) and (17b) for that cell's Q and R (left alone where already inside, or where no
+  // value is admissible): a sweep of the weights that keeps the design stabilizing.
+  bool keepGainsAdmissible = false;
+  SolverOptions solver;
+  int substeps = 1;
+
+  // The designs of a cell, in lane order.
+  std::vector<TerminalDesign> designs() const;
+  int columns() const { return axes.empty() ? 0 : int(axes[0].values.size()); }
+  int rows() const { return axes.size() > 1 ? int(axes[1].values.size()) : 1; }
+  int cells() const { return columns() * rows(); }
+  // Cell `index` (row-major: index = row * columns + column) as a scenario and simulator,
+  // design set (the first design's in compare mode).
+  CellSettings cell(int index) const;
+};
+
+// StudyConfig::keepGainsAdmissible for one cell's weights and gains.
+void keepAdmissible(const Weights& w, TerminalGains& g);
+
+// Checks a study before any cell runs: one or two axes on different parameters, at most
+// kMaxStudyCells cells, every cell's settings valid for the base scenario (a goal swept on a
+// tracking scenario, a run too long at some N). Throws StudyError naming what is wrong.
+void validate(const StudyConfig& c);
+
+struct CellResult {
+  int index = -1, column = 0, row = 0;
+  bool done = false;            // ran to its end (not cancelled)
+  std::string error;            // the cell could not run (its controller refused the settings)
+  std::vector<CellMetrics> lanes;  // one per design, in StudyConfig::designs() order
+};
+
+struct StudyProgress {
+  int done = 0, total = 0;
+  double elapsedS = 0.0;
+  double etaS = 0.0;  // estimated remaining wall time, from the mean so far and the threads
+};
+
+class Study {
+ public:
+  // threads <= 0: every core (std::thread::hardware_concurrency()). A solver that cannot
+  // solve in parallel (SolverOptions::solvesInParallel()) gets one thread whatever is asked.
+  explicit Study(StudyConfig config, int threads = 0);
+
+  const StudyConfig& config() const { return config_; }
+  int threads() const { return threads_; }
+
+  // Called after each cell, from the worker that ran it, one call at a time.
+  using CellCallback = std::function<void(const CellResult&, const StudyProgress&)>;
+  // Runs every cell (blocking); returns them all in index order, the cancelled ones with
+  // done = false. Validates first (StudyError).
+  std::vector<CellResult> run(const CellCallback& onCell = {});
+  // From any thread: no new cell starts, the running ones stop at their next step and are
+  // dropped; the finished ones are kept.
+  void cancel();
+  bool cancelled() const { return cancel_.load(); }
+
+ private:
+  CellResult runCell(int index, int worker);
+
+  StudyConfig config_;
+  int threads_;
+  std::atomic<bool> cancel_{false};
+  std::mutex activeMutex_;
+  std::vector<ClosedLoopRunner*> active_;  // per worker, under activeMutex_
+};
+
+// The threads a study gets by default: every core.
+int defaultThreads();
+
+}  // namespace wmr::study

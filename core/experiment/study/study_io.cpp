@@ -1,0 +1,127 @@
+#include "core/experiment/study/study_io.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <stdexcept>
+
+#include "core/experiment/metrics_json.hpp"
+
+namespace wmr::study {
+
+namespace {
+
+void num(std::ostream& os, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  os.write(buf, r.ptr - buf);
+}
+
+}  // namespace
+
+std::vector<std::string> csvHeader(const StudyConfig& c) {
+  std::vector<std::string> h;
+  for (const StudyAxis& a : c.axes) h.emplace_back(info(a.param).name);
+  for (const char* col : {"design", "end", "error", "steps"}) h.emplace_back(col);
+  for (const MetricInfo& m : metrics()) h.emplace_back(m.name);
+  for (const char* col : {"c17a_holds", "c17b_holds"}) h.emplace_back(col);
+  return h;
+}
+
+void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResult>& cells) {
+  const std::vector<std::string> h = csvHeader(c);
+  for (std::size_t i = 0; i < h.size(); ++i) os << (i ? "," : "") << h[i];
+  os << "\n";
+  const std::vector<TerminalDesign> designs = c.designs();
+  for (const CellResult& r : cells) {
+    if (!r.done) continue;
+    for (std::size_t lane = 0; lane < designs.size(); ++lane) {
+      num(os, c.axes[0].values[std::size_t(r.column)]);
+      if (c.axes.size() > 1) {
+        os << ",";
+        num(os, c.axes[1].values[std::size_t(r.row)]);
+      }
+      os << "," << toString(designs[lane]) << ",";
+      if (!r.error.empty()) {
+        // The error's words without the separators of the table.
+        std::string e = r.error;
+        for (char& ch : e)
+          if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
+        os << "error," << e << ",0";
+        for (std::size_t k = 0; k < metrics().size() + 2; ++k) os << ",";
+        os << "\n";
+        continue;
+      }
+      const CellMetrics& m = r.lanes.at(lane);
+      os << wmr::toString(m.end) << ",," << m.run.steps;
+      for (const MetricInfo& mi : metrics()) {
+        os << ",";
+        num(os, mi.value(m));
+      }
+      os << "," << (m.conditions.c17a.satisfied ? 1 : 0) << "," << (m.conditions.c17b.satisfied ? 1 : 0)
+         << "\n";
+    }
+  }
+}
+
+void writeCsv(const std::string& path, const StudyConfig& c, const std::vector<CellResult>& cells) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  writeCsv(f, c, cells);
+  f.flush();
+  if (!f) throw std::runtime_error("error while writing " + path);
+}
+
+json::Value toJson(const StudyConfig& c, const std::vector<CellResult>& cells) {
+  json::Array axes;
+  for (const StudyAxis& a : c.axes) {
+    json::Array values;
+    for (double v : a.values) values.emplace_back(v);
+    axes.emplace_back(json::Object{{"param", std::string(info(a.param).name)},
+                                   {"label", std::string(info(a.param).label)},
+                                   {"spec", a.text()},
+                                   {"values", values}});
+  }
+  const std::vector<TerminalDesign> designs = c.designs();
+  json::Array out;
+  int done = 0;
+  for (const CellResult& r : cells) {
+    if (!r.done) continue;
+    ++done;
+    json::Object cell{{"column", r.column}, {"row", r.row}};
+    cell.emplace_back(std::string(info(c.axes[0].param).name), c.axes[0].values[std::size_t(r.column)]);
+    if (c.axes.size() > 1)
+      cell.emplace_back(std::string(info(c.axes[1].param).name), c.axes[1].values[std::size_t(r.row)]);
+    if (!r.error.empty()) {
+      cell.emplace_back("error", r.error);
+    } else {
+      json::Object byDesign;
+      const CellSettings s = c.cell(r.index);
+      for (std::size_t lane = 0; lane < designs.size(); ++lane) {
+        const CellMetrics& m = r.lanes.at(lane);
+        Scenario sc = s.scenario;
+        sc.design = designs[lane];
+        RunOutcome o;
+        o.end = m.end;
+        json::Value v = metricsToJson(sc, o, m.run);
+        json::Object obj = v.asObject();
+        obj.emplace_back("at_rest", m.atRest);
+        obj.emplace_back("c17a_margin", m.conditions.c17a.margin);
+        obj.emplace_back("c17a_holds", m.conditions.c17a.satisfied);
+        obj.emplace_back("c17b_margin", m.conditions.c17b.margin);
+        obj.emplace_back("c17b_holds", m.conditions.c17b.satisfied);
+        byDesign.emplace_back(std::string(toString(designs[lane])), obj);
+      }
+      cell.emplace_back("designs", byDesign);
+    }
+    out.emplace_back(cell);
+  }
+  return json::Object{{"scenario", c.base.scenario.name},
+                      {"simulator", c.base.simulator.describe()},
+                      {"solver", c.solver.solver},
+                      {"axes", axes},
+                      {"cells_total", c.cells()},
+                      {"cells_done", done},
+                      {"cells", out}};
+}
+
+}  // namespace wmr::study

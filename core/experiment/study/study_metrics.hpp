@@ -1,0 +1,41 @@
+#pragma once
+// What a study keeps of each closed loop, and the metrics a map can show.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/experiment/metrics.hpp"
+#include "core/stability/conditions.hpp"
+
+namespace wmr::study {
+
+// One design's run in one cell.
+struct CellMetrics {
+  TerminalDesign design = TerminalDesign::Equality;
+  RunEnd end = RunEnd::Completed;
+  RunMetrics run;          // final error, gamma, C, iterations, failures, deadline misses
+  bool atRest = false;     // |v| and |omega| at the end below kRestSpeed
+  StabilityReport conditions;  // (17a), (17b) and their margins for the cell's Q, R, alpha, beta
+};
+
+// Below this speed (m/s and rad/s) a robot counts as at rest at the end of a run.
+inline constexpr double kRestSpeed = 1e-3;
+
+CellMetrics cellMetrics(const Scenario& s, const std::vector<StepRecord>& records,
+                        const RunOutcome& outcome);
+
+// A metric a map can show.
+struct MetricInfo {
+  std::string_view name;   // as --metric spells it
+  std::string_view label;  // with its unit, for the colour bar
+  // Depends on the wall clock (C, deadline misses): not part of a study's determinism.
+  bool timing = false;
+  double (*value)(const CellMetrics&);
+};
+
+const std::vector<MetricInfo>& metrics();
+const MetricInfo* findMetric(std::string_view name);
+std::string metricNames();
+
+}  // namespace wmr::study

@@ -1,0 +1,249 @@
+#include "widgets/study/study_map.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/experiment/study/study_boundary.hpp"
+
+namespace wmr::widgets {
+
+namespace {
+
+QString num(double v) { return QString::number(v, 'g', 4); }
+
+}  // namespace
+
+StudyMap::StudyMap(QWidget* parent) : QCustomPlot(parent) {
+  setObjectName("studyMap");
+  setMinimumSize(320, 260);
+  title_ = new QCPTextElement(this, QString(), QFont(font().family(), 10, QFont::Bold));
+  plotLayout()->insertRow(0);
+  plotLayout()->addElement(0, 0, title_);
+  map_ = new QCPColorMap(xAxis, yAxis);
+  map_->setInterpolate(false);
+  map_->setTightBoundary(false);
+  scale_ = new QCPColorScale(this);
+  plotLayout()->addElement(1, 1, scale_);
+  scale_->setType(QCPAxis::atRight);
+  map_->setColorScale(scale_);
+  QCPColorGradient g(QCPColorGradient::gpThermal);
+  g.setNanHandling(QCPColorGradient::nhTransparent);
+  map_->setGradient(g);
+  auto* group = new QCPMarginGroup(this);
+  axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
+  scale_->setMarginGroup(QCP::msBottom | QCP::msTop, group);
+  admissibleLabel_ = new QCPItemText(this);
+  admissibleLabel_->setColor(Qt::white);
+  admissibleLabel_->setFont(QFont(font().family(), 9, QFont::Bold));
+  admissibleLabel_->setVisible(false);
+  setMouseTracking(true);
+}
+
+void StudyMap::setAxisTicks(QCPAxis* axis, const study::StudyAxis& a) {
+  // The map is drawn in cell units (uniform cells whatever the spacing of the values), so
+  // the ticks carry the parameter's values: at most about eight of them.
+  QSharedPointer<QCPAxisTickerText> t(new QCPAxisTickerText);
+  const int n = int(a.values.size());
+  const int stride = std::max(1, (n + 7) / 8);
+  for (int i = 0; i < n; i += stride) t->addTick(i, num(a.values[std::size_t(i)]));
+  if ((n - 1) % stride != 0) t->addTick(n - 1, num(a.values.back()));
+  axis->setTicker(t);
+  const study::ParamInfo& pi = study::info(a.param);
+  QString label = QString::fromUtf8(pi.label.data(), int(pi.label.size()));
+  if (a.scale == study::AxisScale::Log) label += " [log scale]";
+  axis->setLabel(label);
+  axis->setRange(-0.5, n - 0.5);
+}
+
+void StudyMap::setStudy(const study::StudyConfig& c) {
+  config_ = c;
+  cells_.assign(std::size_t(c.cells()), study::CellResult{});
+  for (int i = 0; i < c.cells(); ++i) {
+    cells_[std::size_t(i)].index = i;
+    cells_[std::size_t(i)].column = i % c.columns();
+    cells_[std::size_t(i)].row = i / c.columns();
+  }
+  lane_ = std::min(lane_, int(c.designs().size()) - 1);
+  map_->data()->setSize(c.columns(), c.rows());
+  map_->data()->setRange(QCPRange(0, c.columns() - 1), QCPRange(0, c.rows() - 1));
+  map_->data()->fill(std::numeric_limits<double>::quiet_NaN());
+  setAxisTicks(xAxis, c.axes.at(0));
+  if (c.axes.size() > 1) {
+    setAxisTicks(yAxis, c.axes[1]);
+  } else {
+    yAxis->setTicker(QSharedPointer<QCPAxisTickerText>(new QCPAxisTickerText));
+    yAxis->setLabel(QString());
+    yAxis->setRange(-0.5, 0.5);
+  }
+  for (QCPCurve* b : boundary_) removePlottable(b);
+  boundary_.clear();
+  const study::Admissibility adm = study::admissibility(c);
+  admissibleLabel_->setVisible(false);
+  switch (adm.kind) {
+    case study::Admissibility::Kind::Everywhere:
+      admissibilityText_ = tr("(17a) and (17b) hold in every cell");
+      break;
+    case study::Admissibility::Kind::Nowhere:
+      admissibilityText_ = tr("(17a) or (17b) fails in every cell");
+      break;
+    case study::Admissibility::Kind::Partly: {
+      admissibilityText_ = tr("dashed: the boundary of (17); (17) holds on the side marked");
+      for (const auto& line : study::polylines(adm.boundary)) {
+        auto* curve = new QCPCurve(xAxis, yAxis);
+        QVector<double> xs, ys;
+        for (const study::Point& p : line) {
+          xs << p.x;
+          ys << p.y;
+        }
+        curve->setData(xs, ys);
+        curve->setPen(QPen(Qt::white, 2.5, Qt::DashLine));
+        curve->setSelectable(QCP::stNone);
+        boundary_.push_back(curve);
+      }
+      // The label sits on the admissible cell nearest the middle of the admissible ones.
+      double sx = 0, sy = 0;
+      int count = 0;
+      for (int i = 0; i < c.cells(); ++i)
+        if (study::admissibleAt(c, i % c.columns(), i / c.columns())) {
+          sx += i % c.columns();
+          sy += i / c.columns();
+          ++count;
+        }
+      if (count > 0) {
+        double best = std::numeric_limits<double>::infinity();
+        int at = 0;
+        for (int i = 0; i < c.cells(); ++i) {
+          const int x = i % c.columns(), y = i / c.columns();
+          const double d = std::hypot(x - sx / count, y - sy / count);
+          if (study::admissibleAt(c, x, y) && d < best) {
+            best = d;
+            at = i;
+          }
+        }
+        admissibleLabel_->position->setCoords(at % c.columns(), at / c.columns());
+        admissibleLabel_->setText(tr("(17) holds"));
+        admissibleLabel_->setVisible(true);
+      }
+      break;
+    }
+  }
+  refresh();
+}
+
+void StudyMap::setMetric(const QString& name) {
+  if (!study::findMetric(name.toStdString())) return;
+  metric_ = name;
+  refresh();
+}
+
+void StudyMap::setLane(int lane) {
+  if (lane < 0 || lane >= int(config_.designs().size())) return;
+  lane_ = lane;
+  refresh();
+}
+
+void StudyMap::setCell(const study::CellResult& r) {
+  if (r.index < 0 || r.index >= int(cells_.size())) return;
+  cells_[std::size_t(r.index)] = r;
+}
+
+void StudyMap::setCells(const std::vector<study::CellResult>& cells) {
+  for (const study::CellResult& r : cells) setCell(r);
+  refresh();
+}
+
+double StudyMap::valueOf(int index) const {
+  const study::MetricInfo* m = study::findMetric(metric_.toStdString());
+  if (!m || index < 0 || index >= int(cells_.size())) return std::numeric_limits<double>::quiet_NaN();
+  const study::CellResult& r = cells_[std::size_t(index)];
+  if (!r.done || !r.error.empty() || lane_ >= int(r.lanes.size()))
+    return std::numeric_limits<double>::quiet_NaN();
+  return m->value(r.lanes[std::size_t(lane_)]);
+}
+
+void StudyMap::refresh() {
+  const study::MetricInfo* m = study::findMetric(metric_.toStdString());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int i = 0; i < int(cells_.size()); ++i) {
+    const double v = valueOf(i);
+    map_->data()->setCell(i % std::max(1, config_.columns()), i / std::max(1, config_.columns()), v);
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (!(lo <= hi)) lo = 0, hi = 1;
+  if (hi - lo < 1e-12) {
+    const double pad = std::max(1e-9, std::abs(lo) * 0.05);
+    lo -= pad;
+    hi += pad;
+  }
+  map_->setDataRange(QCPRange(lo, hi));
+  if (m) scale_->axis()->setLabel(QString::fromUtf8(m->label.data(), int(m->label.size())));
+  QString title = QString::fromStdString(config_.base.scenario.name);
+  const auto designs = config_.designs();
+  if (!designs.empty())
+    title += tr(", design %1").arg(QString::fromUtf8(toString(designs[std::size_t(lane_)]).data()));
+  if (config_.compare) title += tr(" (compare)");
+  if (!admissibilityText_.isEmpty()) title += "\n" + admissibilityText_;
+  title_->setText(title);
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
+std::optional<int> StudyMap::cellAt(const QPoint& pos) const {
+  if (config_.cells() == 0 || !axisRect()->rect().contains(pos)) return std::nullopt;
+  const int x = int(std::lround(xAxis->pixelToCoord(pos.x())));
+  const int y = config_.axes.size() > 1 ? int(std::lround(yAxis->pixelToCoord(pos.y()))) : 0;
+  if (x < 0 || x >= config_.columns() || y < 0 || y >= config_.rows()) return std::nullopt;
+  return y * config_.columns() + x;
+}
+
+QString StudyMap::describeCell(int index) const {
+  if (index < 0 || index >= int(cells_.size())) return {};
+  const study::CellResult& r = cells_[std::size_t(index)];
+  QStringList parts;
+  const auto axisText = [&](const study::StudyAxis& a, int i) {
+    return QString::fromUtf8(study::info(a.param).name.data()) + " = " + num(a.values[std::size_t(i)]);
+  };
+  parts << axisText(config_.axes[0], r.column);
+  if (config_.axes.size() > 1) parts << axisText(config_.axes[1], r.row);
+  QString text = parts.join(", ");
+  if (!r.done) return text + tr(": not run yet");
+  if (!r.error.empty()) return text + tr(": could not run: %1").arg(QString::fromStdString(r.error));
+  const study::CellMetrics& c = r.lanes.at(std::size_t(lane_));
+  const RunMetrics& m = c.run;
+  text += tr(": |e| %1 mm (x_e %2, y_e %3 mm, theta_e %4 rad), gamma %5, C median %6 ms, "
+             "p99 %7 ms, %8 failures, %9 deadline misses, %10; (17a) margin %11, (17b) margin %12")
+              .arg(num(m.finalPositionError * 1000), num(m.finalError(0) * 1000), num(m.finalError(1) * 1000),
+                   num(m.finalError(2)), num(m.gamma), num(m.solveMs.median), num(m.solveMs.p99))
+              .arg(m.failures)
+              .arg(m.deadlineMisses)
+              .arg(c.atRest ? tr("at rest") : tr("still moving"))
+              .arg(num(c.conditions.c17a.margin), num(c.conditions.c17b.margin));
+  return text;
+}
+
+void StudyMap::mouseMoveEvent(QMouseEvent* e) {
+  QCustomPlot::mouseMoveEvent(e);
+  const int at = cellAt(e->pos()).value_or(-1);
+  if (at == hovered_) return;
+  hovered_ = at;
+  setToolTip(at >= 0 ? describeCell(at) : QString());
+  emit cellHovered(at);
+}
+
+void StudyMap::mouseReleaseEvent(QMouseEvent* e) {
+  QCustomPlot::mouseReleaseEvent(e);
+  if (e->button() != Qt::LeftButton) return;
+  if (auto at = cellAt(e->pos())) emit cellClicked(*at);
+}
+
+void StudyMap::leaveEvent(QEvent* e) {
+  QCustomPlot::leaveEvent(e);
+  if (hovered_ != -1) {
+    hovered_ = -1;
+    emit cellHovered(-1);
+  }
+}
+
+}  // namespace wmr::widgets

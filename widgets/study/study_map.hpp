@@ -1,0 +1,66 @@
+#pragma once
+// A study's heat map: one cell per grid point coloured by the chosen metric (QCPColorMap),
+// its colour bar, axes labelled with the swept parameters and their units, and the boundary
+// of the region where (17a) and (17b) hold drawn over it. Cells fill in as they finish
+// (setCell); the map redraws when asked (refresh), so a caller decides how often.
+#include <QString>
+#include <optional>
+#include <qcustomplot.h>
+#include <vector>
+
+#include "core/experiment/study/study.hpp"
+
+namespace wmr::widgets {
+
+class StudyMap : public QCustomPlot {
+  Q_OBJECT
+ public:
+  explicit StudyMap(QWidget* parent = nullptr);
+
+  // A new study: its axes, its (17) boundary, no cells yet.
+  void setStudy(const study::StudyConfig& c);
+  void setMetric(const QString& name);  // a name of study::metrics()
+  void setLane(int lane);               // the design shown, in StudyConfig::designs() order
+  void setCell(const study::CellResult& r);  // stored; shown at the next refresh()
+  void setCells(const std::vector<study::CellResult>& cells);  // and refresh()
+  void refresh();
+
+  const study::StudyConfig& config() const { return config_; }
+  const std::vector<study::CellResult>& cells() const { return cells_; }
+  QString metric() const { return metric_; }
+  int lane() const { return lane_; }
+  // The cell under a widget position, if any; and a cell's values in words.
+  std::optional<int> cellAt(const QPoint& pos) const;
+  QString describeCell(int index) const;
+  // The metric's value of a finished cell in the lane shown; NaN otherwise.
+  double valueOf(int index) const;
+  // The (17) boundary as drawn, in cell units; what the caption says of it.
+  const std::vector<QCPCurve*>& boundaryCurves() const { return boundary_; }
+  QString admissibilityText() const { return admissibilityText_; }
+
+ signals:
+  void cellHovered(int index);  // -1 when the pointer leaves the cells
+  void cellClicked(int index);
+
+ protected:
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void leaveEvent(QEvent* e) override;
+
+ private:
+  void setAxisTicks(QCPAxis* axis, const study::StudyAxis& a);
+
+  study::StudyConfig config_;
+  std::vector<study::CellResult> cells_;
+  QString metric_ = "e_mm";
+  int lane_ = 0;
+  QCPColorMap* map_ = nullptr;
+  QCPColorScale* scale_ = nullptr;
+  QCPTextElement* title_ = nullptr;
+  QCPItemText* admissibleLabel_ = nullptr;
+  std::vector<QCPCurve*> boundary_;
+  QString admissibilityText_;
+  int hovered_ = -1;
+};
+
+}  // namespace wmr::widgets
