@@ -29,7 +29,7 @@ add_library(wmr_gui_lib STATIC
   gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
   gui/run_session.cpp gui/plant_factory.cpp
   gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp
-  gui/preview.cpp gui/run_export.cpp gui/help.cpp
+  gui/preview.cpp gui/run_export.cpp gui/help.cpp gui/study_dock.cpp gui/study_session.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})

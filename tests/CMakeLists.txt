@@ -47,6 +47,7 @@ if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib)
   wmr_add_test(test_gui_bench SOURCES test_gui_bench.cpp LIBS wmr_gui_lib)
   wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib)
+  wmr_add_test(test_gui_study SOURCES test_gui_study.cpp LIBS wmr_gui_lib)
 endif()
 
 # The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.

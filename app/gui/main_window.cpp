@@ -13,6 +13,7 @@
 
 #include "app/gui/preview.hpp"
 #include "app/gui/robot_link.hpp"
+#include "app/gui/study_dock.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/stability/conditions.hpp"
@@ -109,6 +110,10 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, dStab);
   addDockWidget(Qt::RightDockWidgetArea, dMet);
   addDockWidget(Qt::BottomDockWidgetArea, dPlots);
+  study_ = new StudyDock(this);  // parameter studies, behind the time plots
+  addDockWidget(Qt::BottomDockWidgetArea, study_);
+  tabifyDockWidget(dPlots, study_);
+  dPlots->raise();
   resizeDocks({dExp, dCtl}, {330, 670}, Qt::Vertical);
   // Side panels in proportion to the window, so the map and the plots keep room on a
   // 1280 x 800 screen.

@@ -30,6 +30,7 @@ namespace wmr::gui {
 
 class RobotLink;
 class RobotStatusLine;
+class StudyDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -72,6 +73,7 @@ class MainWindow : public QMainWindow {
   QAction* disconnectRobotAction() const { return disconnectAct_; }
   RobotLink* robotLink() const { return robot_; }
   RobotStatusLine* robotStatusLine() const { return robotStatus_; }
+  StudyDock* studyDock() const { return study_; }
 
   // The dialog's path to a robot: `address` as RobotConnectDialog::address() builds it.
   // A malformed one returns parseRobotEndpoint()'s message (also shown in the status bar)
@@ -142,6 +144,7 @@ class MainWindow : public QMainWindow {
           *exportPlotsAct_ = nullptr, *connectAct_ = nullptr, *disconnectAct_ = nullptr;
   RobotLink* robot_ = nullptr;
   RobotStatusLine* robotStatus_ = nullptr;
+  StudyDock* study_ = nullptr;
   QByteArray defaultLayout_;
   RunSession* session_ = nullptr;
   Scenario base_;  // name and description of the preset or file the panels started from

@@ -1,5 +1,6 @@
 #include "widgets/study/study_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -26,16 +27,31 @@ StudyMap::StudyMap(QWidget* parent) : QCustomPlot(parent) {
   plotLayout()->addElement(1, 1, scale_);
   scale_->setType(QCPAxis::atRight);
   map_->setColorScale(scale_);
-  QCPColorGradient g(QCPColorGradient::gpThermal);
+  // Viridis: perceptually uniform and readable in grey; a cell not run yet shows the grey
+  // background.
+  QCPColorGradient g;
+  g.setColorStops({{0.0, QColor(68, 1, 84)},
+                   {0.25, QColor(59, 82, 139)},
+                   {0.5, QColor(33, 145, 140)},
+                   {0.75, QColor(94, 201, 98)},
+                   {1.0, QColor(253, 231, 37)}});
   g.setNanHandling(QCPColorGradient::nhTransparent);
+  axisRect()->setBackground(QColor(225, 225, 225));
   map_->setGradient(g);
   auto* group = new QCPMarginGroup(this);
   axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
   scale_->setMarginGroup(QCP::msBottom | QCP::msTop, group);
   admissibleLabel_ = new QCPItemText(this);
-  admissibleLabel_->setColor(Qt::white);
+  admissibleLabel_->setColor(Qt::black);
+  admissibleLabel_->setBrush(QColor(255, 255, 255, 200));
+  admissibleLabel_->setPen(QPen(Qt::black));
+  admissibleLabel_->setPadding(QMargins(3, 1, 3, 1));
   admissibleLabel_->setFont(QFont(font().family(), 9, QFont::Bold));
   admissibleLabel_->setVisible(false);
+  failed_ = addGraph();
+  failed_->setLineStyle(QCPGraph::lsNone);
+  failed_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, QPen(Qt::red, 2.0), Qt::NoBrush, 9));
+  failed_->setSelectable(QCP::stNone);
   setMouseTracking(true);
 }
 
@@ -77,7 +93,7 @@ void StudyMap::setStudy(const study::StudyConfig& c) {
   }
   for (QCPCurve* b : boundary_) removePlottable(b);
   boundary_.clear();
-  const study::Admissibility adm = study::admissibility(c);
+  const study::Admissibility adm = study::admissibility(c, 12);
   admissibleLabel_->setVisible(false);
   switch (adm.kind) {
     case study::Admissibility::Kind::Everywhere:
@@ -89,16 +105,19 @@ void StudyMap::setStudy(const study::StudyConfig& c) {
     case study::Admissibility::Kind::Partly: {
       admissibilityText_ = tr("dashed: the boundary of (17); (17) holds on the side marked");
       for (const auto& line : study::polylines(adm.boundary)) {
-        auto* curve = new QCPCurve(xAxis, yAxis);
         QVector<double> xs, ys;
         for (const study::Point& p : line) {
           xs << p.x;
           ys << p.y;
         }
-        curve->setData(xs, ys);
-        curve->setPen(QPen(Qt::white, 2.5, Qt::DashLine));
-        curve->setSelectable(QCP::stNone);
-        boundary_.push_back(curve);
+        // White dashes on black: visible over any colour of the map.
+        for (const QPen& pen : {QPen(Qt::black, 4.0), QPen(Qt::white, 2.0, Qt::DashLine)}) {
+          auto* curve = new QCPCurve(xAxis, yAxis);
+          curve->setData(xs, ys);
+          curve->setPen(pen);
+          curve->setSelectable(QCP::stNone);
+          boundary_.push_back(curve);
+        }
       }
       // The label sits on the admissible cell nearest the middle of the admissible ones.
       double sx = 0, sy = 0;
@@ -163,29 +182,49 @@ double StudyMap::valueOf(int index) const {
 
 void StudyMap::refresh() {
   const study::MetricInfo* m = study::findMetric(metric_.toStdString());
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::vector<double> finite;
+  QVector<double> fx, fy;
+  const int cols = std::max(1, config_.columns());
   for (int i = 0; i < int(cells_.size()); ++i) {
     const double v = valueOf(i);
-    map_->data()->setCell(i % std::max(1, config_.columns()), i / std::max(1, config_.columns()), v);
-    if (std::isfinite(v)) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
+    map_->data()->setCell(i % cols, i / cols, v);
+    if (std::isfinite(v)) finite.push_back(v);
+    const study::CellResult& r = cells_[std::size_t(i)];
+    if (r.done && r.error.empty() && lane_ < int(r.lanes.size()) && r.lanes[std::size_t(lane_)].run.failures > 0) {
+      fx << i % cols;
+      fy << i / cols;
     }
   }
-  if (!(lo <= hi)) lo = 0, hi = 1;
+  failed_->setData(fx, fy);
+  std::sort(finite.begin(), finite.end());
+  double lo = finite.empty() ? 0.0 : finite.front(), hi = finite.empty() ? 1.0 : finite.back();
+  clipped_ = false;
+  if (finite.size() >= 8) {
+    const double p90 = finite[std::size_t(0.9 * double(finite.size() - 1))];
+    if (hi - lo > 4.0 * (p90 - lo) && p90 > lo) {
+      hi = p90;
+      clipped_ = true;
+    }
+  }
   if (hi - lo < 1e-12) {
     const double pad = std::max(1e-9, std::abs(lo) * 0.05);
     lo -= pad;
     hi += pad;
   }
   map_->setDataRange(QCPRange(lo, hi));
-  if (m) scale_->axis()->setLabel(QString::fromUtf8(m->label.data(), int(m->label.size())));
+  if (m) {
+    QString label = QString::fromUtf8(m->label.data(), int(m->label.size()));
+    if (clipped_) label += tr("; cells above %1 at the top colour").arg(num(hi));
+    scale_->axis()->setLabel(label);
+  }
   QString title = QString::fromStdString(config_.base.scenario.name);
   const auto designs = config_.designs();
   if (!designs.empty())
     title += tr(", design %1").arg(QString::fromUtf8(toString(designs[std::size_t(lane_)]).data()));
   if (config_.compare) title += tr(" (compare)");
-  if (!admissibilityText_.isEmpty()) title += "\n" + admissibilityText_;
+  QString caption = admissibilityText_;
+  if (!fx.isEmpty()) caption += (caption.isEmpty() ? "" : "; ") + tr("red x: solves failed in that cell");
+  if (!caption.isEmpty()) title += "\n" + caption;
   title_->setText(title);
   replot(QCustomPlot::rpQueuedReplot);
 }

@@ -37,6 +37,11 @@ class StudyMap : public QCustomPlot {
   // The (17) boundary as drawn, in cell units; what the caption says of it.
   const std::vector<QCPCurve*>& boundaryCurves() const { return boundary_; }
   QString admissibilityText() const { return admissibilityText_; }
+  // The colour range shown: the values' own, or cut at the 90th percentile when a few
+  // outliers (a goal the design never reaches) would leave every other cell one colour.
+  QCPRange colourRange() const { return map_->dataRange(); }
+  bool colourRangeClipped() const { return clipped_; }
+  int failedCellsMarked() const { return failed_->dataCount(); }
 
  signals:
   void cellHovered(int index);  // -1 when the pointer leaves the cells
@@ -58,9 +63,11 @@ class StudyMap : public QCustomPlot {
   QCPColorScale* scale_ = nullptr;
   QCPTextElement* title_ = nullptr;
   QCPItemText* admissibleLabel_ = nullptr;
+  QCPGraph* failed_ = nullptr;  // a cross on every cell whose solves failed
   std::vector<QCPCurve*> boundary_;
   QString admissibilityText_;
   int hovered_ = -1;
+  bool clipped_ = false;
 };
 
 }  // namespace wmr::widgets
