@@ -40,6 +40,10 @@ wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_
 wmr_add_test(test_cli SOURCES test_cli.cpp LIBS Boost::headers Threads::Threads)
 target_compile_definitions(test_cli PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
 add_dependencies(test_cli wmr-nmpc-cli)
+wmr_add_test(test_cli_sweep SOURCES test_cli_sweep.cpp)
+target_compile_definitions(test_cli_sweep PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
+  WMR_CLI_DRAWS=$<BOOL:${WMR_BUILD_GUI}>)
+add_dependencies(test_cli_sweep wmr-nmpc-cli)
 
 # The desktop app's suites, when it is built (WMR_BUILD_GUI).
 if(TARGET wmr_gui_lib)

@@ -211,7 +211,9 @@ class TestStudy : public QObject {
         Scenario sc = s.scenario;
         sc.design = c.designs()[lane];
         Simulator plant(s.simulator);
-        ClosedLoopRunner runner(sc, plant);
+        RunOptions ro;
+        ro.solver = c.solver;  // without a time limit, as a study solves
+        ClosedLoopRunner runner(sc, plant, ro);
         const RunOutcome out = runner.run();
         const RunMetrics alone = computeMetrics(sc, runner.records(), out);
         const RunMetrics& m = cell.lanes[lane].run;

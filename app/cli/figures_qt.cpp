@@ -31,6 +31,8 @@ void renderStudyMap(const study::StudyConfig& c, const std::vector<study::CellRe
   map.setMetric(QString::fromStdString(metric));
   map.setLane(lane);
   map.setCells(cells);
+  map.replot();  // lays the plot out, so that the ticks fit the axes' length
+  map.refresh();
   map.replot();
   if (!map.savePng(QString::fromStdString(path), 900, 700))
     throw std::runtime_error("cannot save " + path);

@@ -98,7 +98,10 @@ SweepOptions parseSweep(std::vector<std::string> argv) {
       args.flag("sim-slip") || args.flag("sim-quantize"))
     o.config.base.simulator = simulatorOptionsFromArgs(args);
   const RunOptions ro = runOptionsFromArgs(args);
+  const double timeLimit = o.config.solver.timeLimit;
   o.config.solver = ro.solver;
+  // A study's solves have no time limit unless one is asked for (StudyConfig::solver).
+  if (!args.value("time-limit")) o.config.solver.timeLimit = timeLimit;
   o.config.substeps = ro.substeps;
   try {
     study::validate(o.config);

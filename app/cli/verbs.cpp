@@ -96,7 +96,9 @@ const std::vector<Verb>& verbs() {
                    "      --speedup          run the study on one thread, then on --threads, and\n"
                    "                         report both wall times and their ratio\n"
                    "      --solver ipopt|riccati, --linear-solver ldl|mumps, --tol X, --max-iter N,\n"
-                   "      --substeps N, --time-limit S, --ipopt-options FILE   as for run\n"
+                   "      --substeps N, --ipopt-options FILE   as for run\n"
+                   "      --time-limit S     wall-clock limit per solve (default: none, so that the\n"
+                   "                         numbers do not depend on the machine's load)\n"
                    "      --quiet            no progress lines on stderr\n"
                    "      Ctrl-C stops the study and writes the cells finished so far (exit 130).\n") +
            kSimulatorHelp,

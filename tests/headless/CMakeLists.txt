@@ -41,6 +41,17 @@ wmr_check(cli_reproduce_headless EXIT 0 STDERR "no figures: .*without Qt"
         ${WMR_SCRATCH}/reproduce/tracking.md ${WMR_SCRATCH}/reproduce/FIGURES.md
   ABSENT ${WMR_SCRATCH}/reproduce/fig2-forward.png
   COMMAND ${WMR_CLI} reproduce --out ${WMR_SCRATCH}/reproduce --quiet)
+# A parameter study without Qt: the table, and a clear refusal of the map before any cell runs.
+wmr_check(cli_sweep_headless EXIT 0 STDERR "3 cells in"
+  SCRATCH ${WMR_SCRATCH}/sweep FILES ${WMR_SCRATCH}/sweep/sweep.csv
+  COMMAND ${WMR_CLI} sweep --scenario forward-90 --design region --duration 3 --quiet
+          --param alpha=2,4,6 --csv ${WMR_SCRATCH}/sweep/sweep.csv)
+wmr_check(cli_sweep_png_headless EXIT 64 STDERR "--png: cannot draw the map: .*without Qt"
+  SCRATCH ${WMR_SCRATCH}/sweep-png ABSENT ${WMR_SCRATCH}/sweep-png/map.png
+  COMMAND ${WMR_CLI} sweep --scenario forward-90 --param alpha=2,4
+          --png ${WMR_SCRATCH}/sweep-png/map.png)
+wmr_check(cli_sweep_bad_param EXIT 64 STDERR "--param: unknown parameter 'q23'"
+  COMMAND ${WMR_CLI} sweep --scenario forward-90 --param q23=1:2:3)
 wmr_check(cli_unknown_option EXIT 64 STDERR "unknown option"
   COMMAND ${WMR_CLI} run --scenario forward-90 --no-such-option)
 wmr_check(cli_unknown_verb EXIT 64 COMMAND ${WMR_CLI} no-such-verb)

@@ -60,7 +60,10 @@ void StudyMap::setAxisTicks(QCPAxis* axis, const study::StudyAxis& a) {
   // the ticks carry the parameter's values: at most about eight of them.
   QSharedPointer<QCPAxisTickerText> t(new QCPAxisTickerText);
   const int n = int(a.values.size());
-  const int stride = std::max(1, (n + 7) / 8);
+  // As many labels as fit (about 70 px each), at most eight.
+  const int room = axis->orientation() == Qt::Horizontal ? axisRect()->width() : axisRect()->height();
+  const int most = std::clamp(room / 70, 2, 8);
+  const int stride = std::max(1, (n + most - 1) / most);
   for (int i = 0; i < n; i += stride) t->addTick(i, num(a.values[std::size_t(i)]));
   if ((n - 1) % stride != 0) t->addTick(n - 1, num(a.values.back()));
   axis->setTicker(t);
@@ -97,13 +100,13 @@ void StudyMap::setStudy(const study::StudyConfig& c) {
   admissibleLabel_->setVisible(false);
   switch (adm.kind) {
     case study::Admissibility::Kind::Everywhere:
-      admissibilityText_ = tr("(17a) and (17b) hold in every cell");
+      admissibilityText_ = tr("(17) holds in every cell");
       break;
     case study::Admissibility::Kind::Nowhere:
-      admissibilityText_ = tr("(17a) or (17b) fails in every cell");
+      admissibilityText_ = tr("(17) fails in every cell");
       break;
     case study::Admissibility::Kind::Partly: {
-      admissibilityText_ = tr("dashed: the boundary of (17); (17) holds on the side marked");
+      admissibilityText_ = tr("dashed: edge of (17)");
       for (const auto& line : study::polylines(adm.boundary)) {
         QVector<double> xs, ys;
         for (const study::Point& p : line) {
@@ -196,6 +199,7 @@ void StudyMap::refresh() {
     }
   }
   failed_->setData(fx, fy);
+  updateTicks();
   std::sort(finite.begin(), finite.end());
   double lo = finite.empty() ? 0.0 : finite.front(), hi = finite.empty() ? 1.0 : finite.back();
   clipped_ = false;
@@ -223,7 +227,7 @@ void StudyMap::refresh() {
     title += tr(", design %1").arg(QString::fromUtf8(toString(designs[std::size_t(lane_)]).data()));
   if (config_.compare) title += tr(" (compare)");
   QString caption = admissibilityText_;
-  if (!fx.isEmpty()) caption += (caption.isEmpty() ? "" : "; ") + tr("red x: solves failed in that cell");
+  if (!fx.isEmpty()) caption += (caption.isEmpty() ? "" : "; ") + tr("red x: solves failed");
   if (!caption.isEmpty()) title += "\n" + caption;
   title_->setText(title);
   replot(QCustomPlot::rpQueuedReplot);
@@ -275,6 +279,17 @@ void StudyMap::mouseReleaseEvent(QMouseEvent* e) {
   QCustomPlot::mouseReleaseEvent(e);
   if (e->button() != Qt::LeftButton) return;
   if (auto at = cellAt(e->pos())) emit cellClicked(*at);
+}
+
+void StudyMap::resizeEvent(QResizeEvent* e) {
+  QCustomPlot::resizeEvent(e);
+  updateTicks();
+}
+
+void StudyMap::updateTicks() {
+  if (config_.axes.empty()) return;
+  setAxisTicks(xAxis, config_.axes[0]);
+  if (config_.axes.size() > 1) setAxisTicks(yAxis, config_.axes[1]);
 }
 
 void StudyMap::leaveEvent(QEvent* e) {

@@ -51,9 +51,11 @@ class StudyMap : public QCustomPlot {
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void leaveEvent(QEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
   void setAxisTicks(QCPAxis* axis, const study::StudyAxis& a);
+  void updateTicks();  // as many tick labels as the axes' length has room for
 
   study::StudyConfig config_;
   std::vector<study::CellResult> cells_;

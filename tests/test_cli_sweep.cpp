@@ -1,0 +1,144 @@
+// `wmr-nmpc-cli sweep` as a user runs it: one CSV row per grid point, each the numbers of a
+// single `run` of the same settings; JSON; the heat map; progress on stderr; and usage errors
+// (exit 64) that name the flag for bad parameter names, ranges and metrics.
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  QString out, err;
+};
+
+Result cli(const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(WMR_CLI), args);
+  Result r;
+  if (!p.waitForFinished(600000)) return r;
+  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+}  // namespace
+
+class TestCliSweep : public QObject {
+  Q_OBJECT
+ private slots:
+  // Every row is the closed loop that `run` gives for the same settings, to the last bit
+  // (both print numbers that read back exactly).
+  void rowsAreSingleRuns() {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("sweep.csv");
+    const Result s = cli({"sweep", "--scenario", "forward-90", "--design", "region", "--param", "N=20,30",
+                          "--param", "q22=0.5,1", "--csv", csv, "--threads", "2"});
+    QCOMPARE(s.code, 0);
+    QVERIFY2(s.err.contains("4/4 cells (100 %)"), qPrintable(s.err));  // progress on stderr
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 1 + 4);
+    const QStringList head = lines[0].split(',');
+    QCOMPARE(head.mid(0, 3), (QStringList{"N", "q22", "design"}));
+    for (int i = 1; i < lines.size(); ++i) {
+      const QStringList row = lines[i].split(',');
+      const auto col = [&](const char* name) { return row[head.indexOf(name)].toDouble(); };
+      // q22 = 1 is forward-90's own, the cells that `run` (which has no --q22) can repeat.
+      if (row[1] != "1") continue;
+      const Result one = cli({"run", "--scenario", "forward-90", "--design", "region", "--N", row[0],
+                              "--time-limit", "3600", "--json", "--quiet"});
+      QCOMPARE(one.code, 0);
+      const QJsonObject m = QJsonDocument::fromJson(one.out.toUtf8()).object();
+      QCOMPARE(col("xe_mm"), m["xe_mm"].toDouble());
+      QCOMPARE(col("ye_mm"), m["ye_mm"].toDouble());
+      QCOMPARE(col("theta_e"), m["thetae_rad"].toDouble());
+      QCOMPARE(col("gamma"), m["gamma"].toDouble());
+      QCOMPARE(int(col("failures")), m["failures"].toInt());
+    }
+  }
+
+  void jsonAndMap() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("map.png");
+    const Result s = cli({"sweep", "--scenario", "parallel-0", "--design", "compare", "--param", "alpha=2,4,8",
+                          "--param", "q22=0.5,2", "--metric", "abs_ye_mm", "--show", "region", "--json",
+                          "--png", png, "--quiet"});
+#if WMR_CLI_DRAWS
+    QCOMPARE(s.code, 0);
+    // A PNG of 900 x 700 pixels (its IHDR chunk; QtGui is not linked here).
+    QFile f(png);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray b = f.readAll();
+    QVERIFY(b.startsWith("\x89PNG"));
+    const auto be32 = [&](int at) {
+      return (quint32(quint8(b[at])) << 24) | (quint32(quint8(b[at + 1])) << 16) |
+             (quint32(quint8(b[at + 2])) << 8) | quint32(quint8(b[at + 3]));
+    };
+    QCOMPARE(be32(16), 900u);
+    QCOMPARE(be32(20), 700u);
+#else
+    QCOMPARE(s.code, 64);
+    QVERIFY(s.err.contains("--png: cannot draw the map"));
+    return;
+#endif
+    const QJsonObject j = QJsonDocument::fromJson(s.out.toUtf8()).object();
+    QCOMPARE(j["metric"].toString(), QString("abs_ye_mm"));
+    QCOMPARE(j["cells_done"].toInt(), 6);
+    QCOMPARE(j["axes"].toArray()[0].toObject()["spec"].toString(), QString("alpha=2,4,8"));
+    const QJsonObject cell = j["cells"].toArray()[0].toObject();
+    QCOMPARE(cell["alpha"].toDouble(), 2.0);
+    QVERIFY(cell["designs"].toObject().contains("equality"));
+    QVERIFY(cell["designs"].toObject()["region"].toObject().contains("c17a_margin"));
+  }
+
+  // Presets are studies of their own; --param replaces their axes.
+  void presetWithOwnAxis() {
+    const Result s = cli({"sweep", "--preset", "feasible-horizon", "--param", "N=10,30", "--quiet"});
+    QCOMPARE(s.code, 0);
+    const QStringList lines = s.out.split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 3);
+    QVERIFY(lines[1].startsWith("10,equality,completed,,100,"));
+  }
+
+  void usageErrorsNameTheFlag_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("says");
+    const QStringList base{"sweep", "--scenario", "forward-90"};
+    QTest::newRow("unknown parameter") << base + QStringList{"--param", "q23=1:2:3"}
+                                       << "--param: unknown parameter 'q23'; the parameters are q11";
+    QTest::newRow("bad range") << base + QStringList{"--param", "alpha=1:x:3"} << "--param: 'alpha=1:x:3': HI must be a number";
+    QTest::newRow("log of zero") << base + QStringList{"--param", "q22=log:0:20:16"} << "--param: 'q22=log:0:20:16': a log range";
+    QTest::newRow("out of range") << base + QStringList{"--param", "N=0:20:3"} << "--param: 'N=0:20:3': N = 0 is outside";
+    QTest::newRow("same twice") << base + QStringList{"--param", "alpha=1,2", "--param", "alpha=3,4"}
+                                << "--param: both axes sweep alpha";
+    QTest::newRow("three") << base + QStringList{"--param", "alpha=1,2", "--param", "beta=1,2", "--param", "N=10,20"}
+                           << "--param: at most two";
+    QTest::newRow("none") << base << "--param is required";
+    QTest::newRow("goal of a tracking") << QStringList{"sweep", "--scenario", "circle", "--param", "theta_r=0,1"}
+                                        << "--param: theta_r is a parking goal's";
+    QTest::newRow("metric") << base + QStringList{"--param", "alpha=1,2", "--metric", "nope"}
+                            << "--metric: unknown metric 'nope'; the metrics are e_mm";
+    QTest::newRow("preset") << QStringList{"sweep", "--preset", "nope"} << "--preset: unknown preset 'nope'";
+    QTest::newRow("show") << base + QStringList{"--param", "alpha=1,2", "--show", "equality", "--design", "region"}
+                          << "--show: 'equality' is not a design this study runs";
+    QTest::newRow("threads") << base + QStringList{"--param", "alpha=1,2", "--threads", "-1"} << "--threads must be";
+  }
+  void usageErrorsNameTheFlag() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, says);
+    const Result r = cli(args);
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains(says), qPrintable(r.err));
+    QVERIFY(r.out.isEmpty());  // refused before any cell ran
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCliSweep)
+#include "test_cli_sweep.moc"
