@@ -1,5 +1,6 @@
 // `sweep`: a parameter study, one or two settings over a grid of closed loops
 // (core/experiment/study), as a CSV table, JSON and a heat map with the (17) boundary.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -7,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "app/cli/args.hpp"
 #include "app/cli/common.hpp"
