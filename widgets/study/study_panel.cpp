@@ -8,6 +8,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QVBoxLayout>
 
 #include "widgets/study/study_map.hpp"
@@ -129,7 +130,19 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent) {
   hover_->setWordWrap(true);
   hover_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   right->addWidget(hover_);
-  top->addLayout(side, 0);
+  // The fields keep a column of their own; the map takes the rest of the dock.
+  // The fields keep a column of their own, scrolled when the dock is low; the map takes the
+  // rest of the dock.
+  auto* sideBox = new QWidget;
+  sideBox->setLayout(side);
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(sideBox);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(300);
+  scroll->setMaximumWidth(360);
+  top->addWidget(scroll, 0);
   top->addLayout(right, 1);
 
   connect(preset_, &QComboBox::currentIndexChanged, this, [this](int i) {
