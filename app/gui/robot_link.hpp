@@ -4,11 +4,9 @@
 // snapshot for the status line. Results come back to the GUI thread as queued calls.
 #include <QObject>
 #include <QString>
-#include <atomic>
+#include <QThreadPool>
 #include <functional>
 #include <memory>
-#include <thread>
-#include <vector>
 
 namespace wmr::gui {
 
@@ -43,6 +41,9 @@ class RobotLink : public QObject {
   void disconnectRobot();
   // Zero velocities now; the link stays.
   void stopRobot();
+  // Why the last run on the robot faulted (the plant's reason, e.g. no SIP for 500 ms):
+  // the status line shows it when the link itself recorded none.
+  void noteRunFault(const QString& reason);
 
   bool connecting() const { return state_ == State::Connecting; }
   bool connected() const { return state_ == State::Connected; }
@@ -62,13 +63,11 @@ class RobotLink : public QObject {
 
   State state_ = State::Disconnected;
   std::shared_ptr<RobotConnection> conn_;
-  QString address_, lastError_;
+  QString address_, lastError_, runFault_;
   int generation_ = 0;  // a result for an older attempt is ignored
-  struct Worker {
-    std::thread thread;
-    std::shared_ptr<std::atomic<bool>> done;
-  };
-  std::vector<Worker> workers_;
+  // Connects and close sequences block for up to seconds each; a pool of the link's own
+  // keeps them off the GUI thread and off the application's global pool.
+  QThreadPool pool_;
 };
 
 }  // namespace wmr::gui

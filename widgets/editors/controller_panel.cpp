@@ -91,7 +91,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   auto* hzForm = new QFormLayout(hz);
   horizon_ = new QLabel;
   horizon_->setObjectName("horizonLabel");
-  horizon_->setToolTip(tr("Prediction horizon T = N dt of the cost (7)."));
+  horizon_->setToolTip(tr("Prediction horizon T = N dt of the cost (7); \"?\" until dt and N are valid."));
+  // A fixed width for the longest horizon the limits allow, so that the fields beside it
+  // never move under the cursor when the text changes.
+  horizon_->setFixedWidth(horizon_->fontMetrics().horizontalAdvance(QStringLiteral("T = 20000.00 s")) + 4);
   hzForm->addRow(tr("dt (s)"),
                  row({add("dt", kPositive, tr("Controller sample time dt (s): the "
                                               "discretisation step of (7).")),
@@ -130,8 +133,25 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                  row({add("omegaMin", kAny, bHelp), add("omegaMax", kAny, bHelp)}));
   top->addWidget(bd);
 
-  auto* sv = new QGroupBox(tr("Solver (Ipopt)"));
+  auto* sv = new QGroupBox(tr("Solver"));
   auto* svForm = new QFormLayout(sv);
+  solver_ = new QComboBox;
+  solver_->setObjectName("solver");
+  // The names are core's (kSolvers); the words are the panel's.
+  for (std::string_view name : kSolvers)
+    solver_->addItem(name == "ipopt" ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured)"),
+                     QString::fromUtf8(name.data(), int(name.size())));
+  solver_->setToolTip(
+      tr("Ipopt: the general NLP solver, with the app's own KKT solve (the reference).\n"
+         "Riccati: the interior point method that knows the stage structure of (7); each Newton "
+         "step is one backward Riccati recursion over the N stages, a few per cent of Ipopt's "
+         "time per step (docs/performance.md). The KKT choice and an Ipopt options file apply "
+         "to Ipopt only."));
+  connect(solver_, &QComboBox::currentIndexChanged, this, [this] {
+    updateSolverFields();
+    onEdited();
+  });
+  svForm->addRow(tr("solver"), solver_);
   svForm->addRow(tr("tolerance"),
                  row({add("tolerance", kPositive,
                           tr("Ipopt's convergence tolerance `tol` for the NLP of (7).")),
@@ -165,6 +185,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
          "directory is never read."));
   connect(ipoptOptionsFile_, &QLineEdit::textChanged, this, &ControllerPanel::onEdited);
   auto* browse = new QToolButton;
+  ipoptBrowse_ = browse;
   browse->setObjectName("ipoptOptionsBrowse");
   browse->setText(QStringLiteral("…"));
   browse->setToolTip(tr("Choose an Ipopt options file"));
@@ -187,6 +208,14 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   Scenario defaults;
   setScenario(defaults);
   setSolverOptions(SolverOptions{});
+}
+
+// Ipopt's own settings wait, greyed, while the structured solver is chosen.
+void ControllerPanel::updateSolverFields() {
+  const bool ipopt = solver_->currentData().toString() == QStringLiteral("ipopt");
+  linearSolver_->setEnabled(ipopt);
+  ipoptOptionsFile_->setEnabled(ipopt);
+  if (ipoptBrowse_) ipoptBrowse_->setEnabled(ipopt);
 }
 
 NumberField* ControllerPanel::field(const QString& name) const {
@@ -220,6 +249,9 @@ void ControllerPanel::setSolverOptions(const SolverOptions& o) {
   field("timeLimitMs")->setValue(o.timeLimit * 1000.0);
   const int solver = linearSolver_->findData(QString::fromStdString(o.linearSolver));
   linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
+  const int method = solver_->findData(QString::fromStdString(o.solver));
+  solver_->setCurrentIndex(method < 0 ? 0 : method);
+  updateSolverFields();
   ipoptOptionsFile_->setText(QString::fromStdString(o.ipoptOptionsFile));
   loading_ = false;
   onEdited();
@@ -251,6 +283,7 @@ void ControllerPanel::applyTo(SolverOptions& o) const {
   if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
   if (auto v = field("timeLimitMs")->value()) o.timeLimit = *v / 1000.0;
   o.linearSolver = linearSolver_->currentData().toString().toStdString();
+  o.solver = solver_->currentData().toString().toStdString();
   o.ipoptOptionsFile = ipoptOptionsFile_->text().trimmed().toStdString();
 }
 
@@ -292,7 +325,7 @@ void ControllerPanel::onEdited() {
   crossCheck();
   const auto dt = field("dt")->value();
   const auto n = field("N")->value();
-  horizon_->setText(dt && n ? tr("%1 s").arg(*dt * *n, 0, 'f', 2) : tr("(needs valid dt and N)"));
+  horizon_->setText(dt && n ? tr("T = %1 s").arg(*dt * *n, 0, 'f', 2) : tr("T = ?"));
   errorLabel_->setText(errors().join('\n'));
   emit changed();
 }

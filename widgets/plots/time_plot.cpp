@@ -14,6 +14,7 @@ TimePlot::TimePlot(const QString& title, const QString& yLabel, const QString& y
   QFont tf = font();
   tf.setBold(true);
   title_ = new QCPTextElement(this, title, tf);
+  titles_ = {title};
   plotLayout()->addElement(0, 0, title_);
   xAxis->setLabel("t (s)");
   yAxis->setLabel(yLabel);
@@ -51,7 +52,24 @@ TimePlot::TimePlot(const QString& title, const QString& yLabel, const QString& y
   xAxis->setRange(0, 10);
 }
 
-QString TimePlot::title() const { return title_->text(); }
+QString TimePlot::title() const { return titles_.front(); }
+QString TimePlot::shownTitle() const { return title_->text(); }
+
+void TimePlot::setShortTitles(const QStringList& titles) {
+  titles_ = QStringList{titles_.front()} + titles;
+  fitTitle(width());
+}
+
+void TimePlot::fitTitle(int width) {
+  const QFontMetrics fm(title_->font());
+  QString shown = titles_.back();
+  for (const QString& t : titles_)
+    if (fm.horizontalAdvance(t) <= width - 8) {
+      shown = t;
+      break;
+    }
+  title_->setText(shown);
+}
 
 void TimePlot::setLogarithmic(bool on) {
   yAxis->setScaleType(on ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
@@ -70,6 +88,7 @@ void TimePlot::resizeEvent(QResizeEvent* e) {
   QFont tf = f;
   tf.setBold(true);
   title_->setFont(tf);
+  fitTitle(e->size().width());
   for (QCPAxis* a : {xAxis, yAxis, yAxis2}) {
     a->setTickLabelFont(f);
     a->setLabelFont(f);
@@ -210,6 +229,27 @@ QString TimePlot::readoutAt(double t) const {
     lines << QStringLiteral("%1 = %2").arg(g->name()).arg(it->value, 0, 'g', 4);
   }
   return lines.join('\n');
+}
+
+bool TimePlot::readoutShown() const { return readout_->visible(); }
+
+// The readout belongs to the cursor: it goes when the mouse leaves the plot.
+void TimePlot::leaveEvent(QEvent* e) {
+  if (readout_->visible() || cursor_->visible()) {
+    cursor_->setVisible(false);
+    readout_->setVisible(false);
+    replot(rpQueuedReplot);
+  }
+  QCustomPlot::leaveEvent(e);
+}
+
+// While the readout answers "what is here", the plot's description would cover it.
+bool TimePlot::event(QEvent* e) {
+  if (e->type() == QEvent::ToolTip && readout_->visible()) {
+    e->ignore();
+    return true;
+  }
+  return QCustomPlot::event(e);
 }
 
 void TimePlot::onMouseMove(QMouseEvent* e) {

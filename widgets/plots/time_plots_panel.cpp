@@ -47,7 +47,14 @@ TimePlotsPanel::TimePlotsPanel(QWidget* parent) : QWidget(parent) {
          "iterations on the right axis (dotted)."),
       tr("Optimal cost J of (7) at each step (plus the terminal cost (12) for the region "
          "design); it decreases along a stabilizing closed loop.")};
+  const QStringList shorter[] = {{tr("x_e, y_e (3)")},
+                                 {tr("theta_e (3)")},
+                                 {tr("v, bounds (21)"), tr("v (21)")},
+                                 {tr("omega, bounds (21)"), tr("omega (21)")},
+                                 {tr("Computation C, deadline dt"), tr("C per step")},
+                                 {tr("J (7)")}};
   for (int i = 0; i < kCount; ++i) {
+    plots_[i]->setShortTitles(shorter[i]);
     plots_[i]->setObjectName("plot-" + plotNames()[i]);
     plots_[i]->setToolTip(tips[i]);
     grid->addWidget(plots_[i], i / 3, i % 3);
@@ -85,7 +92,7 @@ void TimePlotsPanel::configure(const TraceSet& set, double dt, const InputBounds
     key << QStringLiteral("<span style='color:%1'><b>&#9472;&#9472;</b> %2</span>").arg(tr.color.name(), tr.label);
   key << tr("solid x_e, dashed y_e") << tr("<span style='color:#c62828'>-·- bounds (21), deadline dt</span>");
   if (tracking) key << tr("grey dashed: reference u_r (2)");
-  key << tr("dotted: Ipopt iterations (right axis)");
+  key << tr("dotted: solver iterations (right axis)");
   key_->setText(key.join(QStringLiteral(" &nbsp;&nbsp; ")));
   if (tracking && !set.traces.empty()) {
     plots_[kV]->addSeries("v_r", QPen(kRef, 1.4, Qt::DashLine));
@@ -107,6 +114,7 @@ void TimePlotsPanel::configure(const TraceSet& set, double dt, const InputBounds
 void TimePlotsPanel::refresh(const TraceSet& set, double now, bool running) {
   if (set.generation != generation_ || set.traces.size() != lanes_.size()) return;
   const int traces = int(set.traces.size());
+  bool added = false;
   for (int i = 0; i < traces; ++i) {
     const RunTrace& tr = set.traces[i];
     const int from = lanes_[i].drawn;
@@ -129,8 +137,11 @@ void TimePlotsPanel::refresh(const TraceSet& set, double now, bool running) {
       put(kOmega, traces, tr.omegaRef);
     }
     lanes_[i].drawn = tr.size();
+    added = true;
   }
-  if (!running) return;
+  // A paused run still moves on by Step: follow it then too, but leave a paused view
+  // that the user zoomed alone while nothing new arrives.
+  if (!running && !added) return;
   for (TimePlot* p : plots_) {
     p->follow(now, window_);
     p->replot(QCustomPlot::rpQueuedReplot);
