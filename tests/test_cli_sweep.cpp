@@ -1,13 +1,16 @@
 // `wmr-nmpc-cli sweep` as a user runs it: one CSV row per grid point, each the numbers of a
 // single `run` of the same settings; JSON; the heat map; progress on stderr; and usage errors
-// (exit 64) that name the flag for bad parameter names, ranges and metrics.
+// (exit 64) that name the flag for bad parameter names, ranges and metrics; Ctrl-C.
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QRegularExpression>
 #include <QtTest>
+#include <csignal>
+#include <sys/types.h>
 
 namespace {
 
@@ -107,6 +110,38 @@ class TestCliSweep : public QObject {
     QVERIFY(lines[1].startsWith("10,equality,completed,,100,"));
   }
 
+  // Ctrl-C stops the study: the cells finished so far are written, exit 130 (the table of
+  // app/common/exit_codes.hpp), and stderr says how many.
+  void interruptWritesTheFinishedCells() {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("sweep.csv");
+    QProcess p;
+    p.start(QStringLiteral(WMR_CLI), {"sweep", "--scenario", "forward-90", "--design", "region", "--param",
+                                      "alpha=1:30:40", "--threads", "1", "--csv", csv});
+    QVERIFY(p.waitForStarted());
+    p.setReadChannel(QProcess::StandardError);
+    // The first progress line comes after the first cell.
+    QByteArray err;
+    while (!err.contains("cells (") && p.state() == QProcess::Running)
+      if (p.waitForReadyRead(60000)) err += p.readAllStandardError();
+    QVERIFY2(err.contains("1/40 cells"), err.constData());
+    ::kill(pid_t(p.processId()), SIGINT);
+    QVERIFY(p.waitForFinished(120000));
+    err += p.readAllStandardError();
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(p.exitCode(), 130);
+    static const QRegularExpression said("interrupted: (\\d+) of 40 cells finished; writing those");
+    const QRegularExpressionMatch m = said.match(QString::fromUtf8(err));
+    QVERIFY2(m.hasMatch(), err.constData());
+    const int done = m.captured(1).toInt();
+    QVERIFY2(done >= 1 && done < 40, err.constData());
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 1 + done);  // the header and one row per finished cell
+    QVERIFY(lines[1].startsWith("1,region,"));
+  }
+
   void usageErrorsNameTheFlag_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("says");
@@ -121,6 +156,11 @@ class TestCliSweep : public QObject {
     QTest::newRow("three") << base + QStringList{"--param", "alpha=1,2", "--param", "beta=1,2", "--param", "N=10,20"}
                            << "--param: at most two";
     QTest::newRow("none") << base << "--param is required";
+    QTest::newRow("two values to one --param") << base + QStringList{"--param", "alpha=1,2", "beta=1,2"}
+                                               << "unexpected argument 'beta=1,2'";
+    QTest::newRow("no scenario") << QStringList{"sweep", "--param", "alpha=1,2"} << "--scenario or --preset is required";
+    QTest::newRow("scenario and preset") << base + QStringList{"--preset", "stall-map"}
+                                         << "--preset and --scenario: give one of them";
     QTest::newRow("goal of a tracking") << QStringList{"sweep", "--scenario", "circle", "--param", "theta_r=0,1"}
                                         << "--param: theta_r is a parking goal's";
     QTest::newRow("metric") << base + QStringList{"--param", "alpha=1,2", "--metric", "nope"}

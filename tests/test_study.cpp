@@ -5,6 +5,7 @@
 #include <QtTest>
 #include <atomic>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "core/experiment/metrics.hpp"
@@ -296,8 +297,20 @@ class TestStudy : public QObject {
     QVERIFY(lines[1].startsWith("3,20,equality,completed,,100,"));
     QVERIFY(lines[2].startsWith("3,20,region,"));
     QCOMPARE(lines[1].count(','), lines[0].count(','));
-    const json::Value j = toJson(c, cells);
-    QCOMPARE(j.find("cells_done")->asNumber(), 2.0);
+    // JSON: the finished cells only, members in the order written (a saved file reads naturally).
+    const json::Ordered j = toJson(c, cells);
+    QCOMPARE(j.at("cells_done").get<int>(), 2);
+    QCOMPARE(j.at("cells_total").get<int>(), 4);
+    QCOMPARE(j.at("cells").size(), std::size_t(2));
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : j.items()) keys.push_back(k);
+    QCOMPARE(keys, (std::vector<std::string>{"scenario", "simulator", "solver", "axes", "cells_total",
+                                             "cells_done", "cells"}));
+    const json::Ordered& first = j.at("cells")[0];
+    QCOMPARE(first.at("alpha").get<double>(), 3.0);
+    QCOMPARE(first.at("N").get<double>(), 20.0);
+    QVERIFY(first.at("designs").contains("region"));
+    QVERIFY(first.at("designs").at("equality").contains("c17b_holds"));
   }
 };
 

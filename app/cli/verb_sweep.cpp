@@ -1,5 +1,6 @@
 // `sweep`: a parameter study, one or two settings over a grid of closed loops
 // (core/experiment/study), as a CSV table, JSON and a heat map with the (17) boundary.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -8,17 +9,19 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 
-#include "app/cli/args.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/figures.hpp"
 #include "app/cli/verbs.hpp"
+#include "app/common/exit_codes.hpp"
 #include "core/experiment/study/presets.hpp"
 #include "core/experiment/study/study.hpp"
 #include "core/experiment/study/study_io.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
+#include "core/util/json_io.hpp"
 
 namespace wmr::cli {
 
@@ -26,6 +29,36 @@ namespace {
 
 std::atomic<bool> interrupted{false};
 extern "C" void onInterrupt(int) { interrupted = true; }
+
+// "a, b, c, ..." from core's lists, broken into lines that fit the help's column.
+std::string wrapped(const std::string& list, std::size_t width = 56) {
+  std::string out, line;
+  std::size_t at = 0;
+  while (at < list.size()) {
+    std::size_t next = list.find(", ", at);
+    const std::string item = list.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    at = next == std::string::npos ? list.size() : next + 2;
+    if (!line.empty() && line.size() + 1 + item.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + item;
+  }
+  return out + line;
+}
+
+// What the command line gives, as parsed; checked and turned into a study by sweepOptions().
+struct SweepArgs {
+  std::string scenario, preset, design, metric, show, csv, png;
+  std::vector<std::string> params;
+  int N = 0, threads = 0;
+  double dt = 0.0, duration = 0.0;
+  bool keepAdmissible = false, json = false, quiet = false, speedup = false;
+  SolverArgs solver;
+  SimulatorArgs simulator;
+  CLI::Option *givenN = nullptr, *givenDt = nullptr, *givenDuration = nullptr, *givenTimeLimit = nullptr;
+  std::vector<CLI::Option*> simulatorOptions;  // any of them given replaces the preset's simulator
+};
 
 struct SweepOptions {
   study::StudyConfig config;
@@ -36,40 +69,23 @@ struct SweepOptions {
   bool json = false, quiet = false, speedup = false;
 };
 
-// Every option of the verb in one place. --param may repeat, which Args does not keep, so
-// its occurrences are taken out first.
-SweepOptions parseSweep(std::vector<std::string> argv) {
-  std::vector<std::string> params;
-  for (std::size_t i = 0; i < argv.size();) {
-    if (argv[i] == "--param") {
-      if (i + 1 >= argv.size()) throw UsageError("--param needs a value, NAME=SPEC");
-      params.push_back(argv[i + 1]);
-      argv.erase(argv.begin() + long(i), argv.begin() + long(i) + 2);
-    } else if (argv[i].rfind("--param=", 0) == 0) {
-      params.push_back(argv[i].substr(8));
-      argv.erase(argv.begin() + long(i));
-    } else {
-      ++i;
-    }
-  }
-  Args args(argv,
-            withSimulatorOptions({"scenario", "preset", "design", "N", "dt", "duration", "metric", "show",
-                                  "csv", "png", "threads", "tol", "max-iter", "substeps", "solver",
-                                  "linear-solver", "time-limit", "ipopt-options"}),
-            withSimulatorFlags({"json", "quiet", "keep-admissible", "speedup"}));
+// Every check of the verb in one place, each message naming its flag; outputs are probed
+// before the first cell runs.
+SweepOptions sweepOptions(const SweepArgs& a) {
   SweepOptions o;
   std::string metric = "e_mm";
-  if (auto name = args.value("preset")) {
-    if (args.value("scenario")) throw UsageError("--preset and --scenario: give one of them");
-    const study::Preset* p = study::findPreset(*name);
-    if (!p) throw UsageError("--preset: unknown preset '" + *name + "'; the presets are " + study::presetNames());
+  if (!a.preset.empty()) {
+    if (!a.scenario.empty()) throw UsageError("--preset and --scenario: give one of them");
+    const study::Preset* p = study::findPreset(a.preset);
+    if (!p) throw UsageError("--preset: unknown preset '" + a.preset + "'; the presets are " + study::presetNames());
     o.config = p->config;
     metric = p->metric;
   } else {
-    o.config.base.scenario = resolveScenario(args.require("scenario"));
+    if (a.scenario.empty()) throw UsageError("--scenario or --preset is required");
+    o.config.base.scenario = resolveScenario(a.scenario);
   }
-  if (!params.empty()) o.config.axes.clear();
-  for (const std::string& p : params) {
+  if (!a.params.empty()) o.config.axes.clear();
+  for (const std::string& p : a.params) {
     try {
       o.config.axes.push_back(study::parseAxis(p));
     } catch (const study::StudyError& e) {
@@ -80,30 +96,30 @@ SweepOptions parseSweep(std::vector<std::string> argv) {
   if (o.config.axes.size() > 2) throw UsageError("--param: at most two, one per axis of the map");
 
   Scenario& s = o.config.base.scenario;
-  if (auto d = args.value("design")) {
-    o.config.compare = *d == "compare";
+  if (!a.design.empty()) {
+    o.config.compare = a.design == "compare";
     if (!o.config.compare) {
-      const auto design = parseTerminalDesign(*d);
-      if (!design) throw UsageError("--design must be equality, region, none or compare, got '" + *d + "'");
+      const auto design = parseTerminalDesign(a.design);
+      if (!design) throw UsageError("--design must be equality, region, none or compare, got '" + a.design + "'");
       s.design = *design;
     }
   }
-  s.N = args.integer("N", s.N);
+  if (a.givenN->count()) s.N = a.N;
   if (!limits::kN.contains(s.N)) throw UsageError("--N must be in " + limits::kN.text());
-  s.dt = args.number("dt", s.dt);
+  if (a.givenDt->count()) s.dt = a.dt;
   if (!limits::kDt.contains(s.dt)) throw UsageError("--dt must be in " + limits::kDt.text() + " s");
-  s.duration = args.number("duration", s.duration);
+  if (a.givenDuration->count()) s.duration = a.duration;
   if (!limits::kDuration.contains(s.duration))
     throw UsageError("--duration must be in " + limits::kDuration.text() + " s");
-  if (args.flag("keep-admissible")) o.config.keepGainsAdmissible = true;
-  if (args.value("sim-seed") || args.flag("sim-noise") || args.flag("sim-delay") || args.flag("sim-accel") ||
-      args.flag("sim-slip") || args.flag("sim-quantize"))
-    o.config.base.simulator = simulatorOptionsFromArgs(args);
-  const RunOptions ro = runOptionsFromArgs(args);
+  if (a.keepAdmissible) o.config.keepGainsAdmissible = true;
+  if (std::any_of(a.simulatorOptions.begin(), a.simulatorOptions.end(),
+                  [](const CLI::Option* opt) { return opt->count() > 0; }))
+    o.config.base.simulator = simulatorOptionsFrom(a.simulator);
+  const RunOptions ro = runOptionsFrom(a.solver);
   const double timeLimit = o.config.solver.timeLimit;
   o.config.solver = ro.solver;
   // A study's solves have no time limit unless one is asked for (StudyConfig::solver).
-  if (!args.value("time-limit")) o.config.solver.timeLimit = timeLimit;
+  if (!a.givenTimeLimit->count()) o.config.solver.timeLimit = timeLimit;
   o.config.substeps = ro.substeps;
   try {
     study::validate(o.config);
@@ -111,32 +127,31 @@ SweepOptions parseSweep(std::vector<std::string> argv) {
     throw UsageError(std::string("--param: ") + e.what());
   }
 
-  o.metric = args.value("metric").value_or(metric);
+  o.metric = a.metric.empty() ? metric : a.metric;
   if (!study::findMetric(o.metric))
     throw UsageError("--metric: unknown metric '" + o.metric + "'; the metrics are " + study::metricNames());
-  if (auto show = args.value("show")) {
+  if (!a.show.empty()) {
     const auto designs = o.config.designs();
-    const auto d = parseTerminalDesign(*show);
+    const auto d = parseTerminalDesign(a.show);
     const auto at = d ? std::find(designs.begin(), designs.end(), *d) : designs.end();
-    if (at == designs.end()) throw UsageError("--show: '" + *show + "' is not a design this study runs");
+    if (at == designs.end()) throw UsageError("--show: '" + a.show + "' is not a design this study runs");
     o.lane = int(at - designs.begin());
   }
-  o.threads = args.integer("threads", 0);
+  o.threads = a.threads;
   if (o.threads < 0 || o.threads > 256) throw UsageError("--threads must be in [0, 256] (0: every core)");
-  o.csv = args.value("csv");
-  o.png = args.value("png");
+  if (!a.csv.empty()) o.csv = a.csv;
+  if (!a.png.empty()) o.png = a.png;
   if (o.png && !figuresUnavailable().empty())
     throw UsageError("--png: cannot draw the map: " + figuresUnavailable() +
                      "; the CSV and --json outputs work without it");
-  o.json = args.flag("json");
-  o.quiet = args.flag("quiet");
-  o.speedup = args.flag("speedup");
-  // Outputs checked before the first cell runs.
-  for (const auto* path : {&o.csv, &o.png})
+  o.json = a.json;
+  o.quiet = a.quiet;
+  o.speedup = a.speedup;
+  for (const auto& [flag, path] : {std::pair{"--csv", &o.csv}, std::pair{"--png", &o.png}})
     if (*path) {
       const bool existed = std::filesystem::exists(**path);
-      std::ofstream probe(**path, std::ios::app);
-      if (!probe) throw UsageError("cannot write " + **path);
+      std::ofstream probe(**path, std::ios::app);  // appends nothing: an existing file stays
+      if (!probe) throw UsageError(std::string(flag) + ": cannot write " + **path);
       probe.close();
       if (!existed) std::filesystem::remove(**path);
     }
@@ -180,10 +195,8 @@ bool sameNumbers(const std::vector<study::CellResult>& a, const std::vector<stud
   return true;
 }
 
-}  // namespace
-
-int sweepVerb(const std::vector<std::string>& argv) {
-  const SweepOptions o = parseSweep(argv);
+int sweep(const SweepArgs& args) {
+  const SweepOptions o = sweepOptions(args);
   const study::StudyConfig& c = o.config;
   std::string axes;
   for (const study::StudyAxis& a : c.axes) axes += (axes.empty() ? "" : " x ") + a.text();
@@ -200,7 +213,7 @@ int sweepVerb(const std::vector<std::string>& argv) {
   };
   const auto previous = std::signal(SIGINT, onInterrupt);
   std::vector<study::CellResult> cells, single;
-  json::Object timing;
+  json::Ordered timing;
   double wall = 0.0;
   if (o.speedup) {
     // The same study on one thread first, then on all of them, in one process.
@@ -236,17 +249,83 @@ int sweepVerb(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "wrote %s\n", o.png->c_str());
   }
   if (o.json) {
-    json::Value v = study::toJson(c, cells);
-    json::Object obj = v.asObject();
-    obj.emplace(obj.begin() + 1, "metric", o.metric);
-    if (!timing.empty()) obj.emplace_back("timing", timing);
-    std::cout << json::write(obj) << "\n";
+    // The metric the map shows, second after the scenario.
+    const json::Ordered document = study::toJson(c, cells);
+    json::Ordered out;
+    for (const auto& [key, value] : document.items()) {
+      out[key] = value;
+      if (key == "scenario") out["metric"] = o.metric;
+    }
+    if (!timing.is_null()) out["timing"] = std::move(timing);
+    std::cout << json::write(out) << "\n";
   } else if (!o.csv) {
     study::writeCsv(std::cout, c, cells);
   }
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing to stdout");
-  return done < c.cells() ? 130 : 0;
+  return done < c.cells() ? exitcode::kInterrupted : exitcode::kOk;
+}
+
+}  // namespace
+
+VerbAction defineSweep(CLI::App& verb) {
+  auto a = std::make_shared<SweepArgs>();
+  verb.add_option("--scenario", a->scenario, "catalogue name (see `scenarios`) or scenario file")
+      ->type_name("NAME");
+  verb.add_option("--preset", a->preset,
+                  "a study that answers one of the paper's questions:\n" + wrapped(study::presetNames()) +
+                      "\n(--param, --design and the rest override it)")
+      ->type_name("NAME");
+  // Once per axis; each occurrence takes one value, so that a stray word is an error.
+  verb.add_option("--param", a->params,
+                  "a swept setting, once per axis (x, then y). SPEC is\n"
+                  "LO:HI:COUNT (evenly spaced), log:LO:HI:COUNT or V1,V2,...\n"
+                  "NAME: " + wrapped(study::paramNames(), 50) + "\n"
+                  "(noise: sigma in m and rad, 0 off; delay: 0 or 1;\n"
+                  "accel: m/s^2)")
+      ->type_name("NAME=SPEC")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  verb.add_option("--design", a->design,
+                  "equality, region or none (default: the scenario's);\n"
+                  "compare: both stabilizing designs in every cell")
+      ->type_name("NAME");
+  verb.add_flag("--keep-admissible", a->keepAdmissible, "move alpha and beta of each cell into (17a), (17b)");
+  a->givenN = verb.add_option("--N", a->N, "horizon, overrides the scenario's")->type_name("N");
+  a->givenDt = verb.add_option("--dt", a->dt, "sampling time, overrides the scenario's")->type_name("S");
+  a->givenDuration =
+      verb.add_option("--duration", a->duration, "length of each run, overrides the scenario's")->type_name("S");
+  verb.add_option("--metric", a->metric,
+                  "the map's metric (default e_mm, or the preset's):\n" + wrapped(study::metricNames()))
+      ->type_name("M");
+  verb.add_option("--show", a->show, "compare: the design the map shows (default equality)")->type_name("DESIGN");
+  verb.add_option("--csv", a->csv,
+                  "the table (default: stdout unless --json), one row per\n"
+                  "grid point and design, finished cells only")
+      ->type_name("FILE");
+  verb.add_option("--png", a->png, "the heat map with a colour bar and the (17) boundary")->type_name("FILE");
+  verb.add_flag("--json", a->json, "print the study as JSON");
+  verb.add_option("--threads", a->threads,
+                  "worker threads (default 0: every core); the numbers do\n"
+                  "not depend on it")
+      ->type_name("N");
+  verb.add_flag("--speedup", a->speedup,
+                "run the study on one thread, then on --threads, and\n"
+                "report both wall times and their ratio");
+  verb.add_flag("--quiet", a->quiet, "no progress lines on stderr");
+  addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");
+  a->givenTimeLimit = verb.get_option("--time-limit");
+  a->givenTimeLimit->description(
+      "wall-clock limit per solve (default: none, so that the\n"
+      "numbers do not depend on the machine's load)");
+  addSimulatorOptions(verb, a->simulator);
+  for (const char* name : {"--sim-noise", "--sim-delay", "--sim-accel", "--sim-slip", "--sim-quantize", "--sim-seed"})
+    a->simulatorOptions.push_back(verb.get_option(name));
+  verb.footer(
+      "Give --scenario and one or two --param, or --preset (its own axes, which --param\n"
+      "replaces). Ctrl-C stops the study and writes the cells finished so far (exit 130).");
+  return [a] { return sweep(*a); };
 }
 
 }  // namespace wmr::cli

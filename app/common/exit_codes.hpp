@@ -18,17 +18,21 @@ inline constexpr int kDataError = 65;  // EX_DATAERR
 inline constexpr int kRobotFault = 69;  // EX_UNAVAILABLE
 // Anything else that failed while running, e.g. a write that did not reach the disk.
 inline constexpr int kFailure = 70;  // EX_SOFTWARE
+// Stopped by Ctrl-C (SIGINT) with what was finished written: `sweep` writes the cells that
+// ran to their end. 128 + SIGINT, as a shell reports a program that the signal ended.
+inline constexpr int kInterrupted = 130;
 
 struct Entry {
   int code;
   const char* meaning;
 };
-inline constexpr std::array<Entry, 5> kTable = {{
+inline constexpr std::array<Entry, 6> kTable = {{
     {kOk, "success"},
     {kUsage, "usage error: unknown verb or option, a value out of range, a missing option, an output that cannot be written"},
     {kDataError, "data error: an unknown scenario name, a file that is not a valid scenario, weights that admit no stability report"},
     {kRobotFault, "robot fault: the robot could not be reached or failed during the run"},
     {kFailure, "failure while running, e.g. a write that did not complete"},
+    {kInterrupted, "interrupted by Ctrl-C: a sweep stopped early and wrote the cells finished so far"},
 }};
 
 }  // namespace wmr::exitcode

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "core/experiment/metrics_json.hpp"
@@ -71,30 +72,26 @@ void writeCsv(const std::string& path, const StudyConfig& c, const std::vector<C
   if (!f) throw std::runtime_error("error while writing " + path);
 }
 
-json::Value toJson(const StudyConfig& c, const std::vector<CellResult>& cells) {
-  json::Array axes;
-  for (const StudyAxis& a : c.axes) {
-    json::Array values;
-    for (double v : a.values) values.emplace_back(v);
-    axes.emplace_back(json::Object{{"param", std::string(info(a.param).name)},
-                                   {"label", std::string(info(a.param).label)},
-                                   {"spec", a.text()},
-                                   {"values", values}});
-  }
+json::Ordered toJson(const StudyConfig& c, const std::vector<CellResult>& cells) {
+  json::Ordered axes = json::Ordered::array();
+  for (const StudyAxis& a : c.axes)
+    axes.push_back({{"param", std::string(info(a.param).name)},
+                    {"label", std::string(info(a.param).label)},
+                    {"spec", a.text()},
+                    {"values", a.values}});
   const std::vector<TerminalDesign> designs = c.designs();
-  json::Array out;
+  json::Ordered out = json::Ordered::array();
   int done = 0;
   for (const CellResult& r : cells) {
     if (!r.done) continue;
     ++done;
-    json::Object cell{{"column", r.column}, {"row", r.row}};
-    cell.emplace_back(std::string(info(c.axes[0].param).name), c.axes[0].values[std::size_t(r.column)]);
-    if (c.axes.size() > 1)
-      cell.emplace_back(std::string(info(c.axes[1].param).name), c.axes[1].values[std::size_t(r.row)]);
+    json::Ordered cell = {{"column", r.column}, {"row", r.row}};
+    cell[std::string(info(c.axes[0].param).name)] = c.axes[0].values[std::size_t(r.column)];
+    if (c.axes.size() > 1) cell[std::string(info(c.axes[1].param).name)] = c.axes[1].values[std::size_t(r.row)];
     if (!r.error.empty()) {
-      cell.emplace_back("error", r.error);
+      cell["error"] = r.error;
     } else {
-      json::Object byDesign;
+      json::Ordered byDesign = json::Ordered::object();
       const CellSettings s = c.cell(r.index);
       for (std::size_t lane = 0; lane < designs.size(); ++lane) {
         const CellMetrics& m = r.lanes.at(lane);
@@ -102,26 +99,25 @@ json::Value toJson(const StudyConfig& c, const std::vector<CellResult>& cells) {
         sc.design = designs[lane];
         RunOutcome o;
         o.end = m.end;
-        json::Value v = metricsToJson(sc, o, m.run);
-        json::Object obj = v.asObject();
-        obj.emplace_back("at_rest", m.atRest);
-        obj.emplace_back("c17a_margin", m.conditions.c17a.margin);
-        obj.emplace_back("c17a_holds", m.conditions.c17a.satisfied);
-        obj.emplace_back("c17b_margin", m.conditions.c17b.margin);
-        obj.emplace_back("c17b_holds", m.conditions.c17b.satisfied);
-        byDesign.emplace_back(std::string(toString(designs[lane])), obj);
+        json::Ordered obj = metricsToJson(sc, o, m.run);
+        obj["at_rest"] = m.atRest;
+        obj["c17a_margin"] = m.conditions.c17a.margin;
+        obj["c17a_holds"] = m.conditions.c17a.satisfied;
+        obj["c17b_margin"] = m.conditions.c17b.margin;
+        obj["c17b_holds"] = m.conditions.c17b.satisfied;
+        byDesign[std::string(toString(designs[lane]))] = std::move(obj);
       }
-      cell.emplace_back("designs", byDesign);
+      cell["designs"] = std::move(byDesign);
     }
-    out.emplace_back(cell);
+    out.push_back(std::move(cell));
   }
-  return json::Object{{"scenario", c.base.scenario.name},
-                      {"simulator", c.base.simulator.describe()},
-                      {"solver", c.solver.solver},
-                      {"axes", axes},
-                      {"cells_total", c.cells()},
-                      {"cells_done", done},
-                      {"cells", out}};
+  return {{"scenario", c.base.scenario.name},
+          {"simulator", c.base.simulator.describe()},
+          {"solver", c.solver.solver},
+          {"axes", std::move(axes)},
+          {"cells_total", c.cells()},
+          {"cells_done", done},
+          {"cells", std::move(out)}};
 }
 
 }  // namespace wmr::study

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/experiment/study/study.hpp"
-#include "core/util/json.hpp"
+#include "core/util/json_io.hpp"
 
 namespace wmr::study {
 
@@ -15,6 +15,8 @@ void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResu
 // Throws std::runtime_error naming the file when it cannot be written.
 void writeCsv(const std::string& path, const StudyConfig& c, const std::vector<CellResult>& cells);
 
-json::Value toJson(const StudyConfig& c, const std::vector<CellResult>& cells);
+// Members in a fixed order (scenario, simulator, solver, axes, cells_total, cells_done,
+// cells), each cell's as the CSV's columns.
+json::Ordered toJson(const StudyConfig& c, const std::vector<CellResult>& cells);
 
 }  // namespace wmr::study
