@@ -25,7 +25,7 @@ endfunction()
 # behind cli/figures.hpp, by widgets/report when the GUI is built and by nobody otherwise.
 add_executable(wmr-nmpc-cli
   cli/main.cpp cli/verbs.cpp cli/verb_catalogue.cpp
-  cli/common.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/out_dir.cpp cli/verb_bench.cpp)
+  cli/common.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/out_dir.cpp cli/verb_bench.cpp cli/verb_sweep.cpp)
 target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core wmr_command_line)
 if(WMR_BUILD_GUI)
@@ -55,6 +55,7 @@ add_library(wmr_gui_lib STATIC
   gui/preview.cpp gui/run_export.cpp gui/help.cpp gui/scenario_summary.cpp gui/settings_json.cpp
   gui/help_browser.cpp gui/main_window_files.cpp gui/run_files.cpp gui/scrubber.cpp gui/recent_files.cpp
   gui/settings_undo.cpp
+  gui/study_dock.cpp gui/study_session.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})

@@ -36,6 +36,7 @@ wmr_add_test(test_csv_log SOURCES test_csv_log.cpp LIBS wmr_experiment LABELS un
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment LABELS integration)
 wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment LABELS unit)
 wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_study SOURCES test_study.cpp LIBS wmr_experiment LABELS integration)
 wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets LABELS integration;gui)
 wmr_add_test(test_robot_codec SOURCES test_robot_codec.cpp LIBS wmr_robot LABELS unit)
 wmr_add_test(test_robot_sip SOURCES test_robot_sip.cpp LIBS wmr_robot LABELS unit)
@@ -55,6 +56,10 @@ if(TARGET wmr-nmpc)
   target_compile_definitions(test_cli PRIVATE WMR_GUI="$<TARGET_FILE:wmr-nmpc>")
   add_dependencies(test_cli wmr-nmpc wmr-nmpc-man)
 endif()
+wmr_add_test(test_cli_sweep SOURCES test_cli_sweep.cpp LABELS integration)
+target_compile_definitions(test_cli_sweep PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
+  WMR_CLI_DRAWS=$<BOOL:${WMR_BUILD_GUI}>)
+add_dependencies(test_cli_sweep wmr-nmpc-cli)
 
 # The desktop app's suites, when it is built (WMR_BUILD_GUI).
 if(TARGET wmr_gui_lib)
@@ -66,6 +71,7 @@ if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_scrub SOURCES test_gui_scrub.cpp LIBS wmr_gui_lib LABELS gui)
   wmr_add_test(test_gui_files SOURCES test_gui_files.cpp LIBS wmr_gui_lib LABELS gui)
   target_compile_definitions(test_gui_files PRIVATE WMR_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
+  wmr_add_test(test_gui_study SOURCES test_gui_study.cpp LIBS wmr_gui_lib LABELS gui)
 endif()
 
 # The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.

@@ -15,6 +15,9 @@ const std::vector<Verb>& verbs() {
        defineReproduce},
       {"bench", "per-step solve time (median, p95, p99, max) and iterations of the closed loops",
        defineBench},
+      {"sweep",
+       "a parameter study: one or two settings swept over a grid of closed loops, one row per grid point",
+       defineSweep},
   };
   return list;
 }

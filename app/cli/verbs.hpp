@@ -30,5 +30,6 @@ VerbAction defineConditions(CLI::App& verb);
 VerbAction defineRun(CLI::App& verb);
 VerbAction defineReproduce(CLI::App& verb);
 VerbAction defineBench(CLI::App& verb);
+VerbAction defineSweep(CLI::App& verb);
 
 }  // namespace wmr::cli

@@ -35,6 +35,7 @@ class RobotLink;
 class RobotStatusLine;
 class Scrubber;
 class SettingsUndo;
+class StudyDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -77,6 +78,7 @@ class MainWindow : public QMainWindow {
   QAction* disconnectRobotAction() const { return disconnectAct_; }
   RobotLink* robotLink() const { return robot_; }
   RobotStatusLine* robotStatusLine() const { return robotStatus_; }
+  StudyDock* studyDock() const { return study_; }
 
   // The dialog's path to a robot: `address` as RobotConnectDialog::address() builds it.
   // A malformed one returns parseRobotEndpoint()'s message (also shown in the status bar)
@@ -188,6 +190,7 @@ class MainWindow : public QMainWindow {
   HelpBrowser* help_ = nullptr;
   QString document_;  // the scenario, file or run the title names
   std::vector<widgets::MetricsColumn> overlayColumns_;  // Table I of the overlaid runs
+  StudyDock* study_ = nullptr;
   QByteArray defaultLayout_;
   RunSession* session_ = nullptr;
   Scenario base_;  // name and description of the preset or file the panels started from
