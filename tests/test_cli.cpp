@@ -9,6 +9,7 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QRegularExpression>
+#include <QDir>
 #include <QtTest>
 
 #include "app/common/exit_codes.hpp"
@@ -506,6 +507,9 @@ class TestCli : public QObject {
 #ifdef WMR_GUI
     QProcessEnvironment bare;  // no DISPLAY, no WAYLAND_DISPLAY, no QT_QPA_PLATFORM
     bare.insert("PATH", qEnvironmentVariable("PATH"));
+    // A user without a display still has a home: Debian 13's MUMPS initialises Open MPI when
+    // the program loads, and Open MPI refuses to start without HOME.
+    bare.insert("HOME", QDir::homePath());
     const Result version = runProgram(QStringLiteral(WMR_GUI), {"--version"}, bare);
     QCOMPARE(version.code, 0);
     QCOMPARE(version.out.trimmed(), QString("wmr-nmpc " WMR_PROJECT_VERSION));

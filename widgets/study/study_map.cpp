@@ -16,7 +16,7 @@ QString num(double v) { return QString::number(v, 'g', 4); }
 
 StudyMap::StudyMap(QWidget* parent) : QCustomPlot(parent) {
   setObjectName("studyMap");
-  setMinimumSize(320, 260);
+  setMinimumSize(200, 160);
   title_ = new QCPTextElement(this, QString(), QFont(font().family(), 10, QFont::Bold));
   plotLayout()->insertRow(0);
   plotLayout()->addElement(0, 0, title_);

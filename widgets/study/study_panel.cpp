@@ -140,7 +140,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent) {
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(300);
+  scroll->setMinimumWidth(220);  // the dock shares the bottom with the time plots on a 1280 px screen
   scroll->setMaximumWidth(360);
   top->addWidget(scroll, 0);
   top->addLayout(right, 1);
