@@ -83,13 +83,15 @@ say "desktop entry, AppStream metadata, icons, MIME type and docs in place and v
 #    no warning box (a window named "wmr-nmpc" of class wmr-nmpc); a bad one is refused on
 #    stderr with exit 65 before any window opens.
 # windows CMD...: runs CMD under Xvfb until the main window is up, then 2 s more, and leaves
-# the display's window tree in /tmp/windows.txt; fails when no main window came in 60 s.
+# the display's window tree in /tmp/windows.txt; fails when no main window came in 180 s
+# (a loaded machine starts the app, Qt and Debian 13's Open MPI in a fresh root slowly: 60 s
+# ran out once, and the app then only reported the display going away).
 # In a network namespace of its own: X's abstract sockets are per network namespace, so
 # this Xvfb cannot collide with a display of the host's.
 windows() {
   unshare --net xvfb-run -a -s "-screen 0 1280x800x24" sh -c '
     "$@" 2>/tmp/app.err &
-    for i in $(seq 60); do
+    for i in $(seq 180); do
       sleep 1
       if xwininfo -root -tree | grep -q "\"WMR-NMPC Lab\": (\"wmr-nmpc\""; then
         sleep 2
