@@ -93,7 +93,7 @@ windows() {
     "$@" 2>/tmp/app.err &
     for i in $(seq 180); do
       sleep 1
-      if xwininfo -root -tree | grep -q "\"WMR-NMPC Lab\": (\"wmr-nmpc\""; then
+      if xwininfo -root -tree | grep -q "WMR-NMPC Lab\": (\"wmr-nmpc\""; then
         sleep 2
         xwininfo -root -tree >/tmp/windows.txt
         pgrep -x wmr-nmpc >/dev/null
