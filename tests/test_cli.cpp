@@ -206,6 +206,52 @@ class TestCli : public QObject {
     QVERIFY2(r.err.contains(named), qPrintable(r.err));
   }
 
+  // A scenario file saved by the app holds its solver and simulator settings: run starts
+  // from them, and the flags given override them (the log's metadata records what ran).
+  void scenarioFileSettingsAreTheDefaults() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("mine.wmr.json");
+    {
+      QFile f(file);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(R"({"name": "mine", "reference": {"type": "parking", "goal": {"x": 2, "y": 2, "theta": 1.5707963267948966}},
+ "start": {"x": 0, "y": 0, "theta": 0}, "duration": 3,
+ "controller": {"design": "equality", "dt": 0.3, "N": 30, "Q": [1, 1, 0.2], "R": [0.125, 0.8], "alpha": 4, "beta": 1},
+ "solver": {"solver": "riccati", "tolerance": 1e-07, "max_iterations": 77, "time_limit": 3600},
+ "simulator": {"noise": true, "noise_position": 0.002, "seed": 7}})");
+    }
+    const auto metadata = [&](const QStringList& extra) {
+      const QString csv = dir.filePath("run.csv");
+      const Result r = cli(QStringList{"run", "--scenario", file, "--quiet", "--csv", csv} + extra);
+      return r.code == 0 ? readFile(csv) : "exit " + QString::number(r.code) + ": " + r.err;
+    };
+    const QString asSaved = metadata({});
+    QVERIFY2(asSaved.contains("# solver.solver: riccati"), qPrintable(asSaved.left(2000)));
+    QVERIFY(asSaved.contains("# solver.tolerance: 1e-07"));
+    QVERIFY(asSaved.contains("# solver.max_iterations: 77"));
+    QVERIFY(asSaved.contains("# simulator.noise: on"));
+    QVERIFY(asSaved.contains("# simulator.noise_position: 0.002"));
+    QVERIFY(asSaved.contains("# simulator.seed: 7"));
+    const QString overridden = metadata({"--solver", "ipopt", "--max-iter", "50", "--sim-seed", "3", "--sim-delay"});
+    QVERIFY2(overridden.contains("# solver.solver: ipopt"), qPrintable(overridden.left(2000)));
+    QVERIFY(overridden.contains("# solver.tolerance: 1e-07"));  // not given: the file's
+    QVERIFY(overridden.contains("# solver.max_iterations: 50"));
+    QVERIFY(overridden.contains("# simulator.noise: on"));
+    QVERIFY(overridden.contains("# simulator.actuation_delay: on"));
+    QVERIFY(overridden.contains("# simulator.seed: 3"));
+    // A bad value in the file is a data error naming the member.
+    QString text = readFile(file);
+    text.replace("\"max_iterations\": 77", "\"max_iterations\": 0");
+    {
+      QFile f(file);
+      QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+      f.write(text.toUtf8());
+    }
+    const Result bad = cli({"run", "--scenario", file, "--quiet"});
+    QCOMPARE(bad.code, 65);
+    QVERIFY2(bad.err.contains("solver.max_iterations: out of range"), qPrintable(bad.err));
+  }
+
   // --design compare: equality and region in lock step, a summary per lane, a JSON object
   // per design and a log per design; each lane's numbers are those of its design run alone.
   void runCompareMode() {

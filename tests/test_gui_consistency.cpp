@@ -23,21 +23,17 @@
 #include "widgets/plots/time_plot.hpp"
 #include "widgets/plots/time_plots_panel.hpp"
 
+#include "tests/gui_run_support.hpp"
 #include "tests/gui_test_support.hpp"
 
 using namespace wmr;
+using wmr::test::finished;
+using wmr::test::kFullSpeed;
+using wmr::test::runToEnd;
 using gui::RunSession;
 
 namespace {
-constexpr int kFullSpeed = 4;
 
-void runToEnd(gui::MainWindow& w) {
-  QSignalSpy done(w.session(), &RunSession::finished);
-  w.setSpeedIndex(kFullSpeed);
-  QVERIFY(w.runAction()->isEnabled());
-  w.runAction()->trigger();
-  QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
-}
 
 // Shown, and the layout settled (the window fits its panels once after the first show).
 bool showSettled(QWidget& w) {

@@ -24,6 +24,7 @@
 #include "app/gui/settings_undo.hpp"
 #include "core/experiment/csv_log.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
@@ -37,24 +38,27 @@
 #include "widgets/stability/conditions_table.hpp"
 #include "widgets/stability/stability_panel.hpp"
 
+#include "tests/gui_run_support.hpp"
 #include "tests/gui_test_support.hpp"
+#include "tests/scenario_documents.hpp"
 
 using namespace wmr;
+using wmr::test::finished;
+using wmr::test::kFullSpeed;
+using wmr::test::runToEnd;
 using gui::RunSession;
 using widgets::ConditionsTable;
 
 namespace {
 
-void runToEnd(gui::MainWindow& w) {
-  QSignalSpy done(w.session(), &RunSession::finished);
-  w.setSpeedIndex(4);
-  QVERIFY(w.runAction()->isEnabled());
-  w.runAction()->trigger();
-  QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
-}
 
 // A short compare run with a simulator effect on, exported as CSV: run-equality.csv and
 // run-region.csv in `dir`.
+QByteArray readAll(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
 QStringList exportedRun(gui::MainWindow& w, const QTemporaryDir& dir) {
   w.experimentPanel()->field("duration")->setValue(4.5);
   test::typeInto(w.experimentPanel()->field("duration"), "4.5");
@@ -223,6 +227,41 @@ class TestGuiFiles : public QObject {
     w.clearOverlays();
     QCOMPARE(w.metricsTable()->columnCount(), 1);
     QCOMPARE(int(w.session()->traces().traces.size()), 1);
+  }
+
+  // Every file the app saves opens again unchanged: each case of the generated files
+  // (the catalogue with its solver and simulator settings at the ends of their ranges, and
+  // values whose milliseconds or digits would not survive a careless field) goes into the
+  // window by Open, out by Save, and the saved file holds what was opened; opened and saved
+  // once more, the text is the same to the byte.
+  void everyFileTheAppSavesOpensUnchanged() {
+    QTemporaryDir dir;
+    auto cases = wmr::testing::documentCases();
+    ScenarioDocument odd{*findScenario("eight"), SolverOptions{}, SimulatorOptions{}};
+    odd.solver->timeLimit = 0.123;
+    odd.solver->tolerance = 1.5e-7;
+    odd.simulator->noisePosition = 0.1 + 0.2;
+    odd.simulator->maxAngularAcceleration = 100 * M_PI / 180;
+    odd.scenario.gains.beta = 2.2598997359646504;
+    cases.push_back({"odd digits", odd});
+    gui::MainWindow w;
+    w.show();
+    const QString in = dir.filePath("in.wmr.json"), out = dir.filePath("out.wmr.json"),
+                  again = dir.filePath("again.wmr.json");
+    for (const auto& c : cases) {
+      ScenarioDocument d = c.document;
+      // A file without the sections opens into the settings the window has, and saves them.
+      if (!d.solver) d.solver = w.currentSolverOptions();
+      if (!d.simulator) d.simulator = w.currentScenarioDocument().simulator;
+      saveScenarioDocument(c.document, in.toStdString());
+      QVERIFY2(w.openScenarioFile(in), c.label.c_str());
+      QVERIFY2(w.saveScenarioFile(out), c.label.c_str());
+      const std::string saved = scenarioDocumentToJson(loadScenarioDocument(out.toStdString()));
+      QVERIFY2(saved == scenarioDocumentToJson(d), qPrintable(QString::fromStdString(c.label + "\n" + saved)));
+      QVERIFY2(w.openScenarioFile(out), c.label.c_str());
+      QVERIFY2(w.saveScenarioFile(again), c.label.c_str());
+      QCOMPARE(readAll(again), readAll(out));
+    }
   }
 
   void recentFilesTitleAndModifiedMark() {

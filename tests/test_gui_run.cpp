@@ -24,27 +24,21 @@
 #include "widgets/stability/region_view.hpp"
 #include "widgets/stability/stability_panel.hpp"
 
+#include "tests/gui_run_support.hpp"
 #include "tests/gui_test_support.hpp"
 
 using namespace wmr;
+using wmr::test::finished;
+using wmr::test::kFullSpeed;
+using wmr::test::runToEnd;
 using gui::RunSession;
 using widgets::MetricsTable;
 
 namespace {
-constexpr int kFullSpeed = 4;
 
-bool finished(const gui::MainWindow& w) { return w.session()->state() == RunSession::State::Finished; }
+
 
 // Runs at full speed to the end; the window must keep processing events meanwhile.
-void runToEnd(gui::MainWindow& w) {
-  QSignalSpy done(w.session(), &RunSession::finished);
-  w.setSpeedIndex(kFullSpeed);
-  QVERIFY(w.runAction()->isEnabled());
-  w.runAction()->trigger();
-  QVERIFY(w.session()->active() || finished(w));
-  QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
-  QVERIFY(finished(w));
-}
 }  // namespace
 
 class TestGuiRun : public QObject {

@@ -19,20 +19,17 @@
 #include "widgets/stability/region_view.hpp"
 #include "widgets/stability/stability_panel.hpp"
 
+#include "tests/gui_run_support.hpp"
 #include "tests/gui_test_support.hpp"
 
 using namespace wmr;
+using wmr::test::finished;
+using wmr::test::kFullSpeed;
+using wmr::test::runToEnd;
 using gui::RunSession;
 
 namespace {
 
-void runToEnd(gui::MainWindow& w) {
-  QSignalSpy done(w.session(), &RunSession::finished);
-  w.setSpeedIndex(4);
-  QVERIFY(w.runAction()->isEnabled());
-  w.runAction()->trigger();
-  QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
-}
 
 // The map shows record k's plan of lane `lane`, the region view its terminal error.
 void showsRecord(gui::MainWindow& w, int lane, int k) {

@@ -134,7 +134,7 @@ class TestScenarioIo : public QObject {
       scenarioFromJson(scenarioToJson(s));
       QFAIL("accepted");
     } catch (const ScenarioError& e) {
-      QVERIFY2(QString(e.what()).contains("1000001 is not in [0, 1e+06]"), e.what());
+      QVERIFY2(QString(e.what()).contains("1000001 is not in [0, 1000000]"), e.what());
     }
   }
 

@@ -97,7 +97,7 @@ class TestStudy : public QObject {
     QTest::newRow("count fraction") << "alpha=1:4:2.5" << "COUNT must be a whole number";
     QTest::newRow("log of zero") << "q22=log:0:20:5" << "a log range needs LO > 0";
     QTest::newRow("equal ends") << "alpha=2:2:5" << "LO and HI are equal";
-    QTest::newRow("negative weight") << "q22=-1:2:4" << "q22 = -1 is outside (0, 1e+06]";
+    QTest::newRow("negative weight") << "q22=-1:2:4" << "q22 = -1 is outside (0, 1000000]";
     QTest::newRow("N not whole") << "N=10.5,20" << "N takes whole numbers";
     QTest::newRow("N repeats") << "N=10:12:8" << "N takes whole numbers";
     QTest::newRow("N zero") << "N=0,10" << "N = 0 is outside";

@@ -23,6 +23,33 @@ std::string joined(const Names& names, const std::string& separator) {
 
 }  // namespace
 
+void addHorizonOptions(CLI::App& verb, HorizonArgs& a, const std::string& durationHelp) {
+  a.givenN = verb.add_option("--N", a.N, "horizon, overrides the scenario's")->type_name("N");
+  a.givenDt = verb.add_option("--dt", a.dt, "sampling time, overrides the scenario's")->type_name("S");
+  a.givenDuration = verb.add_option("--duration", a.duration, durationHelp)->type_name("S");
+}
+
+void applyHorizon(const HorizonArgs& a, Scenario& s) {
+  if (a.givenN->count()) s.N = a.N;
+  if (!limits::kN.contains(s.N)) throw UsageError("--N must be in " + limits::kN.text());
+  if (a.givenDt->count()) s.dt = a.dt;
+  if (!limits::kDt.contains(s.dt)) throw UsageError("--dt must be in " + limits::kDt.text() + " s");
+  if (a.givenDuration->count()) s.duration = a.duration;
+  if (!limits::kDuration.contains(s.duration))
+    throw UsageError("--duration must be in " + limits::kDuration.text() + " s");
+  if (!(s.duration >= s.dt)) throw UsageError("--duration must be at least one dt");
+  if (auto e = limits::runSizeError(s)) throw UsageError("--duration, --dt, --N: " + *e);
+}
+
+std::optional<TerminalDesign> designFlag(const std::string& design, bool compare) {
+  if (compare && design == "compare") return std::nullopt;
+  const auto d = parseTerminalDesign(design);
+  if (!d)
+    throw UsageError("--design must be equality, region, none" + std::string(compare ? " or compare" : "") +
+                     ", got '" + design + "'");
+  return d;
+}
+
 void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare) {
   verb.add_option("--scenario", a.scenario, "catalogue name (see `scenarios`) or scenario file")
       ->type_name("NAME")
@@ -33,30 +60,19 @@ void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare) {
                     "compare: equality and region in lock step, one step of\n"
                     "each at a time, metrics for both (not with --robot)")
         ->type_name("NAME");
-  a.givenN = verb.add_option("--N", a.N, "horizon, overrides the scenario's")->type_name("N");
-  a.givenDt = verb.add_option("--dt", a.dt, "sampling time, overrides the scenario's")->type_name("S");
-  a.givenDuration = verb.add_option("--duration", a.duration, "length of the run, overrides the scenario's")
-                        ->type_name("S");
+  addHorizonOptions(verb, a.horizon, "length of the run, overrides the scenario's");
 }
 
-std::vector<Scenario> scenariosFrom(const ScenarioArgs& a) {
-  Scenario s = resolveScenario(a.scenario);
-  const bool compare = a.design == "compare";
-  if (!a.design.empty() && !compare) {
-    const auto design = parseTerminalDesign(a.design);
-    if (!design)
-      throw UsageError("--design must be equality, region, none or compare, got '" + a.design + "'");
-    s.design = *design;
+ScenarioDocument scenarioDocumentFrom(const ScenarioArgs& a) { return resolveScenarioDocument(a.scenario); }
+
+std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s) {
+  bool compare = false;
+  if (!a.design.empty()) {
+    const auto design = designFlag(a.design, true);
+    compare = !design;
+    if (design) s.design = *design;
   }
-  if (a.givenN->count()) s.N = a.N;
-  if (!limits::kN.contains(s.N)) throw UsageError("--N must be in " + limits::kN.text());
-  if (a.givenDt->count()) s.dt = a.dt;
-  if (!limits::kDt.contains(s.dt)) throw UsageError("--dt must be in " + limits::kDt.text() + " s");
-  if (a.givenDuration->count()) s.duration = a.duration;
-  if (!limits::kDuration.contains(s.duration))
-    throw UsageError("--duration must be in " + limits::kDuration.text() + " s");
-  if (!(s.duration >= s.dt)) throw UsageError("--duration must be at least one dt");
-  if (auto e = limits::runSizeError(s)) throw UsageError("--duration, --dt, --N: " + *e);
+  applyHorizon(a.horizon, s);
   if (!compare) return {s};
   // The GUI's compare mode: the two stabilizing designs of the paper side by side.
   std::vector<Scenario> lanes;
@@ -69,22 +85,22 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a) {
 
 void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp) {
   SolverOptions& o = a.run.solver;
-  verb.add_option("--solver", o.solver,
+  a.givenSolver = verb.add_option("--solver", o.solver,
                   "the NLP solver: " + std::string(kSolvers[0]) +
                       " (default) or the structured Riccati interior\n"
                       "point method (reads --tol, --max-iter, --time-limit;\n"
                       "the Ipopt options do not apply)")
       ->type_name(joined(kSolvers, "|"));
-  verb.add_option("--linear-solver", o.linearSolver,
+  a.givenLinearSolver = verb.add_option("--linear-solver", o.linearSolver,
                   "Ipopt's KKT solver (default " + std::string(kLinearSolvers[0]) + ")")
       ->type_name(joined(kLinearSolvers, "|"));
   a.givenTol = verb.add_option("--tol", o.tolerance, tolHelp)->type_name("X");
-  verb.add_option("--max-iter", o.maxIterations, "iterations per solve (default 100)")->type_name("N");
+  a.givenMaxIter = verb.add_option("--max-iter", o.maxIterations, "iterations per solve (default 100)")->type_name("N");
   verb.add_option("--substeps", a.run.substeps, "RK4 substeps of the NMPC's model per dt (default 1)")
       ->type_name("N");
-  verb.add_option("--time-limit", o.timeLimit, "wall-clock limit per solve (default 0: 80 % of dt)")
+  a.givenTimeLimit = verb.add_option("--time-limit", o.timeLimit, "wall-clock limit per solve (default 0: 80 % of dt)")
       ->type_name("S");
-  verb.add_option("--ipopt-options", a.ipoptOptions,
+  a.givenIpoptOptions = verb.add_option("--ipopt-options", a.ipoptOptions,
                   "Ipopt options (\"name value\" lines) over core's;\n./ipopt.opt is never read")
       ->type_name("FILE");
   verb.add_option("--ipopt-print", o.printLevel, "Ipopt's console output level (0-12, default 0)")
@@ -96,26 +112,41 @@ void addPacingOptions(CLI::App& verb, SolverArgs& a) {
   verb.add_option("--speed", a.run.speed, "with --paced: F times real time (default 1)")->type_name("F");
 }
 
-RunOptions runOptionsFrom(const SolverArgs& a) {
+RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions>& file) {
   RunOptions ro = a.run;
+  std::string ipoptOptions = a.ipoptOptions;
+  if (file) {
+    SolverOptions& o = ro.solver;
+    if (!a.givenSolver->count()) o.solver = file->solver;
+    if (!a.givenLinearSolver->count()) o.linearSolver = file->linearSolver;
+    if (!a.givenTol->count()) o.tolerance = file->tolerance;
+    if (!a.givenMaxIter->count()) o.maxIterations = file->maxIterations;
+    if (!a.givenTimeLimit->count()) o.timeLimit = file->timeLimit;
+    if (!a.givenIpoptOptions->count()) ipoptOptions = file->ipoptOptionsFile;
+  }
   if (!limits::kSpeed.contains(ro.speed)) throw UsageError("--speed must be in " + limits::kSpeed.text());
-  if (!(ro.solver.tolerance > 0.0)) throw UsageError("--tol must be > 0");
-  if (ro.solver.maxIterations < 1) throw UsageError("--max-iter must be >= 1");
+  if (!limits::kTolerance.contains(ro.solver.tolerance))
+    throw UsageError("--tol must be in " + limits::kTolerance.text());
+  if (!limits::kIterations.contains(ro.solver.maxIterations))
+    throw UsageError("--max-iter must be in " + limits::kIterations.text());
   if (ro.solver.printLevel < 0 || ro.solver.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
   if (!limits::kTimeLimit.contains(ro.solver.timeLimit))
     throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() + " s (0: 80 % of dt)");
   if (!isSolver(ro.solver.solver)) throw UsageError("--solver must be " + joined(kSolvers, " or "));
   if (!isLinearSolver(ro.solver.linearSolver))
     throw UsageError("--linear-solver must be " + joined(kLinearSolvers, " or "));
-  if (!a.ipoptOptions.empty()) {
+  if (!ipoptOptions.empty()) {
     try {
-      nmpc::checkIpoptOptionsFile(a.ipoptOptions);
+      nmpc::checkIpoptOptionsFile(ipoptOptions);
     } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--ipopt-options: ") + e.what());
+      throw UsageError(std::string(a.givenIpoptOptions->count() ? "--ipopt-options: "
+                                                                 : "the scenario file's solver.ipopt_options: ") +
+                       e.what());
     }
-    ro.solver.ipoptOptionsFile = a.ipoptOptions;
+    ro.solver.ipoptOptionsFile = ipoptOptions;
   }
-  if (ro.substeps < 1 || ro.substeps > 100) throw UsageError("--substeps must be in [1, 100]");
+  if (!limits::kModelSubsteps.contains(ro.substeps))
+    throw UsageError("--substeps must be in " + limits::kModelSubsteps.text());
   return ro;
 }
 
@@ -129,13 +160,18 @@ void addSimulatorOptions(CLI::App& verb, SimulatorArgs& a) {
       ->group(group);
   verb.add_flag("--sim-slip", o.slip, "wheel slip (95 % of v, 90 % of omega achieved)")->group(group);
   verb.add_flag("--sim-quantize", o.quantization, "commands in whole mm/s and whole deg/s")->group(group);
-  verb.add_option("--sim-seed", a.seed, "seed of the random effects (default 1)")->type_name("N")->group(group);
+  a.givenSeed = verb.add_option("--sim-seed", a.seed, "seed of the random effects (default 1)")->type_name("N")->group(group);
 }
 
-SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a) {
-  SimulatorOptions o = a.options;
-  if (a.seed < 0 || a.seed > 4294967295LL) throw UsageError("--sim-seed must be in [0, 4294967295]");
-  o.seed = static_cast<std::uint32_t>(a.seed);
+SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a, const std::optional<SimulatorOptions>& file) {
+  SimulatorOptions o = file.value_or(a.options);
+  o.noise = o.noise || a.options.noise;
+  o.actuationDelay = o.actuationDelay || a.options.actuationDelay;
+  o.accelerationLimits = o.accelerationLimits || a.options.accelerationLimits;
+  o.slip = o.slip || a.options.slip;
+  o.quantization = o.quantization || a.options.quantization;
+  if (!limits::kSeed.contains(double(a.seed))) throw UsageError("--sim-seed must be in " + limits::kSeed.text());
+  if (!file || a.givenSeed->count()) o.seed = static_cast<std::uint32_t>(a.seed);
   return o;
 }
 

@@ -3,6 +3,7 @@
 // defined once on a verb's CLI11 subcommand (help, man page and parser from one place) and
 // checked once after parsing, with the flag named in every message.
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "app/common/command_line.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/runner.hpp"
+#include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/plant.hpp"
 #include "core/simulation/simulator_options.hpp"
@@ -21,39 +23,61 @@ class Option;
 
 namespace wmr::cli {
 
-// --scenario NAME|FILE with --design, --N, --dt, --duration overrides.
-struct ScenarioArgs {
-  std::string scenario, design;
+// --N, --dt and --duration over a scenario's (run and sweep).
+struct HorizonArgs {
   int N = 0;
   double dt = 0.0, duration = 0.0;
   CLI::Option *givenN = nullptr, *givenDt = nullptr, *givenDuration = nullptr;
 };
+void addHorizonOptions(CLI::App& verb, HorizonArgs& a, const std::string& durationHelp);
+// The flags given, applied to `s` and checked against limits.hpp with the flag named,
+// together with the size of the run.
+void applyHorizon(const HorizonArgs& a, Scenario& s);
+// --design: equality, region or none (its design), or, where `compare` allows it, compare
+// (nothing: both stabilizing designs); empty keeps the scenario's.
+std::optional<TerminalDesign> designFlag(const std::string& design, bool compare);
+
+// --scenario NAME|FILE with --design, --N, --dt, --duration overrides.
+struct ScenarioArgs {
+  std::string scenario, design;
+  HorizonArgs horizon;
+};
 // `compare`: --design also takes compare (run's lock step of equality and region).
 void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare);
+// The catalogue entry or the file --scenario names, with the file's solver and simulator
+// settings if it has them (a file saved by the app does): runOptionsFrom and
+// simulatorOptionsFrom start from those, and the flags given override them.
+ScenarioDocument scenarioDocumentFrom(const ScenarioArgs& a);
 // One scenario, or two with --design compare (equality, then region), which run as two
-// lanes in lock step.
-std::vector<Scenario> scenariosFrom(const ScenarioArgs& a);
+// lanes in lock step; `s` with the overrides applied.
+std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s);
 
 // The solver's settings: --solver, --linear-solver, --tol, --max-iter, --substeps,
 // --time-limit, --ipopt-options, --ipopt-print; with pacing, --paced and --speed.
 struct SolverArgs {
   RunOptions run;
   std::string ipoptOptions;
-  CLI::Option* givenTol = nullptr;
+  CLI::Option *givenSolver = nullptr, *givenLinearSolver = nullptr, *givenTol = nullptr,
+              *givenMaxIter = nullptr, *givenTimeLimit = nullptr, *givenIpoptOptions = nullptr;
 };
 void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp);
 void addPacingOptions(CLI::App& verb, SolverArgs& a);
 // The settings checked; an Ipopt options file is read now, so that a typo in it stops the
-// run before its first step.
-RunOptions runOptionsFrom(const SolverArgs& a);
+// run before its first step. `file`: a scenario file's solver settings, which the flags
+// that were given override.
+RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions>& file = std::nullopt);
 
 // --sim-noise, --sim-delay, --sim-accel, --sim-slip, --sim-quantize, --sim-seed
 struct SimulatorArgs {
   SimulatorOptions options;
   long long seed = 1;
+  CLI::Option* givenSeed = nullptr;
 };
 void addSimulatorOptions(CLI::App& verb, SimulatorArgs& a);
-SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a);
+// `file`: a scenario file's simulator settings; the effects switched on by flags are added
+// to its, and --sim-seed replaces its seed.
+SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a,
+                                      const std::optional<SimulatorOptions>& file = std::nullopt);
 
 // The embedded simulator, or the robot at `robot` (tcp:HOST:PORT | serial:DEV[:BAUD]).
 std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, const SimulatorOptions& o);

@@ -15,6 +15,7 @@
 #include "app/common/exit_codes.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
+#include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/simulation/simulator.hpp"
 #include "core/util/json_io.hpp"
@@ -73,7 +74,7 @@ int bench(const BenchArgs& args) {
   if (horizons.empty()) throw UsageError("--N: no horizon given");
   // Every name, horizon and output checked before the first loop runs.
   std::vector<Scenario> resolved;
-  for (const auto& name : scenarios) resolved.push_back(resolveScenario(name));
+  for (const auto& name : scenarios) resolved.push_back(resolveScenarioDocument(name).scenario);  // the flags name the solver
   for (const int N : horizons) {
     if (!limits::kN.contains(N)) throw UsageError("--N: " + std::to_string(N) + " is not in " + limits::kN.text());
     for (Scenario s : resolved) {

@@ -8,6 +8,7 @@
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/stability/conditions.hpp"
 #include "core/stability/report_json.hpp"
@@ -57,7 +58,7 @@ struct ConditionsArgs {
 };
 
 int conditions(const ConditionsArgs& a) {
-  const Scenario s = resolveScenario(a.scenario);
+  const Scenario s = resolveScenarioDocument(a.scenario).scenario;
   const StabilityReport r = checkStability(s.weights, s.gains);
   const int code = r.valid() ? exitcode::kOk : exitcode::kDataError;
   if (a.json) {

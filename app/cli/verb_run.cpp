@@ -91,13 +91,14 @@ struct RunArgs {
 };
 
 int run(const RunArgs& args) {
-  const std::vector<Scenario> scenarios = scenariosFrom(args.scenario);
+  const ScenarioDocument file = scenarioDocumentFrom(args.scenario);
+  const std::vector<Scenario> scenarios = scenariosFrom(args.scenario, file.scenario);
   const bool several = scenarios.size() > 1;
   if (several && !args.robot.empty())
     throw UsageError("--design compare runs two designs at once, which one robot cannot: "
                      "run each design on its own");
-  const SimulatorOptions simOptions = simulatorOptionsFrom(args.simulator);
-  RunOptions ro = runOptionsFrom(args.solver);
+  const SimulatorOptions simOptions = simulatorOptionsFrom(args.simulator, file.simulator);
+  RunOptions ro = runOptionsFrom(args.solver, file.solver);
 
   // Every output is checked before the first step: for a robot run, the robot would
   // already have driven when a write fails afterwards.

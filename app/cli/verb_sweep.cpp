@@ -20,6 +20,7 @@
 #include "core/experiment/study/study.hpp"
 #include "core/experiment/study/study_io.hpp"
 #include "core/scenario/limits.hpp"
+#include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/util/json_io.hpp"
 
@@ -51,12 +52,11 @@ std::string wrapped(const std::string& list, std::size_t width = 56) {
 struct SweepArgs {
   std::string scenario, preset, design, metric, show, csv, png;
   std::vector<std::string> params;
-  int N = 0, threads = 0;
-  double dt = 0.0, duration = 0.0;
+  int threads = 0;
+  HorizonArgs horizon;
   bool keepAdmissible = false, json = false, quiet = false, speedup = false;
   SolverArgs solver;
   SimulatorArgs simulator;
-  CLI::Option *givenN = nullptr, *givenDt = nullptr, *givenDuration = nullptr, *givenTimeLimit = nullptr;
   std::vector<CLI::Option*> simulatorOptions;  // any of them given replaces the preset's simulator
 };
 
@@ -74,6 +74,7 @@ struct SweepOptions {
 SweepOptions sweepOptions(const SweepArgs& a) {
   SweepOptions o;
   std::string metric = "e_mm";
+  ScenarioDocument file;
   if (!a.preset.empty()) {
     if (!a.scenario.empty()) throw UsageError("--preset and --scenario: give one of them");
     const study::Preset* p = study::findPreset(a.preset);
@@ -82,7 +83,8 @@ SweepOptions sweepOptions(const SweepArgs& a) {
     metric = p->metric;
   } else {
     if (a.scenario.empty()) throw UsageError("--scenario or --preset is required");
-    o.config.base.scenario = resolveScenario(a.scenario);
+    file = resolveScenarioDocument(a.scenario);
+    o.config.base.scenario = file.scenario;
   }
   if (!a.params.empty()) o.config.axes.clear();
   for (const std::string& p : a.params) {
@@ -97,29 +99,22 @@ SweepOptions sweepOptions(const SweepArgs& a) {
 
   Scenario& s = o.config.base.scenario;
   if (!a.design.empty()) {
-    o.config.compare = a.design == "compare";
-    if (!o.config.compare) {
-      const auto design = parseTerminalDesign(a.design);
-      if (!design) throw UsageError("--design must be equality, region, none or compare, got '" + a.design + "'");
-      s.design = *design;
-    }
+    const auto design = designFlag(a.design, true);
+    o.config.compare = !design;
+    if (design) s.design = *design;
   }
-  if (a.givenN->count()) s.N = a.N;
-  if (!limits::kN.contains(s.N)) throw UsageError("--N must be in " + limits::kN.text());
-  if (a.givenDt->count()) s.dt = a.dt;
-  if (!limits::kDt.contains(s.dt)) throw UsageError("--dt must be in " + limits::kDt.text() + " s");
-  if (a.givenDuration->count()) s.duration = a.duration;
-  if (!limits::kDuration.contains(s.duration))
-    throw UsageError("--duration must be in " + limits::kDuration.text() + " s");
+  applyHorizon(a.horizon, s);
   if (a.keepAdmissible) o.config.keepGainsAdmissible = true;
-  if (std::any_of(a.simulatorOptions.begin(), a.simulatorOptions.end(),
-                  [](const CLI::Option* opt) { return opt->count() > 0; }))
-    o.config.base.simulator = simulatorOptionsFrom(a.simulator);
-  const RunOptions ro = runOptionsFrom(a.solver);
+  if (file.simulator || std::any_of(a.simulatorOptions.begin(), a.simulatorOptions.end(),
+                                    [](const CLI::Option* opt) { return opt->count() > 0; }))
+    o.config.base.simulator = simulatorOptionsFrom(a.simulator, file.simulator);
+  const RunOptions ro = runOptionsFrom(a.solver, file.solver);
   const double timeLimit = o.config.solver.timeLimit;
   o.config.solver = ro.solver;
-  // A study's solves have no time limit unless one is asked for (StudyConfig::solver).
-  if (!a.givenTimeLimit->count()) o.config.solver.timeLimit = timeLimit;
+  // A study's solves have no time limit unless one is asked for (StudyConfig::solver), here
+  // or in the scenario file.
+  if (!a.solver.givenTimeLimit->count() && !(file.solver && file.solver->timeLimit > 0.0))
+    o.config.solver.timeLimit = timeLimit;
   o.config.substeps = ro.substeps;
   try {
     study::validate(o.config);
@@ -292,10 +287,7 @@ VerbAction defineSweep(CLI::App& verb) {
                   "compare: both stabilizing designs in every cell")
       ->type_name("NAME");
   verb.add_flag("--keep-admissible", a->keepAdmissible, "move alpha and beta of each cell into (17a), (17b)");
-  a->givenN = verb.add_option("--N", a->N, "horizon, overrides the scenario's")->type_name("N");
-  a->givenDt = verb.add_option("--dt", a->dt, "sampling time, overrides the scenario's")->type_name("S");
-  a->givenDuration =
-      verb.add_option("--duration", a->duration, "length of each run, overrides the scenario's")->type_name("S");
+  addHorizonOptions(verb, a->horizon, "length of each run, overrides the scenario's");
   verb.add_option("--metric", a->metric,
                   "the map's metric (default e_mm, or the preset's):\n" + wrapped(study::metricNames()))
       ->type_name("M");
@@ -315,8 +307,7 @@ VerbAction defineSweep(CLI::App& verb) {
                 "report both wall times and their ratio");
   verb.add_flag("--quiet", a->quiet, "no progress lines on stderr");
   addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");
-  a->givenTimeLimit = verb.get_option("--time-limit");
-  a->givenTimeLimit->description(
+  a->solver.givenTimeLimit->description(
       "wall-clock limit per solve (default: none, so that the\n"
       "numbers do not depend on the machine's load)");
   addSimulatorOptions(verb, a->simulator);

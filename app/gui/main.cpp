@@ -22,6 +22,7 @@
 #include "app/gui/main_window.hpp"
 #include "app/gui/robot_link.hpp"
 #include "app/gui/settings_json.hpp"
+#include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/util/version.hpp"
 #include "widgets/editors/controller_panel.hpp"
@@ -81,10 +82,10 @@ int main(int argc, char** argv) {
     return program.usageError(cl, "a scenario file or --scenario, not both");
   if (!args.file.empty()) args.scenario = args.file;
   // A scenario is resolved before the window, so that a typo is said where it was typed.
-  std::optional<wmr::Scenario> scenario;
+  std::optional<wmr::ScenarioDocument> scenario;
   if (!args.scenario.empty()) {
     try {
-      scenario = wmr::resolveScenario(args.scenario);
+      scenario = wmr::resolveScenarioDocument(args.scenario);
     } catch (const wmr::ScenarioError& e) {
       std::cerr << "wmr-nmpc: scenario error: " << e.what() << "\n";
       return wmr::exitcode::kDataError;
@@ -100,7 +101,10 @@ int main(int argc, char** argv) {
   wmr::gui::useJsonSettings();
 
   wmr::gui::MainWindow w;
-  if (scenario) w.applyScenario(*scenario);
+  // A file opens as File > Open would (its design and settings); a catalogue name changes the
+  // scenario only, and the design stays the window's (compare, unless --design says).
+  if (scenario && wmr::isCatalogueName(args.scenario)) w.applyScenario(scenario->scenario);
+  else if (scenario) w.applyScenarioDocument(*scenario);
   if (!args.design.empty()) w.controllerPanel()->setDesignChoice(kDesigns.at(args.design));
   if (!args.speed.empty())
     w.setSpeedIndex(int(std::find(kSpeeds.begin(), kSpeeds.end(), args.speed) - kSpeeds.begin()));

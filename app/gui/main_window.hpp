@@ -12,6 +12,10 @@
 #include "core/nmpc/solver_options.hpp"
 #include "core/scenario/scenario.hpp"
 
+namespace wmr {
+struct ScenarioDocument;
+}
+
 class QAction;
 class QComboBox;
 class QLabel;
@@ -50,6 +54,10 @@ class MainWindow : public QMainWindow {
   void applyScenario(const Scenario& s);
   // The scenario of the panels' valid fields, with design = the first design that runs.
   Scenario currentScenario() const;
+  // A scenario file's whole content: the scenario with its design, and the solver's and the
+  // simulator's settings when the file has them (what Save writes and Open reads).
+  void applyScenarioDocument(const ScenarioDocument& d);
+  ScenarioDocument currentScenarioDocument() const;
   SolverOptions currentSolverOptions() const;
   PlantSpec currentPlant() const;
   // What keeps Run disabled, in words; empty when the settings can run.

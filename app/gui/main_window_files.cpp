@@ -21,6 +21,7 @@
 #include "app/gui/scrubber.hpp"
 #include "app/gui/settings_undo.hpp"
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
@@ -111,15 +112,27 @@ void MainWindow::updateTitle() {
   setWindowTitle(document_.isEmpty() ? tr("WMR-NMPC Lab[*]") : tr("%1[*] — WMR-NMPC Lab").arg(document_));
 }
 
+void MainWindow::applyScenarioDocument(const ScenarioDocument& d) {
+  const Scenario& s = d.scenario;
+  SettingsUndo::Batch batch(undo_, tr("Scenario %1").arg(QString::fromStdString(s.name)));
+  applyScenario(s);
+  controller_->setDesignChoice(s.design == TerminalDesign::Equality ? DesignChoice::Equality
+                               : s.design == TerminalDesign::Region ? DesignChoice::Region
+                                                                    : DesignChoice::None);
+  if (d.solver) controller_->setSolverOptions(*d.solver);
+  if (d.simulator) simulator_->setOptions(*d.simulator);
+}
+
+ScenarioDocument MainWindow::currentScenarioDocument() const {
+  return {currentScenario(), currentSolverOptions(), simulator_->options()};
+}
+
 bool MainWindow::openScenarioFile(const QString& path) {
   try {
-    const Scenario s = loadScenarioFile(path.toStdString());
+    const ScenarioDocument d = loadScenarioDocument(path.toStdString());
     {
       SettingsUndo::Batch batch(undo_, tr("Open %1").arg(QFileInfo(path).fileName()));
-      applyScenario(s);
-      controller_->setDesignChoice(s.design == TerminalDesign::Equality ? DesignChoice::Equality
-                                   : s.design == TerminalDesign::Region ? DesignChoice::Region
-                                                                        : DesignChoice::None);
+      applyScenarioDocument(d);
     }
     undo_->markClean();
     experiment_->setFileMessage(tr("Loaded %1").arg(QFileInfo(path).fileName()), false);
@@ -143,7 +156,7 @@ bool MainWindow::openScenarioFile(const QString& path) {
 bool MainWindow::saveScenarioFile(const QString& path) {
   try {
     // A file holds one design; compare mode saves the first of the two (equality).
-    wmr::saveScenarioFile(currentScenario(), path.toStdString());
+    saveScenarioDocument(currentScenarioDocument(), path.toStdString());
     experiment_->setFileMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), false);
     undo_->markClean();
     recent_->add(path);

@@ -8,6 +8,7 @@ namespace wmr::limits {
 
 std::string Range::text() const {
   std::ostringstream os;
+  os.precision(15);  // the seed's top, 4294967295, must not read 4.29497e+09
   os << (loOpen ? "(" : "[") << lo << ", " << hi << "]";
   return os.str();
 }

@@ -36,6 +36,19 @@ inline constexpr Range kOmegaMin{-20.0, 0.0}, kOmegaMax{0.0, 20.0, true};    // 
 inline constexpr Range kTimeLimit{0.0, 3600.0};     // s per solve; 0: 80 % of dt
 inline constexpr Range kSpeed{1e-3, 1e9};           // pace, times real time (1e9: unpaced)
 
+// How a run is solved (SolverOptions): the Controller panel's fields and a file's "solver".
+inline constexpr Range kTolerance{0.0, 1.0, true};  // the solver's convergence tolerance
+inline constexpr Range kIterations{1, 100000};      // iterations per solve
+inline constexpr Range kModelSubsteps{1, 100};      // RK4 substeps of the NMPC's model per dt
+
+// The embedded simulator's effects (SimulatorOptions): its panel and a file's "simulator".
+inline constexpr Range kNoiseSigma{0.0, 1.0};               // m or rad, standard deviation
+inline constexpr Range kAcceleration{0.0, 1000.0, true};    // m/s^2 or rad/s^2
+inline constexpr Range kSlipFactor{0.0, 2.0};               // fraction of the command achieved
+inline constexpr Range kSlipSpread{0.0, 1.0};               // standard deviation of the factors
+inline constexpr Range kSeed{0, 4294967295.0};              // 32-bit seed
+inline constexpr Range kSimulatorSubsteps{1, 1000};         // integration substeps per dt
+
 // Closed-loop steps of one run, and their product with N (the work of a run grows with
 // both): a day at 0.3 s is 288 000 steps; 10^6 steps at N = 30 take about ten minutes here.
 inline constexpr double kMaxSteps = 1e6;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/scenario/catalogue.hpp"
+#include "core/scenario/json_reader.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/util/json_io.hpp"
 
@@ -19,67 +20,7 @@ namespace {
 constexpr const char* kFormat = "wmr-nmpc-scenario";
 constexpr int kVersion = 1;
 
-// Reads one JSON object, field by field, and refuses members it does not know so that a
-// misspelt key is an error rather than a silently ignored setting.
-class Reader {
- public:
-  Reader(const json::Document& v, std::string path) : v_(v), path_(std::move(path)) {
-    if (!v_.is_object()) throw ScenarioError(path_.empty() ? "(document)" : path_,
-                                             std::string("must be an object, got ") + v_.type_name());
-  }
-  ~Reader() noexcept(false) {
-    if (std::uncaught_exceptions() > 0) return;
-    for (const auto& [k, val] : v_.items())
-      if (!used_.count(k)) throw ScenarioError(field(k), "unknown member");
-  }
-
-  std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  const json::Document* optional(const std::string& key) {
-    used_.insert(key);
-    const auto it = v_.find(key);
-    return it == v_.end() ? nullptr : &*it;
-  }
-  const json::Document& required(const std::string& key) {
-    const json::Document* m = optional(key);
-    if (!m) throw ScenarioError(field(key), "missing");
-    return *m;
-  }
-
-  std::string string(const std::string& key, const std::string& fallback, bool isRequired) {
-    const json::Document* m = isRequired ? &required(key) : optional(key);
-    if (!m) return fallback;
-    if (!m->is_string())
-      throw ScenarioError(field(key), std::string("must be a string, got ") + m->type_name());
-    return m->get<std::string>();
-  }
-
-  // A finite number inside one of the ranges of limits.hpp.
-  double number(const std::string& key, double fallback, bool isRequired, const limits::Range& range) {
-    const json::Document* m = isRequired ? &required(key) : optional(key);
-    if (!m) return fallback;
-    return checkNumber(*m, field(key), range);
-  }
-
-  static double checkNumber(const json::Document& m, const std::string& name, const limits::Range& range) {
-    if (!m.is_number())
-      throw ScenarioError(name, std::string("must be a number, got ") + m.type_name());
-    const double d = m.get<double>();
-    if (!std::isfinite(d)) throw ScenarioError(name, "must be finite");
-    if (!range.contains(d)) {
-      std::ostringstream os;
-      os.precision(15);  // all of the value: 1000001 must not print as 1e+06
-      os << "out of range: " << d << " is not in " << range.text();
-      throw ScenarioError(name, os.str());
-    }
-    return d;
-  }
-
- private:
-  const json::Document& v_;
-  std::string path_;
-  std::set<std::string> used_;
-};
+using Reader = JsonObjectReader;
 
 Pose readPose(const json::Document& v, const std::string& path) {
   Reader r(v, path);
@@ -92,18 +33,6 @@ Pose readPose(const json::Document& v, const std::string& path) {
 
 json::Ordered writePose(const Pose& p) {
   return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}};
-}
-
-std::vector<double> readVector(const json::Document& a, const std::string& path, std::size_t n,
-                               const limits::Range& range) {
-  if (!a.is_array()) throw ScenarioError(path, std::string("must be an array, got ") + a.type_name());
-  if (a.size() != n)
-    throw ScenarioError(path, "must have " + std::to_string(n) + " entries, got " +
-                                  std::to_string(a.size()));
-  std::vector<double> out;
-  for (std::size_t i = 0; i < n; ++i)
-    out.push_back(Reader::checkNumber(a[i], path + "[" + std::to_string(i) + "]", range));
-  return out;
 }
 
 ReferenceSpec readReference(const json::Document& v, const std::string& path) {
@@ -153,15 +82,20 @@ json::Ordered writeReference(const ReferenceSpec& spec) {
 
 }  // namespace
 
-Scenario scenarioFromJson(const std::string& text) {
-  json::Document doc;
+json::Document parseScenarioText(const std::string& text) {
   try {
-    doc = json::parse(text);
+    return json::parse(text);
   } catch (const json::ParseError& e) {
     throw ScenarioError(e.path, e.reason);
   }
+}
+
+Scenario scenarioFromJson(const std::string& text) { return scenarioFromDocument(parseScenarioText(text), {}); }
+
+Scenario scenarioFromDocument(const json::Document& doc, const std::vector<std::string>& sections) {
   Scenario s;
   Reader r(doc, "");
+  for (const std::string& section : sections) r.leave(section);
   const std::string format = r.string("format", kFormat, false);
   if (format != kFormat)
     throw ScenarioError("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
@@ -185,12 +119,10 @@ Scenario scenarioFromJson(const std::string& text) {
                           "unknown design \"" + design + "\" (expected equality, region or none)");
     s.design = *d;
     s.dt = c.number("dt", 0.3, true, limits::kDt);
-    const double n = c.number("N", 30, true, limits::kN);
-    if (n != std::floor(n)) throw ScenarioError("controller.N", "must be a whole number");
-    s.N = static_cast<int>(n);
+    s.N = static_cast<int>(c.number("N", 30, true, limits::kN, true));
     // Q and R must be positive definite (paper, after (7)).
-    const auto q = readVector(c.required("Q"), "controller.Q", 3, limits::kWeight);
-    const auto rr = readVector(c.required("R"), "controller.R", 2, limits::kWeight);
+    const auto q = Reader::numbers(c.required("Q"), "controller.Q", 3, limits::kWeight);
+    const auto rr = Reader::numbers(c.required("R"), "controller.R", 2, limits::kWeight);
     s.weights = Weights{q[0], q[1], q[2], rr[0], rr[1]};
     s.gains.alpha = c.number("alpha", 0, true, limits::kGain);
     s.gains.beta = c.number("beta", 0, true, limits::kGain);
@@ -208,9 +140,11 @@ Scenario scenarioFromJson(const std::string& text) {
   return s;
 }
 
-std::string scenarioToJson(const Scenario& s) {
+std::string scenarioToJson(const Scenario& s) { return json::write(scenarioToDocument(s)) + "\n"; }
+
+json::Ordered scenarioToDocument(const Scenario& s) {
   const Weights& w = s.weights;
-  const json::Ordered doc = {
+  return {
       {"format", kFormat},
       {"version", kVersion},
       {"name", s.name},
@@ -230,10 +164,9 @@ std::string scenarioToJson(const Scenario& s) {
                               {"omega_min", s.bounds.omegaMin},
                               {"omega_max", s.bounds.omegaMax}}},
   };
-  return json::write(doc) + "\n";
 }
 
-Scenario loadScenarioFile(const std::string& path) {
+std::string readScenarioText(const std::string& path) {
   // A scenario is a few hundred bytes: anything far larger (or endless, as /dev/zero) is
   // not one, and is refused after its first MiB.
   constexpr std::size_t kMaxBytes = 1 << 20;
@@ -248,6 +181,11 @@ Scenario loadScenarioFile(const std::string& path) {
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxBytes)
     throw ScenarioError("", path + " is larger than the 1 MiB a scenario file may have");
+  return text;
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+  const std::string text = readScenarioText(path);
   try {
     return scenarioFromJson(text);
   } catch (const ScenarioError& e) {
@@ -255,22 +193,28 @@ Scenario loadScenarioFile(const std::string& path) {
   }
 }
 
-void saveScenarioFile(const Scenario& s, const std::string& path) {
+void saveScenarioFile(const Scenario& s, const std::string& path) { writeScenarioText(scenarioToJson(s), path); }
+
+void writeScenarioText(const std::string& text, const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw ScenarioError("", "cannot write scenario file " + path);
-  out << scenarioToJson(s);
+  out << text;
   if (!out) throw ScenarioError("", "error while writing " + path);
 }
 
-Scenario resolveScenario(const std::string& nameOrPath) {
-  if (auto s = findScenario(nameOrPath)) return *s;
+bool isCatalogueName(const std::string& nameOrPath) {
+  if (findScenario(nameOrPath)) return true;
   if (nameOrPath.find('/') == std::string::npos && nameOrPath.find(".json") == std::string::npos) {
     std::string names;
     for (const auto& s : paperScenarios()) names += (names.empty() ? "" : ", ") + s.name;
     throw ScenarioError("", "no scenario named \"" + nameOrPath + "\" (catalogue: " + names +
                                 "; or give a .json file)");
   }
-  return loadScenarioFile(nameOrPath);
+  return false;
+}
+
+Scenario resolveScenario(const std::string& nameOrPath) {
+  return isCatalogueName(nameOrPath) ? *findScenario(nameOrPath) : loadScenarioFile(nameOrPath);
 }
 
 }  // namespace wmr

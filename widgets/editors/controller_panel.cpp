@@ -40,6 +40,8 @@ std::optional<NumberRule> limitOf(const QString& name, const QString& why) {
   if (name == "omegaMin") return NumberRule::within(limits::kOmegaMin, why);
   if (name == "omegaMax") return NumberRule::within(limits::kOmegaMax, why);
   if (name == "timeLimitMs") return NumberRule::within(limits::kTimeLimit, why, false, 1000.0);
+  if (name == "tolerance") return NumberRule::within(limits::kTolerance, why);
+  if (name == "maxIterations") return NumberRule::within(limits::kIterations, why, true);
   return std::nullopt;
 }
 

@@ -10,15 +10,10 @@
 
 namespace wmr::widgets {
 
-namespace {
-enum Kind { kPositive, kNonNegative, kCount, kSeed };
-}
-
-NumberField* SimulatorPanel::add(const QString& name, int kind, const QString& help) {
-  NumberRule rule = kind == kPositive      ? NumberRule::positive({})
-                    : kind == kNonNegative ? NumberRule::nonNegative({})
-                    : kind == kCount       ? NumberRule::integerAtLeast(1, {})
-                                           : NumberRule::integerAtLeast(0, {});
+NumberField* SimulatorPanel::add(const QString& name, const limits::Range& range, bool whole, const QString& help) {
+  // The same limits as a scenario file's "simulator" section (limits.hpp), so that every
+  // setting the panel takes is saved and opened again.
+  const NumberRule rule = NumberRule::within(range, {}, whole);
   auto* f = new NumberField(name, rule);
   f->setHelp(help);
   fields_[name] = f;
@@ -43,8 +38,8 @@ SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
 
   noise_ = group(tr("Measurement noise"), tr("Gaussian noise on the measured pose fed to (3)."));
   auto* nf = new QFormLayout(noise_);
-  nf->addRow(tr("sigma position (m)"), add("noisePosition", kNonNegative, tr("Standard deviation of x and y.")));
-  nf->addRow(tr("sigma heading (rad)"), add("noiseHeading", kNonNegative, tr("Standard deviation of theta.")));
+  nf->addRow(tr("sigma position (m)"), add("noisePosition", limits::kNoiseSigma, false, tr("Standard deviation of x and y.")));
+  nf->addRow(tr("sigma heading (rad)"), add("noiseHeading", limits::kNoiseSigma, false, tr("Standard deviation of theta.")));
   top->addWidget(noise_);
 
   delay_ = new QCheckBox(tr("Actuation delay (one step)"));
@@ -56,16 +51,16 @@ SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
                  tr("Velocities ramp toward the command (Pioneer 3-AT defaults); the paper "
                     "blames its oscillations on these unmodelled accelerations."));
   auto* af = new QFormLayout(accel_);
-  af->addRow(tr("linear (m/s²)"), add("maxLinearAcceleration", kPositive, tr("Bound on dv/dt.")));
-  af->addRow(tr("angular (rad/s²)"), add("maxAngularAcceleration", kPositive, tr("Bound on domega/dt.")));
+  af->addRow(tr("linear (m/s²)"), add("maxLinearAcceleration", limits::kAcceleration, false, tr("Bound on dv/dt.")));
+  af->addRow(tr("angular (rad/s²)"), add("maxAngularAcceleration", limits::kAcceleration, false, tr("Bound on domega/dt.")));
   top->addWidget(accel_);
 
   slip_ = group(tr("Wheel slip"), tr("Achieved velocities are the commanded ones scaled by "
                                      "these factors, with a seeded random spread."));
   auto* sf = new QFormLayout(slip_);
-  sf->addRow(tr("linear factor"), add("slipLinear", kNonNegative, tr("Fraction of v achieved.")));
-  sf->addRow(tr("angular factor"), add("slipAngular", kNonNegative, tr("Fraction of omega achieved.")));
-  sf->addRow(tr("spread (std)"), add("slipSpread", kNonNegative, tr("Per-step standard deviation of the factors.")));
+  sf->addRow(tr("linear factor"), add("slipLinear", limits::kSlipFactor, false, tr("Fraction of v achieved.")));
+  sf->addRow(tr("angular factor"), add("slipAngular", limits::kSlipFactor, false, tr("Fraction of omega achieved.")));
+  sf->addRow(tr("spread (std)"), add("slipSpread", limits::kSlipSpread, false, tr("Per-step standard deviation of the factors.")));
   top->addWidget(slip_);
 
   quant_ = new QCheckBox(tr("Quantisation (whole mm/s and deg/s)"));
@@ -74,9 +69,9 @@ SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
   top->addWidget(quant_);
 
   auto* common = new QFormLayout;
-  common->addRow(tr("seed"), add("seed", kSeed, tr("Seed of the noise and slip generators: the "
+  common->addRow(tr("seed"), add("seed", limits::kSeed, true, tr("Seed of the noise and slip generators: the "
                                                    "same seed repeats a run exactly.")));
-  common->addRow(tr("substeps"), add("substeps", kCount, tr("Integration substeps of (1) per "
+  common->addRow(tr("substeps"), add("substeps", limits::kSimulatorSubsteps, true, tr("Integration substeps of (1) per "
                                                             "control period.")));
   top->addLayout(common);
   top->addStretch(1);

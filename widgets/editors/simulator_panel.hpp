@@ -5,6 +5,7 @@
 #include <QWidget>
 #include <map>
 
+#include "core/scenario/limits.hpp"
 #include "core/simulation/simulator_options.hpp"
 
 class QCheckBox;
@@ -28,7 +29,7 @@ class SimulatorPanel : public QWidget {
   void changed();
 
  private:
-  NumberField* add(const QString& name, int kind, const QString& help);
+  NumberField* add(const QString& name, const limits::Range& range, bool whole, const QString& help);
   QGroupBox* group(const QString& title, const QString& help);
 
   QGroupBox* noise_ = nullptr;

@@ -15,7 +15,9 @@ namespace {
 // sweeping "the acceleration limit" scales both, so the robot stays the same robot.
 constexpr double kAngularPerLinear = 1.74533 / 0.3;
 
-const limits::Range kNoiseRange{0.0, 1.0};
+// The delay is an effect on or off. Noise sweeps the simulator's own limit (its panel's and a
+// file's); the linear acceleration stops at 10 m/s^2, so that the angular one it scales stays
+// inside limits::kAcceleration too.
 const limits::Range kDelayRange{0.0, 1.0};
 const limits::Range kAccelRange{0.0, 10.0, true};
 
@@ -39,7 +41,7 @@ const limits::Range& rangeOf(Param p) {
     case Param::VMax: return limits::kVMax;
     case Param::OmegaMin: return limits::kOmegaMin;
     case Param::OmegaMax: return limits::kOmegaMax;
-    case Param::Noise: return kNoiseRange;
+    case Param::Noise: return limits::kNoiseSigma;
     case Param::Delay: return kDelayRange;
     case Param::Accel: return kAccelRange;
   }
