@@ -59,6 +59,7 @@ inline std::vector<DocumentCase> documentCases() {
     out.push_back({s.name + " defaults", {s, SolverOptions{}, SimulatorOptions{}}});
     ScenarioDocument on{s, SolverOptions{}, SimulatorOptions{}};
     on.solver->solver = "riccati";
+    on.solver->realTimeIteration = true;
     on.solver->linearSolver = "mumps";
     on.solver->ipoptOptionsFile = "/tmp/wmr-nmpc-test/ipopt options.opt";
     SimulatorOptions& so = *on.simulator;

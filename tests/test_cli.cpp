@@ -186,6 +186,7 @@ class TestCli : public QObject {
     QTest::newRow("negative time limit") << QStringList{"--time-limit", "-1"} << "--time-limit";
     QTest::newRow("NaN time limit") << QStringList{"--time-limit", "nan"} << "--time-limit";
     QTest::newRow("zero tolerance") << QStringList{"--tol", "0"} << "--tol";
+    QTest::newRow("rti on ipopt") << QStringList{"--rti"} << "--rti needs --solver riccati";
     // Bounded work: each of these once overflowed a conversion or ran for hours.
     QTest::newRow("dt 1e-300") << QStringList{"--dt", "1e-300"} << "--dt";
     QTest::newRow("dt 1e-6") << QStringList{"--dt", "1e-6"} << "--dt";

@@ -1,5 +1,6 @@
 // The controller panel drives the stability panel live, and invalid input disables Run.
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -181,6 +182,34 @@ class TestGuiController : public QObject {
     QVERIFY2(m.finalPositionError < 1e-3, qPrintable(QString::number(m.finalPositionError)));
     combo->setCurrentIndex(combo->findData(QStringLiteral("ipopt")));
     QVERIFY(w.findChild<QComboBox*>("linearSolver")->isEnabled());
+  }
+
+  // The real-time iteration is the structured solver's: its box waits, greyed, under Ipopt;
+  // under Riccati it reaches the run, whose steps are then one Newton step each with a
+  // preparation of their own, and the loop still parks.
+  void realTimeIterationReachesRuns() {
+    gui::MainWindow w;
+    auto* combo = w.findChild<QComboBox*>("solver");
+    auto* rti = w.findChild<QCheckBox*>("rti");
+    QVERIFY(combo && rti);
+    QVERIFY(!rti->isEnabled());
+    rti->setChecked(true);
+    QVERIFY(!w.currentSolverOptions().realTimeIteration);  // Ipopt has none
+    combo->setCurrentIndex(combo->findData(QStringLiteral("riccati")));
+    QVERIFY(rti->isEnabled());
+    QVERIFY(w.currentSolverOptions().realTimeIteration);
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Region);
+    QSignalSpy done(w.session(), &gui::RunSession::finished);
+    w.setSpeedIndex(4);
+    w.runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+    const auto& records = w.session()->records(0);
+    QVERIFY(records.size() > 10);
+    QCOMPARE(records[5].solve.iterations, 1);
+    QVERIFY(records[5].solve.prepareMs > 0.0);
+    const RunMetrics m = computeMetrics(w.session()->scenario(0), records, w.session()->outcome(0));
+    QCOMPARE(m.failures, 0);
+    QVERIFY2(m.finalPositionError < 0.05, qPrintable(QString::number(m.finalPositionError)));
   }
 
   // The time limit per solve is typed in ms; 0 leaves core's default (80 % of dt), a

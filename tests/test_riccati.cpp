@@ -299,6 +299,81 @@ class TestRiccati : public QObject {
     QVERIFY(solved >= 10);
   }
 
+  // The real-time iteration: one Newton step per sample, prepared after the previous
+  // control; the closed loop still parks and tracks, every step after the first is one
+  // iteration with a preparation of its own, its controls inside (21), and its final error
+  // close to the converged loop's (the plans converge over the samples).
+  void realTimeIterationClosesTheLoop_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    QTest::addColumn<double>("tolerance");  // m, on the final |(x_e, y_e)| against converged
+    for (const char* s : {"forward-90", "parallel-0", "circle"})
+      for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region})
+        QTest::newRow(qPrintable(QString("%1/%2").arg(s, QString::fromUtf8(toString(d).data()))))
+            << QString(s) << int(d) << 0.01;
+  }
+  void realTimeIterationClosesTheLoop() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    QFETCH(double, tolerance);
+    Scenario sc = *findScenario(scenario.toStdString());
+    sc.design = TerminalDesign(design);
+    const auto loop = [&](bool rti) {
+      RunOptions o = untimedRun();
+      o.solver.solver = "riccati";
+      o.solver.realTimeIteration = rti;
+      Simulator sim;
+      ClosedLoopRunner runner(sc, sim, o);
+      const RunOutcome out = runner.run();
+      return std::make_pair(out, runner.records());
+    };
+    const auto [convergedOut, convergedRecords] = loop(false);
+    const auto [rtiOut, rtiRecords] = loop(true);
+    QCOMPARE(int(rtiOut.end), int(RunEnd::Completed));
+    QCOMPARE(int(rtiRecords.size()), int(convergedRecords.size()));
+    int prepared = 0;
+    for (std::size_t k = 0; k < rtiRecords.size(); ++k) {
+      const StepResult& r = rtiRecords[k].solve;
+      QVERIFY2(r.success(), qPrintable(describeStep(rtiRecords[k])));
+      QVERIFY(r.u.allFinite() && sc.bounds.contains(r.u));
+      if (k > 0) QCOMPARE(r.iterations, 1);
+      prepared += r.prepareMs > 0.0;
+    }
+    QCOMPARE(prepared, int(rtiRecords.size()));
+    const ErrorState a = errorState(convergedOut.finalState, sc.reference.make()->at(convergedOut.finalTime).pose());
+    const ErrorState b = errorState(rtiOut.finalState, sc.reference.make()->at(rtiOut.finalTime).pose());
+    QVERIFY2(std::hypot(a(0) - b(0), a(1) - b(1)) < tolerance,
+             qPrintable(QString("converged (%1, %2), RTI (%3, %4)").arg(a(0)).arg(a(1)).arg(b(0)).arg(b(1))));
+  }
+
+  // RTI's two phases allocate nothing after the first step either.
+  void realTimeIterationAllocatesNothing() {
+    const Scenario sc = *findScenario("forward-90");
+    const Ocp ocp = ocpFor(sc.name, TerminalDesign::Region);
+    const auto ref = sc.reference.make();
+    IpmSolver solver(ocp, RiccatiOptions{});
+    State x = sc.start.vector();
+    auto refs = horizon(ocp, *ref, 0.0, x);
+    coldStart(ocp, x, refs, solver.iterate());
+    solver.setProblem(x, refs);
+    QVERIFY(solver.solve(false).status == IpmStatus::Solved);
+    long news = 0;
+    for (int step = 1; step < 12; ++step) {
+      x = ocp.model.next(x, solver.iterate().u[0]);
+      refs = horizon(ocp, *ref, step * ocp.model.dt, solver.iterate().x[1]);
+      shiftForWarmStart(ocp, refs, solver.iterate());
+      solver.setReferences(refs);
+      gNews = 0, gCounting = true;
+      const bool ready = solver.prepare(RiccatiOptions{}.muRti);
+      const IpmResult r = ready ? solver.feedback(x) : IpmResult{};
+      gCounting = false;
+      news += gNews;
+      QVERIFY(ready);
+      QVERIFY2(r.status == IpmStatus::Solved, r.message);
+    }
+    QCOMPARE(news, 0L);
+  }
+
   // (d) Failures are data: a status and a finite control inside (21).
   void nanStateIsInvalidProblem() {
     RiccatiController c(ocpFor("forward-90", TerminalDesign::Region, 10), untimed());

@@ -15,7 +15,7 @@ using namespace wmr::testing;
 namespace {
 
 bool sameSolver(const SolverOptions& a, const SolverOptions& b) {
-  return a.solver == b.solver && a.linearSolver == b.linearSolver && a.tolerance == b.tolerance &&
+  return a.solver == b.solver && a.realTimeIteration == b.realTimeIteration && a.linearSolver == b.linearSolver && a.tolerance == b.tolerance &&
          a.maxIterations == b.maxIterations && a.timeLimit == b.timeLimit && a.ipoptOptionsFile == b.ipoptOptionsFile;
 }
 
@@ -90,6 +90,7 @@ class TestScenarioDocument : public QObject {
     QTest::addColumn<QString>("reason");
     QTest::newRow("misspelt") << "\"solver\": {\"tol\": 1e-6}" << "solver.tol" << "unknown member";
     QTest::newRow("solver name") << "\"solver\": {\"solver\": \"acados\"}" << "solver.solver" << "ipopt, riccati";
+    QTest::newRow("rti on ipopt") << "\"solver\": {\"rti\": true}" << "solver.rti" << "riccati";
     QTest::newRow("kkt name") << "\"solver\": {\"linear_solver\": \"ma57\"}" << "solver.linear_solver" << "ldl, mumps";
     QTest::newRow("fractional") << "\"solver\": {\"max_iterations\": 2.5}" << "solver.max_iterations" << "whole";
     QTest::newRow("zero tolerance") << "\"solver\": {\"tolerance\": 0}" << "solver.tolerance" << "(0, 1]";

@@ -94,6 +94,10 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
   a.givenLinearSolver = verb.add_option("--linear-solver", o.linearSolver,
                   "Ipopt's KKT solver (default " + std::string(kLinearSolvers[0]) + ")")
       ->type_name(joined(kLinearSolvers, "|"));
+  a.givenRti = verb.add_flag("--rti", o.realTimeIteration,
+                             "with --solver riccati: the real-time iteration, one Newton\n"
+                             "step per sample prepared before the measurement, instead\n"
+                             "of a converged solve (docs/theory.md)");
   a.givenTol = verb.add_option("--tol", o.tolerance, tolHelp)->type_name("X");
   a.givenMaxIter = verb.add_option("--max-iter", o.maxIterations, "iterations per solve (default 100)")->type_name("N");
   verb.add_option("--substeps", a.run.substeps, "RK4 substeps of the NMPC's model per dt (default 1)")
@@ -118,6 +122,7 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions
   if (file) {
     SolverOptions& o = ro.solver;
     if (!a.givenSolver->count()) o.solver = file->solver;
+    if (!a.givenRti->count()) o.realTimeIteration = file->realTimeIteration;
     if (!a.givenLinearSolver->count()) o.linearSolver = file->linearSolver;
     if (!a.givenTol->count()) o.tolerance = file->tolerance;
     if (!a.givenMaxIter->count()) o.maxIterations = file->maxIterations;
@@ -133,6 +138,8 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions
   if (!limits::kTimeLimit.contains(ro.solver.timeLimit))
     throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() + " s (0: 80 % of dt)");
   if (!isSolver(ro.solver.solver)) throw UsageError("--solver must be " + joined(kSolvers, " or "));
+  if (ro.solver.realTimeIteration && ro.solver.solver != "riccati")
+    throw UsageError("--rti needs --solver riccati (the real-time iteration is the structured solver's)");
   if (!isLinearSolver(ro.solver.linearSolver))
     throw UsageError("--linear-solver must be " + joined(kLinearSolvers, " or "));
   if (!ipoptOptions.empty()) {

@@ -57,7 +57,7 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s);
 struct SolverArgs {
   RunOptions run;
   std::string ipoptOptions;
-  CLI::Option *givenSolver = nullptr, *givenLinearSolver = nullptr, *givenTol = nullptr,
+  CLI::Option *givenSolver = nullptr, *givenRti = nullptr, *givenLinearSolver = nullptr, *givenTol = nullptr,
               *givenMaxIter = nullptr, *givenTimeLimit = nullptr, *givenIpoptOptions = nullptr;
 };
 void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp);

@@ -113,10 +113,11 @@ int bench(const BenchArgs& args) {
         }
         // Solve times and iterations over every repetition; the rest from the first loop
         // (the loops are identical: the simulator is ideal and seeded).
-        std::vector<double> ms, its;
+        std::vector<double> ms, its, prep;
         int failures = 0;
         for (const StepRecord& r : pooled) {
           ms.push_back(r.solve.solveMs);
+          if (r.solve.prepareMs > 0.0) prep.push_back(r.solve.prepareMs);
           its.push_back(r.solve.iterations);
           if (r.solve.fallback != StepResult::Fallback::None) ++failures;
         }
@@ -134,6 +135,7 @@ int bench(const BenchArgs& args) {
                                           {"steps", m.steps},
                                           {"repeat", repeat},
                                           {"solver", ro.solver.solver},
+                                          {"rti", ro.solver.realTimeIteration},
                                           {"linear_solver", ro.solver.linearSolver},
                                           {"median_ms", m.solveMs.median},
                                           {"mean_ms", m.solveMs.mean},
@@ -142,7 +144,11 @@ int bench(const BenchArgs& args) {
                                           {"max_ms", m.solveMs.max},
                                           {"mean_iterations", m.iterations.mean},
                                           {"failures", m.failures},
-                                          {"deadline_misses", m.deadlineMisses}});
+                                          {"deadline_misses", m.deadlineMisses},
+                                          // RTI: the preparation after each control, apart
+                                          // from the feedback the times above measure.
+                                          {"prepare_median_ms", prep.empty() ? 0.0 : summarize(prep).median},
+                                          {"prepare_p99_ms", prep.empty() ? 0.0 : summarize(prep).p99}});
       }
   if (!args.json.empty()) {
     jsonOut << json::write(records) << "\n";
@@ -166,8 +172,9 @@ VerbAction defineBench(CLI::App& verb) {
       ->type_name("R");
   verb.add_option("--json", a->json,
                   "also write one JSON record per case: design, scenario, N, steps,\n"
-                  "repeat, solver, linear_solver, median_ms, mean_ms, p95_ms, p99_ms,\n"
-                  "max_ms, mean_iterations, failures, deadline_misses")
+                  "repeat, solver, rti, linear_solver, median_ms, mean_ms, p95_ms,\n"
+                  "p99_ms, max_ms, mean_iterations, failures, deadline_misses,\n"
+                  "prepare_median_ms, prepare_p99_ms (--rti: the preparation)")
       ->type_name("FILE");
   verb.add_flag("--quiet", a->quiet, "no lines on stderr (the table still goes to stdout)");
   addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");

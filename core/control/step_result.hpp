@@ -39,6 +39,9 @@ struct StepResult {
   double cost = 0.0;                 // J of (7) (+ (12) for the region design)
   int iterations = 0;
   double solveMs = 0.0;              // wall-clock time of the solve
+  // Real-time iteration: the preparation of the next step's Newton system, done after this
+  // step's control was known (solveMs is then the feedback alone, the measurement's wait).
+  double prepareMs = 0.0;
   double constraintViolation = 0.0;  // max |continuity/terminal| violation of the plan
   RegionMembership terminalRegion;   // (18) at the predicted terminal error state
 };

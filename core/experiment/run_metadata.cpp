@@ -62,6 +62,7 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("bounds.omega", num(s.bounds.omegaMin) + " " + num(s.bounds.omegaMax));
   const SolverOptions& o = d.solver;
   m.set("solver.solver", o.solver);
+  m.set("solver.rti", flag(o.realTimeIteration));
   m.set("solver.tolerance", num(o.tolerance));
   m.set("solver.max_iterations", std::to_string(o.maxIterations));
   m.set("solver.time_limit", num(o.timeLimit));
@@ -174,6 +175,7 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
   r.integer("controller.substeps", out.substeps);
   SolverOptions& o = out.solver;
   r.text("solver.solver", o.solver);
+  r.onOff("solver.rti", o.realTimeIteration);
   if (!isSolver(o.solver)) r.fail("solver.solver", "\"" + o.solver + "\" is not ipopt or riccati");
   r.number("solver.tolerance", o.tolerance);
   r.integer("solver.max_iterations", o.maxIterations);

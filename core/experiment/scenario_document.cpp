@@ -29,6 +29,9 @@ SolverOptions readSolver(const json::Document& v) {
   JsonObjectReader r(v, kSolver);
   SolverOptions o;
   o.solver = oneOf(r, "solver", o.solver, kSolvers);
+  o.realTimeIteration = r.boolean("rti", o.realTimeIteration);
+  if (o.realTimeIteration && o.solver != "riccati")
+    throw ScenarioError(r.field("rti"), "the real-time iteration needs the solver riccati");
   o.linearSolver = oneOf(r, "linear_solver", o.linearSolver, kLinearSolvers);
   o.tolerance = r.number("tolerance", o.tolerance, false, limits::kTolerance);
   o.maxIterations = static_cast<int>(r.number("max_iterations", o.maxIterations, false, limits::kIterations, true));
@@ -38,7 +41,7 @@ SolverOptions readSolver(const json::Document& v) {
 }
 
 json::Ordered writeSolver(const SolverOptions& o) {
-  return {{"solver", o.solver},         {"linear_solver", o.linearSolver},
+  return {{"solver", o.solver},         {"rti", o.realTimeIteration}, {"linear_solver", o.linearSolver},
           {"tolerance", o.tolerance},   {"max_iterations", o.maxIterations},
           {"time_limit", o.timeLimit},  {"ipopt_options", o.ipoptOptionsFile}};
 }

@@ -16,7 +16,7 @@ namespace wmr {
 
 struct ScenarioDocument {
   Scenario scenario;
-  // The solver's settings that the app's Controller panel holds: solver, linearSolver,
+  // The solver's settings that the app's Controller panel holds: solver, realTimeIteration, linearSolver,
   // tolerance, maxIterations, timeLimit, ipoptOptionsFile (the rest keep their defaults).
   std::optional<SolverOptions> solver;
   std::optional<SimulatorOptions> simulator;

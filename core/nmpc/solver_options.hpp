@@ -29,6 +29,11 @@ struct SolverOptions {
   // structured interior point method with a Riccati recursion per Newton step; it reads
   // tolerance, maxIterations, timeLimit and warmStart, not the Ipopt-only fields above).
   std::string solver = "ipopt";
+  // Riccati only: the real-time iteration (Diehl's RTI), one Newton step per sample from the
+  // shifted plan, prepared after the previous control and finished by the measurement,
+  // instead of a converged solve: a bounded time per step for a plan that is not converged
+  // (docs/theory.md). The first step and the step after a failure are converged solves.
+  bool realTimeIteration = false;
 
   // Whether solves of different controllers may overlap in time. Debian's sequential MUMPS
   // keeps global state: on Ipopt 3.11 core serializes its solves with a lock; Ipopt 3.14

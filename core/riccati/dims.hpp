@@ -51,6 +51,7 @@ struct RiccatiOptions {
   double muInitCold = 0.1;   // barrier parameter of a cold start
   double muInitWarm = 1e-4;  // ... of a warm start at most (the shifted plan is nearly optimal)
   double muInitSeeded = 1e-4;  // ... of a cold start from the plan without terminal rows
+  double muRti = 1e-4;       // ... of the real-time iteration's one step per sample
   double muMin = 1e-11;      // below tolerance: the final iterates are centred tightly
   double tauMin = 0.99;      // fraction to the boundary, tau = max(tauMin, 1 - mu)
   LineSearch lineSearch = LineSearch::Filter;

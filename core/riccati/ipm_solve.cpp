@@ -61,6 +61,46 @@ void IpmSolver::initialize(bool warm, double mu) {
   }
 }
 
+void IpmSolver::stepLengths(double mu, double& aP, double& aD) const {
+  const double tau = std::max(o_.tauMin, 1.0 - mu);
+  aP = aD = 1.0;
+  for (int k = 0; k < d_.N; ++k)
+    for (int i = 0; i < 2; ++i) {
+      const double du = sol_.du[k](i);
+      aP = toBoundary(it_.u[k](i) - lo_(i), du, tau, aP);
+      aP = toBoundary(hi_(i) - it_.u[k](i), -du, tau, aP);
+      aD = toBoundary(it_.zl[k](i), dzl_[k](i), tau, aD);
+      aD = toBoundary(it_.zu[k](i), dzu_[k](i), tau, aD);
+    }
+  for (int j = 0; j < d_.ni; ++j) {
+    aP = toBoundary(it_.s(j), ds_(j), tau, aP);
+    aD = toBoundary(it_.y(j), dy_(j), tau, aD);
+  }
+}
+
+// The step: primal (from trial_, the point alpha along the Newton step) and the equality
+// multipliers with alpha, bound multipliers with the dual step aD, then kept within a factor
+// kKappaSigma of mu / slack.
+void IpmSolver::takeStep(double alpha, double aD, double mu) {
+  for (int k = 0; k < d_.N; ++k) {
+    it_.u[k] = trial_.u[k];
+    it_.x[k + 1] = trial_.x[k + 1];
+    it_.lambda[k] += alpha * (sol_.lambda[k] - it_.lambda[k]);
+    for (int i = 0; i < 2; ++i) {
+      const double sl = it_.u[k](i) - lo_(i), su = hi_(i) - it_.u[k](i);
+      it_.zl[k](i) = std::clamp(it_.zl[k](i) + aD * dzl_[k](i), mu / (kKappaSigma * sl),
+                                kKappaSigma * mu / sl);
+      it_.zu[k](i) = std::clamp(it_.zu[k](i) + aD * dzu_[k](i), mu / (kKappaSigma * su),
+                                kKappaSigma * mu / su);
+    }
+  }
+  it_.nu += alpha * (sol_.nu - it_.nu);
+  it_.s = trial_.s;
+  for (int j = 0; j < d_.ni; ++j)
+    it_.y(j) = std::clamp(it_.y(j) + aD * dy_(j), mu / (kKappaSigma * it_.s(j)),
+                          kKappaSigma * mu / it_.s(j));
+}
+
 IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point deadline,
                            double muStart) {
   const IpmResult res = iterate(warm, deadline, muStart);
@@ -153,20 +193,8 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
     recoverSteps(it_, mu);
 
     // Fraction to the boundary, primal (u's bounds, slacks) and dual (their multipliers).
-    const double tau = std::max(o_.tauMin, 1.0 - mu);
     double aP = 1.0, aD = 1.0;
-    for (int k = 0; k < N; ++k)
-      for (int i = 0; i < 2; ++i) {
-        const double du = sol_.du[k](i);
-        aP = toBoundary(it_.u[k](i) - lo_(i), du, tau, aP);
-        aP = toBoundary(hi_(i) - it_.u[k](i), -du, tau, aP);
-        aD = toBoundary(it_.zl[k](i), dzl_[k](i), tau, aD);
-        aD = toBoundary(it_.zu[k](i), dzu_[k](i), tau, aD);
-      }
-    for (int j = 0; j < d_.ni; ++j) {
-      aP = toBoundary(it_.s(j), ds_(j), tau, aP);
-      aD = toBoundary(it_.y(j), dy_(j), tau, aD);
-    }
+    stepLengths(mu, aP, aD);
 
     const double slope0 = barrierSlopeAndGradient(it_, mu);
     double phi0 = 0.0, theta0 = 0.0;
@@ -250,25 +278,7 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
       return res;
     }
 
-    // The step: primal and the equality multipliers with alpha, bound multipliers with the
-    // dual step, then kept within a factor kKappaSigma of mu / slack.
-    for (int k = 0; k < N; ++k) {
-      it_.u[k] = trial_.u[k];
-      it_.x[k + 1] = trial_.x[k + 1];
-      it_.lambda[k] += alpha * (sol_.lambda[k] - it_.lambda[k]);
-      for (int i = 0; i < 2; ++i) {
-        const double sl = it_.u[k](i) - lo_(i), su = hi_(i) - it_.u[k](i);
-        it_.zl[k](i) = std::clamp(it_.zl[k](i) + aD * dzl_[k](i), mu / (kKappaSigma * sl),
-                                  kKappaSigma * mu / sl);
-        it_.zu[k](i) = std::clamp(it_.zu[k](i) + aD * dzu_[k](i), mu / (kKappaSigma * su),
-                                  kKappaSigma * mu / su);
-      }
-    }
-    it_.nu += alpha * (sol_.nu - it_.nu);
-    it_.s = trial_.s;
-    for (int j = 0; j < d_.ni; ++j)
-      it_.y(j) = std::clamp(it_.y(j) + aD * dy_(j), mu / (kKappaSigma * it_.s(j)),
-                            kKappaSigma * mu / it_.s(j));
+    takeStep(alpha, aD, mu);
 
     // Local infeasibility: the rows' violation has stopped falling while well above
     // tolerance (a terminal equality out of reach).

@@ -52,6 +52,19 @@ class IpmSolver {
                       std::chrono::steady_clock::time_point::max(),
                   double muStart = 0.0);
 
+  // The real-time iteration (Diehl's RTI): one Newton step of the barrier problem with mu
+  // fixed per sample, split so that the measurement waits for as little as possible.
+  // prepare(): at iterate() as it stands (the shifted plan, whose x[0] predicts the state)
+  // and the references of setReferences(): the derivatives, the Newton system, its
+  // regularised factorisation and the backward sweep; false when no regularisation gives the
+  // inertia of a minimum. feedback(x0): the measurement enters as dx_0 = x0 - x[0] (the
+  // initial-value embedding): two forward sweeps and nu's solve, the multipliers' steps and
+  // the step to the fraction to the boundary, without a line search. The plan it leaves is
+  // one Newton step from the guess, not a converged one (docs/theory.md).
+  void setReferences(const std::vector<ReferenceSample>& refs);
+  bool prepare(double mu);
+  IpmResult feedback(const State& x0);
+
   // The plan's cost (7) (+ the terminal cost) and its largest violation of the continuity
   // and terminal rows (bounds included), at iterate().
   double cost() const;
@@ -83,6 +96,10 @@ class IpmSolver {
   // The barrier objective phi and the l1 violation theta at `it`; false if not finite.
   bool meritParts(const Iterate& it, double mu, double& phi, double& theta) const;
   double barrierSlopeAndGradient(const Iterate& it, double mu) const;
+  // The fraction-to-the-boundary step lengths of the Newton step in sol_ (primal, dual).
+  void stepLengths(double mu, double& aP, double& aD) const;
+  // it_ moved to trial_ (primal) and its multipliers along the step.
+  void takeStep(double alpha, double aD, double mu);
 
   Ocp ocp_;
   RiccatiDims d_;
@@ -112,6 +129,7 @@ class IpmSolver {
   TermVec ds_, dy_, dd_;
   Filter filter_;
   double delta_ = 0.0, deltaC_ = 0.0, lastGoodDelta_ = 0.0;
+  double rtiMu_ = 0.0;  // the barrier of the prepared step; 0: none prepared
 };
 
 }  // namespace wmr::riccati

@@ -97,10 +97,14 @@ LqSolver::Factor LqSolver::factor(const LqProblem& p, double delta, double delta
   return Factor::Ok;
 }
 
-// (R6)-(R7): the backward pass of the gradients, a forward roll-out, nu from the terminal
-// rows through the Schur block, then the roll-out again with nu's share of the feedforward.
 void LqSolver::solve(const LqProblem& p, LqSolution& s) {
-  const int N = d_.N, ne = d_.ne;
+  backward(p);
+  forward(p, s, Vec3::Zero());
+}
+
+// (R6): the backward pass of the gradients, without nu's share.
+void LqSolver::backward(const LqProblem& p) {
+  const int N = d_.N;
   st_[N].p = p.qN;
   for (int k = N - 1; k >= 0; --k) {
     const LqStage& q = p.stage[k];
@@ -111,8 +115,14 @@ void LqSolver::solve(const LqProblem& p, LqSolution& s) {
     f.kff = -f.quuInv * qu;
     f.p = q.q + q.A.transpose() * g + f.K.transpose() * qu;
   }
+}
+
+// (R7): a forward roll-out from dx_0, nu from the terminal rows through the Schur block, then
+// the roll-out again with nu's share of the feedforward.
+void LqSolver::forward(const LqProblem& p, LqSolution& s, const Vec3& dx0) {
+  const int N = d_.N, ne = d_.ne;
   const auto rollOut = [&]() {
-    s.dx[0].setZero();
+    s.dx[0] = dx0;
     for (int k = 0; k < N; ++k) {
       const LqStage& q = p.stage[k];
       s.du[k] = st_[k].K * s.dx[k] + st_[k].kff;

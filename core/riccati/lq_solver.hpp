@@ -65,8 +65,14 @@ class LqSolver {
   // (R8)): every negative eigenvalue of a reduced Hessian must be matched by a positive one
   // of the Schur block, i.e. be a direction the terminal rows rule out.
   Factor factor(const LqProblem& p, double delta, double deltaC);
-  // After factor() == Ok: the vector passes for the right-hand sides in p.
+  // After factor() == Ok: the vector passes for the right-hand sides in p, with dx_0 = 0.
   void solve(const LqProblem& p, LqSolution& s);
+  // The same in two halves, for the real-time iteration (ipm_solver.hpp): backward() needs
+  // only the problem; forward() then takes dx_0 = x_0 - the x_0 the problem was built at
+  // (the initial-value embedding), so that a new measurement costs two forward sweeps and
+  // nu's small solve. One forward() per backward().
+  void backward(const LqProblem& p);
+  void forward(const LqProblem& p, LqSolution& s, const Vec3& dx0);
 
   // The quadratic form of the (regularised) Hessian along a solution, for the merit
   // function's penalty update.

@@ -51,6 +51,10 @@ struct RiccatiController::Memory {
   std::vector<ReferenceSample> refs;
   Iterate previous;  // the last good solution, shifted once per step since
   bool havePrevious = false;
+  // Real-time iteration: a Newton step prepared for time preparedT of preparedRef.
+  bool prepared = false;
+  double preparedT = 0.0;
+  const Reference* preparedRef = nullptr;
   FallbackPlan fallback;
 
   Memory(Ocp o, const SolverOptions& opt)
@@ -85,11 +89,13 @@ RiccatiController::~RiccatiController() = default;
 
 void RiccatiController::reset() {
   m_->havePrevious = false;
+  m_->prepared = false;
   m_->fallback.clear();
 }
 
 std::string RiccatiController::describe() const {
-  return "NMPC, " + std::string(wmr::describe(m_->ocp.terminal->design())) + ", Riccati IPM";
+  return "NMPC, " + std::string(wmr::describe(m_->ocp.terminal->design())) +
+         (m_->options.realTimeIteration ? ", Riccati RTI" : ", Riccati IPM");
 }
 
 const Ocp& RiccatiController::ocp() const { return m_->ocp; }
@@ -100,28 +106,11 @@ void RiccatiController::setRiccatiOptions(const riccati::RiccatiOptions& o) {
   if (m_->seed) m_->seed->setOptions(o);
 }
 
-StepResult RiccatiController::solve(const State& x, double t, const Reference& ref) {
+// A converged solve from the shifted plan (warm), or from the roll-out, seeded without the
+// terminal ingredient where it asks (cold).
+riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::steady_clock::time_point t0) {
   Memory& m = *m_;
   const Ocp& s = m.ocp;
-  const int N = s.dims.N;
-  StepResult r;
-
-  // The fallback of every failure: the next control of the last good plan, else a stop.
-  const auto fallBack = [&](StepResult& res) { m.fallback.apply(s.bounds, res); };
-
-  if (!x.allFinite() || !s.stage.valid()) {
-    r.status = SolveStatus::InvalidProblem;
-    r.message = !x.allFinite() ? "the measured state is not finite"
-                               : "the weights Q and R must be positive and finite";
-    fallBack(r);
-    return r;
-  }
-
-  // The reference over the horizon with its heading unwrapped to the robot's (theta_e
-  // smooth along the plan), exactly as NmpcController samples it.
-  sampleHorizon(ref, t, s.model.dt, x, m.refs);
-
-  const auto t0 = std::chrono::steady_clock::now();
   const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(m.timeLimit));
   bool warm = m.options.warmStart && m.havePrevious;
@@ -151,7 +140,60 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
     }
   }
   m.solver.setProblem(x, m.refs);
-  const riccati::IpmResult res = m.solver.solve(warm, deadline, muStart);
+  return m.solver.solve(warm, deadline, muStart);
+}
+
+// The preparation phase of the next step's real-time iteration: the plan just accepted
+// shifted by one step, its x_1 standing in for the next measurement, the reference at t + dt
+// unwrapped to it, and the Newton system built and factored there. Its time, ms.
+double RiccatiController::prepareNext(double t, const Reference& ref) {
+  Memory& m = *m_;
+  const auto t0 = std::chrono::steady_clock::now();
+  Iterate& it = m.solver.iterate();
+  const double dt = m.ocp.model.dt;
+  sampleHorizon(ref, t + dt, dt, it.x[1], m.refs);
+  riccati::shiftForWarmStart(m.ocp, m.refs, it);
+  m.solver.setReferences(m.refs);
+  m.prepared = m.solver.prepare(m.solver.options().muRti);
+  m.preparedT = t + dt;
+  m.preparedRef = &ref;
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+StepResult RiccatiController::solve(const State& x, double t, const Reference& ref) {
+  Memory& m = *m_;
+  const Ocp& s = m.ocp;
+  const int N = s.dims.N;
+  StepResult r;
+
+  // The fallback of every failure: the next control of the last good plan, else a stop.
+  const auto fallBack = [&](StepResult& res) { m.fallback.apply(s.bounds, res); };
+
+  if (!x.allFinite() || !s.stage.valid()) {
+    r.status = SolveStatus::InvalidProblem;
+    r.message = !x.allFinite() ? "the measured state is not finite"
+                               : "the weights Q and R must be positive and finite";
+    fallBack(r);
+    return r;
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  // The real-time iteration's feedback when the step prepared is this one (same time, same
+  // reference); otherwise a converged solve.
+  const bool feedback = m.options.realTimeIteration && m.prepared && m.preparedRef == &ref &&
+                        std::abs(t - m.preparedT) <= 1e-9 * std::max(1.0, std::abs(t));
+  m.prepared = false;
+  // The reference over the horizon with its heading unwrapped to the robot's (theta_e
+  // smooth along the plan), exactly as NmpcController samples it; a prepared step has its
+  // own, unwrapped to the state it predicted.
+  if (!feedback) sampleHorizon(ref, t, s.model.dt, x, m.refs);
+  Iterate& it = m.solver.iterate();
+  riccati::IpmResult res;
+  if (feedback) {
+    res = m.solver.feedback(x);
+  } else {
+    res = converged(x, t0);
+  }
   r.solveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.status = mapStatus(res.status);
   r.message = res.message;
@@ -177,6 +219,7 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
     m.previous = it;
     m.havePrevious = true;
     m.fallback.remember(r.predictedControls);
+    if (m.options.realTimeIteration) r.prepareMs = prepareNext(t, ref);
   } else {
     if (r.success()) {
       r.status = SolveStatus::NumericalError;

@@ -5,12 +5,17 @@
 // from the same roll-out (seeded without the terminal ingredient where it asks), the
 // deadline of SolverOptions::timeLimit or 0.8 dt, failures as SolveStatus with the previous
 // plan (else a stop) as fallback, and every field of StepResult filled.
+#include <chrono>
 #include <memory>
 
 #include "core/control/controller.hpp"
 #include "core/nmpc/solver_options.hpp"
 #include "core/ocp/ocp.hpp"
 #include "core/riccati/dims.hpp"
+
+namespace wmr::riccati {
+struct IpmResult;
+}
 
 namespace wmr {
 
@@ -33,6 +38,8 @@ class RiccatiController final : public Controller {
   void setRiccatiOptions(const riccati::RiccatiOptions& o);
 
  private:
+  riccati::IpmResult converged(const State& x, std::chrono::steady_clock::time_point t0);
+  double prepareNext(double t, const Reference& ref);
   struct Memory;
   std::unique_ptr<Memory> m_;
 };

@@ -1,5 +1,6 @@
 #include "widgets/editors/controller_panel.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -154,6 +155,18 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
     onEdited();
   });
   svForm->addRow(tr("solver"), solver_);
+  rti_ = new QCheckBox(tr("real-time iteration (RTI)"));
+  rti_->setObjectName("rti");
+  rti_->setToolTip(
+      tr("Riccati only. Diehl's real-time iteration: instead of solving (7) to the tolerance at "
+         "every sample, take one Newton step from the shifted plan. The step is prepared right "
+         "after the previous control (derivatives and the Riccati factorisation at the "
+         "predicted state); the measurement then costs only a forward sweep. A bounded, small "
+         "time per step, for a plan that is not converged: it converges over the samples while "
+         "the robot moves. The first step, and the one after a failure, are converged "
+         "solves."));
+  connect(rti_, &QCheckBox::toggled, this, &ControllerPanel::onEdited);
+  svForm->addRow(QString(), rti_);
   svForm->addRow(tr("tolerance"),
                  row({add("tolerance", kPositive,
                           tr("Ipopt's convergence tolerance `tol` for the NLP of (7).")),
@@ -216,6 +229,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
 void ControllerPanel::updateSolverFields() {
   const bool ipopt = solver_->currentData().toString() == QStringLiteral("ipopt");
   linearSolver_->setEnabled(ipopt);
+  rti_->setEnabled(!ipopt);
   ipoptOptionsFile_->setEnabled(ipopt);
   if (ipoptBrowse_) ipoptBrowse_->setEnabled(ipopt);
 }
@@ -253,6 +267,7 @@ void ControllerPanel::setSolverOptions(const SolverOptions& o) {
   linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
   const int method = solver_->findData(QString::fromStdString(o.solver));
   solver_->setCurrentIndex(method < 0 ? 0 : method);
+  rti_->setChecked(o.realTimeIteration);
   updateSolverFields();
   ipoptOptionsFile_->setText(QString::fromStdString(o.ipoptOptionsFile));
   loading_ = false;
@@ -286,6 +301,7 @@ void ControllerPanel::applyTo(SolverOptions& o) const {
   if (auto v = field("timeLimitMs")->value()) o.timeLimit = *v / 1000.0;
   o.linearSolver = linearSolver_->currentData().toString().toStdString();
   o.solver = solver_->currentData().toString().toStdString();
+  o.realTimeIteration = o.solver == "riccati" && rti_->isChecked();
   o.ipoptOptionsFile = ipoptOptionsFile_->text().trimmed().toStdString();
 }
 

@@ -11,6 +11,7 @@
 #include "core/nmpc/solver_options.hpp"
 #include "core/scenario/scenario.hpp"
 
+class QCheckBox;
 class QComboBox;
 class QLineEdit;
 class QLabel;
@@ -54,6 +55,7 @@ class ControllerPanel : public QWidget {
   QComboBox* design_ = nullptr;
   QComboBox* linearSolver_ = nullptr;
   QComboBox* solver_ = nullptr;  // ipopt or riccati (kSolvers)
+  QCheckBox* rti_ = nullptr;     // the real-time iteration (riccati only)
   QWidget* ipoptBrowse_ = nullptr;
   void updateSolverFields();
   QLineEdit* ipoptOptionsFile_ = nullptr;  // checked by the app, which owns the solver
