@@ -99,5 +99,5 @@ class BenchGui : public QObject {
   }
 };
 
-QTEST_MAIN(BenchGui)
+WMR_GUI_TEST_MAIN(BenchGui)
 #include "bench_gui.moc"

@@ -225,5 +225,5 @@ class TestGuiConsistency : public QObject {
   }
 };
 
-QTEST_MAIN(TestGuiConsistency)
+WMR_GUI_TEST_MAIN(TestGuiConsistency)
 #include "test_gui_consistency.moc"

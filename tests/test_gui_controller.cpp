@@ -299,5 +299,5 @@ class TestGuiController : public QObject {
   }
 };
 
-QTEST_MAIN(TestGuiController)
+WMR_GUI_TEST_MAIN(TestGuiController)
 #include "test_gui_controller.moc"

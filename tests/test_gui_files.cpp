@@ -432,5 +432,5 @@ class TestGuiFiles : public QObject {
   }
 };
 
-QTEST_MAIN(TestGuiFiles)
+WMR_GUI_TEST_MAIN(TestGuiFiles)
 #include "test_gui_files.moc"

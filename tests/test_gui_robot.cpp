@@ -227,5 +227,5 @@ class TestGuiRobot : public QObject {
   }
 };
 
-QTEST_MAIN(TestGuiRobot)
+WMR_GUI_TEST_MAIN(TestGuiRobot)
 #include "test_gui_robot.moc"

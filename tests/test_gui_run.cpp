@@ -235,5 +235,5 @@ class TestGuiRun : public QObject {
   }
 };
 
-QTEST_MAIN(TestGuiRun)
+WMR_GUI_TEST_MAIN(TestGuiRun)
 #include "test_gui_run.moc"

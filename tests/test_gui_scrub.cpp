@@ -184,5 +184,5 @@ class TestGuiScrub : public QObject {
   }
 };
 
-QTEST_MAIN(TestGuiScrub)
+WMR_GUI_TEST_MAIN(TestGuiScrub)
 #include "test_gui_scrub.moc"

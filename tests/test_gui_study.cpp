@@ -160,5 +160,5 @@ class TestGuiStudy : public QObject {
   }
 };
 
-QTEST_MAIN(TestGuiStudy)
+WMR_GUI_TEST_MAIN(TestGuiStudy)
 #include "test_gui_study.moc"

@@ -3,6 +3,8 @@
 #include <QSignalSpy>
 #include <QtTest>
 
+#include "tests/gui_test_support.hpp"
+
 #include "core/scenario/catalogue.hpp"
 #include "core/stability/conditions.hpp"
 #include "widgets/stability/interval_bar.hpp"
@@ -61,5 +63,5 @@ class TestWidgetsStability : public QObject {
   }
 };
 
-QTEST_MAIN(TestWidgetsStability)
+WMR_GUI_TEST_MAIN(TestWidgetsStability)
 #include "test_widgets_stability.moc"

@@ -5,6 +5,8 @@
 #include <QToolTip>
 #include <QtTest>
 
+#include "tests/gui_test_support.hpp"
+
 #include "core/scenario/catalogue.hpp"
 #include "widgets/common/number_format.hpp"
 #include "widgets/editors/number_field.hpp"
@@ -310,5 +312,5 @@ class TestWidgetsViews : public QObject {
   }
 };
 
-QTEST_MAIN(TestWidgetsViews)
+WMR_GUI_TEST_MAIN(TestWidgetsViews)
 #include "test_widgets_views.moc"

@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QIcon>
 #include <QMessageBox>
+#include <QThreadPool>
 #include <QTimer>
 
 #include <algorithm>
@@ -130,5 +131,9 @@ int main(int argc, char** argv) {
   } else if (args.run) {
     QTimer::singleShot(300, &w, &wmr::gui::MainWindow::run);
   }
-  return app.exec();
+  const int status = app.exec();
+  // No thread of Qt's global pool (image conversions) may still be expiring while the
+  // program's static objects go.
+  QThreadPool::globalInstance()->waitForDone();
+  return status;
 }
