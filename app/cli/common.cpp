@@ -63,8 +63,6 @@ void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare) {
   addHorizonOptions(verb, a.horizon, "length of the run, overrides the scenario's");
 }
 
-ScenarioDocument scenarioDocumentFrom(const ScenarioArgs& a) { return resolveScenarioDocument(a.scenario); }
-
 std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s) {
   bool compare = false;
   if (!a.design.empty()) {

@@ -44,10 +44,6 @@ struct ScenarioArgs {
 };
 // `compare`: --design also takes compare (run's lock step of equality and region).
 void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare);
-// The catalogue entry or the file --scenario names, with the file's solver and simulator
-// settings if it has them (a file saved by the app does): runOptionsFrom and
-// simulatorOptionsFrom start from those, and the flags given override them.
-ScenarioDocument scenarioDocumentFrom(const ScenarioArgs& a);
 // One scenario, or two with --design compare (equality, then region), which run as two
 // lanes in lock step; `s` with the overrides applied.
 std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s);

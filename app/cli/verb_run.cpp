@@ -91,7 +91,9 @@ struct RunArgs {
 };
 
 int run(const RunArgs& args) {
-  const ScenarioDocument file = scenarioDocumentFrom(args.scenario);
+  // The file's solver and simulator settings (a file saved by the app has them) are where
+  // runOptionsFrom and simulatorOptionsFrom start; the flags given override them.
+  const ScenarioDocument file = resolveScenarioDocument(args.scenario.scenario);
   const std::vector<Scenario> scenarios = scenariosFrom(args.scenario, file.scenario);
   const bool several = scenarios.size() > 1;
   if (several && !args.robot.empty())

@@ -33,4 +33,10 @@ Ocp Ocp::with(TerminalDesign d) const {
   return o;
 }
 
+const char* refusalOf(const Ocp& ocp, const State& x) {
+  if (!x.allFinite()) return "the measured state is not finite";
+  if (!ocp.stage.valid()) return "the weights Q and R must be positive and finite";
+  return nullptr;
+}
+
 }  // namespace wmr

@@ -38,4 +38,9 @@ struct Ocp {
 
 Ocp makeOcp(const OcpSettings& s);
 
+// Why no solver can start on `ocp` from the measured x (a state that is not finite, weights
+// that are not positive and finite), or nullptr: every controller refuses the same inputs
+// with the same words.
+const char* refusalOf(const Ocp& ocp, const State& x);
+
 }  // namespace wmr

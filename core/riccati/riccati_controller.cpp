@@ -169,10 +169,9 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
   // The fallback of every failure: the next control of the last good plan, else a stop.
   const auto fallBack = [&](StepResult& res) { m.fallback.apply(s.bounds, res); };
 
-  if (!x.allFinite() || !s.stage.valid()) {
+  if (const char* refused = refusalOf(s, x)) {
     r.status = SolveStatus::InvalidProblem;
-    r.message = !x.allFinite() ? "the measured state is not finite"
-                               : "the weights Q and R must be positive and finite";
+    r.message = refused;
     fallBack(r);
     return r;
   }

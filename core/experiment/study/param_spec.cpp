@@ -30,13 +30,6 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
   }
 }
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 std::vector<double> rangeValues(double lo, double hi, int count, bool log) {

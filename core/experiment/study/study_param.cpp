@@ -48,14 +48,14 @@ const limits::Range& rangeOf(Param p) {
   return limits::kGain;
 }
 
+}  // namespace
+
 std::string number(double v) {
   std::ostringstream os;
   os.precision(6);
   os << v;
   return os.str();
 }
-
-}  // namespace
 
 const std::vector<ParamInfo>& params() {
   static const std::vector<ParamInfo> list = {

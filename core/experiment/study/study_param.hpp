@@ -37,6 +37,8 @@ struct ParamInfo {
 
 const std::vector<ParamInfo>& params();
 const ParamInfo& info(Param p);
+// A value as the study's messages print it: six significant digits.
+std::string number(double v);
 // The parameter of that name (case does not matter), or nothing.
 std::optional<Param> findParam(std::string_view name);
 // "q11, q22, ...": every name, for messages and help.
