@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 
 #include "core/experiment/controller_factory.hpp"
+#include "core/experiment/metrics.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/riccati/cold_start.hpp"
 #include "core/riccati/ipm_solver.hpp"
@@ -402,6 +403,64 @@ class TestRiccati : public QObject {
     QVERIFY2(second.status == SolveStatus::Infeasible, toString(second.status));
     QCOMPARE(int(second.fallback), int(StepResult::Fallback::PreviousPlan));
     QVERIFY((second.u - ocp.bounds.clamp(first.predictedControls[1])).norm() < 1e-12);
+  }
+
+  // From these start poses of forward-90 the cold start's line search stalls far from any
+  // solution (the indefinite exact Hessian of the heading's curvature): without the roll-out
+  // restoration the problem without terminal ingredient, whose rows can always be met,
+  // ends "locally infeasible". With it, the solve converges.
+  void restorationRescuesAStalledColdStart_data() {
+    QTest::addColumn<double>("x0");
+    QTest::addColumn<double>("theta0");
+    QTest::newRow("(1.29, 0, -pi)") << 1.2857142857142856 << -3.14159;
+    QTest::newRow("(1.29, 0, pi)") << 1.2857142857142856 << 3.14159;
+  }
+  void restorationRescuesAStalledColdStart() {
+    QFETCH(double, x0);
+    QFETCH(double, theta0);
+    const Ocp ocp = ocpFor("forward-90", TerminalDesign::None);
+    ParkingReference ref(Pose{2, 2, M_PI / 2});
+    const State x(x0, 0, theta0);
+    const auto refs = horizon(ocp, ref, 0.0, x);
+    RiccatiOptions without;
+    without.maxRestorations = 0;
+    IpmSolver plain(ocp, without), restoring(ocp, RiccatiOptions{});
+    for (IpmSolver* s : {&plain, &restoring}) {
+      coldStart(ocp, x, refs, s->iterate());
+      s->setProblem(x, refs);
+    }
+    const IpmResult a = plain.solve(false), b = restoring.solve(false);
+    QVERIFY2(a.status != IpmStatus::Solved && a.status != IpmStatus::SolvedAcceptable, a.message);
+    QVERIFY2(b.status == IpmStatus::Solved, b.message);
+    QVERIFY(b.restorations >= 1);
+    QVERIFY(restoring.constraintViolation() < 1e-8);
+  }
+
+  // Closed loops of the region design from start poses whose cold start failed every step
+  // before the restoration and the second start (the robot held still at 2-3 m): no step
+  // fails now, and each ends near the goal (the design's stall, under 0.1 m).
+  void coldStartsFarFromTheGoalReachIt_data() {
+    QTest::addColumn<double>("x0");
+    QTest::addColumn<double>("theta0");
+    QTest::newRow("(-0.43, 0, -pi)") << -0.4285714285714288 << -3.14159;
+    QTest::newRow("(-0.43, 0, -0.71 pi)") << -0.4285714285714288 << -2.243992857142857;
+    QTest::newRow("(-2.14, 0, -0.43 pi)") << -2.142857142857143 << -1.3463957142857144;
+    QTest::newRow("(1.29, 0, pi)") << 1.2857142857142856 << 3.14159;
+  }
+  void coldStartsFarFromTheGoalReachIt() {
+    QFETCH(double, x0);
+    QFETCH(double, theta0);
+    Scenario sc = *findScenario("forward-90");
+    sc.design = TerminalDesign::Region;
+    sc.start = Pose{x0, 0.0, theta0};
+    Simulator plant;
+    RunOptions o;
+    o.solver.solver = "riccati";
+    ClosedLoopRunner runner(sc, plant, untimedRun(o));
+    const RunOutcome outcome = runner.run();
+    for (const StepRecord& r : runner.records()) QVERIFY2(r.solve.success(), qPrintable(describeStep(r)));
+    const double e = computeMetrics(sc, runner.records(), outcome).finalPositionError;
+    QVERIFY2(e < 0.1, qPrintable(QString("final error %1 m").arg(e)));
   }
 
   void iterationLimitIsReported() {

@@ -69,6 +69,9 @@ struct RiccatiOptions {
   // A step is declared infeasible when the primal infeasibility above feasTolerance has not
   // fallen by 1 % over this many iterations while the step lengths collapse.
   int stallIterations = 20;
+  // Roll-outs of the plan's controls (IpmSolver::restore) allowed per solve before a failed
+  // line search or a stalled violation ends it.
+  int maxRestorations = 2;
 };
 
 }  // namespace wmr::riccati

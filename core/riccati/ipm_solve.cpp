@@ -101,6 +101,28 @@ void IpmSolver::takeStep(double alpha, double aD, double mu) {
                           kKappaSigma * mu / it_.s(j));
 }
 
+// The restoration of this problem (instead of Ipopt's restoration phase, an NLP of its
+// own): the continuity rows are the only ones that can always be met, and the roll-out of
+// the plan's controls from x_0 meets them exactly. The controls stay (inside (21)), the
+// terminal slacks move to their rows (pushed positive), the equality multipliers restart at
+// zero: their curvature terms in the exact Hessian were what made the last steps fail, and
+// the next Newton step computes them afresh. False when the roll-out is not finite.
+bool IpmSolver::restore(double mu) {
+  for (int k = 0; k < d_.N; ++k) {
+    it_.x[k + 1] = fn_.next(it_.x[k], it_.u[k]);
+    if (!it_.x[k + 1].allFinite()) return false;
+    it_.lambda[k].setZero();
+  }
+  it_.nu.setZero();
+  TermVec h;
+  fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
+  for (int j = 0; j < d_.ni; ++j) {
+    it_.s(j) = std::max(inSign_[j] * (h(inRow_[j]) - inBound_[j]), 1e-2 * std::max(mu, 1e-4));
+    it_.y(j) = std::clamp(it_.y(j), mu / (kKappaSigma * it_.s(j)), kKappaSigma * mu / it_.s(j));
+  }
+  return true;
+}
+
 IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point deadline,
                            double muStart) {
   const IpmResult res = iterate(warm, deadline, muStart);
@@ -269,6 +291,17 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
     }
     if (accepted && !fType && mode == LineSearch::Filter)
       filter_.add((1.0 - 1e-5) * theta0, phi0 - 1e-8 * theta0);
+    // Where the line search fails, or the violation stalls (below), the roll-out restores
+    // the continuity rows and the iteration goes on from there with a new filter.
+    const auto restored = [&] {
+      if (res.restorations >= o_.maxRestorations || !restore(mu)) return false;
+      ++res.restorations;
+      filterMu = -1.0;
+      stallRef = -1.0;
+      stallCount = 0;
+      return true;
+    };
+    if (!accepted && r.primal > o_.feasTolerance && restored()) continue;
     if (!accepted) {
       res.iterations = iter + 1;
       const bool infeasible = r.primal > 1e-4;
@@ -284,6 +317,7 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
     // tolerance (a terminal equality out of reach).
     if (++stallCount >= o_.stallIterations) {
       if (stallRef >= 0.0 && r.primal > 1e-4 && r.primal > 0.99 * stallRef) {
+        if (restored()) continue;
         res.iterations = iter + 1;
         res.status = IpmStatus::Infeasible;
         res.message = "Riccati IPM: converged to a point of local infeasibility";

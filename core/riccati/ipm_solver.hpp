@@ -28,6 +28,7 @@ struct IpmResult {
   double primal = 0.0, dual = 0.0, compl_ = 0.0;  // the last iterate's residuals
   double mu = 0.0;
   int regularisations = 0;  // Newton steps that needed delta > 0
+  int restorations = 0;     // roll-outs after a failed line search or a stalled violation
 };
 
 RiccatiDims dimsOf(const Ocp& ocp);
@@ -100,6 +101,7 @@ class IpmSolver {
   void stepLengths(double mu, double& aP, double& aD) const;
   // it_ moved to trial_ (primal) and its multipliers along the step.
   void takeStep(double alpha, double aD, double mu);
+  bool restore(double mu);
 
   Ocp ocp_;
   RiccatiDims d_;

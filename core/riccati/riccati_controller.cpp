@@ -106,41 +106,70 @@ void RiccatiController::setRiccatiOptions(const riccati::RiccatiOptions& o) {
   if (m_->seed) m_->seed->setOptions(o);
 }
 
-// A converged solve from the shifted plan (warm), or from the roll-out, seeded without the
-// terminal ingredient where it asks (cold).
+namespace {
+
+bool solved(IpmStatus s) { return s == IpmStatus::Solved || s == IpmStatus::SolvedAcceptable; }
+
+}  // namespace
+
+// A converged solve. Its starts, in turn while the deadline allows, until one solves:
+//  1. the shifted plan (warm), when there is one;
+//  2. the roll-out seeded by the problem without the terminal ingredient, primal and dual,
+//     the barrier restarted small (where the ingredient asks: the region's cone (18));
+//  3. the roll-out itself (a cold start);
+//  4. the seed's plan with the barrier's cold multipliers (Ipopt's seeded start).
+// This solver has no restoration phase. A start from which the line search fails can
+// succeed from another one; one that fails the same way every step holds the robot still.
 riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::steady_clock::time_point t0) {
   Memory& m = *m_;
   const Ocp& s = m.ocp;
   const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(m.timeLimit));
-  bool warm = m.options.warmStart && m.havePrevious;
-  double muStart = 0.0;
   Iterate& it = m.solver.iterate();
-  if (warm) {
+  riccati::IpmResult res;
+  int iterations = 0;  // of every attempt (the seed's not counted, as on the Ipopt path)
+  const auto attempt = [&](bool warm, double muStart) {
+    m.solver.setProblem(x, m.refs);
+    res = m.solver.solve(warm, deadline, muStart);
+    res.iterations = iterations += res.iterations;
+    return solved(res.status) || res.status == IpmStatus::TimeLimit ||
+           std::chrono::steady_clock::now() >= deadline;
+  };
+  if (m.options.warmStart && m.havePrevious) {
     it = m.previous;
     riccati::shiftForWarmStart(s, m.refs, it);
-  } else {
-    riccati::coldStart(s, x, m.refs, it);
-    if (m.seed) {
-      riccati::coldStart(s, x, m.refs, m.seed->iterate());
-      m.seed->setProblem(x, m.refs);
-      const IpmStatus seeded = m.seed->solve(false, deadline).status;
-      if (seeded == IpmStatus::Solved || seeded == IpmStatus::SolvedAcceptable) {
-        // The seed's plan and the multipliers of the rows both problems share (continuity,
-        // (21)); the terminal rows' multipliers start from the barrier. A barrier restarted
-        // small (muInitSeeded), not at a cold start's 0.1, keeps the seed's plan: from 0.1
-        // the first steps left it and some solves ended at the vertex of (18).
-        const Iterate& seed = m.seed->iterate();
-        it.u = seed.u, it.x = seed.x, it.lambda = seed.lambda, it.zl = seed.zl, it.zu = seed.zu;
-        it.nu.setZero(), it.s.setZero(), it.y.setZero();
-        it.hasDuals = true;
-        warm = true;
-        muStart = m.solver.options().muInitSeeded;
-      }
-    }
+    if (attempt(true, 0.0)) return res;
   }
-  m.solver.setProblem(x, m.refs);
-  return m.solver.solve(warm, deadline, muStart);
+  bool seeded = false;
+  if (m.seed) {
+    riccati::coldStart(s, x, m.refs, m.seed->iterate());
+    m.seed->setProblem(x, m.refs);
+    seeded = solved(m.seed->solve(false, deadline).status);
+  }
+  // The seed's plan and the multipliers of the rows both problems share (continuity, (21));
+  // with `duals` false, the multipliers are the barrier's cold start.
+  const auto fromSeed = [&](bool duals) {
+    riccati::coldStart(s, x, m.refs, it);
+    const Iterate& seed = m.seed->iterate();
+    it.u = seed.u, it.x = seed.x;
+    if (!duals) return;
+    it.lambda = seed.lambda, it.zl = seed.zl, it.zu = seed.zu;
+    it.nu.setZero(), it.s.setZero(), it.y.setZero();
+    it.hasDuals = true;
+  };
+  // A barrier restarted small (muInitSeeded), not at a cold start's 0.1, keeps the seed's
+  // plan: from 0.1 the first steps left it and some solves ended at the vertex of (18).
+  if (seeded) {
+    fromSeed(true);
+    if (attempt(true, m.solver.options().muInitSeeded)) return res;
+  }
+  riccati::coldStart(s, x, m.refs, it);
+  if (attempt(false, 0.0)) return res;
+  if (seeded) {
+    fromSeed(false);
+    attempt(false, 0.0);
+  }
+  return res;
 }
 
 // The preparation phase of the next step's real-time iteration: the plan just accepted
