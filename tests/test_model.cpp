@@ -3,6 +3,7 @@
 #include <random>
 
 #include "core/model/angle.hpp"
+#include "core/model/rk4_derivatives.hpp"
 #include "core/model/unicycle.hpp"
 #include "core/util/dual.hpp"
 
@@ -144,6 +145,33 @@ class TestModel : public QObject {
     const double h = 1e-6;
     const State fd = (exactUnicycle(x0, u, h) - exactUnicycle(x0, u, -h)) / (2 * h);
     QVERIFY((fd - unicycleRhs(x0, u)).norm() < 1e-8);
+  }
+
+  // The closed-form derivatives of the RK4 increment (what both solvers differentiate) are
+  // those of the dual numbers through unicycle::rk4, and the value is rk4's to the last bit,
+  // at random headings, speeds and turn rates, for 1 to 4 substeps.
+  void rk4DerivativesAreTheDualNumbers() {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> th(-10.0, 10.0), v(-1.0, 1.0), w(-2.0, 2.0), h(0.01, 1.0);
+    for (int trial = 0; trial < 400; ++trial) {
+      const double t0 = th(rng), v0 = v(rng), w0 = w(rng), h0 = h(rng);
+      const int n = 1 + trial % 4;
+      const auto exact = unicycle::rk4Derivatives(t0, v0, w0, h0, n);
+      const auto plain = unicycle::rk4(t0, v0, w0, h0, n);
+      QCOMPARE(exact.value.dx, plain.dx);
+      QCOMPARE(exact.value.dy, plain.dy);
+      QCOMPARE(exact.value.dtheta, plain.dtheta);
+      const auto d = unicycle::rk4(ad::seed2<3>(t0, 0), ad::seed2<3>(v0, 1), ad::seed2<3>(w0, 2), h0, n);
+      const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-13 * std::max(1.0, std::abs(b)); };
+      for (int a = 0; a < 3; ++a) {
+        QVERIFY2(close(exact.gx[a], ad::gradient(d.dx, a)), qPrintable(QString("gx %1 trial %2").arg(a).arg(trial)));
+        QVERIFY2(close(exact.gy[a], ad::gradient(d.dy, a)), qPrintable(QString("gy %1 trial %2").arg(a).arg(trial)));
+        for (int b = 0; b < 3; ++b) {
+          QVERIFY2(close(exact.hx[a][b], ad::hessian(d.dx, a, b)), qPrintable(QString("hx %1 %2").arg(a).arg(b)));
+          QVERIFY2(close(exact.hy[a][b], ad::hessian(d.dy, a, b)), qPrintable(QString("hy %1 %2").arg(a).arg(b)));
+        }
+      }
+    }
   }
 };
 

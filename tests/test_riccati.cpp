@@ -511,6 +511,42 @@ class TestRiccati : public QObject {
     }
   }
 
+  // Mehrotra's predictor-corrector (an option, off by default: docs/performance.md) reaches
+  // the monotone barrier rule's solutions along whole closed loops of both designs, parking
+  // and tracking, every step solved.
+  void predictorCorrectorReachesTheSameSolutions_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    for (const char* name : {"forward-90", "eight"})
+      for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region})
+        QTest::newRow(qPrintable(QString("%1/%2").arg(name, QString::fromUtf8(toString(d).data(), qsizetype(toString(d).size())))))
+            << QString(name) << int(d);
+  }
+  void predictorCorrectorReachesTheSameSolutions() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    const Ocp ocp = ocpFor(scenario.toStdString(), TerminalDesign(design));
+    SolverOptions o = untimed();
+    o.tolerance = kTightTolerance;
+    RiccatiController monotone(ocp, o), mehrotra(ocp, o);
+    RiccatiOptions pc = mehrotra.riccatiOptions();
+    pc.predictorCorrector = true;
+    mehrotra.setRiccatiOptions(pc);
+    Scenario sc = *findScenario(scenario.toStdString());
+    const auto ref = sc.reference.make();
+    State x(sc.start.x, sc.start.y, sc.start.theta);
+    for (int step = 0; step < 40; ++step) {
+      const double t = step * ocp.model.dt;
+      const StepResult a = monotone.solve(x, t, *ref), b = mehrotra.solve(x, t, *ref);
+      QVERIFY2(a.success() && b.success(), qPrintable(QString("step %1: %2 / %3").arg(step).arg(toString(a.status)).arg(toString(b.status))));
+      // Near the vertex of (18) the plan moves by 1e-5 within the tolerance (dims.hpp).
+      QVERIFY2((a.u - b.u).norm() < 1e-4, qPrintable(QString("step %1: |du| = %2").arg(step).arg((a.u - b.u).norm())));
+      QVERIFY2(std::abs(a.cost - b.cost) <= 1e-6 * std::max(1.0, std::abs(a.cost)),
+               qPrintable(QString("step %1: cost %2 vs %3").arg(step).arg(a.cost).arg(b.cost)));
+      x = ocp.model.next(x, a.u);
+    }
+  }
+
   void factoryBuildsTheChosenSolver() {
     Scenario sc = *findScenario("circle");
     SolverOptions o;

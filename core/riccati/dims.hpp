@@ -55,6 +55,11 @@ struct RiccatiOptions {
   double muMin = 1e-11;      // below tolerance: the final iterates are centred tightly
   double tauMin = 0.99;      // fraction to the boundary, tau = max(tauMin, 1 - mu)
   LineSearch lineSearch = LineSearch::Filter;
+  // Mehrotra's predictor-corrector (ipm_solver.hpp) instead of the monotone barrier rule:
+  // in warm solves, and in cold ones too when predictorCorrectorCold. A corrected step that
+  // the line search rejects switches the solve to the monotone rule.
+  bool predictorCorrector = false;
+  bool predictorCorrectorCold = false;
   // The bounds (21) and the terminal inequality sides relaxed by this factor times
   // max(1, |bound|), as Ipopt's bound_relax_factor: the iterates stay strictly inside a box
   // that a solution may touch, and both solvers solve the same relaxed problem (near the

@@ -61,8 +61,7 @@ void IpmSolver::initialize(bool warm, double mu) {
   }
 }
 
-void IpmSolver::stepLengths(double mu, double& aP, double& aD) const {
-  const double tau = std::max(o_.tauMin, 1.0 - mu);
+void IpmSolver::stepLengths(double tau, double& aP, double& aD) const {
   aP = aD = 1.0;
   for (int k = 0; k < d_.N; ++k)
     for (int i = 0; i < 2; ++i) {
@@ -155,6 +154,7 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
   double stallRef = -1.0;  // the primal infeasibility stallIterations ago
   int stallCount = 0;
   int acceptableCount = 0;
+  bool corrector = o_.predictorCorrector && (warm || o_.predictorCorrectorCold);
 
   for (int iter = 0;; ++iter) {
     res.iterations = iter;
@@ -197,12 +197,13 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
     // A monotone barrier rule (Fiacco-McCormick, as Ipopt's monotone mode): once the barrier
     // problem is solved to kKappaEps mu, mu falls superlinearly, possibly several times at
     // one iterate.
-    while (mu > o_.muMin &&
+    // With the predictor-corrector the barrier follows the iterate's complementarity each
+    // step instead (predictorCorrector()).
+    while (!corrector && mu > o_.muMin &&
            std::max({r.primal, r.dual / r.sd, r.complMu / r.sc}) <= kKappaEps * mu) {
       mu = std::max(o_.muMin, std::min(0.2 * mu, std::pow(mu, 1.5)));
       r = residuals(it_, mu);
     }
-    res.mu = mu;
 
     buildLq(it_, mu);
     if (!factorRegularised(mu)) {
@@ -211,12 +212,17 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
       return res;
     }
     if (delta_ > 0.0) ++res.regularisations;
-    solver_.solve(lq_, sol_);
-    recoverSteps(it_, mu);
+    if (corrector) {
+      mu = predictorCorrector(it_);
+    } else {
+      solver_.solve(lq_, sol_);
+      recoverSteps(it_);
+    }
+    res.mu = mu;
 
     // Fraction to the boundary, primal (u's bounds, slacks) and dual (their multipliers).
     double aP = 1.0, aD = 1.0;
-    stepLengths(mu, aP, aD);
+    stepLengths(std::max(o_.tauMin, 1.0 - mu), aP, aD);
 
     const double slope0 = barrierSlopeAndGradient(it_, mu);
     double phi0 = 0.0, theta0 = 0.0;
@@ -301,6 +307,12 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
       stallCount = 0;
       return true;
     };
+    // A corrected step the line search rejects: the monotone barrier rule from here on,
+    // at this iterate's barrier.
+    if (!accepted && corrector) {
+      corrector = false;
+      continue;
+    }
     if (!accepted && r.primal > o_.feasTolerance && restored()) continue;
     if (!accepted) {
       res.iterations = iter + 1;

@@ -35,7 +35,7 @@ RiccatiDims dimsOf(const Ocp& ocp) {
 IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options)
     : ocp_(ocp), d_(dimsOf(ocp)), o_(options), fn_(ocp), refs_(ocp.dims.N + 1), it_(d_),
       trial_(d_), ev_(d_.N), lq_(d_), solver_(d_), sol_(d_), dzl_(d_.N), dzu_(d_.N), ds_(d_.ni),
-      dy_(d_.ni), dd_(d_.ni) {
+      dy_(d_.ni), dd_(d_.ni), tl_(d_.N), tu_(d_.N), ty_(d_.ni) {
   const auto relaxed = [&](double b, double side) {
     return b + side * o_.boundRelaxFactor * std::max(1.0, std::abs(b));
   };
@@ -54,7 +54,7 @@ IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options)
   }
   term_.h.setZero(m);
   term_.J.setZero(m, 3);
-  ds_.setZero(), dy_.setZero(), dd_.setZero();
+  ds_.setZero(), dy_.setZero(), dd_.setZero(), ty_.setZero();
 }
 
 void IpmSolver::setProblem(const State& x0, const std::vector<ReferenceSample>& refs) {
@@ -184,18 +184,17 @@ void IpmSolver::buildLq(const Iterate& it, double mu) {
     s.S = H.bottomLeftCorner<2, 3>();
     s.R = H.bottomRightCorner<2, 2>();
     s.q = e.lx;
-    s.r = e.lu;
     for (int i = 0; i < 2; ++i) {
       const double sl = it.u[k](i) - lo_(i), su = hi_(i) - it.u[k](i);
       s.R(i, i) += it.zl[k](i) / sl + it.zu[k](i) / su;  // (21) through the barrier
-      s.r(i) += -mu / sl + mu / su;
     }
+    tl_[k].setConstant(mu);
+    tu_[k].setConstant(mu);
     s.A = e.A;
     s.B = e.B;
     s.b = it.x[k] + e.inc - it.x[k + 1];
   }
   lq_.QN = term_.W;
-  lq_.qN = term_.grad;
   for (int j = 0; j < d_.ne; ++j) {
     const int i = eqRow_[j];
     lq_.E.row(j) = term_.J.row(i);
@@ -204,10 +203,26 @@ void IpmSolver::buildLq(const Iterate& it, double mu) {
   for (int j = 0; j < d_.ni; ++j) {
     const int i = inRow_[j];
     const Vec3 Jd = inSign_[j] * term_.J.row(i).transpose();
-    const double sigma = it.y(j) / it.s(j);
     dd_(j) = inSign_[j] * (term_.h(i) - inBound_[j]) - it.s(j);
-    lq_.QN += sigma * Jd * Jd.transpose();
-    lq_.qN -= Jd * (mu / it.s(j) - sigma * dd_(j));
+    lq_.QN += it.y(j) / it.s(j) * Jd * Jd.transpose();
+  }
+  ty_.setConstant(mu);
+  barrierRhs(it);
+}
+
+// The barrier's gradient with each pair's target t in place of mu: -t / slack in r_k, and
+// the condensed slack rows in q_N.
+void IpmSolver::barrierRhs(const Iterate& it) {
+  for (int k = 0; k < d_.N; ++k) {
+    LqStage& s = lq_.stage[k];
+    s.r = ev_[k].lu;
+    for (int i = 0; i < 2; ++i)
+      s.r(i) += -tl_[k](i) / (it.u[k](i) - lo_(i)) + tu_[k](i) / (hi_(i) - it.u[k](i));
+  }
+  lq_.qN = term_.grad;
+  for (int j = 0; j < d_.ni; ++j) {
+    const Vec3 Jd = inSign_[j] * term_.J.row(inRow_[j]).transpose();
+    lq_.qN -= Jd * (ty_(j) / it.s(j) - it.y(j) / it.s(j) * dd_(j));
   }
 }
 
@@ -247,21 +262,66 @@ bool IpmSolver::newtonStep(double mu) {
   return true;
 }
 
-// The steps of what the LQ problem condensed away (docs/theory.md (B5)).
-void IpmSolver::recoverSteps(const Iterate& it, double mu) {
+// The steps of what the LQ problem condensed away (docs/theory.md (B5)), toward each
+// pair's target.
+void IpmSolver::recoverSteps(const Iterate& it) {
   for (int k = 0; k < d_.N; ++k)
     for (int i = 0; i < 2; ++i) {
       const double sl = it.u[k](i) - lo_(i), su = hi_(i) - it.u[k](i);
       const double du = sol_.du[k](i);
-      dzl_[k](i) = mu / sl - it.zl[k](i) - it.zl[k](i) / sl * du;
-      dzu_[k](i) = mu / su - it.zu[k](i) + it.zu[k](i) / su * du;
+      dzl_[k](i) = tl_[k](i) / sl - it.zl[k](i) - it.zl[k](i) / sl * du;
+      dzu_[k](i) = tu_[k](i) / su - it.zu[k](i) + it.zu[k](i) / su * du;
     }
   const Vec3& dxN = sol_.dx[d_.N];
   for (int j = 0; j < d_.ni; ++j) {
     const Vec3 Jd = inSign_[j] * term_.J.row(inRow_[j]).transpose();
     ds_(j) = Jd.dot(dxN) + dd_(j);
-    dy_(j) = mu / it.s(j) - it.y(j) - it.y(j) / it.s(j) * ds_(j);
+    dy_(j) = ty_(j) / it.s(j) - it.y(j) - it.y(j) / it.s(j) * ds_(j);
   }
+}
+
+// Mehrotra (1992), as HPIPM and Nocedal & Wright 14.2 (Algorithm 14.3) use it, on the
+// nonlinear problem's Newton system: the matrices do not depend on the barrier, so both
+// steps are vector passes over one factorisation.
+double IpmSolver::predictorCorrector(const Iterate& it) {
+  std::fill(tl_.begin(), tl_.end(), Vec2::Zero());
+  std::fill(tu_.begin(), tu_.end(), Vec2::Zero());
+  ty_.setZero();
+  barrierRhs(it);
+  solver_.solve(lq_, sol_);
+  recoverSteps(it);
+  double aP = 1.0, aD = 1.0;
+  stepLengths(1.0, aP, aD);
+  double now = 0.0, aff = 0.0;
+  int n = 0;
+  for (int k = 0; k < d_.N; ++k)
+    for (int i = 0; i < 2; ++i, n += 2) {
+      const double sl = it.u[k](i) - lo_(i), su = hi_(i) - it.u[k](i), du = sol_.du[k](i);
+      now += sl * it.zl[k](i) + su * it.zu[k](i);
+      aff += (sl + aP * du) * (it.zl[k](i) + aD * dzl_[k](i)) +
+             (su - aP * du) * (it.zu[k](i) + aD * dzu_[k](i));
+    }
+  for (int j = 0; j < d_.ni; ++j, ++n) {
+    now += it.s(j) * it.y(j);
+    aff += (it.s(j) + aP * ds_(j)) * (it.y(j) + aD * dy_(j));
+  }
+  now /= n;
+  aff = std::max(0.0, aff / n);
+  const double ratio = std::min(1.0, aff / now);
+  const double mu = std::max(o_.muMin, ratio * ratio * ratio * now);
+  // The corrector: the affine step's second-order products taken off each target (the
+  // upper bound's slack moves by -du).
+  for (int k = 0; k < d_.N; ++k)
+    for (int i = 0; i < 2; ++i) {
+      const double du = sol_.du[k](i);
+      tl_[k](i) = mu - du * dzl_[k](i);
+      tu_[k](i) = mu + du * dzu_[k](i);
+    }
+  for (int j = 0; j < d_.ni; ++j) ty_(j) = mu - ds_(j) * dy_(j);
+  barrierRhs(it);
+  solver_.solve(lq_, sol_);
+  recoverSteps(it);
+  return mu;
 }
 
 // The barrier objective of the barrier problem: the cost minus mu times the logarithms of

@@ -91,14 +91,23 @@ class IpmSolver {
   IpmResult iterate(bool warm, std::chrono::steady_clock::time_point deadline, double muStart);
   bool evaluate(const Iterate& it, bool second);  // derivatives at `it` into ev_ and term_
   Residuals residuals(const Iterate& it, double mu) const;
+  // The Newton system at `it` with every complementarity target mu: matrices and
+  // right-hand sides.
   void buildLq(const Iterate& it, double mu);
+  // The right-hand sides that the targets enter (r_k, q_N), the matrices left as they are.
+  void barrierRhs(const Iterate& it);
+  // Mehrotra's predictor-corrector on the factorisation in hand: the affine step (targets
+  // 0), the barrier from its complementarity (sigma = (mu_aff / mu)^3), and the corrected
+  // step (targets mu - the affine step's products) into sol_ and the recovered steps.
+  // Returns the barrier the step aims at.
+  double predictorCorrector(const Iterate& it);
   bool factorRegularised(double mu);
-  void recoverSteps(const Iterate& it, double mu);
+  void recoverSteps(const Iterate& it);
   // The barrier objective phi and the l1 violation theta at `it`; false if not finite.
   bool meritParts(const Iterate& it, double mu, double& phi, double& theta) const;
   double barrierSlopeAndGradient(const Iterate& it, double mu) const;
-  // The fraction-to-the-boundary step lengths of the Newton step in sol_ (primal, dual).
-  void stepLengths(double mu, double& aP, double& aD) const;
+  // The fraction-to-the-boundary step lengths (tau) of the Newton step in sol_ (primal, dual).
+  void stepLengths(double tau, double& aP, double& aD) const;
   // it_ moved to trial_ (primal) and its multipliers along the step.
   void takeStep(double alpha, double aD, double mu);
   bool restore(double mu);
@@ -129,6 +138,10 @@ class IpmSolver {
   LqSolution sol_;
   std::vector<Vec2> dzl_, dzu_;
   TermVec ds_, dy_, dd_;
+  // The complementarity each slack-multiplier pair aims at in the Newton step: mu for the
+  // barrier's step, mu minus the affine step's product for Mehrotra's corrector.
+  std::vector<Vec2> tl_, tu_;
+  TermVec ty_;
   Filter filter_;
   double delta_ = 0.0, deltaC_ = 0.0, lastGoodDelta_ = 0.0;
   double rtiMu_ = 0.0;  // the barrier of the prepared step; 0: none prepared

@@ -1,12 +1,12 @@
 #include "core/riccati/ocp_functions.hpp"
 
+#include "core/model/rk4_derivatives.hpp"
 #include "core/util/dual.hpp"
 
 namespace wmr::riccati {
 
 namespace {
 using D5 = ad::Dual<double, 5>;
-using H3 = ad::Dual2<3>;
 }  // namespace
 
 OcpFunctions::OcpFunctions(const Ocp& ocp) : ocp_(ocp), rows_(ocp.terminal->rows()) {
@@ -42,25 +42,25 @@ void OcpFunctions::stage(const State& x, const Control& u, const ReferenceSample
   out.lx = dt * Vec3(l.d[0], l.d[1], l.d[2]);
   out.lu = dt * Vec2(l.d[3], l.d[4]);
   // The increment depends on (theta, v, omega) only: (x, y) enter x_{k+1} with identity.
-  const auto d = ocp_.model.increment(ad::seed2<3>(x(2), 0), ad::seed2<3>(u(0), 1),
-                                      ad::seed2<3>(u(1), 2));
-  out.inc = Vec3(d.dx.v.v, d.dy.v.v, d.dtheta.v.v);
+  const unicycle::IncrementDerivatives d =
+      unicycle::rk4Derivatives(x(2), u(0), u(1), dt, ocp_.model.substeps);
+  out.inc = Vec3(d.value.dx, d.value.dy, d.value.dtheta);
   out.A.setIdentity();
-  out.A(0, 2) += ad::gradient(d.dx, 0);
-  out.A(1, 2) += ad::gradient(d.dy, 0);
-  out.A(2, 2) += ad::gradient(d.dtheta, 0);
+  out.A(0, 2) += d.gx[0];
+  out.A(1, 2) += d.gy[0];
   for (int j = 0; j < 2; ++j) {
-    out.B(0, j) = ad::gradient(d.dx, j + 1);
-    out.B(1, j) = ad::gradient(d.dy, j + 1);
-    out.B(2, j) = ad::gradient(d.dtheta, j + 1);
+    out.B(0, j) = d.gx[j + 1];
+    out.B(1, j) = d.gy[j + 1];
   }
+  out.B(2, 0) = 0.0;
+  out.B(2, 1) = dt;
   if (!second) return;
   ocp_.stage.hessian(x(0), x(1), x(2), u(0), r, out.H);
   for (double& h : out.H) h *= dt;
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
-      out.d2x(a, b) = ad::hessian(d.dx, a, b);
-      out.d2y(a, b) = ad::hessian(d.dy, a, b);
+      out.d2x(a, b) = d.hx[a][b];
+      out.d2y(a, b) = d.hy[a][b];
     }
 }
 

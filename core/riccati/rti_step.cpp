@@ -1,5 +1,6 @@
 // The real-time iteration of IpmSolver (ipm_solver.hpp): Diehl's preparation and feedback
 // phases on the same Newton system as a converged solve's iterations (ipm_solve.cpp).
+#include <algorithm>
 #include <cmath>
 
 #include "core/riccati/ipm_solver.hpp"
@@ -41,9 +42,9 @@ IpmResult IpmSolver::feedback(const State& x0) {
   dx0(2) = std::remainder(dx0(2), 2.0 * M_PI);
   solver_.forward(lq_, sol_, dx0);
   it_.x[0] += dx0;
-  recoverSteps(it_, mu);
+  recoverSteps(it_);
   double aP = 1.0, aD = 1.0;
-  stepLengths(mu, aP, aD);
+  stepLengths(std::max(o_.tauMin, 1.0 - mu), aP, aD);
   for (int k = 0; k < d_.N; ++k) {
     trial_.u[k] = it_.u[k] + aP * sol_.du[k];
     trial_.x[k + 1] = it_.x[k + 1] + aP * sol_.dx[k + 1];
