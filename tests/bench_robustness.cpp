@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the draw (default 1)");
   app.add_option("--radius", radius, "half side of the square of start positions, m (default 3)")
       ->check(CLI::Range(0.0, 100.0));
-  app.add_option("--scenarios", scenarios, "parking scenarios (default forward-90 parallel-0)");
-  app.add_option("--designs", designs, "equality and/or region (default region)");
+  app.add_option("--scenarios", scenarios, "parking scenarios (default forward-90,parallel-0)")->delimiter(',');
+  app.add_option("--designs", designs, "equality and/or region (default region)")->delimiter(',');
   app.add_option("--N", N, "horizon (default 30)")->check(CLI::Range(1, 1000));
   app.add_option("--time-limit", timeLimit, "limit per solve, s (default 0: 80 % of dt)")
       ->check(CLI::Range(0.0, limits::kTimeLimit.hi));

@@ -100,6 +100,45 @@ class TestReference : public QObject {
     QVERIFY(std::abs(s.omega) < 1e-12);
     QCOMPARE(QString::fromStdString(line.describe()), QString("line"));
   }
+
+  // A run may last far past the 600 s of the heading's table (a robot demo of an hour).
+  // There the circle's and the eight's heading is found a whole number of periods back, in
+  // constant time: it must equal the heading unwrapped by walking the path from the end of
+  // the table (the general method), and stay continuous across the table's end and every
+  // period.
+  void periodicHeadingPastTheTable_data() {
+    QTest::addColumn<int>("which");
+    QTest::newRow("circle (19)") << 0;
+    QTest::newRow("eight (20)") << 1;
+  }
+  void periodicHeadingPastTheTable() {
+    QFETCH(int, which);
+    const SinusoidParams p = which == 0 ? SinusoidParams::circle19() : SinusoidParams::eight20();
+    QVERIFY(p.period() > 0.0 && p.period() < 600.0);
+    const SinusoidTrajectory periodic(p, "periodic");
+    // The same path without a period: past the table it walks, as every path did before.
+    const ParametricTrajectory walking(
+        [p](double t) {
+          const double sx = std::sin(p.wx * t + p.px), cx = std::cos(p.wx * t + p.px);
+          const double sy = std::sin(p.wy * t + p.py), cy = std::cos(p.wy * t + p.py);
+          return PathPoint{p.cx + p.ax * sx, p.cy + p.ay * cy, p.ax * p.wx * cx,
+                           -p.ay * p.wy * sy, -p.ax * p.wx * p.wx * sx, -p.ay * p.wy * p.wy * cy};
+        },
+        "walking");
+    for (double t : {0.0, 123.4, 599.99, 600.0, 600.01, 777.7, 1000.0, 1234.5678, 2000.0}) {
+      const ReferenceSample a = periodic.at(t), b = walking.at(t);
+      QVERIFY2(std::abs(a.theta - b.theta) < 1e-9,
+               qPrintable(QString("t = %1: %2 vs %3").arg(t).arg(a.theta).arg(b.theta)));
+      QCOMPARE(a.x, b.x);
+      QCOMPARE(a.v, b.v);
+    }
+    double last = periodic.at(590.0).theta;
+    for (double t = 590.01; t < 590.0 + 2.5 * p.period(); t += 0.01) {
+      const double theta = periodic.at(t).theta;
+      QVERIFY2(std::abs(theta - last) < 0.05, qPrintable(QString("jump at t = %1").arg(t)));
+      last = theta;
+    }
+  }
 };
 
 QTEST_GUILESS_MAIN(TestReference)

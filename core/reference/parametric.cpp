@@ -1,6 +1,8 @@
 #include "core/reference/parametric.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "core/model/angle.hpp"
@@ -8,7 +10,7 @@
 namespace wmr {
 
 ParametricTrajectory::ParametricTrajectory(PathFunction path, std::string description,
-                                           double unwrapUntil)
+                                           double unwrapUntil, double period)
     : path_(std::move(path)), description_(std::move(description)) {
   const auto rawHeading = [this](double t) {
     const PathPoint p = path_(t);
@@ -19,6 +21,12 @@ ParametricTrajectory::ParametricTrajectory(PathFunction path, std::string descri
   table_.push_back(rawHeading(0.0));
   for (std::size_t k = 1; k < n; ++k)
     table_.push_back(unwrapNear(rawHeading(static_cast<double>(k) * step_), table_.back()));
+  if (period > 0.0 && std::isfinite(period) && period <= static_cast<double>(n - 1) * step_) {
+    const double turned = headingNear(period, table_[static_cast<std::size_t>(period / step_)]) - table_[0];
+    const double twoPi = 2.0 * std::numbers::pi;
+    period_ = period;
+    winding_ = twoPi * std::round(turned / twoPi);
+  }
 }
 
 double ParametricTrajectory::headingNear(double t, double near) const {
@@ -41,6 +49,12 @@ ReferenceSample ParametricTrajectory::at(double t) const {
   double base;
   if (k < table_.size()) {
     base = table_[k];
+  } else if (period_ > 0.0) {
+    // Past the table: the heading at the same phase m periods back, turned m times.
+    const double m = std::floor(tc / period_);
+    const double phase = std::max(0.0, tc - m * period_);
+    k = std::min(table_.size() - 1, static_cast<std::size_t>(phase / step_));
+    base = table_[k] + m * winding_;
   } else {
     k = table_.size() - 1;
     base = table_.back();
@@ -71,7 +85,7 @@ SinusoidTrajectory::SinusoidTrajectory(const SinusoidParams& p, std::string desc
                              p.ax * p.wx * cx,           -p.ay * p.wy * sy,
                              -p.ax * p.wx * p.wx * sx,   -p.ay * p.wy * p.wy * cy};
           },
-          std::move(description)),
+          std::move(description), 600.0, p.period()),
       p_(p) {}
 
 }  // namespace wmr

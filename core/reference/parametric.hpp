@@ -19,8 +19,12 @@ class ParametricTrajectory : public Reference {
  public:
   using PathFunction = std::function<PathPoint(double)>;
   // `unwrapUntil` is the time up to which the continuous heading is tabulated at
-  // construction; later queries stay correct but walk from the end of the table.
-  ParametricTrajectory(PathFunction path, std::string description, double unwrapUntil = 600.0);
+  // construction. Later queries of a path that repeats after `period` (> 0, at most
+  // unwrapUntil) start from the table one or more periods back, turned by the heading's
+  // winding per period; those of any other path walk from the end of the table, in time
+  // that grows with t.
+  ParametricTrajectory(PathFunction path, std::string description, double unwrapUntil = 600.0,
+                       double period = 0.0);
 
   ReferenceSample at(double t) const override;
   bool isStationary() const override { return false; }
@@ -33,6 +37,8 @@ class ParametricTrajectory : public Reference {
   std::string description_;
   double step_ = 0.02;          // heading changes far less than pi in this time
   std::vector<double> table_;   // continuous heading at k * step_, k >= 0
+  double period_ = 0.0;         // 0: not periodic (or longer than the table)
+  double winding_ = 0.0;        // heading(t + period) - heading(t), a multiple of 2 pi
 };
 
 // x_r = cx + ax sin(wx t + px), y_r = cy + ay cos(wy t + py): the family of both paper
