@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   double radius = 3.0, timeLimit = 0.0, away = 0.1;
   int threads = int(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::string> scenarios{"forward-90", "parallel-0"}, designs{"region"};
-  bool effects = false;
+  bool effects = false, list = false;
   app.add_option("--samples", samples, "start poses per scenario (default 1000)")->check(CLI::Range(1, 1000000));
   app.add_option("--seed", seed, "seed of the draw (default 1)");
   app.add_option("--radius", radius, "half side of the square of start positions, m (default 3)")
@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, limits::kTimeLimit.hi));
   app.add_option("--away", away, "a loop ending farther than this from the goal, m (default 0.1)");
   app.add_flag("--effects", effects, "every simulator effect on (noise, delay, accelerations, slip, quantization)");
+  app.add_flag("--list", list, "after each table, the start poses from which only one solver failed");
   app.add_option("--threads", threads, "worker threads (default every core)")->check(CLI::Range(1, 256));
   CLI11_PARSE(app, argc, argv);
 
@@ -154,6 +155,13 @@ int main(int argc, char** argv) {
                     median(ms), alone);
         std::fflush(stdout);
       }
+      if (!list) continue;
+      for (std::size_t i = 0; i < starts.size(); ++i)
+        if ((loops[0][i].failed > 0) != (loops[1][i].failed > 0))
+          std::printf("  only %s failed (%d steps): start (%.17g, %.17g, %.17g)\n",
+                      loops[0][i].failed > 0 ? solvers[0].c_str() : solvers[1].c_str(),
+                      std::max(loops[0][i].failed, loops[1][i].failed), starts[i].x, starts[i].y,
+                      starts[i].theta);
     }
   }
   return 0;

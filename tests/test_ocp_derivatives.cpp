@@ -10,6 +10,7 @@
 #include "core/experiment/controller_factory.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "core/util/dual.hpp"
 
 using namespace wmr;
 using Eigen::MatrixXd;
@@ -150,6 +151,30 @@ class TestOcpDerivatives : public QObject {
     wrong(p.n / 2) *= 1.001;
     wrong(p.n / 2) += 1e-3;
     QVERIFY(relativeError(wrong, gFd) > 1e-4);
+  }
+
+  // The structured solver's written-out stage gradient (StageCost::valueAndGradient) is
+  // the dual numbers' gradient of the stage cost (7) that Ipopt gets, at random states,
+  // controls and reference samples.
+  void stageGradientIsTheDualNumbers() {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> p(-3.0, 3.0), a(-7.0, 7.0), w(0.05, 5.0);
+    using D5 = ad::Dual<double, 5>;
+    for (int trial = 0; trial < 300; ++trial) {
+      StageCost c;
+      c.w = Weights{w(rng), w(rng), w(rng), w(rng), w(rng)};
+      ReferenceSample r;
+      r.x = p(rng), r.y = p(rng), r.theta = a(rng), r.v = 0.3 * p(rng), r.omega = 0.2 * p(rng);
+      const double z[5] = {p(rng), p(rng), a(rng), 0.3 * p(rng), 0.3 * p(rng)};
+      double g[5];
+      const double l = c.valueAndGradient(z[0], z[1], z[2], z[3], z[4], r, g);
+      const D5 d = c.value(ad::seed1<5>(z[0], 0), ad::seed1<5>(z[1], 1), ad::seed1<5>(z[2], 2),
+                           ad::seed1<5>(z[3], 3), ad::seed1<5>(z[4], 4), r);
+      QVERIFY(std::abs(l - d.v) <= 1e-13 * std::max(1.0, std::abs(d.v)));
+      for (int i = 0; i < 5; ++i)
+        QVERIFY2(std::abs(g[i] - d.d[i]) <= 1e-12 * std::max(1.0, std::abs(d.d[i])),
+                 qPrintable(QString("trial %1, d/dz%2: %3 vs %4").arg(trial).arg(i).arg(g[i]).arg(d.d[i])));
+    }
   }
 };
 

@@ -1,8 +1,9 @@
 #pragma once
 // The stage cost l of (7) with the weights (13): x_e' Q x_e + u_e' R u_e, where
 // u_e = (-v + v_r cos(theta_e), omega_r - omega). Templated on the scalar for its gradient
-// by ad::Dual; its Hessian is written out, since it is evaluated at every stage of every
-// iteration and the nested duals cost several times as much (docs/performance.md).
+// by ad::Dual (the Ipopt path); its gradient and Hessian are also written out, since the
+// structured solver evaluates them at every stage of every iteration and the duals cost
+// several times as much (docs/performance.md).
 #include <cmath>
 
 #include "core/model/unicycle.hpp"
@@ -52,6 +53,25 @@ struct StageCost {
     at(3, 3) = 2.0 * w.r11;
     at(4, 4) = 2.0 * w.r22;
     at(2, 0) = at(0, 2), at(2, 1) = at(1, 2), at(3, 2) = at(2, 3);
+  }
+
+  // The value and its gradient over (x, y, theta, v, omega), written out like the Hessian
+  // below (the structured solver evaluates both at every stage of every iteration):
+  // d l = sum_i 2 w_i f_i grad f_i, with the gradients listed there.
+  double valueAndGradient(double x, double y, double th, double v, double om,
+                          const ReferenceSample& r, double* g) const {
+    const double c = std::cos(th), s = std::sin(th);
+    const double dx = r.x - x, dy = r.y - y;
+    const double xe = c * dx + s * dy, ye = c * dy - s * dx, the = r.theta - th;
+    const double ue1 = r.v * std::cos(the) - v, ue2 = r.omega - om;
+    const double a = 2.0 * w.q11 * xe, b = 2.0 * w.q22 * ye, e1 = 2.0 * w.r11 * ue1;
+    g[0] = -a * c + b * s;
+    g[1] = -a * s - b * c;
+    g[2] = a * ye - b * xe - 2.0 * w.q33 * the + e1 * r.v * std::sin(the);
+    g[3] = -e1;
+    g[4] = -2.0 * w.r22 * ue2;
+    return w.q11 * (xe * xe) + w.q22 * (ye * ye) + w.q33 * (the * the) + w.r11 * (ue1 * ue1) +
+           w.r22 * (ue2 * ue2);
   }
 
   // Q and R positive and finite: the stage cost is then positive definite in (x_e, u_e).

@@ -1,13 +1,8 @@
 #include "core/riccati/ocp_functions.hpp"
 
 #include "core/model/rk4_derivatives.hpp"
-#include "core/util/dual.hpp"
 
 namespace wmr::riccati {
-
-namespace {
-using D5 = ad::Dual<double, 5>;
-}  // namespace
 
 OcpFunctions::OcpFunctions(const Ocp& ocp) : ocp_(ocp), rows_(ocp.terminal->rows()) {
   // The patterns are structural: record them once at any point, with row0 = col0 = 0 so
@@ -35,12 +30,10 @@ Vec3 OcpFunctions::next(const State& x, const Control& u) const {
 void OcpFunctions::stage(const State& x, const Control& u, const ReferenceSample& r,
                          bool second, StageEval& out) const {
   const double dt = ocp_.model.dt;
-  const D5 l = ocp_.stage.value(ad::seed1<5>(x(0), 0), ad::seed1<5>(x(1), 1),
-                                ad::seed1<5>(x(2), 2), ad::seed1<5>(u(0), 3),
-                                ad::seed1<5>(u(1), 4), r);
-  out.cost = dt * l.v;
-  out.lx = dt * Vec3(l.d[0], l.d[1], l.d[2]);
-  out.lu = dt * Vec2(l.d[3], l.d[4]);
+  double g[5];
+  out.cost = dt * ocp_.stage.valueAndGradient(x(0), x(1), x(2), u(0), u(1), r, g);
+  out.lx = dt * Vec3(g[0], g[1], g[2]);
+  out.lu = dt * Vec2(g[3], g[4]);
   // The increment depends on (theta, v, omega) only: (x, y) enter x_{k+1} with identity.
   const unicycle::IncrementDerivatives d =
       unicycle::rk4Derivatives(x(2), u(0), u(1), dt, ocp_.model.substeps);
