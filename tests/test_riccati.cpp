@@ -256,9 +256,10 @@ class TestRiccati : public QObject {
     // Only at the region's cone (18), whose vertex breaks the constraint qualification, may
     // one solver converge where the other does not.
     if (sc.design != TerminalDesign::Region) QCOMPARE(onlyIpopt + onlyRiccati, 0);
-    // Measured: at most 2 such steps a run on Debian 12, but 35 of 225 on eight in Debian 13's
-    // build, where the line search and the inertia correction fail near the vertex (no
-    // restoration phase yet, docs/performance.md). Fallbacks keep every control inside (21).
+    // Measured: none on Debian 12 since the restoration by roll-out (2 a run before it), but
+    // 35 of 225 on eight in Debian 13's build before it, where the line search and the
+    // inertia correction failed near the vertex (docs/performance.md). Fallbacks keep every
+    // control inside (21).
     else QVERIFY2(onlyIpopt <= out.steps / 5, qPrintable(QString::number(onlyIpopt)));
   }
 
