@@ -29,12 +29,13 @@ wmr-nmpc-cli --help >/tmp/help.txt || fail "wmr-nmpc-cli --help"
 grep -q "reproduce" /tmp/help.txt || fail "wmr-nmpc-cli --help lists no reproduce"
 pioneer-emu --help >/dev/null || fail "pioneer-emu --help"
 QT_QPA_PLATFORM=offscreen wmr-nmpc --help >/dev/null || fail "wmr-nmpc --help"
-if out=$(wmr-nmpc-cli --version 2>&1); then
-  echo "$out" | grep -qF "${version%%-*}" || fail "wmr-nmpc-cli --version says '$out', not $version"
-  say "wmr-nmpc-cli --version: $out"
-else
-  say "wmr-nmpc-cli has no --version yet ($out)"
-fi
+for exe in wmr-nmpc-cli pioneer-emu; do
+  out=$($exe --version 2>&1) || fail "$exe --version: $out"
+  echo "$out" | grep -qF "${version%%-*}" || fail "$exe --version says '$out', not $version"
+  say "$exe --version: $out"
+done
+out=$(QT_QPA_PLATFORM=offscreen wmr-nmpc --version 2>&1) || fail "wmr-nmpc --version: $out"
+echo "$out" | grep -qF "${version%%-*}" || fail "wmr-nmpc --version says '$out', not $version"
 # The example scenarios: the catalogue's, each the same as its catalogue name, and ours.
 scenarios=/usr/share/wmr-nmpc/scenarios
 [ "$(ls "$scenarios"/*.wmr.json | wc -l)" -ge 11 ] || fail "fewer than 11 example scenarios in $scenarios"

@@ -87,7 +87,7 @@ wmr_add_test(test_riccati SOURCES test_riccati.cpp LIBS wmr_experiment wmr_ricca
 option(WMR_BENCHMARKS_IN_CTEST "Register the benchmarks as CTest tests labelled bench" OFF)
 add_executable(bench-riccati bench_riccati.cpp)
 target_include_directories(bench-riccati PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bench-riccati PRIVATE wmr_experiment wmr_riccati)
+target_link_libraries(bench-riccati PRIVATE wmr_experiment wmr_riccati CLI11::CLI11)
 add_executable(bench-robustness bench_robustness.cpp)
 target_include_directories(bench-robustness PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-robustness PRIVATE wmr_experiment wmr_riccati CLI11::CLI11)

@@ -1,6 +1,8 @@
 // bench-riccati: the per-step solve time of the structured Riccati solver against Ipopt in
 // the same run, on the four bench scenarios x {equality, region} at N = 30 and N = 120.
 // A benchmark, not a test: it prints, it asserts nothing. Usage: bench-riccati [N ...]
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -59,9 +61,11 @@ Figures run(Scenario sc, const std::string& solver) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<int> Ns;
-  for (int i = 1; i < argc; ++i) Ns.push_back(std::atoi(argv[i]));
-  if (Ns.empty()) Ns = {30, 120};
+  CLI::App app{"bench-riccati: the per-step solve time of the Riccati IPM against Ipopt's"};
+  std::vector<int> Ns{30, 120};
+  app.add_option("N", Ns, "horizons, the first the base of the growth (default 30 120)")
+      ->check(CLI::Range(1, 1000));
+  CLI11_PARSE(app, argc, argv);
   std::printf("%-12s %-8s %4s | %-31s | %-31s | %-13s\n", "scenario", "design", "N",
               "ipopt median/p99 ms (it, fail)", "riccati median/p99 ms (it, fail)",
               "ratio med/p99");

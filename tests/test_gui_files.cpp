@@ -1,4 +1,4 @@
-// What a user expects of a desktop app's files and helpers (issue 13): opening a saved run
+// What a user expects of a desktop app's files and helpers: opening a saved run
 // with its metadata (scrubbing included) and overlaying a second one, recent files, the
 // window title with its unsaved-changes mark, shortcuts, undo and redo of setting edits,
 // the built-in help at the focused panel's section, and the window icon.

@@ -1,4 +1,4 @@
-// Scrubbing a finished or paused run (issue 13): the slider, the arrow keys and a click on a
+// Scrubbing a finished or paused run: the slider, the arrow keys and a click on a
 // time plot move one cursor, and the map's robot and horizon, the region view and a line on
 // every time plot show that step's record.
 #include <QAction>

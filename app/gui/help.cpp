@@ -35,7 +35,8 @@ void showAbout(QWidget* parent) {
                   "Robots: an Experimental Study</i>: the unicycle error model (1)-(5), the "
                   "terminal-equality design (8)-(9), the terminal-region design with terminal "
                   "cost (10)-(18), and the paper's parking and tracking experiments.</p>"
-                  "<p>NLP solver: Ipopt. Plots: QCustomPlot. Toolkit: Qt %2.</p>")
+                  "<p>NLP solvers: Ipopt, and the project's structured Riccati interior point "
+                  "method with its real-time iteration. Plots: QCustomPlot. Toolkit: Qt %2.</p>")
           .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion())));
 }
 
