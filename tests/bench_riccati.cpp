@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/experiment/metrics.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
@@ -22,15 +23,6 @@ struct Figures {
   double median = 0.0, p99 = 0.0, iterations = 0.0;
   int steps = 0, failed = 0;
 };
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 // One closed loop; the times of the converged steps.
 Figures run(Scenario sc, const std::string& solver) {
@@ -52,8 +44,9 @@ Figures run(Scenario sc, const std::string& solver) {
     ms.push_back(r.solve.solveMs);
     iters += r.solve.iterations;
   }
-  f.median = quantile(ms, 0.5);
-  f.p99 = quantile(ms, 0.99);
+  const Summary s = summarize(ms);
+  f.median = s.median;
+  f.p99 = s.p99;
   f.iterations = ms.empty() ? 0.0 : double(iters) / ms.size();
   return f;
 }

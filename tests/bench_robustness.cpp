@@ -55,12 +55,6 @@ Loop runLoop(Scenario sc, const std::string& solver, const SimulatorOptions& sim
   return l;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -149,10 +143,10 @@ int main(int argc, char** argv) {
           finals.push_back(l.finalError);
           ms.insert(ms.end(), l.ms.begin(), l.ms.end());
         }
+        const Summary f = summarize(finals);
         std::printf("| %s | %s | %s | %d | %d | %d | %.1f mm | %.1f mm | %.3f ms | %d |\n", name.c_str(),
                     designName.c_str(), solvers[s].c_str(), withFailure, failedSteps, farAway,
-                    1000.0 * median(finals), 1000.0 * *std::max_element(finals.begin(), finals.end()),
-                    median(ms), alone);
+                    1000.0 * f.median, 1000.0 * f.max, summarize(ms).median, alone);
         std::fflush(stdout);
       }
       if (!list) continue;

@@ -117,14 +117,7 @@ class TestReference : public QObject {
     QVERIFY(p.period() > 0.0 && p.period() < 600.0);
     const SinusoidTrajectory periodic(p, "periodic");
     // The same path without a period: past the table it walks, as every path did before.
-    const ParametricTrajectory walking(
-        [p](double t) {
-          const double sx = std::sin(p.wx * t + p.px), cx = std::cos(p.wx * t + p.px);
-          const double sy = std::sin(p.wy * t + p.py), cy = std::cos(p.wy * t + p.py);
-          return PathPoint{p.cx + p.ax * sx, p.cy + p.ay * cy, p.ax * p.wx * cx,
-                           -p.ay * p.wy * sy, -p.ax * p.wx * p.wx * sx, -p.ay * p.wy * p.wy * cy};
-        },
-        "walking");
+    const ParametricTrajectory walking([p](double t) { return p.point(t); }, "walking");
     for (double t : {0.0, 123.4, 599.99, 600.0, 600.01, 777.7, 1000.0, 1234.5678, 2000.0}) {
       const ReferenceSample a = periodic.at(t), b = walking.at(t);
       QVERIFY2(std::abs(a.theta - b.theta) < 1e-9,

@@ -76,16 +76,17 @@ double SinusoidParams::period() const {
   return 0.0;
 }
 
+PathPoint SinusoidParams::point(double t) const {
+  const double sinX = std::sin(wx * t + px), cosX = std::cos(wx * t + px);
+  const double sinY = std::sin(wy * t + py), cosY = std::cos(wy * t + py);
+  return PathPoint{cx + ax * sinX,          cy + ay * cosY,
+                   ax * wx * cosX,          -ay * wy * sinY,
+                   -ax * wx * wx * sinX,    -ay * wy * wy * cosY};
+}
+
 SinusoidTrajectory::SinusoidTrajectory(const SinusoidParams& p, std::string description)
-    : ParametricTrajectory(
-          [p](double t) {
-            const double sx = std::sin(p.wx * t + p.px), cx = std::cos(p.wx * t + p.px);
-            const double sy = std::sin(p.wy * t + p.py), cy = std::cos(p.wy * t + p.py);
-            return PathPoint{p.cx + p.ax * sx,           p.cy + p.ay * cy,
-                             p.ax * p.wx * cx,           -p.ay * p.wy * sy,
-                             -p.ax * p.wx * p.wx * sx,   -p.ay * p.wy * p.wy * cy};
-          },
-          std::move(description), 600.0, p.period()),
+    : ParametricTrajectory([p](double t) { return p.point(t); }, std::move(description), 600.0,
+                           p.period()),
       p_(p) {}
 
 }  // namespace wmr

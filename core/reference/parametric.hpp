@@ -51,6 +51,8 @@ struct SinusoidParams {
   static SinusoidParams eight20() { return {0.3, 1.5, 0.3, 0.0, -2.3, 2.5, 0.15, 0.0}; }
   // Smallest time after which the path repeats (both frequencies commensurate), or 0.
   double period() const;
+  // The path and its derivatives at t.
+  PathPoint point(double t) const;
 };
 
 class SinusoidTrajectory final : public ParametricTrajectory {

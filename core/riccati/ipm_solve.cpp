@@ -139,13 +139,7 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
   if (warm && it_.hasDuals && !(muStart > 0.0)) {
     // A shifted optimum is nearly centred already: restart the barrier where its
     // complementarity is (at most muInitWarm), not higher, or the first steps undo it.
-    double sum = 0.0;
-    int n = 0;
-    for (int k = 0; k < N; ++k)
-      for (int i = 0; i < 2; ++i, n += 2)
-        sum += (it_.u[k](i) - lo_(i)) * it_.zl[k](i) + (hi_(i) - it_.u[k](i)) * it_.zu[k](i);
-    for (int j = 0; j < d_.ni; ++j, ++n) sum += it_.s(j) * it_.y(j);
-    mu = std::clamp(sum / n, o_.muMin, o_.muInitWarm);
+    mu = std::clamp(meanComplementarity(it_), o_.muMin, o_.muInitWarm);
   }
   it_.hasDuals = true;
   lastGoodDelta_ = 0.0;
@@ -234,8 +228,7 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
     }
     const double thetaMin = 1e-4 * std::max(1.0, theta0);
     // The filter (or the l1 merit function); when the filter rejects every step length,
-    // the l1 merit function once more before giving up: a fallback instead of Ipopt's
-    // restoration phase, which this solver does not have.
+    // the l1 merit function once more, then the roll-out restoration (restore()).
     LineSearch mode = o_.lineSearch;
     double alpha = aP;
     bool accepted = false, fType = false;

@@ -280,6 +280,17 @@ void IpmSolver::recoverSteps(const Iterate& it) {
   }
 }
 
+// The mean of slack times multiplier over the bounds (21) of every u_k and the terminal
+// inequality sides.
+double IpmSolver::meanComplementarity(const Iterate& it) const {
+  double sum = 0.0;
+  for (int k = 0; k < d_.N; ++k)
+    for (int i = 0; i < 2; ++i)
+      sum += (it.u[k](i) - lo_(i)) * it.zl[k](i) + (hi_(i) - it.u[k](i)) * it.zu[k](i);
+  for (int j = 0; j < d_.ni; ++j) sum += it.s(j) * it.y(j);
+  return sum / (4 * d_.N + d_.ni);
+}
+
 // Mehrotra (1992), as HPIPM and Nocedal & Wright 14.2 (Algorithm 14.3) use it, on the
 // nonlinear problem's Newton system: the matrices do not depend on the barrier, so both
 // steps are vector passes over one factorisation.
@@ -292,21 +303,17 @@ double IpmSolver::predictorCorrector(const Iterate& it) {
   recoverSteps(it);
   double aP = 1.0, aD = 1.0;
   stepLengths(1.0, aP, aD);
-  double now = 0.0, aff = 0.0;
-  int n = 0;
+  // The mean complementarity now and after the affine step.
+  const double now = meanComplementarity(it);
+  double aff = 0.0;
   for (int k = 0; k < d_.N; ++k)
-    for (int i = 0; i < 2; ++i, n += 2) {
+    for (int i = 0; i < 2; ++i) {
       const double sl = it.u[k](i) - lo_(i), su = hi_(i) - it.u[k](i), du = sol_.du[k](i);
-      now += sl * it.zl[k](i) + su * it.zu[k](i);
       aff += (sl + aP * du) * (it.zl[k](i) + aD * dzl_[k](i)) +
              (su - aP * du) * (it.zu[k](i) + aD * dzu_[k](i));
     }
-  for (int j = 0; j < d_.ni; ++j, ++n) {
-    now += it.s(j) * it.y(j);
-    aff += (it.s(j) + aP * ds_(j)) * (it.y(j) + aD * dy_(j));
-  }
-  now /= n;
-  aff = std::max(0.0, aff / n);
+  for (int j = 0; j < d_.ni; ++j) aff += (it.s(j) + aP * ds_(j)) * (it.y(j) + aD * dy_(j));
+  aff = std::max(0.0, aff / (4 * d_.N + d_.ni));
   const double ratio = std::min(1.0, aff / now);
   const double mu = std::max(o_.muMin, ratio * ratio * ratio * now);
   // The corrector: the affine step's second-order products taken off each target (the

@@ -4,9 +4,10 @@
 // Hessian of the Lagrangian, the box (21) on u_k by a log-barrier with its multipliers
 // condensed into the stage's R block, the terminal ingredient's equality rows by a terminal
 // multiplier and its inequality rows by slacks and barrier, every Newton step one backward
-// Riccati recursion (lq_solver.hpp), inertia by regularisation, a monotone barrier rule,
-// fraction to the boundary and a filter (or l1 exact-penalty merit) line search. Qt-free and
-// Ipopt-free; no allocation in solve().
+// Riccati recursion (lq_solver.hpp), inertia by regularisation, a monotone barrier rule (or
+// Mehrotra's predictor-corrector), fraction to the boundary, a filter (or l1 exact-penalty
+// merit) line search and a restoration by roll-out. Qt-free and Ipopt-free; no allocation
+// in solve().
 #include <chrono>
 #include <vector>
 
@@ -101,6 +102,7 @@ class IpmSolver {
   // step (targets mu - the affine step's products) into sol_ and the recovered steps.
   // Returns the barrier the step aims at.
   double predictorCorrector(const Iterate& it);
+  double meanComplementarity(const Iterate& it) const;
   bool factorRegularised(double mu);
   void recoverSteps(const Iterate& it);
   // The barrier objective phi and the l1 violation theta at `it`; false if not finite.

@@ -118,8 +118,9 @@ bool solved(IpmStatus s) { return s == IpmStatus::Solved || s == IpmStatus::Solv
 //     the barrier restarted small (where the ingredient asks: the region's cone (18));
 //  3. the roll-out itself (a cold start);
 //  4. the seed's plan with the barrier's cold multipliers (Ipopt's seeded start).
-// This solver has no restoration phase. A start from which the line search fails can
-// succeed from another one; one that fails the same way every step holds the robot still.
+// A start from which the line search fails even after the roll-out restoration
+// (IpmSolver::restore) can succeed from another one; one that fails the same way every
+// step holds the robot still.
 riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::steady_clock::time_point t0) {
   Memory& m = *m_;
   const Ocp& s = m.ocp;
@@ -147,14 +148,14 @@ riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::ste
     seeded = solved(m.seed->solve(false, deadline).status);
   }
   // The seed's plan and the multipliers of the rows both problems share (continuity, (21));
-  // with `duals` false, the multipliers are the barrier's cold start.
+  // the terminal rows' multipliers, and with `duals` false all of them, are the barrier's
+  // cold start (coldStart() zeroes them).
   const auto fromSeed = [&](bool duals) {
     riccati::coldStart(s, x, m.refs, it);
     const Iterate& seed = m.seed->iterate();
     it.u = seed.u, it.x = seed.x;
     if (!duals) return;
     it.lambda = seed.lambda, it.zl = seed.zl, it.zu = seed.zu;
-    it.nu.setZero(), it.s.setZero(), it.y.setZero();
     it.hasDuals = true;
   };
   // A barrier restarted small (muInitSeeded), not at a cold start's 0.1, keeps the seed's
