@@ -3,12 +3,17 @@
 // values.
 #include <QtTest>
 
+#include <Eigen/Dense>
+
+#include <random>
 #include <set>
 
 #include "core/experiment/controller_factory.hpp"
 #include "core/model/unicycle.hpp"
 #include "core/nmpc/nmpc_controller.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
+#include "core/ocp/terminal_region.hpp"
+#include "core/ocp/terminal_region_pieces.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/simulation/simulator.hpp"
 #include "core/util/dual.hpp"
@@ -126,6 +131,67 @@ class TestOcpAsData : public QObject {
   // the Ipopt problem take it unchanged, and it does what its mathematics says. A strong
   // terminal penalty pulls the end of the horizon to the goal, so forward-90 parks far
   // closer than with no terminal ingredient at all.
+  // The region (18) is the union of its four polyhedral pieces: a terminal error state meets
+  // the smooth rows exactly when it meets every row of some piece, and the piece that
+  // regionPieceOf() names holds it. Each piece's Jacobian has full rank 3, also at the
+  // vertex, where the smooth rows' vanishes.
+  void regionIsTheUnionOfItsPieces() {
+    const ReferenceSample r{0.5, -1.0, 0.3};
+    const TerminalRegion smooth;
+    TerminalRegionPieces pieces;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> d(-0.3, 0.3);
+    int inside = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+      // Every fourth sample on a face (y_e = 0 or theta_e = 0, |x_e| = |y_e|), where the
+      // pieces meet and rounding decides the side.
+      double xe = d(rng), ye = d(rng), the = d(rng);
+      if (trial % 4 == 1) ye = 0.0;
+      if (trial % 4 == 2) the = 0.0;
+      if (trial % 4 == 3) xe = (xe < 0 ? -1 : 1) * std::abs(ye);
+      // The robot's pose whose error state (3) is (xe, ye, the) from r.
+      const double th = r.theta - the, c = std::cos(th), sn = std::sin(th);
+      const State x(r.x - (c * xe - sn * ye), r.y - (sn * xe + c * ye), th);
+      double h[2];
+      smooth.constraints(x, r, h);
+      const bool inRegion = h[0] >= -1e-12 && h[1] <= 1e-12;
+      inside += inRegion;
+      bool inSomePiece = false;
+      for (int p = 0; p < pieces.pieces(); ++p) {
+        pieces.setPiece(p);
+        double g[3];
+        pieces.constraints(x, r, g);
+        inSomePiece = inSomePiece || (g[0] >= -1e-12 && g[1] >= -1e-12 && g[2] >= -1e-12);
+      }
+      QVERIFY2(inRegion == inSomePiece, qPrintable(QString("e = (%1, %2, %3)").arg(xe).arg(ye).arg(the)));
+      if (!inRegion) continue;
+      pieces.setPiece(pieces.pieceOf(x, r));
+      QCOMPARE(pieces.piece(), regionPieceOf(xe, ye, the).index());
+      double g[3];
+      pieces.constraints(x, r, g);
+      QVERIFY2(g[0] >= -1e-12 && g[1] >= -1e-12 && g[2] >= -1e-12,
+               qPrintable(QString("e = (%1, %2, %3)").arg(xe).arg(ye).arg(the)));
+    }
+    QVERIFY(inside > 500 && inside < 3500);  // both sides sampled
+    // At the vertex: the pieces' rows have independent gradients, the smooth rows none.
+    const State vertex(r.x, r.y, r.theta);
+    for (int p = 0; p < pieces.pieces(); ++p) {
+      pieces.setPiece(p);
+      std::vector<int> row, col;
+      TripletSink pattern = TripletSink::pattern(row, col);
+      pieces.jacobian(vertex, r, 0, 0, pattern);
+      std::vector<double> v(row.size());
+      TripletSink values = TripletSink::values(row, col, v.data(), int(v.size()));
+      pieces.jacobian(vertex, r, 0, 0, values);
+      Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+      for (std::size_t i = 0; i < v.size(); ++i) J(row[i], col[i]) += v[i];
+      QVERIFY2(std::abs(J.determinant()) > 0.5, qPrintable(QString::number(J.determinant())));
+    }
+    double h[2];
+    smooth.constraints(vertex, r, h);
+    QCOMPARE(h[0], 0.0);
+  }
+
   void fourthDesignIsOneClass() {
     Scenario sc = *findScenario("forward-90");
     sc.design = TerminalDesign::None;

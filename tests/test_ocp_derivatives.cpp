@@ -9,6 +9,7 @@
 
 #include "core/experiment/controller_factory.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
+#include "core/ocp/terminal_region_pieces.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/util/dual.hpp"
 
@@ -23,14 +24,18 @@ struct Problem {
   int n = 0, m = 0, nnzJ = 0, nnzH = 0;
 };
 
-Problem makeProblem(const std::string& scenario, TerminalDesign design, std::mt19937& rng) {
+// design "region-piece-P": the region as its piece P of four (terminal_region_pieces.hpp).
+Problem makeProblem(const std::string& scenario, const std::string& design, std::mt19937& rng) {
   Scenario sc = *findScenario(scenario);
-  sc.design = design;
+  const bool piece = design.rfind("region-piece-", 0) == 0;
+  sc.design = piece ? TerminalDesign::Region : *parseTerminalDesign(design);
   sc.N = 6;
   OcpSettings s = ocpSettings(sc);
   s.substeps = 2;
+  Ocp ocp = makeOcp(s);
+  if (piece) ocp.terminal = std::make_shared<TerminalRegionPieces>(RegionPiece::of(design.back() - '0'));
   Problem p;
-  p.nlp = new nmpc::OcpNlp(makeOcp(s));
+  p.nlp = new nmpc::OcpNlp(ocp);
   const auto ref = sc.reference.make();
   std::uniform_real_distribution<double> pos(-2, 2), ang(-3, 3), time(0, 20);
   const double t0 = time(rng);
@@ -101,7 +106,8 @@ class TestOcpDerivatives : public QObject {
     QTest::addColumn<QString>("scenario");
     QTest::addColumn<QString>("design");
     for (const char* sc : {"forward-90", "circle"})
-      for (const char* d : {"equality", "region", "none"})
+      for (const char* d : {"equality", "region", "none", "region-piece-0", "region-piece-1",
+                            "region-piece-2", "region-piece-3"})
         QTest::newRow((std::string(sc) + "/" + d).c_str()) << sc << d;
   }
   void matchFiniteDifferences() {
@@ -109,7 +115,7 @@ class TestOcpDerivatives : public QObject {
     QFETCH(QString, design);
     std::mt19937 rng(11);
     for (int trial = 0; trial < 4; ++trial) {
-      Problem p = makeProblem(scenario.toStdString(), *parseTerminalDesign(design.toStdString()), rng);
+      Problem p = makeProblem(scenario.toStdString(), design.toStdString(), rng);
       const VectorXd z = randomPoint(p.n, rng);
       VectorXd lambda = randomPoint(p.m, rng);
       const double sigma = 0.7, h = 1e-6;
@@ -139,7 +145,7 @@ class TestOcpDerivatives : public QObject {
   // A wrong derivative must be caught: the test's own finite differences are not blind.
   void finiteDifferencesSeeAWrongGradient() {
     std::mt19937 rng(3);
-    Problem p = makeProblem("forward-90", TerminalDesign::Region, rng);
+    Problem p = makeProblem("forward-90", "region", rng);
     const VectorXd z = randomPoint(p.n, rng);
     MatrixXd gFd(p.n, 1);
     for (int i = 0; i < p.n; ++i) {

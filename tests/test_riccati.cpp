@@ -232,8 +232,8 @@ class TestRiccati : public QObject {
         onBranch = true;
         QVERIFY2(dc < 1e-3, qPrintable(describeStep(r)));
         ++otherMinimum;
-        qInfo("%s: another local minimum, cost %.8f (Ipopt) vs %.8f (Riccati), |du| = %.1e",
-              qPrintable(describeStep(r)), s.cost, q.cost, du);
+        qInfo("%s: another local minimum, cost %.8f (Ipopt) vs %.8f (Riccati), |du| = %.1e eT %g %g %g / %g %g %g",
+              qPrintable(describeStep(r)), s.cost, q.cost, du, s.predictedErrors.back()(0), s.predictedErrors.back()(1), s.predictedErrors.back()(2), q.predictedErrors.back()(0), q.predictedErrors.back()(1), q.predictedErrors.back()(2));
         continue;
       }
       worstU = std::max(worstU, du), worstCost = std::max(worstCost, dc);
@@ -546,6 +546,57 @@ class TestRiccati : public QObject {
                qPrintable(QString("step %1: cost %2 vs %3").arg(step).arg(a.cost).arg(b.cost)));
       x = ocp.model.next(x, a.u);
     }
+  }
+
+  // At the vertex of (18) the gradients of the smooth rows vanish and their multipliers grow
+  // without bound; the rows of the piece of the four cones that holds x_N stay regular
+  // (core/ocp/terminal_region_pieces.hpp). The eight's region loop passes near the vertex at
+  // every step: on the smooth rows (as Ipopt solves them) some steps take 30 or more
+  // iterations, on the pieces none more than 15 (the cold start and a move across the line
+  // y_eT = theta_eT = 0 included). Both loops track alike: the
+  // problem has distinct local minima on either side of the line y_eT = theta_eT = 0, and
+  // the two forms do not always reach the same one, but the steady-state bands of the
+  // tracking table agree to 0.1 mm and 1e-4 rad.
+  void regularPiecesKeepTheVertexStepsShort() {
+    Scenario sc = *findScenario("eight");
+    sc.design = TerminalDesign::Region;
+    const Ocp ocp = makeOcp(ocpSettings(sc));
+    const SolverOptions o = untimed();
+    RiccatiController pieces(ocp, o), smooth(ocp, o);
+    QVERIFY(pieces.riccatiOptions().regularPieces);
+    RiccatiOptions so = smooth.riccatiOptions();
+    so.regularPieces = false;
+    smooth.setRiccatiOptions(so);
+    const auto ref = sc.reference.make();
+    struct Loop {
+      RiccatiController* c;
+      State x;
+      int worst = 0;
+      double position = 0.0, heading = 0.0;  // steady-state bands, after 15 s
+    } loops[2] = {{&pieces, {}}, {&smooth, {}}};
+    for (Loop& l : loops) {
+      l.x = State(sc.start.x, sc.start.y, sc.start.theta);
+      for (int step = 0; step < sc.steps(); ++step) {
+        const double t = step * ocp.model.dt;
+        const StepResult r = l.c->solve(l.x, t, *ref);
+        QVERIFY2(r.success(), qPrintable(QString("step %1: %2").arg(step).arg(toString(r.status))));
+        QVERIFY2(r.terminalRegion.insideClosed(), qPrintable(QString("step %1").arg(step)));
+        l.worst = std::max(l.worst, r.iterations);
+        if (t >= 15.0) {
+          const ErrorState e = errorState(l.x, ref->at(t).pose());
+          l.position = std::max(l.position, std::hypot(e(0), e(1)));
+          l.heading = std::max(l.heading, std::abs(e(2)));
+        }
+        l.x = ocp.model.next(l.x, r.u);
+      }
+    }
+    qInfo("%d steps: at most %d iterations on the pieces, %d on the smooth rows; bands %.4f mm / "
+          "%.6f rad and %.4f mm / %.6f rad", sc.steps(), loops[0].worst, loops[1].worst,
+          1e3 * loops[0].position, loops[0].heading, 1e3 * loops[1].position, loops[1].heading);
+    QVERIFY2(loops[1].worst >= 30, "the loop no longer passes the vertex: the test lost its point");
+    QVERIFY2(loops[0].worst <= 15, qPrintable(QString::number(loops[0].worst)));
+    QVERIFY(std::abs(loops[0].position - loops[1].position) <= 1e-4);
+    QVERIFY(std::abs(loops[0].heading - loops[1].heading) <= 1e-4);
   }
 
   void factoryBuildsTheChosenSolver() {

@@ -13,6 +13,8 @@
 
 namespace wmr {
 
+class TerminalPieces;
+
 class TerminalIngredient {
  public:
   virtual ~TerminalIngredient() = default;
@@ -43,6 +45,31 @@ class TerminalIngredient {
   // (18) has a vertex where its constraint qualification fails, and a roll-out toward the
   // goal ends there (core/nmpc/region_seed.hpp).
   virtual bool seedsColdStart() const { return false; }
+
+  // A terminal set whose smooth rows lose the constraint qualification somewhere (the
+  // region's cone (18) at its vertex, where the gradients of its rows vanish) may offer
+  // itself as a union of pieces whose rows are regular everywhere. A new object each call,
+  // owned by one solver; nullptr: the rows are regular as they are.
+  virtual std::shared_ptr<TerminalPieces> regularPieces() const { return nullptr; }
+};
+
+// The terminal set as a union of pieces, one of them selected: rows(), bounds() and the
+// derivatives are those of the selected piece. Every piece has the same rows, bounds and
+// derivative patterns, so a solver sized for one is sized for all. A solution on one piece
+// can sit on a face it shares with another, where the whole set lets the cost fall further:
+// neighbourDownhill() names that piece.
+class TerminalPieces : public TerminalIngredient {
+ public:
+  virtual int pieces() const = 0;
+  virtual int piece() const = 0;  // the selected one, 0 .. pieces() - 1
+  virtual void setPiece(int p) = 0;
+  // The piece that holds x_N, or the nearest one where none does.
+  virtual int pieceOf(const State& xN, const ReferenceSample& r) const = 0;
+  // At x_N on the selected piece with the rows' multipliers (>= 0 for a row at its lower
+  // bound): a piece across an active face shared with the selected one, along which the
+  // cost falls to first order; -1 where there is none.
+  virtual int neighbourDownhill(const State& xN, const ReferenceSample& r,
+                                const double* multipliers) const = 0;
 };
 
 std::shared_ptr<const TerminalIngredient> makeTerminalIngredient(TerminalDesign d);

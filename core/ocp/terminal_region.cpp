@@ -1,5 +1,6 @@
 #include "core/ocp/terminal_region.hpp"
 
+#include "core/ocp/terminal_region_pieces.hpp"
 #include "core/util/dual.hpp"
 
 namespace wmr {
@@ -47,6 +48,10 @@ void TerminalRegion::hessian(const State& xN, const ReferenceSample& r, double s
       out.add(col0 + a, col0 + b,
               sigma * ad::hessian(g, a, b) + mu[0] * ad::hessian(h1, a, b) +
                   mu[1] * ad::hessian(h2, a, b));
+}
+
+std::shared_ptr<TerminalPieces> TerminalRegion::regularPieces() const {
+  return std::make_shared<TerminalRegionPieces>();
 }
 
 }  // namespace wmr

@@ -35,6 +35,8 @@ class TerminalRegion final : public TerminalIngredient {
   void hessian(const State& xN, const ReferenceSample& r, double sigma, const double* mu,
                int col0, TripletSink& out) const override;
   bool seedsColdStart() const override { return true; }
+  // The four polyhedral cones of terminal_region_pieces.hpp.
+  std::shared_ptr<TerminalPieces> regularPieces() const override;
 };
 
 }  // namespace wmr

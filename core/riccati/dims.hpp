@@ -77,6 +77,17 @@ struct RiccatiOptions {
   // Roll-outs of the plan's controls (IpmSolver::restore) allowed per solve before a failed
   // line search or a stalled violation ends it.
   int maxRestorations = 2;
+  // The terminal rows of an ingredient that offers regular pieces (the region (18) as four
+  // polyhedral cones, core/ocp/terminal_region_pieces.hpp) are those of the piece that holds
+  // the start's x_N, not the smooth rows that Ipopt solves: near the cone's vertex the
+  // multipliers of the smooth rows grow without bound and a step took 15-40 iterations.
+  // Read at construction (the number of rows depends on it).
+  bool regularPieces = true;
+  // A solution on a face its piece shares with a neighbour, where the rows' multipliers say
+  // the cost falls across, is solved again on the neighbour (IpmSolver::solve). Its rows'
+  // multipliers start here: the multipliers of the region's rows near the vertex measured
+  // 3e-4 to 2e-2; from the barrier (y = mu / s) the move took twice the iterations.
+  double pieceMoveMultiplier = 1e-3;
 };
 
 }  // namespace wmr::riccati

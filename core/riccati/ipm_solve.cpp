@@ -113,18 +113,22 @@ bool IpmSolver::restore(double mu) {
     it_.lambda[k].setZero();
   }
   it_.nu.setZero();
+  const bool moved = selectPiece();  // the roll-out's x_N may lie on another piece
   TermVec h;
   fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
   for (int j = 0; j < d_.ni; ++j) {
     it_.s(j) = std::max(inSign_[j] * (h(inRow_[j]) - inBound_[j]), 1e-2 * std::max(mu, 1e-4));
-    it_.y(j) = std::clamp(it_.y(j), mu / (kKappaSigma * it_.s(j)), kKappaSigma * mu / it_.s(j));
+    it_.y(j) = moved ? mu / it_.s(j)
+                     : std::clamp(it_.y(j), mu / (kKappaSigma * it_.s(j)), kKappaSigma * mu / it_.s(j));
   }
   return true;
 }
 
 IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point deadline,
                            double muStart) {
-  const IpmResult res = iterate(warm, deadline, muStart);
+  selectPiece();
+  IpmResult res = iterate(warm, deadline, muStart);
+  res = moveAcrossPieces(res, deadline);
   // As Ipopt's honor_original_bounds: the plan inside the unrelaxed box (21).
   for (Vec2& u : it_.u) u = ocp_.bounds.clamp(u);
   return res;

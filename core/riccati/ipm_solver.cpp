@@ -10,6 +10,11 @@ namespace {
 
 constexpr double kHalfInf = 0.5 * TerminalIngredient::kNoBound;
 
+Ocp onPieces(Ocp ocp, const std::shared_ptr<TerminalPieces>& pieces) {
+  if (pieces) ocp.terminal = pieces;
+  return ocp;
+}
+
 }  // namespace
 
 RiccatiDims dimsOf(const Ocp& ocp) {
@@ -33,16 +38,17 @@ RiccatiDims dimsOf(const Ocp& ocp) {
 }
 
 IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options)
-    : ocp_(ocp), d_(dimsOf(ocp)), o_(options), fn_(ocp), refs_(ocp.dims.N + 1), it_(d_),
+    : pieces_(options.regularPieces ? ocp.terminal->regularPieces() : nullptr),
+      ocp_(onPieces(ocp, pieces_)), d_(dimsOf(ocp_)), o_(options), fn_(ocp_), refs_(ocp.dims.N + 1), it_(d_),
       trial_(d_), ev_(d_.N), lq_(d_), solver_(d_), sol_(d_), dzl_(d_.N), dzu_(d_.N), ds_(d_.ni),
-      dy_(d_.ni), dd_(d_.ni), tl_(d_.N), tu_(d_.N), ty_(d_.ni) {
+      dy_(d_.ni), dd_(d_.ni), tl_(d_.N), tu_(d_.N), ty_(d_.ni), kept_(d_) {
   const auto relaxed = [&](double b, double side) {
     return b + side * o_.boundRelaxFactor * std::max(1.0, std::abs(b));
   };
-  lo_ = Vec2(relaxed(ocp.bounds.vMin, -1), relaxed(ocp.bounds.omegaMin, -1));
-  hi_ = Vec2(relaxed(ocp.bounds.vMax, 1), relaxed(ocp.bounds.omegaMax, 1));
-  const int m = ocp.terminal->rows();
-  ocp.terminal->bounds(rowLo_, rowHi_);
+  lo_ = Vec2(relaxed(ocp_.bounds.vMin, -1), relaxed(ocp_.bounds.omegaMin, -1));
+  hi_ = Vec2(relaxed(ocp_.bounds.vMax, 1), relaxed(ocp_.bounds.omegaMax, 1));
+  const int m = ocp_.terminal->rows();
+  ocp_.terminal->bounds(rowLo_, rowHi_);
   int e = 0, n = 0;
   for (int i = 0; i < m; ++i) {
     if (rowLo_[i] == rowHi_[i]) {
@@ -55,6 +61,12 @@ IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options)
   term_.h.setZero(m);
   term_.J.setZero(m, 3);
   ds_.setZero(), dy_.setZero(), dd_.setZero(), ty_.setZero();
+}
+
+void IpmSolver::setOptions(const RiccatiOptions& o) {
+  const bool pieces = o_.regularPieces;
+  o_ = o;
+  o_.regularPieces = pieces;
 }
 
 void IpmSolver::setProblem(const State& x0, const std::vector<ReferenceSample>& refs) {

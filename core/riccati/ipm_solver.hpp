@@ -30,17 +30,25 @@ struct IpmResult {
   double mu = 0.0;
   int regularisations = 0;  // Newton steps that needed delta > 0
   int restorations = 0;     // roll-outs after a failed line search or a stalled violation
+  int pieceMoves = 0;       // solves on a neighbouring piece of the terminal set that lowered the cost
 };
 
 RiccatiDims dimsOf(const Ocp& ocp);
 
 class IpmSolver {
  public:
+  // The rows are the ingredient's, or those of its regular pieces (RiccatiOptions::
+  // regularPieces), which this solver owns and selects from each start's x_N.
   IpmSolver(const Ocp& ocp, const RiccatiOptions& options);
+  IpmSolver(const IpmSolver&) = delete;
+  IpmSolver& operator=(const IpmSolver&) = delete;
 
   const RiccatiDims& dims() const { return d_; }
   const RiccatiOptions& options() const { return o_; }
-  void setOptions(const RiccatiOptions& o) { o_ = o; }
+  // All but regularPieces, which stays as constructed.
+  void setOptions(const RiccatiOptions& o);
+  // The problem as solved: its terminal ingredient is the selected piece where there are pieces.
+  const Ocp& ocp() const { return ocp_; }
   // x_0 and the reference at t + k dt (k = 0 .. N), heading unwrapped to the robot's.
   void setProblem(const State& x0, const std::vector<ReferenceSample>& refs);
   // The start going in (x[0] is overwritten by the measurement), the solution coming out.
@@ -113,7 +121,16 @@ class IpmSolver {
   // it_ moved to trial_ (primal) and its multipliers along the step.
   void takeStep(double alpha, double aD, double mu);
   bool restore(double mu);
+  // The piece of the terminal set that holds it_'s x_N; a change restarts the multipliers
+  // of the terminal rows (y = 0: initialize() sets them from the barrier).
+  bool selectPiece();
+  // The neighbouring piece downhill of the solution in it_ (TerminalPieces::
+  // neighbourDownhill), -1: none.
+  int downhillPiece() const;
+  // After a solve ending in `res`: the moves to downhill neighbours while they lower the cost.
+  IpmResult moveAcrossPieces(IpmResult res, std::chrono::steady_clock::time_point deadline);
 
+  std::shared_ptr<TerminalPieces> pieces_;  // null: the ingredient's own rows
   Ocp ocp_;
   RiccatiDims d_;
   RiccatiOptions o_;
@@ -144,6 +161,7 @@ class IpmSolver {
   // barrier's step, mu minus the affine step's product for Mehrotra's corrector.
   std::vector<Vec2> tl_, tu_;
   TermVec ty_;
+  Iterate kept_;  // the solution on the previous piece while a neighbour is tried
   Filter filter_;
   double delta_ = 0.0, deltaC_ = 0.0, lastGoodDelta_ = 0.0;
   double rtiMu_ = 0.0;  // the barrier of the prepared step; 0: none prepared

@@ -44,7 +44,7 @@ struct RiccatiController::Memory {
   Ocp ocp;
   SolverOptions options;
   double timeLimit = 0.0;
-  IpmSolver solver;
+  std::optional<IpmSolver> solver;  // rebuilt when regularPieces changes (the rows with it)
   // A cold start of a terminal ingredient that asks for it (the region's cone (18) and its
   // vertex) is first solved without the ingredient, as core/nmpc/region_seed.hpp does.
   std::optional<IpmSolver> seed;
@@ -58,8 +58,8 @@ struct RiccatiController::Memory {
   FallbackPlan fallback;
 
   Memory(Ocp o, const SolverOptions& opt)
-      : ocp(std::move(o)), options(opt), solver(ocp, toRiccatiOptions(opt)),
-        refs(ocp.dims.N + 1), previous(solver.dims()) {
+      : ocp(std::move(o)), options(opt), solver(std::in_place, ocp, toRiccatiOptions(opt)),
+        refs(ocp.dims.N + 1), previous(solver->dims()) {
     const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * ocp.model.dt;
     timeLimit = std::min(wanted, SolverOptions::kLongestTimeLimit);
     if (ocp.terminal->seedsColdStart()) seed.emplace(ocp.with(TerminalDesign::None), toRiccatiOptions(opt));
@@ -100,9 +100,16 @@ std::string RiccatiController::describe() const {
 
 const Ocp& RiccatiController::ocp() const { return m_->ocp; }
 const SolverOptions& RiccatiController::options() const { return m_->options; }
-const riccati::RiccatiOptions& RiccatiController::riccatiOptions() const { return m_->solver.options(); }
+const riccati::RiccatiOptions& RiccatiController::riccatiOptions() const { return m_->solver->options(); }
 void RiccatiController::setRiccatiOptions(const riccati::RiccatiOptions& o) {
-  m_->solver.setOptions(o);
+  Memory& m = *m_;
+  if (o.regularPieces != m.solver->options().regularPieces) {
+    m.solver.emplace(m.ocp, o);
+    m.previous = Iterate(m.solver->dims());
+    m.havePrevious = false;
+    m.prepared = false;
+  }
+  m.solver->setOptions(o);
   if (m_->seed) m_->seed->setOptions(o);
 }
 
@@ -126,12 +133,12 @@ riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::ste
   const Ocp& s = m.ocp;
   const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(m.timeLimit));
-  Iterate& it = m.solver.iterate();
+  Iterate& it = m.solver->iterate();
   riccati::IpmResult res;
   int iterations = 0;  // of every attempt (the seed's not counted, as on the Ipopt path)
   const auto attempt = [&](bool warm, double muStart) {
-    m.solver.setProblem(x, m.refs);
-    res = m.solver.solve(warm, deadline, muStart);
+    m.solver->setProblem(x, m.refs);
+    res = m.solver->solve(warm, deadline, muStart);
     res.iterations = iterations += res.iterations;
     return solved(res.status) || res.status == IpmStatus::TimeLimit ||
            std::chrono::steady_clock::now() >= deadline;
@@ -162,7 +169,7 @@ riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::ste
   // plan: from 0.1 the first steps left it and some solves ended at the vertex of (18).
   if (seeded) {
     fromSeed(true);
-    if (attempt(true, m.solver.options().muInitSeeded)) return res;
+    if (attempt(true, m.solver->options().muInitSeeded)) return res;
   }
   riccati::coldStart(s, x, m.refs, it);
   if (attempt(false, 0.0)) return res;
@@ -179,12 +186,12 @@ riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::ste
 double RiccatiController::prepareNext(double t, const Reference& ref) {
   Memory& m = *m_;
   const auto t0 = std::chrono::steady_clock::now();
-  Iterate& it = m.solver.iterate();
+  Iterate& it = m.solver->iterate();
   const double dt = m.ocp.model.dt;
   sampleHorizon(ref, t + dt, dt, it.x[1], m.refs);
   riccati::shiftForWarmStart(m.ocp, m.refs, it);
-  m.solver.setReferences(m.refs);
-  m.prepared = m.solver.prepare(m.solver.options().muRti);
+  m.solver->setReferences(m.refs);
+  m.prepared = m.solver->prepare(m.solver->options().muRti);
   m.preparedT = t + dt;
   m.preparedRef = &ref;
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -216,10 +223,10 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
   // smooth along the plan), exactly as NmpcController samples it; a prepared step has its
   // own, unwrapped to the state it predicted.
   if (!feedback) sampleHorizon(ref, t, s.model.dt, x, m.refs);
-  Iterate& it = m.solver.iterate();
+  Iterate& it = m.solver->iterate();
   riccati::IpmResult res;
   if (feedback) {
-    res = m.solver.feedback(x);
+    res = m.solver->feedback(x);
   } else {
     res = converged(x, t0);
   }
@@ -239,8 +246,8 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
     r.referenceStates.emplace_back(m.refs[k].x, m.refs[k].y, m.refs[k].theta);
   }
   r.terminalRegion = terminalRegionMembership(r.predictedErrors.back());
-  r.cost = m.solver.cost();
-  r.constraintViolation = m.solver.constraintViolation();
+  r.cost = m.solver->cost();
+  r.constraintViolation = m.solver->constraintViolation();
 
   const bool good = r.success() && r.predictedControls.front().allFinite() && std::isfinite(r.cost);
   if (good) {

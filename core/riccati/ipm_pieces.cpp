@@ -1,0 +1,68 @@
+#include "core/riccati/ipm_solver.hpp"
+
+// The terminal set as pieces (TerminalPieces, RiccatiOptions::regularPieces): which piece a
+// solve is on, and the moves to a neighbour downhill of a solution.
+
+namespace wmr::riccati {
+
+bool IpmSolver::selectPiece() {
+  if (!pieces_) return false;
+  // The selected piece while it holds x_N, to within the rows' relaxation: on the line where
+  // two pieces meet, the signs of rounding errors would otherwise pick one at random.
+  TermVec h;
+  fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
+  bool holds = true;
+  for (int j = 0; j < d_.ni; ++j) holds = holds && inSign_[j] * (h(inRow_[j]) - inBound_[j]) >= 0.0;
+  if (holds) return false;
+  const int p = pieces_->pieceOf(it_.x[d_.N], refs_[d_.N]);
+  if (p == pieces_->piece()) return false;
+  pieces_->setPiece(p);
+  it_.y.setZero();
+  return true;
+}
+
+int IpmSolver::downhillPiece() const {
+  if (!pieces_) return -1;
+  double m[kMaxTerminalRows] = {};
+  for (int j = 0; j < d_.ne; ++j) m[eqRow_[j]] += it_.nu(j);
+  for (int j = 0; j < d_.ni; ++j) m[inRow_[j]] += inSign_[j] * it_.y(j);
+  return pieces_->neighbourDownhill(it_.x[d_.N], refs_[d_.N], m);
+}
+
+IpmResult IpmSolver::moveAcrossPieces(IpmResult res, std::chrono::steady_clock::time_point deadline) {
+  // A solution on (or next to) a face that its piece shares with a neighbour, where the
+  // multipliers say the whole set (18) lets the cost fall across it, is not the problem's
+  // local minimum but its piece's: solve again on the neighbour from it, and keep whichever
+  // is lower. Each move accepted lowers the cost, so the pieces cannot cycle; at most one
+  // move per piece.
+  const auto solvedStatus = [](IpmStatus s) {
+    return s == IpmStatus::Solved || s == IpmStatus::SolvedAcceptable;
+  };
+  for (int move = 0; pieces_ && move + 1 < pieces_->pieces() && solvedStatus(res.status); ++move) {
+    const int next = downhillPiece();
+    if (next < 0 || std::chrono::steady_clock::now() >= deadline) break;
+    const int from = pieces_->piece();
+    const double before = cost();
+    kept_ = it_;
+    pieces_->setPiece(next);
+    // The neighbour's rows start on their faces (slacks from the rows, initialize()) with
+    // multipliers of the size held at the vertex, not restarted from the barrier.
+    it_.y.setConstant(o_.pieceMoveMultiplier);
+    IpmResult moved = iterate(true, deadline, 0.0);
+    moved.iterations += res.iterations;
+    moved.restorations += res.restorations;
+    moved.regularisations += res.regularisations;
+    if (solvedStatus(moved.status) && cost() < before) {
+      moved.pieceMoves = res.pieceMoves + 1;
+      res = moved;
+      continue;
+    }
+    it_ = kept_;
+    pieces_->setPiece(from);
+    res.iterations = moved.iterations;
+    break;
+  }
+  return res;
+}
+
+}  // namespace wmr::riccati
