@@ -440,20 +440,29 @@ class TestRiccati : public QObject {
   // Closed loops of the region design from start poses whose cold start failed every step
   // before the restoration and the second start (the robot held still at 2-3 m): no step
   // fails now, and each ends near the goal (the design's stall, under 0.1 m).
+  // The last row, at N = 10: the cone (18) the start's roll-out ends on cannot be reached in
+  // 3 s, another can (IpmSolver::otherPieces); before, every step was infeasible.
   void coldStartsFarFromTheGoalReachIt_data() {
     QTest::addColumn<double>("x0");
+    QTest::addColumn<double>("y0");
     QTest::addColumn<double>("theta0");
-    QTest::newRow("(-0.43, 0, -pi)") << -0.4285714285714288 << -3.14159;
-    QTest::newRow("(-0.43, 0, -0.71 pi)") << -0.4285714285714288 << -2.243992857142857;
-    QTest::newRow("(-2.14, 0, -0.43 pi)") << -2.142857142857143 << -1.3463957142857144;
-    QTest::newRow("(1.29, 0, pi)") << 1.2857142857142856 << 3.14159;
+    QTest::addColumn<int>("N");
+    QTest::newRow("(-0.43, 0, -pi)") << -0.4285714285714288 << 0.0 << -3.14159 << 30;
+    QTest::newRow("(-0.43, 0, -0.71 pi)") << -0.4285714285714288 << 0.0 << -2.243992857142857 << 30;
+    QTest::newRow("(-2.14, 0, -0.43 pi)") << -2.142857142857143 << 0.0 << -1.3463957142857144 << 30;
+    QTest::newRow("(1.29, 0, pi)") << 1.2857142857142856 << 0.0 << 3.14159 << 30;
+    QTest::newRow("N = 10, (-0.49, -1.00, -2.30)") << -0.4925399589334436 << -0.99635226922118036
+                                                   << -2.2986069225675196 << 10;
   }
   void coldStartsFarFromTheGoalReachIt() {
     QFETCH(double, x0);
+    QFETCH(double, y0);
     QFETCH(double, theta0);
+    QFETCH(int, N);
     Scenario sc = *findScenario("forward-90");
     sc.design = TerminalDesign::Region;
-    sc.start = Pose{x0, 0.0, theta0};
+    sc.start = Pose{x0, y0, theta0};
+    sc.N = N;
     Simulator plant;
     RunOptions o;
     o.solver.solver = "riccati";

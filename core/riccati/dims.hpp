@@ -10,7 +10,8 @@
 namespace wmr::riccati {
 
 // The terminal ingredient may have at most this many rows (equality (8)-(9): 3, region
-// (18): 2): the terminal blocks are fixed-capacity Eigen matrices, never on the heap.
+// (18): 2 smooth rows, or 3 on one of its four cones): the terminal blocks are
+// fixed-capacity Eigen matrices, never on the heap.
 inline constexpr int kMaxTerminalRows = 6;
 
 using TermVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxTerminalRows, 1>;

@@ -29,6 +29,28 @@ int IpmSolver::downhillPiece() const {
   return pieces_->neighbourDownhill(it_.x[d_.N], refs_[d_.N], m);
 }
 
+// The piece that holds the start's x_N need not be the one the plan can reach: from far
+// away, a short horizon may end in the cone on the other side (forward-90 at N = 10 from
+// (-0.49, -1.00, -2.30): infeasible on its first piece every step, solved on another).
+// A solve that ends infeasible tries the other pieces from the same start (kept_) while the
+// deadline allows; an iteration limit is the caller's budget and ends the solve.
+IpmResult IpmSolver::otherPieces(IpmResult res, bool warm,
+                                 std::chrono::steady_clock::time_point deadline, double muStart) {
+  if (res.status != IpmStatus::Infeasible) return res;
+  const int first = pieces_->piece(), n = pieces_->pieces();
+  int iterations = res.iterations;
+  for (int k = 1; k < n && std::chrono::steady_clock::now() < deadline; ++k) {
+    it_ = kept_;
+    pieces_->setPiece((first + k) % n);
+    it_.y.setZero();
+    IpmResult tried = iterate(warm, deadline, muStart);
+    tried.iterations = iterations += tried.iterations;
+    res = tried;
+    if (res.status != IpmStatus::Infeasible) break;
+  }
+  return res;
+}
+
 IpmResult IpmSolver::moveAcrossPieces(IpmResult res, std::chrono::steady_clock::time_point deadline) {
   // A solution on (or next to) a face that its piece shares with a neighbour, where the
   // multipliers say the whole set (18) lets the cost fall across it, is not the problem's

@@ -127,6 +127,9 @@ class IpmSolver {
   // The neighbouring piece downhill of the solution in it_ (TerminalPieces::
   // neighbourDownhill), -1: none.
   int downhillPiece() const;
+  // After a failed solve from kept_: the same start on the other pieces, until one solves.
+  IpmResult otherPieces(IpmResult res, bool warm, std::chrono::steady_clock::time_point deadline,
+                        double muStart);
   // After a solve ending in `res`: the moves to downhill neighbours while they lower the cost.
   IpmResult moveAcrossPieces(IpmResult res, std::chrono::steady_clock::time_point deadline);
 
@@ -161,7 +164,7 @@ class IpmSolver {
   // barrier's step, mu minus the affine step's product for Mehrotra's corrector.
   std::vector<Vec2> tl_, tu_;
   TermVec ty_;
-  Iterate kept_;  // the solution on the previous piece while a neighbour is tried
+  Iterate kept_;  // the start while other pieces are tried; the solution while a neighbour is
   Filter filter_;
   double delta_ = 0.0, deltaC_ = 0.0, lastGoodDelta_ = 0.0;
   double rtiMu_ = 0.0;  // the barrier of the prepared step; 0: none prepared
