@@ -440,26 +440,33 @@ class TestRiccati : public QObject {
   // Closed loops of the region design from start poses whose cold start failed every step
   // before the restoration and the second start (the robot held still at 2-3 m): no step
   // fails now, and each ends near the goal (the design's stall, under 0.1 m).
-  // The last row, at N = 10: the cone (18) the start's roll-out ends on cannot be reached in
-  // 3 s, another can (IpmSolver::otherPieces); before, every step was infeasible.
+  // The last two rows, at N = 10: the cone (18) the start's roll-out ends on cannot be
+  // reached in 3 s, another can (IpmSolver::otherPieces); before, every step failed (infeasible
+  // on forward-90, the iteration limit on parallel-0).
   void coldStartsFarFromTheGoalReachIt_data() {
+    QTest::addColumn<QString>("scenario");
     QTest::addColumn<double>("x0");
     QTest::addColumn<double>("y0");
     QTest::addColumn<double>("theta0");
     QTest::addColumn<int>("N");
-    QTest::newRow("(-0.43, 0, -pi)") << -0.4285714285714288 << 0.0 << -3.14159 << 30;
-    QTest::newRow("(-0.43, 0, -0.71 pi)") << -0.4285714285714288 << 0.0 << -2.243992857142857 << 30;
-    QTest::newRow("(-2.14, 0, -0.43 pi)") << -2.142857142857143 << 0.0 << -1.3463957142857144 << 30;
-    QTest::newRow("(1.29, 0, pi)") << 1.2857142857142856 << 0.0 << 3.14159 << 30;
-    QTest::newRow("N = 10, (-0.49, -1.00, -2.30)") << -0.4925399589334436 << -0.99635226922118036
+    const QString f = "forward-90";
+    QTest::newRow("(-0.43, 0, -pi)") << f << -0.4285714285714288 << 0.0 << -3.14159 << 30;
+    QTest::newRow("(-0.43, 0, -0.71 pi)") << f << -0.4285714285714288 << 0.0 << -2.243992857142857 << 30;
+    QTest::newRow("(-2.14, 0, -0.43 pi)") << f << -2.142857142857143 << 0.0 << -1.3463957142857144 << 30;
+    QTest::newRow("(1.29, 0, pi)") << f << 1.2857142857142856 << 0.0 << 3.14159 << 30;
+    QTest::newRow("N = 10, (-0.49, -1.00, -2.30)") << f << -0.4925399589334436 << -0.99635226922118036
                                                    << -2.2986069225675196 << 10;
+    QTest::newRow("parallel-0, N = 10, (-2.49, -1.00, -2.30)")
+        << QString("parallel-0") << -2.4925399589334436 << -0.99635226922118036
+        << -2.2986069225675196 << 10;
   }
   void coldStartsFarFromTheGoalReachIt() {
+    QFETCH(QString, scenario);
     QFETCH(double, x0);
     QFETCH(double, y0);
     QFETCH(double, theta0);
     QFETCH(int, N);
-    Scenario sc = *findScenario("forward-90");
+    Scenario sc = *findScenario(scenario.toStdString());
     sc.design = TerminalDesign::Region;
     sc.start = Pose{x0, y0, theta0};
     sc.N = N;
@@ -473,17 +480,22 @@ class TestRiccati : public QObject {
     QVERIFY2(e < 0.1, qPrintable(QString("final error %1 m").arg(e)));
   }
 
+  // The limit holds per attempt: the equality design makes one; the region's cones try the
+  // other three pieces where the plan has not reached the first (IpmSolver::otherPieces).
   void iterationLimitIsReported() {
-    SolverOptions o = untimed();
-    o.maxIterations = 1;
-    const Ocp ocp = ocpFor("parallel-0", TerminalDesign::Region);
-    RiccatiController c(ocp, o);
-    ParkingReference ref(Pose{0, 2, 0});
-    const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
-    QCOMPARE(int(r.status), int(SolveStatus::IterationLimit));
-    QCOMPARE(r.iterations, 1);
-    QVERIFY(r.u.allFinite() && ocp.bounds.contains(r.u));
-    QCOMPARE(int(r.predictedStates.size()), ocp.dims.N + 1);
+    for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region}) {
+      SolverOptions o = untimed();
+      o.maxIterations = 1;
+      const Ocp ocp = ocpFor("parallel-0", d);
+      RiccatiController c(ocp, o);
+      ParkingReference ref(Pose{0, 2, 0});
+      const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
+      QCOMPARE(int(r.status), int(SolveStatus::IterationLimit));
+      if (d == TerminalDesign::Equality) QCOMPARE(r.iterations, 1);
+      else QVERIFY2(r.iterations >= 1 && r.iterations <= 4, qPrintable(QString::number(r.iterations)));
+      QVERIFY(r.u.allFinite() && ocp.bounds.contains(r.u));
+      QCOMPARE(int(r.predictedStates.size()), ocp.dims.N + 1);
+    }
   }
 
   void timeLimitIsReported() {

@@ -31,12 +31,22 @@ int IpmSolver::downhillPiece() const {
 
 // The piece that holds the start's x_N need not be the one the plan can reach: from far
 // away, a short horizon may end in the cone on the other side (forward-90 at N = 10 from
-// (-0.49, -1.00, -2.30): infeasible on its first piece every step, solved on another).
-// A solve that ends infeasible tries the other pieces from the same start (kept_) while the
-// deadline allows; an iteration limit is the caller's budget and ends the solve.
+// (-0.49, -1.00, -2.30): infeasible on its first piece every step, solved on another;
+// parallel-0 from (-2.49, -1.00, -2.30): the iteration limit, the terminal rows still
+// violated by metres). Such a solve tries the other pieces from the same start (kept_) while
+// the deadline allows; an iteration limit with the rows met is the caller's budget spent.
 IpmResult IpmSolver::otherPieces(IpmResult res, bool warm,
                                  std::chrono::steady_clock::time_point deadline, double muStart) {
-  if (res.status != IpmStatus::Infeasible) return res;
+  const auto outOfReach = [&](const IpmResult& r) {
+    if (r.status == IpmStatus::Infeasible) return true;
+    if (r.status != IpmStatus::IterationLimit) return false;
+    TermVec h;
+    fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
+    for (int j = 0; j < d_.ni; ++j)
+      if (inSign_[j] * (h(inRow_[j]) - inBound_[j]) < -o_.feasTolerance) return true;
+    return false;
+  };
+  if (!outOfReach(res)) return res;
   const int first = pieces_->piece(), n = pieces_->pieces();
   int iterations = res.iterations;
   for (int k = 1; k < n && std::chrono::steady_clock::now() < deadline; ++k) {
@@ -46,7 +56,7 @@ IpmResult IpmSolver::otherPieces(IpmResult res, bool warm,
     IpmResult tried = iterate(warm, deadline, muStart);
     tried.iterations = iterations += tried.iterations;
     res = tried;
-    if (res.status != IpmStatus::Infeasible) break;
+    if (!outOfReach(res)) break;
   }
   return res;
 }

@@ -127,7 +127,8 @@ class IpmSolver {
   // The neighbouring piece downhill of the solution in it_ (TerminalPieces::
   // neighbourDownhill), -1: none.
   int downhillPiece() const;
-  // After a failed solve from kept_: the same start on the other pieces, until one solves.
+  // After a solve from kept_ that did not reach its piece (infeasible, or the iteration limit
+  // with the terminal rows violated): the same start on the other pieces, until one does.
   IpmResult otherPieces(IpmResult res, bool warm, std::chrono::steady_clock::time_point deadline,
                         double muStart);
   // After a solve ending in `res`: the moves to downhill neighbours while they lower the cost.
