@@ -47,8 +47,6 @@ class IpmSolver {
   const RiccatiOptions& options() const { return o_; }
   // All but regularPieces, which stays as constructed.
   void setOptions(const RiccatiOptions& o);
-  // The problem as solved: its terminal ingredient is the selected piece where there are pieces.
-  const Ocp& ocp() const { return ocp_; }
   // x_0 and the reference at t + k dt (k = 0 .. N), heading unwrapped to the robot's.
   void setProblem(const State& x0, const std::vector<ReferenceSample>& refs);
   // The start going in (x[0] is overwritten by the measurement), the solution coming out.
