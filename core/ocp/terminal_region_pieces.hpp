@@ -15,7 +15,6 @@ namespace wmr {
 
 struct RegionPiece {
   double sx = 1.0, sy = 1.0;  // the signs of x_eT and of y_eT (-theta_eT) on the piece
-  bool operator==(const RegionPiece&) const = default;
   int index() const { return (sx > 0.0 ? 0 : 1) + (sy > 0.0 ? 0 : 2); }
   static RegionPiece of(int index) { return {index & 1 ? -1.0 : 1.0, index & 2 ? -1.0 : 1.0}; }
 };
@@ -34,7 +33,6 @@ class TerminalRegionPieces final : public TerminalPieces {
   static constexpr double kNearFace = 1e-2, kFaceFloor = 1e-8, kDownhill = 1e-6;
 
   explicit TerminalRegionPieces(RegionPiece p = {}) : p_(p) {}
-  RegionPiece regionPiece() const { return p_; }
 
   template <class T>
   static void rows(const T& xe, const T& ye, const T& the, RegionPiece p, T* h) {

@@ -9,15 +9,19 @@ bool IpmSolver::selectPiece() {
   if (!pieces_) return false;
   // The selected piece while it holds x_N, to within the rows' relaxation: on the line where
   // two pieces meet, the signs of rounding errors would otherwise pick one at random.
-  TermVec h;
-  fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
-  bool holds = true;
-  for (int j = 0; j < d_.ni; ++j) holds = holds && inSign_[j] * (h(inRow_[j]) - inBound_[j]) >= 0.0;
-  if (holds) return false;
+  if (terminalSidesHold(0.0)) return false;
   const int p = pieces_->pieceOf(it_.x[d_.N], refs_[d_.N]);
   if (p == pieces_->piece()) return false;
   pieces_->setPiece(p);
   it_.y.setZero();
+  return true;
+}
+
+bool IpmSolver::terminalSidesHold(double tol) const {
+  TermVec h;
+  fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
+  for (int j = 0; j < d_.ni; ++j)
+    if (inSign_[j] * (h(inRow_[j]) - inBound_[j]) < -tol) return false;
   return true;
 }
 
@@ -38,13 +42,8 @@ int IpmSolver::downhillPiece() const {
 IpmResult IpmSolver::otherPieces(IpmResult res, bool warm,
                                  std::chrono::steady_clock::time_point deadline, double muStart) {
   const auto outOfReach = [&](const IpmResult& r) {
-    if (r.status == IpmStatus::Infeasible) return true;
-    if (r.status != IpmStatus::IterationLimit) return false;
-    TermVec h;
-    fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
-    for (int j = 0; j < d_.ni; ++j)
-      if (inSign_[j] * (h(inRow_[j]) - inBound_[j]) < -o_.feasTolerance) return true;
-    return false;
+    return r.status == IpmStatus::Infeasible ||
+           (r.status == IpmStatus::IterationLimit && !terminalSidesHold(o_.feasTolerance));
   };
   if (!outOfReach(res)) return res;
   const int first = pieces_->piece(), n = pieces_->pieces();
@@ -67,10 +66,7 @@ IpmResult IpmSolver::moveAcrossPieces(IpmResult res, std::chrono::steady_clock::
   // local minimum but its piece's: solve again on the neighbour from it, and keep whichever
   // is lower. Each move accepted lowers the cost, so the pieces cannot cycle; at most one
   // move per piece.
-  const auto solvedStatus = [](IpmStatus s) {
-    return s == IpmStatus::Solved || s == IpmStatus::SolvedAcceptable;
-  };
-  for (int move = 0; pieces_ && move + 1 < pieces_->pieces() && solvedStatus(res.status); ++move) {
+  for (int move = 0; move + 1 < pieces_->pieces() && solved(res.status); ++move) {
     const int next = downhillPiece();
     if (next < 0 || std::chrono::steady_clock::now() >= deadline) break;
     const int from = pieces_->piece();
@@ -84,8 +80,7 @@ IpmResult IpmSolver::moveAcrossPieces(IpmResult res, std::chrono::steady_clock::
     moved.iterations += res.iterations;
     moved.restorations += res.restorations;
     moved.regularisations += res.regularisations;
-    if (solvedStatus(moved.status) && cost() < before) {
-      moved.pieceMoves = res.pieceMoves + 1;
+    if (solved(moved.status) && cost() < before) {
       res = moved;
       continue;
     }

@@ -129,8 +129,7 @@ IpmResult IpmSolver::solve(bool warm, std::chrono::steady_clock::time_point dead
   selectPiece();
   if (pieces_) kept_ = it_;  // the start, for the other pieces
   IpmResult res = iterate(warm, deadline, muStart);
-  if (pieces_) res = otherPieces(res, warm, deadline, muStart);
-  res = moveAcrossPieces(res, deadline);
+  if (pieces_) res = moveAcrossPieces(otherPieces(res, warm, deadline, muStart), deadline);
   // As Ipopt's honor_original_bounds: the plan inside the unrelaxed box (21).
   for (Vec2& u : it_.u) u = ocp_.bounds.clamp(u);
   return res;

@@ -30,8 +30,9 @@ struct IpmResult {
   double mu = 0.0;
   int regularisations = 0;  // Newton steps that needed delta > 0
   int restorations = 0;     // roll-outs after a failed line search or a stalled violation
-  int pieceMoves = 0;       // solves on a neighbouring piece of the terminal set that lowered the cost
 };
+
+inline bool solved(IpmStatus s) { return s == IpmStatus::Solved || s == IpmStatus::SolvedAcceptable; }
 
 RiccatiDims dimsOf(const Ocp& ocp);
 
@@ -122,6 +123,9 @@ class IpmSolver {
   // The piece of the terminal set that holds it_'s x_N; a change restarts the multipliers
   // of the terminal rows (y = 0: initialize() sets them from the barrier).
   bool selectPiece();
+  // Whether it_'s x_N meets every terminal inequality side to within tol (past the
+  // relaxed bound).
+  bool terminalSidesHold(double tol) const;
   // The neighbouring piece downhill of the solution in it_ (TerminalPieces::
   // neighbourDownhill), -1: none.
   int downhillPiece() const;

@@ -115,7 +115,6 @@ void RiccatiController::setRiccatiOptions(const riccati::RiccatiOptions& o) {
 
 namespace {
 
-bool solved(IpmStatus s) { return s == IpmStatus::Solved || s == IpmStatus::SolvedAcceptable; }
 
 }  // namespace
 
