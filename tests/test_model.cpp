@@ -4,6 +4,7 @@
 
 #include "core/model/angle.hpp"
 #include "core/model/rk4_derivatives.hpp"
+#include "core/model/sin_cos.hpp"
 #include "core/model/unicycle.hpp"
 #include "core/util/dual.hpp"
 
@@ -148,7 +149,8 @@ class TestModel : public QObject {
   }
 
   // The closed-form derivatives of the RK4 increment (what both solvers differentiate) are
-  // those of the dual numbers through unicycle::rk4, and the value is rk4's to the last bit,
+  // those of the dual numbers through unicycle::rk4, and the value is rk4's with the same
+  // sin and cos kernel to the last bit (the line search rolls the plan out with it),
   // at random headings, speeds and turn rates, for 1 to 4 substeps.
   void rk4DerivativesAreTheDualNumbers() {
     std::mt19937 rng(7);
@@ -157,7 +159,7 @@ class TestModel : public QObject {
       const double t0 = th(rng), v0 = v(rng), w0 = w(rng), h0 = h(rng);
       const int n = 1 + trial % 4;
       const auto exact = unicycle::rk4Derivatives(t0, v0, w0, h0, n);
-      const auto plain = unicycle::rk4(t0, v0, w0, h0, n);
+      const auto plain = unicycle::rk4<double, unicycle::KernelTrig>(t0, v0, w0, h0, n);
       QCOMPARE(exact.value.dx, plain.dx);
       QCOMPARE(exact.value.dy, plain.dy);
       QCOMPARE(exact.value.dtheta, plain.dtheta);
@@ -172,6 +174,47 @@ class TestModel : public QObject {
         }
       }
     }
+  }
+  // The model's sin and cos kernel agrees with the C library's to 2 ulp wherever it is
+  // used (|x| < 1e5): random angles at four scales, angles next to multiples of pi/2 where
+  // the reduction cancels, tiny angles and signed zeros. Beyond, and for inf and NaN, it is
+  // the library's.
+  void sinCosAgreesWithTheLibrary() {
+    const auto ulps = [](double got, double want) {
+      if (got == want) return 0.0;
+      const double unit = std::ldexp(1.0, std::max(std::ilogb(want), -1022) - 52);
+      return std::abs(got - want) / unit;
+    };
+    double worst = 0.0;
+    const auto check = [&](double x) {
+      const SinCos r = sinCos(x);
+      worst = std::max({worst, ulps(r.s, std::sin(x)), ulps(r.c, std::cos(x))});
+      if (worst > 2.0) QFAIL(qPrintable(QString("x = %1: %2 ulp").arg(x, 0, 'g', 17).arg(worst)));
+    };
+    std::mt19937_64 rng(11);
+    for (const double scale : {1.0, 10.0, 1e3, 99999.0}) {
+      std::uniform_real_distribution<double> x(-scale, scale);
+      for (int i = 0; i < 200000; ++i) check(x(rng));
+    }
+    for (long k = -60000; k <= 60000; k += 7) {
+      const double m = double(k) * (M_PI / 2);
+      for (const double x : {m, std::nextafter(m, 1e300), std::nextafter(m, -1e300), m + 1e-9, m - 1e-7})
+        check(x);
+    }
+    for (const double x : {1e-300, -1e-300, 1e-20, 4.9e-324, 1e-8, 0.7853981633974483, 0.7853981633974484})
+      check(x);
+    QVERIFY(std::signbit(sinCos(-0.0).s) && sinCos(-0.0).c == 1.0);
+    QVERIFY(!std::signbit(sinCos(0.0).s));
+    for (const double x : {1e5, -1e5, 3e7, 1e300}) {
+      QCOMPARE(sinCos(x).s, std::sin(x));
+      QCOMPARE(sinCos(x).c, std::cos(x));
+    }
+    for (const double x : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()}) {
+      QVERIFY(std::isnan(sinCos(x).s));
+      QVERIFY(std::isnan(sinCos(x).c));
+    }
+    qInfo("largest difference from the library: %.2f ulp", worst);
   }
 };
 

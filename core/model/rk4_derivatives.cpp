@@ -17,14 +17,16 @@ IncrementDerivatives rk4Derivatives(double theta, double v, double omega, double
     C[2] += w * a * a * c, S[2] += w * a * a * s;
   };
   double th = theta;
-  double c0 = std::cos(th), s0 = std::sin(th);
+  const SinCos n0 = sinCos(th);
+  double c0 = n0.c, s0 = n0.s;
   add(0.0, hs / 6.0, c0, s0);
   for (int i = 0; i < substeps; ++i) {
     const double aMid = (i + 0.5) * hs, aEnd = (i + 1) * hs;
     const double thMid = th + (0.5 * hs) * omega;
     const double thEnd = th + hs * omega;
-    const double cm = std::cos(thMid), sm = std::sin(thMid), c1 = std::cos(thEnd), s1 = std::sin(thEnd);
-    // The value exactly as rk4<double> sums it, so that the residuals of the continuity rows
+    const SinCos nm = sinCos(thMid), n1 = sinCos(thEnd);
+    const double cm = nm.c, sm = nm.s, c1 = n1.c, s1 = n1.s;
+    // The value exactly as rk4<double, KernelTrig> sums it, so that the residuals of the continuity rows
     // and the line search's roll-out agree to the last bit.
     r.value.dx = r.value.dx + (hs / 6.0) * (v * (c0 + 4.0 * cm + c1));
     r.value.dy = r.value.dy + (hs / 6.0) * (v * (s0 + 4.0 * sm + s1));

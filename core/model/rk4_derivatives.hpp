@@ -14,7 +14,7 @@
 namespace wmr::unicycle {
 
 struct IncrementDerivatives {
-  Increment<double> value;  // bit for bit unicycle::rk4<double>
+  Increment<double> value;  // bit for bit unicycle::rk4<double, KernelTrig>
   double gx[3], gy[3];      // d dx, d dy over (theta, v, omega); d dtheta = (0, 0, h)
   double hx[3][3], hy[3][3];  // their second derivatives (symmetric)
 };

@@ -6,11 +6,31 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "core/model/sin_cos.hpp"
 #include "core/model/types.hpp"
 
 namespace wmr {
 
 namespace unicycle {
+
+// Where the model's functions take their cos and sin. The library's (the default) are the
+// reference: the Ipopt path and the simulator use them, and ad::Dual carries derivatives
+// through them. The structured solver evaluates the model with the kernel of
+// core/model/sin_cos.hpp, which agrees with them to 2 ulp at less than half their cost.
+struct LibraryTrig {
+  template <class T>
+  static void cosSin(const T& a, T& c, T& s) {
+    using std::cos;
+    using std::sin;
+    c = cos(a), s = sin(a);
+  }
+};
+struct KernelTrig {
+  static void cosSin(double a, double& c, double& s) {
+    const SinCos r = sinCos(a);
+    c = r.c, s = r.s;
+  }
+};
 
 // The change of pose over one interval: the right-hand side of (1) does not depend on
 // (x, y), so a step from any pose is an increment that depends on (theta, v, omega) only.
@@ -22,18 +42,18 @@ struct Increment {
 // (1) integrated by RK4 over h in `substeps` parts with constant (v, omega), from heading
 // th0. theta' = omega is integrated exactly by every RK4 stage, so RK4 reduces to Simpson's
 // rule on the exact heading. This is the discrete model of the optimal control problem.
-template <class T>
+template <class T, class Trig = LibraryTrig>
 Increment<T> rk4(const T& th0, const T& v, const T& w, double h, int substeps) {
-  using std::cos;
-  using std::sin;
   const double hs = h / substeps;
   T th = th0;
   Increment<T> d{T(0.0), T(0.0), T(0.0)};
-  T c0 = cos(th), s0 = sin(th);
+  T c0, s0, cm, sm, c1, s1;
+  Trig::cosSin(th, c0, s0);
   for (int i = 0; i < substeps; ++i) {
     const T thMid = th + (0.5 * hs) * w;
     const T thEnd = th + hs * w;
-    const T cm = cos(thMid), sm = sin(thMid), c1 = cos(thEnd), s1 = sin(thEnd);
+    Trig::cosSin(thMid, cm, sm);
+    Trig::cosSin(thEnd, c1, s1);
     d.dx = d.dx + (hs / 6.0) * (v * (c0 + 4.0 * cm + c1));
     d.dy = d.dy + (hs / 6.0) * (v * (s0 + 4.0 * sm + s1));
     th = thEnd;
@@ -58,11 +78,10 @@ template <class T>
 struct Error {
   T xe, ye, the;
 };
-template <class T>
+template <class T, class Trig = LibraryTrig>
 Error<T> error(const T& x, const T& y, const T& th, double xr, double yr, double thr) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(th), s = sin(th);
+  T c, s;
+  Trig::cosSin(th, c, s);
   const T dx = xr - x, dy = yr - y;
   return {c * dx + s * dy, c * dy - s * dx, thr - th};
 }

@@ -9,9 +9,9 @@ struct DiscreteModel {
   double dt = 0.3;
   int substeps = 1;
 
-  template <class T>
+  template <class T, class Trig = unicycle::LibraryTrig>
   unicycle::Increment<T> increment(const T& theta, const T& v, const T& omega) const {
-    return unicycle::rk4(theta, v, omega, dt, substeps);
+    return unicycle::rk4<T, Trig>(theta, v, omega, dt, substeps);
   }
   State next(const State& x, const Control& u) const {
     return integrateUnicycle(x, u, dt, substeps);

@@ -19,11 +19,12 @@ OcpFunctions::OcpFunctions(const Ocp& ocp) : ocp_(ocp), rows_(ocp.terminal->rows
 }
 
 double OcpFunctions::stageCost(const State& x, const Control& u, const ReferenceSample& r) const {
-  return ocp_.model.dt * ocp_.stage.value(x(0), x(1), x(2), u(0), u(1), r);
+  return ocp_.model.dt *
+         ocp_.stage.value<double, unicycle::KernelTrig>(x(0), x(1), x(2), u(0), u(1), r);
 }
 
 Vec3 OcpFunctions::next(const State& x, const Control& u) const {
-  const auto d = ocp_.model.increment(x(2), u(0), u(1));
+  const auto d = ocp_.model.increment<double, unicycle::KernelTrig>(x(2), u(0), u(1));
   return Vec3(x(0) + d.dx, x(1) + d.dy, x(2) + d.dtheta);
 }
 
@@ -31,7 +32,8 @@ void OcpFunctions::stage(const State& x, const Control& u, const ReferenceSample
                          bool second, StageEval& out) const {
   const double dt = ocp_.model.dt;
   double g[5];
-  out.cost = dt * ocp_.stage.valueAndGradient(x(0), x(1), x(2), u(0), u(1), r, g);
+  out.cost = dt * ocp_.stage.valueAndGradient(x(0), x(1), x(2), u(0), u(1), r, g,
+                                              second ? out.H : nullptr);
   out.lx = dt * Vec3(g[0], g[1], g[2]);
   out.lu = dt * Vec2(g[3], g[4]);
   // The increment depends on (theta, v, omega) only: (x, y) enter x_{k+1} with identity.
@@ -48,7 +50,6 @@ void OcpFunctions::stage(const State& x, const Control& u, const ReferenceSample
   out.B(2, 0) = 0.0;
   out.B(2, 1) = dt;
   if (!second) return;
-  ocp_.stage.hessian(x(0), x(1), x(2), u(0), r, out.H);
   for (double& h : out.H) h *= dt;
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {

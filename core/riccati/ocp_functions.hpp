@@ -2,9 +2,11 @@
 // The optimal control problem's functions stage by stage, as the Riccati recursion wants
 // them: the stage cost (7) with its gradient and Hessian, the continuity rows' linearisation
 // A_k, B_k and curvature, the terminal ingredient's rows, cost (12) and derivatives. The same
-// functions as the Ipopt NLP reads (core/nmpc/ocp_nlp.cpp): StageCost::hessian,
-// DiscreteModel::increment on ad::Dual2, TerminalIngredient through a TripletSink whose
-// pattern is recorded once, so no evaluation allocates.
+// functions as the Ipopt NLP reads (core/nmpc/ocp_nlp.cpp): StageCost, DiscreteModel, and
+// TerminalIngredient through a TripletSink whose pattern is recorded once, so no evaluation
+// allocates. The stage cost's and the model's derivatives are written out in closed form,
+// and their sines and cosines come from the model's kernel (unicycle::KernelTrig), which
+// the Ipopt path, the reference, does not use.
 #include <vector>
 
 #include "core/ocp/ocp.hpp"
