@@ -225,7 +225,7 @@ IpmResult IpmSolver::iterate(bool warm, std::chrono::steady_clock::time_point de
 
     const double slope0 = barrierSlopeAndGradient(it_, mu);
     double phi0 = 0.0, theta0 = 0.0;
-    meritParts(it_, mu, phi0, theta0);
+    meritPartsEvaluated(it_, mu, phi0, theta0);
     if (mu != filterMu) {  // a new barrier problem: a new filter (Ipopt resets it too)
       filter_.clear();
       filterMu = mu;

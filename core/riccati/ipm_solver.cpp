@@ -346,19 +346,26 @@ double IpmSolver::predictorCorrector(const Iterate& it) {
 // The barrier objective of the barrier problem: the cost minus mu times the logarithms of
 // every slack; and theta, the l1 norm of the continuity rows, the terminal equalities and
 // d - s. The filter reads both; the l1 merit is phi + rho theta (Nocedal & Wright (19.26)).
-bool IpmSolver::meritParts(const Iterate& it, double mu, double& phi, double& theta) const {
+// A stage's cost and its x_{k+1} by the model come from `stageAt`, the terminal cost and rows
+// from `terminalAt`.
+template <class StageAt, class TerminalAt>
+bool IpmSolver::merit(const Iterate& it, double mu, StageAt stageAt, TerminalAt terminalAt,
+                      double& phi, double& theta) const {
   const int N = d_.N;
   double f = 0.0, barrier = 0.0, l1 = 0.0;
   for (int k = 0; k < N; ++k) {
-    f += fn_.stageCost(it.x[k], it.u[k], refs_[k]);
-    l1 += (it.x[k + 1] - fn_.next(it.x[k], it.u[k])).lpNorm<1>();
+    double cost;
+    Vec3 next;
+    stageAt(k, cost, next);
+    f += cost;
+    l1 += (it.x[k + 1] - next).lpNorm<1>();
     for (int i = 0; i < 2; ++i)
       barrier += std::log(it.u[k](i) - lo_(i)) + std::log(hi_(i) - it.u[k](i));
   }
-  const State& xN = it.x[N];
-  f += fn_.terminalCost(xN, refs_[N]);
   TermVec h;
-  fn_.terminalRows(xN, refs_[N], h);
+  double fN;
+  terminalAt(fN, h);
+  f += fN;
   for (int j = 0; j < d_.ne; ++j) l1 += std::abs(h(eqRow_[j]) - rowLo_[eqRow_[j]]);
   for (int j = 0; j < d_.ni; ++j) {
     l1 += std::abs(inSign_[j] * (h(inRow_[j]) - inBound_[j]) - it.s(j));
@@ -367,6 +374,30 @@ bool IpmSolver::meritParts(const Iterate& it, double mu, double& phi, double& th
   phi = f - mu * barrier;
   theta = l1;
   return std::isfinite(phi) && std::isfinite(theta);
+}
+
+bool IpmSolver::meritParts(const Iterate& it, double mu, double& phi, double& theta) const {
+  const auto stageAt = [&](int k, double& cost, Vec3& next) {
+    cost = fn_.stageCost(it.x[k], it.u[k], refs_[k]);
+    next = fn_.next(it.x[k], it.u[k]);
+  };
+  const auto terminalAt = [&](double& cost, TermVec& h) {
+    cost = fn_.terminalCost(it.x[d_.N], refs_[d_.N]);
+    fn_.terminalRows(it.x[d_.N], refs_[d_.N], h);
+  };
+  return merit(it, mu, stageAt, terminalAt, phi, theta);
+}
+
+// The line search's reference point is the iterate just evaluated: its stage costs and
+// increments are the roll-out's to the last bit (OcpFunctions::stage), so one roll-out per
+// iteration is saved.
+bool IpmSolver::meritPartsEvaluated(const Iterate& it, double mu, double& phi, double& theta) const {
+  const auto stageAt = [&](int k, double& cost, Vec3& next) {
+    cost = ev_[k].cost;
+    next = it.x[k] + ev_[k].inc;
+  };
+  const auto terminalAt = [&](double& cost, TermVec& h) { cost = term_.cost, h = term_.h; };
+  return merit(it, mu, stageAt, terminalAt, phi, theta);
 }
 
 // The slope of the barrier objective along the step (the merit's slope without its

@@ -114,6 +114,11 @@ class IpmSolver {
   void recoverSteps(const Iterate& it);
   // The barrier objective phi and the l1 violation theta at `it`; false if not finite.
   bool meritParts(const Iterate& it, double mu, double& phi, double& theta) const;
+  // meritParts at the point evaluate() saw last, from its stage costs, increments and rows.
+  bool meritPartsEvaluated(const Iterate& it, double mu, double& phi, double& theta) const;
+  template <class StageAt, class TerminalAt>
+  bool merit(const Iterate& it, double mu, StageAt stageAt, TerminalAt terminalAt, double& phi,
+             double& theta) const;
   double barrierSlopeAndGradient(const Iterate& it, double mu) const;
   // The fraction-to-the-boundary step lengths (tau) of the Newton step in sol_ (primal, dual).
   void stepLengths(double tau, double& aP, double& aD) const;
