@@ -176,7 +176,28 @@ class TestCli : public QObject {
                    p99 = o["p99_ms"].toDouble(), max = o["max_ms"].toDouble();
       QVERIFY(median > 0.0 && median <= p95 && p95 <= p99 && p99 <= max);
       QVERIFY(o["mean_iterations"].toDouble() >= 0.0);
+      QVERIFY(o["most_iterations"].toDouble() >= o["mean_iterations"].toDouble());
+      QCOMPARE(o["p99_step_median_ms"].toDouble(), p99);  // one loop: its own medians
     }
+  }
+
+  // With repetitions, each step's median over them: a p99 that no single slow sample of
+  // one repetition can raise, at most the pooled maximum.
+  void benchReportsTheTailOfStepMedians() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("bench.json");
+    const Result r = cli({"bench", "--scenarios", "forward-90", "--designs", "region", "--N", "10",
+                          "--solver", "riccati", "--repeat", "3", "--json", path, "--quiet"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonArray records = QJsonDocument::fromJson(f.readAll()).array();
+    QCOMPARE(records.size(), 1);
+    const QJsonObject o = records[0].toObject();
+    QCOMPARE(o["repeat"].toInt(), 3);
+    const double tail = o["p99_step_median_ms"].toDouble();
+    QVERIFY2(tail > 0.0 && tail <= o["max_ms"].toDouble(), qPrintable(QString::number(tail)));
+    QVERIFY(o["most_iterations"].toInt() >= 1);
   }
 
   void badSolverOptionsAreUsageErrors_data() {

@@ -18,6 +18,7 @@
 #include "core/experiment/runner.hpp"
 #include "core/riccati/cold_start.hpp"
 #include "core/riccati/ipm_solver.hpp"
+#include "core/riccati/log_sum.hpp"
 #include "core/riccati/riccati_controller.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/simulation/simulator.hpp"
@@ -89,6 +90,35 @@ QString describeStep(const StepRecord& r) {
 class TestRiccati : public QObject {
   Q_OBJECT
  private slots:
+  // The barrier's sum of logarithms as one logarithm: equal to the sum to rounding over
+  // numbers from 1e-300 to 1e300 in any order (the product leaves the double range many
+  // times over), and not finite as soon as one number is zero, negative, infinite or NaN.
+  void logSumIsTheSumOfLogarithms() {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> exponent(-300.0, 300.0);
+    for (int trial = 0; trial < 200; ++trial) {
+      riccati::LogSum sum;
+      double want = 0.0;
+      const int n = 1 + trial * 3;
+      for (int i = 0; i < n; ++i) {
+        const double x = std::pow(10.0, trial % 2 ? exponent(rng) : exponent(rng) / 100.0);
+        sum.add(x);
+        want += std::log(x);
+      }
+      QVERIFY2(std::abs(sum.value() - want) <= 1e-13 * std::max(1.0, std::abs(want)) * n,
+               qPrintable(QString("%1 numbers: %2 vs %3").arg(n).arg(sum.value(), 0, 'g', 17).arg(want, 0, 'g', 17)));
+    }
+    for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN()}) {
+      riccati::LogSum sum;
+      sum.add(2.0);
+      sum.add(bad);
+      sum.add(-3.0);  // a second negative number must not make the product positive again
+      QVERIFY(!std::isfinite(sum.value()));
+    }
+    QCOMPARE(riccati::LogSum().value(), 0.0);
+  }
+
   // (a) One Newton system, at random primal-dual points of every design, parking and
   // tracking: the Riccati recursion's step and multipliers equal Eigen's dense LU solution
   // of the KKT matrix [H J' E'; J 0 0; E 0 -deltaC I] assembled from the same blocks.

@@ -104,12 +104,25 @@ int bench(const BenchArgs& args) {
         s.N = N;
         std::vector<StepRecord> pooled;
         RunMetrics m;
+        std::vector<std::size_t> starts;  // of each loop in pooled
+        std::size_t steps = 0;            // of the shortest loop (they are all alike)
         for (int rep = 0; rep < repeat; ++rep) {
           Simulator sim;
           ClosedLoopRunner runner(s, sim, ro);
           const RunOutcome out = runner.run();
+          starts.push_back(pooled.size());
           pooled.insert(pooled.end(), runner.records().begin(), runner.records().end());
+          steps = rep == 0 ? runner.records().size() : std::min(steps, runner.records().size());
           if (rep == 0) m = computeMetrics(s, runner.records(), out);
+        }
+        // Each step of a loop solves the same problem in every repetition, so the median of
+        // its repetitions drops what the scheduler added to one of them; the p99 over those
+        // medians is the loop's tail without the machine's (docs/performance.md).
+        std::vector<double> stepMedians;
+        for (std::size_t k = 0; k < steps && repeat > 1; ++k) {
+          std::vector<double> same;
+          for (const std::size_t start : starts) same.push_back(pooled[start + k].solve.solveMs);
+          stepMedians.push_back(summarize(same).median);
         }
         // Solve times and iterations over every repetition; the rest from the first loop
         // (the loops are identical: the simulator is ideal and seeded).
@@ -123,6 +136,7 @@ int bench(const BenchArgs& args) {
         }
         m.solveMs = summarize(ms);
         m.iterations = summarize(its);
+        const double p99StepMedian = stepMedians.empty() ? m.solveMs.p99 : summarize(stepMedians).p99;
         m.failures = failures / repeat;
         std::cout << std::fixed << "| " << toString(d) << " | " << s.name << " | " << N << " | "
                   << m.steps << " | " << std::setprecision(3) << m.solveMs.median << " | "
@@ -143,6 +157,8 @@ int bench(const BenchArgs& args) {
                                           {"p99_ms", m.solveMs.p99},
                                           {"max_ms", m.solveMs.max},
                                           {"mean_iterations", m.iterations.mean},
+                                          {"most_iterations", m.iterations.max},
+                                          {"p99_step_median_ms", p99StepMedian},
                                           {"failures", m.failures},
                                           {"deadline_misses", m.deadlineMisses},
                                           // RTI: the preparation after each control, apart
@@ -173,8 +189,10 @@ VerbAction defineBench(CLI::App& verb) {
   verb.add_option("--json", a->json,
                   "also write one JSON record per case: design, scenario, N, steps,\n"
                   "repeat, solver, rti, linear_solver, median_ms, mean_ms, p95_ms,\n"
-                  "p99_ms, max_ms, mean_iterations, failures, deadline_misses,\n"
-                  "prepare_median_ms, prepare_p99_ms (--rti: the preparation)")
+                  "p99_ms, max_ms, mean_iterations, most_iterations (in one step),\n"
+                  "p99_step_median_ms (the p99 over each step's median of the\n"
+                  "R repetitions), failures, deadline_misses, prepare_median_ms,\n"
+                  "prepare_p99_ms (--rti: the preparation)")
       ->type_name("FILE");
   verb.add_flag("--quiet", a->quiet, "no lines on stderr (the table still goes to stdout)");
   addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/riccati/log_sum.hpp"
+
 namespace wmr::riccati {
 
 namespace {
@@ -110,15 +112,17 @@ bool IpmSolver::evaluate(const Iterate& it, bool second) {
     }
     ok = fn_.terminalHessian(xN, rN, 1.0, mu, term_.W) && ok;
   }
-  bool finite = std::isfinite(term_.cost) && term_.grad.allFinite() && term_.h.allFinite() &&
-                term_.J.allFinite() && (!second || term_.W.allFinite());
-  for (int k = 0; k < d_.N && finite; ++k) {
+  // Every value finite: a sum of them is (NaN and Inf propagate through it), unless the
+  // they are near the largest double (1e308), which is as wrong for this problem.
+  double sum = term_.cost + term_.grad.sum() + term_.h.sum() + term_.J.sum() +
+               (second ? term_.W.sum() : 0.0);
+  for (int k = 0; k < d_.N; ++k) {
     const StageEval& e = ev_[k];
-    finite = std::isfinite(e.cost) && e.lx.allFinite() && e.lu.allFinite() &&
-             e.inc.allFinite() && e.A.allFinite() && e.B.allFinite();
+    sum += e.cost + e.lx.sum() + e.lu.sum() + e.inc.sum() + e.A.sum() + e.B.sum();
     if (second)
-      for (double h : e.H) finite = finite && std::isfinite(h);
+      for (double h : e.H) sum += h;
   }
+  const bool finite = std::isfinite(sum);
   return ok && finite;
 }
 
@@ -352,7 +356,8 @@ template <class StageAt, class TerminalAt>
 bool IpmSolver::merit(const Iterate& it, double mu, StageAt stageAt, TerminalAt terminalAt,
                       double& phi, double& theta) const {
   const int N = d_.N;
-  double f = 0.0, barrier = 0.0, l1 = 0.0;
+  double f = 0.0, l1 = 0.0;
+  LogSum barrier;
   for (int k = 0; k < N; ++k) {
     double cost;
     Vec3 next;
@@ -360,7 +365,7 @@ bool IpmSolver::merit(const Iterate& it, double mu, StageAt stageAt, TerminalAt 
     f += cost;
     l1 += (it.x[k + 1] - next).lpNorm<1>();
     for (int i = 0; i < 2; ++i)
-      barrier += std::log(it.u[k](i) - lo_(i)) + std::log(hi_(i) - it.u[k](i));
+      barrier.add((it.u[k](i) - lo_(i)) * (hi_(i) - it.u[k](i)));
   }
   TermVec h;
   double fN;
@@ -369,9 +374,9 @@ bool IpmSolver::merit(const Iterate& it, double mu, StageAt stageAt, TerminalAt 
   for (int j = 0; j < d_.ne; ++j) l1 += std::abs(h(eqRow_[j]) - rowLo_[eqRow_[j]]);
   for (int j = 0; j < d_.ni; ++j) {
     l1 += std::abs(inSign_[j] * (h(inRow_[j]) - inBound_[j]) - it.s(j));
-    barrier += std::log(it.s(j));
+    barrier.add(it.s(j));
   }
-  phi = f - mu * barrier;
+  phi = f - mu * barrier.value();
   theta = l1;
   return std::isfinite(phi) && std::isfinite(theta);
 }
