@@ -3,14 +3,12 @@
 #include <cmath>
 
 #include "core/model/unicycle.hpp"
+#include "core/ocp/error_derivatives.hpp"
 #include "core/ocp/terminal_region.hpp"
-#include "core/util/dual.hpp"
 
 namespace wmr {
 
 namespace {
-using D3 = ad::Dual<double, 3>;
-using H3 = ad::Dual2<3>;
 
 template <class T>
 void pieceRows(const T& x, const T& y, const T& th, const ReferenceSample& r, RegionPiece p, T* h) {
@@ -58,36 +56,53 @@ void TerminalRegionPieces::constraints(const State& xN, const ReferenceSample& r
   pieceRows(xN(0), xN(1), xN(2), r, p_, h);
 }
 
+// The rows are linear in the error state, h = A e, so their Jacobian is A J_e and their
+// curvature that of e (core/ocp/error_derivatives.hpp).
 void TerminalRegionPieces::jacobian(const State& xN, const ReferenceSample& r, int row0, int col0,
                                     TripletSink& out) const {
-  D3 h[3];
-  pieceRows(ad::seed1<3>(xN(0), 0), ad::seed1<3>(xN(1), 1), ad::seed1<3>(xN(2), 2), r, p_, h);
+  const ErrorDerivatives d = errorDerivatives(xN, r);
+  double A[3][3];
+  rowMatrix(A);
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out.add(row0 + i, col0 + j, h[i].d[j]);
+    for (int j = 0; j < 3; ++j)
+      out.add(row0 + i, col0 + j, A[i][0] * d.J[0][j] + A[i][1] * d.J[1][j] + A[i][2] * d.J[2][j]);
+}
+
+void TerminalRegionPieces::rowMatrix(double (&A)[3][3]) const {
+  for (int j = 0; j < 3; ++j) {
+    const double unit[3] = {j == 0 ? 1.0 : 0.0, j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0};
+    double h[3];
+    rows(unit[0], unit[1], unit[2], p_, h);
+    for (int i = 0; i < 3; ++i) A[i][j] = h[i];
+  }
 }
 
 double TerminalRegionPieces::cost(const State& xN, const ReferenceSample& r) const {
   return TerminalRegion::terminalCost(xN(0), xN(1), xN(2), r);  // (12)
 }
 
+// (12), g = 1/2 e' e: gradient J_e' e; Hessian J_e' J_e + sum_j e_j d2 e_j.
 void TerminalRegionPieces::addCostGradient(const State& xN, const ReferenceSample& r,
                                            double* g) const {
-  const D3 c = TerminalRegion::terminalCost(ad::seed1<3>(xN(0), 0), ad::seed1<3>(xN(1), 1),
-                                            ad::seed1<3>(xN(2), 2), r);
-  for (int j = 0; j < 3; ++j) g[j] += c.d[j];
+  const ErrorDerivatives d = errorDerivatives(xN, r);
+  for (int j = 0; j < 3; ++j) g[j] += d.e[0] * d.J[0][j] + d.e[1] * d.J[1][j] + d.e[2] * d.J[2][j];
 }
 
 void TerminalRegionPieces::hessian(const State& xN, const ReferenceSample& r, double sigma,
                                    const double* mu, int col0, TripletSink& out) const {
-  const H3 X = ad::seed2<3>(xN(0), 0), Y = ad::seed2<3>(xN(1), 1), T = ad::seed2<3>(xN(2), 2);
-  const H3 g = TerminalRegion::terminalCost(X, Y, T, r);
-  H3 h[3];
-  pieceRows(X, Y, T, r, p_, h);
+  const ErrorDerivatives d = errorDerivatives(xN, r);
+  double A[3][3];
+  rowMatrix(A);
+  // The weight of each error coordinate's curvature: sigma e_j from the cost, mu' A_j from
+  // the rows; theta_e has none.
+  double w[2];
+  for (int j = 0; j < 2; ++j) w[j] = sigma * d.e[j] + mu[0] * A[0][j] + mu[1] * A[1][j] + mu[2] * A[2][j];
   for (int a = 0; a < 3; ++a)
-    for (int b = 0; b <= a; ++b)
-      out.add(col0 + a, col0 + b,
-              sigma * ad::hessian(g, a, b) + mu[0] * ad::hessian(h[0], a, b) +
-                  mu[1] * ad::hessian(h[1], a, b) + mu[2] * ad::hessian(h[2], a, b));
+    for (int b = 0; b <= a; ++b) {
+      double v = w[0] * d.H[0][a][b] + w[1] * d.H[1][a][b];
+      for (int j = 0; j < 3; ++j) v += sigma * d.J[j][a] * d.J[j][b];
+      out.add(col0 + a, col0 + b, v);
+    }
 }
 
 }  // namespace wmr

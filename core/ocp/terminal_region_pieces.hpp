@@ -62,6 +62,8 @@ class TerminalRegionPieces final : public TerminalPieces {
   bool seedsColdStart() const override { return true; }
 
  private:
+  void rowMatrix(double (&A)[3][3]) const;  // h = A e on this piece
+
   RegionPiece p_;
 };
 
