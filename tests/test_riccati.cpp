@@ -479,16 +479,25 @@ class TestRiccati : public QObject {
     QTest::addColumn<double>("y0");
     QTest::addColumn<double>("theta0");
     QTest::addColumn<int>("N");
-    const QString f = "forward-90";
-    QTest::newRow("(-0.43, 0, -pi)") << f << -0.4285714285714288 << 0.0 << -3.14159 << 30;
-    QTest::newRow("(-0.43, 0, -0.71 pi)") << f << -0.4285714285714288 << 0.0 << -2.243992857142857 << 30;
-    QTest::newRow("(-2.14, 0, -0.43 pi)") << f << -2.142857142857143 << 0.0 << -1.3463957142857144 << 30;
-    QTest::newRow("(1.29, 0, pi)") << f << 1.2857142857142856 << 0.0 << 3.14159 << 30;
+    QTest::addColumn<QString>("design");
+    const QString f = "forward-90", r = "region", e = "equality";
+    QTest::newRow("(-0.43, 0, -pi)") << f << -0.4285714285714288 << 0.0 << -3.14159 << 30 << r;
+    QTest::newRow("(-0.43, 0, -0.71 pi)") << f << -0.4285714285714288 << 0.0 << -2.243992857142857 << 30 << r;
+    QTest::newRow("(-2.14, 0, -0.43 pi)") << f << -2.142857142857143 << 0.0 << -1.3463957142857144 << 30 << r;
+    QTest::newRow("(1.29, 0, pi)") << f << 1.2857142857142856 << 0.0 << 3.14159 << 30 << r;
     QTest::newRow("N = 10, (-0.49, -1.00, -2.30)") << f << -0.4925399589334436 << -0.99635226922118036
-                                                   << -2.2986069225675196 << 10;
+                                                   << -2.2986069225675196 << 10 << r;
     QTest::newRow("parallel-0, N = 10, (-2.49, -1.00, -2.30)")
         << QString("parallel-0") << -2.4925399589334436 << -0.99635226922118036
-        << -2.2986069225675196 << 10;
+        << -2.2986069225675196 << 10 << r;
+    // The terminal equality from starts where the cold roll-out's solve runs into the
+    // iteration limit (226 and more iterations, where Ipopt takes 55), every step from a
+    // robot at rest: the seed without the terminal rows reaches it.
+    QTest::newRow("equality, (0.16, 0.40, -1.32)") << f << 0.15860606896531948 << 0.40267535343747363
+                                                   << -1.3187378047502905 << 30 << e;
+    QTest::newRow("equality, parallel-0, (-2.87, 1.11, 2.58)")
+        << QString("parallel-0") << -2.8738546294996379 << 1.1053886826975177 << 2.5846388426255826
+        << 30 << e;
   }
   void coldStartsFarFromTheGoalReachIt() {
     QFETCH(QString, scenario);
@@ -496,8 +505,9 @@ class TestRiccati : public QObject {
     QFETCH(double, y0);
     QFETCH(double, theta0);
     QFETCH(int, N);
+    QFETCH(QString, design);
     Scenario sc = *findScenario(scenario.toStdString());
-    sc.design = TerminalDesign::Region;
+    sc.design = design == "equality" ? TerminalDesign::Equality : TerminalDesign::Region;
     sc.start = Pose{x0, y0, theta0};
     sc.N = N;
     Simulator plant;

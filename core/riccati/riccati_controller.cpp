@@ -45,9 +45,13 @@ struct RiccatiController::Memory {
   SolverOptions options;
   double timeLimit = 0.0;
   std::optional<IpmSolver> solver;  // rebuilt when regularPieces changes (the rows with it)
-  // A cold start of a terminal ingredient that asks for it (the region's cone (18) and its
-  // vertex) is first solved without the ingredient, as core/nmpc/region_seed.hpp does.
+  // The problem without the terminal ingredient, whose plan seeds a cold start: first, where
+  // the ingredient asks for it (the region's cone (18) and its vertex), as
+  // core/nmpc/region_seed.hpp does; after the cold roll-out has failed, for any other
+  // ingredient with rows (the terminal equality from starts where that solve runs into the
+  // iteration limit).
   std::optional<IpmSolver> seed;
+  bool seedFirst = false;
   std::vector<ReferenceSample> refs;
   Iterate previous;  // the last good solution, shifted once per step since
   bool havePrevious = false;
@@ -62,7 +66,9 @@ struct RiccatiController::Memory {
         refs(ocp.dims.N + 1), previous(solver->dims()) {
     const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * ocp.model.dt;
     timeLimit = std::min(wanted, SolverOptions::kLongestTimeLimit);
-    if (ocp.terminal->seedsColdStart()) seed.emplace(ocp.with(TerminalDesign::None), toRiccatiOptions(opt));
+    seedFirst = ocp.terminal->seedsColdStart();
+    if (seedFirst || ocp.terminal->rows() > 0)
+      seed.emplace(ocp.with(TerminalDesign::None), toRiccatiOptions(opt));
   }
 };
 
@@ -113,17 +119,13 @@ void RiccatiController::setRiccatiOptions(const riccati::RiccatiOptions& o) {
   if (m_->seed) m_->seed->setOptions(o);
 }
 
-namespace {
-
-
-}  // namespace
-
 // A converged solve. Its starts, in turn while the deadline allows, until one solves:
 //  1. the shifted plan (warm), when there is one;
 //  2. the roll-out seeded by the problem without the terminal ingredient, primal and dual,
 //     the barrier restarted small (where the ingredient asks: the region's cone (18));
 //  3. the roll-out itself (a cold start);
-//  4. the seed's plan with the barrier's cold multipliers (Ipopt's seeded start).
+//  4. the seeded start of 2, where the ingredient did not ask for it first;
+//  5. the seed's plan with the barrier's cold multipliers (Ipopt's seeded start).
 // A start from which the line search fails even after the roll-out restoration
 // (IpmSolver::restore) can succeed from another one; one that fails the same way every
 // step holds the robot still.
@@ -147,12 +149,17 @@ riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::ste
     riccati::shiftForWarmStart(s, m.refs, it);
     if (attempt(true, 0.0)) return res;
   }
-  bool seeded = false;
-  if (m.seed) {
-    riccati::coldStart(s, x, m.refs, m.seed->iterate());
-    m.seed->setProblem(x, m.refs);
-    seeded = solved(m.seed->solve(false, deadline).status);
-  }
+  // The seed's solve, once per step, when a start needs it.
+  bool seedSolved = false, seedTried = false;
+  const auto solveSeed = [&] {
+    if (!seedTried && m.seed) {
+      seedTried = true;
+      riccati::coldStart(s, x, m.refs, m.seed->iterate());
+      m.seed->setProblem(x, m.refs);
+      seedSolved = solved(m.seed->solve(false, deadline).status);
+    }
+    return seedSolved;
+  };
   // The seed's plan and the multipliers of the rows both problems share (continuity, (21));
   // the terminal rows' multipliers, and with `duals` false all of them, are the barrier's
   // cold start (coldStart() zeroes them).
@@ -166,13 +173,15 @@ riccati::IpmResult RiccatiController::converged(const State& x, std::chrono::ste
   };
   // A barrier restarted small (muInitSeeded), not at a cold start's 0.1, keeps the seed's
   // plan: from 0.1 the first steps left it and some solves ended at the vertex of (18).
-  if (seeded) {
+  const auto seeded = [&] {
     fromSeed(true);
-    if (attempt(true, m.solver->options().muInitSeeded)) return res;
-  }
+    return attempt(true, m.solver->options().muInitSeeded);
+  };
+  if (m.seedFirst && solveSeed() && seeded()) return res;
   riccati::coldStart(s, x, m.refs, it);
   if (attempt(false, 0.0)) return res;
-  if (seeded) {
+  if (!m.seedFirst && solveSeed() && seeded()) return res;
+  if (seedSolved) {
     fromSeed(false);
     attempt(false, 0.0);
   }
