@@ -133,6 +133,35 @@ class TestClosedLoop : public QObject {
   }
 
   // The CSV log reads back, and gamma recomputed from it equals the reported one.
+  // Random starts from which every cold Ipopt solve failed, so that the robot, at rest,
+  // failed the same way at every step (bench-robustness, seed 1): a cold start that fails
+  // now tries the next (the seeded start, the roll-out), and the loops park.
+  void coldStartsThatFailTryTheNext_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<double>("x0");
+    QTest::addColumn<double>("y0");
+    QTest::addColumn<double>("theta0");
+    QTest::newRow("equality, forward-90, (3.74, 0.33, -0.51)")
+        << "forward-90" << 3.7379118170389019 << 0.32980204396037793 << -0.51102070134310917;
+    QTest::newRow("equality, parallel-0, (-1.39, 4.73, -2.70)")
+        << "parallel-0" << -1.3898338011227613 << 4.7251986158942074 << -2.7006057701540813;
+  }
+  void coldStartsThatFailTryTheNext() {
+    QFETCH(QString, scenario);
+    QFETCH(double, x0);
+    QFETCH(double, y0);
+    QFETCH(double, theta0);
+    Scenario s = *findScenario(scenario.toStdString());
+    s.design = TerminalDesign::Equality;
+    s.start = Pose{x0, y0, theta0};
+    Simulator sim;
+    ClosedLoopRunner runner(s, sim, untimedRun());
+    const RunOutcome out = runner.run();
+    const RunMetrics m = computeMetrics(s, runner.records(), out);
+    QCOMPARE(m.failures, 0);
+    QVERIFY2(m.finalPositionError < 1e-3, qPrintable(QString::number(m.finalPositionError)));
+  }
+
   void csvLogReadsBack() {
     Scenario s = *findScenario("forward-180");
     Simulator sim;

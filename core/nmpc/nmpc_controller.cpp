@@ -103,7 +103,11 @@ struct NmpcController::Memory {
   PrimalDual previous;
   bool havePrevious = false;
   FallbackPlan fallback;
-  std::optional<nmpc::RegionSeed> seed;  // cold starts where the terminal ingredient asks
+  // The problem without the terminal ingredient, whose plan seeds a cold start: first where
+  // the ingredient asks for it (the region), after the roll-out has failed for any other
+  // ingredient with rows (the equality), as the structured solver's chain does.
+  std::optional<nmpc::RegionSeed> seed;
+  bool seedFirst = false;
 
   bool usesMumps() const {
     if (!cold.solver || !warm.solver) return mayUseMumps(options);
@@ -122,7 +126,8 @@ struct NmpcController::Memory {
       k.solver->setTimeLimit(timeLimit);
     }
     nlp = new nmpc::OcpNlp(ocp);
-    if (ocp.terminal->seedsColdStart()) seed.emplace(ocp, options);
+    seedFirst = ocp.terminal->seedsColdStart();
+    if (seedFirst || ocp.terminal->rows() > 0) seed.emplace(ocp, options);
   }
 };
 
@@ -186,27 +191,49 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   m.nlp->setProblem(x, refs);
 
   // Waiting for another controller's solve is not part of this one's solve time; the
-  // seed of a cold region solve is.
+  // seed of a cold solve is.
   auto ipoptLock = lockFor(m.usesMumps());
   const auto t0 = std::chrono::steady_clock::now();
-  m.nlp->setDeadline(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(m.timeLimit)));
+  const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(m.timeLimit));
+  m.nlp->setDeadline(deadline);
 
   const bool warm = m.options.warmStart && m.havePrevious;
-  PrimalDual start = warm ? nmpc::shifted(m.ocp, m.previous, refs) : nmpc::coldStart(m.ocp, x, refs);
-  if (!warm && m.seed) {
-    if (auto seeded = m.seed->solve(x, refs, start)) start = std::move(*seeded);
-  }
-  m.nlp->setStart(start);
   StartSolver& k = warm ? m.warm : m.cold;
-
-  Ipopt::ApplicationReturnStatus st;
-  try {
-    st = k.solver->optimize(m.nlp, !k.optimizedOnce);
-    k.optimizedOnce = true;
-  } catch (const std::exception& e) {
-    st = Ipopt::Internal_Error;
-    r.message = std::string("Ipopt threw: ") + e.what();
+  Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
+  r.iterations = 0;
+  // One solve from `start`; true when it ends the step (solved, or out of time).
+  const auto attempt = [&](const PrimalDual& start) {
+    m.nlp->setStart(start);
+    r.message.clear();
+    try {
+      st = k.solver->optimize(m.nlp, !k.optimizedOnce);
+      k.optimizedOnce = true;
+    } catch (const std::exception& e) {
+      st = Ipopt::Internal_Error;
+      r.message = std::string("Ipopt threw: ") + e.what();
+    }
+    r.iterations += k.solver->iterations();
+    return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level ||
+           m.nlp->deadlineHit() || std::chrono::steady_clock::now() >= deadline;
+  };
+  if (warm) {
+    attempt(nmpc::shifted(m.ocp, m.previous, refs));
+  } else {
+    // A cold start, in turn while the deadline allows, until one solves: the seeded start
+    // (where the ingredient asks), the roll-out, the seeded start (where it did not). From a
+    // robot at rest a start that fails fails the same way every step, and the robot stays.
+    const PrimalDual roll = nmpc::coldStart(m.ocp, x, refs);
+    std::optional<PrimalDual> seeded;
+    bool seedTried = false;
+    const auto seededStart = [&]() -> const std::optional<PrimalDual>& {
+      if (!seedTried && m.seed) seeded = m.seed->solve(x, refs, roll);
+      seedTried = true;
+      return seeded;
+    };
+    bool done = m.seedFirst && seededStart() && attempt(*seeded);
+    if (!done) done = attempt(roll);
+    if (!done && !m.seedFirst && seededStart()) attempt(*seeded);
   }
   r.solveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.status = mapStatus(st);
@@ -215,7 +242,6 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
     r.status = SolveStatus::TimeLimit;
     r.message = "time limit of the step reached";
   }
-  r.iterations = k.solver->iterations();
 
   // The plan as Ipopt left it (the solution, or its last iterate on failure).
   const Layout L = m.nlp->layout();
