@@ -26,8 +26,8 @@ IncrementDerivatives rk4Derivatives(double theta, double v, double omega, double
     const double thEnd = th + hs * omega;
     const SinCos nm = sinCos(thMid), n1 = sinCos(thEnd);
     const double cm = nm.c, sm = nm.s, c1 = n1.c, s1 = n1.s;
-    // The value exactly as rk4<double, KernelTrig> sums it, so that the residuals of the continuity rows
-    // and the line search's roll-out agree to the last bit.
+    // The value exactly as rk4<double, KernelTrig> sums it, so that the residuals of the
+    // continuity rows and the line search's roll-out agree to the last bit.
     r.value.dx = r.value.dx + (hs / 6.0) * (v * (c0 + 4.0 * cm + c1));
     r.value.dy = r.value.dy + (hs / 6.0) * (v * (s0 + 4.0 * sm + s1));
     add(aMid, 4.0 * hs / 6.0, cm, sm);

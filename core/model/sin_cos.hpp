@@ -1,8 +1,8 @@
 #pragma once
 // sin and cos of one angle together, for the model's hot loops. glibc's sin and cos save and
 // restore the floating-point rounding mode on every call, and on this project's machines that
-// was half of their time; both were about 40 % of a structured solve (docs/performance.md,
-// "Where a structured step's time goes"). This kernel is a Cody-Waite reduction to
+// was half of their time; both were about a third of a structured solve (docs/performance.md,
+// "the model's own sines"). This kernel is a Cody-Waite reduction to
 // |r| <= pi/4 followed by the Taylor series of sin and cos there, truncated where the next
 // term is below 1e-19 relative; it agrees with glibc to within 2 ulp for |x| < 1e5
 // (test_model sinCosAgreesWithTheLibrary) and falls back to it beyond, and for inf and NaN.

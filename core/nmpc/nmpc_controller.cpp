@@ -127,7 +127,7 @@ struct NmpcController::Memory {
     }
     nlp = new nmpc::OcpNlp(ocp);
     seedFirst = ocp.terminal->seedsColdStart();
-    if (seedFirst || ocp.terminal->rows() > 0) seed.emplace(ocp, options);
+    if (ocp.terminal->rows() > 0) seed.emplace(ocp, options);
   }
 };
 

@@ -5,6 +5,7 @@
 // vanishing gradients; Ipopt then often fails to converge (parallel-270, parallel-0 at
 // N = 60). Solving the same problem without terminal ingredients first gives a start whose
 // terminal state lies off the vertex. Used only for cold solves: warm solves do not need it.
+// NmpcController also tries it after a failed cold roll-out of the terminal equality.
 #include <optional>
 
 #include "core/nmpc/ipopt_solver.hpp"

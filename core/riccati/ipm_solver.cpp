@@ -112,7 +112,7 @@ bool IpmSolver::evaluate(const Iterate& it, bool second) {
     }
     ok = fn_.terminalHessian(xN, rN, 1.0, mu, term_.W) && ok;
   }
-  // Every value finite: a sum of them is (NaN and Inf propagate through it), unless the
+  // Every value finite: then so is their sum (NaN and Inf propagate through it), unless
   // they are near the largest double (1e308), which is as wrong for this problem.
   double sum = term_.cost + term_.grad.sum() + term_.h.sum() + term_.J.sum() +
                (second ? term_.W.sum() : 0.0);

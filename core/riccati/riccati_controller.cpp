@@ -67,8 +67,7 @@ struct RiccatiController::Memory {
     const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * ocp.model.dt;
     timeLimit = std::min(wanted, SolverOptions::kLongestTimeLimit);
     seedFirst = ocp.terminal->seedsColdStart();
-    if (seedFirst || ocp.terminal->rows() > 0)
-      seed.emplace(ocp.with(TerminalDesign::None), toRiccatiOptions(opt));
+    if (ocp.terminal->rows() > 0) seed.emplace(ocp.with(TerminalDesign::None), toRiccatiOptions(opt));
   }
 };
 
