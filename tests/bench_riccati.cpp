@@ -39,7 +39,7 @@ Figures run(Scenario sc, const std::string& solver, int repeat, bool smoothRows 
     Simulator plant;
     RunOptions o;
     o.solver.solver = solver;
-    o.solver.timeLimit = limits::kTimeLimit.hi;  // measure, do not cut
+    o.solver.timeLimit = 0.0;  // the default: measure, do not cut
     std::unique_ptr<Controller> c = makeController(sc, o.solver, o.substeps);
     if (auto* rc = dynamic_cast<RiccatiController*>(c.get()); rc && smoothRows) {
       riccati::RiccatiOptions ro = rc->riccatiOptions();

@@ -43,6 +43,9 @@ Loop runLoop(Scenario sc, const std::string& solver, const SimulatorOptions& sim
   Simulator plant(sim);
   RunOptions o;
   o.solver.solver = solver;
+  // The real-time limit of a robot (80 % of dt) unless one is given: the table is about what
+  // a robot would have seen.
+  o.solver.realTime = true;
   if (timeLimit > 0.0) o.solver.timeLimit = timeLimit;
   ClosedLoopRunner runner(sc, plant, o);
   const RunOutcome outcome = runner.run();

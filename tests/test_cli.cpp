@@ -104,8 +104,7 @@ class TestCli : public QObject {
     QFETCH(QString, design);
     QJsonObject m[2];
     for (int i = 0; i < 2; ++i) {
-      const Result r = cli({"run", "--scenario", scenario, "--design", design, "--json", "--quiet",
-                            "--time-limit", "3600", "--tol", "1e-8", "--solver", i ? "riccati" : "ipopt"});
+      const Result r = cli({"run", "--scenario", scenario, "--design", design, "--json", "--quiet", "--tol", "1e-8", "--solver", i ? "riccati" : "ipopt"});
       QCOMPARE(r.code, 0);
       m[i] = QJsonDocument::fromJson(r.out.toUtf8()).object();
       QCOMPARE(m[i]["failures"].toInt(), 0);
@@ -118,7 +117,7 @@ class TestCli : public QObject {
     QTemporaryDir dir;
     const QString path = dir.filePath("bench.json");
     const Result b = cli({"bench", "--scenarios", scenario, "--designs", design, "--N", "30",
-                          "--solver", "riccati", "--json", path, "--time-limit", "3600"});
+                          "--solver", "riccati", "--json", path});
     QCOMPARE(b.code, 0);
     QFile f(path);
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -132,15 +131,85 @@ class TestCli : public QObject {
     QVERIFY(r.err.contains("--solver"));
   }
 
-  // A run whose every solve failed still completes, and its summary says what that means.
-  void everySolveFailedIsAWarning() {
+  // A run whose every solve failed is a failure: its summary, its JSON and its log say so in
+  // the same words, and it exits 1 (the log and the metrics are still written).
+  void everySolveFailedIsAFailure() {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("failed.csv");
     const Result r = cli({"run", "--scenario", "forward-90", "--design", "equality", "--N", "2",
-                          "--duration", "3", "--quiet", "--time-limit", "3600"});
-    QCOMPARE(r.code, 0);
+                          "--duration", "3", "--quiet", "--csv", csv});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.out.contains("forward-90 / equality: failed: every solve failed (10 of 10), 10 steps"),
+             qPrintable(r.out));
+    QVERIFY2(!r.out.contains("completed"), qPrintable(r.out));
     QVERIFY2(r.out.contains("WARNING: every solve failed (10 of 10)"), qPrintable(r.out));
+    QVERIFY2(readFile(csv).contains("# outcome: failed: every solve failed (10 of 10)\n"),
+             qPrintable(readFile(csv).left(2000)));
+    const Result j = cli({"run", "--scenario", "forward-90", "--design", "equality", "--N", "2",
+                          "--duration", "3", "--quiet", "--json"});
+    QCOMPARE(j.code, 1);
+    const QJsonObject o = QJsonDocument::fromJson(j.out.toUtf8()).object();
+    QCOMPARE(o["end"].toString(), QString("every_solve_failed"));
+    QCOMPARE(o["outcome"].toString(), QString("failed: every solve failed (10 of 10)"));
+    QCOMPARE(o["failed_solves"].toInt(), 10);
+
     const Result ok = cli({"run", "--scenario", "forward-90", "--design", "equality",
-                           "--duration", "3", "--quiet", "--time-limit", "3600"});
-    QVERIFY2(!ok.out.contains("WARNING"), qPrintable(ok.out));
+                           "--duration", "3", "--quiet", "--json"});
+    QCOMPARE(ok.code, 0);
+    const QJsonObject k = QJsonDocument::fromJson(ok.out.toUtf8()).object();
+    QCOMPARE(k["end"].toString(), QString("completed"));
+    QCOMPARE(k["outcome"].toString(), QString("completed"));
+    QCOMPARE(k["depends_on_machine"].toBool(), false);
+  }
+
+  // By default no solve is cut short by the clock; --paced, --robot and --time-limit make the
+  // results depend on the machine, and the summary, the JSON and the log say so.
+  void theSummarySaysWhetherTheClockLimitedTheSolves() {
+    const Result plain = cli({"run", "--scenario", "forward-90", "--design", "region", "--duration", "3",
+                              "--quiet"});
+    QCOMPARE(plain.code, 0);
+    QVERIFY2(plain.out.contains("not the clock: the same control on every machine"), qPrintable(plain.out));
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("timed.csv");
+    const Result timed = cli({"run", "--scenario", "forward-90", "--design", "region", "--duration", "3",
+                              "--quiet", "--time-limit", "0.5", "--csv", csv});
+    QCOMPARE(timed.code, 0);
+    QVERIFY2(timed.out.contains("solves limited to 500.0 ms of wall clock: the control depends on the machine"),
+             qPrintable(timed.out));
+    QVERIFY2(readFile(csv).contains("# solver.deterministic: no:"), qPrintable(readFile(csv).left(3000)));
+    const Result paced = cli({"run", "--scenario", "forward-90", "--design", "region", "--duration", "0.9",
+                              "--quiet", "--paced", "--speed", "10", "--json"});
+    QCOMPARE(paced.code, 0);
+    const QJsonObject p = QJsonDocument::fromJson(paced.out.toUtf8()).object();
+    QCOMPARE(p["depends_on_machine"].toBool(), true);
+    QCOMPARE(p["time_limit_s"].toDouble(), 0.8 * 0.3);
+  }
+
+  // An unknown verb is an error whatever follows it: `VERB --help` of a verb that does not
+  // exist printed the main usage and exited 0.
+  void unknownVerbIsAnErrorEvenWithHelp_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::newRow("lesson --help") << QStringList{"lesson", "--help"};
+    QTest::newRow("lesson") << QStringList{"lesson"};
+    QTest::newRow("--help lesson") << QStringList{"--help", "lesson"};
+    QTest::newRow("lesson --version") << QStringList{"lesson", "--version"};
+  }
+  void unknownVerbIsAnErrorEvenWithHelp() {
+    QFETCH(QStringList, args);
+    const Result r = cli(args);
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains("unknown verb 'lesson'"), qPrintable(r.err));
+    QVERIFY(r.out.isEmpty());
+    QCOMPARE(cli({"run", "--help"}).code, 0);  // a verb's help is still help
+  }
+
+  // Ipopt's own settings on the structured solver (the default) would do nothing.
+  void ipoptSettingsNeedIpopt() {
+    const Result r = cli({"run", "--scenario", "forward-90", "--linear-solver", "mumps", "--quiet"});
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains("--linear-solver is Ipopt's: add --solver ipopt"), qPrintable(r.err));
+    QCOMPARE(cli({"run", "--scenario", "forward-90", "--solver", "ipopt", "--linear-solver", "mumps",
+                  "--duration", "0.9", "--quiet"}).code, 0);
   }
 
   void benchWritesOneRecordPerCase_data() {
@@ -153,8 +222,7 @@ class TestCli : public QObject {
     QTemporaryDir dir;
     const QString path = dir.filePath("bench.json");
     const Result r = cli({"bench", "--scenarios", "forward-90,circle", "--designs", "equality,region",
-                          "--N", "30", "--linear-solver", linearSolver, "--json", path,
-                          "--time-limit", "3600"});  // no deadline: 0 failures on a slow machine too
+                          "--N", "30", "--solver", "ipopt", "--linear-solver", linearSolver, "--json", path});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(r.out.startsWith("| design | scenario | N | steps | median (ms)"));
     QCOMPARE(r.out.count("\n| equality |") + r.out.count("\n| region |"), 4);
@@ -207,7 +275,7 @@ class TestCli : public QObject {
     QTest::newRow("negative time limit") << QStringList{"--time-limit", "-1"} << "--time-limit";
     QTest::newRow("NaN time limit") << QStringList{"--time-limit", "nan"} << "--time-limit";
     QTest::newRow("zero tolerance") << QStringList{"--tol", "0"} << "--tol";
-    QTest::newRow("rti on ipopt") << QStringList{"--rti"} << "--rti needs --solver riccati";
+    QTest::newRow("rti on ipopt") << QStringList{"--rti", "--solver", "ipopt"} << "--rti needs --solver riccati";
     // Bounded work: each of these once overflowed a conversion or ran for hours.
     QTest::newRow("dt 1e-300") << QStringList{"--dt", "1e-300"} << "--dt";
     QTest::newRow("dt 1e-6") << QStringList{"--dt", "1e-6"} << "--dt";
@@ -278,8 +346,7 @@ class TestCli : public QObject {
   // per design and a log per design; each lane's numbers are those of its design run alone.
   void runCompareMode() {
     QTemporaryDir dir;
-    const QStringList base{"run", "--scenario", "forward-90", "--duration", "3", "--quiet",
-                           "--time-limit", "3600"};  // no deadline: the same on a loaded machine
+    const QStringList base{"run", "--scenario", "forward-90", "--duration", "3", "--quiet"};
     const QString csv = dir.filePath("run.csv");
     Result r = cli(base + QStringList{"--design", "compare", "--json", "--csv", csv});
     QVERIFY2(r.code == 0, qPrintable(r.err));
@@ -448,7 +515,7 @@ class TestCli : public QObject {
       return dir.filePath(name);
     };
     const QStringList run{"run", "--scenario", "forward-90", "--design", "equality", "--duration", "3", "--json",
-                          "--time-limit", "3600"};
+                          "--solver", "ipopt"};
     Result r = cli(run + QStringList{"--ipopt-options", write("bad.opt", "tol 1e-7\nmax_iters 4\n")});
     QCOMPARE(r.code, 64);
     QVERIFY2(r.err.contains("--ipopt-options") && r.err.contains("bad.opt:2") && r.err.contains("max_iters"),
@@ -555,8 +622,7 @@ class TestCli : public QObject {
 
   // bench --quiet keeps stderr quiet (it was accepted and never read); the table stays.
   void benchQuiet() {
-    const QStringList args{"bench", "--scenarios", "forward-90", "--designs", "equality", "--N", "10",
-                           "--time-limit", "3600"};
+    const QStringList args{"bench", "--scenarios", "forward-90", "--designs", "equality", "--N", "10"};
     const Result loud = cli(args);
     const Result quiet = cli(args + QStringList{"--quiet"});
     QCOMPARE(loud.code, 0);

@@ -55,8 +55,7 @@ class TestCliSweep : public QObject {
       const auto col = [&](const char* name) { return row[head.indexOf(name)].toDouble(); };
       // q22 = 1 is forward-90's own, the cells that `run` (which has no --q22) can repeat.
       if (row[1] != "1") continue;
-      const Result one = cli({"run", "--scenario", "forward-90", "--design", "region", "--N", row[0],
-                              "--time-limit", "3600", "--json", "--quiet"});
+      const Result one = cli({"run", "--scenario", "forward-90", "--design", "region", "--N", row[0], "--json", "--quiet"});
       QCOMPARE(one.code, 0);
       const QJsonObject m = QJsonDocument::fromJson(one.out.toUtf8()).object();
       QCOMPARE(col("xe_mm"), m["xe_mm"].toDouble());

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "app/gui/main_window.hpp"
+#include "core/experiment/run_verdict.hpp"
 #include "app/gui/robot_dialog.hpp"
 #include "app/gui/robot_link.hpp"
 #include "app/gui/robot_status_line.hpp"
@@ -193,6 +194,26 @@ class TestGuiRobot : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(w.robotStatusLine()->fullText().contains("lost"), 3000);
     const QString line = w.robotStatusLine()->fullText();
     QVERIFY2(line.contains("no SIP") && !line.contains("no reason given"), qPrintable(line));
+    QVERIFY(verdictOf(out) == RunVerdict::LostRobot);
+    QVERIFY2(cell.startsWith("lost the robot"), qPrintable(cell));
+
+    // The next run finds no robot at all: it could not connect, and shows no metrics (no
+    // |e| of the start pose, no C of solves that never ran), in the table and the bar.
+    muted.stop();
+    QSignalSpy again(w.session(), &RunSession::finished);
+    QTRY_VERIFY_WITH_TIMEOUT(w.runAction()->isEnabled(), 5000);
+    w.runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(again.count() == 1, 20000);
+    const RunOutcome& none = w.session()->outcome(0);
+    QCOMPARE(none.steps, 0);
+    QVERIFY(verdictOf(none) == RunVerdict::CouldNotConnect);
+    const widgets::MetricsTable* t = w.metricsTable();
+    QVERIFY2(t->text(widgets::MetricsTable::kOutcome, 0).startsWith("could not connect"),
+             qPrintable(t->text(widgets::MetricsTable::kOutcome, 0)));
+    for (int r = widgets::MetricsTable::kFinalX; r < widgets::MetricsTable::kRowCount; ++r)
+      QCOMPARE(t->text(widgets::MetricsTable::Row(r), 0), QString("—"));
+    const QString noRobot = w.statusBar()->currentMessage();
+    QVERIFY2(noRobot.contains("could not connect") && !noRobot.contains("|e|"), qPrintable(noRobot));
   }
 
   void stopAndCloseStopTheRobotAtOnce() {

@@ -6,11 +6,16 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QComboBox>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStatusBar>
 #include <QtTest>
 
 #include "app/gui/main_window.hpp"
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/run_verdict.hpp"
 #include "widgets/common/number_format.hpp"
 #include "widgets/editors/experiment_panel.hpp"
 #include "core/scenario/catalogue.hpp"
@@ -86,20 +91,98 @@ class TestGuiRun : public QObject {
   }
 
   // A design that fails every solve (a terminal equality two steps ahead of a goal 2.8 m
-  // away) does not read as a normal finish: the outcome and the status bar say so.
-  void everySolveFailedIsAWarning() {
+  // away) does not read as a normal finish: the outcome, the status bar and the exported
+  // figures' caption say "failed", in the CLI's words.
+  void everySolveFailedIsAFailure() {
     gui::MainWindow w;
     w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
     w.controllerPanel()->field("N")->setValue(2);
     w.experimentPanel()->field("duration")->setValue(3.0);
     w.show();
     runToEnd(w);
-    const RunMetrics m = computeMetrics(w.session()->scenario(0), w.session()->records(0),
-                                        w.session()->outcome(0));
+    const RunOutcome& out = w.session()->outcome(0);
+    const RunMetrics m = computeMetrics(w.session()->scenario(0), w.session()->records(0), out);
     QCOMPARE(m.failures, m.steps);
+    QCOMPARE(out.failedSolves, m.steps);
+    QVERIFY(verdictOf(out) == RunVerdict::EverySolveFailed);
     const QString outcome = w.metricsTable()->text(MetricsTable::kOutcome, 0);
-    QVERIFY2(outcome.contains("warning: every solve failed"), qPrintable(outcome));
-    QVERIFY(w.statusBar()->currentMessage().contains("failed solves"));
+    QVERIFY2(outcome.startsWith("failed: every solve failed (10 of 10)"), qPrintable(outcome));
+    QVERIFY2(!outcome.contains("completed"), qPrintable(outcome));
+    const QString bar = w.statusBar()->currentMessage();
+    QVERIFY2(bar.contains("failed: every solve failed") && !bar.contains("finished") &&
+                 !bar.contains("completed"),
+             qPrintable(bar));
+  }
+
+  // Esc (the Stop action) ends a run as stopped: the outcome and the status bar say so,
+  // never "Run finished" or "completed".
+  void escapeStopsAndSaysStopped() {
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Region);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setSpeedIndex(0);  // slow enough to stop in its middle
+    QSignalSpy done(w.session(), &RunSession::finished);
+    w.runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(w.session()->traces().traces[0].size() >= 2, 30000);
+    QTest::keyClick(&w, Qt::Key_Escape);
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 30000);
+    QVERIFY(w.session()->outcome(0).end == RunEnd::Stopped);
+    const QString bar = w.statusBar()->currentMessage();
+    QVERIFY2(bar.contains("stopped") && !bar.contains("finished") && !bar.contains("completed"),
+             qPrintable(bar));
+    QVERIFY(w.metricsTable()->text(MetricsTable::kOutcome, 0).startsWith("stopped by the user"));
+  }
+
+  // The app on the simulator and `wmr-nmpc-cli run` give the same numbers for the same
+  // settings: neither lets the clock cut a solve short, so they agree bit for bit.
+  void guiAndCliGiveTheSameNumbers_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<double>("duration");
+    QTest::newRow("forward-90") << "forward-90" << 0.0;
+    QTest::newRow("parallel-270") << "parallel-270" << 0.0;
+    QTest::newRow("circle") << "circle" << 20.0;
+    QTest::newRow("eight") << "eight" << 20.0;
+  }
+  void guiAndCliGiveTheSameNumbers() {
+    QFETCH(QString, name);
+    QFETCH(double, duration);
+    gui::MainWindow w;
+    Scenario s = *findScenario(name.toStdString());
+    if (duration > 0.0) s.duration = duration;
+    w.applyScenario(s);
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Compare);
+    runToEnd(w);
+    QCOMPARE(w.session()->laneCount(), 2);
+
+    QProcess cli;
+    cli.start(WMR_CLI, {"run", "--scenario", name, "--design", "compare", "--duration",
+                        QString::number(s.duration, 'g', 17), "--json", "--quiet"});
+    QVERIFY(cli.waitForFinished(120000));
+    QCOMPARE(cli.exitCode(), 0);
+    const QJsonObject byDesign = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+    for (int i = 0; i < 2; ++i) {
+      const Scenario& lane = w.session()->scenario(i);
+      const RunMetrics m = computeMetrics(lane, w.session()->records(i), w.session()->outcome(i));
+      const QJsonObject j = byDesign[QString::fromUtf8(toString(lane.design).data())].toObject();
+      QVERIFY2(!j.isEmpty(), toString(lane.design).data());
+      const auto same = [&](const char* key, double gui) {
+        const double c = j[key].toDouble();
+        QVERIFY2(c == gui, qPrintable(QString("%1 %2: CLI %3, app %4")
+                                          .arg(toString(lane.design).data(), key)
+                                          .arg(c, 0, 'g', 17).arg(gui, 0, 'g', 17)));
+      };
+      same("steps", m.steps);
+      same("xe_mm", m.finalError(0) * 1000.0);
+      same("ye_mm", m.finalError(1) * 1000.0);
+      same("thetae_rad", m.finalError(2));
+      same("gamma", m.gamma);
+      same("failures", m.failures);
+      same("final_v", m.finalVelocity(0));
+      QCOMPARE(j["iterations"].toObject()["median"].toDouble(), m.iterations.median);
+      QCOMPARE(j["outcome"].toString(), QString::fromStdString(describeOutcome(w.session()->outcome(i))));
+      QCOMPARE(j["depends_on_machine"].toBool(), false);
+    }
   }
 
   void compareModeOneTracePerDesign() {
@@ -200,6 +283,9 @@ class TestGuiRun : public QObject {
   void compareStepsBothLanes() {
     QFETCH(QString, linearSolver);
     gui::MainWindow w;
+    auto* nlp = w.findChild<QComboBox*>("solver");
+    QVERIFY(nlp);
+    nlp->setCurrentIndex(nlp->findData(QStringLiteral("ipopt")));  // the KKT solver is Ipopt's
     auto* solver = w.findChild<QComboBox*>("linearSolver");
     QVERIFY(solver);
     solver->setCurrentIndex(solver->findData(linearSolver));

@@ -1,6 +1,7 @@
 #pragma once
 // Tests of mathematics must not depend on the speed of the machine (a sanitizer build, a
-// loaded CI host): their solves run without a wall-clock limit. Only the tests about the
+// loaded CI host): their solves run without a wall-clock limit, which is the default of a run
+// that keeps no real-time schedule (SolverOptions::wallClockLimit). Only the tests about the
 // deadline set one, and they miss it on purpose.
 #include "core/experiment/runner.hpp"
 #include "core/nmpc/solver_options.hpp"
@@ -9,7 +10,8 @@
 namespace wmr::testing {
 
 inline SolverOptions untimed(SolverOptions o = {}) {
-  o.timeLimit = limits::kTimeLimit.hi;
+  o.timeLimit = 0.0;
+  o.realTime = false;
   return o;
 }
 

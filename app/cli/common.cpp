@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iomanip>
 
+#include "core/experiment/run_verdict.hpp"
 #include "core/nmpc/solver_options.hpp"
 #include "core/robot/pioneer_plant.hpp"
 #include "core/scenario/limits.hpp"
@@ -84,10 +85,9 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s) {
 void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp) {
   SolverOptions& o = a.run.solver;
   a.givenSolver = verb.add_option("--solver", o.solver,
-                  "the NLP solver: " + std::string(kSolvers[0]) +
-                      " (default) or the structured Riccati interior\n"
-                      "point method (reads --tol, --max-iter, --time-limit;\n"
-                      "the Ipopt options do not apply)")
+                  "the NLP solver: riccati, the structured Riccati interior\n"
+                  "point method (default; reads --tol, --max-iter,\n"
+                  "--time-limit), or ipopt, the reference (docs/performance.md)")
       ->type_name(joined(kSolvers, "|"));
   a.givenLinearSolver = verb.add_option("--linear-solver", o.linearSolver,
                   "Ipopt's KKT solver (default " + std::string(kLinearSolvers[0]) + ")")
@@ -100,7 +100,9 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
   a.givenMaxIter = verb.add_option("--max-iter", o.maxIterations, "iterations per solve (default 100)")->type_name("N");
   verb.add_option("--substeps", a.run.substeps, "RK4 substeps of the NMPC's model per dt (default 1)")
       ->type_name("N");
-  a.givenTimeLimit = verb.add_option("--time-limit", o.timeLimit, "wall-clock limit per solve (default 0: 80 % of dt)")
+  a.givenTimeLimit = verb.add_option("--time-limit", o.timeLimit, "wall-clock limit per solve; the control then depends on\n"
+                  "the machine (default 0: none, the iteration limit ends a\n"
+                  "solve; with --paced or --robot 80 % of dt)")
       ->type_name("S");
   a.givenIpoptOptions = verb.add_option("--ipopt-options", a.ipoptOptions,
                   "Ipopt options (\"name value\" lines) over core's;\n./ipopt.opt is never read")
@@ -127,6 +129,8 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions
     if (!a.givenTimeLimit->count()) o.timeLimit = file->timeLimit;
     if (!a.givenIpoptOptions->count()) ipoptOptions = file->ipoptOptionsFile;
   }
+  // A paced run keeps a real-time schedule, and its solves the real-time limit.
+  ro.solver.realTime = ro.paced;
   if (!limits::kSpeed.contains(ro.speed)) throw UsageError("--speed must be in " + limits::kSpeed.text());
   if (!limits::kTolerance.contains(ro.solver.tolerance))
     throw UsageError("--tol must be in " + limits::kTolerance.text());
@@ -134,12 +138,19 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions
     throw UsageError("--max-iter must be in " + limits::kIterations.text());
   if (ro.solver.printLevel < 0 || ro.solver.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
   if (!limits::kTimeLimit.contains(ro.solver.timeLimit))
-    throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() + " s (0: 80 % of dt)");
+    throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() +
+                     " s (0: none, or 80 % of dt with --paced or --robot)");
   if (!isSolver(ro.solver.solver)) throw UsageError("--solver must be " + joined(kSolvers, " or "));
   if (ro.solver.realTimeIteration && ro.solver.solver != "riccati")
     throw UsageError("--rti needs --solver riccati (the real-time iteration is the structured solver's)");
   if (!isLinearSolver(ro.solver.linearSolver))
     throw UsageError("--linear-solver must be " + joined(kLinearSolvers, " or "));
+  // Ipopt's own settings on the structured solver would be ignored without a word.
+  if (ro.solver.solver != "ipopt") {
+    if (a.givenLinearSolver->count()) throw UsageError("--linear-solver is Ipopt's: add --solver ipopt");
+    if (a.givenIpoptOptions->count()) throw UsageError("--ipopt-options is Ipopt's: add --solver ipopt");
+    if (a.run.solver.printLevel != 0) throw UsageError("--ipopt-print is Ipopt's: add --solver ipopt");
+  }
   if (!ipoptOptions.empty()) {
     try {
       nmpc::checkIpoptOptionsFile(ipoptOptions);
@@ -191,10 +202,11 @@ std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, co
   return std::make_unique<Simulator>(o);
 }
 
-void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, const RunMetrics& m) {
+void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, const RunMetrics& m,
+                  const SolverOptions& solver) {
   os << std::fixed;
-  os << s.name << " / " << toString(s.design) << ": " << toString(out.end)
-     << (out.message.empty() ? "" : " (" + out.message + ")") << ", " << m.steps << " steps\n"
+  os << s.name << " / " << toString(s.design) << ": " << describeOutcome(out) << ", " << m.steps
+     << " steps\n"
      << std::setprecision(1) << "  final error x_e: " << m.finalError(0) * 1000 << " mm, "
      << m.finalError(1) * 1000 << " mm, " << std::setprecision(4) << m.finalError(2) << " rad\n"
      << "  final velocity: v " << m.finalVelocity(0) << " m/s, omega " << m.finalVelocity(1)
@@ -206,6 +218,12 @@ void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, co
      << "  deadline misses " << m.deadlineMisses << ", solver failures " << m.failures
      << ", controls inside (21): " << (m.controlsInsideBounds ? "yes" : "NO") << "\n";
   if (const std::string w = failureWarning(m); !w.empty()) os << "  WARNING: " << w << "\n";
+  if (solver.dependsOnMachine())
+    os << std::setprecision(1) << "  solves limited to " << solver.wallClockLimit(s.dt) * 1000.0
+       << " ms of wall clock: the control depends on the machine's speed and load\n";
+  else
+    os << "  solves limited by iterations (" << solver.maxIterations
+       << "), not the clock: the same control on every machine\n";
   if (m.tracking)
     os << "  settling time " << std::setprecision(1) << m.settlingTime << " s; after it: position "
        << std::setprecision(1) << m.positionBand * 1000 << " mm, orientation "

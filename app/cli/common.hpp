@@ -78,6 +78,7 @@ SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a,
 // The embedded simulator, or the robot at `robot` (tcp:HOST:PORT | serial:DEV[:BAUD]).
 std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, const SimulatorOptions& o);
 
-void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, const RunMetrics& m);
+void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, const RunMetrics& m,
+                  const SolverOptions& solver);
 
 }  // namespace wmr::cli

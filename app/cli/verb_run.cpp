@@ -17,6 +17,7 @@
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/run_metadata.hpp"
+#include "core/experiment/run_verdict.hpp"
 #include "core/experiment/metrics_json.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/simulation/simulator.hpp"
@@ -101,6 +102,9 @@ int run(const RunArgs& args) {
                      "run each design on its own");
   const SimulatorOptions simOptions = simulatorOptionsFrom(args.simulator, file.simulator);
   RunOptions ro = runOptionsFrom(args.solver, file.solver);
+  // A robot keeps a real-time schedule: its solves keep the real-time limit (the runner
+  // does the same for any real-time plant; set here so that the log says it).
+  if (!args.robot.empty()) ro.solver.realTime = true;
 
   // Every output is checked before the first step: for a robot run, the robot would
   // already have driven when a write fails afterwards.
@@ -132,15 +136,15 @@ int run(const RunArgs& args) {
   if (several) std::fprintf(stderr, "the designs run in lock step, one step of each at a time\n");
   const std::vector<RunOutcome> outs = runner.runAll();
 
-  bool faulted = false, anyStep = false;
+  bool faulted = false, anyStep = false, controlFailedAnywhere = false;
   for (std::size_t i = 0; i < outs.size(); ++i) {
     if (outs[i].end == RunEnd::Faulted) {
       faulted = true;
-      std::fprintf(stderr, "%sfault: %s\n",
-                   several ? laneTag(scenarios[i]).c_str() : "",
-                   outs[i].message.c_str());
+      std::fprintf(stderr, "%s%s\n", several ? laneTag(scenarios[i]).c_str() : "",
+                   describeOutcome(outs[i]).c_str());
     }
-    anyStep = anyStep || outs[i].steps > 0;
+    anyStep = anyStep || hasMetrics(outs[i]);
+    controlFailedAnywhere = controlFailedAnywhere || controlFailed(outs[i]);
   }
   if (faulted && !anyStep) {
     // The plant never started (an unreachable robot, say): there are no metrics to report.
@@ -161,10 +165,13 @@ int run(const RunArgs& args) {
       writeCsvLog(csvPaths[i], runner.records(int(i)), runMetadata(d));
     }
     if (args.json) {
-      if (several) byDesign[std::string(toString(s.design))] = metricsToJson(s, outs[i], m);
-      else std::cout << json::write(metricsToJson(s, outs[i], m)) << "\n";
+      json::Ordered j = metricsToJson(s, outs[i], m);
+      j["depends_on_machine"] = ro.solver.dependsOnMachine();
+      j["time_limit_s"] = ro.solver.dependsOnMachine() ? json::Ordered(ro.solver.wallClockLimit(s.dt)) : json::Ordered();
+      if (several) byDesign[std::string(toString(s.design))] = std::move(j);
+      else std::cout << json::write(j) << "\n";
     } else {
-      printMetrics(std::cout, s, outs[i], m);
+      printMetrics(std::cout, s, outs[i], m, ro.solver);
     }
   }
   if (several && args.json) std::cout << json::write(byDesign) << "\n";
@@ -172,7 +179,8 @@ int run(const RunArgs& args) {
     for (const std::string& f : csvPaths) std::fprintf(stderr, "wrote %s\n", f.c_str());
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing the metrics to stdout");
-  return faulted ? exitcode::kRobotFault : exitcode::kOk;
+  if (faulted) return exitcode::kRobotFault;
+  return controlFailedAnywhere ? exitcode::kControlFailed : exitcode::kOk;
 }
 
 }  // namespace
@@ -196,7 +204,8 @@ VerbAction defineRun(CLI::App& verb) {
   addPacingOptions(verb, a->solver);
   addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");
   addSimulatorOptions(verb, a->simulator);
-  verb.footer("Exits with 69 when the robot cannot be reached or faults during the run.");
+  verb.footer("Exits with 69 when the robot cannot be reached or faults during the run, and\n"
+              "with 1 when every solve failed (the robot drove on the fallback, a stop).");
   return [a] { return run(*a); };
 }
 

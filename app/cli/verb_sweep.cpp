@@ -109,12 +109,9 @@ SweepOptions sweepOptions(const SweepArgs& a) {
                                     [](const CLI::Option* opt) { return opt->count() > 0; }))
     o.config.base.simulator = simulatorOptionsFrom(a.simulator, file.simulator);
   const RunOptions ro = runOptionsFrom(a.solver, file.solver);
-  const double timeLimit = o.config.solver.timeLimit;
-  o.config.solver = ro.solver;
   // A study's solves have no time limit unless one is asked for (StudyConfig::solver), here
   // or in the scenario file.
-  if (!a.solver.givenTimeLimit->count() && !(file.solver && file.solver->timeLimit > 0.0))
-    o.config.solver.timeLimit = timeLimit;
+  o.config.solver = ro.solver;
   o.config.substeps = ro.substeps;
   try {
     study::validate(o.config);
@@ -190,6 +187,25 @@ bool sameNumbers(const std::vector<study::CellResult>& a, const std::vector<stud
   return true;
 }
 
+// Points in which every solve failed are not results of the design: the robot stood on the
+// fallback. Said per design, so that a map is not read as if they were.
+void reportFailedPoints(const study::StudyConfig& c, const std::vector<study::CellResult>& cells) {
+  const std::vector<TerminalDesign> designs = c.designs();
+  for (std::size_t lane = 0; lane < designs.size(); ++lane) {
+    int failed = 0, some = 0, done = 0;
+    for (const study::CellResult& r : cells) {
+      if (!r.done || !r.error.empty()) continue;
+      ++done;
+      const study::CellMetrics& m = r.lanes.at(lane);
+      if (m.verdict == RunVerdict::EverySolveFailed) ++failed;
+      else if (m.run.failures > 0) ++some;
+    }
+    if (failed + some == 0) continue;
+    std::fprintf(stderr, "%s: %d of %d points failed every solve, %d more had failed solves\n",
+                 std::string(toString(designs[lane])).c_str(), failed, done, some);
+  }
+}
+
 int sweep(const SweepArgs& args) {
   const SweepOptions o = sweepOptions(args);
   const study::StudyConfig& c = o.config;
@@ -234,6 +250,7 @@ int sweep(const SweepArgs& args) {
   for (const study::CellResult& r : cells) done += r.done ? 1 : 0;
   if (done < c.cells())
     std::fprintf(stderr, "interrupted: %d of %d cells finished; writing those\n", done, c.cells());
+  reportFailedPoints(c, cells);
 
   if (o.csv) {
     study::writeCsv(*o.csv, c, cells);

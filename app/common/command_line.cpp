@@ -163,6 +163,23 @@ int Program::parse(int argc, char** argv) {
     for (CLI::Option* o : a.get_options())
       if (o->get_expected_max() == 0) o->disable_flag_override();
   });
+  // CLI11 answers --help before it looks at a stray argument, so that `VERB --help` of an
+  // unknown verb printed the main usage and exited 0: a verb is checked first.
+  const auto verbs = app_.get_subcommands([](CLI::App*) { return true; });
+  if (!verbs.empty()) {
+    for (int i = 1; i < argc; ++i) {
+      const std::string_view arg = argv[i];
+      if (arg == "--write-man") {
+        ++i;  // its value
+        continue;
+      }
+      if (arg.empty() || arg.front() == '-') continue;
+      const bool known = std::any_of(verbs.begin(), verbs.end(),
+                                     [&](const CLI::App* v) { return v->get_name() == arg; });
+      if (!known) return usageError(app_, "unknown verb '" + std::string(arg) + "' (try --help)");
+      break;  // the arguments after the verb are the verb's
+    }
+  }
   try {
     app_.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -6,6 +6,9 @@
 namespace wmr::exitcode {
 
 inline constexpr int kOk = 0;
+// The run ran, but its controller never controlled it: every solve failed, and every step
+// applied the fallback (RunVerdict::EverySolveFailed). Its log and metrics are written.
+inline constexpr int kControlFailed = 1;
 // A bad command line: an unknown verb or option, a value out of range, a missing option,
 // an output that cannot be written (checked before anything runs).
 inline constexpr int kUsage = 64;  // EX_USAGE
@@ -26,8 +29,9 @@ struct Entry {
   int code;
   const char* meaning;
 };
-inline constexpr std::array<Entry, 6> kTable = {{
+inline constexpr std::array<Entry, 7> kTable = {{
     {kOk, "success"},
+    {kControlFailed, "the run ran, but every solve failed: the robot got the fallback (a stop), not the design's control; the log and metrics are written"},
     {kUsage, "usage error: unknown verb or option, a value out of range, a missing option, an output that cannot be written"},
     {kDataError, "data error: an unknown scenario name, a file that is not a valid scenario, weights that admit no stability report"},
     {kRobotFault, "robot fault: the robot could not be reached or failed during the run"},

@@ -21,6 +21,7 @@
 #include "app/gui/scrubber.hpp"
 #include "app/gui/settings_undo.hpp"
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/run_verdict.hpp"
 #include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
@@ -243,9 +244,8 @@ QString MainWindow::overlayRun(const QStringList& paths) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunDescription& d = runs[i].lane.description;
     const RunMetrics m = computeMetrics(d.scenario, runs[i].lane.records, d.outcome);
-    QString outcome = QString::fromUtf8(toString(d.outcome.end));
-    if (!d.outcome.message.empty()) outcome += ": " + QString::fromStdString(d.outcome.message);
-    overlayColumns_.push_back({added[i].label, added[i].color, m, outcome});
+    const QString outcome = QString::fromStdString(describeOutcome(d.outcome));
+    overlayColumns_.push_back({added[i].label, added[i].color, m, outcome, hasMetrics(d.outcome)});
     traces.push_back(std::move(added[i]));
   }
   session_->setOverlays(std::move(traces));

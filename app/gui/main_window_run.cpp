@@ -8,6 +8,7 @@
 #include "app/gui/robot_link.hpp"
 #include "app/gui/run_export.hpp"
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/run_verdict.hpp"
 #include "widgets/common/design_style.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/map/map_view.hpp"
@@ -51,6 +52,10 @@ bool MainWindow::startRun(bool paused) {
   // A robot runs in real time (PioneerPlant::realTime()); the speed is the views' only.
   ro.speed = robot_->connected() ? 1.0 : speeds()[std::max(0, speed_->currentIndex())];
   ro.solver = currentSolverOptions();
+  // The speed is how fast the views play the run, so it never changes the control: on the
+  // simulator a solve is limited by iterations (the same control as the CLI's, on every
+  // machine); a robot keeps the real-time limit.
+  ro.solver.realTime = robot_->connected();
   statusBar()->clearMessage();  // the last run's verdict is not this one's
   session_->start(lanes, ro, currentPlant(), paused);
   std::vector<TerminalDesign> designs;
@@ -103,34 +108,42 @@ void MainWindow::onFinished() {
   onFrame();
   plots_->finish();
   std::vector<MetricsColumn> cols;
-  QStringList summary, warnings, faults;
+  QStringList summary, warnings, faults, stopped;
   for (int i = 0; i < session_->laneCount(); ++i) {
     const Scenario& s = session_->scenario(i);
     const RunOutcome& out = session_->outcome(i);
     const RunTrace& tr = session_->traces().traces[i];
     const RunMetrics m = computeMetrics(s, session_->records(i), out);
-    QString outcome = QString::fromUtf8(toString(out.end));
-    if (!out.message.empty()) outcome += ": " + QString::fromStdString(out.message);
-    if (const std::string w = failureWarning(m); !w.empty()) {
-      outcome += QStringLiteral(" — warning: ") + QString::fromStdString(w);
-      warnings << QStringLiteral("%1: %2").arg(tr.label, QString::fromStdString(w));
+    QString outcome = QString::fromStdString(describeOutcome(out));
+    const RunVerdict v = verdictOf(out);
+    if (v == RunVerdict::EverySolveFailed || v == RunVerdict::CompletedWithFailedSolves) {
+      if (const std::string w = failureWarning(m); !w.empty()) outcome += QStringLiteral(" — ") + QString::fromStdString(w);
+      warnings << QStringLiteral("%1: %2").arg(tr.label, QString::fromStdString(describeOutcome(out)));
     }
     if (out.end == RunEnd::Faulted)
-      faults << QStringLiteral("%1: %2").arg(tr.label, QString::fromStdString(out.message));
-    cols.push_back({designLabel(tr.design), tr.color, m, outcome});
-    summary << QStringLiteral("%1 |e| = %2 mm").arg(tr.label).arg(m.finalPositionError * 1000.0, 0, 'f', 1);
+      faults << QStringLiteral("%1: %2").arg(tr.label, QString::fromStdString(describeOutcome(out)));
+    if (out.end == RunEnd::Stopped) stopped << tr.label;
+    // A run that never took a step has no metrics: its column says why, and nothing else.
+    cols.push_back({designLabel(tr.design), tr.color, m, outcome, hasMetrics(out)});
+    if (hasMetrics(out))
+      summary << QStringLiteral("%1 |e| = %2 mm").arg(tr.label).arg(m.finalPositionError * 1000.0, 0, 'f', 1);
   }
   cols.insert(cols.end(), overlayColumns_.begin(), overlayColumns_.end());  // beside, to compare
   metrics_->setColumns(cols);
   if (auto* d = findChild<QDockWidget*>("dock-metrics")) d->raise();
-  // A fault is never "finished": it stays in the status bar until the next message.
+  // A fault, a stop or failed solves are never "finished": they stay in the status bar until
+  // the next message.
   if (!faults.isEmpty()) {
     if (robot_->active()) robot_->noteRunFault(QString::fromStdString(session_->outcome(0).message));
-    statusBar()->showMessage(tr("Run stopped by a fault. %1").arg(faults.join("; ")));
-  } else if (warnings.isEmpty())
-    statusBar()->showMessage(tr("Run finished: %1").arg(summary.join(", ")), 10000);
+    statusBar()->showMessage(tr("Run ended by a fault. %1").arg(faults.join("; ")));
+  } else if (!stopped.isEmpty())
+    statusBar()->showMessage(tr("Run stopped by the user%1.%2")
+                                 .arg(summary.isEmpty() ? QString() : QStringLiteral(": ") + summary.join(", "),
+                                      warnings.isEmpty() ? QString() : QStringLiteral(" ") + warnings.join("; ")));
+  else if (warnings.isEmpty())
+    statusBar()->showMessage(tr("Run completed: %1").arg(summary.join(", ")), 10000);
   else
-    statusBar()->showMessage(tr("Run finished with failed solves. %1").arg(warnings.join("; ")));
+    statusBar()->showMessage(tr("Run with failed solves. %1").arg(warnings.join("; ")));
   updateActions();
 }
 
@@ -143,7 +156,15 @@ QStringList MainWindow::exportPlots(const QString& dir, const QString& stem) con
                                                          {"region", stability_->region()->plot()}};
   const auto& names = TimePlotsPanel::plotNames();
   for (std::size_t i = 0; i < plots_->plots().size(); ++i) plots.push_back({names[i], plots_->plots()[i]});
-  return gui::exportPlots(plots, dir, stem.isEmpty() ? QStringLiteral("run") : stem);
+  QStringList caption;
+  if (session_->state() == RunSession::State::Finished)
+    for (int i = 0; i < session_->laneCount(); ++i)
+      caption << QStringLiteral("%1 / %2: %3")
+                     .arg(QString::fromStdString(session_->scenario(i).name),
+                          QString::fromUtf8(toString(session_->scenario(i).design).data()),
+                          QString::fromStdString(describeOutcome(session_->outcome(i))));
+  return gui::exportPlots(plots, dir, stem.isEmpty() ? QStringLiteral("run") : stem,
+                          caption.join(QStringLiteral("; ")));
 }
 
 }  // namespace wmr::gui

@@ -32,7 +32,7 @@ QStringList exportCsv(const RunSession& session, const QString& path) {
 }
 
 QStringList exportPlots(const std::vector<std::pair<QString, QCustomPlot*>>& plots,
-                        const QString& dir, const QString& stem) {
+                        const QString& dir, const QString& stem, const QString& caption) {
   QStringList written;
   if (!QDir().mkpath(dir)) throw std::runtime_error("cannot create " + dir.toStdString());
   for (const auto& [name, plot] : plots) {
@@ -43,9 +43,19 @@ QStringList exportPlots(const std::vector<std::pair<QString, QCustomPlot*>>& plo
     // A file has room for the legend that a small cell on screen hides.
     const bool legend = plot->legend->visible();
     plot->legend->setVisible(true);
+    QCPTextElement* title = nullptr;
+    if (!caption.isEmpty()) {
+      plot->plotLayout()->insertRow(0);
+      title = new QCPTextElement(plot, caption, QFont(plot->font().family(), 10));
+      plot->plotLayout()->addElement(0, 0, title);
+    }
     const bool png = plot->savePng(base + ".png", w, h, 1.0, -1, 96);
     const bool pdf = plot->savePdf(base + ".pdf", w, h);
     plot->legend->setVisible(legend);
+    if (title) {
+      plot->plotLayout()->remove(title);  // deletes it
+      plot->plotLayout()->simplify();
+    }
     plot->replot(QCustomPlot::rpQueuedReplot);
     if (!png) throw std::runtime_error("cannot write " + (base + ".png").toStdString());
     if (!pdf) throw std::runtime_error("cannot write " + (base + ".pdf").toStdString());

@@ -15,8 +15,10 @@ class RunSession;
 // starts with its lane's metadata (docs/log-format.md).
 QStringList exportCsv(const RunSession& session, const QString& path);
 
-// Each plot as <dir>/<stem>-<name>.png and .pdf, at a size that reads well in a report.
+// Each plot as <dir>/<stem>-<name>.png and .pdf, at a size that reads well in a report,
+// with `caption` (the run and its outcome, in the words of every output) above the plot, so
+// that a figure of a failed run never passes for a result.
 QStringList exportPlots(const std::vector<std::pair<QString, QCustomPlot*>>& plots,
-                        const QString& dir, const QString& stem);
+                        const QString& dir, const QString& stem, const QString& caption = {});
 
 }  // namespace wmr::gui

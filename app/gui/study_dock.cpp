@@ -72,10 +72,10 @@ bool StudyDock::runStudy() {
     panel_->setStatus(QString::fromStdString(e.what()), true);
     return false;
   }
-  // The controller panel's solver; its default limit (0: 80 % of dt) becomes none, so that
-  // the cells do not depend on how busy the machine is (StudyConfig::solver).
+  // The controller panel's solver: its default limit is none, so that the cells do not
+  // depend on how busy the machine is (StudyConfig::solver).
   c.solver = window_->currentSolverOptions();
-  if (c.solver.timeLimit <= 0.0) c.solver.timeLimit = SolverOptions::kLongestTimeLimit;
+  c.solver.realTime = false;
   panel_->map()->setStudy(c);
   panel_->setRunning(true);
   panel_->setProgress({0, c.cells(), 0.0, 0.0});

@@ -28,6 +28,9 @@ struct StepResult {
   }
   // When the solve failed: where `u` came from.
   enum class Fallback { None, PreviousPlan, Stop } fallback = Fallback::None;
+  // A failed solve is one whose control is a fallback: its plan is not a solution, and
+  // nothing in it (cost, terminal error, membership of (18)) is a result.
+  bool failed() const { return fallback != Fallback::None; }
   std::string message;  // the solver's status in words, or why the problem was refused
 
   // The plan, N + 1 states and N controls in the world frame, and its error states (3).

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/experiment/run_verdict.hpp"
+
 namespace wmr {
 
 json::Ordered toJson(const Summary& s) {
@@ -12,8 +14,10 @@ json::Ordered toJson(const Summary& s) {
 json::Ordered metricsToJson(const Scenario& s, const RunOutcome& out, const RunMetrics& m) {
   json::Ordered o{{"scenario", s.name},
                  {"design", std::string(toString(s.design))},
-                 {"end", toString(out.end)},
+                 {"end", key(verdictOf(out))},
+                 {"outcome", describeOutcome(out)},
                  {"message", out.message},
+                 {"failed_solves", out.failedSolves},
                  {"steps", m.steps},
                  {"xe_mm", m.finalError(0) * 1000.0},
                  {"ye_mm", m.finalError(1) * 1000.0},

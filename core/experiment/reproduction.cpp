@@ -1,5 +1,7 @@
 #include "core/experiment/reproduction.hpp"
+
 #include "core/experiment/run_metadata.hpp"
+#include "core/experiment/run_verdict.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -18,6 +20,7 @@ namespace wmr {
 Reproduction reproducePaper(const RunOptions& options,
                             const std::function<void(int, int, const ReproducedRun&)>& progress) {
   Reproduction rep;
+  rep.solver = options.solver;
   const auto& cases = paperScenarios();
   const TerminalDesign designs[] = {TerminalDesign::Equality, TerminalDesign::Region,
                                     TerminalDesign::None};
@@ -90,12 +93,45 @@ std::string table1Csv(const Reproduction& r) {
   return os.str();
 }
 
+std::string reproductionProvenance(const Reproduction& r) {
+  const SolverOptions& o = r.solver;
+  std::ostringstream os;
+  os << "Solved by " << (o.solver == "ipopt" ? "Ipopt (KKT solver " + o.linearSolver + ")"
+                                             : std::string(o.realTimeIteration
+                                                               ? "the structured Riccati solver's real-time iteration"
+                                                               : "the structured Riccati interior point solver"))
+     << " (--solver " << o.solver << "), tolerance " << o.tolerance << ", at most "
+     << o.maxIterations << " iterations per solve, ";
+  if (o.dependsOnMachine())
+    os << "a wall-clock limit of "
+       << (o.timeLimit > 0.0 ? fmt(o.timeLimit * 1000.0, 1) + " ms" : std::string("80 % of dt"))
+       << " per solve (the numbers depend on the machine)";
+  else
+    os << "no wall-clock limit (the numbers are the same on every machine but C)";
+  os << ".";
+  int some = 0, every = 0;
+  std::string names;
+  for (const ReproducedRun& run : r.runs) {
+    const RunVerdict v = verdictOf(run.outcome);
+    if (v == RunVerdict::EverySolveFailed) ++every;
+    else if (run.outcome.failedSolves > 0) ++some;
+    else continue;
+    names += (names.empty() ? "" : ", ") + run.scenario.name + "/" + std::string(toString(run.scenario.design)) +
+             " (" + std::to_string(run.outcome.failedSolves) + " of " + std::to_string(run.outcome.steps) + ")";
+  }
+  if (some + every == 0) os << " Every solve of every run solved.";
+  else
+    os << " " << every << " runs failed every solve and " << some
+       << " had failed solves, whose steps applied a fallback: " << names << ".";
+  return os.str();
+}
+
 std::string table1Markdown(const Reproduction& r) {
   std::ostringstream os;
   os << "# Table I, reproduced on the ideal simulator\n\n"
         "Final error x_e after 30 s (mm, mm, rad), mean computation per step C (ms) and control "
         "energy gamma = sum ||u||^2 dt. Ours first, the paper's (Pioneer 3-AT, ACADO) in "
-        "brackets.\n\n"
+        "brackets.\n\n" << reproductionProvenance(r) << "\n\n"
         "| design | case | theta_r | x_e (mm) | y_e (mm) | theta_e (rad) | C (ms) | gamma |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& run : r.runs) {
@@ -119,7 +155,7 @@ std::string trackingMarkdown(const Reproduction& r) {
   std::ostringstream os;
   os << "# Trajectory tracking, reproduced on the ideal simulator\n\n"
         "Steady-state bands after the computed settling time (see docs/theory.md), the "
-        "paper's (Pioneer 3-AT) in brackets.\n\n"
+        "paper's (Pioneer 3-AT) in brackets.\n\n" << reproductionProvenance(r) << "\n\n"
         "| design | case | settling (s) | position band (mm) | orientation band (rad) | C mean (ms) | "
         "C median (ms) | gamma |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& run : r.runs) {

@@ -20,7 +20,11 @@ struct ReproducedRun {
 
 struct Reproduction {
   std::vector<ReproducedRun> runs;
+  SolverOptions solver;  // what solved every run: the tables say so
 };
+
+// Which solver made the tables, its limits, and the runs whose solves failed, in words.
+std::string reproductionProvenance(const Reproduction& r);
 
 // Ipopt's tolerance of a reproduction unless the user sets one. The terminal-region stall is
 // sensitive to where inside its tolerance a solve stops: at Ipopt's 1e-6 the region design

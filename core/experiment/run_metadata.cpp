@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/experiment/run_verdict.hpp"
 #include "core/scenario/scenario_io.hpp"
 
 namespace wmr {
@@ -41,11 +42,14 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("description", s.description);
   m.set("design", std::string(toString(s.design)));
   m.set("plant", d.plant);
-  std::string outcome = toString(d.outcome.end);
-  if (!d.outcome.message.empty()) outcome += ": " + d.outcome.message;
-  m.set("outcome", outcome);
-  // The measurement after the last step, which the final error of Table I is taken from.
+  // The outcome in the words of every output; the program reads the fields after it.
   const RunOutcome& oc = d.outcome;
+  m.set("outcome", describeOutcome(oc));
+  m.set("outcome.end", toString(oc.end));
+  m.set("outcome.message", oc.message);
+  m.set("outcome.failed_solves", std::to_string(oc.failedSolves));
+  m.set("outcome.real_time_plant", flag(oc.realTimePlant));
+  // The measurement after the last step, which the final error of Table I is taken from.
   m.set("outcome.steps", std::to_string(oc.steps));
   m.set("outcome.final_time", num(oc.finalTime));
   m.set("outcome.final_state", num(oc.finalState(0)) + " " + num(oc.finalState(1)) + " " + num(oc.finalState(2)));
@@ -66,6 +70,12 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("solver.tolerance", num(o.tolerance));
   m.set("solver.max_iterations", std::to_string(o.maxIterations));
   m.set("solver.time_limit", num(o.timeLimit));
+  m.set("solver.real_time", flag(o.realTime));
+  // Said in words, for whoever cites the log: whether the clock could have cut a solve short.
+  m.set("solver.deterministic",
+        o.dependsOnMachine() ? "no: a wall-clock limit of " + num(o.wallClockLimit(s.dt)) +
+                                   " s per solve, so the control depends on the machine's speed and load"
+                             : "yes: no wall-clock limit, the iteration limit ends a solve");
   m.set("solver.warm_start", flag(o.warmStart));
   m.set("solver.linear_solver", o.linearSolver);
   m.set("solver.ipopt_options", o.ipoptOptionsFile);
@@ -180,6 +190,7 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
   r.number("solver.tolerance", o.tolerance);
   r.integer("solver.max_iterations", o.maxIterations);
   r.number("solver.time_limit", o.timeLimit);
+  if (m.find("solver.real_time")) r.onOff("solver.real_time", o.realTime);
   r.onOff("solver.warm_start", o.warmStart);
   r.text("solver.linear_solver", o.linearSolver);
   if (!isLinearSolver(o.linearSolver)) r.fail("solver.linear_solver", "\"" + o.linearSolver + "\" is not ldl or mumps");
@@ -203,7 +214,17 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
     out.simulator = so;
   }
   RunOutcome& oc = out.outcome;
-  if (const std::string* e = m.find("outcome")) {
+  if (const std::string* e = m.find("outcome.end")) {
+    // Since the outcome's words: the end, the message and the failed solves on lines of
+    // their own.
+    bool known = false;
+    for (RunEnd end : {RunEnd::Completed, RunEnd::Stopped, RunEnd::Faulted})
+      if (*e == toString(end)) oc.end = end, known = true;
+    if (!known) r.fail("outcome.end", "\"" + *e + "\" is neither completed, stopped nor faulted");
+    r.text("outcome.message", oc.message);
+    if (m.find("outcome.real_time_plant")) r.onOff("outcome.real_time_plant", oc.realTimePlant);
+  } else if (const std::string* e = m.find("outcome")) {
+    // Logs written before: "END" or "END: MESSAGE".
     const std::string word = e->substr(0, e->find(':'));
     bool known = false;
     for (RunEnd end : {RunEnd::Completed, RunEnd::Stopped, RunEnd::Faulted})
@@ -214,6 +235,9 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
       oc.message = from == std::string::npos ? std::string() : e->substr(from);
     }
   }
+  // The failed solves are the records' own; a log that states a count must agree with them.
+  oc.failedSolves = 0;
+  for (const StepRecord& rec : log.records) oc.failedSolves += rec.solve.failed() ? 1 : 0;
   oc.steps = int(log.records.size());
   if (!log.records.empty()) {
     oc.finalTime = log.records.back().t;

@@ -162,6 +162,7 @@ void ClosedLoopRunner::finish(int lane, LaneRun& r, RunEnd end, std::string mess
   r.out.finalTime = r.out.steps * lanes_[lane].scenario.dt;
   r.out.finalState = r.meas.x;
   r.out.finalVelocity = r.meas.velocity;
+  r.out.realTimePlant = lanes_[lane].plant->realTime();
   lanes_[lane].plant->stop();  // at once: the other lanes may go on for long
   for (RunObserver* o : observers_) o->onRunFinished(lane, r.out);
 }
@@ -181,7 +182,11 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
       l.controller->reset();
       r.controller = l.controller.get();
     } else {
-      r.made = makeController(l.scenario, options_.solver, options_.substeps);
+      // A robot keeps a real-time schedule whatever the options say: its solves keep the
+      // real-time limit (SolverOptions::wallClockLimit).
+      SolverOptions solver = options_.solver;
+      solver.realTime = solver.realTime || l.plant->realTime();
+      r.made = makeController(l.scenario, solver, options_.substeps);
       r.controller = r.made.get();
     }
   }
@@ -249,6 +254,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
     // On this thread, in lane order: observers see the same sequence however the lanes solved.
     for (int i : active) {
       for (RunObserver* o : observers_) o->onStep(i, runs[i].rec);
+      if (runs[i].rec.solve.failed()) ++runs[i].out.failedSolves;
       records_[i].push_back(std::move(runs[i].rec));
     }
 

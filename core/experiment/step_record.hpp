@@ -18,7 +18,7 @@ struct StepRecord {
   StepResult solve;       // the NMPC's plan and statistics
 };
 
-// How a run ended.
+// How a run ended, as the runner saw it; RunVerdict (run_verdict.hpp) says what that means.
 enum class RunEnd { Completed, Stopped, Faulted };
 const char* toString(RunEnd e);
 
@@ -26,6 +26,8 @@ struct RunOutcome {
   RunEnd end = RunEnd::Completed;
   std::string message;   // why it stopped or faulted
   int steps = 0;
+  int failedSolves = 0;  // steps whose control was a fallback (StepResult::failed)
+  bool realTimePlant = false;  // a robot: its fault is a lost robot
   double finalTime = 0.0;
   State finalState = State::Zero();     // the last measurement
   Control finalVelocity = Control::Zero();  // measured, or the last command when unknown

@@ -117,8 +117,7 @@ struct NmpcController::Memory {
   void init() {
     // Capped at kLongestTimeLimit: a larger limit means "none", and the conversion to the
     // clock's nanoseconds in solve() must not overflow (1e10 s made the deadline negative).
-    const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * ocp.model.dt;
-    timeLimit = std::min(wanted, SolverOptions::kLongestTimeLimit);
+    timeLimit = options.wallClockLimit(ocp.model.dt);
     for (const bool w : {false, true}) {
       StartSolver& k = w ? warm : cold;
       k.solver = std::make_unique<nmpc::IpoptSolver>(options);

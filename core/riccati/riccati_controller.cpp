@@ -64,8 +64,7 @@ struct RiccatiController::Memory {
   Memory(Ocp o, const SolverOptions& opt)
       : ocp(std::move(o)), options(opt), solver(std::in_place, ocp, toRiccatiOptions(opt)),
         refs(ocp.dims.N + 1), previous(solver->dims()) {
-    const double wanted = options.timeLimit > 0.0 ? options.timeLimit : 0.8 * ocp.model.dt;
-    timeLimit = std::min(wanted, SolverOptions::kLongestTimeLimit);
+    timeLimit = options.wallClockLimit(ocp.model.dt);
     seedFirst = ocp.terminal->seedsColdStart();
     if (ocp.terminal->rows() > 0) seed.emplace(ocp.with(TerminalDesign::None), toRiccatiOptions(opt));
   }

@@ -3,7 +3,7 @@
 // contract as NmpcController (core/nmpc/nmpc_controller.hpp): the reference unwrapped to
 // the robot's heading, a warm start from the shifted plan (primal and dual), a cold start
 // from the same roll-out (seeded without the terminal ingredient where it asks), the
-// deadline of SolverOptions::timeLimit or 0.8 dt, failures as SolveStatus with the previous
+// deadline of SolverOptions::wallClockLimit(dt), failures as SolveStatus with the previous
 // plan (else a stop) as fallback, and every field of StepResult filled.
 #include <chrono>
 #include <memory>

@@ -33,7 +33,7 @@ inline constexpr Range kWeight{0.0, 1e6, true};     // Q and R positive definite
 inline constexpr Range kGain{0.0, 1e6};             // alpha, beta of (15)
 inline constexpr Range kVMin{-10.0, 0.0}, kVMax{0.0, 10.0, true};            // m/s, (21)
 inline constexpr Range kOmegaMin{-20.0, 0.0}, kOmegaMax{0.0, 20.0, true};    // rad/s, (21)
-inline constexpr Range kTimeLimit{0.0, 3600.0};     // s per solve; 0: 80 % of dt
+inline constexpr Range kTimeLimit{0.0, 3600.0};     // s per solve; 0: SolverOptions::wallClockLimit
 inline constexpr Range kSpeed{1e-3, 1e9};           // pace, times real time (1e9: unpaced)
 
 // How a run is solved (SolverOptions): the Controller panel's fields and a file's "solver".

@@ -142,7 +142,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   solver_->setObjectName("solver");
   // The names are core's (kSolvers); the words are the panel's.
   for (std::string_view name : kSolvers)
-    solver_->addItem(name == "ipopt" ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured)"),
+    solver_->addItem(name == "ipopt" ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured, default)"),
                      QString::fromUtf8(name.data(), int(name.size())));
   solver_->setToolTip(
       tr("Ipopt: the general NLP solver, with the app's own KKT solve (the reference).\n"
@@ -184,9 +184,11 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   connect(linearSolver_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
   svForm->addRow(tr("limit (ms)"),
                  row({add("timeLimitMs", kNonNegative,
-                          tr("Wall-clock limit per solve, checked at every Ipopt iteration, so "
-                             "that a step never overruns its deadline; a solve cut short falls "
-                             "back to the previous plan. 0: 80 % of dt.")),
+                          tr("Wall-clock limit per solve, checked at every iteration; a solve "
+                             "cut short falls back to the previous plan. 0 (the default): none on "
+                             "the simulator, so that a run gives the same control on every "
+                             "machine; 80 % of dt on a robot. A limit set here applies to every "
+                             "run, and its results then depend on the machine.")),
                       new QLabel(tr("KKT")), linearSolver_}));
   ipoptOptionsFile_ = new QLineEdit;
   ipoptOptionsFile_->setObjectName("ipoptOptionsFile");

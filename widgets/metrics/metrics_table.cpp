@@ -72,7 +72,7 @@ void MetricsTable::setColumns(const std::vector<MetricsColumn>& cols) {
         m.tracking ? num(m.positionBand * 100.0, 2) : dash,
         m.tracking ? num(m.orientationBand, 3) : dash};
     for (int r = 0; r < kRowCount; ++r) {
-      auto* it = new QTableWidgetItem(cells[r]);
+      auto* it = new QTableWidgetItem(r == kOutcome || mc.hasMetrics ? cells[r] : dash);
       it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       if (r == 0) {
         // The outcome is a sentence that a narrow column cuts: the whole of it on hover, and

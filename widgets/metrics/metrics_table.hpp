@@ -13,7 +13,8 @@ struct MetricsColumn {
   QString label;
   QColor color;
   RunMetrics metrics;
-  QString outcome;  // "completed", "stopped by the user", ...
+  QString outcome;  // "completed", "failed: every solve failed (100 of 100)", ...
+  bool hasMetrics = true;  // false: no step ran (could not connect), every metric a dash
 };
 
 class MetricsTable : public QTableWidget {

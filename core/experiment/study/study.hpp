@@ -30,17 +30,11 @@ struct StudyConfig {
   // (17a) and (17b) for that cell's Q and R (left alone where already inside, or where no
   // value is admissible): a sweep of the weights that keeps the design stabilizing.
   bool keepGainsAdmissible = false;
-  // No wall-clock limit per solve by default: a cell's numbers must not depend on how busy
-  // the machine is (a loaded machine's solves would hit 80 % of dt and fall back). The
-  // timing metrics still say what a real-time loop would have seen.
-  SolverOptions solver = withoutTimeLimit();
+  // No wall-clock limit per solve unless one is set (a study never keeps a real-time
+  // schedule): a cell's numbers must not depend on how busy the machine is. The timing
+  // metrics still say what a real-time loop would have seen.
+  SolverOptions solver;
   int substeps = 1;
-
-  static SolverOptions withoutTimeLimit() {
-    SolverOptions o;
-    o.timeLimit = SolverOptions::kLongestTimeLimit;
-    return o;
-  }
 
   // The designs of a cell, in lane order.
   std::vector<TerminalDesign> designs() const;

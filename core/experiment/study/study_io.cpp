@@ -53,7 +53,7 @@ void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResu
         continue;
       }
       const CellMetrics& m = r.lanes.at(lane);
-      os << wmr::toString(m.end) << ",," << m.run.steps;
+      os << key(m.verdict) << ",," << m.run.steps;
       for (const MetricInfo& mi : metrics()) {
         os << ",";
         num(os, mi.value(m));
@@ -99,6 +99,8 @@ json::Ordered toJson(const StudyConfig& c, const std::vector<CellResult>& cells)
         sc.design = designs[lane];
         RunOutcome o;
         o.end = m.end;
+        o.steps = m.run.steps;
+        o.failedSolves = m.run.failures;
         json::Ordered obj = metricsToJson(sc, o, m.run);
         obj["at_rest"] = m.atRest;
         obj["c17a_margin"] = m.conditions.c17a.margin;

@@ -9,6 +9,7 @@ CellMetrics cellMetrics(const Scenario& s, const std::vector<StepRecord>& record
   CellMetrics c;
   c.design = s.design;
   c.end = outcome.end;
+  c.verdict = verdictOf(outcome);
   c.run = computeMetrics(s, records, outcome);
   c.atRest = std::abs(c.run.finalVelocity(0)) < kRestSpeed &&
              std::abs(c.run.finalVelocity(1)) < kRestSpeed;

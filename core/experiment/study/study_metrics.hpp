@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/run_verdict.hpp"
 #include "core/stability/conditions.hpp"
 
 namespace wmr::study {
@@ -14,6 +15,7 @@ namespace wmr::study {
 struct CellMetrics {
   TerminalDesign design = TerminalDesign::Equality;
   RunEnd end = RunEnd::Completed;
+  RunVerdict verdict = RunVerdict::Completed;  // what the end means: every solve failed, say
   RunMetrics run;          // final error, gamma, C, iterations, failures, deadline misses
   bool atRest = false;     // |v| and |omega| at the end below kRestSpeed
   StabilityReport conditions;  // (17a), (17b) and their margins for the cell's Q, R, alpha, beta
