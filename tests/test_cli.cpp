@@ -461,7 +461,7 @@ class TestCli : public QObject {
     const QString csv = dir.filePath("never.csv");
     r = cli({"run", "--scenario", "forward-90", "--robot", QString("tcp:127.0.0.1:%1").arg(port), "--csv", csv, "--json"});
     QCOMPARE(r.code, wmr::exitcode::kRobotFault);
-    QVERIFY2(r.err.contains("fault: could not connect"), qPrintable(r.err));
+    QVERIFY2(r.err.contains("could not connect: "), qPrintable(r.err));
     QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
     QVERIFY(!QFile::exists(csv));
 
@@ -525,7 +525,7 @@ class TestCli : public QObject {
     const Result plain = cli(run);
     QVERIFY2(plain.code == 0, qPrintable(plain.err));
     r = cli(run + QStringList{"--ipopt-options", write("one.opt", "max_iter 1\n")});
-    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.code == 1, qPrintable(r.err));  // every solve failed: a failure, said so
     const QJsonObject capped = QJsonDocument::fromJson(r.out.toUtf8()).object();
     const QJsonObject free = QJsonDocument::fromJson(plain.out.toUtf8()).object();
     QCOMPARE(free["failures"].toInt(), 0);
@@ -617,7 +617,7 @@ class TestCli : public QObject {
     for (auto it = code.globalMatch(status); it.hasNext();) listed << it.next().captured(1).toInt();
     for (const auto& e : X::kTable) table << e.code;
     QCOMPARE(listed, table);
-    QCOMPARE(table, (QList<int>{0, 64, 65, 69, 70, 130}));
+    QCOMPARE(table, (QList<int>{0, 1, 64, 65, 69, 70, 130}));
   }
 
   // bench --quiet keeps stderr quiet (it was accepted and never read); the table stays.
@@ -627,7 +627,7 @@ class TestCli : public QObject {
     const Result quiet = cli(args + QStringList{"--quiet"});
     QCOMPARE(loud.code, 0);
     QCOMPARE(quiet.code, 0);
-    QVERIFY2(loud.err.contains("solver ipopt"), qPrintable(loud.err));
+    QVERIFY2(loud.err.contains("solver riccati"), qPrintable(loud.err));  // the default
     QVERIFY2(quiet.err.isEmpty(), qPrintable(quiet.err));
     QVERIFY(quiet.out.contains("| equality | forward-90 | 10 |"));
   }

@@ -106,7 +106,10 @@ class TestCliSweep : public QObject {
     QCOMPARE(s.code, 0);
     const QStringList lines = s.out.split('\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 3);
-    QVERIFY(lines[1].startsWith("10,equality,completed,,100,"));
+    // N = 10 puts the terminal equality out of reach: every solve fails, and the row says so.
+    QVERIFY2(lines[1].startsWith("10,equality,every_solve_failed,,100,"), qPrintable(lines[1]));
+    QVERIFY2(lines[2].startsWith("30,equality,completed,,100,"), qPrintable(lines[2]));
+    QVERIFY2(s.err.contains("equality: 1 of 2 points failed every solve"), qPrintable(s.err));
   }
 
   // Ctrl-C stops the study: the cells finished so far are written, exit 130 (the table of

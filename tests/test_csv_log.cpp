@@ -312,7 +312,8 @@ class TestCsvLog : public QObject {
     QTest::newRow("switch") << "simulator.noise" << "maybe";
     QTest::newRow("design") << "design" << "square";
     QTest::newRow("scenario") << "scenario.json" << "{\"format\": 1";
-    QTest::newRow("outcome") << "outcome" << "exploded";
+    QTest::newRow("outcome") << "outcome.end" << "exploded";
+    QTest::newRow("real-time plant") << "outcome.real_time_plant" << "perhaps";
     QTest::newRow("final state") << "outcome.final_state" << "1 2";
     QTest::newRow("newer format") << "format" << "wmr-nmpc-log 2";
   }

@@ -158,7 +158,7 @@ class TestGuiConsistency : public QObject {
                  !w.validationMessage().contains("Forward parking"),
              qPrintable(w.validationMessage()));
     runToEnd(w);
-    QVERIFY(w.statusBar()->currentMessage().contains("Run finished"));
+    QVERIFY(w.statusBar()->currentMessage().contains("Run completed"));
     w.applyScenario(*findScenario("parallel-180"));
     QCOMPARE(w.statusBar()->currentMessage(), QString());
     // Headings are typed in degrees, checked against the file's limit in radians: the

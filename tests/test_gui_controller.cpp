@@ -148,6 +148,8 @@ class TestGuiController : public QObject {
   // The KKT solver choice reaches the solver options that runs are started with.
   void kktSolverChoiceReachesRuns() {
     gui::MainWindow w;
+    auto* nlp = w.findChild<QComboBox*>("solver");
+    nlp->setCurrentIndex(nlp->findData(QStringLiteral("ipopt")));  // the KKT solver is Ipopt's
     QCOMPARE(w.currentSolverOptions().linearSolver, std::string("ldl"));
     auto* combo = w.findChild<QComboBox*>("linearSolver");
     QVERIFY(combo);
@@ -155,14 +157,16 @@ class TestGuiController : public QObject {
     QCOMPARE(w.currentSolverOptions().linearSolver, std::string("mumps"));
   }
 
-  // The structured solver is a choice of the panel like the KKT solver: Ipopt's own
-  // settings grey out, and a run on it parks as the Ipopt run does.
+  // The structured solver is the default, and a choice of the panel like the KKT solver:
+  // Ipopt's own settings grey out, and a run on it parks as the Ipopt run does.
   void structuredSolverChoiceRunsTheLoop() {
     gui::MainWindow w;
-    QCOMPARE(w.currentSolverOptions().solver, std::string("ipopt"));
+    QCOMPARE(w.currentSolverOptions().solver, std::string("riccati"));
     auto* combo = w.findChild<QComboBox*>("solver");
     QVERIFY(combo);
     QCOMPARE(combo->count(), int(kSolvers.size()));
+    combo->setCurrentIndex(combo->findData(QStringLiteral("ipopt")));
+    QVERIFY(w.findChild<QComboBox*>("linearSolver")->isEnabled());
     combo->setCurrentIndex(combo->findData(QStringLiteral("riccati")));
     QCOMPARE(w.currentSolverOptions().solver, std::string("riccati"));
     QVERIFY(!w.findChild<QComboBox*>("linearSolver")->isEnabled());
@@ -192,6 +196,7 @@ class TestGuiController : public QObject {
     auto* combo = w.findChild<QComboBox*>("solver");
     auto* rti = w.findChild<QCheckBox*>("rti");
     QVERIFY(combo && rti);
+    combo->setCurrentIndex(combo->findData(QStringLiteral("ipopt")));
     QVERIFY(!rti->isEnabled());
     rti->setChecked(true);
     QVERIFY(!w.currentSolverOptions().realTimeIteration);  // Ipopt has none
@@ -212,7 +217,7 @@ class TestGuiController : public QObject {
     QVERIFY2(m.finalPositionError < 0.05, qPrintable(QString::number(m.finalPositionError)));
   }
 
-  // The time limit per solve is typed in ms; 0 leaves core's default (80 % of dt), a
+  // The time limit per solve is typed in ms; 0 leaves core's default (none on the simulator), a
   // negative one is refused like any other invalid field.
   void timeLimitReachesRunsAndValidates() {
     gui::MainWindow w;
@@ -231,6 +236,8 @@ class TestGuiController : public QObject {
   // Run disabled and names the option and its line, and fixing the file enables Run again.
   void ipoptOptionsFileIsCheckedBeforeARun() {
     gui::MainWindow w;
+    auto* nlp = w.findChild<QComboBox*>("solver");
+    nlp->setCurrentIndex(nlp->findData(QStringLiteral("ipopt")));  // the file is Ipopt's
     auto* edit = w.findChild<QLineEdit*>("ipoptOptionsFile");
     QVERIFY(edit);
     QTemporaryDir dir;

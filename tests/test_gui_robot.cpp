@@ -188,7 +188,7 @@ class TestGuiRobot : public QObject {
     const QString reason = QString::fromStdString(out.message);
     QVERIFY2(reason.contains("no SIP"), qPrintable(reason));
     const QString bar = w.statusBar()->currentMessage();
-    QVERIFY2(bar.contains("fault") && bar.contains(reason) && !bar.contains("Run finished"), qPrintable(bar));
+    QVERIFY2(bar.contains("fault") && bar.contains(reason) && !bar.contains("Run completed"), qPrintable(bar));
     const QString cell = w.metricsTable()->toolTipOf(widgets::MetricsTable::kOutcome, 0);
     QVERIFY2(cell.contains(reason), qPrintable(cell));
     QTRY_VERIFY_WITH_TIMEOUT(w.robotStatusLine()->fullText().contains("lost"), 3000);

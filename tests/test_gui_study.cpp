@@ -143,6 +143,10 @@ class TestGuiStudy : public QObject {
 
   void cancelKeepsFinishedCells() {
     gui::MainWindow w;
+    // Ipopt's cells take long enough to cancel in their middle (the structured solver's may
+    // all finish before the click).
+    auto* nlp = w.findChild<QComboBox*>("solver");
+    nlp->setCurrentIndex(nlp->findData(QStringLiteral("ipopt")));
     StudyDock* d = w.studyDock();
     StudyPanel* p = d->panel();
     setAxes(p, "equality", "N", "20:40:21", "", "");

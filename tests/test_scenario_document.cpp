@@ -89,8 +89,8 @@ class TestScenarioDocument : public QObject {
     QTest::addColumn<QString>("field");
     QTest::addColumn<QString>("reason");
     QTest::newRow("misspelt") << "\"solver\": {\"tol\": 1e-6}" << "solver.tol" << "unknown member";
-    QTest::newRow("solver name") << "\"solver\": {\"solver\": \"acados\"}" << "solver.solver" << "ipopt, riccati";
-    QTest::newRow("rti on ipopt") << "\"solver\": {\"rti\": true}" << "solver.rti" << "riccati";
+    QTest::newRow("solver name") << "\"solver\": {\"solver\": \"acados\"}" << "solver.solver" << "riccati, ipopt";
+    QTest::newRow("rti on ipopt") << "\"solver\": {\"solver\": \"ipopt\", \"rti\": true}" << "solver.rti" << "riccati";
     QTest::newRow("kkt name") << "\"solver\": {\"linear_solver\": \"ma57\"}" << "solver.linear_solver" << "ldl, mumps";
     QTest::newRow("fractional") << "\"solver\": {\"max_iterations\": 2.5}" << "solver.max_iterations" << "whole";
     QTest::newRow("zero tolerance") << "\"solver\": {\"tolerance\": 0}" << "solver.tolerance" << "(0, 1]";

@@ -142,14 +142,14 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   solver_->setObjectName("solver");
   // The names are core's (kSolvers); the words are the panel's.
   for (std::string_view name : kSolvers)
-    solver_->addItem(name == "ipopt" ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured, default)"),
+    solver_->addItem(name == "ipopt" ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured)"),
                      QString::fromUtf8(name.data(), int(name.size())));
   solver_->setToolTip(
       tr("Ipopt: the general NLP solver, with the app's own KKT solve (the reference).\n"
          "Riccati: the interior point method that knows the stage structure of (7); each Newton "
          "step is one backward Riccati recursion over the N stages, a few per cent of Ipopt's "
-         "time per step (docs/performance.md). The KKT choice and an Ipopt options file apply "
-         "to Ipopt only."));
+         "time per step and fewer failed steps: the default (docs/performance.md). The KKT "
+         "choice and an Ipopt options file apply to Ipopt only."));
   connect(solver_, &QComboBox::currentIndexChanged, this, [this] {
     updateSolverFields();
     onEdited();
