@@ -6,6 +6,7 @@
 #include <QtTest>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/write.hpp>
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -32,6 +33,35 @@ Measurement driveUntilFault(PioneerPlant& plant, const Control& u, Clock::time_p
     if (!m.ok) break;
   }
   return m;
+}
+
+// The wire after a stop, as the emulator received it: the last commands before CLOSE are
+// VEL 0, RVEL 0 and ENABLE 0 in this order (pulses aside), and nothing follows CLOSE.
+QString stopOrder(const EmulatorStatistics& es) {
+  const auto& j = es.journal;
+  const auto close = std::find_if(j.rbegin(), j.rend(), [](const ReceivedCommand& c) {
+    return c.command == std::uint8_t(Command::Close);
+  });
+  if (close == j.rend()) return "no CLOSE received";
+  const std::size_t at = std::size_t(j.rend() - close) - 1;
+  if (at + 1 != j.size()) return QString("%1 commands after CLOSE").arg(j.size() - at - 1);
+  std::vector<ReceivedCommand> before;
+  for (std::size_t i = 0; i < at; ++i)
+    if (j[i].command != std::uint8_t(Command::Pulse)) before.push_back(j[i]);
+  if (before.size() < 3) return "fewer than three commands before CLOSE";
+  const auto is = [](const ReceivedCommand& c, Command k, int arg) {
+    return c.command == std::uint8_t(k) && c.arg == arg;
+  };
+  const std::size_t n = before.size();
+  if (!is(before[n - 3], Command::Vel, 0) || !is(before[n - 2], Command::RotVel, 0) ||
+      !is(before[n - 1], Command::Enable, 0))
+    return QString("before CLOSE: %1 %2, %3 %4, %5 %6")
+        .arg(before[n - 3].command).arg(before[n - 3].arg)
+        .arg(before[n - 2].command).arg(before[n - 2].arg)
+        .arg(before[n - 1].command).arg(before[n - 1].arg);
+  if (close->t - before[n - 1].t < 0.09)
+    return QString("CLOSE %1 ms after ENABLE 0, not 100").arg((close->t - before[n - 1].t) * 1000);
+  return {};
 }
 
 // A raw protocol peer for checking the emulator itself.
@@ -144,8 +174,9 @@ class TestRobotFaults : public QObject {
     // the zero command, ENABLE 0 and CLOSE already sent. 500 ms of silence is the limit; the
     // plant wakes when it expires and does not wait for a silent robot to hang up.
     const double sinceLastSip = std::chrono::duration<double>(returned - client.latest().received).count();
-    QVERIFY2(sinceLastSip >= 0.5 && sinceLastSip < 0.6, qPrintable(QString::number(sinceLastSip)));
-    QVERIFY2(detected > 0.35 && detected < 0.7, qPrintable(QString::number(detected)));
+    // 500 ms of silence, then the zero and ENABLE 0, and CLOSE 100 ms after them.
+    QVERIFY2(sinceLastSip >= 0.5 && sinceLastSip < 0.75, qPrintable(QString::number(sinceLastSip)));
+    QVERIFY2(detected > 0.35 && detected < 0.85, qPrintable(QString::number(detected)));
     qInfo("silence: step() returned the fault %.0f ms after the last SIP (%.0f ms after the emulator went quiet): %s",
           sinceLastSip * 1000, detected * 1000, m.error.c_str());
     QCOMPARE(plant.lastCommand(), Control(0.0, 0.0));
@@ -156,6 +187,42 @@ class TestRobotFaults : public QObject {
     QVERIFY(!es.motorsEnabled);
     QCOMPARE(es.closedByClient, std::uint64_t(1));
     QVERIFY(es.trueVelocity.norm() < 1e-9 || es.command.isZero());
+  }
+
+  // Every way a run ends stops the robot in the documented order on the wire: VEL 0, RVEL 0,
+  // ENABLE 0, CLOSE 100 ms later, and nothing after CLOSE, also to a peer that keeps the
+  // socket open after CLOSE as AMRISim does (which once saw keep-alives for a second).
+  void everyStopReachesTheWireInOrder_data() {
+    QTest::addColumn<QString>("how");
+    QTest::newRow("normal end") << "end";
+    QTest::newRow("the user's stop") << "stop";
+    QTest::newRow("lost link (no SIP)") << "mute";
+    QTest::newRow("lost link, AMRISim's open socket") << "mute-open";
+  }
+  void everyStopReachesTheWireInOrder() {
+    QFETCH(QString, how);
+    EmulatorOptions eo = emulatorOptions();
+    eo.hangUpOnClose = false;
+    if (how.startsWith("mute")) eo.muteAfter = 800ms;
+    eo.hangUpOnClose = how != "mute";
+    PioneerEmulator emu(eo);
+    emu.start();
+    const auto t0 = Clock::now();
+    {
+      PioneerPlant plant(parseRobotEndpoint(emu.address()), InputBounds{}, {}, clientOptions());
+      QVERIFY(plant.reset(Pose{}).ok);
+      if (how.startsWith("mute")) {
+        QVERIFY(!driveUntilFault(plant, Control(0.3, 0.2), t0).ok);
+      } else {
+        for (int k = 0; k < 5; ++k) QVERIFY(plant.step(Control(0.3, 0.2), 0.1).ok);
+        if (how == "stop") plant.stop();
+      }
+    }  // the plant owns its client: its end closes the link
+    QTRY_COMPARE_WITH_TIMEOUT(emu.statistics().closedByClient, std::uint64_t(1), 2000);
+    QTest::qWait(300);  // a keep-alive after CLOSE would arrive within this
+    const QString order = stopOrder(emu.statistics());
+    QVERIFY2(order.isEmpty(), qPrintable(order));
+    QVERIFY(!emu.statistics().motorsEnabled);
   }
 
   // Corrupted and dropped packets are counted and skipped; none moves the pose.

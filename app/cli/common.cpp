@@ -210,13 +210,16 @@ void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, co
      << std::setprecision(1) << "  final error x_e: " << m.finalError(0) * 1000 << " mm, "
      << m.finalError(1) * 1000 << " mm, " << std::setprecision(4) << m.finalError(2) << " rad\n"
      << "  final velocity: v " << m.finalVelocity(0) << " m/s, omega " << m.finalVelocity(1)
-     << " rad/s\n"
+     << (out.realTimePlant ? " rad/s (the robot's last report)\n" : " rad/s\n")
      << std::setprecision(3) << "  C per step: mean " << m.solveMs.mean << " ms, median "
      << m.solveMs.median << " ms, p95 " << m.solveMs.p95 << " ms, max " << m.solveMs.max
      << " ms; iterations median " << m.iterations.median << "\n"
      << "  gamma = sum ||u||^2 dt = " << m.gamma << "\n"
      << "  deadline misses " << m.deadlineMisses << ", solver failures " << m.failures
      << ", controls inside (21): " << (m.controlsInsideBounds ? "yes" : "NO") << "\n";
+  if (out.realTimePlant)
+    os << std::setprecision(4) << "  last command sent: v " << out.lastCommand(0) << " m/s, omega "
+       << out.lastCommand(1) << " rad/s\n";
   if (const std::string w = failureWarning(m); !w.empty()) os << "  WARNING: " << w << "\n";
   if (solver.dependsOnMachine())
     os << std::setprecision(1) << "  solves limited to " << solver.wallClockLimit(s.dt) * 1000.0

@@ -28,7 +28,7 @@ struct Arguments {
   EmulatorOptions e;
   double cycleMs = 100, watchdogMs = 2000, latencyMs = 0, disconnectAfterS = 0, muteAfterS = 0;
   std::uint32_t seed = 1;
-  bool silent = false, quiet = false;
+  bool silent = false, quiet = false, keepOpen = false;
 };
 
 // A range check that leaves the help's value names alone (the range is in the text).
@@ -94,6 +94,10 @@ void define(CLI::App& app, Arguments& a) {
       ->check(range(0, 86400))
       ->group(faults);
   app.add_flag("--silent", a.silent, "never answer the sync exchange")->group(faults);
+  app.add_flag("--keep-open-on-close", a.keepOpen,
+               "as current AMRISim builds: on CLOSE stop the SIPs and the robot but\n"
+               "keep the socket open (the client must hang up)")
+      ->group(faults);
   app.add_flag("--quiet", a.quiet, "no log lines on stderr");
 }
 
@@ -108,6 +112,7 @@ EmulatorOptions finish(Arguments a) {
   e.disconnectAfter = ms(1000.0 * a.disconnectAfterS);
   e.muteAfter = ms(1000.0 * a.muteAfterS);
   e.answerSync = !a.silent;
+  e.hangUpOnClose = !a.keepOpen;
   return e;
 }
 

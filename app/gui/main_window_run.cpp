@@ -109,6 +109,7 @@ void MainWindow::onFinished() {
   plots_->finish();
   std::vector<MetricsColumn> cols;
   QStringList summary, warnings, faults, stopped;
+  bool everyFailed = false;
   for (int i = 0; i < session_->laneCount(); ++i) {
     const Scenario& s = session_->scenario(i);
     const RunOutcome& out = session_->outcome(i);
@@ -116,6 +117,7 @@ void MainWindow::onFinished() {
     const RunMetrics m = computeMetrics(s, session_->records(i), out);
     QString outcome = QString::fromStdString(describeOutcome(out));
     const RunVerdict v = verdictOf(out);
+    everyFailed = everyFailed || v == RunVerdict::EverySolveFailed;
     if (v == RunVerdict::EverySolveFailed || v == RunVerdict::CompletedWithFailedSolves) {
       if (const std::string w = failureWarning(m); !w.empty()) outcome += QStringLiteral(" — ") + QString::fromStdString(w);
       warnings << QStringLiteral("%1: %2").arg(tr.label, QString::fromStdString(describeOutcome(out)));
@@ -142,6 +144,8 @@ void MainWindow::onFinished() {
                                       warnings.isEmpty() ? QString() : QStringLiteral(" ") + warnings.join("; ")));
   else if (warnings.isEmpty())
     statusBar()->showMessage(tr("Run completed: %1").arg(summary.join(", ")), 10000);
+  else if (everyFailed)
+    statusBar()->showMessage(tr("Run failed: the design never controlled the robot. %1").arg(warnings.join("; ")));
   else
     statusBar()->showMessage(tr("Run with failed solves. %1").arg(warnings.join("; ")));
   updateActions();

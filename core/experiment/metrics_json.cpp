@@ -24,6 +24,8 @@ json::Ordered metricsToJson(const Scenario& s, const RunOutcome& out, const RunM
                  {"thetae_rad", m.finalError(2)},
                  {"final_v", m.finalVelocity(0)},
                  {"final_omega", m.finalVelocity(1)},
+                 {"last_command_v", out.lastCommand(0)},
+                 {"last_command_omega", out.lastCommand(1)},
                  {"C_ms", toJson(m.solveMs)},
                  {"iterations", toJson(m.iterations)},
                  {"gamma", m.gamma},

@@ -54,6 +54,7 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("outcome.final_time", num(oc.finalTime));
   m.set("outcome.final_state", num(oc.finalState(0)) + " " + num(oc.finalState(1)) + " " + num(oc.finalState(2)));
   m.set("outcome.final_velocity", num(oc.finalVelocity(0)) + " " + num(oc.finalVelocity(1)));
+  m.set("outcome.last_command", num(oc.lastCommand(0)) + " " + num(oc.lastCommand(1)));
   // For the reader of the file; the program reads them from scenario.json.
   m.set("controller.dt", num(s.dt));
   m.set("controller.N", std::to_string(s.N));
@@ -243,12 +244,14 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
     oc.finalTime = log.records.back().t;
     oc.finalState = log.records.back().x;
     oc.finalVelocity = log.records.back().u;
+    oc.lastCommand = log.records.back().u;
   }
   r.integer("outcome.steps", oc.steps);
   r.number("outcome.final_time", oc.finalTime);
   double xs[3], us[2];
   if (r.numbers("outcome.final_state", xs, 3)) oc.finalState = State(xs[0], xs[1], xs[2]);
   if (r.numbers("outcome.final_velocity", us, 2)) oc.finalVelocity = Control(us[0], us[1]);
+  if (r.numbers("outcome.last_command", us, 2)) oc.lastCommand = Control(us[0], us[1]);
   return out;
 }
 

@@ -59,6 +59,7 @@ struct ClosedLoopRunner::LaneRun {
   Controller* controller = nullptr;
   std::unique_ptr<Reference> ref;
   Measurement meas;
+  Measurement lastGood;  // the newest measurement with ok: a fault's own carries nothing
   StepRecord rec;  // the current step's, until it moves into the records
   Control u = Control::Zero();  // the current step's control, finite and inside (21)
   RunOutcome out;
@@ -160,8 +161,12 @@ void ClosedLoopRunner::finish(int lane, LaneRun& r, RunEnd end, std::string mess
   r.out.end = end;
   r.out.message = std::move(message);
   r.out.finalTime = r.out.steps * lanes_[lane].scenario.dt;
-  r.out.finalState = r.meas.x;
-  r.out.finalVelocity = r.meas.velocity;
+  // After a fault, the robot's last report and the last command sent are different things:
+  // both are kept (the robot may have been driving when its link froze).
+  const Measurement& last = r.meas.ok ? r.meas : r.lastGood;
+  r.out.finalState = last.x;
+  r.out.finalVelocity = last.velocity;
+  r.out.lastCommand = r.u;
   r.out.realTimePlant = lanes_[lane].plant->realTime();
   lanes_[lane].plant->stop();  // at once: the other lanes may go on for long
   for (RunObserver* o : observers_) o->onRunFinished(lane, r.out);
@@ -213,6 +218,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
   for (int i = 0; i < n; ++i) {
     LaneRun& r = runs[i];
     r.meas = lanes_[i].plant->reset(lanes_[i].scenario.start);
+    if (r.meas.ok) r.lastGood = r.meas;
     if (!r.meas.ok)
       finish(i, r, RunEnd::Faulted, r.meas.error.empty() ? "the plant failed to start" : r.meas.error);
   }
@@ -269,6 +275,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
     forActive(parallelPlants, [&](int i) {
       LaneRun& r = runs[i];
       r.meas = lanes_[i].plant->step(r.u, lanes_[i].scenario.dt);
+      if (r.meas.ok) r.lastGood = r.meas;
       r.out.steps = k + 1;
     });
     double dt = 0.0;

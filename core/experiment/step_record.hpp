@@ -29,8 +29,9 @@ struct RunOutcome {
   int failedSolves = 0;  // steps whose control was a fallback (StepResult::failed)
   bool realTimePlant = false;  // a robot: its fault is a lost robot
   double finalTime = 0.0;
-  State finalState = State::Zero();     // the last measurement
-  Control finalVelocity = Control::Zero();  // measured, or the last command when unknown
+  State finalState = State::Zero();     // the last measurement that the plant gave
+  Control finalVelocity = Control::Zero();  // its velocity: measured, or the last command when unknown
+  Control lastCommand = Control::Zero();    // the last control sent to the plant (inside (21))
 };
 
 }  // namespace wmr

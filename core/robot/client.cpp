@@ -54,7 +54,7 @@ void PioneerClient::connect(const RobotEndpoint& endpoint) {
     desired_ = lastSent_ = VelocityCommand{};
     velocityMode_ = false;
     odometryResetPending_ = odometryResetDone_ = false;
-    closing_ = false;
+    closing_ = closeSent_ = false;
   }
   try {
     openStream(endpoint);
@@ -274,13 +274,23 @@ void PioneerClient::close() noexcept {
       desired_ = VelocityCommand{};
     }
     if (opened) {
-      // §2.7, with ArRobot's stop() in front: the robot must be standing when we leave.
+      // §2.7, with ArRobot's stop() in front: the robot must be standing when we leave. The
+      // order on the wire is that of these calls (send() posts under the lock): VEL 0,
+      // RVEL 0, ENABLE 0, then CLOSE 100 ms later, on every path (a normal end, a fault, a
+      // signal), and nothing after CLOSE (docs/robot.md).
+      send(velCommand(0));
+      send(rotVelCommand(0));
+      send(enableCommand(false));
+      {
+        std::lock_guard lock(mutex_);
+        lastSent_ = VelocityCommand{};
+      }
       asio::post(io_, [this] {
-        sendVelocity(VelocityCommand{});
-        send(enableCommand(false));
+        sent_ = VelocityCommand{};
+        velocitySent_ = true;
       });
-      if (!silent) std::this_thread::sleep_for(100ms);
-      send(closeCommand());
+      std::this_thread::sleep_for(100ms);
+      post(closeCommand(), true);
       // The bytes must leave before the stream closes; AMRISim and pioneer-emu hang up
       // on CLOSE, which ends the wait early. For a silent robot, only until our bytes are
       // in the socket (a stopped process's kernel still takes them).
@@ -307,7 +317,7 @@ void PioneerClient::shutdownStream() {
     writing_ = false;
     {
       std::lock_guard lock(mutex_);
-      linkUp_ = connected_ = closing_ = false;
+      linkUp_ = connected_ = closing_ = closeSent_ = false;
       phase_ = Phase::Idle;
       pendingWrites_ = 0;
     }

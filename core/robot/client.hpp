@@ -77,8 +77,12 @@ class PioneerClient {
   bool setDesiredLocked(VelocityCommand c);  // mutex_ held
   void log(const std::string& line) const;
 
-  // client_io.cpp: everything below runs on the io thread.
+  // Any thread: queues bytes for the wire, in the order of the calls. `last`: the CLOSE
+  // command, after which nothing more is sent until the next connect().
   void send(Bytes bytes);
+  void post(Bytes bytes, bool last);
+
+  // client_io.cpp: everything below runs on the io thread.
   void startRead(std::uint64_t generation);
   void writeNext(std::uint64_t generation);
   void onBytes(std::size_t n);
@@ -116,6 +120,7 @@ class PioneerClient {
   bool linkUp_ = false;     // the stream is open
   bool connected_ = false;  // the sequence finished and the link is healthy
   bool closing_ = false;    // close() runs: the robot hanging up is expected, not an error
+  bool closeSent_ = false;  // CLOSE is on its way: nothing is sent after it
   std::size_t pendingWrites_ = 0;
   std::deque<Packet> inbox_;  // packets during the sync exchange
   RobotSnapshot snapshot_;

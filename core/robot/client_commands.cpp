@@ -56,7 +56,20 @@ void PioneerClient::stop() noexcept {
       velocityMode_ = true;
       lastCommandCall_ = Clock::now();
     }
-    asio::post(io_, [this] { sendVelocity(VelocityCommand{}); });
+    // Queued from this thread, so that a command the caller sends next (ENABLE 0, CLOSE)
+    // follows the zero on the wire; a post of sendVelocity() would post the bytes again and
+    // let those overtake it.
+    send(velCommand(0));
+    send(rotVelCommand(0));
+    {
+      std::lock_guard lock(mutex_);
+      lastSent_ = VelocityCommand{};
+    }
+    asio::post(io_, [this] {
+      sent_ = VelocityCommand{};
+      velocitySent_ = true;
+      lastVelocitySendAt_ = Clock::now();
+    });
   } catch (...) {
     // Only allocation can fail here; the keep-alive still sends the zero command.
   }

@@ -16,12 +16,15 @@ namespace {
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 }  // namespace
 
-void PioneerClient::send(Bytes bytes) {
-  {
-    std::lock_guard lock(mutex_);
-    if (!linkUp_) return;
-    ++pendingWrites_;  // counted here, so close() cannot miss a write still being posted
-  }
+void PioneerClient::send(Bytes bytes) { post(std::move(bytes), false); }
+
+void PioneerClient::post(Bytes bytes, bool last) {
+  // Posted under the lock, so that the order of the posts is the order on the wire, and
+  // nothing posted after CLOSE (a keep-alive of the cycle, say) can leave after it.
+  std::lock_guard lock(mutex_);
+  if (!linkUp_ || closeSent_) return;
+  ++pendingWrites_;  // counted here, so close() cannot miss a write still being posted
+  closeSent_ = last;
   asio::post(io_, [this, b = std::move(bytes)]() mutable {
     if (!stream_) {
       std::lock_guard lock(mutex_);
@@ -62,18 +65,34 @@ void PioneerClient::writeNext(std::uint64_t generation) {
                          });
 }
 
+// What a hang-up means depends on the peer that the handshake named (docs/robot.md): each
+// simulator has its own reason to end a connection, and a robot on a serial line has none.
+static std::string hangUpReason(const std::optional<RobotIdentity>& peer) {
+  const std::string name = peer ? peer->name : std::string();
+  if (name == "AMRISim")
+    return "AMRISim closed the connection (it serves one client per process: after a client "
+           "leaves it moves to the next port, 8102, and does not answer on 8101 again; start a "
+           "fresh AMRISim for each run)";
+  if (name == "pioneer-emu")
+    return "pioneer-emu closed the connection (another client connected and took the robot "
+           "over, or the emulator was stopped or told to hang up with --disconnect-after)";
+  if (name == "MobileSim")
+    return "MobileSim closed the connection (the robot was removed, MobileSim quit, or another "
+           "client took the robot over)";
+  return "the robot closed the connection" + (name.empty() ? std::string() : " ('" + name + "')");
+}
+
 void PioneerClient::startRead(std::uint64_t generation) {
   stream_->asyncReadSome(asio::buffer(readBuffer_), [this, generation](const error_code& ec,
                                                                        std::size_t n) {
     if (generation != generation_) return;
     if (ec) {
-      // A simulator serves one client at a time: a second client that connects takes the
-      // robot over and ends this connection, which looks the same from here as a robot that
-      // hung up. Say so, so that the user looks for the other client.
-      linkDown(ec == asio::error::eof
-                   ? "the robot closed the connection (if it is pioneer-emu, MobileSim or AMRISim, "
-                     "another client may have connected and taken it over)"
-                   : "read error: " + ec.message());
+      std::optional<RobotIdentity> peer;
+      {
+        std::lock_guard lock(mutex_);
+        peer = identity_;
+      }
+      linkDown(ec == asio::error::eof ? hangUpReason(peer) : "read error: " + ec.message());
       return;
     }
     onBytes(n);

@@ -16,6 +16,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "core/robot/emulated_robot.hpp"
 #include "core/robot/protocol.hpp"
@@ -36,11 +37,21 @@ struct EmulatorOptions {
   std::chrono::milliseconds disconnectAfter{0};  // hang up this long after accepting
   std::chrono::milliseconds muteAfter{0};        // stop sending (link dead, socket open)
   bool answerSync = true;       // false: a server that never answers the sync exchange
+  // false: as AMRISim, log CLOSE ("Closing connection") but keep the socket open, so that a
+  // client that goes on sending after CLOSE is seen doing it (the journal records it).
+  bool hangUpOnClose = true;
   std::uint32_t faultSeed = 1;
   // AMRISim's handshake limits (§2.2).
   std::chrono::milliseconds handshakeTimeout{10000};
   int handshakePackets = 10;
   std::function<void(const std::string&)> log;  // called from the emulator's thread
+};
+
+// One command as the emulator received it, in the order of the wire.
+struct ReceivedCommand {
+  std::uint8_t command = 0;
+  int arg = 0;              // the integer argument, 0 without one
+  double t = 0.0;           // s since the emulator started
 };
 
 struct EmulatorStatistics {
@@ -57,6 +68,10 @@ struct EmulatorStatistics {
   State truePose = State::Zero();
   Control trueVelocity = Control::Zero();
   double simTime = 0.0;  // s
+  // The commands received after the handshake, the oldest first, the last kJournal kept:
+  // what tests read the order of a stop from (zero, ENABLE 0, CLOSE).
+  static constexpr std::size_t kJournal = 256;
+  std::vector<ReceivedCommand> journal;
 };
 
 class EmulatorSession;
@@ -98,6 +113,7 @@ class PioneerEmulator {
   boost::asio::ip::tcp::acceptor acceptor_;
   boost::asio::steady_timer tick_;
   std::chrono::steady_clock::time_point nextTick_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::unique_ptr<EmulatedRobot> robot_;
   std::shared_ptr<EmulatorSession> session_;
   std::mt19937 faultRng_;

@@ -109,6 +109,11 @@ void EmulatorSession::command(const Packet& p, Clock::time_point now) {
   robot.commandReceived(now);  // a valid packet feeds the watchdog (§2.6)
   const auto arg = parseArgument(p.data);
   const bool hasInt = arg && arg->kind == Argument::Kind::Int;
+  const double t = std::chrono::duration<double>(now - emu_.started_).count();
+  emu_.count([&](EmulatorStatistics& s) {
+    if (s.journal.size() == EmulatorStatistics::kJournal) s.journal.erase(s.journal.begin());
+    s.journal.push_back({p.id, hasInt ? int(arg->value) : 0, t});
+  });
   bool counted = true, malformed = false, dropped = false, velocity = false;
   switch (static_cast<Command>(p.id)) {
     case Command::Pulse: break;
@@ -118,6 +123,14 @@ void EmulatorSession::command(const Packet& p, Clock::time_point now) {
       break;
     case Command::Close:
       emu_.count([](EmulatorStatistics& s) { ++s.closedByClient; });
+      if (!emu_.opt_.hangUpOnClose) {
+        // Current AMRISim builds: SIPs stop, the socket stays open (§6).
+        emu_.log("session " + std::to_string(id_) + ": CLOSE; Closing connection (socket kept open)");
+        open_ = false;
+        robot.stopMotion();
+        robot.setEnabled(false);
+        return;
+      }
       // §6: AMRISim stops sending SIPs at once and ends the connection.
       close("CLOSE from the client", true);
       return;
