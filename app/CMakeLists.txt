@@ -25,7 +25,7 @@ endfunction()
 # behind cli/figures.hpp, by widgets/report when the GUI is built and by nobody otherwise.
 add_executable(wmr-nmpc-cli
   cli/main.cpp cli/verbs.cpp cli/verb_catalogue.cpp
-  cli/common.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/out_dir.cpp cli/verb_bench.cpp cli/verb_sweep.cpp)
+  cli/common.cpp cli/interrupt.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/out_dir.cpp cli/verb_bench.cpp cli/verb_sweep.cpp)
 target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core wmr_command_line)
 if(WMR_BUILD_GUI)

@@ -617,7 +617,7 @@ class TestCli : public QObject {
     for (auto it = code.globalMatch(status); it.hasNext();) listed << it.next().captured(1).toInt();
     for (const auto& e : X::kTable) table << e.code;
     QCOMPARE(listed, table);
-    QCOMPARE(table, (QList<int>{0, 1, 64, 65, 69, 70, 130}));
+    QCOMPARE(table, (QList<int>{0, 1, 64, 65, 69, 70, 130, 143}));
   }
 
   // bench --quiet keeps stderr quiet (it was accepted and never read); the table stays.

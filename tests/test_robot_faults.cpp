@@ -35,35 +35,6 @@ Measurement driveUntilFault(PioneerPlant& plant, const Control& u, Clock::time_p
   return m;
 }
 
-// The wire after a stop, as the emulator received it: the last commands before CLOSE are
-// VEL 0, RVEL 0 and ENABLE 0 in this order (pulses aside), and nothing follows CLOSE.
-QString stopOrder(const EmulatorStatistics& es) {
-  const auto& j = es.journal;
-  const auto close = std::find_if(j.rbegin(), j.rend(), [](const ReceivedCommand& c) {
-    return c.command == std::uint8_t(Command::Close);
-  });
-  if (close == j.rend()) return "no CLOSE received";
-  const std::size_t at = std::size_t(j.rend() - close) - 1;
-  if (at + 1 != j.size()) return QString("%1 commands after CLOSE").arg(j.size() - at - 1);
-  std::vector<ReceivedCommand> before;
-  for (std::size_t i = 0; i < at; ++i)
-    if (j[i].command != std::uint8_t(Command::Pulse)) before.push_back(j[i]);
-  if (before.size() < 3) return "fewer than three commands before CLOSE";
-  const auto is = [](const ReceivedCommand& c, Command k, int arg) {
-    return c.command == std::uint8_t(k) && c.arg == arg;
-  };
-  const std::size_t n = before.size();
-  if (!is(before[n - 3], Command::Vel, 0) || !is(before[n - 2], Command::RotVel, 0) ||
-      !is(before[n - 1], Command::Enable, 0))
-    return QString("before CLOSE: %1 %2, %3 %4, %5 %6")
-        .arg(before[n - 3].command).arg(before[n - 3].arg)
-        .arg(before[n - 2].command).arg(before[n - 2].arg)
-        .arg(before[n - 1].command).arg(before[n - 1].arg);
-  if (close->t - before[n - 1].t < 0.09)
-    return QString("CLOSE %1 ms after ENABLE 0, not 100").arg((close->t - before[n - 1].t) * 1000);
-  return {};
-}
-
 // A raw protocol peer for checking the emulator itself.
 class RawPeer {
  public:

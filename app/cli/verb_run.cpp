@@ -12,14 +12,17 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/common.hpp"
+#include "app/cli/interrupt.hpp"
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
 #include "core/experiment/csv_log.hpp"
+#include "core/experiment/csv_log_stream.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/run_metadata.hpp"
 #include "core/experiment/run_verdict.hpp"
 #include "core/experiment/metrics_json.hpp"
 #include "core/experiment/runner.hpp"
+#include "core/experiment/sample_recorder.hpp"
 #include "core/simulation/simulator.hpp"
 #include "core/util/version.hpp"
 
@@ -92,6 +95,8 @@ struct RunArgs {
 };
 
 int run(const RunArgs& args) {
+  // Before the robot link's thread and the runner's workers start: they inherit the mask.
+  InterruptWatch interrupt;
   // The file's solver and simulator settings (a file saved by the app has them) are where
   // runOptionsFrom and simulatorOptionsFrom start; the flags given override them.
   const ScenarioDocument file = resolveScenarioDocument(args.scenario.scenario);
@@ -106,19 +111,24 @@ int run(const RunArgs& args) {
   // does the same for any real-time plant; set here so that the log says it).
   if (!args.robot.empty()) ro.solver.realTime = true;
 
-  // Every output is checked before the first step: for a robot run, the robot would
-  // already have driven when a write fails afterwards.
+  // Every output is checked before the first step (for a robot run, the robot would
+  // already have driven when a write fails afterwards), without opening it: a FIFO would
+  // block until its reader comes, and an existing log is replaced only at the first record.
   std::vector<std::string> csvPaths;
-  std::vector<std::string> csvCreated;
   if (!args.csv.empty()) {
     for (const Scenario& s : scenarios) {
       const std::string file = lanePath(args.csv, s, several);
-      if (!std::filesystem::exists(file)) csvCreated.push_back(file);
-      std::ofstream probe(file, std::ios::app);  // appends nothing: an existing log stays
-      if (!probe) throw UsageError("--csv: cannot write " + file);
+      try {
+        checkLogPath(file);
+      } catch (const std::exception& e) {
+        throw UsageError(std::string("--csv: ") + e.what());
+      }
       csvPaths.push_back(file);
     }
   }
+  // The log streams every record and the metrics keep 64 bytes a step: memory stays flat
+  // however long the run.
+  ro.keepRecords = false;
 
   // Each lane its own plant, so that the designs never share state.
   std::vector<std::unique_ptr<Plant>> plants;
@@ -128,6 +138,29 @@ int run(const RunArgs& args) {
     lanes.emplace_back(s, *plants.back());
   }
   ClosedLoopRunner runner(std::move(lanes), ro);
+  SampleRecorder samples(scenarios);
+  runner.addObserver(&samples);
+  std::vector<std::unique_ptr<CsvLogStream>> logs;
+  for (std::size_t i = 0; i < csvPaths.size(); ++i) {
+    // The log says what produced it (docs/log-format.md), so that the app can open it.
+    const Scenario& s = scenarios[i];
+    Plant* plant = plants[i].get();
+    const std::optional<SimulatorOptions> sim =
+        args.robot.empty() ? std::optional<SimulatorOptions>(simOptions) : std::nullopt;
+    logs.push_back(std::make_unique<CsvLogStream>(int(i), csvPaths[i], [s, ro, plant, sim](const RunOutcome& o) {
+      return runMetadata(RunDescription{"wmr-nmpc-cli", kVersion, s, ro.solver, ro.substeps, sim,
+                                        plant->name(), o});
+    }));
+    runner.addObserver(logs.back().get());
+  }
+  // The first signal ends the run as interrupted: the robot stops (zero, ENABLE 0, CLOSE) and
+  // the log is finished; a second exits at once, after the robot's stop commands.
+  interrupt.onFirst([&runner](int sig) { runner.interrupt(InterruptWatch::describe(sig)); });
+  interrupt.onSecond([&plants] {
+    for (const auto& p : plants) p->shutdown();
+  });
+  const InterruptWatch::Forget forget(interrupt);  // before the runner and the plants go
+  if (const int sig = interrupt.signal()) runner.interrupt(InterruptWatch::describe(sig));
   Progress progress(args.quiet || args.json, scenarios);
   runner.addObserver(&progress);
   for (std::size_t i = 0; i < scenarios.size(); ++i)
@@ -146,24 +179,18 @@ int run(const RunArgs& args) {
     anyStep = anyStep || hasMetrics(outs[i]);
     controlFailedAnywhere = controlFailedAnywhere || controlFailed(outs[i]);
   }
+  for (const auto& log : logs)
+    if (!log->error().empty()) throw std::runtime_error(log->error());
   if (faulted && !anyStep) {
-    // The plant never started (an unreachable robot, say): there are no metrics to report.
+    // The plant never started (an unreachable robot, say): there are no metrics to report,
+    // and no log was written (an existing file is as it was).
     std::fprintf(stderr, "no step was run; nothing written\n");
-    std::error_code ignored;
-    for (const std::string& f : csvCreated) std::filesystem::remove(f, ignored);
     return exitcode::kRobotFault;
   }
   json::Ordered byDesign = json::Ordered::object();
   for (std::size_t i = 0; i < outs.size(); ++i) {
     const Scenario& s = scenarios[i];
-    const RunMetrics m = computeMetrics(s, runner.records(int(i)), outs[i]);
-    if (!csvPaths.empty()) {
-      // The log says what produced it (docs/log-format.md), so that the app can open it.
-      RunDescription d{"wmr-nmpc-cli", kVersion, s, ro.solver, ro.substeps, std::nullopt,
-                       plants[i]->name(), outs[i]};
-      if (args.robot.empty()) d.simulator = simOptions;
-      writeCsvLog(csvPaths[i], runner.records(int(i)), runMetadata(d));
-    }
+    const RunMetrics m = samples.metrics(int(i), outs[i]);
     if (args.json) {
       json::Ordered j = metricsToJson(s, outs[i], m);
       j["depends_on_machine"] = ro.solver.dependsOnMachine();
@@ -179,6 +206,7 @@ int run(const RunArgs& args) {
     for (const std::string& f : csvPaths) std::fprintf(stderr, "wrote %s\n", f.c_str());
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing the metrics to stdout");
+  if (const int sig = interrupt.signal()) return InterruptWatch::exitCode(sig);
   if (faulted) return exitcode::kRobotFault;
   return controlFailedAnywhere ? exitcode::kControlFailed : exitcode::kOk;
 }

@@ -1,6 +1,7 @@
 // `sweep`: a parameter study, one or two settings over a grid of closed loops
 // (core/experiment/study), as a CSV table, JSON and a heat map with the (17) boundary.
 #include <CLI/CLI.hpp>
+#include <mutex>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -13,6 +14,7 @@
 #include <optional>
 
 #include "app/cli/common.hpp"
+#include "app/cli/interrupt.hpp"
 #include "app/cli/figures.hpp"
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
@@ -28,8 +30,6 @@ namespace wmr::cli {
 
 namespace {
 
-std::atomic<bool> interrupted{false};
-extern "C" void onInterrupt(int) { interrupted = true; }
 
 // "a, b, c, ..." from core's lists, broken into lines that fit the help's column.
 std::string wrapped(const std::string& list, std::size_t width = 56) {
@@ -217,22 +217,34 @@ int sweep(const SweepArgs& args) {
                c.compare ? "compare" : std::string(toString(c.base.scenario.design)).c_str(), axes.c_str(),
                c.cells(), st.threads(), st.threads() == 1 ? "" : "s");
   ProgressLine progress(o.quiet);
+  // Ctrl-C or SIGTERM cancels the running cells at their next step, from the watch's thread:
+  // a study stops within a second, not when its running cells end.
+  InterruptWatch interrupt;
+  std::mutex runningMutex;
   study::Study* running = &st;
+  interrupt.onFirst([&](int) {
+    std::lock_guard lock(runningMutex);
+    running->cancel();
+  });
+  const InterruptWatch::Forget forget(interrupt);
+  const auto runOn = [&](study::Study* s) {
+    std::lock_guard lock(runningMutex);
+    running = s;
+    if (interrupt.signal()) s->cancel();
+  };
   const study::Study::CellCallback onCell = [&](const study::CellResult&, const study::StudyProgress& p) {
     progress(p);
-    if (interrupted) running->cancel();
   };
-  const auto previous = std::signal(SIGINT, onInterrupt);
   std::vector<study::CellResult> cells, single;
   json::Ordered timing;
   double wall = 0.0;
   if (o.speedup) {
     // The same study on one thread first, then on all of them, in one process.
     study::Study one(c, 1);
-    running = &one;
+    runOn(&one);
     if (!o.quiet) std::fprintf(stderr, "on 1 thread:\n");
     const double wall1 = runTimed(one, single, onCell);
-    running = &st;
+    runOn(&st);
     if (!o.quiet) std::fprintf(stderr, "on %d threads:\n", st.threads());
     wall = runTimed(st, cells, onCell);
     const bool same = sameNumbers(single, cells);
@@ -245,11 +257,12 @@ int sweep(const SweepArgs& args) {
     wall = runTimed(st, cells, onCell);
     std::fprintf(stderr, "%d cells in %.2f s\n", c.cells(), wall);
   }
-  std::signal(SIGINT, previous);
   int done = 0;
   for (const study::CellResult& r : cells) done += r.done ? 1 : 0;
   if (done < c.cells())
-    std::fprintf(stderr, "interrupted: %d of %d cells finished; writing those\n", done, c.cells());
+    std::fprintf(stderr, "interrupted%s%s: %d of %d cells finished; writing those\n",
+                 interrupt.signal() ? " by " : "", interrupt.signal() ? InterruptWatch::describe(interrupt.signal()) : "",
+                 done, c.cells());
   reportFailedPoints(c, cells);
 
   if (o.csv) {
@@ -275,6 +288,7 @@ int sweep(const SweepArgs& args) {
   }
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing to stdout");
+  if (interrupt.signal()) return InterruptWatch::exitCode(interrupt.signal());
   return done < c.cells() ? exitcode::kInterrupted : exitcode::kOk;
 }
 

@@ -24,19 +24,22 @@ inline constexpr int kFailure = 70;  // EX_SOFTWARE
 // Stopped by Ctrl-C (SIGINT) with what was finished written: `sweep` writes the cells that
 // ran to their end. 128 + SIGINT, as a shell reports a program that the signal ended.
 inline constexpr int kInterrupted = 130;
+// Ended by SIGTERM, with what was finished written and the robot stopped, as for Ctrl-C.
+inline constexpr int kTerminated = 143;
 
 struct Entry {
   int code;
   const char* meaning;
 };
-inline constexpr std::array<Entry, 7> kTable = {{
+inline constexpr std::array<Entry, 8> kTable = {{
     {kOk, "success"},
     {kControlFailed, "the run ran, but every solve failed: the robot got the fallback (a stop), not the design's control; the log and metrics are written"},
     {kUsage, "usage error: unknown verb or option, a value out of range, a missing option, an output that cannot be written"},
     {kDataError, "data error: an unknown scenario name, a file that is not a valid scenario, weights that admit no stability report"},
     {kRobotFault, "robot fault: the robot could not be reached or failed during the run"},
     {kFailure, "failure while running, e.g. a write that did not complete"},
-    {kInterrupted, "interrupted by Ctrl-C: a sweep stopped early and wrote the cells finished so far"},
+    {kInterrupted, "interrupted by Ctrl-C (SIGINT): a run stopped its robot and finished its log with the outcome interrupted, a sweep wrote the cells finished so far"},
+    {kTerminated, "ended by SIGTERM, with the robot stopped and the log or the cells finished so far written, as for Ctrl-C"},
 }};
 
 }  // namespace wmr::exitcode

@@ -62,12 +62,20 @@ std::string oneLine(std::string s) {
 
 }  // namespace
 
-void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records, const CsvMetadata& meta) {
+void writeCsvHeader(std::ostream& os, const CsvMetadata& meta) {
   for (const auto& [k, v] : meta.entries) os << "# " << oneLine(k) << ": " << oneLine(v) << "\n";
   const auto& cols = csvColumns();
   for (std::size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
   os << "\n";
-  for (const StepRecord& r : records) {
+}
+
+void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records, const CsvMetadata& meta) {
+  writeCsvHeader(os, meta);
+  for (const StepRecord& r : records) writeCsvRow(os, r);
+}
+
+void writeCsvRow(std::ostream& os, const StepRecord& r) {
+  {
     const StepResult& s = r.solve;
     const ErrorState xeT = s.predictedErrors.empty() ? ErrorState::Zero() : s.predictedErrors.back();
     for (double v : {r.t, r.x(0), r.x(1), r.x(2), r.ref.x, r.ref.y, r.ref.theta, r.ref.v,
@@ -230,7 +238,16 @@ CsvLog readCsvLog(std::istream& in, const std::string& file) {
   }
   while (readLine(in, line, lineNo + 1, file)) {
     ++lineNo;
-    if (trim(line).empty() || line[0] == '#') continue;
+    if (trim(line).empty()) continue;
+    if (line[0] == '#') {
+      // Trailing metadata: the outcome that a log written as its run went appends at the
+      // end (CsvLogStream), over the leading "unfinished" one. Other comments are skipped.
+      const std::string body = line.substr(1);
+      const auto colon = body.find(':');
+      const std::string key = colon == std::string::npos ? std::string() : trim(body.substr(0, colon));
+      if (!key.empty()) log.metadata.set(key, trim(body.substr(colon + 1)));
+      continue;
+    }
     const std::vector<std::string> cells = split(line, ',');
     if (cells.size() != header.size())
       throw CsvLogError(file, lineNo, std::to_string(cells.size()) + " cells where the header has " +

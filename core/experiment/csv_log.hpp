@@ -28,6 +28,10 @@ struct CsvMetadata {
 
 void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records,
                  const CsvMetadata& meta = {});
+// Its two parts, for a log written as the run goes (CsvLogStream): the metadata and the
+// column header, then one row per record.
+void writeCsvHeader(std::ostream& os, const CsvMetadata& meta);
+void writeCsvRow(std::ostream& os, const StepRecord& r);
 // Throws std::runtime_error naming the path when it cannot be written.
 void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records,
                  const CsvMetadata& meta = {});

@@ -37,50 +37,57 @@ Summary summarize(std::vector<double> v) {
 
 RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord>& records,
                           const RunOutcome& outcome) {
-  RunMetrics m;
-  m.steps = static_cast<int>(records.size());
-  const std::unique_ptr<Reference> ref = scenario.reference.make();
-  m.finalError = errorState(outcome.finalState, ref->at(outcome.finalTime).pose());
+  MetricsAccumulator a(scenario);
+  for (const StepRecord& r : records) a.add(r);
+  return a.finish(outcome);
+}
+
+MetricsAccumulator::MetricsAccumulator(const Scenario& scenario)
+    : dt_(scenario.dt), bounds_(scenario.bounds), ref_(scenario.reference.make()),
+      tracking_(!ref_->isStationary()) {}
+
+void MetricsAccumulator::add(const StepRecord& r) {
+  ++sums_.steps;
+  sums_.gamma += r.u.squaredNorm() * dt_;
+  if (r.solve.solveMs > dt_ * 1000.0) ++sums_.deadlineMisses;
+  if (r.solve.failed()) ++sums_.failures;
+  if (!r.u.allFinite() || !bounds_.contains(r.u)) sums_.controlsInsideBounds = false;
+  solveMs_.push_back(r.solve.solveMs);
+  iterations_.push_back(r.solve.iterations);
+  if (tracking_) {
+    positionError_.push_back(std::hypot(r.xe(0), r.xe(1)));
+    headingError_.push_back(std::abs(r.xe(2)));
+  }
+}
+
+RunMetrics MetricsAccumulator::finish(const RunOutcome& outcome) const {
+  RunMetrics m = sums_;
+  m.finalError = errorState(outcome.finalState, ref_->at(outcome.finalTime).pose());
   m.finalPositionError = std::hypot(m.finalError(0), m.finalError(1));
   m.finalVelocity = outcome.finalVelocity;
+  m.solveMs = summarize(solveMs_);
+  m.iterations = summarize(std::vector<double>(iterations_.begin(), iterations_.end()));
 
-  std::vector<double> ms, its;
-  for (const StepRecord& r : records) {
-    ms.push_back(r.solve.solveMs);
-    its.push_back(r.solve.iterations);
-    m.gamma += r.u.squaredNorm() * scenario.dt;
-    if (r.solve.solveMs > scenario.dt * 1000.0) ++m.deadlineMisses;
-    if (r.solve.failed()) ++m.failures;
-    if (!r.u.allFinite() || !scenario.bounds.contains(r.u)) m.controlsInsideBounds = false;
-  }
-  m.solveMs = summarize(ms);
-  m.iterations = summarize(its);
-
-  m.tracking = !ref->isStationary();
-  if (m.tracking && records.size() >= 4) {
+  m.tracking = tracking_;
+  const std::size_t n = positionError_.size();
+  if (m.tracking && n >= 4) {
     // The settling time is computed from the run itself: the steady state is the second
     // half of the run, its band 1.5 times the 95th percentile of the error there (with a
     // resolution floor), and the run has settled once position and orientation errors
     // stay inside their bands for good.
-    const std::size_t n = records.size();
-    std::vector<double> pos(n), ang(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      pos[i] = std::hypot(records[i].xe(0), records[i].xe(1));
-      ang[i] = std::abs(records[i].xe(2));
-    }
     const auto settledFrom = [n](const std::vector<double>& e, double floor) {
-      const std::vector<double> tail(e.begin() + n / 2, e.end());
+      const std::vector<double> tail(e.begin() + std::ptrdiff_t(n / 2), e.end());
       const double band = std::max(1.5 * summarize(tail).p95, floor);
       std::size_t i = n;
       while (i > 0 && e[i - 1] <= band) --i;
       return i;
     };
     const std::size_t settle =
-        std::min(n - 1, std::max(settledFrom(pos, 5e-4), settledFrom(ang, 2e-3)));
-    m.settlingTime = records[settle].t;
+        std::min(n - 1, std::max(settledFrom(positionError_, 5e-4), settledFrom(headingError_, 2e-3)));
+    m.settlingTime = double(settle) * dt_;  // the runner's t = k dt
     for (std::size_t i = settle; i < n; ++i) {
-      m.positionBand = std::max(m.positionBand, pos[i]);
-      m.orientationBand = std::max(m.orientationBand, ang[i]);
+      m.positionBand = std::max(m.positionBand, positionError_[i]);
+      m.orientationBand = std::max(m.orientationBand, headingError_[i]);
     }
   }
   return m;

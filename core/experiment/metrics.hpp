@@ -1,9 +1,11 @@
 #pragma once
 // The paper's figures of merit (Table I and section V) computed from a recorded run.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/experiment/step_record.hpp"
+#include "core/reference/reference.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace wmr {
@@ -41,6 +43,27 @@ struct RunMetrics {
 
 RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord>& records,
                           const RunOutcome& outcome);
+
+// The metrics of a run added up step by step: what computeMetrics does for a whole record,
+// for a run whose records are not kept (RunOptions::keepRecords). It keeps 12 bytes a step
+// (C and the iterations, whose median and percentiles need them all), 16 more for tracking
+// (the errors that the settling time is computed from), and sums the rest as it goes.
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(const Scenario& scenario);
+  void add(const StepRecord& r);
+  RunMetrics finish(const RunOutcome& outcome) const;
+
+ private:
+  double dt_;
+  InputBounds bounds_;
+  std::shared_ptr<const Reference> ref_;
+  bool tracking_;
+  RunMetrics sums_;  // gamma, steps, deadline misses, failures, bounds
+  std::vector<double> solveMs_;
+  std::vector<int> iterations_;
+  std::vector<double> positionError_, headingError_;  // tracking only
+};
 
 // A run that "completed" while its solves failed did not do what the design promises: the
 // warning that says so, in the same words in the CLI and the app; empty when every solve

@@ -219,9 +219,10 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
     // Since the outcome's words: the end, the message and the failed solves on lines of
     // their own.
     bool known = false;
-    for (RunEnd end : {RunEnd::Completed, RunEnd::Stopped, RunEnd::Faulted})
+    for (RunEnd end : {RunEnd::Completed, RunEnd::Stopped, RunEnd::Faulted, RunEnd::Interrupted})
       if (*e == toString(end)) oc.end = end, known = true;
-    if (!known) r.fail("outcome.end", "\"" + *e + "\" is neither completed, stopped nor faulted");
+    if (!known)
+      r.fail("outcome.end", "\"" + *e + "\" is none of completed, stopped, faulted and interrupted");
     r.text("outcome.message", oc.message);
     if (m.find("outcome.real_time_plant")) r.onOff("outcome.real_time_plant", oc.realTimePlant);
   } else if (const std::string* e = m.find("outcome")) {

@@ -8,6 +8,7 @@ RunVerdict verdictOf(const RunOutcome& o) {
       if (o.steps == 0) return o.realTimePlant ? RunVerdict::CouldNotConnect : RunVerdict::CouldNotStart;
       return o.realTimePlant ? RunVerdict::LostRobot : RunVerdict::Faulted;
     case RunEnd::Stopped: return RunVerdict::Stopped;
+    case RunEnd::Interrupted: return RunVerdict::Interrupted;
     case RunEnd::Completed: break;
   }
   if (o.steps > 0 && o.failedSolves >= o.steps) return RunVerdict::EverySolveFailed;
@@ -20,6 +21,7 @@ const char* key(RunVerdict v) {
     case RunVerdict::CompletedWithFailedSolves: return "completed_with_failed_solves";
     case RunVerdict::EverySolveFailed: return "every_solve_failed";
     case RunVerdict::Stopped: return "stopped";
+    case RunVerdict::Interrupted: return "interrupted";
     case RunVerdict::LostRobot: return "lost_robot";
     case RunVerdict::CouldNotConnect: return "could_not_connect";
     case RunVerdict::Faulted: return "faulted";
@@ -59,6 +61,7 @@ std::string describeOutcome(const RunOutcome& o) {
       else if (o.failedSolves > 0) words += ", " + failedSolves(o);
       return words;
     }
+    case RunVerdict::Interrupted: return withMessage("interrupted", o);
     case RunVerdict::LostRobot: return withMessage("lost the robot", o);
     case RunVerdict::CouldNotConnect: return withMessage("could not connect", o);
     case RunVerdict::Faulted: return withMessage("faulted", o);

@@ -14,6 +14,7 @@ enum class RunVerdict {
   CompletedWithFailedSolves,  // to its end, some steps on a fallback
   EverySolveFailed,           // every step on a fallback: the design did not control it
   Stopped,                    // by the user (Esc, Stop, the GUI's reset)
+  Interrupted,                // by a signal to the program (Ctrl-C, SIGTERM)
   LostRobot,                  // a robot's link failed during the run
   CouldNotConnect,            // a robot that never answered: no step ran
   Faulted,                    // a simulated plant's fault during the run
@@ -22,7 +23,7 @@ enum class RunVerdict {
 
 RunVerdict verdictOf(const RunOutcome& o);
 // The stable key of JSON's "end" and the log's outcome.end: "completed",
-// "completed_with_failed_solves", "every_solve_failed", "stopped", "lost_robot",
+// "completed_with_failed_solves", "every_solve_failed", "stopped", "interrupted", "lost_robot",
 // "could_not_connect", "faulted", "could_not_start".
 const char* key(RunVerdict v);
 // The outcome in words: "completed", "completed with 3 failed solves (of 100)",

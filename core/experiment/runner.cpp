@@ -108,10 +108,18 @@ void ClosedLoopRunner::stepOnce() {
   cv_.notify_all();
 }
 
-void ClosedLoopRunner::stop() {
+void ClosedLoopRunner::stop() { stop(RunEnd::Stopped, kStoppedByUser); }
+
+void ClosedLoopRunner::interrupt(std::string why) { stop(RunEnd::Interrupted, std::move(why)); }
+
+void ClosedLoopRunner::stop(RunEnd end, std::string why) {
   {
     // Under the lock: a waiter between its check and its wait would miss the notification.
     std::lock_guard lock(mutex_);
+    if (!stop_) {  // the first reason stands
+      stopEnd_ = end;
+      stopMessage_ = std::move(why);
+    }
     stop_ = true;
   }
   cv_.notify_all();
@@ -154,6 +162,17 @@ void ClosedLoopRunner::paceUntil(Pacer& pacer, std::chrono::steady_clock::time_p
   const int changes = speedChanges_;
   cv_.wait_until(lock, due, [&] { return stop_ || speedChanges_ != changes; });
   if (speedChanges_ != changes) pacer.restart();  // the new speed counts from now
+}
+
+void ClosedLoopRunner::finishStopped(int lane, LaneRun& r) {
+  RunEnd end;
+  std::string message;
+  {
+    std::lock_guard lock(mutex_);
+    end = stopEnd_;
+    message = stopMessage_;
+  }
+  finish(lane, r, end, std::move(message));
 }
 
 void ClosedLoopRunner::finish(int lane, LaneRun& r, RunEnd end, std::string message) {
@@ -236,7 +255,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
 
     bool waited = false;
     if (!waitToProceed(waited)) {
-      for (int i : active) finish(i, runs[i], RunEnd::Stopped, kStoppedByUser);
+      for (int i : active) finishStopped(i, runs[i]);
       break;
     }
     if (waited) pacer.restart();  // a pause is not lateness
@@ -261,14 +280,14 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
     for (int i : active) {
       for (RunObserver* o : observers_) o->onStep(i, runs[i].rec);
       if (runs[i].rec.solve.failed()) ++runs[i].out.failedSolves;
-      records_[i].push_back(std::move(runs[i].rec));
+      if (options_.keepRecords) records_[i].push_back(std::move(runs[i].rec));
     }
 
     if (stop_) {
       for (int i : active) {
         LaneRun& r = runs[i];
         r.out.steps = k + 1;
-        finish(i, r, RunEnd::Stopped, kStoppedByUser);
+        finishStopped(i, r);
       }
       break;
     }
@@ -289,7 +308,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
         continue;
       }
       // A robot's step that stop() cut short fails by design: that is the user's stop.
-      if (stop_) finish(i, r, RunEnd::Stopped, kStoppedByUser);
+      if (stop_) finishStopped(i, r);
       else finish(i, r, RunEnd::Faulted, r.meas.error.empty() ? "the plant reported a fault" : r.meas.error);
     }
     // A robot paces itself; with lanes of different dt, none runs faster than its own.

@@ -36,6 +36,9 @@ struct RunOptions {
   // False: the lanes solve one after the other even where they could overlap (the tests
   // compare both ways; results do not depend on it).
   bool parallelLanes = true;
+  // False: records() stays empty, the observers alone see each step, so that memory stays
+  // flat however long the run (the CLI streams its log and keeps SampleRecorder's samples).
+  bool keepRecords = true;
 };
 
 // One closed loop of a run. The plant is borrowed and must outlive the runner.
@@ -70,6 +73,9 @@ class ClosedLoopRunner {
   void resume();
   void stepOnce();  // while paused: run exactly one more step of every lane still running
   void stop();      // every lane still running ends as Stopped
+  // As stop(), the lanes ending as Interrupted with `why` ("SIGINT (Ctrl-C)"): a signal to the
+  // program, not the user's Stop. Safe from any thread, not from a signal handler.
+  void interrupt(std::string why);
   void setSpeed(double speed);
   RunnerState state() const { return state_.load(); }
 
@@ -86,6 +92,8 @@ class ClosedLoopRunner {
   // Blocks while paused (then sets `waited`); false when the run must stop.
   bool waitToProceed(bool& waited);
   void finish(int lane, LaneRun& r, RunEnd end, std::string message);
+  void finishStopped(int lane, LaneRun& r);  // as the first stop() or interrupt() said
+  void stop(RunEnd end, std::string why);
   // Waits for the paced end of a step; stop() and setSpeed() cut the wait short.
   void paceUntil(Pacer& pacer, std::chrono::steady_clock::time_point due);
 
@@ -99,6 +107,8 @@ class ClosedLoopRunner {
   bool paused_ = false;
   int stepsGranted_ = 0;
   std::atomic<bool> stop_{false};
+  RunEnd stopEnd_ = RunEnd::Stopped;  // under mutex_
+  std::string stopMessage_;           // under mutex_
   std::atomic<double> speed_{1.0};
   int speedChanges_ = 0;  // under mutex_
   std::atomic<RunnerState> state_{RunnerState::Idle};

@@ -7,6 +7,7 @@ const char* toString(RunEnd e) {
     case RunEnd::Completed: return "completed";
     case RunEnd::Stopped: return "stopped";
     case RunEnd::Faulted: return "faulted";
+    case RunEnd::Interrupted: return "interrupted";
   }
   return "unknown";
 }

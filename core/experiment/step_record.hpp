@@ -19,7 +19,7 @@ struct StepRecord {
 };
 
 // How a run ended, as the runner saw it; RunVerdict (run_verdict.hpp) says what that means.
-enum class RunEnd { Completed, Stopped, Faulted };
+enum class RunEnd { Completed, Stopped, Faulted, Interrupted };
 const char* toString(RunEnd e);
 
 struct RunOutcome {

@@ -64,6 +64,11 @@ std::string PioneerPlant::fault() const {
   return fault_;
 }
 
+void PioneerPlant::shutdown() noexcept {
+  stop();
+  client_->close();
+}
+
 void PioneerPlant::stop() noexcept {
   halted_ = true;
   client_->stop();

@@ -50,6 +50,9 @@ class PioneerPlant final : public Plant {
   Measurement step(const Control& u, double dt) override;
   // Zero velocities, then ENABLE 0. Later steps report ok = false until reset().
   void stop() noexcept override;
+  // stop(), then the client's close sequence (VEL 0, RVEL 0, ENABLE 0, CLOSE), returning
+  // once the bytes are out, whether or not the plant owns its client.
+  void shutdown() noexcept override;
   bool realTime() const override { return true; }
 
   PioneerClient& client() { return *client_; }

@@ -35,6 +35,11 @@ class Plant {
   // any thread, any number of times.
   virtual void stop() noexcept = 0;
 
+  // The last thing a program does with the plant before it exits at once (a second Ctrl-C):
+  // stop(), and for a robot the rest of the close sequence, returning once the stop commands
+  // have left (a process that exits first takes them with it). Any thread.
+  virtual void shutdown() noexcept { stop(); }
+
   // True when step() itself takes dt of wall-clock time (a real robot): the runner must
   // not pace the loop a second time.
   virtual bool realTime() const { return false; }
