@@ -91,8 +91,8 @@ class TestCatalogueMatrix : public QObject {
         if (!s.success()) continue;
         QVERIFY2((o.u - s.u).norm() < 1e-6,
                  qPrintable(describeStep(r) + QString(": |du| = %1").arg((o.u - s.u).norm())));
-        QVERIFY2(std::abs(o.cost - s.cost) <= 1e-6 * std::max(1.0, std::abs(s.cost)),
-                 qPrintable(describeStep(r) + QString(": cost %1 vs %2").arg(o.cost).arg(s.cost)));
+        QVERIFY2(std::abs(*o.cost - *s.cost) <= 1e-6 * std::max(1.0, std::abs(*s.cost)),
+                 qPrintable(describeStep(r) + QString(": cost %1 vs %2").arg(*o.cost).arg(*s.cost)));
       }
       if (!s.success()) continue;
       ++solved;

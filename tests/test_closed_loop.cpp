@@ -75,7 +75,7 @@ class TestClosedLoop : public QObject {
     // At the stall the plan's terminal state lies on the edge of (18): |x_eT| = |y_eT|
     // or y_eT theta_eT = 0, never strictly inside.
     const StepResult& last = r.records.back().solve;
-    QVERIFY(last.terminalRegion.insideClosed());
+    QVERIFY(last.terminalRegion && last.terminalRegion->insideClosed());
   }
 
   void trackingConverges_data() {

@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include <QTemporaryDir>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -87,15 +88,20 @@ void compareRecords(const std::vector<StepRecord>& a, const std::vector<StepReco
     QCOMPARE(y.ref.omega, x.ref.omega);
     QVERIFY(y.xe == x.xe);
     QVERIFY(y.u == x.u);
-    QCOMPARE(y.solve.cost, x.solve.cost);
+    QVERIFY(y.solve.cost == x.solve.cost);
     QCOMPARE(y.solve.iterations, x.solve.iterations);
     QCOMPARE(y.solve.solveMs, x.solve.solveMs);
     QVERIFY(y.solve.status == x.solve.status);
     QVERIFY(y.solve.fallback == x.solve.fallback);
     QCOMPARE(y.solve.constraintViolation, x.solve.constraintViolation);
+    if (x.solve.failed()) {  // no plan, no cost, no terminal state, in the log and back
+      QVERIFY(!y.solve.cost && !y.solve.terminalRegion && y.solve.predictedErrors.empty());
+      continue;
+    }
     QCOMPARE(y.solve.predictedErrors.size(), std::size_t(1));
     QVERIFY(y.solve.predictedErrors.back() == x.solve.predictedErrors.back());
-    QCOMPARE(y.solve.terminalRegion.insideClosed(), x.solve.terminalRegion.insideClosed());
+    QVERIFY(y.solve.terminalRegion && x.solve.terminalRegion);
+    QCOMPARE(y.solve.terminalRegion->insideClosed(), x.solve.terminalRegion->insideClosed());
     QCOMPARE(y.solve.predictedStates.size(), x.solve.predictedStates.size());
     for (std::size_t j = 0; j < x.solve.predictedStates.size(); ++j)
       QVERIFY(y.solve.predictedStates[j] == x.solve.predictedStates[j]);
@@ -243,6 +249,85 @@ class TestCsvLog : public QObject {
     QCOMPARE(info.outcome.steps, int(r.records.size()));
   }
 
+  // Issue 24: t = k dt was written with its float noise, "t=599.8000000000001".
+  void timeColumnHasNoFloatNoise_data() {
+    QTest::addColumn<double>("dt");
+    QTest::addColumn<int>("decimals");  // of dt
+    QTest::newRow("0.2 s") << 0.2 << 1;
+    QTest::newRow("0.3 s") << 0.3 << 1;
+    QTest::newRow("6 ms") << 0.006 << 3;
+    QTest::newRow("0.05 s") << 0.05 << 2;
+  }
+  void timeColumnHasNoFloatNoise() {
+    QFETCH(double, dt);
+    QFETCH(int, decimals);
+    std::vector<StepRecord> recs(3000);
+    for (int k = 0; k < int(recs.size()); ++k) {
+      recs[std::size_t(k)].k = k;
+      recs[std::size_t(k)].t = k * dt;  // as the runner computes it
+      recs[std::size_t(k)].solve.cost = 1.0;
+      recs[std::size_t(k)].solve.predictedErrors = {ErrorState::Zero()};
+      recs[std::size_t(k)].solve.terminalRegion = terminalRegionMembership(ErrorState::Zero());
+    }
+    const std::string text = write(recs, {});
+    std::istringstream is(text);
+    std::string line;
+    std::getline(is, line);  // the header
+    int noisy = 0;
+    for (int k = 0; std::getline(is, line); ++k) {
+      const std::string t = line.substr(0, line.find(','));
+      const auto point = t.find('.');
+      if (point != std::string::npos && int(t.size() - point - 1) > decimals) ++noisy;
+      if (k == 2999 && dt == 0.2) QCOMPARE(t, std::string("599.8"));
+    }
+    QCOMPARE(noisy, 0);
+    const CsvLog log = read(text);
+    QCOMPARE(log.records.size(), recs.size());
+    for (std::size_t k = 0; k < recs.size(); ++k)
+      QVERIFY2(std::abs(log.records[k].t - recs[k].t) <= 1e-12, qPrintable(QString::number(k)));
+    // Written again, the same bytes.
+    QCOMPARE(write(log.records, {}), text);
+  }
+
+  // Issue 24: a failed step's cost and terminal state were logged (terminal_in_region=1 for
+  // an infeasible plan); they are empty cells now, and read back as absent, also from a log
+  // written before that held numbers there.
+  void failedStepsHaveNoCostOrTerminalState() {
+    Scenario s = *findScenario("forward-90");
+    s.design = TerminalDesign::Equality;
+    s.N = 2;
+    s.duration = 3.0;
+    Simulator plant;
+    ClosedLoopRunner runner(s, plant, testing::untimedRun());
+    runner.run();
+    const std::vector<StepRecord> recs = runner.records();
+    QVERIFY(!recs.empty());
+    for (const StepRecord& r : recs) QVERIFY(r.solve.failed() && !r.solve.cost && !r.solve.terminalRegion);
+    std::string text = write(recs, {});
+    CsvLog log = read(text);
+    compareRecords(recs, log.records);
+    // An older log: the failed iterate's numbers in those cells.
+    std::istringstream is(text);
+    std::string header, row, old;
+    std::getline(is, header);
+    old = header + "\n";
+    while (std::getline(is, row)) {
+      std::vector<std::string> cells;
+      std::istringstream c(row);
+      for (std::string x; std::getline(c, x, ',');) cells.push_back(x);
+      cells.resize(csvColumns().size());
+      for (const char* col : {"cost", "x_eT", "y_eT", "theta_eT"})
+        cells[std::size_t(std::find(csvColumns().begin(), csvColumns().end(), col) - csvColumns().begin())] = "0.25";
+      cells[std::size_t(std::find(csvColumns().begin(), csvColumns().end(), "terminal_in_region") - csvColumns().begin())] = "1";
+      for (std::size_t i = 0; i < cells.size(); ++i) old += (i ? "," : "") + cells[i];
+      old += "\n";
+    }
+    log = read(old);
+    QCOMPARE(log.records.size(), recs.size());
+    for (const StepRecord& r : log.records)
+      QVERIFY(r.solve.failed() && !r.solve.cost && !r.solve.terminalRegion && r.solve.predictedErrors.empty());
+  }
+
   void malformedLogsAreRefused_data() {
     QTest::addColumn<QString>("edit");   // what is done to a good log
     QTest::addColumn<int>("line");       // the line the error names (0: none)
@@ -255,6 +340,9 @@ class TestCsvLog : public QObject {
     QTest::newRow("status") << "cell:status=melted" << 0 << "unknown solver status";
     QTest::newRow("fallback") << "cell:fallback=maybe" << 0 << "unknown fallback";
     QTest::newRow("flag") << "cell:terminal_in_region=2" << 0 << "not 0 or 1";
+    // Only a failed step may leave its cost empty (docs/log-format.md).
+    QTest::newRow("no cost") << "cell:cost=" << 0 << "column cost: \"\" is not a number";
+    QTest::newRow("no flag") << "cell:terminal_in_region=" << 0 << "not 0 or 1";
     QTest::newRow("plan") << "cell:plan_x=1 2" << 0 << "plan_x, plan_y and plan_theta hold 2";
     QTest::newRow("metadata line") << "meta:nonsense" << 2 << "# key: value";
     QTest::newRow("binary") << "binary" << 0 << "binary data";

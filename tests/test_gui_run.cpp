@@ -72,7 +72,7 @@ class TestGuiRun : public QObject {
     QCOMPARE(t->text(MetricsTable::kFinalTheta, 0), widgets::fixedText(m.finalError(2), 4));
     QCOMPARE(t->text(MetricsTable::kGamma, 0), widgets::fixedText(m.gamma, 3));
     QVERIFY(!t->text(MetricsTable::kOutcome, 0).contains("warning"));
-    QCOMPARE(t->text(MetricsTable::kSolveMedian, 0), QString::number(m.solveMs.median, 'f', 2));
+    QCOMPARE(t->text(MetricsTable::kSolveMedian, 0), widgets::millisecondsText(m.solveMs.median));
     // Forward parking reaches the goal (Table I: a few mm).
     QVERIFY(std::abs(t->text(MetricsTable::kFinalX, 0).toDouble()) < 20.0);
     QCOMPARE(t->text(MetricsTable::kSettling, 0), QString("—"));

@@ -231,14 +231,15 @@ class TestNmpc : public QObject {
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
     QVERIFY2(r.success(), r.message.c_str());
-    QVERIFY(r.terminalRegion.xDominance >= -1e-6);
-    QVERIFY(r.terminalRegion.signProduct <= 1e-6);
-    QVERIFY(r.terminalRegion.insideClosed());
+    QVERIFY(r.terminalRegion && r.cost);
+    QVERIFY(r.terminalRegion->xDominance >= -1e-6);
+    QVERIFY(r.terminalRegion->signProduct <= 1e-6);
+    QVERIFY(r.terminalRegion->insideClosed());
 
     // The rolled-out plan reproduces the NLP's cost; no feasible perturbation beats it.
     const Rollout best = rollout(s, r, r.predictedControls);
-    QVERIFY2(std::abs(best.cost - r.cost) < 1e-6 * std::max(1.0, r.cost),
-             qPrintable(QString("%1 vs %2").arg(best.cost).arg(r.cost)));
+    QVERIFY2(std::abs(best.cost - *r.cost) < 1e-6 * std::max(1.0, *r.cost),
+             qPrintable(QString("%1 vs %2").arg(best.cost).arg(*r.cost)));
     std::mt19937 rng(5);
     std::normal_distribution<double> n(0.0, 1.0);
     int feasible = 0;
@@ -250,8 +251,8 @@ class TestNmpc : public QObject {
       const RegionMembership m = terminalRegionMembership(p.xeT);
       if (!m.insideClosed()) continue;
       ++feasible;
-      QVERIFY2(p.cost >= r.cost - 1e-7,
-               qPrintable(QString("perturbed plan %1 < optimum %2").arg(p.cost).arg(r.cost)));
+      QVERIFY2(p.cost >= *r.cost - 1e-7,
+               qPrintable(QString("perturbed plan %1 < optimum %2").arg(p.cost).arg(*r.cost)));
     }
     QVERIFY2(feasible >= 20, qPrintable(QString("only %1 feasible perturbations").arg(feasible)));
   }
@@ -267,7 +268,7 @@ class TestNmpc : public QObject {
     for (int trial = 0; trial < 100; ++trial) {
       std::vector<Control> u = r.predictedControls;
       for (Control& uk : u) uk = s.bounds.clamp(uk + Control(n(rng), n(rng)));
-      QVERIFY(rollout(s, r, u).cost >= r.cost - 1e-7);
+      QVERIFY(rollout(s, r, u).cost >= *r.cost - 1e-7);
     }
   }
 
@@ -437,7 +438,7 @@ class TestNmpc : public QObject {
       QVERIFY2(a.success() && b.success(), (a.message + " / " + b.message).c_str());
       QVERIFY2((a.u - b.u).norm() < 1e-6,
                qPrintable(QString("step %1: |u_ldl - u_mumps| = %2").arg(k).arg((a.u - b.u).norm())));
-      QVERIFY(std::abs(a.cost - b.cost) <= 1e-6 * std::max(1.0, std::abs(b.cost)));
+      QVERIFY(std::abs(*a.cost - *b.cost) <= 1e-6 * std::max(1.0, std::abs(*b.cost)));
       QVERIFY2(std::abs(a.iterations - b.iterations) <= 1,
                qPrintable(QString("step %1: %2 vs %3 iterations").arg(k).arg(a.iterations).arg(b.iterations)));
       ldlIterations += a.iterations, mumpsIterations += b.iterations;

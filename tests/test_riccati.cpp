@@ -252,7 +252,7 @@ class TestRiccati : public QObject {
       ++both;
       iterI += s.iterations, iterR += q.iterations;
       const double du = (q.u - s.u).norm();
-      const double dc = std::abs(q.cost - s.cost) / std::max(1.0, std::abs(s.cost));
+      const double dc = std::abs(*q.cost - *s.cost) / std::max(1.0, std::abs(*s.cost));
       // The problem is not convex: from a cold start the two may reach different local
       // minima (both KKT points to 1e-9), and the Riccati controller's warm starts then
       // follow its own minimum until the two branches merge. Printed and counted, not
@@ -263,14 +263,14 @@ class TestRiccati : public QObject {
         QVERIFY2(dc < 1e-3, qPrintable(describeStep(r)));
         ++otherMinimum;
         qInfo("%s: another local minimum, cost %.8f (Ipopt) vs %.8f (Riccati), |du| = %.1e eT %g %g %g / %g %g %g",
-              qPrintable(describeStep(r)), s.cost, q.cost, du, s.predictedErrors.back()(0), s.predictedErrors.back()(1), s.predictedErrors.back()(2), q.predictedErrors.back()(0), q.predictedErrors.back()(1), q.predictedErrors.back()(2));
+              qPrintable(describeStep(r)), *s.cost, *q.cost, du, s.predictedErrors.back()(0), s.predictedErrors.back()(1), s.predictedErrors.back()(2), q.predictedErrors.back()(0), q.predictedErrors.back()(1), q.predictedErrors.back()(2));
         continue;
       }
       worstU = std::max(worstU, du), worstCost = std::max(worstCost, dc);
       // 1e-6 holds but for a few steps of weak curvature (parallel-0 mid-manoeuvre, up to
       // 3e-6 between two solutions each accurate to 1e-9 in the KKT residual).
       QVERIFY2(du < 1e-5, qPrintable(describeStep(r) + QString(": |du| = %1").arg(du)));
-      QVERIFY2(dc < 1e-6, qPrintable(describeStep(r) + QString(": cost %1 vs %2").arg(q.cost).arg(s.cost)));
+      QVERIFY2(dc < 1e-6, qPrintable(describeStep(r) + QString(": cost %1 vs %2").arg(*q.cost).arg(*s.cost)));
       QVERIFY2(q.constraintViolation < 1e-6, qPrintable(describeStep(r)));
       for (const Control& u : q.predictedControls) QVERIFY(sc.bounds.contains(u));
       QCOMPARE(int(q.predictedStates.size()), sc.N + 1);
@@ -603,8 +603,8 @@ class TestRiccati : public QObject {
       QVERIFY2(a.success() && b.success(), qPrintable(QString("step %1: %2 / %3").arg(step).arg(toString(a.status)).arg(toString(b.status))));
       // Near the vertex of (18) the plan moves by 1e-5 within the tolerance (dims.hpp).
       QVERIFY2((a.u - b.u).norm() < 1e-4, qPrintable(QString("step %1: |du| = %2").arg(step).arg((a.u - b.u).norm())));
-      QVERIFY2(std::abs(a.cost - b.cost) <= 1e-6 * std::max(1.0, std::abs(a.cost)),
-               qPrintable(QString("step %1: cost %2 vs %3").arg(step).arg(a.cost).arg(b.cost)));
+      QVERIFY2(std::abs(*a.cost - *b.cost) <= 1e-6 * std::max(1.0, std::abs(*a.cost)),
+               qPrintable(QString("step %1: cost %2 vs %3").arg(step).arg(*a.cost).arg(*b.cost)));
       x = ocp.model.next(x, a.u);
     }
   }
@@ -641,7 +641,7 @@ class TestRiccati : public QObject {
         const double t = step * ocp.model.dt;
         const StepResult r = l.c->solve(l.x, t, *ref);
         QVERIFY2(r.success(), qPrintable(QString("step %1: %2").arg(step).arg(toString(r.status))));
-        QVERIFY2(r.terminalRegion.insideClosed(), qPrintable(QString("step %1").arg(step)));
+        QVERIFY2(r.terminalRegion && r.terminalRegion->insideClosed(), qPrintable(QString("step %1").arg(step)));
         l.worst = std::max(l.worst, r.iterations);
         if (t >= 15.0) {
           const ErrorState e = errorState(l.x, ref->at(t).pose());

@@ -7,6 +7,7 @@
 
 #include "tests/gui_test_support.hpp"
 
+#include "core/control/fallback_plan.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "widgets/common/number_format.hpp"
 #include "widgets/editors/number_field.hpp"
@@ -293,6 +294,87 @@ class TestWidgetsViews : public QObject {
     const double v = picked.first().first().toDouble();
     const QString text = QString::number(v, 'g', QLocale::FloatingPointShortest);
     QVERIFY2(text.size() <= 6, qPrintable(text));
+  }
+
+  // Issue 24: at the end of forward-90 the view said "theta_eT < 0 (-2.84e-07 rad): (18)
+  // needs y_eT > 0" beside "(-0.033, -0.033, -0.000) inside (18)": rounding noise chose the
+  // shaded half, and its sign was printed.
+  void regionSignWithinTheTolerance() {
+    TraceSet set;
+    set.reset({TerminalDesign::Region});
+    RegionView v;
+    v.configure(set);
+    set.traces[0].append(step(0, ErrorState(-0.0331, -0.0329, -2.84e-07)));
+    v.refresh(set);
+    QVERIFY2(v.signText().startsWith("theta_eT = 0"), qPrintable(v.signText()));
+    QVERIFY(!v.signText().contains("needs y_eT"));
+    QVERIFY2(!v.banner().contains("-0.000"), qPrintable(v.banner()));
+    QVERIFY2(v.banner().contains("(-0.033, -0.033, 0.000)"), qPrintable(v.banner()));
+    // No half is shaded for a sign that is noise: only the cone's two polygons are filled.
+    int filled = 0;
+    for (int i = 0; i < v.plot()->plottableCount(); ++i) {
+      auto* c = qobject_cast<QCPCurve*>(v.plot()->plottable(i));
+      if (c && c->visible() && c->brush() != Qt::NoBrush) ++filled;
+    }
+    QCOMPARE(filled, 2);
+    // Beyond the tolerance the sign counts again.
+    set.traces[0].append(step(1, ErrorState(-0.0331, 0.0329, -2.0 * kRegionTolerance)));
+    v.refresh(set);
+    QVERIFY2(v.signText().contains("needs y_eT > 0"), qPrintable(v.signText()));
+    // Scrubbing back decides the same way.
+    v.showStep(set, 0);
+    QVERIFY2(v.signText().startsWith("theta_eT = 0"), qPrintable(v.signText()));
+  }
+
+  // Issue 24: a failed solve's last iterate was drawn and judged "inside (18)", and its cost
+  // plotted; a failed step has no terminal state and no cost in any view.
+  void failedStepHasNoTerminalStateOrCost() {
+    TraceSet set;
+    set.reset({TerminalDesign::Equality});
+    RegionView v;
+    v.configure(set);
+    set.traces[0].append(step(0, ErrorState(0.2, -0.05, 0.1)));
+    v.refresh(set);
+    QVERIFY(v.inside(0) && !v.failed(0));
+    StepRecord bad = step(1, ErrorState(1.231, -0.362, 0.421));
+    bad.solve.status = SolveStatus::Infeasible;
+    bad.solve.cost = 12.5;
+    FallbackPlan fallback;
+    fallback.apply(InputBounds{}, bad.solve);  // what every controller does on a failure
+    QVERIFY(bad.solve.failed());
+    set.traces[0].append(bad);
+    v.refresh(set);
+    QVERIFY(!v.inside(0) && v.failed(0));
+    QVERIFY2(!v.banner().contains("inside (18)"), qPrintable(v.banner()));
+    QVERIFY2(v.banner().contains("solve failed</b> (infeasible)"), qPrintable(v.banner()));
+    QVERIFY2(v.banner().contains("failed in 1 of 2 steps"), qPrintable(v.banner()));
+    QVERIFY(!v.shownTerminal(0));
+    QVERIFY(v.signText().contains("the latest solve failed"));
+    QVERIFY(std::isnan(set.traces[0].cost[1]));
+    QVERIFY(set.traces[0].planX[1].isEmpty());
+    MapView m;
+    m.configure(set);
+    m.refresh(set);
+    QCOMPARE(m.horizonPoints(0), 0);
+    QVERIFY(!m.terminalMarked(0));
+    // The step before still shows its own plan when scrubbed to.
+    v.showStep(set, 0);
+    QVERIFY(v.inside(0) && v.banner().contains("inside (18)"));
+    v.showStep(set, 1);
+    QVERIFY(!v.banner().contains("inside (18)"));
+  }
+
+  // Issue 24: the real-time iteration's C median read "0.00 ms" where the CLI said 0.0014.
+  void metricsTableShowsMicroseconds() {
+    MetricsTable t;
+    RunMetrics m;
+    m.solveMs.median = 0.0014;
+    m.solveMs.mean = 0.00213;
+    m.solveMs.max = 45.234;
+    t.setColumns({{"region", Qt::red, m, "completed"}});
+    QCOMPARE(t.text(MetricsTable::kSolveMedian, 0), QString("0.00140"));
+    QCOMPARE(t.text(MetricsTable::kSolveMean, 0), QString("0.00213"));
+    QCOMPARE(t.text(MetricsTable::kSolveMax, 0), QString("45.23"));
   }
 
   void metricsTableShowsColumns() {

@@ -8,6 +8,7 @@
 #include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "core/simulation/simulator.hpp"
+#include "core/util/number_text.hpp"
 
 namespace wmr::cli {
 
@@ -192,25 +193,26 @@ std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, co
 }
 
 void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, const RunMetrics& m) {
-  os << std::fixed;
+  // Through fixedText and millisecondsText (core/util/number_text.hpp): no "-0.0", and a
+  // solve time of microseconds keeps its digits.
+  const auto f = [](double v, int decimals) { return fixedText(v, decimals); };
+  const auto ms = [](double v) { return millisecondsText(v); };
   os << s.name << " / " << toString(s.design) << ": " << toString(out.end)
      << (out.message.empty() ? "" : " (" + out.message + ")") << ", " << m.steps << " steps\n"
-     << std::setprecision(1) << "  final error x_e: " << m.finalError(0) * 1000 << " mm, "
-     << m.finalError(1) * 1000 << " mm, " << std::setprecision(4) << m.finalError(2) << " rad\n"
-     << "  final velocity: v " << m.finalVelocity(0) << " m/s, omega " << m.finalVelocity(1)
+     << "  final error x_e: " << f(m.finalError(0) * 1000, 1) << " mm, "
+     << f(m.finalError(1) * 1000, 1) << " mm, " << f(m.finalError(2), 4) << " rad\n"
+     << "  final velocity: v " << f(m.finalVelocity(0), 4) << " m/s, omega " << f(m.finalVelocity(1), 4)
      << " rad/s\n"
-     << std::setprecision(3) << "  C per step: mean " << m.solveMs.mean << " ms, median "
-     << m.solveMs.median << " ms, p95 " << m.solveMs.p95 << " ms, max " << m.solveMs.max
-     << " ms; iterations median " << m.iterations.median << "\n"
-     << "  gamma = sum ||u||^2 dt = " << m.gamma << "\n"
+     << "  C per step: mean " << ms(m.solveMs.mean) << " ms, median "
+     << ms(m.solveMs.median) << " ms, p95 " << ms(m.solveMs.p95) << " ms, max " << ms(m.solveMs.max)
+     << " ms; iterations median " << f(m.iterations.median, 3) << "\n"
+     << "  gamma = sum ||u||^2 dt = " << f(m.gamma, 3) << "\n"
      << "  deadline misses " << m.deadlineMisses << ", solver failures " << m.failures
      << ", controls inside (21): " << (m.controlsInsideBounds ? "yes" : "NO") << "\n";
   if (const std::string w = failureWarning(m); !w.empty()) os << "  WARNING: " << w << "\n";
   if (m.tracking)
-    os << "  settling time " << std::setprecision(1) << m.settlingTime << " s; after it: position "
-       << std::setprecision(1) << m.positionBand * 1000 << " mm, orientation "
-       << std::setprecision(4) << m.orientationBand << " rad\n";
-  os.unsetf(std::ios::floatfield);
+    os << "  settling time " << f(m.settlingTime, 1) << " s; after it: position "
+       << f(m.positionBand * 1000, 1) << " mm, orientation " << f(m.orientationBand, 4) << " rad\n";
 }
 
 }  // namespace wmr::cli

@@ -17,6 +17,7 @@
 #include "app/common/exit_codes.hpp"
 #include "core/experiment/reproduction.hpp"
 #include "core/experiment/run_metadata.hpp"
+#include "core/util/number_text.hpp"
 #include "core/util/version.hpp"
 
 namespace wmr::cli {
@@ -64,9 +65,10 @@ int reproduce(const ReproduceArgs& args) {
   const Reproduction rep = reproducePaper(ro, [quiet](int done, int total, const ReproducedRun& r) {
     if (quiet) return;
     const RunMetrics& m = r.metrics;
-    std::fprintf(stderr, "[%2d/%d] %-13s %-9s x_e = (%7.1f mm, %7.1f mm, %7.4f rad)  C median %.2f ms\n", done,
+    std::fprintf(stderr, "[%2d/%d] %-13s %-9s x_e = (%7s mm, %7s mm, %7s rad)  C median %s ms\n", done,
                  total, r.scenario.name.c_str(), std::string(toString(r.scenario.design)).c_str(),
-                 m.finalError(0) * 1000, m.finalError(1) * 1000, m.finalError(2), m.solveMs.median);
+                 fixedText(m.finalError(0) * 1000, 1).c_str(), fixedText(m.finalError(1) * 1000, 1).c_str(),
+                 fixedText(m.finalError(2), 4).c_str(), millisecondsText(m.solveMs.median).c_str());
   });
   RunDescription how;
   how.app = "wmr-nmpc-cli";

@@ -20,6 +20,7 @@
 #include "core/experiment/metrics_json.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/simulation/simulator.hpp"
+#include "core/util/number_text.hpp"
 #include "core/util/version.hpp"
 
 namespace wmr::cli {
@@ -53,10 +54,12 @@ class Progress final : public RunObserver {
     if (!first && !(r.t + 1e-9 >= l.next && wall >= 1.0) && wall < 3.0) return;
     l.next = r.t + 5.0;
     l.last = now;
-    std::fprintf(stderr, "  %st=%5.1f s  step %d/%d (%3.0f %%)  x=(%6.3f, %6.3f, %6.3f)  |e|=%.4f m  %s  %.2f ms\n",
-                 l.prefix.c_str(), r.t, r.k + 1, l.steps, 100.0 * (r.k + 1) / std::max(1, l.steps),
-                 r.x(0), r.x(1), r.x(2), std::hypot(r.xe(0), r.xe(1)), toString(r.solve.status),
-                 r.solve.solveMs);
+    std::fprintf(stderr, "  %st=%5s s  step %d/%d (%3.0f %%)  x=(%6s, %6s, %6s)  |e|=%s m  %s  %s ms\n",
+                 l.prefix.c_str(), fixedText(r.t, 1).c_str(), r.k + 1, l.steps,
+                 100.0 * (r.k + 1) / std::max(1, l.steps), fixedText(r.x(0), 3).c_str(),
+                 fixedText(r.x(1), 3).c_str(), fixedText(r.x(2), 3).c_str(),
+                 fixedText(std::hypot(r.xe(0), r.xe(1)), 4).c_str(), toString(r.solve.status),
+                 millisecondsText(r.solve.solveMs).c_str());
   }
 
  private:

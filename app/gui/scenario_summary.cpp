@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <numbers>
 
+#include "widgets/common/number_format.hpp"
+
 namespace wmr::gui {
 
 namespace {
@@ -15,9 +17,8 @@ bool sameSinusoid(const SinusoidParams& a, const SinusoidParams& b) {
 
 QString pose(const Pose& p) {
   return QStringLiteral("(%1 m, %2 m, %3 deg)")
-      .arg(p.x, 0, 'g', 4)
-      .arg(p.y, 0, 'g', 4)
-      .arg(p.theta * 180.0 / std::numbers::pi, 0, 'g', 4);
+      .arg(widgets::significantText(p.x, 4), widgets::significantText(p.y, 4),
+           widgets::significantText(p.theta * 180.0 / std::numbers::pi, 4));
 }
 
 QString tr(const char* text) { return QCoreApplication::translate("wmr::gui::ScenarioSummary", text); }

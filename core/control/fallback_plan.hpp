@@ -22,8 +22,15 @@ class FallbackPlan {
     ahead_.clear();
     index_ = 0;
   }
-  // Sets r.u and r.fallback for a failed step; time moves on, so the plan advances.
+  // Sets r.u and r.fallback for a failed step; time moves on, so the plan advances. The
+  // failed solve's last iterate, its cost and its terminal state are dropped: they are no
+  // plan, and a view or a log that kept them would show an infeasible horizon as a result.
   void apply(const InputBounds& bounds, StepResult& r) {
+    r.predictedStates.clear();
+    r.predictedControls.clear();
+    r.predictedErrors.clear();
+    r.cost.reset();
+    r.terminalRegion.reset();
     ++index_;
     if (index_ < ahead_.size()) {
       r.u = bounds.clamp(ahead_[index_]);

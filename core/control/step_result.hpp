@@ -1,6 +1,7 @@
 #pragma once
 // Everything one controller step produces: the control to apply, the predicted horizon, and
 // the solver's statistics. The runner records it, the GUI plots it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,22 +29,26 @@ struct StepResult {
   }
   // When the solve failed: where `u` came from.
   enum class Fallback { None, PreviousPlan, Stop } fallback = Fallback::None;
+  // The one test of a failed step, for the metrics, the logs and every view: its control
+  // came from the fallback, and it has no plan, no cost and no terminal state to judge.
+  bool failed() const { return fallback != Fallback::None; }
   std::string message;  // the solver's status in words, or why the problem was refused
 
-  // The plan, N + 1 states and N controls in the world frame, and its error states (3).
+  // The plan, N + 1 states and N controls in the world frame, and its error states (3);
+  // empty for a failed step (FallbackPlan::apply), whose last iterate is no plan.
   std::vector<State> predictedStates;
   std::vector<Control> predictedControls;
   std::vector<ErrorState> predictedErrors;
   std::vector<State> referenceStates;  // x_r at t + k dt, heading unwrapped to the robot's
 
-  double cost = 0.0;                 // J of (7) (+ (12) for the region design)
+  std::optional<double> cost;        // J of (7) (+ (12) for the region design); none if failed
   int iterations = 0;
   double solveMs = 0.0;              // wall-clock time of the solve
   // Real-time iteration: the preparation of the next step's Newton system, done after this
   // step's control was known (solveMs is then the feedback alone, the measurement's wait).
   double prepareMs = 0.0;
   double constraintViolation = 0.0;  // max |continuity/terminal| violation of the plan
-  RegionMembership terminalRegion;   // (18) at the predicted terminal error state
+  std::optional<RegionMembership> terminalRegion;  // (18) at x_e(t+T); none if failed
 };
 
 }  // namespace wmr

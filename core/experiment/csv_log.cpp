@@ -44,6 +44,23 @@ void num(std::ostream& os, double v) {
   os.write(buf, r.ptr - buf);
 }
 
+// t = k dt carries the float noise of the product (2999 x 0.2 = 599.8000000000001): the
+// shortest decimal within 1e-12 s of t, which reads back as t to that, and to the bit when
+// t has no shorter form.
+void timeCell(std::ostream& os, double t) {
+  char buf[48];
+  for (int decimals = 0; decimals <= 12 && std::abs(t) < 1e15; ++decimals) {
+    const auto r = std::to_chars(buf, buf + sizeof buf, t, std::chars_format::fixed, decimals);
+    double back = 0.0;
+    std::from_chars(buf, r.ptr, back);
+    if (std::abs(back - t) <= 1e-12) {
+      os.write(buf, r.ptr - buf);
+      return;
+    }
+  }
+  num(os, t);
+}
+
 const char* fallbackName(StepResult::Fallback f) {
   switch (f) {
     case StepResult::Fallback::None: return "none";
@@ -69,25 +86,31 @@ void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records, const
   os << "\n";
   for (const StepRecord& r : records) {
     const StepResult& s = r.solve;
-    const ErrorState xeT = s.predictedErrors.empty() ? ErrorState::Zero() : s.predictedErrors.back();
-    for (double v : {r.t, r.x(0), r.x(1), r.x(2), r.ref.x, r.ref.y, r.ref.theta, r.ref.v,
-                     r.ref.omega, r.xe(0), r.xe(1), r.xe(2), r.u(0), r.u(1), s.cost}) {
-      num(os, v);
+    timeCell(os, r.t);
+    for (double v : {r.x(0), r.x(1), r.x(2), r.ref.x, r.ref.y, r.ref.theta, r.ref.v,
+                     r.ref.omega, r.xe(0), r.xe(1), r.xe(2), r.u(0), r.u(1)}) {
       os << ",";
+      num(os, v);
     }
-    os << s.iterations << ",";
+    // A failed step has no cost and no terminal state: empty cells (docs/log-format.md).
+    os << ",";
+    if (!s.failed() && s.cost) num(os, *s.cost);
+    os << "," << s.iterations << ",";
     num(os, s.solveMs);
     // Status words contain spaces but no commas: no quoting needed.
     os << "," << toString(s.status) << "," << fallbackName(s.fallback) << ",";
     num(os, s.constraintViolation);
+    const bool terminal = !s.failed() && !s.predictedErrors.empty();
     for (int i = 0; i < 3; ++i) {
       os << ",";
-      num(os, xeT(i));
+      if (terminal) num(os, s.predictedErrors.back()(i));
     }
-    os << "," << (s.terminalRegion.insideClosed() ? 1 : 0);
+    os << ",";
+    if (terminal && s.terminalRegion) os << (s.terminalRegion->insideClosed() ? 1 : 0);
+    const std::size_t planned = s.failed() ? 0 : s.predictedStates.size();
     for (int c = 0; c < 3; ++c) {
       os << ",";
-      for (std::size_t j = 0; j < s.predictedStates.size(); ++j) {
+      for (std::size_t j = 0; j < planned; ++j) {
         if (j) os << " ";
         num(os, s.predictedStates[j](c));
       }
@@ -249,7 +272,6 @@ CsvLog readCsvLog(std::istream& in, const std::string& file) {
     rec.u = Control(r.number("v"), r.number("omega"));
     StepResult& s = rec.solve;
     s.u = rec.u;
-    s.cost = r.number("cost");
     const double it = r.number("iterations");
     if (it != std::floor(it) || it < 0) r.fail("iterations", "not a whole number >= 0");
     s.iterations = int(it);
@@ -257,6 +279,13 @@ CsvLog readCsvLog(std::istream& in, const std::string& file) {
     s.status = parseStatus(r);
     s.fallback = parseFallback(r);
     s.constraintViolation = r.number("violation");
+    // A failed step has no cost, plan or terminal state; older logs wrote the failed
+    // iterate's there, which is read as what it is: nothing.
+    if (s.failed()) {
+      log.records.push_back(std::move(rec));
+      continue;
+    }
+    s.cost = r.number("cost");
     const ErrorState xeT(r.number("x_eT"), r.number("y_eT"), r.number("theta_eT"));
     const std::string inside = trim(r.cell("terminal_in_region"));
     if (inside != "0" && inside != "1") r.fail("terminal_in_region", "is \"" + inside + "\", not 0 or 1");
@@ -267,12 +296,11 @@ CsvLog readCsvLog(std::istream& in, const std::string& file) {
                              std::to_string(py.size()) + " and " + std::to_string(pt.size()) + " values");
       for (std::size_t j = 0; j < px.size(); ++j) s.predictedStates.push_back(State(px[j], py[j], pt[j]));
     }
-    // A step without a plan (a refused problem) logged a zero terminal error it never had.
-    if (!hasPlan || !s.predictedStates.empty()) s.predictedErrors.push_back(xeT);
+    s.predictedErrors.push_back(xeT);
     s.terminalRegion = terminalRegionMembership(xeT);
-    if (s.terminalRegion.insideClosed() != (inside == "1")) {
+    if (s.terminalRegion->insideClosed() != (inside == "1")) {
       // The log's flag is what the controller decided; keep it.
-      s.terminalRegion.xDominates = s.terminalRegion.signClosed = inside == "1";
+      s.terminalRegion->xDominates = s.terminalRegion->signClosed = inside == "1";
     }
     log.records.push_back(std::move(rec));
   }

@@ -51,7 +51,8 @@ struct CsvLog {
   // What a row holds: k (the row's index), t, x, ref, xe, u, cost, iterations, solveMs,
   // status, fallback, constraintViolation, the predicted terminal error (as the one entry
   // of predictedErrors), terminalRegion (recomputed from it, matching the logged flag) and,
-  // when the plan columns are present, predictedStates.
+  // when the plan columns are present, predictedStates. A failed step (StepResult::failed)
+  // has none of cost, terminal error, membership and plan, whatever its cells hold.
   std::vector<StepRecord> records;
 };
 

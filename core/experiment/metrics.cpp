@@ -50,7 +50,7 @@ RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord
     its.push_back(r.solve.iterations);
     m.gamma += r.u.squaredNorm() * scenario.dt;
     if (r.solve.solveMs > scenario.dt * 1000.0) ++m.deadlineMisses;
-    if (r.solve.fallback != StepResult::Fallback::None) ++m.failures;
+    if (r.solve.failed()) ++m.failures;
     if (!r.u.allFinite() || !scenario.bounds.contains(r.u)) m.controlsInsideBounds = false;
   }
   m.solveMs = summarize(ms);

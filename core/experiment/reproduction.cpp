@@ -12,6 +12,7 @@
 #include "core/model/angle.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/simulation/simulator.hpp"
+#include "core/util/number_text.hpp"
 
 namespace wmr {
 
@@ -53,11 +54,8 @@ std::string thetaLabel(const Scenario& s) {
   }
 }
 
-std::string fmt(double v, int precision) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(precision) << v;
-  return os.str();
-}
+// Tables are read by people: never "-0.00" (core/util/number_text.hpp).
+std::string fmt(double v, int precision) { return fixedText(v, precision); }
 
 void writeFile(const std::string& path, const std::string& text) {
   std::ofstream out(path);
@@ -109,7 +107,8 @@ std::string table1Markdown(const Reproduction& r) {
        << thetaLabel(run.scenario) << " | " << both(m.finalError(0) * 1000, 1, p ? p->xeMm : 0)
        << " | " << both(m.finalError(1) * 1000, 1, p ? p->yeMm : 0) << " | "
        << both(m.finalError(2), 4, p ? p->thetaeRad : 0) << " | "
-       << both(m.solveMs.mean, 2, p ? p->cMs : 0) << " | " << both(m.gamma, 2, p ? p->gamma : 0)
+       << millisecondsText(m.solveMs.mean) << (p ? " [" + fmt(p->cMs, 2) + "]" : "") << " | "
+       << both(m.gamma, 2, p ? p->gamma : 0)
        << " |\n";
   }
   return os.str();
@@ -130,7 +129,7 @@ std::string trackingMarkdown(const Reproduction& r) {
        << fmt(m.settlingTime, 1) << " | " << fmt(m.positionBand * 1000, 1)
        << (p ? " [" + fmt(p->positionBandM * 1000, 0) + "]" : "") << " | "
        << fmt(m.orientationBand, 4) << (p ? " [" + fmt(p->orientationBandRad, 3) + "]" : "")
-       << " | " << fmt(m.solveMs.mean, 2) << " | " << fmt(m.solveMs.median, 2) << " | "
+       << " | " << millisecondsText(m.solveMs.mean) << " | " << millisecondsText(m.solveMs.median) << " | "
        << fmt(m.gamma, 2) << " |\n";
   }
   return os.str();

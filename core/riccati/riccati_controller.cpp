@@ -256,7 +256,7 @@ StepResult RiccatiController::solve(const State& x, double t, const Reference& r
   r.cost = m.solver->cost();
   r.constraintViolation = m.solver->constraintViolation();
 
-  const bool good = r.success() && r.predictedControls.front().allFinite() && std::isfinite(r.cost);
+  const bool good = r.success() && r.predictedControls.front().allFinite() && std::isfinite(*r.cost);
   if (good) {
     r.u = s.bounds.clamp(r.predictedControls.front());
     m.previous = it;

@@ -87,6 +87,11 @@ std::string StabilityReport::summary() const {
   return os.str();
 }
 
+int regionThetaSign(double thetaE, double tol) {
+  if (!(std::abs(thetaE) > tol)) return 0;
+  return thetaE > 0.0 ? 1 : -1;
+}
+
 RegionMembership terminalRegionMembership(const ErrorState& xeT, double tol) {
   RegionMembership m;
   m.xDominance = std::abs(xeT(0)) - std::abs(xeT(1));

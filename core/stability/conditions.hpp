@@ -53,6 +53,15 @@ struct StabilityReport {
 
 StabilityReport checkStability(const Weights& w, const TerminalGains& g);
 
+// The tolerance of (18)'s rows, as the solvers meet them: a value within it of zero is zero
+// for every decision about the region (membership, and which half y_eT theta_eT < 0 asks
+// for), so that the sign of rounding noise decides nothing the user reads.
+inline constexpr double kRegionTolerance = 1e-6;
+
+// The sign of theta_eT as (18) reads it: -1, +1, or 0 within kRegionTolerance (then only
+// the closed form y_eT theta_eT <= 0 holds, whatever y_eT is).
+int regionThetaSign(double thetaE, double tol = kRegionTolerance);
+
 // Membership of a terminal error state in region (18): |x_eT| >= |y_eT| and
 // y_eT theta_eT < 0. The optimizer can only impose the closed form y theta <= 0.
 struct RegionMembership {
@@ -65,6 +74,6 @@ struct RegionMembership {
   bool insideClosed() const { return xDominates && signClosed; }
 };
 
-RegionMembership terminalRegionMembership(const ErrorState& xeT, double tol = 1e-6);
+RegionMembership terminalRegionMembership(const ErrorState& xeT, double tol = kRegionTolerance);
 
 }  // namespace wmr

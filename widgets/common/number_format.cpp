@@ -3,19 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/util/number_text.hpp"
+
 namespace wmr::widgets {
 
-QString fixedText(double v, int decimals) {
-  QString s = QString::number(v, 'f', decimals);
-  // "-0.0": the sign of a value that shows as zero tells the reader nothing.
-  if (s.startsWith('-') && s.mid(1).toDouble() == 0.0) s.remove(0, 1);
-  return s;
-}
+// core's, so that the app and the CLI print a number alike.
+QString fixedText(double v, int decimals) { return QString::fromStdString(wmr::fixedText(v, decimals)); }
 
 QString significantText(double v, int digits, double zero) {
-  if (std::abs(v) < zero) return QStringLiteral("0");
-  return QString::number(v, 'g', digits);
+  return QString::fromStdString(wmr::significantText(v, digits, zero));
 }
+
+QString millisecondsText(double ms) { return QString::fromStdString(wmr::millisecondsText(ms)); }
 
 double roundToResolution(double v, double resolution, double lo, double hi) {
   if (!std::isfinite(v) || !(resolution > 0.0)) return v;

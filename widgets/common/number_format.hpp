@@ -12,6 +12,9 @@ QString fixedText(double v, int decimals);
 // quantity of order one) it reads "0".
 QString significantText(double v, int digits = 6, double zero = 1e-12);
 
+// A solve time in ms, without its unit: "45.23", "0.00142" (core/util/number_text.hpp).
+QString millisecondsText(double ms);
+
 // The shortest decimal in [lo, hi] near v with at most `resolution` / 10 of error: what a
 // click on a bar `resolution` wide per pixel picks.
 double roundToResolution(double v, double resolution, double lo, double hi);

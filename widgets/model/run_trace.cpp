@@ -1,6 +1,7 @@
 #include "widgets/model/run_trace.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "widgets/common/design_style.hpp"
 
@@ -22,20 +23,24 @@ void RunTrace::append(const StepRecord& r) {
   omegaRef.push_back(r.ref.omega);
   solveMs.push_back(r.solve.solveMs);
   iterations.push_back(r.solve.iterations);
-  cost.push_back(r.solve.cost);
-  termAt.push_back(r.solve.predictedErrors.empty() ? -1 : int(termX.size()));
+  cost.push_back(r.solve.cost && !r.solve.failed() ? *r.solve.cost : std::numeric_limits<double>::quiet_NaN());
+  failed.push_back(r.solve.failed());
+  failedStatus.push_back(r.solve.failed() ? QString::fromUtf8(toString(r.solve.status)) : QString());
+  const bool terminal = !r.solve.failed() && !r.solve.predictedErrors.empty();
+  termAt.push_back(terminal ? int(termX.size()) : -1);
   QVector<double> px, py;
   px.reserve(qsizetype(r.solve.predictedStates.size()));
   py.reserve(qsizetype(r.solve.predictedStates.size()));
-  for (const State& s : r.solve.predictedStates) px.push_back(s(0)), py.push_back(s(1));
+  if (!r.solve.failed())
+    for (const State& s : r.solve.predictedStates) px.push_back(s(0)), py.push_back(s(1));
   planX.push_back(std::move(px));
   planY.push_back(std::move(py));
-  if (!r.solve.predictedErrors.empty()) {
+  if (terminal) {
     const ErrorState& e = r.solve.predictedErrors.back();
     termX.push_back(e(0));
     termY.push_back(e(1));
     termTheta.push_back(e(2));
-    termInside.push_back(r.solve.terminalRegion.insideClosed());
+    termInside.push_back(r.solve.terminalRegion && r.solve.terminalRegion->insideClosed());
   }
   last = r;
 }
@@ -46,6 +51,8 @@ void RunTrace::clear() {
                              &termTheta})
     c->clear();
   termInside.clear();
+  failed.clear();
+  failedStatus.clear();
   termAt.clear();
   planX.clear();
   planY.clear();

@@ -28,11 +28,15 @@ struct RunTrace {
   QVector<double> xe, ye, thetaE;   // error state (3)
   QVector<double> v, omega;         // applied control, inside (21)
   QVector<double> vRef, omegaRef;   // u_r(t) (2)
-  QVector<double> solveMs, iterations, cost;
+  QVector<double> solveMs, iterations;
+  QVector<double> cost;             // J of (7); NaN (a gap in a plot) for a failed step
+  // Per step: the solve failed (StepResult::failed): no plan, no cost, no terminal state.
+  QVector<bool> failed;
+  QVector<QString> failedStatus;    // its solver status in words, empty for a good step
   QVector<double> termX, termY, termTheta;  // predicted terminal error x_e(t+T)
   QVector<bool> termInside;                 // (18), closed form, at each step
   // Per step: the index into termX.. of its predicted terminal error, -1 for a step
-  // without a plan; and the predicted horizon (N + 1 positions), for scrubbing.
+  // without a plan (a failed one); and the predicted horizon (N + 1 positions), for scrubbing.
   QVector<int> termAt;
   QVector<QVector<double>> planX, planY;
 

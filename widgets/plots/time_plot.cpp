@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "widgets/common/number_format.hpp"
+
 namespace wmr::widgets {
 
 TimePlot::TimePlot(const QString& title, const QString& yLabel, const QString& y2Label,
@@ -218,7 +220,7 @@ void TimePlot::setHoverEnabled(bool on) {
 
 QString TimePlot::readoutAt(double t) const {
   QStringList lines;
-  lines << QStringLiteral("t = %1 s").arg(t, 0, 'f', 2);
+  lines << QStringLiteral("t = %1 s").arg(fixedText(t, 2));
   for (int i = 0; i < graphCount(); ++i) {
     const QCPGraph* g = graph(i);
     if (g->dataCount() == 0) continue;
@@ -226,7 +228,9 @@ QString TimePlot::readoutAt(double t) const {
     if (it == g->data()->constEnd()) --it;
     // findBegin returns the first sample at or after t; the one before may be nearer.
     if (it != g->data()->constBegin() && std::abs((it - 1)->key - t) < std::abs(it->key - t)) --it;
-    lines << QStringLiteral("%1 = %2").arg(g->name()).arg(it->value, 0, 'g', 4);
+    // NaN is a value the step does not have (the cost of a failed solve), drawn as a gap.
+    if (std::isnan(it->value)) lines << tr("%1: none (solve failed)").arg(g->name());
+    else lines << QStringLiteral("%1 = %2").arg(g->name(), significantText(it->value, 4));
   }
   return lines.join('\n');
 }

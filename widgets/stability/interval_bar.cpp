@@ -9,6 +9,8 @@
 
 namespace wmr::widgets {
 
+QString gainText(double v) { return significantText(v, kGainDigits); }
+
 IntervalBar::IntervalBar(QWidget* parent) : QWidget(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   setCursor(Qt::PointingHandCursor);
@@ -70,8 +72,8 @@ void IntervalBar::paintEvent(QPaintEvent*) {
     QFont f = font();
     f.setPointSizeF(f.pointSizeF() * 0.8);
     p.setFont(f);
-    const QString loText = QString::number(lo_, 'g', 4);
-    const QString hiText = QString::number(hi_, 'g', 4);
+    const QString loText = gainText(lo_);
+    const QString hiText = gainText(hi_);
     const int loW = p.fontMetrics().horizontalAdvance(loText);
     const int hiW = p.fontMetrics().horizontalAdvance(hiText);
     // A one-point interval (the paper's alpha = 4 for its parking set) gets one label.

@@ -7,6 +7,11 @@
 
 namespace wmr::widgets {
 
+// A gain as the stability panel writes it, in its labels and on its bars: six significant
+// digits, one rounding everywhere.
+inline constexpr int kGainDigits = 6;
+QString gainText(double v);
+
 class IntervalBar : public QWidget {
   Q_OBJECT
  public:

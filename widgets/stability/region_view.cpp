@@ -6,6 +6,9 @@
 #include <cmath>
 #include <qcustomplot.h>
 
+#include "core/stability/conditions.hpp"
+#include "widgets/common/number_format.hpp"
+
 namespace wmr::widgets {
 
 namespace {
@@ -67,20 +70,25 @@ RegionView::RegionView(QWidget* parent) : QWidget(parent) {
 }
 
 // y theta < 0: for theta > 0 the lower halves of the cones, for theta < 0 the upper ones.
-void RegionView::shadeSign(double thetaE) {
-  const double s = thetaE > 0 ? -kFar : thetaE < 0 ? kFar : 0.0;
+// The sign is (18)'s, with its tolerance: rounding noise of theta_eT = 0 shades no half.
+void RegionView::shadeSign(std::optional<double> thetaE) {
+  const int sign = thetaE ? regionThetaSign(*thetaE) : 0;
+  const double s = sign > 0 ? -kFar : sign < 0 ? kFar : 0.0;
   halfRight_->setData(QVector<double>{0, kFar, kFar, 0}, QVector<double>{0, 0, s, 0});
   halfLeft_->setData(QVector<double>{0, -kFar, -kFar, 0}, QVector<double>{0, 0, s, 0});
   // With theta_eT = 0 the halves have no area: a polygon of zero area is no shape to draw
   // (its PDF path closes without a current point), so it is hidden, and so is its entry.
   for (QCPCurve* h : {halfRight_, halfLeft_}) h->setVisible(s != 0.0);
   if (s != 0.0) halfRight_->addToLegend(); else halfRight_->removeFromLegend();
-  if (thetaE > 0)
-    sign_->setText(tr("theta_eT > 0 (%1 rad): (18) needs y_eT < 0").arg(thetaE, 0, 'g', 3));
-  else if (thetaE < 0)
-    sign_->setText(tr("theta_eT < 0 (%1 rad): (18) needs y_eT > 0").arg(thetaE, 0, 'g', 3));
+  if (!thetaE)
+    sign_->setText(tr("No terminal state: the latest solve failed, so (18) has nothing to judge"));
+  else if (sign > 0)
+    sign_->setText(tr("theta_eT > 0 (%1 rad): (18) needs y_eT < 0").arg(significantText(*thetaE, 3)));
+  else if (sign < 0)
+    sign_->setText(tr("theta_eT < 0 (%1 rad): (18) needs y_eT > 0").arg(significantText(*thetaE, 3)));
   else
-    sign_->setText(tr("theta_eT = 0: only the closed form y_eT theta_eT <= 0 holds"));
+    sign_->setText(tr("theta_eT = 0 (within %1 rad): only the closed form y_eT theta_eT <= 0 holds")
+                       .arg(significantText(kRegionTolerance, 3)));
 }
 
 void RegionView::configure(const TraceSet& set) {
@@ -120,32 +128,22 @@ void RegionView::refresh(const TraceSet& set) {
   for (std::size_t i = 0; i < lanes_.size(); ++i) {
     const RunTrace& rt = set.traces[i];
     Lane& l = lanes_[i];
-    const int n = int(rt.termX.size());
+    const int n = rt.size();
     if (n == 0) continue;
-    for (int k = l.drawn; k < n; ++k)
-      if (!rt.termInside[k]) ++l.exits;
+    for (int k = l.drawn; k < n; ++k) {
+      if (rt.failed[k]) ++l.failures;
+      else if (rt.termAt[k] >= 0 && !rt.termInside[rt.termAt[k]]) ++l.exits;
+    }
     l.drawn = n;
-    const int from = std::max(0, n - kTrail);
+    const int terms = int(rt.termX.size());
+    const int from = std::max(0, terms - kTrail);
     l.trail->setData(rt.termX.mid(from), rt.termY.mid(from));
-    const double x = rt.termX.back(), y = rt.termY.back();
-    l.inside = rt.termInside.back();
-    l.any = true;
-    l.point->setData(QVector<double>{x}, QVector<double>{y});
-    l.point->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle,
-                                             QPen(l.inside ? rt.color.darker(150) : QColor(211, 47, 47), l.inside ? 1.5 : 3.0),
-                                             rt.color, l.inside ? 10 : 14));
-    extent_ = std::max(extent_, 1.25 * std::max(std::abs(x), std::abs(y)));
-    const QString colour = rt.color.name();
-    lines << (l.inside ? tr("<span style='color:%1'>&#9679;</span> %2: x_eT = (%3, %4, %5) "
-                            "<b>inside (18)</b>")
-                       : tr("<span style='color:%1'>&#9679;</span> %2: x_eT = (%3, %4, %5) "
-                            "<b style='color:#c62828'>OUTSIDE region (18)</b>"))
-                 .arg(colour, rt.label)
-                 .arg(x, 0, 'f', 3)
-                 .arg(y, 0, 'f', 3)
-                 .arg(rt.termTheta.back(), 0, 'f', 3);
-    if (l.exits > 0) lines.back() += tr(" — outside in %1 of %2 solves").arg(l.exits).arg(n);
-    if (int(i) == primary) shadeSign(rt.termTheta.back());
+    drawPoint(rt, l, n - 1);
+    lines << bannerLine(rt, n - 1, l.exits, l.failures, n);
+    if (int(i) == primary) {
+      const int term = rt.termAt[n - 1];
+      shadeSign(term >= 0 ? std::optional<double>(rt.termTheta[term]) : std::nullopt);
+    }
   }
   if (!lines.isEmpty()) banner_->setText(lines.join("<br>"));
   plot_->xAxis->setRange(-extent_, extent_);
@@ -154,6 +152,8 @@ void RegionView::refresh(const TraceSet& set) {
 }
 
 bool RegionView::inside(int trace) const { return lanes_.at(trace).inside; }
+bool RegionView::failed(int trace) const { return lanes_.at(trace).failed; }
+QString RegionView::signText() const { return sign_->text(); }
 int RegionView::exits(int trace) const { return lanes_.at(trace).exits; }
 QString RegionView::banner() const { return banner_->text(); }
 

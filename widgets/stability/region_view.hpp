@@ -2,7 +2,8 @@
 // Region (18) in the (x_e, y_e) plane: the cone |x_e| >= |y_e| shaded, its half where
 // y_e theta_e < 0 for the current sign of theta_e shaded darker, and the predicted terminal
 // error x_e(t+T) of each design's latest solve moving in it, with a trail. A banner says
-// plainly when a predicted terminal state has left the region.
+// plainly when a predicted terminal state has left the region, and when a solve failed: a
+// failed solve has no plan, so nothing of it is drawn or judged against (18).
 #include <QPointF>
 #include <QWidget>
 #include <optional>
@@ -32,9 +33,11 @@ class RegionView : public QWidget {
   std::optional<QPointF> shownTerminal(int trace) const;
 
   // For tests and the status line: the state shown for trace i.
-  bool inside(int trace) const;
+  bool inside(int trace) const;   // false for a failed solve: it has no terminal state
+  bool failed(int trace) const;   // the solve shown failed (StepResult::failed)
   int exits(int trace) const;  // steps so far whose terminal state was outside
   QString banner() const;
+  QString signText() const;   // what the shading of y_eT theta_eT < 0 stands for
   QCustomPlot* plot() const { return plot_; }
 
  private:
@@ -43,12 +46,18 @@ class RegionView : public QWidget {
     QCPCurve* point = nullptr;
     int drawn = 0;
     int exits = 0;
+    int failures = 0;
     bool inside = true;
+    bool failed = false;
     bool any = false;
   };
-  void shadeSign(double thetaE);
-  QString bannerLine(const RunTrace& rt, const Lane& l, int term, int solves) const;
-  void drawPoint(const RunTrace& rt, Lane& l, int term);
+  // theta_eT of the solve that decides the shading; none when it failed.
+  void shadeSign(std::optional<double> thetaE);
+  // The banner's line for step `step` of rt, with the exits and failures of its first
+  // `steps` steps (region_view_scrub.cpp).
+  QString bannerLine(const RunTrace& rt, int step, int exits, int failures, int steps) const;
+  // Lane l at step `step` of rt: its point (none for a failed solve) and its state.
+  void drawPoint(const RunTrace& rt, Lane& l, int step);
 
   QCustomPlot* plot_ = nullptr;
   QCPCurve* halfRight_ = nullptr;

@@ -6,11 +6,34 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <cmath>
+#include <optional>
+
+#include "widgets/common/number_format.hpp"
 #include "widgets/stability/conditions_table.hpp"
 #include "widgets/stability/interval_bar.hpp"
 #include "widgets/stability/region_view.hpp"
 
 namespace wmr::widgets {
+
+// The interval's ends are roots with 16 digits (7.989987468652...): the gain a button puts
+// has the digits that the panel shows, rounded toward the inside so that it still meets the
+// condition, and the field, the label and the bar then show that one number.
+double shownInside(const Interval& iv, double v) {
+  const double n = iv.nearest(v);
+  if (iv.empty || n == 0.0 || !std::isfinite(n)) return n;
+  for (int digits = kGainDigits; digits <= 17; ++digits) {
+    const double r0 = QString::number(n, 'g', digits).toDouble();
+    const double step = std::pow(10.0, std::floor(std::log10(std::abs(r0))) - digits + 1);
+    std::optional<double> best;
+    for (double c : {r0, r0 - step, r0 + step}) {
+      const double r = QString::number(c, 'g', digits).toDouble();  // the decimal, not c + 1e-16
+      if (iv.contains(r) && (!best || std::abs(r - n) < std::abs(*best - n))) best = r;
+    }
+    if (best) return *best;
+  }
+  return n;
+}
 
 StabilityPanel::StabilityPanel(QWidget* parent) : QWidget(parent) {
   auto* top = new QVBoxLayout(this);
@@ -60,9 +83,9 @@ StabilityPanel::StabilityPanel(QWidget* parent) : QWidget(parent) {
   top->addWidget(reg, 1);
 
   connect(alphaFix_, &QPushButton::clicked, this,
-          [this] { emit alphaSuggested(alphaIv_.nearest(gains_.alpha)); });
+          [this] { emit alphaSuggested(shownInside(alphaIv_, gains_.alpha)); });
   connect(betaFix_, &QPushButton::clicked, this,
-          [this] { emit betaSuggested(betaIv_.nearest(gains_.beta)); });
+          [this] { emit betaSuggested(shownInside(betaIv_, gains_.beta)); });
   connect(alphaBar_, &IntervalBar::valuePicked, this, &StabilityPanel::alphaSuggested);
   connect(betaBar_, &IntervalBar::valuePicked, this, &StabilityPanel::betaSuggested);
 }
@@ -70,10 +93,7 @@ StabilityPanel::StabilityPanel(QWidget* parent) : QWidget(parent) {
 static QString describeInterval(const char* name, const Interval& iv, double v) {
   if (iv.empty) return QObject::tr("no %1 satisfies the condition for these Q, R").arg(name);
   return QObject::tr("%1 = %2, admissible [%3, %4]")
-      .arg(name)
-      .arg(v, 0, 'g', 6)
-      .arg(iv.lo, 0, 'g', 6)
-      .arg(iv.hi, 0, 'g', 6);
+      .arg(name, gainText(v), gainText(iv.lo), gainText(iv.hi));
 }
 
 void StabilityPanel::setReport(const StabilityReport& r, const TerminalGains& g) {

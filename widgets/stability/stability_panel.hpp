@@ -15,6 +15,10 @@ class ConditionsTable;
 class IntervalBar;
 class RegionView;
 
+// The gain a "Put ... inside" button puts: the point of iv nearest v with the digits that
+// gainText() shows, and inside iv.
+double shownInside(const Interval& iv, double v);
+
 class StabilityPanel : public QWidget {
   Q_OBJECT
  public:
