@@ -143,6 +143,21 @@ class TestCli : public QObject {
     QVERIFY2(!ok.out.contains("WARNING"), qPrintable(ok.out));
   }
 
+  // Issue 24: the summary printed what rounding left of zero ("-0.000"), and C with three
+  // decimals, 0.001 ms for a real-time iteration of 1.4 microseconds.
+  void summaryShowsNoNegativeZeroAndTheDigitsOfC() {
+    const Result r = cli({"run", "--scenario", "forward-90", "--design", "region", "--quiet",
+                          "--solver", "riccati", "--rti", "--time-limit", "3600"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(!QRegularExpression("-0\\.0*(?![0-9])").match(r.out).hasMatch(), qPrintable(r.out));
+    const QRegularExpressionMatch m = QRegularExpression("median ([0-9.]+) ms").match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    const QString median = m.captured(1);
+    QVERIFY2(median.toDouble() > 0.0 && median.toDouble() < 0.01, qPrintable(r.out));
+    // Three significant digits: "0.00136", not "0.001".
+    QVERIFY2(QRegularExpression("^0\\.0*[1-9][0-9]{2}$").match(median).hasMatch(), qPrintable(median));
+  }
+
   void benchWritesOneRecordPerCase_data() {
     QTest::addColumn<QString>("linearSolver");
     QTest::newRow("ldl") << "ldl";

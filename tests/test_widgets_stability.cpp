@@ -33,13 +33,15 @@ struct Run {
 };
 
 // A closed loop through core, as the app and the CLI run it (ideal simulator, no wall clock).
-Run closedLoop(const std::string& name, TerminalDesign d, int N) {
+Run closedLoop(const std::string& name, TerminalDesign d, int N, const std::string& solver = {}) {
   Run r;
   r.scenario = *findScenario(name);
   r.scenario.design = d;
   r.scenario.N = N;
   Simulator plant;
-  ClosedLoopRunner runner(r.scenario, plant, testing::untimedRun());
+  RunOptions ro = testing::untimedRun();
+  if (!solver.empty()) ro.solver.solver = solver;
+  ClosedLoopRunner runner(r.scenario, plant, ro);
   r.outcome = runner.run();
   r.records = runner.records();
   return r;
@@ -138,9 +140,16 @@ class TestWidgetsStability : public QObject {
     QCOMPARE(column(run.records, "fallback").count("none"), 0);
   }
 
-  // Issue 24: with N = 1 failed steps were logged and plotted with cost J = 0.
+  // Issue 24: with N = 1 failed steps were logged and plotted with cost J = 0 (Ipopt's
+  // last iterate; the Riccati solver's is another number, no more a cost).
+  void failedStepsOfNOneHaveNoCost_data() {
+    QTest::addColumn<QString>("solver");
+    QTest::newRow("ipopt") << "ipopt";
+    QTest::newRow("riccati") << "riccati";
+  }
   void failedStepsOfNOneHaveNoCost() {
-    const Run run = closedLoop("forward-90", TerminalDesign::Equality, 1);
+    QFETCH(QString, solver);
+    const Run run = closedLoop("forward-90", TerminalDesign::Equality, 1, solver.toStdString());
     widgets::TraceSet set;
     set.reset({TerminalDesign::Equality});
     for (const StepRecord& r : run.records) set.traces[0].append(r);

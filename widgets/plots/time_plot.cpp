@@ -196,9 +196,9 @@ void TimePlot::fitAll() {
   for (int i = 0; i < graphCount(); ++i)
     if (graph(i)->dataCount() > 0) {
       any = true;
-      bool found = false;
-      const QCPRange k = graph(i)->getKeyRange(found);
-      if (found) tMax = std::max(tMax, k.upper);
+      // The last key, also when its value is NaN (a failed step's cost: a gap, not the end
+      // of the run), which getKeyRange() leaves out.
+      tMax = std::max(tMax, (graph(i)->data()->constEnd() - 1)->key);
     }
   if (!any) return;
   xAxis->setRange(0.0, std::max(tMax, 1e-3));
