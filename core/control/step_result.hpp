@@ -29,8 +29,9 @@ struct StepResult {
   }
   // When the solve failed: where `u` came from.
   enum class Fallback { None, PreviousPlan, Stop } fallback = Fallback::None;
-  // The one test of a failed step, for the metrics, the logs and every view: its control
-  // came from the fallback, and it has no plan, no cost and no terminal state to judge.
+  // A failed solve is one whose control is a fallback: its plan is not a solution, and
+  // nothing in it (cost, terminal error, membership of (18)) is a result. The one test of
+  // it for the metrics, the logs and every view; FallbackPlan::apply drops all three.
   bool failed() const { return fallback != Fallback::None; }
   std::string message;  // the solver's status in words, or why the problem was refused
 

@@ -148,8 +148,8 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
       tr("Ipopt: the general NLP solver, with the app's own KKT solve (the reference).\n"
          "Riccati: the interior point method that knows the stage structure of (7); each Newton "
          "step is one backward Riccati recursion over the N stages, a few per cent of Ipopt's "
-         "time per step (docs/performance.md). The KKT choice and an Ipopt options file apply "
-         "to Ipopt only."));
+         "time per step and fewer failed steps: the default (docs/performance.md). The KKT "
+         "choice and an Ipopt options file apply to Ipopt only."));
   connect(solver_, &QComboBox::currentIndexChanged, this, [this] {
     updateSolverFields();
     onEdited();
@@ -184,9 +184,11 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   connect(linearSolver_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
   svForm->addRow(tr("limit (ms)"),
                  row({add("timeLimitMs", kNonNegative,
-                          tr("Wall-clock limit per solve, checked at every Ipopt iteration, so "
-                             "that a step never overruns its deadline; a solve cut short falls "
-                             "back to the previous plan. 0: 80 % of dt.")),
+                          tr("Wall-clock limit per solve, checked at every iteration; a solve "
+                             "cut short falls back to the previous plan. 0 (the default): none on "
+                             "the simulator, so that a run gives the same control on every "
+                             "machine; 80 % of dt on a robot. A limit set here applies to every "
+                             "run, and its results then depend on the machine.")),
                       new QLabel(tr("KKT")), linearSolver_}));
   ipoptOptionsFile_ = new QLineEdit;
   ipoptOptionsFile_->setObjectName("ipoptOptionsFile");
