@@ -92,39 +92,37 @@ void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records, const
 }
 
 void writeCsvRow(std::ostream& os, const StepRecord& r) {
-  {
-    const StepResult& s = r.solve;
-    timeCell(os, r.t);
-    for (double v : {r.x(0), r.x(1), r.x(2), r.ref.x, r.ref.y, r.ref.theta, r.ref.v,
-                     r.ref.omega, r.xe(0), r.xe(1), r.xe(2), r.u(0), r.u(1)}) {
-      os << ",";
-      num(os, v);
-    }
-    // A failed step has no cost and no terminal state: empty cells (docs/log-format.md).
+  const StepResult& s = r.solve;
+  timeCell(os, r.t);
+  for (double v : {r.x(0), r.x(1), r.x(2), r.ref.x, r.ref.y, r.ref.theta, r.ref.v,
+                   r.ref.omega, r.xe(0), r.xe(1), r.xe(2), r.u(0), r.u(1)}) {
     os << ",";
-    if (!s.failed() && s.cost) num(os, *s.cost);
-    os << "," << s.iterations << ",";
-    num(os, s.solveMs);
-    // Status words contain spaces but no commas: no quoting needed.
-    os << "," << toString(s.status) << "," << fallbackName(s.fallback) << ",";
-    num(os, s.constraintViolation);
-    const bool terminal = !s.failed() && !s.predictedErrors.empty();
-    for (int i = 0; i < 3; ++i) {
-      os << ",";
-      if (terminal) num(os, s.predictedErrors.back()(i));
-    }
-    os << ",";
-    if (terminal && s.terminalRegion) os << (s.terminalRegion->insideClosed() ? 1 : 0);
-    const std::size_t planned = s.failed() ? 0 : s.predictedStates.size();
-    for (int c = 0; c < 3; ++c) {
-      os << ",";
-      for (std::size_t j = 0; j < planned; ++j) {
-        if (j) os << " ";
-        num(os, s.predictedStates[j](c));
-      }
-    }
-    os << "\n";
+    num(os, v);
   }
+  // A failed step has no cost and no terminal state: empty cells (docs/log-format.md).
+  os << ",";
+  if (!s.failed() && s.cost) num(os, *s.cost);
+  os << "," << s.iterations << ",";
+  num(os, s.solveMs);
+  // Status words contain spaces but no commas: no quoting needed.
+  os << "," << toString(s.status) << "," << fallbackName(s.fallback) << ",";
+  num(os, s.constraintViolation);
+  const bool terminal = !s.failed() && !s.predictedErrors.empty();
+  for (int i = 0; i < 3; ++i) {
+    os << ",";
+    if (terminal) num(os, s.predictedErrors.back()(i));
+  }
+  os << ",";
+  if (terminal && s.terminalRegion) os << (s.terminalRegion->insideClosed() ? 1 : 0);
+  const std::size_t planned = s.failed() ? 0 : s.predictedStates.size();
+  for (int c = 0; c < 3; ++c) {
+    os << ",";
+    for (std::size_t j = 0; j < planned; ++j) {
+      if (j) os << " ";
+      num(os, s.predictedStates[j](c));
+    }
+  }
+  os << "\n";
 }
 
 void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records,
