@@ -144,7 +144,8 @@ class TestCsvLog : public QObject {
     QCOMPARE(info.solver.warmStart, r.solver.warmStart);
     QCOMPARE(info.solver.linearSolver, r.solver.linearSolver);
     QCOMPARE(info.solver.solver, r.solver.solver);
-    QCOMPARE(info.solver.ipoptOptionsFile, r.solver.ipoptOptionsFile);
+    QCOMPARE(info.ipoptOptionsFile, r.solver.ipoptOptionsFile);
+    QVERIFY(info.solver.ipoptOptionsFile.empty());  // named, never applied
     QVERIFY(info.simulator.has_value());
     const SimulatorOptions& s = *info.simulator;
     QCOMPARE(s.noise, r.sim.noise);

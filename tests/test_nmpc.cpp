@@ -6,9 +6,12 @@
 #include <random>
 #include <thread>
 
+#include "core/control/fallback_plan.hpp"
 #include "core/experiment/controller_factory.hpp"
 #include "core/model/unicycle.hpp"
+#include "core/nmpc/ipopt_solver.hpp"
 #include "core/nmpc/nmpc_controller.hpp"
+#include "core/nmpc/ocp_nlp.hpp"
 #include "core/util/dual.hpp"
 #include "core/nmpc/warm_start.hpp"
 #include "core/scenario/catalogue.hpp"
@@ -158,6 +161,108 @@ class TestNmpc : public QObject {
     SolverOptions absent;
     absent.ipoptOptionsFile = dir.filePath("nosuch.opt").toStdString();
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NmpcController(s, absent));
+  }
+
+  // What an options file may not set is refused when the controller is made, with the
+  // option named: files and output, linear solvers this Ipopt lacks, a changed problem, a
+  // stopping test that makes "solved" meaningless (docs/reliability.md).
+  void refusedIpoptOptions_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("option");
+    QTest::newRow("output_file") << "output_file victim.txt" << "output_file";
+    QTest::newRow("file_print_level") << "file_print_level 5" << "file_print_level";
+    QTest::newRow("print_level") << "print_level 12" << "print_level";
+    QTest::newRow("print_user_options") << "print_user_options yes" << "print_user_options";
+    QTest::newRow("option_file_name") << "option_file_name other.opt" << "option_file_name";
+    QTest::newRow("ma57") << "linear_solver ma57" << "linear_solver";
+    QTest::newRow("pardiso") << "linear_solver pardiso" << "linear_solver";
+    QTest::newRow("ma57 option") << "ma57_pivtol 0.1" << "ma57_pivtol";
+    QTest::newRow("mc19") << "linear_system_scaling mc19" << "linear_system_scaling";
+    QTest::newRow("maximise") << "obj_scaling_factor -1" << "obj_scaling_factor";
+    QTest::newRow("tiny scaling") << "obj_scaling_factor 1e-9" << "obj_scaling_factor";
+    QTest::newRow("tol") << "tol 1e10" << "tol";
+    QTest::newRow("acceptable_tol") << "acceptable_tol 1" << "acceptable_tol";
+    QTest::newRow("constr_viol_tol") << "constr_viol_tol 0.5" << "constr_viol_tol";
+    QTest::newRow("dual_inf_tol") << "dual_inf_tol 100" << "dual_inf_tol";
+    QTest::newRow("bound_relax_factor") << "bound_relax_factor 0.1" << "bound_relax_factor";
+    QTest::newRow("honor_original_bounds") << "honor_original_bounds no" << "honor_original_bounds";
+    QTest::newRow("fixed_variable_treatment") << "fixed_variable_treatment relax_bounds" << "fixed_variable_treatment";
+    QTest::newRow("nlp_upper_bound_inf") << "nlp_upper_bound_inf 0.1" << "nlp_upper_bound_inf";
+    QTest::newRow("hessian_constant") << "hessian_constant yes" << "hessian_constant";
+    QTest::newRow("mu_target") << "mu_target 0.1" << "mu_target";
+    QTest::newRow("max_cpu_time") << "max_cpu_time 0.001" << "max_cpu_time";
+    QTest::newRow("warm_start_init_point") << "warm_start_init_point yes" << "warm_start_init_point";
+  }
+  void refusedIpoptOptions() {
+    QFETCH(QString, text);
+    QFETCH(QString, option);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("refused.opt");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(("tol 1e-7\n" + text + "\n").toUtf8());
+    f.close();
+    SolverOptions o = untimed();
+    o.solver = "ipopt";
+    o.ipoptOptionsFile = path.toStdString();
+    std::string what = "accepted";
+    try {
+      NmpcController c(settingsFor("forward-90", TerminalDesign::Equality), o);
+    } catch (const std::invalid_argument& e) {
+      what = e.what();
+    }
+    QVERIFY2(what.find("refused.opt:2") != std::string::npos && what.find("\"" + option.toStdString() + "\" is refused") != std::string::npos,
+             what.c_str());
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, nmpc::checkIpoptOptionsFile(path.toStdString()));
+    QVERIFY(!QFile::exists(dir.filePath("victim.txt")));
+  }
+
+  // What a file may set still reaches Ipopt, and a log can say what it was.
+  void allowedIpoptOptionsAreDescribed() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("ok.opt");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("tol 1e-7  # tighter\nmax_iter 50\nlinear_solver mumps\nmu_strategy monotone\nobj_scaling_factor 2\n");
+    f.close();
+    QVERIFY_THROWS_NO_EXCEPTION(nmpc::checkIpoptOptionsFile(path.toStdString()));
+    QCOMPARE(nmpc::ipoptOptionsContent(path.toStdString()),
+             std::string("tol=1e-07; max_iter=50; linear_solver=mumps; mu_strategy=monotone; obj_scaling_factor=2"));
+    QVERIFY(nmpc::ipoptOptionsContent(dir.filePath("none.opt").toStdString()).rfind("not read: ", 0) == 0);
+  }
+
+  // Whatever Ipopt throws stops at IpoptSolver::optimize: ReOptimizeTNLP with another problem
+  // than the last throws INVALID_WARMSTART (as it did, uncaught, after a first solve that could
+  // not load MA57), which is no std::exception. The solve fails with Ipopt's message, and
+  // the next one builds Ipopt's algorithm again and solves.
+  void ipoptExceptionsFailTheSolve() {
+    const Scenario sc = *findScenario("forward-90");
+    const Ocp ocp = makeOcp(ocpSettings(sc));
+    SolverOptions o = untimed();
+    o.solver = "ipopt";
+    o.linearSolver = "mumps";  // Ipopt's own route on either version
+    nmpc::IpoptSolver solver(o);
+    solver.set(nmpc::startOptions(false));
+    std::vector<ReferenceSample> refs(ocp.dims.N + 1);
+    const State x0(sc.start.x, sc.start.y, sc.start.theta);
+    sampleHorizon(*sc.reference.make(), 0.0, ocp.model.dt, x0, refs);
+    const auto problem = [&] {
+      Ipopt::SmartPtr<nmpc::OcpNlp> nlp = new nmpc::OcpNlp(ocp);
+      nlp->setProblem(x0, refs);
+      nlp->setStart(nmpc::coldStart(ocp, x0, refs));
+      return nlp;
+    };
+    const Ipopt::SmartPtr<nmpc::OcpNlp> first = problem(), other = problem();
+    QCOMPARE(int(solver.optimize(first, true)), int(Ipopt::Solve_Succeeded));
+    QVERIFY(solver.error().empty());
+    Ipopt::ApplicationReturnStatus st = Ipopt::Solve_Succeeded;
+    QVERIFY_THROWS_NO_EXCEPTION(st = solver.optimize(other, false));
+    QCOMPARE(int(st), int(Ipopt::Unrecoverable_Exception));
+    QVERIFY2(solver.error().find("Ipopt threw") != std::string::npos &&
+                 solver.error().find("ReOptimizeTNLP") != std::string::npos,
+             solver.error().c_str());
+    QCOMPARE(int(solver.optimize(other, false)), int(Ipopt::Solve_Succeeded));
+    QVERIFY(solver.error().empty());
   }
 
   // The shifted plan (the warm start): every block one interval to the left, and the

@@ -21,18 +21,34 @@ const std::vector<std::string>& csvColumns() {
   return cols;
 }
 
+CsvMetadata::CsvMetadata(Entries e) : entries(std::move(e)) {
+  for (std::size_t i = 0; i < entries.size(); ++i) index_.try_emplace(entries[i].first, i);
+}
+
+const std::pair<std::string, std::string>* CsvMetadata::indexed(const std::string& key) const {
+  const auto it = index_.find(key);
+  if (it == index_.end() || it->second >= entries.size() || entries[it->second].first != key) return nullptr;
+  return &entries[it->second];
+}
+
 const std::string* CsvMetadata::find(const std::string& key) const {
+  if (const auto* e = indexed(key)) return &e->second;
+  if (index_.size() == entries.size()) return nullptr;  // the index covers every entry
   for (const auto& [k, v] : entries)
     if (k == key) return &v;
   return nullptr;
 }
 
 void CsvMetadata::set(const std::string& key, std::string value) {
-  for (auto& [k, v] : entries)
-    if (k == key) {
-      v = std::move(value);
-      return;
-    }
+  if (index_.size() != entries.size()) {  // entries were edited directly: index them again
+    index_.clear();
+    for (std::size_t i = 0; i < entries.size(); ++i) index_.try_emplace(entries[i].first, i);
+  }
+  if (const auto* e = indexed(key)) {
+    entries[std::size_t(e - entries.data())].second = std::move(value);
+    return;
+  }
+  index_[key] = entries.size();
   entries.emplace_back(key, std::move(value));
 }
 

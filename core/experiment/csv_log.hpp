@@ -8,6 +8,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -19,11 +20,24 @@ namespace wmr {
 const std::vector<std::string>& csvColumns();
 
 // Ordered key/value pairs; keys are words with dots ("solver.tolerance"), values one line.
+// find() and set() take constant time (an index of the keys beside the entries), so that a
+// log of many metadata lines loads in linear time; write through set(), read entries freely.
 struct CsvMetadata {
-  std::vector<std::pair<std::string, std::string>> entries;
+  using Entries = std::vector<std::pair<std::string, std::string>>;
+  CsvMetadata() = default;
+  CsvMetadata(Entries e);  // NOLINT: implicit, as when CsvMetadata was an aggregate
+
+  Entries entries;
   const std::string* find(const std::string& key) const;
   void set(const std::string& key, std::string value);  // replaces, or appends
-  bool operator==(const CsvMetadata&) const = default;
+  bool operator==(const CsvMetadata& o) const { return entries == o.entries; }
+
+ private:
+  // key -> its position in entries (the first, as the key's value is the first's), checked
+  // at every use; entries appended or erased directly make set() index them again and
+  // find() search them.
+  std::unordered_map<std::string, std::size_t> index_;
+  const std::pair<std::string, std::string>* indexed(const std::string& key) const;
 };
 
 void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records,

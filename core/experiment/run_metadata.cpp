@@ -79,6 +79,9 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("solver.warm_start", flag(o.warmStart));
   m.set("solver.linear_solver", o.linearSolver);
   m.set("solver.ipopt_options", o.ipoptOptionsFile);
+  // What the file said, read again now: a path alone says nothing once the file changes.
+  if (!o.ipoptOptionsFile.empty())
+    m.set("solver.ipopt_options_content", nmpc::ipoptOptionsContent(o.ipoptOptionsFile));
   if (d.simulator) {
     const SimulatorOptions& so = *d.simulator;
     m.set("simulator.noise", flag(so.noise));
@@ -194,7 +197,9 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
   r.onOff("solver.warm_start", o.warmStart);
   r.text("solver.linear_solver", o.linearSolver);
   if (!isLinearSolver(o.linearSolver)) r.fail("solver.linear_solver", "\"" + o.linearSolver + "\" is not ldl or mumps");
-  r.text("solver.ipopt_options", o.ipoptOptionsFile);
+  // Named, never applied: a log that is opened must not choose the options of the next run.
+  r.text("solver.ipopt_options", out.ipoptOptionsFile);
+  r.text("solver.ipopt_options_content", out.ipoptOptionsContent);
   if (m.find("simulator.noise")) {
     SimulatorOptions so;
     r.onOff("simulator.noise", so.noise);

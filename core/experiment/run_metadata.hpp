@@ -36,7 +36,10 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date = {});
 struct LoggedRun {
   std::optional<Scenario> scenario;  // from scenario.json; none in a log without it
   std::optional<TerminalDesign> design;
-  SolverOptions solver;
+  SolverOptions solver;  // without an Ipopt options file, whatever the log names
+  // The Ipopt options file the run used and what it said (solver.ipopt_options and
+  // solver.ipopt_options_content): for the reader to see, not applied to solver.
+  std::string ipoptOptionsFile, ipoptOptionsContent;
   int substeps = 1;
   std::optional<SimulatorOptions> simulator;
   std::string app, version, date, plant;

@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +11,8 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/nmpc/ipopt_option_policy.hpp"
 
 namespace wmr::nmpc {
 
@@ -56,15 +59,22 @@ IpoptOptions startOptions(bool warm) {
   return o;
 }
 
-namespace {
-
 std::string valueText(const IpoptOption& o) {
+  if (const double* d = std::get_if<double>(&o.value)) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, *d);  // shortest, read back exactly
+    return std::string(buf, r.ptr);
+  }
   std::ostringstream s;
   std::visit([&](const auto& v) { s << v; }, o.value);
   return s.str();
 }
 
-}  // namespace
+std::string describeOptions(const IpoptOptions& options) {
+  std::string out;
+  for (const IpoptOption& o : options) out += (out.empty() ? "" : "; ") + o.name + "=" + valueText(o);
+  return out;
+}
 
 void applyOptions(Ipopt::IpoptApplication& app, const IpoptOptions& options,
                   const std::string& origin) {
@@ -128,6 +138,9 @@ IpoptOptions readOptionsFile(const std::string& path, Ipopt::IpoptApplication& a
       }
       default: out.push_back({name, value}); break;
     }
+    if (const auto why = refusalOf(out.back()))
+      throw std::invalid_argument(where + ": option \"" + name + "\" is refused: " + *why +
+                                  " (docs/cli.md lists what an options file may not set)");
     // Ranges and the allowed strings: Ipopt's own check, reported with the line.
     try {
       applyOptions(app, {out.back()}, where);

@@ -31,7 +31,13 @@ void applyOptions(Ipopt::IpoptApplication& app, const IpoptOptions& options,
 
 // Reads an options file in Ipopt's own format (one "name value" pair per line, '#' starts
 // a comment). The value's type is Ipopt's registered type of that option, so `app` is asked;
-// throws std::invalid_argument with the file, the line and the option for anything wrong.
+// throws std::invalid_argument with the file, the line and the option for anything wrong,
+// and for an option that a file may not set (ipopt_option_policy.hpp).
 IpoptOptions readOptionsFile(const std::string& path, Ipopt::IpoptApplication& app);
+
+// "value" as a file would say it (numbers in their shortest exact form), and the options as
+// "name=value; name=value" (what a log's metadata records).
+std::string valueText(const IpoptOption& option);
+std::string describeOptions(const IpoptOptions& options);
 
 }  // namespace wmr::nmpc

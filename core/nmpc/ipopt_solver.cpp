@@ -1,5 +1,6 @@
 #include "core/nmpc/ipopt_solver.hpp"
 
+#include <IpException.hpp>
 #include <IpSolveStatistics.hpp>
 #include <stdexcept>
 
@@ -7,9 +8,23 @@ namespace wmr::nmpc {
 
 namespace {
 
+// Ipopt's console is standard error, never standard output: standard output carries the
+// program's results (`run --json`), which a solver's iterations would break. Ipopt gives the
+// journal named "console" the print level at Initialize(), as it does its own console.
 Ipopt::SmartPtr<Ipopt::IpoptApplication> newApplication(bool console) {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(console, false);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false, false);
+  if (console) app->Jnlst()->AddFileJournal("console", "stderr", Ipopt::J_ITERSUMMARY);
   return app;
+}
+
+// Statuses after which Ipopt may not have built its algorithm objects (a linear solver
+// that would not load, an option refused at build time, an exception): the next solve
+// must build them again, as ReOptimizeTNLP then throws INVALID_WARMSTART.
+bool mayLackAlgorithm(Ipopt::ApplicationReturnStatus st) {
+  using A = Ipopt::ApplicationReturnStatus;
+  return st == A::Invalid_Option || st == A::Not_Enough_Degrees_Of_Freedom ||
+         st == A::Invalid_Problem_Definition || st == A::Unrecoverable_Exception ||
+         st == A::NonIpopt_Exception_Thrown || st == A::Insufficient_Memory || st == A::Internal_Error;
 }
 
 // A user's file, read and checked by an application without a console: Ipopt's own
@@ -23,8 +38,13 @@ void initialize(Ipopt::IpoptApplication& app) {
   // An empty file name: Ipopt reads no options file at all. Initialize() would read
   // ./ipopt.opt from whatever directory the program was started in, and values from that
   // file cannot be overwritten afterwards.
-  if (app.Initialize(std::string()) != Ipopt::Solve_Succeeded)
-    throw std::runtime_error("Ipopt failed to initialise");
+  Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
+  try {
+    st = app.Initialize(std::string());
+  } catch (const Ipopt::IpoptException& e) {
+    throw std::runtime_error("Ipopt failed to initialise: " + e.Message());
+  }
+  if (st != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
 }
 
 }  // namespace
@@ -59,15 +79,45 @@ void IpoptSolver::setTimeLimit(double seconds) { set(route_->timeLimit(seconds))
 
 Ipopt::ApplicationReturnStatus IpoptSolver::optimize(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp,
                                                      bool rebuild) {
-  return route_->optimize(*app_, nlp, rebuild);
+  // Every exception stops here: Ipopt's own are no std::exception, and one that escaped a
+  // step would end the program with the robot connected (ReOptimizeTNLP's INVALID_WARMSTART
+  // after a first solve that could not load its linear solver did).
+  error_.clear();
+  Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
+  try {
+    st = route_->optimize(*app_, nlp, rebuild || !built_);
+  } catch (const Ipopt::IpoptException& e) {
+    error_ = "Ipopt threw: " + e.Message();
+    st = Ipopt::Unrecoverable_Exception;
+  } catch (const std::exception& e) {
+    error_ = std::string("Ipopt threw: ") + e.what();
+    st = Ipopt::NonIpopt_Exception_Thrown;
+  } catch (...) {
+    error_ = "Ipopt threw an exception of unknown type";
+    st = Ipopt::NonIpopt_Exception_Thrown;
+  }
+  built_ = !mayLackAlgorithm(st);
+  return st;
 }
 
 int IpoptSolver::iterations() const {
-  auto stats = app_->Statistics();
-  return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+  try {
+    auto stats = app_->Statistics();
+    return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+  } catch (...) {
+    return 0;
+  }
 }
 
 void checkIpoptOptionsFile(const std::string& path) { (void)readUserOptions(path); }
+
+std::string ipoptOptionsContent(const std::string& path) {
+  try {
+    return describeOptions(readUserOptions(path));
+  } catch (const std::exception& e) {
+    return std::string("not read: ") + e.what();
+  }
+}
 
 }  // namespace wmr::nmpc
 

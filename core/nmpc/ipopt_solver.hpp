@@ -4,6 +4,7 @@
 // working directory's ipopt.opt; the KKT solver handed over by kkt_route.hpp.
 #include <IpIpoptApplication.hpp>
 #include <memory>
+#include <string>
 
 #include "core/nmpc/ipopt_options.hpp"
 #include "core/nmpc/kkt_route.hpp"
@@ -23,7 +24,12 @@ class IpoptSolver {
   void set(const IpoptOptions& options);
   // The wall-clock limit of the next solves, s.
   void setTimeLimit(double seconds);
+  // Never throws: an exception from Ipopt (or from anything it calls) becomes
+  // Unrecoverable_Exception or NonIpopt_Exception_Thrown, with error() saying what it was.
+  // rebuild: build Ipopt's algorithm anew (also done when the last solve may have left none).
   Ipopt::ApplicationReturnStatus optimize(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, bool rebuild);
+  // What the last optimize() caught; empty when it caught nothing.
+  const std::string& error() const { return error_; }
   // Iterations of the last solve (0 when it did not start).
   int iterations() const;
   // Whether the KKT solver actually in use is MUMPS (whatever chose it: the KKT setting or
@@ -36,6 +42,8 @@ class IpoptSolver {
   std::unique_ptr<KktRoute> route_;
   IpoptOptions user_;
   bool usesMumps_ = false;
+  bool built_ = false;  // whether Ipopt holds the algorithm of a previous solve
+  std::string error_;
 };
 
 }  // namespace wmr::nmpc

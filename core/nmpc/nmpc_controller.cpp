@@ -168,6 +168,26 @@ const Ocp& NmpcController::ocp() const { return m_->ocp; }
 const SolverOptions& NmpcController::options() const { return m_->options; }
 
 StepResult NmpcController::solve(const State& x, double t, const Reference& ref) {
+  // Ipopt's calls catch their own exceptions (IpoptSolver::optimize); this is for the rest
+  // of the step (memory, the seed's set-up), so that no exception reaches the loop that
+  // drives the robot.
+  std::string what;
+  try {
+    return solveStep(x, t, ref);
+  } catch (const std::exception& e) {
+    what = e.what();
+  } catch (...) {
+    what = "an exception of unknown type";
+  }
+  StepResult r;
+  r.status = SolveStatus::NumericalError;
+  r.message = "the step threw: " + what;
+  m_->havePrevious = false;  // the plan may be half written: the next solve starts cold
+  m_->fallback.apply(m_->ocp.bounds, r);
+  return r;
+}
+
+StepResult NmpcController::solveStep(const State& x, double t, const Reference& ref) {
   Memory& m = *m_;
   const Ocp& s = m.ocp;
   const int N = s.dims.N;
@@ -204,14 +224,11 @@ StepResult NmpcController::solve(const State& x, double t, const Reference& ref)
   // One solve from `start`; true when it ends the step (solved, or out of time).
   const auto attempt = [&](const PrimalDual& start) {
     m.nlp->setStart(start);
-    r.message.clear();
-    try {
-      st = k.solver->optimize(m.nlp, !k.optimizedOnce);
-      k.optimizedOnce = true;
-    } catch (const std::exception& e) {
-      st = Ipopt::Internal_Error;
-      r.message = std::string("Ipopt threw: ") + e.what();
-    }
+    // optimize() catches whatever Ipopt throws: the step then fails with its message and
+    // the fallback drives, inside (21).
+    st = k.solver->optimize(m.nlp, !k.optimizedOnce);
+    k.optimizedOnce = true;
+    r.message = k.solver->error();
     r.iterations += k.solver->iterations();
     return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level ||
            m.nlp->deadlineHit() || std::chrono::steady_clock::now() >= deadline;

@@ -19,7 +19,8 @@ class NmpcController final : public Controller {
   NmpcController& operator=(const NmpcController&) = delete;
 
   // Solves the problem for measured state x at time t and returns the control to apply
-  // (always finite and inside (21)) with the whole plan and the solver's statistics.
+  // (always finite and inside (21)) with the whole plan and the solver's statistics. Never
+  // throws: whatever is thrown fails the step, with its message, and the fallback applies.
   StepResult solve(const State& x, double t, const Reference& ref) override;
 
   // Forgets the previous plan: the next solve starts cold.
@@ -30,6 +31,7 @@ class NmpcController final : public Controller {
   const SolverOptions& options() const;
 
  private:
+  StepResult solveStep(const State& x, double t, const Reference& ref);
   struct Memory;
   std::unique_ptr<Memory> m_;
 };

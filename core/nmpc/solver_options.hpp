@@ -65,6 +65,9 @@ namespace nmpc {
 // throws std::invalid_argument naming the file, the line and the option, so that a run is
 // refused before its first step.
 void checkIpoptOptionsFile(const std::string& path);
+// The options of that file as a log records them ("tol=1e-07; max_iter=50"), or "not read: "
+// and the reason.
+std::string ipoptOptionsContent(const std::string& path);
 }  // namespace nmpc
 
 // The solvers core offers (SolverOptions::solver), the default first.

@@ -1,6 +1,7 @@
 #include "core/scenario/scenario_io.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -80,6 +81,22 @@ json::Ordered writeReference(const ReferenceSpec& spec) {
                       {"cy", p.cy}, {"ay", p.ay}, {"wy", p.wy}, {"py", p.py}};
 }
 
+// A name is one line of text: it heads the log's metadata, the app's title and file names,
+// where a control character (a NUL above all, which the log's reader refuses) would break
+// them. A description may hold tabs and line breaks (the log writes them as spaces).
+void refuseControlCharacters(const char* field, const std::string& text, bool allowLineBreaks) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (allowLineBreaks && (c == '\t' || c == '\n' || c == '\r')) continue;
+    if (c < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "U+%04X", unsigned(c));
+      throw ScenarioError(field, std::string("holds the control character ") + code + " at byte " +
+                                     std::to_string(i + 1) + (allowLineBreaks ? "" : ": a name is one line of printable text"));
+    }
+  }
+}
+
 }  // namespace
 
 json::Document parseScenarioText(const std::string& text) {
@@ -105,7 +122,9 @@ Scenario scenarioFromDocument(const json::Document& doc, const std::vector<std::
                                        " (this build reads version 1)");
   s.name = r.string("name", "", true);
   if (s.name.empty()) throw ScenarioError("name", "must not be empty");
+  refuseControlCharacters("name", s.name, false);
   s.description = r.string("description", "", false);
+  refuseControlCharacters("description", s.description, true);
   s.reference = readReference(r.required("reference"), "reference");
   s.start = readPose(r.required("start"), "start");
   s.duration = r.number("duration", 30, true, limits::kDuration);

@@ -1,5 +1,6 @@
 #include "core/util/json_io.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -145,6 +146,15 @@ void writeValue(std::ostringstream& os, const Ordered& v, int level) {
 }  // namespace
 
 Document parse(const std::string& text) {
+  // nlohmann's lexer takes a NUL byte for the end of the input and accepts the text up to
+  // it, whatever follows; JSON text never holds one (inside a string it is \u0000).
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const auto lineStart = text.rfind('\n', nul);
+    const std::size_t line = 1 + std::size_t(std::count(text.begin(), text.begin() + long(nul), '\n'));
+    const std::size_t column = nul - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1;
+    throw ParseError("", "line " + std::to_string(line) + ", column " + std::to_string(column) +
+                             ": a NUL byte, which JSON text cannot hold (inside a string write \\u0000)");
+  }
   try {
     return Document::parse(text, StrictWalk());
   } catch (const nlohmann::json::parse_error& e) {
