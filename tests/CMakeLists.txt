@@ -62,6 +62,9 @@ wmr_add_test(test_cli_sweep SOURCES test_cli_sweep.cpp LABELS integration)
 target_compile_definitions(test_cli_sweep PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
   WMR_CLI_DRAWS=$<BOOL:${WMR_BUILD_GUI}>)
 add_dependencies(test_cli_sweep wmr-nmpc-cli)
+wmr_add_test(test_cli_ipopt_options SOURCES test_cli_ipopt_options.cpp LABELS integration)
+target_compile_definitions(test_cli_ipopt_options PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
+add_dependencies(test_cli_ipopt_options wmr-nmpc-cli)
 
 # The desktop app's suites, when it is built (WMR_BUILD_GUI).
 if(TARGET wmr_gui_lib)
@@ -84,6 +87,7 @@ wmr_add_test(test_riccati SOURCES test_riccati.cpp LIBS wmr_experiment wmr_ricca
 # Benchmarks, not tests: they print figures and assert nothing about time
 # (docs/performance.md). bench-riccati: the per-step solve times of both solvers;
 # bench-robustness: the failures of both solvers from seeded random cold starts;
+# bench-metadata: the time to read a log of many metadata lines;
 # bench-gui: the desktop app fed by closed loops at full speed, frames per second and
 # event-loop stalls. CI never runs them; -DWMR_BENCHMARKS_IN_CTEST=ON registers them under
 # the label bench, for `ctest -L bench` on a quiet machine.
@@ -94,7 +98,10 @@ target_link_libraries(bench-riccati PRIVATE wmr_experiment wmr_riccati CLI11::CL
 add_executable(bench-robustness bench_robustness.cpp)
 target_include_directories(bench-robustness PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-robustness PRIVATE wmr_experiment wmr_riccati CLI11::CLI11)
-set(wmr_benchmarks bench-riccati bench-robustness)
+add_executable(bench-metadata bench_metadata.cpp)
+target_include_directories(bench-metadata PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench-metadata PRIVATE wmr_experiment)
+set(wmr_benchmarks bench-riccati bench-robustness bench-metadata)
 if(TARGET wmr_gui_lib)
   add_executable(bench-gui bench_gui.cpp)
   set_target_properties(bench-gui PROPERTIES AUTOMOC ON)

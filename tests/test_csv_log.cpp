@@ -336,6 +336,60 @@ class TestCsvLog : public QObject {
     QVERIFY_THROWS_EXCEPTION(CsvLogError, readCsvLog(dir.filePath("none.csv").toStdString()));
     QVERIFY_THROWS_EXCEPTION(CsvLogError, readCsvLog(dir.path().toStdString()));
   }
+
+  // The log says what the Ipopt options file held, and a log that is read names the file
+  // without making it the options of the next run (the app's File > Open run).
+  void theOptionsFileIsRecordedButNeverApplied() {
+    QTemporaryDir dir;
+    const QString opt = dir.filePath("ok.opt");
+    QFile f(opt);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("tol 1e-7\nmax_iter 50\n");
+    f.close();
+    RunDescription d;
+    d.scenario = *findScenario("forward-90");
+    d.solver.solver = "ipopt";
+    d.solver.ipoptOptionsFile = opt.toStdString();
+    const CsvMetadata m = runMetadata(d, "2026-12-16T09:00:00Z");
+    QVERIFY(m.find("solver.ipopt_options_content"));
+    QCOMPARE(*m.find("solver.ipopt_options_content"), std::string("tol=1e-07; max_iter=50"));
+    std::vector<StepRecord> one(1);
+    one[0].solve.predictedErrors.push_back(ErrorState::Zero());
+    const LoggedRun info = describeLog(read(write(one, m)));
+    QVERIFY(info.solver.ipoptOptionsFile.empty());
+    QCOMPARE(info.ipoptOptionsFile, opt.toStdString());
+    QCOMPARE(info.ipoptOptionsContent, std::string("tol=1e-07; max_iter=50"));
+    d.solver.ipoptOptionsFile.clear();
+    QVERIFY(!runMetadata(d).find("solver.ipopt_options_content"));
+  }
+
+  // Each metadata line cost a search of all before it: 100 000 lines took 11 s to load,
+  // 400 000 would take minutes. Now linear (docs/performance.md, "Reading a log's metadata":
+  // bench-metadata); the suite's timeout (600 s) is the bound, and this case checks every
+  // value, a repeated key's last value included.
+  void manyMetadataLinesLoad() {
+    const int n = 400000;
+    std::string text;
+    text.reserve(std::size_t(n) * 24);
+    for (int i = 0; i < n; ++i) text += "# key." + std::to_string(i) + ": " + std::to_string(3 * i) + "\n";
+    text += "# key.7: again\n";
+    std::vector<StepRecord> one(1);
+    one[0].solve.predictedErrors.push_back(ErrorState::Zero());
+    text += write(one, {});
+    const CsvLog log = read(text);
+    QCOMPARE(log.metadata.entries.size(), std::size_t(n));
+    for (int i = 0; i < n; i += 997)
+      QCOMPARE(*log.metadata.find("key." + std::to_string(i)), i == 7 ? std::string("again") : std::to_string(3 * i));
+    QCOMPARE(*log.metadata.find("key.7"), std::string("again"));
+    QVERIFY(!log.metadata.find("key.-1"));
+    // Entries added behind set()'s back are still found, and set() indexes them.
+    CsvMetadata m = log.metadata;
+    m.entries.emplace_back("late", "1");
+    QCOMPARE(*m.find("late"), std::string("1"));
+    m.set("late", "2");
+    QCOMPARE(*m.find("late"), std::string("2"));
+    QCOMPARE(m.entries.size(), std::size_t(n + 1));
+  }
 };
 
 QTEST_GUILESS_MAIN(TestCsvLog)

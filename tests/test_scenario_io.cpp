@@ -253,6 +253,53 @@ class TestScenarioIo : public QObject {
     }
   }
 
+  // A NUL byte ended nlohmann's input silently: the text after it, whatever it was, was never
+  // read. Refused, with the line and column, wherever it stands.
+  void nulBytesAreRefused_data() {
+    QTest::addColumn<QString>("after");
+    QTest::addColumn<QString>("where");
+    QTest::newRow("inside a string") << "\"description\": \"" << "line 5, column 19";
+    QTest::newRow("after the document") << "" << "";
+  }
+  void nulBytesAreRefused() {
+    QFETCH(QString, after);
+    QFETCH(QString, where);
+    std::string text = scenarioToJson(*findScenario("forward-90"));
+    if (after.isEmpty()) text += std::string(1, '\0') + "{\"anything\": [";
+    else text.insert(text.find(after.toStdString()) + std::size_t(after.size()), std::string(1, '\0'));
+    try {
+      scenarioFromJson(text);
+      QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+      QVERIFY2(QString(e.what()).contains("NUL byte"), e.what());
+      if (!where.isEmpty()) QVERIFY2(QString(e.what()).contains(where), e.what());
+    }
+  }
+
+  // A name is one line of printable text: "\u0000" in a name wrote a log that the app then
+  // refused. Refused with the field named; a description keeps its tabs and line breaks.
+  void controlCharactersInNamesAreRefused_data() {
+    QTest::addColumn<QString>("escape");
+    QTest::newRow("NUL") << "\\u0000";
+    QTest::newRow("newline") << "\\n";
+    QTest::newRow("escape") << "\\u001b";
+    QTest::newRow("DEL") << "\\u007f";
+  }
+  void controlCharactersInNamesAreRefused() {
+    QFETCH(QString, escape);
+    const std::string text = scenarioToJson(*findScenario("forward-90"));
+    try {
+      scenarioFromJson(replaced(text, "\"name\": \"forward-90\"", "\"name\": \"forward" + escape.toStdString() + "90\""));
+      QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+      QCOMPARE(e.field, std::string("name"));
+      QVERIFY2(QString(e.what()).contains("control character U+00") && QString(e.what()).contains("byte 8"), e.what());
+    }
+    const std::string described = replaced(text, "\"description\": \"", "\"description\": \"two\\nlines\\tand a tab; ");
+    QVERIFY(scenarioFromJson(described).description.find("two\nlines\tand") == 0);
+    QVERIFY_THROWS_EXCEPTION(ScenarioError, scenarioFromJson(replaced(text, "\"description\": \"", "\"description\": \"\\u0000")));
+  }
+
   // Nesting is bounded (64 levels), so that a hostile file cannot exhaust the stack.
   void deepNestingIsRefused() {
     const std::string deep = "{\"name\": " + std::string(100000, '[') + std::string(100000, ']') + "}";

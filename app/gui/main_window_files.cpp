@@ -226,8 +226,13 @@ QString MainWindow::openRun(const QStringList& paths) {
                                         : QStringLiteral("%1 %2").arg(QString::fromStdString(first.info.app),
                                                                       QString::fromStdString(first.info.version));
   if (!first.info.date.empty()) from += tr(", %1").arg(QString::fromStdString(first.info.date));
-  statusBar()->showMessage(tr("Opened %1 (%2): use the slider or the arrow keys to scrub")
-                               .arg(names.join(", "), from), 10000);
+  // A log never chooses the Ipopt options of the next run (describeLog leaves them out).
+  QString options;
+  if (!first.info.ipoptOptionsFile.empty())
+    options = tr("; its Ipopt options file %1 was not applied (choose it in the solver's panel to use it)")
+                  .arg(QString::fromStdString(first.info.ipoptOptionsFile));
+  statusBar()->showMessage(tr("Opened %1 (%2): use the slider or the arrow keys to scrub%3")
+                               .arg(names.join(", "), from, options), 10000);
   return {};
 }
 

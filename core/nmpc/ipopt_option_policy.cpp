@@ -3,10 +3,9 @@
 #include <array>
 #include <string_view>
 
-// The rule first (by name, so that it covers the options of either Ipopt version, 3.11's and
-// 3.14's, without a list of each), then the options one by one. Ipopt 3.11 registers 291
-// options; the rule refuses 21 of them by name and 89 as options of linear solvers this
-// build lacks, and the list below the ones that change the problem or the stopping test.
+// The rules go by name first (so that they cover the options of either Ipopt version, 3.11's
+// and 3.14's, without a list of each: files and output, the linear solvers this build
+// lacks), then by option and value: the problem, the stopping test, core's own choices.
 
 namespace wmr::nmpc {
 
