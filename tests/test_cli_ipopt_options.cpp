@@ -70,6 +70,7 @@ class TestCliIpoptOptions : public QObject {
     const QString scenario = write(dir, "mine.wmr.json", R"({"name": "mine",
  "reference": {"type": "parking", "goal": {"x": 2, "y": 2, "theta": 1.5707963267948966}},
  "start": {"x": 0, "y": 0, "theta": 0}, "duration": 3,
+ "controller": {"design": "equality", "dt": 0.3, "N": 30, "Q": [1, 1, 0.2], "R": [0.125, 0.8], "alpha": 4, "beta": 1},
  "solver": {"solver": "ipopt", "ipopt_options": ")" + opt.toUtf8() + R"("}})");
     r = cli({"run", "--scenario", scenario, "--csv", csv});
     QCOMPARE(r.code, 64);

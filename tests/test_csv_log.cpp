@@ -363,32 +363,33 @@ class TestCsvLog : public QObject {
     QVERIFY(!runMetadata(d).find("solver.ipopt_options_content"));
   }
 
-  // Each metadata line cost a search of all before it: 100 000 lines took 11 s to load,
-  // 400 000 would take minutes. Now linear (docs/performance.md, "Reading a log's metadata":
-  // bench-metadata); the suite's timeout (600 s) is the bound, and this case checks every
-  // value, a repeated key's last value included.
+  // Each metadata line cost a search of all before it: 100 000 lines took 8-11 s to load, so
+  // 10^6 would take about 15 minutes; linear, about 2 s (docs/performance.md, "Reading a
+  // log's metadata": bench-metadata). Not timed: QTest's function timeout (5 minutes) is the
+  // generous bound, and the case checks the values, a repeated key's last value included.
   void manyMetadataLinesLoad() {
-    const int n = 400000;
+    const int n = 1000000;
     std::string text;
-    text.reserve(std::size_t(n) * 24);
-    for (int i = 0; i < n; ++i) text += "# key." + std::to_string(i) + ": " + std::to_string(3 * i) + "\n";
-    text += "# key.7: again\n";
+    text.reserve(std::size_t(n) * 16);
+    for (int i = 0; i < n; ++i) text += "# k" + std::to_string(i) + ": " + std::to_string(3 * i) + "\n";
+    text += "# k7: again\n";
     std::vector<StepRecord> one(1);
     one[0].solve.predictedErrors.push_back(ErrorState::Zero());
     text += write(one, {});
-    const CsvLog log = read(text);
+    const CsvLog log = read(std::move(text));
     QCOMPARE(log.metadata.entries.size(), std::size_t(n));
     for (int i = 0; i < n; i += 997)
-      QCOMPARE(*log.metadata.find("key." + std::to_string(i)), i == 7 ? std::string("again") : std::to_string(3 * i));
-    QCOMPARE(*log.metadata.find("key.7"), std::string("again"));
-    QVERIFY(!log.metadata.find("key.-1"));
+      QCOMPARE(*log.metadata.find("k" + std::to_string(i)), std::to_string(3 * i));
+    QCOMPARE(*log.metadata.find("k7"), std::string("again"));
+    QVERIFY(!log.metadata.find("k-1"));
     // Entries added behind set()'s back are still found, and set() indexes them.
-    CsvMetadata m = log.metadata;
+    CsvMetadata m{{{"a", "0"}, {"b", "1"}}};
     m.entries.emplace_back("late", "1");
     QCOMPARE(*m.find("late"), std::string("1"));
     m.set("late", "2");
     QCOMPARE(*m.find("late"), std::string("2"));
-    QCOMPARE(m.entries.size(), std::size_t(n + 1));
+    QCOMPARE(m.entries.size(), std::size_t(3));
+    QCOMPARE(*m.find("b"), std::string("1"));
   }
 };
 
