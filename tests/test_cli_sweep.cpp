@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QRegularExpression>
 #include <QtTest>
+#include <cmath>
 #include <csignal>
 #include <sys/types.h>
 
@@ -101,6 +102,44 @@ class TestCliSweep : public QObject {
     QVERIFY(cell["designs"].toObject()["region"].toObject().contains("c17a_margin"));
   }
 
+  // An equality study parks every cell to within rounding: stderr and the JSON say that the
+  // map's metric is constant within the solver's tolerance (and the map, drawn by the app's
+  // widget, says it too: tests/test_gui_study.cpp). The progress starts at once, with no
+  // estimate before a cell has finished.
+  void constantMapSaysSo() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("map.png");
+    QStringList args{"sweep", "--scenario", "forward-90", "--design", "equality", "--param", "q22=log:0.5:20:3",
+                     "--param", "alpha=1:30:3", "--metric", "ye_mm", "--json"};
+#if WMR_CLI_DRAWS
+    args << "--png" << png;
+#endif
+    const Result s = cli(args);
+    QCOMPARE(s.code, 0);
+    QVERIFY2(s.err.contains("  0/9 cells (  0 %)  0.0 s elapsed, estimating...\n"), qPrintable(s.err));
+    QVERIFY2(!s.err.contains("0/9 cells (  0 %)  0.0 s elapsed, about"), qPrintable(s.err));
+    static const QRegularExpression said(
+        "\nye_mm: constant within 0.001 mm, the solver's tolerance \\(all 9 cells [-0-9.e]+ to [-0-9.e]+ mm\\)\n");
+    QVERIFY2(said.match(s.err).hasMatch(), qPrintable(s.err));
+    const QJsonObject j = QJsonDocument::fromJson(s.out.toUtf8()).object();
+    const QJsonObject spread = j["metric_spread"].toObject();
+    QCOMPARE(spread["constant"].toBool(), true);
+    QCOMPARE(spread["cells"].toInt(), 9);
+    QCOMPARE(spread["noise_floor"].toDouble(), 1e-3);
+    QVERIFY(std::abs(spread["hi"].toDouble()) < 1e-3 && std::abs(spread["lo"].toDouble()) < 1e-3);
+#if WMR_CLI_DRAWS
+    QVERIFY(QFile(png).size() > 1000);
+#endif
+    // The region design's offset is no rounding: its range, not "constant".
+    const Result r = cli({"sweep", "--scenario", "forward-90", "--design", "region", "--param", "q22=0.5,20",
+                          "--metric", "ye_mm", "--json", "--quiet"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(QRegularExpression("\nye_mm from [-0-9.e]+ to [-0-9.e]+ mm over 2 cells\n").match(r.err).hasMatch(),
+             qPrintable(r.err));
+    QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["metric_spread"].toObject()["constant"].toBool(),
+             false);
+  }
+
   // Presets are studies of their own; --param replaces their axes.
   void presetWithOwnAxis() {
     const Result s = cli({"sweep", "--preset", "feasible-horizon", "--param", "N=10,30", "--quiet"});
@@ -120,9 +159,9 @@ class TestCliSweep : public QObject {
                                       "alpha=1:30:40", "--threads", "1", "--csv", csv});
     QVERIFY(p.waitForStarted());
     p.setReadChannel(QProcess::StandardError);
-    // The first progress line comes after the first cell.
+    // Wait for the first cell.
     QByteArray err;
-    while (!err.contains("cells (") && p.state() == QProcess::Running)
+    while (!err.contains("1/40 cells (") && p.state() == QProcess::Running)
       if (p.waitForReadyRead(60000)) err += p.readAllStandardError();
     QVERIFY2(err.contains("1/40 cells"), err.constData());
     ::kill(pid_t(p.processId()), SIGINT);

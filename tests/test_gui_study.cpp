@@ -15,6 +15,7 @@
 #include "app/gui/study_dock.hpp"
 #include "app/gui/study_session.hpp"
 #include "core/experiment/study/presets.hpp"
+#include "core/scenario/catalogue.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/study/study_map.hpp"
 #include "widgets/study/study_panel.hpp"
@@ -46,6 +47,21 @@ int doneCells(const widgets::StudyMap* m) {
 
 QPoint cellCentre(const widgets::StudyMap* m, int column, int row) {
   return QPoint(int(m->xAxis->coordToPixel(column)), int(m->yAxis->coordToPixel(row)));
+}
+
+// The colour a cell is painted in, as drawn: the most frequent colour of a 5 x 5 sample of
+// its inner half (labels and dashes over the map take a few of the samples at most).
+QRgb cellColour(widgets::StudyMap* m, const QImage& img, int column, int row) {
+  QMap<QRgb, int> count;
+  const double dx = std::abs(m->xAxis->coordToPixel(1) - m->xAxis->coordToPixel(0));
+  const double dy = m->config().axes.size() > 1 ? std::abs(m->yAxis->coordToPixel(1) - m->yAxis->coordToPixel(0)) : dx;
+  const QPoint c = cellCentre(m, column, row);
+  for (int i = -2; i <= 2; ++i)
+    for (int j = -2; j <= 2; ++j) ++count[img.pixel(c.x() + int(i * dx / 10), c.y() + int(j * dy / 10))];
+  QRgb best = 0;
+  for (auto it = count.cbegin(); it != count.cend(); ++it)
+    if (it.value() > count.value(best)) best = it.key();
+  return best;
 }
 
 }  // namespace
@@ -122,6 +138,7 @@ class TestGuiStudy : public QObject {
     QCOMPARE(w.currentScenario().weights.q22, 2.0);
     QCOMPARE(w.currentScenario().gains.alpha, 8.0);
     QCOMPARE(w.controllerPanel()->designChoice(), widgets::DesignChoice::Region);
+    QVERIFY2(!m->earlier(), "a cell of the study is the same study");
     QVERIFY(w.session()->active() || runDone.count() == 1);
 
     QTemporaryDir dir;
@@ -139,6 +156,139 @@ class TestGuiStudy : public QObject {
     QCOMPARE(lines.size(), 1 + 9);
     QVERIFY(lines[0].startsWith("q22,alpha,design,"));
     QTRY_VERIFY_WITH_TIMEOUT(runDone.count() == 1, 120000);
+  }
+
+  // Before any study the map names no scenario and no design: nothing ran.
+  void placeholderNamesNoDesign() {
+    gui::MainWindow w;
+    const QString title = w.studyDock()->panel()->map()->titleText();
+    QVERIFY2(title.startsWith("No study yet"), qPrintable(title));
+    QVERIFY2(!title.contains("design") && !title.contains("forward-90"), qPrintable(title));
+  }
+
+  // An equality study parks every cell to within rounding of the goal: the map is one colour
+  // and its caption says that y_e is constant within the solver's tolerance.
+  void constantMapIsOneColourAndSaysSo() {
+    gui::MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    StudyDock* d = w.studyDock();
+    d->show();
+    d->raise();
+    StudyPanel* p = d->panel();
+    setAxes(p, "equality", "q22", "log:0.5:20:3", "alpha", "1:30:3");
+    p->metricBox()->setCurrentText("ye_mm");
+    QSignalSpy done(d, &StudyDock::studyFinished);
+    QVERIFY(d->runStudy());
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+    widgets::StudyMap* m = p->map();
+    QCOMPARE(doneCells(m), 9);
+    QVERIFY(m->spread().constant());
+    QVERIFY(m->spread().hi > m->spread().lo);  // they differ, by rounding
+    QVERIFY2(m->titleText().contains("ye_mm: constant within 0.001 mm, the solver's tolerance (all 9 cells "),
+             qPrintable(m->titleText()));
+    QCOMPARE(m->constantText(), QString::fromStdString(study::constantText(
+                                    m->spread(), *study::findMetric("ye_mm"))));
+    m->replot();
+    const QImage img = m->toPixmap(m->width(), m->height()).toImage();
+    const QRgb first = cellColour(m, img, 0, 0);
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 3; ++col) QCOMPARE(cellColour(m, img, col, row), first);
+    // The hovered values are still the cells' own, not the one colour's.
+    QCOMPARE(m->valueOf(0), study::findMetric("ye_mm")->value(m->cells()[0].lanes[0]));
+    // gamma changes with the weights and gains: bands, and no such caption.
+    p->metricBox()->setCurrentText("gamma");
+    QVERIFY2(!m->spread().constant(), qPrintable(m->titleText()));
+    QVERIFY(!m->titleText().contains("constant"));
+  }
+
+  // A map stays the study it ran: when the main window's settings or the dock's fields change
+  // afterwards, it says that it is the earlier study's, and stops saying so when they are back.
+  void staleMapIsMarkedAsTheEarlierStudy() {
+    gui::MainWindow w;
+    StudyDock* d = w.studyDock();
+    StudyPanel* p = d->panel();
+    setAxes(p, "region", "q22", "0.5,2", "", "");
+    QSignalSpy done(d, &StudyDock::studyFinished);
+    QVERIFY(d->runStudy());
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+    widgets::StudyMap* m = p->map();
+    QVERIFY(!m->earlier());
+    QVERIFY2(m->titleText().startsWith("forward-90, design region"), qPrintable(m->titleText()));
+    // The metric shown is a view of the same study, not another study.
+    p->metricBox()->setCurrentText("gamma");
+    QVERIFY(!m->earlier());
+    const double alpha = w.currentScenario().gains.alpha;
+    w.controllerPanel()->setAlpha(alpha + 1.0);
+    QVERIFY(m->earlier());
+    QVERIFY2(m->titleText().startsWith("Earlier study (the main window's settings changed since): forward-90"),
+             qPrintable(m->titleText()));
+    w.controllerPanel()->setAlpha(alpha);
+    QVERIFY(!m->earlier());
+    // The dock's own fields: the design, then a preset (which loads a scenario too).
+    p->designBox()->setCurrentText("equality");
+    QVERIFY2(m->titleText().contains("the study's fields changed since"), qPrintable(m->titleText()));
+    p->designBox()->setCurrentText("region");
+    QVERIFY(!m->earlier());
+    p->presetBox()->setCurrentText("Remove the stall");  // parallel-0
+    QVERIFY(m->earlier());
+    QVERIFY2(m->titleText().contains("main window's settings and study's fields changed since"),
+             qPrintable(m->titleText()));
+    setAxes(p, "region", "q22", "0.5,2", "", "");
+    // A new study clears the mark.
+    QVERIFY(m->earlier());
+    QVERIFY(d->runStudy());
+    QVERIFY(!m->earlier());
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 2, 120000);
+  }
+
+  // The elapsed time ticks from the start, and the estimate waits for a basis: no
+  // "about 0.0 s left" while the first cell runs.
+  void progressTicksBeforeTheFirstCell() {
+    gui::MainWindow w;
+    Scenario s = *findScenario("forward-90");
+    s.duration = 3600.0;  // a first cell far longer than the test looks
+    w.applyScenario(s);
+    StudyDock* d = w.studyDock();
+    StudyPanel* p = d->panel();
+    setAxes(p, "region", "q22", "0.5,1", "", "");
+    QSignalSpy done(d, &StudyDock::studyFinished);
+    QVERIFY(d->runStudy());
+    const QString first = p->statusLabel()->text();
+    QVERIFY2(first.startsWith("0 of 2 cells, 0.0 s elapsed, estimating"), qPrintable(first));
+    QTRY_VERIFY_WITH_TIMEOUT(p->statusLabel()->text() != first, 30000);
+    const QString later = p->statusLabel()->text();
+    QCOMPARE(doneCells(p->map()), 0);
+    QVERIFY2(later.startsWith("0 of 2 cells, ") && later.endsWith("elapsed, estimating\u2026"), qPrintable(later));
+    QVERIFY(!later.contains("left"));
+    p->cancelButton()->click();
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+  }
+
+  // The map's ticks sit at round values, and a heading's at fractions of pi.
+  void mapTicksAreRoundAndHeadingsInPi() {
+    gui::MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    StudyDock* d = w.studyDock();
+    d->show();
+    d->raise();
+    widgets::StudyMap* m = d->panel()->map();
+    study::StudyConfig c = study::presets()[1].config;  // feasible horizon: N x theta_r
+    QCOMPARE(study::info(c.axes[1].param).name, std::string_view("theta_r"));
+    c.axes[0] = study::parseAxis("q22=log:0.5:20:8");
+    m->resize(900, 700);
+    m->setStudy(c);
+    m->replot();
+    m->refresh();
+    QStringList x, y;
+    for (const study::AxisTick& t : m->ticks(Qt::Horizontal)) x << QString::fromStdString(t.label);
+    for (const study::AxisTick& t : m->ticks(Qt::Vertical)) y << QString::fromStdString(t.label);
+    QCOMPARE(x, (QStringList{"0.5", "1", "2", "5", "10", "20"}));
+    const QString pi = QString::fromUtf8("\u03c0");
+    QCOMPARE(y, (QStringList{"0", pi + "/4", pi + "/2", "3" + pi + "/4", pi, "5" + pi + "/4", "3" + pi + "/2"}));
+    // The hover names a heading in pi too.
+    QVERIFY2(m->describeCell(2 * 8).contains("theta_r = 1.571 rad (" + pi + "/2)"), qPrintable(m->describeCell(16)));
   }
 
   void cancelKeepsFinishedCells() {

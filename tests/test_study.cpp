@@ -14,6 +14,8 @@
 #include "core/experiment/study/study.hpp"
 #include "core/experiment/study/study_boundary.hpp"
 #include "core/experiment/study/study_io.hpp"
+#include "core/experiment/study/study_spread.hpp"
+#include "core/experiment/study/study_ticks.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/simulation/simulator.hpp"
 
@@ -263,6 +265,12 @@ class TestStudy : public QObject {
       QCOMPARE(progress.front().total, c.cells());
       QCOMPARE(progress.front().done, 1);
       QVERIFY(progress.back().etaS > 0.0);
+      // An estimate from the first finished cell on, carried on by a clock between cells.
+      QVERIFY(progress.front().estimated());
+      const StudyProgress& p = progress.back();
+      QCOMPARE(*p.remainingAt(p.elapsedS), p.etaS);
+      QVERIFY(*p.remainingAt(p.elapsedS + 0.5 * p.etaS) < p.etaS);
+      QCOMPARE(*p.remainingAt(p.elapsedS + 2 * p.etaS), 0.0);
     }
     // A cancel from another thread stops the running cells at their next step.
     StudyConfig longRuns = c;
@@ -278,6 +286,94 @@ class TestStudy : public QObject {
     canceller.join();
     QVERIFY2(timer.elapsed() < 60000, "a cancelled study returns without finishing its cells");
     for (const CellResult& r : none) QVERIFY(!r.done);
+  }
+
+  // Before any cell finished there is no basis for an estimate: none is given.
+  void noEstimateBeforeTheFirstCell() {
+    StudyProgress p;
+    p.total = 42;
+    p.elapsedS = 15.0;
+    QVERIFY(!p.estimated());
+    QVERIFY(!p.remainingAt(15.0));
+  }
+
+  // The equality design parks every cell to within rounding of the goal (1e-10 mm): the map
+  // of y_e is constant within the solver's tolerance, not bands of noise; the region design's
+  // stall is no noise and is not called constant.
+  void equalityMapIsConstantWithinTolerance() {
+    const StudyConfig c = config("forward-90", TerminalDesign::Equality, {"q22=log:0.5:20:3", "alpha=1:30:3"});
+    const std::vector<CellResult> cells = Study(c).run();
+    const MetricInfo& ye = *findMetric("ye_mm");
+    const MetricSpread s = spreadOf(c, cells, ye, 0);
+    QCOMPARE(s.cells, 9);
+    QCOMPARE(s.total, 9);
+    QVERIFY2(s.hi > s.lo, "the cells differ, by rounding");  // else the test shows nothing
+    QCOMPARE(s.floor, noiseFloor(ye, c.solver.tolerance, std::max(std::abs(s.lo), std::abs(s.hi))));
+    QVERIFY(s.floor >= 1000.0 * c.solver.tolerance);
+    QVERIFY(s.constant());
+    const QString text = QString::fromStdString(constantText(s, ye));
+    QVERIFY2(text.startsWith("ye_mm: constant within 0.001 mm, the solver's tolerance (all 9 cells "),
+             qPrintable(text));
+    QVERIFY2(text.endsWith(QString::fromStdString(" to " + shortNumber(s.hi) + " mm)")), qPrintable(text));
+    QCOMPARE(QString::fromStdString(spreadText(s, ye)), text);
+    const json::Ordered j = toJson(s);
+    QCOMPARE(j.at("constant").get<bool>(), true);
+    QCOMPARE(j.at("cells").get<int>(), 9);
+    // Exact metrics have no floor beyond rounding: 0 failures everywhere is "the same".
+    const MetricSpread f = spreadOf(c, cells, *findMetric("failures"), 0);
+    QVERIFY(f.constant());
+    QCOMPARE(QString::fromStdString(constantText(f, *findMetric("failures"))),
+             QString("failures: the same in all 9 cells (0 steps)"));
+
+    StudyConfig region = c;
+    region.base.scenario.design = TerminalDesign::Region;
+    region.axes = {parseAxis("q22=0.5,20")};
+    const MetricSpread r = spreadOf(region, Study(region).run(), ye, 0);
+    QCOMPARE(r.cells, 2);
+    QVERIFY2(!r.constant(), qPrintable(QString::fromStdString(spreadText(r, ye))));
+    QVERIFY(constantText(r, ye).empty());
+    QVERIFY(QString::fromStdString(spreadText(r, ye)).contains(" over 2 cells"));
+  }
+
+  void shortNumbersHaveNoPaddedExponent() {
+    QCOMPARE(QString::fromStdString(shortNumber(1e-6)), QString("1e-6"));
+    QCOMPARE(QString::fromStdString(shortNumber(1.4e-10)), QString("1.4e-10"));
+    QCOMPARE(QString::fromStdString(shortNumber(0.001)), QString("0.001"));
+    QCOMPARE(QString::fromStdString(shortNumber(63.2)), QString("63"));
+  }
+
+  // Ticks at round values wherever they fall between the cells; headings in pi or degrees.
+  void ticksAtRoundValues() {
+    const auto labels = [](const std::vector<AxisTick>& t) {
+      QStringList out;
+      for (const AxisTick& a : t) out << QString::fromStdString(a.label);
+      return out;
+    };
+    const StudyAxis q22 = parseAxis("q22=log:0.5:20:8");
+    const std::vector<AxisTick> logTicks = axisTicks(q22, 8);
+    QCOMPARE(labels(logTicks), (QStringList{"0.5", "1", "2", "5", "10", "20"}));
+    for (const AxisTick& t : logTicks) QCOMPARE(q22.valueAt(t.index), QString::fromStdString(t.label).toDouble());
+    QCOMPARE(labels(axisTicks(parseAxis("alpha=1:30:8"), 8)), (QStringList{"5", "10", "15", "20", "25", "30"}));
+    QCOMPARE(labels(axisTicks(parseAxis("alpha=1:30:8"), 3)), (QStringList{"10", "20", "30"}));
+    QCOMPARE(labels(axisTicks(parseAxis("N=20:40:21"), 8)), (QStringList{"20", "25", "30", "35", "40"}));
+    QCOMPARE(labels(axisTicks(parseAxis("q22=log:0.01:1000:6"), 4)), (QStringList{"0.01", "1", "100"}));
+    // A short list: the user's own values, each at its cell.
+    const std::vector<AxisTick> list = axisTicks(parseAxis("N=10,15,20,25,30,40"), 8);
+    QCOMPARE(labels(list), (QStringList{"10", "15", "20", "25", "30", "40"}));
+    QCOMPARE(list[5].index, 5.0);
+    const QString pi = QString::fromUtf8("\u03c0"), minus = QString::fromUtf8("\u2212");
+    // Headings in fractions of pi (the feasible-horizon preset's theta_r).
+    const std::vector<AxisTick> heading = axisTicks(parseAxis("theta_r=0:4.71238898038469:7"), 8);
+    QCOMPARE(labels(heading), (QStringList{"0", pi + "/4", pi + "/2", "3" + pi + "/4", pi, "5" + pi + "/4",
+                                           "3" + pi + "/2"}));
+    QCOMPARE(heading[2].index, 2.0);
+    QCOMPARE(labels(axisTicks(parseAxis("start_theta=-3.14159265358979:3.14159265358979:9"), 5)),
+             (QStringList{minus + pi, minus + pi + "/2", "0", pi + "/2", pi}));
+    // A span narrower than pi/12: round degrees.
+    const QStringList narrow = labels(axisTicks(parseAxis("theta_r=1.5:1.6:5"), 8));
+    QCOMPARE(narrow, (QStringList{"86\u00b0", "87\u00b0", "88\u00b0", "89\u00b0", "90\u00b0", "91\u00b0"}));
+    QCOMPARE(QString::fromStdString(valueText(Param::ThetaR, 1.5707963267948966)), pi + "/2");
+    QCOMPARE(QString::fromStdString(valueText(Param::Q22, 0.84974)), QString("0.8497"));
   }
 
   void csvHasOneRowPerPointAndDesign() {

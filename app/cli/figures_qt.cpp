@@ -27,6 +27,9 @@ void renderStudyMap(const study::StudyConfig& c, const std::vector<study::CellRe
   Application app;
   widgets::StudyMap map;
   map.resize(900, 700);
+  // A widget never shown gets its resize event only when shown: the plot's own size now, so
+  // that the ticks are chosen for the axes' real length.
+  map.setViewport(QRect(0, 0, 900, 700));
   map.setStudy(c);
   map.setMetric(QString::fromStdString(metric));
   map.setLane(lane);

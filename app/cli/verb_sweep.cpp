@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <stop_token>
+#include <thread>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +23,7 @@
 #include "core/experiment/study/presets.hpp"
 #include "core/experiment/study/study.hpp"
 #include "core/experiment/study/study_io.hpp"
+#include "core/experiment/study/study_spread.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
@@ -153,27 +158,71 @@ SweepOptions sweepOptions(const SweepArgs& a) {
   return o;
 }
 
-// One line per cell while the cells are slow, at most two a second when they are fast.
+// One line per cell while the cells are slow, at most two a second when they are fast, and
+// one every 5 s between cells (the elapsed time goes on; "estimating..." until a cell has
+// finished and given the estimate a basis).
 class ProgressLine {
  public:
   explicit ProgressLine(bool quiet) : quiet_(quiet) {}
+  ~ProgressLine() { stop(); }
+  // A study of `total` cells starts now: its first line, then the ticks.
+  void start(int total) {
+    if (quiet_) return;
+    stop();
+    std::lock_guard lock(mutex_);
+    start_ = std::chrono::steady_clock::now();
+    shown_ = study::StudyProgress{};
+    shown_.total = total;
+    print();
+    ticker_ = std::jthread([this](std::stop_token stop) {
+      std::unique_lock lock(mutex_);
+      while (!stop.stop_requested()) {
+        wake_.wait_for(lock, stop, std::chrono::seconds(1), [] { return false; });
+        if (!stop.stop_requested() && std::chrono::steady_clock::now() - last_ >= std::chrono::seconds(5)) print();
+      }
+    });
+  }
+  void stop() {
+    if (ticker_.joinable()) {
+      ticker_.request_stop();
+      ticker_.join();
+    }
+  }
   void operator()(const study::StudyProgress& p) {
     if (quiet_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (p.done < p.total && now - last_ < std::chrono::milliseconds(500)) return;
-    last_ = now;
-    std::fprintf(stderr, "  %d/%d cells (%3.0f %%)  %.1f s elapsed, about %.1f s left\n", p.done, p.total,
-                 100.0 * p.done / p.total, p.elapsedS, p.etaS);
+    std::lock_guard lock(mutex_);
+    shown_ = p;
+    if (p.done < p.total && std::chrono::steady_clock::now() - last_ < std::chrono::milliseconds(500)) return;
+    print();
   }
 
  private:
+  void print() {  // under mutex_
+    last_ = std::chrono::steady_clock::now();
+    const study::StudyProgress& p = shown_;
+    const double now = std::max(p.elapsedS, std::chrono::duration<double>(last_ - start_).count());
+    char estimate[64] = ", estimating...";
+    if (p.done == p.total) estimate[0] = '\0';
+    else if (const auto left = p.remainingAt(now))
+      std::snprintf(estimate, sizeof estimate, ", about %.1f s left", *left);
+    std::fprintf(stderr, "  %d/%d cells (%3.0f %%)  %.1f s elapsed%s\n", p.done, p.total,
+                 p.total > 0 ? 100.0 * p.done / p.total : 0.0, now, estimate);
+  }
+
   bool quiet_;
-  std::chrono::steady_clock::time_point last_{};
+  std::mutex mutex_;
+  std::condition_variable_any wake_;
+  std::chrono::steady_clock::time_point start_{}, last_{};
+  study::StudyProgress shown_;
+  std::jthread ticker_;
 };
 
-double runTimed(study::Study& st, std::vector<study::CellResult>& out, const study::Study::CellCallback& cb) {
+double runTimed(study::Study& st, std::vector<study::CellResult>& out, const study::Study::CellCallback& cb,
+                ProgressLine& progress) {
   const auto t0 = std::chrono::steady_clock::now();
+  progress.start(st.config().cells());
   out = st.run(cb);
+  progress.stop();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -215,10 +264,10 @@ int sweep(const SweepArgs& args) {
     study::Study one(c, 1);
     running = &one;
     if (!o.quiet) std::fprintf(stderr, "on 1 thread:\n");
-    const double wall1 = runTimed(one, single, onCell);
+    const double wall1 = runTimed(one, single, onCell, progress);
     running = &st;
     if (!o.quiet) std::fprintf(stderr, "on %d threads:\n", st.threads());
-    wall = runTimed(st, cells, onCell);
+    wall = runTimed(st, cells, onCell, progress);
     const bool same = sameNumbers(single, cells);
     std::fprintf(stderr, "wall time: %.2f s on 1 thread, %.2f s on %d threads, speed-up %.2f; "
                  "the numbers are %s\n", wall1, wall, st.threads(), wall1 / wall,
@@ -226,7 +275,7 @@ int sweep(const SweepArgs& args) {
     timing = {{"wall_s_one_thread", wall1}, {"wall_s", wall}, {"threads", st.threads()},
               {"speedup", wall1 / wall}, {"identical", same}};
   } else {
-    wall = runTimed(st, cells, onCell);
+    wall = runTimed(st, cells, onCell, progress);
     std::fprintf(stderr, "%d cells in %.2f s\n", c.cells(), wall);
   }
   std::signal(SIGINT, previous);
@@ -235,6 +284,9 @@ int sweep(const SweepArgs& args) {
   if (done < c.cells())
     std::fprintf(stderr, "interrupted: %d of %d cells finished; writing those\n", done, c.cells());
 
+  // The map's metric against its noise floor: "constant within ..." rather than bands.
+  const study::MetricSpread spread = study::spreadOf(c, cells, *study::findMetric(o.metric), o.lane);
+  std::fprintf(stderr, "%s\n", study::spreadText(spread, *study::findMetric(o.metric)).c_str());
   if (o.csv) {
     study::writeCsv(*o.csv, c, cells);
     std::fprintf(stderr, "wrote %s\n", o.csv->c_str());
@@ -249,7 +301,10 @@ int sweep(const SweepArgs& args) {
     json::Ordered out;
     for (const auto& [key, value] : document.items()) {
       out[key] = value;
-      if (key == "scenario") out["metric"] = o.metric;
+      if (key == "scenario") {
+        out["metric"] = o.metric;
+        out["metric_spread"] = study::toJson(spread);
+      }
     }
     if (!timing.is_null()) out["timing"] = std::move(timing);
     std::cout << json::write(out) << "\n";

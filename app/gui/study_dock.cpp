@@ -8,9 +8,11 @@
 #include <stdexcept>
 
 #include "app/gui/main_window.hpp"
+#include "app/gui/settings_undo.hpp"
 #include "app/gui/study_session.hpp"
 #include "core/experiment/study/study_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
+#include "widgets/editors/experiment_panel.hpp"
 #include "widgets/editors/simulator_panel.hpp"
 #include "widgets/study/study_map.hpp"
 #include "widgets/study/study_panel.hpp"
@@ -30,6 +32,10 @@ StudyDock::StudyDock(MainWindow* window)
   connect(panel_, &StudyPanel::presetChosen, this, &StudyDock::onPresetChosen);
   connect(panel_, &StudyPanel::exportRequested, this, &StudyDock::onExportRequested);
   connect(panel_->map(), &widgets::StudyMap::cellClicked, this, &StudyDock::loadCell);
+  connect(panel_, &StudyPanel::fieldsChanged, this, &StudyDock::checkEarlier);
+  connect(window->experimentPanel(), &widgets::ExperimentPanel::changed, this, &StudyDock::checkEarlier);
+  connect(window->controllerPanel(), &widgets::ControllerPanel::changed, this, &StudyDock::checkEarlier);
+  connect(window->simulatorPanel(), &widgets::SimulatorPanel::changed, this, &StudyDock::checkEarlier);
   connect(session_, &StudySession::frame, this,
           [this](const std::vector<study::CellResult>& cells, const study::StudyProgress& p) {
             for (const study::CellResult& r : cells) panel_->map()->setCell(r);
@@ -77,10 +83,24 @@ bool StudyDock::runStudy() {
   c.solver = window_->currentSolverOptions();
   if (c.solver.timeLimit <= 0.0) c.solver.timeLimit = SolverOptions::kLongestTimeLimit;
   panel_->map()->setStudy(c);
+  // (The window's undo is made after its docks: connected here, once.)
+  connect(window_->settingsUndo(), &SettingsUndo::restored, this, &StudyDock::checkEarlier,
+          Qt::UniqueConnection);
+  studySettings_ = {window_->settingsUndo()->snapshot()};
+  studyFields_ = panel_->fieldsText();
+  hasStudy_ = true;
   panel_->setRunning(true);
   panel_->setProgress({0, c.cells(), 0.0, 0.0});
   session_->start(c);
   return true;
+}
+
+void StudyDock::checkEarlier() {
+  if (!hasStudy_) return;
+  QStringList changed;
+  if (!studySettings_.contains(window_->settingsUndo()->snapshot())) changed << tr("main window's settings");
+  if (panel_->fieldsText() != studyFields_) changed << tr("study's fields");
+  panel_->map()->setEarlier(changed.isEmpty() ? QString() : tr("the %1 changed since").arg(changed.join(tr(" and "))));
 }
 
 void StudyDock::cancelStudy() { session_->cancel(); }
@@ -104,6 +124,8 @@ void StudyDock::loadCell(int index) {
                               : shown == TerminalDesign::Equality ? widgets::DesignChoice::Equality
                               : shown == TerminalDesign::Region   ? widgets::DesignChoice::Region
                                                                   : widgets::DesignChoice::None);
+  if (hasStudy_) studySettings_.append(window_->settingsUndo()->snapshot());
+  checkEarlier();
   window_->resetRun();
   window_->run();
   panel_->hoverLabel()->setText(tr("Running in the main window: %1").arg(panel_->map()->describeCell(index)));

@@ -4,6 +4,9 @@
 // that cell's settings into the main window and runs them there, with the map, plots and
 // scrubbing of any run.
 #include <QDockWidget>
+#include <QStringList>
+#include <QVariant>
+#include <QVector>
 
 #include "core/experiment/study/study.hpp"
 
@@ -40,10 +43,18 @@ class StudyDock : public QDockWidget {
  private:
   void onPresetChosen(int index);
   void onExportRequested(const QString& kind);
+  // Marks the map as the earlier study's when the main window's settings or the dock's
+  // fields are no longer those it ran with (and unmarks it when they are again).
+  void checkEarlier();
 
   MainWindow* window_;
   widgets::StudyPanel* panel_;
   StudySession* session_;
+  // What the map's study ran with: the main window's settings (its base, and each cell
+  // loaded from the map since, which is the same study) and the dock's fields.
+  QList<QVector<QVariant>> studySettings_;
+  QStringList studyFields_;
+  bool hasStudy_ = false;
 };
 
 }  // namespace wmr::gui

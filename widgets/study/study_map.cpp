@@ -12,6 +12,8 @@ namespace {
 
 QString num(double v) { return QString::number(v, 'g', 4); }
 
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
 }  // namespace
 
 StudyMap::StudyMap(QWidget* parent) : QCustomPlot(parent) {
@@ -57,16 +59,15 @@ StudyMap::StudyMap(QWidget* parent) : QCustomPlot(parent) {
 
 void StudyMap::setAxisTicks(QCPAxis* axis, const study::StudyAxis& a) {
   // The map is drawn in cell units (uniform cells whatever the spacing of the values), so
-  // the ticks carry the parameter's values: at most about eight of them.
+  // the ticks sit where round values of the parameter fall between the cells
+  // (study_ticks.hpp): as many labels as fit (about 70 px each), at most eight.
   QSharedPointer<QCPAxisTickerText> t(new QCPAxisTickerText);
-  const int n = int(a.values.size());
-  // As many labels as fit (about 70 px each), at most eight.
   const int room = axis->orientation() == Qt::Horizontal ? axisRect()->width() : axisRect()->height();
   const int most = std::clamp(room / 70, 2, 8);
-  const int stride = std::max(1, (n + most - 1) / most);
-  for (int i = 0; i < n; i += stride) t->addTick(i, num(a.values[std::size_t(i)]));
-  if ((n - 1) % stride != 0) t->addTick(n - 1, num(a.values.back()));
+  for (const study::AxisTick& tick : study::axisTicks(a, most))
+    t->addTick(tick.index, QString::fromStdString(tick.label));
   axis->setTicker(t);
+  const int n = int(a.values.size());
   const study::ParamInfo& pi = study::info(a.param);
   QString label = QString::fromUtf8(pi.label.data(), int(pi.label.size()));
   if (a.scale == study::AxisScale::Log) label += " [log scale]";
@@ -86,6 +87,7 @@ void StudyMap::setStudy(const study::StudyConfig& c) {
   map_->data()->setSize(c.columns(), c.rows());
   map_->data()->setRange(QCPRange(0, c.columns() - 1), QCPRange(0, c.rows() - 1));
   map_->data()->fill(std::numeric_limits<double>::quiet_NaN());
+  earlier_.clear();
   setAxisTicks(xAxis, c.axes.at(0));
   if (c.axes.size() > 1) {
     setAxisTicks(yAxis, c.axes[1]);
@@ -210,7 +212,18 @@ void StudyMap::refresh() {
       clipped_ = true;
     }
   }
-  if (hi - lo < 1e-12) {
+  spread_ = {};
+  if (m) spread_ = study::spreadOf(config_, cells_, *m, lane_);
+  if (spread_.constant()) {
+    // One colour for values the solver cannot tell apart: the band they lie in, centred.
+    const double mid = 0.5 * (spread_.lo + spread_.hi);
+    const double half = std::max({spread_.floor, 0.5 * (spread_.hi - spread_.lo), 1e-9 * std::abs(mid), 1e-12});
+    lo = mid - half;
+    hi = mid + half;
+    clipped_ = false;
+    for (int i = 0; i < int(cells_.size()); ++i)
+      if (std::isfinite(valueOf(i))) map_->data()->setCell(i % cols, i / cols, mid);
+  } else if (hi - lo < 1e-12) {
     const double pad = std::max(1e-9, std::abs(lo) * 0.05);
     lo -= pad;
     hi += pad;
@@ -219,18 +232,49 @@ void StudyMap::refresh() {
   if (m) {
     QString label = QString::fromUtf8(m->label.data(), int(m->label.size()));
     if (clipped_) label += tr("; cells above %1 at the top colour").arg(num(hi));
+    if (spread_.constant()) label += tr("; one value within the noise floor");
     scale_->axis()->setLabel(label);
   }
-  QString title = QString::fromStdString(config_.base.scenario.name);
-  const auto designs = config_.designs();
-  if (!designs.empty())
-    title += tr(", design %1").arg(QString::fromUtf8(toString(designs[std::size_t(lane_)]).data()));
-  if (config_.compare) title += tr(" (compare)");
-  QString caption = admissibilityText_;
-  if (!fx.isEmpty()) caption += (caption.isEmpty() ? "" : "; ") + tr("red x: solves failed");
-  if (!caption.isEmpty()) title += "\n" + caption;
+  QString title;
+  if (config_.axes.empty()) {
+    // Before any study: nothing ran, so no scenario and no design to name.
+    title = tr("No study yet: choose a preset or the axes, then Run study");
+  } else {
+    title = QString::fromStdString(config_.base.scenario.name);
+    const auto designs = config_.designs();
+    if (!designs.empty())
+      title += tr(", design %1").arg(QString::fromUtf8(toString(designs[std::size_t(lane_)]).data()));
+    if (config_.compare) title += tr(" (compare)");
+    if (!earlier_.isEmpty()) title = tr("Earlier study (%1): %2").arg(earlier_, title);
+  }
+  QStringList captions;
+  if (!admissibilityText_.isEmpty() && !config_.axes.empty()) captions << admissibilityText_;
+  if (!fx.isEmpty()) captions << tr("red x: solves failed");
+  if (!captions.isEmpty()) title += "\n" + captions.join("; ");
+  if (const QString c = constantText(); !c.isEmpty()) title += "\n" + c;
+  scale_->setVisible(!config_.axes.empty());
   title_->setText(title);
   replot(QCustomPlot::rpQueuedReplot);
+}
+
+QString StudyMap::constantText() const {
+  const study::MetricInfo* m = study::findMetric(metric_.toStdString());
+  return m ? qs(study::constantText(spread_, *m)) : QString();
+}
+
+void StudyMap::setEarlier(const QString& why) {
+  if (why == earlier_) return;
+  earlier_ = why;
+  refresh();
+}
+
+std::vector<study::AxisTick> StudyMap::ticks(Qt::Orientation o) const {
+  std::vector<study::AxisTick> out;
+  QCPAxis* axis = o == Qt::Horizontal ? xAxis : yAxis;
+  auto t = axis->ticker().dynamicCast<QCPAxisTickerText>();
+  if (!t) return out;
+  for (auto it = t->ticks().cbegin(); it != t->ticks().cend(); ++it) out.push_back({it.key(), it.value().toStdString()});
+  return out;
 }
 
 std::optional<int> StudyMap::cellAt(const QPoint& pos) const {
@@ -246,7 +290,10 @@ QString StudyMap::describeCell(int index) const {
   const study::CellResult& r = cells_[std::size_t(index)];
   QStringList parts;
   const auto axisText = [&](const study::StudyAxis& a, int i) {
-    return QString::fromUtf8(study::info(a.param).name.data()) + " = " + num(a.values[std::size_t(i)]);
+    const double v = a.values[std::size_t(i)];
+    QString text = QString::fromUtf8(study::info(a.param).name.data()) + " = " + num(v);
+    if (study::isAngle(a.param)) text += " rad (" + qs(study::angleText(v)) + ")";
+    return text;
   };
   parts << axisText(config_.axes[0], r.column);
   if (config_.axes.size() > 1) parts << axisText(config_.axes[1], r.row);

@@ -2,13 +2,18 @@
 // A study's heat map: one cell per grid point coloured by the chosen metric (QCPColorMap),
 // its colour bar, axes labelled with the swept parameters and their units, and the boundary
 // of the region where (17a) and (17b) hold drawn over it. Cells fill in as they finish
-// (setCell); the map redraws when asked (refresh), so a caller decides how often.
+// (setCell); the map redraws when asked (refresh), so a caller decides how often. Values
+// that differ by less than the metric's noise floor are one colour and the caption says so;
+// before any study the map says that there is none, and a map whose settings have changed
+// since says that it shows the earlier study (setEarlier).
 #include <QString>
 #include <optional>
 #include <qcustomplot.h>
 #include <vector>
 
 #include "core/experiment/study/study.hpp"
+#include "core/experiment/study/study_spread.hpp"
+#include "core/experiment/study/study_ticks.hpp"
 
 namespace wmr::widgets {
 
@@ -24,6 +29,9 @@ class StudyMap : public QCustomPlot {
   void setCell(const study::CellResult& r);  // stored; shown at the next refresh()
   void setCells(const std::vector<study::CellResult>& cells);  // and refresh()
   void refresh();
+  // Marks the map as an earlier study's (`why`: what changed since), or clears the mark.
+  void setEarlier(const QString& why);
+  bool earlier() const { return !earlier_.isEmpty(); }
 
   const study::StudyConfig& config() const { return config_; }
   const std::vector<study::CellResult>& cells() const { return cells_; }
@@ -42,6 +50,13 @@ class StudyMap : public QCustomPlot {
   QCPRange colourRange() const { return map_->dataRange(); }
   bool colourRangeClipped() const { return clipped_; }
   int failedCellsMarked() const { return failed_->dataCount(); }
+  // The shown metric's values against its noise floor; the caption when they are constant
+  // (empty otherwise); and the title with its captions, as drawn.
+  study::MetricSpread spread() const { return spread_; }
+  QString constantText() const;
+  QString titleText() const { return title_->text(); }
+  // The axes' ticks as drawn: position in cell units and label.
+  std::vector<study::AxisTick> ticks(Qt::Orientation o) const;
 
  signals:
   void cellHovered(int index);  // -1 when the pointer leaves the cells
@@ -70,6 +85,8 @@ class StudyMap : public QCustomPlot {
   QString admissibilityText_;
   int hovered_ = -1;
   bool clipped_ = false;
+  study::MetricSpread spread_;
+  QString earlier_;
 };
 
 }  // namespace wmr::widgets

@@ -159,6 +159,17 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent) {
   });
   updateLanes();
   metric_->setCurrentText("e_mm");
+  tick_.setInterval(250);
+  connect(&tick_, &QTimer::timeout, this, &StudyPanel::showProgress);
+  for (QComboBox* b : {preset_, design_, xParam_, yParam_})
+    connect(b, &QComboBox::currentIndexChanged, this, &StudyPanel::fieldsChanged);
+  for (QLineEdit* e : {xSpec_, ySpec_}) connect(e, &QLineEdit::textChanged, this, &StudyPanel::fieldsChanged);
+  connect(keep_, &QCheckBox::toggled, this, &StudyPanel::fieldsChanged);
+}
+
+QStringList StudyPanel::fieldsText() const {
+  return {preset_->currentText(), design_->currentText(),      xParam_->currentText(), xSpec_->text().trimmed(),
+          yParam_->currentText(), ySpec_->text().trimmed(), keep_->isChecked() ? "keep" : "free"};
 }
 
 void StudyPanel::updateLanes() {
@@ -226,15 +237,31 @@ void StudyPanel::setRunning(bool running) {
   cancel_->setEnabled(running);
   for (QWidget* w : std::initializer_list<QWidget*>{preset_, design_, xParam_, yParam_, xSpec_, ySpec_, keep_})
     w->setEnabled(!running);
+  if (running) {
+    clock_.start();
+    progressShown_ = {};
+    tick_.start();
+  } else {
+    tick_.stop();
+  }
 }
 
 void StudyPanel::setProgress(const study::StudyProgress& p) {
+  progressShown_ = p;
   progress_->setRange(0, std::max(1, p.total));
   progress_->setValue(p.done);
-  setStatus(tr("%1 of %2 cells, %3 elapsed, about %4 left")
-                .arg(p.done)
-                .arg(p.total)
-                .arg(seconds(p.elapsedS), seconds(p.etaS)));
+  showProgress();
+}
+
+void StudyPanel::showProgress() {
+  const study::StudyProgress& p = progressShown_;
+  // The panel's clock, not the last cell's: the time goes on between cells.
+  const double now = clock_.isValid() ? std::max(p.elapsedS, clock_.elapsed() / 1000.0) : p.elapsedS;
+  const std::optional<double> left = p.remainingAt(now);
+  QString estimate = tr("estimating\u2026");
+  if (left && *left >= 0.5) estimate = tr("about %1 left").arg(seconds(*left));
+  else if (left) estimate = tr("nearly done");
+  setStatus(tr("%1 of %2 cells, %3 elapsed, %4").arg(p.done).arg(p.total).arg(seconds(now), estimate));
 }
 
 void StudyPanel::setStatus(const QString& text, bool error) {

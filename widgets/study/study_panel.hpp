@@ -2,6 +2,8 @@
 // The Study dock's face: a preset or one's own axes, the design, the metric shown, Run and
 // Cancel, progress, the heat map (StudyMap) and the hovered cell's values. It only shows
 // and asks; the app runs the study (app/gui/study_dock.*).
+#include <QElapsedTimer>
+#include <QTimer>
 #include <QWidget>
 #include <optional>
 
@@ -43,18 +45,25 @@ class StudyPanel : public QWidget {
   QLabel* hoverLabel() const { return hover_; }
   QLabel* explanationLabel() const { return explanation_; }
 
+  // While running, the status ticks every 250 ms: the elapsed time, and the estimate
+  // carried on from the last finished cell ("estimating..." before the first).
   void setRunning(bool running);
   void setProgress(const study::StudyProgress& p);
   void setStatus(const QString& text, bool error = false);
+  // The fields that make a study (preset, design, axes, the gains' switch), in words: a
+  // study's own are kept, so that a map can tell when they have changed since.
+  QStringList fieldsText() const;
 
  signals:
   void runRequested();
   void cancelRequested();
+  void fieldsChanged();  // any of fieldsText()
   void presetChosen(int index);  // the main window takes the preset's scenario
   void exportRequested(const QString& kind);  // "png", "pdf", "csv"
 
  private:
   void updateLanes();
+  void showProgress();
 
   QComboBox* preset_ = nullptr;
   QLabel* explanation_ = nullptr;
@@ -69,6 +78,9 @@ class StudyPanel : public QWidget {
   QLabel* status_ = nullptr;
   QLabel* hover_ = nullptr;
   StudyMap* map_ = nullptr;
+  QTimer tick_;
+  QElapsedTimer clock_;
+  study::StudyProgress progressShown_;
 };
 
 }  // namespace wmr::widgets

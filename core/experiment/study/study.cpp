@@ -142,6 +142,7 @@ std::vector<CellResult> Study::run(const CellCallback& onCell) {
   std::atomic<int> next{0};
   std::mutex reportMutex;
   int done = 0;
+  double cellSeconds = 0.0;  // the finished cells' wall time, summed
   const auto start = std::chrono::steady_clock::now();
   std::exception_ptr failure;
 
@@ -152,6 +153,7 @@ std::vector<CellResult> Study::run(const CellCallback& onCell) {
       const int i = next++;
       if (i >= total) return;
       CellResult r;
+      const auto cellStart = std::chrono::steady_clock::now();
       try {
         r = runCell(i, worker);
       } catch (...) {
@@ -162,13 +164,19 @@ std::vector<CellResult> Study::run(const CellCallback& onCell) {
       }
       std::lock_guard lock(reportMutex);
       if (!r.done) continue;
+      const auto now = std::chrono::steady_clock::now();
       results[std::size_t(i)] = std::move(r);
       ++done;
+      cellSeconds += std::chrono::duration<double>(now - cellStart).count();
       StudyProgress p;
       p.done = done;
       p.total = total;
-      p.elapsedS = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      p.etaS = p.elapsedS / done * (total - done);
+      p.workers = workers;
+      p.elapsedS = std::chrono::duration<double>(now - start).count();
+      // The cells left, each of the mean wall time so far, on the workers that still have
+      // one (the running ones' progress unknown: the estimate errs long by less than a cell).
+      const int left = total - done;
+      p.etaS = left > 0 ? cellSeconds / done * left / std::min(workers, left) : 0.0;
       if (onCell) onCell(results[std::size_t(i)], p);
     }
   };

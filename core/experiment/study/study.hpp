@@ -8,6 +8,7 @@
 // The cells run on a pool of threads, each cell its own simulator and controller, so a
 // cell's numbers are those of the same settings run alone, whatever the thread count or the
 // order the cells finish in (the timing metrics C and deadline misses excepted).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -69,8 +70,19 @@ struct CellResult {
 
 struct StudyProgress {
   int done = 0, total = 0;
-  double elapsedS = 0.0;
-  double etaS = 0.0;  // estimated remaining wall time, from the mean so far and the threads
+  double elapsedS = 0.0;  // wall time since the study started, when `done` last changed
+  // Estimated remaining wall time at elapsedS: the finished cells' mean wall time times the
+  // cells left, shared by the workers. No basis (0) before the first cell finishes.
+  double etaS = 0.0;
+  int workers = 1;
+
+  bool estimated() const { return done > 0; }
+  // The estimate carried on to `nowS` seconds after the start (a clock that ticks between
+  // cells); nothing before the first cell finished.
+  std::optional<double> remainingAt(double nowS) const {
+    if (!estimated()) return std::nullopt;
+    return std::max(0.0, elapsedS + etaS - nowS);
+  }
 };
 
 class Study {

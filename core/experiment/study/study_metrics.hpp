@@ -29,12 +29,21 @@ CellMetrics cellMetrics(const Scenario& s, const std::vector<StepRecord>& record
 struct MetricInfo {
   std::string_view name;   // as --metric spells it
   std::string_view label;  // with its unit, for the colour bar
+  std::string_view unit;   // as a caption prints it after a number; "" for a pure number
   // Depends on the wall clock (C, deadline misses): not part of a study's determinism.
   bool timing = false;
+  // The metric's noise floor per unit of the solver's tolerance (SolverOptions::tolerance),
+  // in the metric's unit: two cells closer than that differ by what the solver leaves
+  // unsolved, not by their settings. 0 for values that are exact (counts, flags, the
+  // closed forms of (17)) or read off the wall clock.
+  double perTolerance = 0.0;
   double (*value)(const CellMetrics&);
 };
 
 const std::vector<MetricInfo>& metrics();
+// The noise floor of `m` for a solver of tolerance `tolerance`, at values of size
+// `magnitude` (a few ulps of it absorb the rounding of exact metrics too).
+double noiseFloor(const MetricInfo& m, double tolerance, double magnitude);
 const MetricInfo* findMetric(std::string_view name);
 std::string metricNames();
 
