@@ -185,10 +185,11 @@ class TestGuiStudy : public QObject {
     QCOMPARE(doneCells(m), 9);
     QVERIFY(m->spread().constant());
     QVERIFY(m->spread().hi > m->spread().lo);  // they differ, by rounding
-    QVERIFY2(m->titleText().contains("ye_mm: constant within 0.001 mm, the solver's tolerance (all 9 cells "),
+    QVERIFY2(m->titleText().contains("ye_mm: constant within 0.001 mm, the solver's tolerance\n(all 9 cells "),
              qPrintable(m->titleText()));
     QCOMPARE(m->constantText(), QString::fromStdString(study::constantText(
                                     m->spread(), *study::findMetric("ye_mm"))));
+    QVERIFY(m->titleText().endsWith(m->constantText().replace(" (all", "\n(all")));
     m->replot();
     const QImage img = m->toPixmap(m->width(), m->height()).toImage();
     const QRgb first = cellColour(m, img, 0, 0);
@@ -221,7 +222,8 @@ class TestGuiStudy : public QObject {
     const double alpha = w.currentScenario().gains.alpha;
     w.controllerPanel()->setAlpha(alpha + 1.0);
     QVERIFY(m->earlier());
-    QVERIFY2(m->titleText().startsWith("Earlier study (the main window's settings changed since): forward-90"),
+    QVERIFY2(m->titleText().startsWith("Earlier study: forward-90, design region\n"
+                                       "(the main window's settings changed since)"),
              qPrintable(m->titleText()));
     w.controllerPanel()->setAlpha(alpha);
     QVERIFY(!m->earlier());

@@ -245,13 +245,19 @@ void StudyMap::refresh() {
     if (!designs.empty())
       title += tr(", design %1").arg(QString::fromUtf8(toString(designs[std::size_t(lane_)]).data()));
     if (config_.compare) title += tr(" (compare)");
-    if (!earlier_.isEmpty()) title = tr("Earlier study (%1): %2").arg(earlier_, title);
+    if (!earlier_.isEmpty()) title = tr("Earlier study: %1\n(%2)").arg(title, earlier_);
   }
   QStringList captions;
   if (!admissibilityText_.isEmpty() && !config_.axes.empty()) captions << admissibilityText_;
   if (!fx.isEmpty()) captions << tr("red x: solves failed");
   if (!captions.isEmpty()) title += "\n" + captions.join("; ");
-  if (const QString c = constantText(); !c.isEmpty()) title += "\n" + c;
+  if (QString c = constantText(); !c.isEmpty()) {
+    // The cells' range on a line of its own: the caption fits a map of the dock's width.
+    if (const int at = c.lastIndexOf(" ("); at > 0) c[at] = '\n';
+    title += "\n" + c;
+  }
+  // An earlier study's title in the colour of a warning, so that a glance tells.
+  title_->setTextColor(earlier_.isEmpty() ? QColor(Qt::black) : QColor(176, 0, 32));
   scale_->setVisible(!config_.axes.empty());
   title_->setText(title);
   replot(QCustomPlot::rpQueuedReplot);
