@@ -340,6 +340,8 @@ class TestStudy : public QObject {
     QCOMPARE(QString::fromStdString(shortNumber(1.4e-10)), QString("1.4e-10"));
     QCOMPARE(QString::fromStdString(shortNumber(0.001)), QString("0.001"));
     QCOMPARE(QString::fromStdString(shortNumber(63.2)), QString("63"));
+    QCOMPARE(QString::fromStdString(shortNumber(351.7)), QString("350"));
+    QCOMPARE(QString::fromStdString(shortNumber(-2.5e7)), QString("-2.5e7"));
   }
 
   // Ticks at round values wherever they fall between the cells; headings in pi or degrees.

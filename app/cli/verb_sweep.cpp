@@ -192,7 +192,9 @@ class ProgressLine {
     if (quiet_) return;
     std::lock_guard lock(mutex_);
     shown_ = p;
-    if (p.done < p.total && std::chrono::steady_clock::now() - last_ < std::chrono::milliseconds(500)) return;
+    // The first cell always: it gives the estimate its basis.
+    if (p.done > 1 && p.done < p.total && std::chrono::steady_clock::now() - last_ < std::chrono::milliseconds(500))
+      return;
     print();
   }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 namespace wmr::study {
@@ -27,6 +28,8 @@ std::string shortNumber(double v) {
   if (v == 0.0) return "0";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2g", v);
+  // Hundreds to a million as plain numbers (350, not 3.5e+02), still two digits' precision.
+  if (std::abs(v) >= 100.0 && std::abs(v) < 1e6) std::snprintf(buf, sizeof buf, "%.0f", std::strtod(buf, nullptr));
   std::string t = buf;
   // "1e-06" -> "1e-6", "2e+07" -> "2e7"
   const std::size_t e = t.find('e');
