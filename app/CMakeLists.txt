@@ -53,8 +53,8 @@ add_library(wmr_gui_lib STATIC
   gui/run_session.cpp gui/plant_factory.cpp
   gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp
   gui/preview.cpp gui/run_export.cpp gui/help.cpp gui/scenario_summary.cpp gui/settings_json.cpp
-  gui/help_browser.cpp gui/main_window_files.cpp gui/run_files.cpp gui/scrubber.cpp gui/recent_files.cpp
-  gui/settings_undo.cpp
+  gui/help_browser.cpp gui/main_window_files.cpp gui/main_window_run_files.cpp gui/run_files.cpp gui/scrubber.cpp gui/recent_files.cpp
+  gui/settings_undo.cpp gui/run_loader.cpp
   gui/study_dock.cpp gui/study_session.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)

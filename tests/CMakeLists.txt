@@ -81,6 +81,7 @@ wmr_add_test(test_riccati SOURCES test_riccati.cpp LIBS wmr_experiment wmr_ricca
 # Benchmarks, not tests: they print figures and assert nothing about time
 # (docs/performance.md). bench-riccati: the per-step solve times of both solvers;
 # bench-robustness: the failures of both solvers from seeded random cold starts;
+# bench-logs: the time to read a run log of 10^6 rows;
 # bench-gui: the desktop app fed by closed loops at full speed, frames per second and
 # event-loop stalls. CI never runs them; -DWMR_BENCHMARKS_IN_CTEST=ON registers them under
 # the label bench, for `ctest -L bench` on a quiet machine.
@@ -91,7 +92,10 @@ target_link_libraries(bench-riccati PRIVATE wmr_experiment wmr_riccati CLI11::CL
 add_executable(bench-robustness bench_robustness.cpp)
 target_include_directories(bench-robustness PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-robustness PRIVATE wmr_experiment wmr_riccati CLI11::CLI11)
-set(wmr_benchmarks bench-riccati bench-robustness)
+add_executable(bench-logs bench_logs.cpp)
+target_include_directories(bench-logs PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench-logs PRIVATE wmr_experiment CLI11::CLI11)
+set(wmr_benchmarks bench-riccati bench-robustness bench-logs)
 if(TARGET wmr_gui_lib)
   add_executable(bench-gui bench_gui.cpp)
   set_target_properties(bench-gui PROPERTIES AUTOMOC ON)

@@ -276,6 +276,37 @@ class TestCli : public QObject {
 
   // --design compare: equality and region in lock step, a summary per lane, a JSON object
   // per design and a log per design; each lane's numbers are those of its design run alone.
+  // Issue 24: an override or a hand-edited file makes a catalogue scenario custom, and the
+  // summary, the JSON and the log say so.
+  void overriddenScenarioIsNamedCustom() {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("n10.csv");
+    Result r = cli({"run", "--scenario", "forward-90", "--N", "25", "--duration", "0.9", "--quiet", "--json",
+                    "--csv", csv, "--time-limit", "3600"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["scenario"].toString(), QString("custom-forward-90"));
+    const QString log = readFile(csv);
+    QVERIFY(log.contains("# scenario: custom-forward-90\n"));
+    QVERIFY2(log.contains("# description: Custom parking to (2 m, 2 m, 90 deg), from forward-90 (changed: N)\n"),
+             qPrintable(log.left(600)));
+    // Only a shorter run: still the catalogue's.
+    r = cli({"run", "--scenario", "forward-90", "--duration", "0.9", "--quiet", "--time-limit", "3600"});
+    QVERIFY2(r.code == 0 && r.out.contains("forward-90 / equality:") && !r.out.contains("custom"), qPrintable(r.out));
+    // A file that claims the name but holds another goal.
+    const QString file = dir.filePath("claims.json");
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "wmr-nmpc-scenario", "version": 1, "name": "forward-90",
+      "description": "Forward parking to (2 m, 2 m, 90 deg), paper Table I",
+      "reference": {"type": "parking", "goal": {"x": 1, "y": 2, "theta": 1.5707963267948966}},
+      "start": {"x": 0, "y": 0, "theta": 0}, "duration": 0.9,
+      "controller": {"design": "equality", "dt": 0.3, "N": 30, "Q": [1, 1, 0.2], "R": [0.125, 0.8],
+                     "alpha": 4, "beta": 1}})");
+    f.close();
+    r = cli({"run", "--scenario", file, "--quiet", "--time-limit", "3600"});
+    QVERIFY2(r.code == 0 && r.out.contains("custom-forward-90 / equality:"), qPrintable(r.out + r.err));
+  }
+
   void runCompareMode() {
     QTemporaryDir dir;
     const QStringList base{"run", "--scenario", "forward-90", "--duration", "3", "--quiet",

@@ -5,6 +5,7 @@
 
 #include <QTemporaryDir>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "core/experiment/csv_log.hpp"
@@ -13,6 +14,7 @@
 #include "core/experiment/runner.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/scenario_io.hpp"
+#include "core/scenario/scenario_label.hpp"
 #include "core/simulation/simulator.hpp"
 #include "tests/untimed.hpp"
 
@@ -328,6 +330,100 @@ class TestCsvLog : public QObject {
     } catch (const CsvLogError& e) {
       QVERIFY2(QString::fromStdString(e.reason).contains(key), e.what());
     }
+  }
+
+  // Issue 24: a log cut off mid-row (a run killed while writing) was refused whole.
+  void truncatedLogOpensItsCompleteRows() {
+    const Recorded r = record(TerminalDesign::Equality);
+    const std::string text = write(r.records, runMetadata(describe(r)));
+    const auto lastRow = text.rfind('\n', text.size() - 2) + 1;
+    const int metadataLines = int(runMetadata(describe(r)).entries.size());
+    const int cutLine = metadataLines + 1 + int(r.records.size());  // the last row's line
+    for (const std::size_t keep : {std::size_t(3), std::size_t(40), text.size() - 1 - lastRow}) {
+      const std::string cut = text.substr(0, lastRow + keep);  // no newline at the end
+      const CsvLog log = read(cut);
+      QCOMPARE(log.records.size(), r.records.size() - 1);
+      QCOMPARE(log.truncatedLine, cutLine);
+      compareRecords(std::vector<StepRecord>(r.records.begin(), r.records.end() - 1), log.records);
+      const std::string note = truncationNote(log);
+      QVERIFY2(note.find("truncated") == 0 && note.find("line " + std::to_string(cutLine)) != std::string::npos &&
+                   note.find(std::to_string(log.records.size()) + " complete rows") != std::string::npos,
+               note.c_str());
+      QCOMPARE(describeLog(log).outcome.steps, int(r.records.size()));  // what the run said it had
+    }
+    // A whole log is not truncated.
+    QCOMPARE(read(text).truncatedLine, 0);
+    QCOMPARE(truncationNote(read(text)), std::string());
+    // A malformed row before the last is still an error with its line, and so is a last
+    // row that ends with its newline: only a cut-off end is a truncation.
+    std::vector<std::string> lines;
+    {
+      std::istringstream is(text);
+      for (std::string l; std::getline(is, l);) lines.push_back(l);
+    }
+    lines[std::size_t(metadataLines + 3)] += ",1";  // the third row, file line M + 4
+    std::string middle;
+    for (const std::string& l : lines) middle += l + "\n";
+    try {
+      read(middle.substr(0, middle.size() - 20));
+      QFAIL("a malformed middle row was read");
+    } catch (const CsvLogError& e) {
+      QCOMPARE(e.line, metadataLines + 4);
+      QVERIFY2(e.reason.find("cells where the header has") != std::string::npos, e.what());
+    }
+    try {
+      read(text.substr(0, lastRow + 40) + "\n");
+      QFAIL("a malformed last row with its newline was read");
+    } catch (const CsvLogError& e) {
+      QCOMPARE(e.line, cutLine);
+    }
+  }
+
+  // The reader of a large log says how far it is and stops when asked.
+  void readingReportsProgressAndCanBeCancelled() {
+    const Recorded r = record(TerminalDesign::Region);
+    std::vector<StepRecord> many;
+    for (int i = 0; i < 1000; ++i) many.insert(many.end(), r.records.begin(), r.records.end());
+    const std::string text = write(many, runMetadata(describe(r)));
+    std::vector<std::uint64_t> seen;
+    std::istringstream is(text);
+    const CsvLog log = readCsvLog(is, "big.csv", [&](std::uint64_t read, std::uint64_t total) {
+      seen.push_back(read);
+      return total == text.size();
+    });
+    QCOMPARE(log.records.size(), many.size());
+    QVERIFY(seen.size() > 1);
+    QVERIFY(std::is_sorted(seen.begin(), seen.end()));
+    QCOMPARE(seen.back(), std::uint64_t(text.size()));
+    int calls = 0;
+    std::istringstream again(text);
+    QVERIFY_THROWS_EXCEPTION(CsvLogCancelled, readCsvLog(again, "big.csv", [&](std::uint64_t, std::uint64_t) {
+      return ++calls < 2;
+    }));
+    QCOMPARE(calls, 2);
+  }
+
+  // The log says which scenario it holds: a catalogue one changed is custom.
+  void logNamesACustomScenarioByItsContent() {
+    const Recorded r = record(TerminalDesign::Equality);
+    RunDescription d = describe(r);
+    d.scenario.reference.goal = Pose{1.0, 1.0, std::numbers::pi / 2};
+    const std::string text = write(r.records, runMetadata(d));
+    QVERIFY2(text.find("# scenario: custom-forward-90\n") != std::string::npos, text.substr(0, 400).c_str());
+    QVERIFY(text.find("# description: Custom parking to (1 m, 1 m, 90 deg), from forward-90 (changed: goal)\n") !=
+            std::string::npos);
+    QCOMPARE(describeLog(read(text)).scenario->name, std::string("custom-forward-90"));
+    // A log written before names followed content reads as what it holds.
+    CsvLog old = read(text);
+    Scenario claimed = d.scenario;
+    claimed.name = "forward-90";
+    claimed.description = findScenario("forward-90")->description;
+    old.metadata.set("scenario.json", scenarioToJson(claimed).substr(0, scenarioToJson(claimed).size() - 1));
+    const LoggedRun info = describeLog(old);
+    QCOMPARE(info.scenario->name, std::string("custom-forward-90"));
+    QVERIFY(info.scenario->description.find("Custom parking to (1 m, 1 m, 90 deg)") == 0);
+    // The catalogue's own keeps its name.
+    QCOMPARE(describeLog(read(write(r.records, runMetadata(describe(r))))).scenario->name, std::string("forward-90"));
   }
 
   void missingFileAndFolder() {

@@ -154,7 +154,7 @@ class TestGuiConsistency : public QObject {
     w.show();
     QVERIFY(w.validationMessage().contains("Forward parking to (2 m, 2 m, 90 deg)"));
     w.experimentPanel()->setGoal(Pose{1.5, 2.5, 0.0});
-    QVERIFY2(w.validationMessage().contains("Parking to (1.5 m, 2.5 m, 0 deg)") &&
+    QVERIFY2(w.validationMessage().contains("parking to (1.5 m, 2.5 m, 0 deg)") &&
                  !w.validationMessage().contains("Forward parking"),
              qPrintable(w.validationMessage()));
     runToEnd(w);

@@ -6,6 +6,9 @@
 #include <QFile>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollBar>
 #include <QSettings>
@@ -20,12 +23,15 @@
 #include "app/gui/help_browser.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/recent_files.hpp"
+#include "app/gui/run_loader.hpp"
 #include "app/gui/scrubber.hpp"
 #include "app/gui/settings_undo.hpp"
 #include "core/experiment/csv_log.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "core/scenario/limits.hpp"
 #include "core/experiment/scenario_document.hpp"
 #include "core/scenario/scenario_io.hpp"
+#include "core/scenario/scenario_label.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
 #include "widgets/editors/number_field.hpp"
@@ -69,6 +75,30 @@ QStringList exportedRun(gui::MainWindow& w, const QTemporaryDir& dir) {
   }());
   runToEnd(w);
   return w.exportCsv(dir.filePath("run.csv"));
+}
+
+// A short run of the window's scenario with `design`, exported: the log's path.
+QString shortRun(gui::MainWindow& w, widgets::DesignChoice design, const QString& path) {
+  w.controllerPanel()->setDesignChoice(design);
+  w.experimentPanel()->field("duration")->setValue(3);
+  test::typeInto(w.experimentPanel()->field("duration"), "3");
+  runToEnd(w);
+  return w.exportCsv(path).front();
+}
+
+// A log of `rows` steps without metadata or plans, dt = 0.5 s: rows / 2 s long.
+void writeLongLog(const QString& path, int rows) {
+  std::vector<StepRecord> records(static_cast<std::size_t>(rows));
+  for (int k = 0; k < rows; ++k) {
+    StepRecord& r = records[std::size_t(k)];
+    r.k = k;
+    r.t = 0.5 * k;
+    r.x = State(1e-4 * k, 2.0 - 1e-4 * k, 0.5);
+    r.u = Control(0.25, -0.125);
+    r.solve.iterations = 7;
+    r.solve.solveMs = 1.5;
+  }
+  writeCsvLog(path.toStdString(), records);
 }
 
 QMenu* menuNamed(QMainWindow& w, const QString& title) {
@@ -188,6 +218,153 @@ class TestGuiFiles : public QObject {
     QCOMPARE(w.session()->records(0).size(), before);
   }
 
+  // Issue 24: a goal dragged to (1, 1) and saved was still named forward-90 and described
+  // as the paper's Table I, in the file, in the log and in the status bar after reopening.
+  void customScenarioIsNamedByItsContent() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("moved.wmr.json");
+    {
+      gui::MainWindow w;
+      w.show();
+      QVERIFY(w.validationMessage().contains("Forward parking to (2 m, 2 m, 90 deg), paper Table I"));
+      w.experimentPanel()->setGoal(Pose{1.0, 1.0, M_PI / 2});  // what a drag on the map does
+      QCOMPARE(w.currentScenario().name, std::string("custom-forward-90"));
+      QVERIFY(w.saveScenarioFile(path));
+    }
+    const ScenarioDocument saved = loadScenarioDocument(path.toStdString());
+    QCOMPARE(saved.scenario.name, std::string("custom-forward-90"));
+    QCOMPARE(saved.scenario.description,
+             std::string("Custom parking to (1 m, 1 m, 90 deg), from forward-90 (changed: goal)"));
+    gui::MainWindow w;
+    w.show();
+    QVERIFY(w.openScenarioFile(path));
+    QVERIFY2(w.validationMessage().contains("Custom parking to (1 m, 1 m, 90 deg), from forward-90") &&
+                 !w.validationMessage().contains("Table I"),
+             qPrintable(w.validationMessage()));
+    const QString log = shortRun(w, widgets::DesignChoice::Equality, dir.filePath("moved.csv"));
+    const QString text = QString::fromUtf8(readAll(log));
+    QVERIFY(text.contains("# scenario: custom-forward-90\n"));
+    QVERIFY(text.contains("# description: Custom parking to (1 m, 1 m, 90 deg), from forward-90 (changed: goal)\n"));
+    // A file edited by hand that still claims the name is named by what it holds.
+    Scenario claims = saved.scenario;
+    claims.name = "forward-90";
+    claims.description = findScenario("forward-90")->description;
+    saveScenarioFile(claims, dir.filePath("claims.json").toStdString());
+    QVERIFY(w.openScenarioFile(dir.filePath("claims.json")));
+    QCOMPARE(w.currentScenario().name, std::string("custom-forward-90"));
+    QVERIFY2(!w.validationMessage().contains("Table I"), qPrintable(w.validationMessage()));
+    // Dragged back, it is forward-90 again.
+    w.experimentPanel()->setGoal(findScenario("forward-90")->reference.goal);
+    QCOMPARE(w.currentScenario().name, std::string("forward-90"));
+    QVERIFY(w.validationMessage().contains("paper Table I"));
+  }
+
+  // Issue 24: two logs of different scenarios were opened as one compare run, silently.
+  void compareOfDifferentScenariosIsRefused() {
+    QTemporaryDir dir;
+    gui::MainWindow w;
+    w.show();
+    const QString a = shortRun(w, widgets::DesignChoice::Equality, dir.filePath("a.csv"));
+    w.experimentPanel()->setGoal(Pose{1.0, 1.0, M_PI / 2});
+    const QString b = shortRun(w, widgets::DesignChoice::Region, dir.filePath("b.csv"));
+    const auto before = w.session()->records(0).size();
+    const QString title = w.windowTitle();
+    const QString e = w.openRun({a, b});
+    QVERIFY2(e.contains("different scenarios") && e.contains("goal") &&
+                 e.contains("a.csv: forward-90 (equality)") && e.contains("b.csv: custom-forward-90 (region)") &&
+                 e.contains("Overlay"),
+             qPrintable(e));
+    QCOMPARE(w.session()->records(0).size(), before);
+    QCOMPARE(w.windowTitle(), title);
+    // Overlaid instead, the other scenario is labelled with its name.
+    QCOMPARE(w.openRun({a}), QString());
+    QCOMPARE(w.overlayRun({b}), QString());
+    QCOMPARE(w.session()->traces().traces.back().label, QString("b region (custom-forward-90)"));
+    // Two designs of one scenario still open as a compare run.
+    w.applyScenario(*findScenario("forward-90"));
+    const QString c = shortRun(w, widgets::DesignChoice::Region, dir.filePath("c.csv"));
+    QCOMPARE(w.openRun({a, c}), QString());
+    QVERIFY(w.controllerPanel()->designChoice() == widgets::DesignChoice::Compare);
+  }
+
+  // Issue 24: a log cut off mid-row was refused whole ("line 97: 3 cells where ...").
+  void truncatedLogOpensItsCompleteRows() {
+    QTemporaryDir dir;
+    gui::MainWindow w;
+    w.show();
+    const QString good = shortRun(w, widgets::DesignChoice::Equality, dir.filePath("good.csv"));
+    const int rows = int(w.session()->records(0).size());
+    QByteArray text = readAll(good);
+    const int lines = int(text.count('\n'));
+    text.chop(text.size() - text.lastIndexOf('\n', text.size() - 2) - 12);  // 11 bytes of the last row
+    QFile cut(dir.filePath("cut.csv"));
+    QVERIFY(cut.open(QIODevice::WriteOnly));
+    cut.write(text);
+    cut.close();
+    QCOMPARE(w.openRun({cut.fileName()}), QString());
+    QCOMPARE(int(w.session()->records(0).size()), rows - 1);
+    QCOMPARE(w.mapView()->travelledPoints(0), rows - 1);
+    const QString where = QString("line %1").arg(lines);
+    QVERIFY2(w.statusBar()->currentMessage().contains("TRUNCATED") && w.statusBar()->currentMessage().contains(where),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.experimentPanel()->fileMessage().contains(where));
+    auto* box = w.findChild<QMessageBox*>("truncatedLogMessage");
+    QVERIFY(box);
+    QTRY_VERIFY(box->isVisible());
+    QVERIFY2(box->text().contains("cut.csv") && box->text().contains(where) &&
+                 box->text().contains(QString("%1 complete rows").arg(rows - 1)),
+             qPrintable(box->text()));
+    box->accept();
+  }
+
+  // Issue 24: a log of 10^6 rows froze the window for 12 s, then left the duration field
+  // red and the previous scenario's path on the map.
+  void largeLogOpensInTheBackground() {
+    QTemporaryDir dir;
+    const QString big = dir.filePath("big.csv");
+    writeLongLog(big, 200000);
+    QVERIFY(QFileInfo(big).size() > qint64(gui::MainWindow::kBackgroundBytes));
+    gui::MainWindow w;
+    w.show();
+    const QString small = shortRun(w, widgets::DesignChoice::Equality, dir.filePath("small.csv"));
+    QCOMPARE(w.openRun({small}), QString());
+    const auto before = w.session()->records(0).size();
+    const int path = w.mapView()->travelledPoints(0);
+    const QString title = w.windowTitle();
+    // Cancelled: the window as it was.
+    QCOMPARE(w.openRun({big}), QString());
+    auto* progress = w.findChild<QProgressDialog*>("runLoadProgress");
+    QVERIFY(progress && progress->isVisible());
+    QVERIFY(w.runLoader()->busy());
+    auto* cancel = progress->findChild<QPushButton*>();
+    QVERIFY(cancel && cancel->text().contains("Cancel"));
+    cancel->click();
+    QTRY_VERIFY(!w.runLoader()->busy());
+    QTRY_VERIFY(!w.findChild<QProgressDialog*>("runLoadProgress"));
+    QVERIFY2(w.statusBar()->currentMessage().contains("cancelled"), qPrintable(w.statusBar()->currentMessage()));
+    QCOMPARE(w.session()->records(0).size(), before);
+    QCOMPARE(w.mapView()->travelledPoints(0), path);
+    QCOMPARE(w.windowTitle(), title);
+    QCOMPARE(w.experimentPanel()->field("duration")->value().value_or(0), 3.0);
+    QVERIFY(!w.recentFiles()->paths().contains(QFileInfo(big).absoluteFilePath()));
+    // Read to the end: progress on the way, then the run, with fields that are valid.
+    QSignalSpy ticks(w.runLoader(), &gui::RunLoader::progress);
+    QCOMPARE(w.openRun({big}), QString());
+    QTRY_VERIFY_WITH_TIMEOUT(w.session()->records(0).size() == 200000u, 120000);
+    QVERIFY(!w.runLoader()->busy());
+    QVERIFY(ticks.count() > 1);
+    QCOMPARE(ticks.last().at(0).toInt(), 1000);
+    QCOMPARE(w.mapView()->travelledPoints(0), 200000);
+    QVERIFY(w.windowTitle().startsWith("big.csv"));
+    // 100 000 s of log, longer than a run can be set to: Duration holds the longest.
+    widgets::NumberField* duration = w.experimentPanel()->field("duration");
+    QVERIFY2(duration->valid(), qPrintable(duration->error()));
+    QCOMPARE(duration->value().value_or(0), limits::kDuration.hi);
+    QVERIFY2(w.experimentPanel()->fileMessage().contains("100000 s"), qPrintable(w.experimentPanel()->fileMessage()));
+    QVERIFY2(w.runAction()->isEnabled(), qPrintable(w.validationMessage()));
+    QCOMPARE(w.session()->scenario(0).duration, 100000.0);
+  }
+
   void overlayIsDrawnBesideTheRun() {
     QTemporaryDir dir;
     gui::MainWindow w;
@@ -204,14 +381,15 @@ class TestGuiFiles : public QObject {
     const auto& traces = w.session()->traces().traces;
     QCOMPARE(int(traces.size()), 2);
     QVERIFY(!traces[0].overlay && traces[1].overlay);
-    QCOMPARE(traces[1].label, QString("saved region"));
+    // The run on screen has another q11: the overlay names its scenario.
+    QCOMPARE(traces[1].label, QString("saved region (forward-90)"));
     QVERIFY(traces[1].color != traces[0].color);
     QCOMPARE(w.mapView()->travelledPoints(1), traces[1].size());
     // In the map's legend, and in the plots' key.
     bool inLegend = false;
     for (int i = 0; i < w.mapView()->legend->itemCount(); ++i)
       if (auto* item = qobject_cast<QCPPlottableLegendItem*>(w.mapView()->legend->item(i)))
-        inLegend = inLegend || item->plottable()->name() == "saved region";
+        inLegend = inLegend || item->plottable()->name() == "saved region (forward-90)";
     QVERIFY(inLegend);
     QCOMPARE(w.timePlots()->seriesPoints(0, 2), traces[1].size());
     // It stays over the next run, and scrubbing moves it too.
@@ -253,6 +431,8 @@ class TestGuiFiles : public QObject {
       // A file without the sections opens into the settings the window has, and saves them.
       if (!d.solver) d.solver = w.currentSolverOptions();
       if (!d.simulator) d.simulator = w.currentScenarioDocument().simulator;
+      // Saved under the name its content calls for ("odd digits" is a custom eight).
+      d.scenario = labelledByContent(d.scenario);
       saveScenarioDocument(c.document, in.toStdString());
       QVERIFY2(w.openScenarioFile(in), c.label.c_str());
       QVERIFY2(w.saveScenarioFile(out), c.label.c_str());

@@ -2,11 +2,13 @@
 // field is wrong and why.
 #include <QTemporaryDir>
 #include <functional>
+#include <numbers>
 #include <QtTest>
 
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
+#include "core/scenario/scenario_label.hpp"
 
 using namespace wmr;
 
@@ -326,6 +328,59 @@ class TestScenarioIo : public QObject {
     } catch (const ScenarioError& e) {
       QVERIFY2(QString(e.what()).contains("1 MiB"), e.what());
     }
+  }
+
+  // Issue 24: a goal dragged to (1, 1) and saved was still "forward-90, paper Table I".
+  void namesFollowTheContent() {
+    // The catalogue as it is keeps its names and descriptions, whatever the design.
+    for (const Scenario& c : paperScenarios()) {
+      for (const TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region, TerminalDesign::None}) {
+        Scenario s = c;
+        s.design = d;
+        s.duration = 4.5;  // how long it is watched is not what it is
+        const Scenario l = labelledByContent(s);
+        QCOMPARE(l.name, c.name);
+        QCOMPARE(l.description, c.description);
+        QVERIFY(l.design == d);
+      }
+    }
+    Scenario moved = *findScenario("forward-90");
+    moved.reference.goal = Pose{1.0, 1.0, std::numbers::pi / 2};
+    Scenario l = labelledByContent(moved);
+    QCOMPARE(l.name, std::string("custom-forward-90"));
+    QCOMPARE(l.description, std::string("Custom parking to (1 m, 1 m, 90 deg), from forward-90 (changed: goal)"));
+    // Saved and read again, and changed once more: still named from forward-90.
+    Scenario again = scenarioFromJson(scenarioToJson(l));
+    QCOMPARE(labelledByContent(again).name, l.name);
+    again.N = 12;
+    again.weights.q22 = 3.0;
+    again.start = Pose{0.5, 0.0, 0.0};
+    QCOMPARE(labelledByContent(again).description,
+             std::string("Custom parking to (1 m, 1 m, 90 deg) starting at (0.5 m, 0 m, 0 deg), from forward-90 "
+                         "(changed: goal, start, N, Q)"));
+    // Back to the catalogue's content: the catalogue's name, from whichever entry it is.
+    again = l;
+    again.reference.goal = findScenario("forward-90")->reference.goal;
+    QCOMPARE(labelledByContent(again).name, std::string("forward-90"));
+    again.reference.goal = Pose{2.0, 2.0, 180.0 * (std::numbers::pi / 180.0)};  // as the field types it
+    QCOMPARE(labelledByContent(again).name, std::string("forward-180"));
+    QCOMPARE(labelledByContent(again).description, findScenario("forward-180")->description);
+    // Tracking: the path and the controller's settings.
+    Scenario circle = *findScenario("circle");
+    circle.gains.beta = 7.98999;
+    QCOMPARE(labelledByContent(circle).description,
+             std::string("Custom tracking of the circle (19), from circle (changed: beta)"));
+    circle.reference.kind = ReferenceKind::Sinusoid;
+    QCOMPARE(labelledByContent(circle).name, std::string("custom-circle"));
+    QVERIFY(labelledByContent(circle).description.find("(changed: reference, beta)") != std::string::npos);
+    // A user's own name is the user's.
+    Scenario mine = moved;
+    mine.name = "my-garage";
+    mine.description = "into the garage";
+    QCOMPARE(labelledByContent(mine).name, mine.name);
+    QCOMPARE(labelledByContent(mine).description, mine.description);
+    QVERIFY(!catalogueOrigin(mine));
+    QCOMPARE(catalogueOrigin(l)->name, std::string("forward-90"));
   }
 
   void missingFileAndUnknownName() {

@@ -7,6 +7,7 @@
 #include "core/robot/pioneer_plant.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
+#include "core/scenario/scenario_label.hpp"
 #include "core/simulation/simulator.hpp"
 
 namespace wmr::cli {
@@ -71,6 +72,8 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s) {
     if (design) s.design = *design;
   }
   applyHorizon(a.horizon, s);
+  // A catalogue scenario that an override or an edited file changed is named as custom.
+  s = labelledByContent(std::move(s));
   if (!compare) return {s};
   // The GUI's compare mode: the two stabilizing designs of the paper side by side.
   std::vector<Scenario> lanes;

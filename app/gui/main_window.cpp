@@ -23,6 +23,7 @@
 #include "app/gui/study_dock.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
+#include "core/scenario/scenario_label.hpp"
 #include "core/stability/conditions.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
@@ -222,7 +223,8 @@ Scenario MainWindow::currentScenario() const {
   Scenario s = base_;
   experiment_->applyTo(s);
   controller_->applyTo(s);
-  return s;
+  // A dragged goal or an edited weight makes a preset custom: its name and description say so.
+  return labelledByContent(std::move(s));
 }
 
 SolverOptions MainWindow::currentSolverOptions() const {

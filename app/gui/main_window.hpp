@@ -5,9 +5,13 @@
 // weights change, and drives a RunSession.
 #include <QDateTime>
 #include <QMainWindow>
+#include <QPointer>
+#include <QProgressDialog>
+#include <cstdint>
 #include <vector>
 
 #include "app/gui/plant_factory.hpp"
+#include "app/gui/run_files.hpp"
 #include "app/gui/run_session.hpp"
 #include "core/nmpc/solver_options.hpp"
 #include "core/scenario/scenario.hpp"
@@ -36,6 +40,7 @@ namespace wmr::gui {
 class HelpBrowser;
 class RecentFiles;
 class RobotLink;
+class RunLoader;
 class RobotStatusLine;
 class Scrubber;
 class SettingsUndo;
@@ -103,6 +108,11 @@ class MainWindow : public QMainWindow {
   QString openRun(const QStringList& paths);
   // Saved runs drawn beside the current run for comparison; they stay until cleared.
   QString overlayRun(const QStringList& paths);
+  // main_window_run_files.cpp: logs larger than this together are read on a worker thread
+  // behind a progress dialog with Cancel; openRun and overlayRun then return at once (an
+  // empty message), and the run appears when it has been read, or the error is shown then.
+  static constexpr std::uint64_t kBackgroundBytes = std::uint64_t(8) << 20;
+  RunLoader* runLoader() const { return loader_; }
   void clearOverlays();
   // The user guide at the section of the focused panel (F1), or at `section`.
   void showHelp(const QString& section = {});
@@ -159,6 +169,9 @@ class MainWindow : public QMainWindow {
   // main_window_files.cpp
   void buildFileSupport();  // scrubber, recent files, undo stack, title, shortcuts
   void openRunDialog(bool overlay);
+  void readRunsInBackground(const QStringList& paths, bool overlay);
+  QString showOpenedRun(const QStringList& paths, std::vector<OpenedRun> runs);
+  QString showOverlaidRun(const QStringList& paths, std::vector<OpenedRun> runs);
   void redrawWithOverlays();
   void setDocument(const QString& name);
   void updateTitle();
@@ -196,6 +209,8 @@ class MainWindow : public QMainWindow {
   RecentFiles* recent_ = nullptr;
   SettingsUndo* undo_ = nullptr;
   HelpBrowser* help_ = nullptr;
+  RunLoader* loader_ = nullptr;
+  QPointer<QProgressDialog> loadDialog_;  // while a large log is read
   QString document_;  // the scenario, file or run the title names
   std::vector<widgets::MetricsColumn> overlayColumns_;  // Table I of the overlaid runs
   StudyDock* study_ = nullptr;

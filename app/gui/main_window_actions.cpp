@@ -134,7 +134,7 @@ void MainWindow::saveScenario() {
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Save scenario"),
       settings.value("files/dir", QDir::homePath()).toString() + "/" +
-          QString::fromStdString(base_.name.empty() ? "scenario" : base_.name) + ".wmr.json",
+          QString::fromStdString(currentScenario().name.empty() ? "scenario" : currentScenario().name) + ".wmr.json",
       tr("Scenario files (*.wmr.json *.json)"));  // .wmr.json: the desktop's MIME type
   if (path.isEmpty()) return;
   settings.setValue("files/dir", QFileInfo(path).absolutePath());
@@ -143,7 +143,7 @@ void MainWindow::saveScenario() {
 
 // Exports are of the run, whatever the panels show now.
 std::string MainWindow::runName() const {
-  const std::string& n = session_->laneCount() > 0 ? session_->scenario(0).name : base_.name;
+  const std::string n = session_->laneCount() > 0 ? session_->scenario(0).name : currentScenario().name;
   return n.empty() ? "run" : n;
 }
 

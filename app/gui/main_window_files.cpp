@@ -1,6 +1,6 @@
-// The window's files and helpers around them: scenario files and run logs opened and saved,
-// recent files, the title with its unsaved-changes mark, undo and redo of setting edits,
-// scrubbing, the built-in help and the window icon.
+// The window's files and helpers around them: scenario files opened and saved (run logs:
+// main_window_run_files.cpp), recent files, the title with its unsaved-changes mark, undo
+// and redo of setting edits, scrubbing, the built-in help and the window icon.
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -18,6 +18,7 @@
 #include "app/gui/main_window.hpp"
 #include "app/gui/recent_files.hpp"
 #include "app/gui/run_files.hpp"
+#include "app/gui/run_loader.hpp"
 #include "app/gui/scrubber.hpp"
 #include "app/gui/settings_undo.hpp"
 #include "core/experiment/metrics.hpp"
@@ -74,6 +75,7 @@ void MainWindow::buildFileSupport() {
     }
   });
 
+  loader_ = new RunLoader(this);
   openRunAct_ = new QAction(tr("Open &run…"), this);
   openRunAct_->setObjectName("openRunAction");
   openRunAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
@@ -167,93 +169,6 @@ bool MainWindow::saveScenarioFile(const QString& path) {
     QMessageBox::warning(this, tr("Cannot save scenario"), QString::fromUtf8(e.what()));
   }
   return false;
-}
-
-void MainWindow::openRunDialog(bool overlay) {
-  QSettings settings;
-  const QStringList paths = QFileDialog::getOpenFileNames(
-      this, overlay ? tr("Overlay run") : tr("Open run"),
-      settings.value("files/dir", QDir::homePath()).toString(),
-      tr("Run logs (*.csv);;All files (*)"));
-  if (paths.isEmpty()) return;
-  settings.setValue("files/dir", QFileInfo(paths.first()).absolutePath());
-  const QString e = overlay ? overlayRun(paths) : openRun(paths);
-  if (!e.isEmpty()) QMessageBox::warning(this, overlay ? tr("Cannot overlay run") : tr("Cannot open run"), e);
-}
-
-QString MainWindow::openRun(const QStringList& paths) {
-  std::vector<OpenedRun> runs;
-  try {
-    runs = readRunFiles(paths);
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot open run: %1").arg(QString::fromUtf8(e.what())), 10000);
-    return QString::fromUtf8(e.what());
-  }
-  if (runs.empty()) return tr("no file given");
-  // Equality before region, as compare mode runs them.
-  std::stable_sort(runs.begin(), runs.end(), [](const OpenedRun& a, const OpenedRun& b) {
-    return a.lane.description.scenario.design < b.lane.description.scenario.design;
-  });
-  const OpenedRun& first = runs.front();
-  {
-    SettingsUndo::Batch batch(undo_, tr("Open run %1").arg(QFileInfo(first.path).fileName()));
-    applyScenario(first.lane.description.scenario);
-    const bool compare = runs.size() == 2 && runs[0].lane.description.scenario.design == TerminalDesign::Equality &&
-                         runs[1].lane.description.scenario.design == TerminalDesign::Region;
-    const TerminalDesign d = first.lane.description.scenario.design;
-    controller_->setDesignChoice(compare ? DesignChoice::Compare
-                                 : d == TerminalDesign::Equality ? DesignChoice::Equality
-                                 : d == TerminalDesign::Region   ? DesignChoice::Region
-                                                                 : DesignChoice::None);
-    controller_->setSolverOptions(first.lane.description.solver);
-    if (first.lane.description.simulator) simulator_->setOptions(*first.lane.description.simulator);
-  }
-  undo_->markClean();
-  std::vector<RunSession::RecordedLane> lanes;
-  for (OpenedRun& r : runs) lanes.push_back(std::move(r.lane));
-  session_->load(std::move(lanes));
-  prepareViews({});
-  onFinished();
-  scrub_->sync();
-  QStringList names;
-  for (const QString& p : paths) {
-    names << QFileInfo(p).fileName();
-    recent_->add(p);
-  }
-  setDocument(names.join(", "));
-  QString from = first.info.app.empty() ? tr("a log without metadata")
-                                        : QStringLiteral("%1 %2").arg(QString::fromStdString(first.info.app),
-                                                                      QString::fromStdString(first.info.version));
-  if (!first.info.date.empty()) from += tr(", %1").arg(QString::fromStdString(first.info.date));
-  statusBar()->showMessage(tr("Opened %1 (%2): use the slider or the arrow keys to scrub")
-                               .arg(names.join(", "), from), 10000);
-  return {};
-}
-
-QString MainWindow::overlayRun(const QStringList& paths) {
-  std::vector<OpenedRun> runs;
-  try {
-    runs = readRunFiles(paths);
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot overlay run: %1").arg(QString::fromUtf8(e.what())), 10000);
-    return QString::fromUtf8(e.what());
-  }
-  std::vector<RunTrace> traces = session_->overlays();
-  std::vector<RunTrace> added = overlayTraces(runs);
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const RunDescription& d = runs[i].lane.description;
-    const RunMetrics m = computeMetrics(d.scenario, runs[i].lane.records, d.outcome);
-    QString outcome = QString::fromUtf8(toString(d.outcome.end));
-    if (!d.outcome.message.empty()) outcome += ": " + QString::fromStdString(d.outcome.message);
-    overlayColumns_.push_back({added[i].label, added[i].color, m, outcome});
-    traces.push_back(std::move(added[i]));
-  }
-  session_->setOverlays(std::move(traces));
-  redrawWithOverlays();
-  clearOverlayAct_->setEnabled(true);
-  for (const QString& p : paths) recent_->add(p);
-  statusBar()->showMessage(tr("Overlaid %1 (dashed)").arg(paths.join(", ")), 10000);
-  return {};
 }
 
 void MainWindow::clearOverlays() {

@@ -1,19 +1,23 @@
 #include "app/gui/run_files.hpp"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <algorithm>
+#include <cmath>
 
 #include "core/scenario/catalogue.hpp"
+#include "core/scenario/limits.hpp"
+#include "core/scenario/scenario_label.hpp"
 
 namespace wmr::gui {
 
-OpenedRun readRunFile(const QString& path) {
+OpenedRun readRunFile(const QString& path, const CsvProgress& progress) {
   OpenedRun r;
   r.path = path;
   const QString name = QFileInfo(path).fileName();
   CsvLog log;
   try {
-    log = readCsvLog(path.toStdString());
+    log = readCsvLog(path.toStdString(), progress);
     r.info = describeLog(log, path.toStdString());
   } catch (const CsvLogError& e) {
     throw std::runtime_error(QStringLiteral("%1%2: %3")
@@ -21,7 +25,12 @@ OpenedRun readRunFile(const QString& path) {
                                       QString::fromStdString(e.reason))
                                  .toStdString());
   }
-  if (log.records.empty()) throw std::runtime_error(name.toStdString() + ": the log holds no steps");
+  if (log.records.empty())
+    throw std::runtime_error(name.toStdString() + ": the log holds no steps" +
+                             (log.truncatedLine ? " (it ends inside line " + std::to_string(log.truncatedLine) +
+                                                      ", its first row)"
+                                                : std::string()));
+  if (log.truncatedLine) r.truncation = name + ": " + QString::fromStdString(truncationNote(log));
   RunDescription& d = r.lane.description;
   r.hasScenario = r.info.scenario.has_value();
   if (r.info.scenario) {
@@ -32,7 +41,8 @@ OpenedRun readRunFile(const QString& path) {
     d.scenario.name = QFileInfo(path).completeBaseName().toStdString();
     d.scenario.description = "a run log without metadata";
     d.scenario.design = r.info.design.value_or(TerminalDesign::Equality);
-    if (log.records.size() > 1) d.scenario.dt = log.records[1].t - log.records[0].t;
+    if (log.records.size() > 1 && limits::kDt.contains(log.records[1].t - log.records[0].t))
+      d.scenario.dt = log.records[1].t - log.records[0].t;
     d.scenario.duration = log.records.back().t + d.scenario.dt;
   }
   d.app = r.info.app;
@@ -46,10 +56,61 @@ OpenedRun readRunFile(const QString& path) {
   return r;
 }
 
-std::vector<OpenedRun> readRunFiles(const QStringList& paths) {
+std::uint64_t runFilesSize(const QStringList& paths) {
+  std::uint64_t bytes = 0;
+  for (const QString& p : paths) bytes += std::uint64_t(std::max<qint64>(0, QFileInfo(p).size()));
+  return bytes;
+}
+
+std::vector<OpenedRun> readRunFiles(const QStringList& paths, const CsvProgress& progress) {
   std::vector<OpenedRun> out;
-  for (const QString& p : paths) out.push_back(readRunFile(p));
+  const std::uint64_t total = runFilesSize(paths);
+  std::uint64_t before = 0;
+  for (const QString& p : paths) {
+    CsvProgress each;
+    if (progress) each = [&](std::uint64_t read, std::uint64_t) { return progress(before + read, total); };
+    out.push_back(readRunFile(p, each));
+    before += std::uint64_t(std::max<qint64>(0, QFileInfo(p).size()));
+  }
   return out;
+}
+
+QString differentScenarios(const std::vector<OpenedRun>& runs) {
+  if (runs.size() < 2) return {};
+  const Scenario& first = runs.front().lane.description.scenario;
+  std::vector<std::string> changed;
+  for (const OpenedRun& r : runs)
+    for (const std::string& d : contentDifferences(first, r.lane.description.scenario))
+      if (std::find(changed.begin(), changed.end(), d) == changed.end()) changed.push_back(d);
+  if (changed.empty()) return {};
+  QStringList each, what;
+  for (const OpenedRun& r : runs) {
+    const Scenario& s = r.lane.description.scenario;
+    each << QStringLiteral("%1: %2 (%3), %4")
+                .arg(QFileInfo(r.path).fileName(), QString::fromStdString(s.name),
+                     QString::fromUtf8(toString(s.design).data()), QString::fromStdString(s.description));
+  }
+  for (const std::string& d : changed) what << QString::fromStdString(d);
+  return QCoreApplication::translate("wmr::gui::RunFiles",
+                                     "These logs are runs of different scenarios (they differ in %1), not one "
+                                     "compare run of the designs on one scenario:\n%2\nOpen one of them and "
+                                     "overlay the other (File > Overlay run) to see them side by side.")
+      .arg(what.join(", "), each.join("\n"));
+}
+
+Scenario settableScenario(Scenario s, QString* note) {
+  // The longest duration that limits.hpp lets a run have at this dt and N.
+  const double steps = std::min(limits::kMaxSteps, std::floor(limits::kMaxHorizonSteps / std::max(1, s.N)));
+  const double longest = std::min(limits::kDuration.hi, steps * s.dt);
+  if (limits::kDuration.contains(s.duration) && !limits::runSizeError(s)) return s;
+  if (note)
+    *note = QCoreApplication::translate("wmr::gui::RunFiles",
+                                        "the log lasts %1 s, longer than a run can be set to: it is shown whole, "
+                                        "and Duration holds the longest run at this dt and N (%2 s)")
+                .arg(s.duration, 0, 'g', 6)
+                .arg(longest, 0, 'g', 6);
+  s.duration = longest;
+  return s;
 }
 
 // Colour-blind safe, and none of the live designs' blue and orange.

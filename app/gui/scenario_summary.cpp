@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <numbers>
 
+#include "core/scenario/scenario_label.hpp"
+
 namespace wmr::gui {
 
 namespace {
@@ -31,6 +33,8 @@ bool sameTask(const Scenario& s, const Scenario& base) {
 }
 
 QString scenarioSummary(const Scenario& s, const Scenario& base) {
+  // The catalogue's scenarios, and those made from them, are described by their content.
+  if (catalogueOrigin(s)) return QString::fromStdString(labelledByContent(s).description);
   if (sameTask(s, base) && !base.description.empty()) return QString::fromStdString(base.description);
   switch (s.reference.kind) {
     case ReferenceKind::Parking:

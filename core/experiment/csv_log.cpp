@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <cstring>
 #include <sstream>
+#include <string_view>
 
 namespace wmr {
 
@@ -107,118 +109,176 @@ void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records
 
 namespace {
 
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::string::size_type from = 0;
+// The cells of a line, as views into it: a row is split once and read in place.
+void split(std::string_view line, char sep, std::vector<std::string_view>& out) {
+  out.clear();
+  std::size_t from = 0;
   while (true) {
     const auto at = line.find(sep, from);
-    out.push_back(line.substr(from, at == std::string::npos ? std::string::npos : at - from));
-    if (at == std::string::npos) return out;
+    out.push_back(line.substr(from, at == std::string_view::npos ? std::string_view::npos : at - from));
+    if (at == std::string_view::npos) return;
     from = at + 1;
   }
 }
 
-// std::getline with a bound: a file without newlines (or /dev/zero) is no run log, and must
-// not fill the memory before saying so.
-bool readLine(std::istream& in, std::string& line, int lineNo, const std::string& file) {
-  constexpr std::size_t kMaxLine = std::size_t(64) << 20;  // a plan of N = 2000 is ~0.2 MB
-  line.clear();
-  char c;
-  bool any = false;
-  while (in.get(c)) {
-    any = true;
-    if (c == '\n') break;
-    if (c == '\0') throw CsvLogError(file, lineNo, "binary data: this is not a run log");
-    line.push_back(c);
-    if (line.size() > kMaxLine) throw CsvLogError(file, lineNo, "a line longer than 64 MiB: this is not a run log");
-  }
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  return any;
-}
+// The lines of a stream, read in blocks (a character at a time, a million rows took
+// seconds), with the bytes read so far for progress. A bound on a line's length: a file
+// without newlines (or /dev/zero) is no run log, and must not fill the memory first.
+class LineReader {
+ public:
+  LineReader(std::istream& in, const std::string& file) : in_(in), file_(file), buf_(kBlock) {}
 
-std::string trim(const std::string& s) {
+  // The next line without its "\n" (and "\r"); false at the end. `ended` tells whether a
+  // newline closed it: every row the writer writes ends with one.
+  bool next(std::string& line, bool& ended, int lineNo) {
+    line.clear();
+    ended = false;
+    bool any = false;
+    while (true) {
+      if (at_ == size_ && !fill()) break;
+      any = true;
+      const char* begin = buf_.data() + at_;
+      const char* nl = static_cast<const char*>(std::memchr(begin, '\n', size_ - at_));
+      const std::size_t n = nl ? std::size_t(nl - begin) : size_ - at_;
+      if (std::memchr(begin, '\0', n)) throw CsvLogError(file_, lineNo, "binary data: this is not a run log");
+      line.append(begin, n);
+      at_ += n + (nl ? 1 : 0);
+      if (line.size() > kMaxLine) throw CsvLogError(file_, lineNo, "a line longer than 64 MiB: this is not a run log");
+      if (nl) {
+        ended = true;
+        break;
+      }
+    }
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return any;
+  }
+  std::uint64_t consumed() const { return consumed_ - (size_ - at_); }
+
+ private:
+  static constexpr std::size_t kBlock = std::size_t(1) << 20;
+  static constexpr std::size_t kMaxLine = std::size_t(64) << 20;  // a plan of N = 2000 is ~0.2 MB
+  bool fill() {
+    in_.read(buf_.data(), std::streamsize(buf_.size()));
+    size_ = std::size_t(in_.gcount());
+    at_ = 0;
+    consumed_ += size_;
+    return size_ > 0;
+  }
+  std::istream& in_;
+  const std::string& file_;
+  std::vector<char> buf_;
+  std::size_t at_ = 0, size_ = 0;
+  std::uint64_t consumed_ = 0;
+};
+
+std::string_view trim(std::string_view s) {
   const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return {};
+  if (a == std::string_view::npos) return {};
   const auto b = s.find_last_not_of(" \t\r");
   return s.substr(a, b - a + 1);
+}
+
+using ColumnIndex = std::map<std::string, int, std::less<>>;
+
+std::string quoted(std::string_view v) {
+  std::string q(1, '"');
+  q.append(v);
+  q.push_back('"');
+  return q;
 }
 
 struct RowReader {
   const std::string& file;
   int line;
-  const std::vector<std::string>& cells;
-  const std::map<std::string, int>& index;
+  const std::vector<std::string_view>& cells;
+  const ColumnIndex& index;
 
   [[noreturn]] void fail(const std::string& column, const std::string& why) const {
     throw CsvLogError(file, line, "column " + column + ": " + why);
   }
-  const std::string& cell(const std::string& column) const { return cells[std::size_t(index.at(column))]; }
+  std::string_view cell(std::string_view column) const { return cells[std::size_t(index.find(column)->second)]; }
   double number(const std::string& column) const {
-    const std::string c = trim(cell(column));
+    const std::string_view c = trim(cell(column));
     double v = 0.0;
     const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
     if (c.empty() || r.ec != std::errc() || r.ptr != c.data() + c.size())
-      fail(column, "\"" + c + "\" is not a number");
-    if (!std::isfinite(v)) fail(column, "\"" + c + "\" is not a finite number");
+      fail(column, quoted(c) + " is not a number");
+    if (!std::isfinite(v)) fail(column, quoted(c) + " is not a finite number");
     return v;
   }
   std::vector<double> list(const std::string& column) const {
     std::vector<double> out;
-    std::istringstream is(cell(column));
-    std::string word;
-    while (is >> word) {
+    const std::string_view c = cell(column);
+    const char* p = c.data();
+    const char* const end = p + c.size();
+    while (true) {
+      while (p != end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+      if (p == end) return out;
+      const char* word = p;
+      while (p != end && *p != ' ' && *p != '\t' && *p != '\r') ++p;
       double v = 0.0;
-      const auto r = std::from_chars(word.data(), word.data() + word.size(), v);
-      if (r.ec != std::errc() || r.ptr != word.data() + word.size() || !std::isfinite(v))
-        fail(column, "\"" + word + "\" is not a finite number");
+      const auto r = std::from_chars(word, p, v);
+      if (r.ec != std::errc() || r.ptr != p || !std::isfinite(v))
+        fail(column, quoted(std::string_view(word, std::size_t(p - word))) + " is not a finite number");
       out.push_back(v);
     }
-    return out;
   }
 };
 
 SolveStatus parseStatus(const RowReader& r) {
-  const std::string s = trim(r.cell("status"));
+  const std::string_view s = trim(r.cell("status"));
   for (SolveStatus st : {SolveStatus::Solved, SolveStatus::SolvedAcceptable, SolveStatus::Infeasible,
                          SolveStatus::IterationLimit, SolveStatus::TimeLimit,
                          SolveStatus::NumericalError, SolveStatus::InvalidProblem})
     if (s == toString(st)) return st;
-  r.fail("status", "unknown solver status \"" + s + "\"");
+  r.fail("status", "unknown solver status " + quoted(s));
 }
 
 StepResult::Fallback parseFallback(const RowReader& r) {
-  const std::string s = trim(r.cell("fallback"));
+  const std::string_view s = trim(r.cell("fallback"));
   for (auto f : {StepResult::Fallback::None, StepResult::Fallback::PreviousPlan, StepResult::Fallback::Stop})
     if (s == fallbackName(f)) return f;
-  r.fail("fallback", "unknown fallback \"" + s + "\" (none, previous-plan or stop)");
+  r.fail("fallback", "unknown fallback " + quoted(s) + " (none, previous-plan or stop)");
 }
 
 }  // namespace
 
-CsvLog readCsvLog(std::istream& in, const std::string& file) {
+CsvLog readCsvLog(std::istream& in, const std::string& file, const CsvProgress& progress) {
   CsvLog log;
+  std::uint64_t total = 0;
+  if (progress) {
+    const auto here = in.tellg();
+    if (here != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
+      total = std::uint64_t(in.tellg() - here);
+      in.seekg(here);
+    }
+    in.clear();
+  }
+  LineReader lines(in, file);
   std::string line;
+  bool ended = false;
   int lineNo = 0;
   std::vector<std::string> header;
+  std::vector<std::string_view> cells;
   // Metadata: the comment lines before the header.
-  while (readLine(in, line, lineNo + 1, file)) {
+  while (lines.next(line, ended, lineNo + 1)) {
     ++lineNo;
     if (trim(line).empty()) continue;
     if (line[0] != '#') {
-      header = split(line, ',');
-      for (std::string& h : header) h = trim(h);
+      split(line, ',', cells);
+      for (const std::string_view h : cells) header.emplace_back(trim(h));
       break;
     }
-    const std::string body = line.substr(1);
+    const std::string_view body = std::string_view(line).substr(1);
     const auto colon = body.find(':');
     if (colon == std::string::npos)
       throw CsvLogError(file, lineNo, "a metadata line reads \"# key: value\"");
-    const std::string key = trim(body.substr(0, colon));
+    const std::string key(trim(body.substr(0, colon)));
     if (key.empty()) throw CsvLogError(file, lineNo, "a metadata line without a key");
-    log.metadata.set(key, trim(body.substr(colon + 1)));
+    log.metadata.set(key, std::string(trim(body.substr(colon + 1))));
   }
   if (header.empty()) throw CsvLogError(file, 0, "no header row: this is not a run log (empty file?)");
-  std::map<std::string, int> index;
+  ColumnIndex index;
   for (std::size_t i = 0; i < header.size(); ++i) index.emplace(header[i], int(i));
   const auto& cols = csvColumns();
   // The plan columns are the newest; a log without them loads without the horizon.
@@ -228,10 +288,19 @@ CsvLog readCsvLog(std::istream& in, const std::string& file) {
     if (!index.count(c))
       throw CsvLogError(file, lineNo, "the header has no column \"" + c + "\": this is not a run log of WMR-NMPC Lab");
   }
-  while (readLine(in, line, lineNo + 1, file)) {
+  constexpr int kRowsPerReport = 2048;
+  while (lines.next(line, ended, lineNo + 1)) {
     ++lineNo;
+    if (progress && lineNo % kRowsPerReport == 0 && !progress(lines.consumed(), total))
+      throw CsvLogCancelled(file);
+    // Every row the writer writes ends with a newline: a last line without one was cut off
+    // (a run killed while writing), and the rows before it are the log.
+    if (!ended) {
+      if (!trim(line).empty() && line[0] != '#') log.truncatedLine = lineNo;
+      break;
+    }
     if (trim(line).empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = split(line, ',');
+    split(line, ',', cells);
     if (cells.size() != header.size())
       throw CsvLogError(file, lineNo, std::to_string(cells.size()) + " cells where the header has " +
                                           std::to_string(header.size()));
@@ -258,8 +327,8 @@ CsvLog readCsvLog(std::istream& in, const std::string& file) {
     s.fallback = parseFallback(r);
     s.constraintViolation = r.number("violation");
     const ErrorState xeT(r.number("x_eT"), r.number("y_eT"), r.number("theta_eT"));
-    const std::string inside = trim(r.cell("terminal_in_region"));
-    if (inside != "0" && inside != "1") r.fail("terminal_in_region", "is \"" + inside + "\", not 0 or 1");
+    const std::string_view inside = trim(r.cell("terminal_in_region"));
+    if (inside != "0" && inside != "1") r.fail("terminal_in_region", "is " + quoted(inside) + ", not 0 or 1");
     if (hasPlan) {
       const std::vector<double> px = r.list("plan_x"), py = r.list("plan_y"), pt = r.list("plan_theta");
       if (px.size() != py.size() || px.size() != pt.size())
@@ -277,15 +346,24 @@ CsvLog readCsvLog(std::istream& in, const std::string& file) {
     log.records.push_back(std::move(rec));
   }
   if (in.bad()) throw CsvLogError(file, lineNo, "read error");
+  if (progress) progress(lines.consumed(), total);
   return log;
 }
 
-CsvLog readCsvLog(const std::string& path) {
+CsvLog readCsvLog(const std::string& path, const CsvProgress& progress) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw CsvLogError(path, 0, "is a folder, not a run log");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CsvLogError(path, 0, "cannot open the file");
-  return readCsvLog(in, path);
+  return readCsvLog(in, path, progress);
+}
+
+std::string truncationNote(const CsvLog& log) {
+  if (log.truncatedLine == 0) return {};
+  const std::size_t n = log.records.size();
+  return "truncated: the log ends inside line " + std::to_string(log.truncatedLine) +
+         " (as when a run is stopped while writing); its " + std::to_string(n) + " complete row" +
+         (n == 1 ? "" : "s") + " before it are read, line " + std::to_string(log.truncatedLine) + " is not";
 }
 
 }  // namespace wmr

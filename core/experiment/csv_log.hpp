@@ -4,6 +4,8 @@
 // read_csv(comment='#'); spreadsheets and PlotJuggler skip or show the comment lines and
 // take `t` as the time column. readCsvLog() reads every log this file writes, and logs
 // without metadata or without the plan columns (older ones), back into StepRecords.
+#include <cstdint>
+#include <functional>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
@@ -53,10 +55,27 @@ struct CsvLog {
   // of predictedErrors), terminalRegion (recomputed from it, matching the logged flag) and,
   // when the plan columns are present, predictedStates.
   std::vector<StepRecord> records;
+  // A log whose last line has no newline was cut off mid-row (a run killed while writing):
+  // `records` are its complete rows and this is the 1-based line of the cut one; 0 for a
+  // whole log. A malformed row elsewhere is an error, not a truncation.
+  int truncatedLine = 0;
 };
 
-// Throws CsvLogError; `file` names the source in messages.
-CsvLog readCsvLog(std::istream& in, const std::string& file = {});
-CsvLog readCsvLog(const std::string& path);
+// What a reader of a large log hears now and then: the bytes read and the file's size (0
+// when the stream cannot say). Returning false cancels the reading (CsvLogCancelled).
+using CsvProgress = std::function<bool(std::uint64_t bytesRead, std::uint64_t bytesTotal)>;
+
+struct CsvLogCancelled : std::runtime_error {
+  explicit CsvLogCancelled(const std::string& file)
+      : std::runtime_error((file.empty() ? std::string("the log") : file) + ": reading cancelled") {}
+};
+
+// Throws CsvLogError, or CsvLogCancelled when `progress` returned false; `file` names the
+// source in messages.
+CsvLog readCsvLog(std::istream& in, const std::string& file = {}, const CsvProgress& progress = {});
+CsvLog readCsvLog(const std::string& path, const CsvProgress& progress = {});
+
+// "truncated: the log ends inside line 97 ..." for a cut-off log; empty for a whole one.
+std::string truncationNote(const CsvLog& log);
 
 }  // namespace wmr

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scenario/scenario_io.hpp"
+#include "core/scenario/scenario_label.hpp"
 
 namespace wmr {
 
@@ -31,7 +32,8 @@ std::string nowUtc() {
 }  // namespace
 
 CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
-  const Scenario& s = d.scenario;
+  // The name and description that the scenario's content calls for, whoever ran it.
+  const Scenario s = labelledByContent(d.scenario);
   CsvMetadata m;
   m.set("format", kLogFormat);
   m.set("app", d.app);
@@ -163,7 +165,8 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
   }
   if (const std::string* j = m.find("scenario.json")) {
     try {
-      out.scenario = scenarioFromJson(*j);
+      // A log written before names followed content may call a changed scenario "forward-90".
+      out.scenario = labelledByContent(scenarioFromJson(*j));
     } catch (const ScenarioError& e) {
       r.fail("scenario.json", e.what());
     } catch (const std::exception& e) {
