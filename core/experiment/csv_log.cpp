@@ -1,5 +1,7 @@
 #include "core/experiment/csv_log.hpp"
 
+#include "core/scenario/limits.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -187,17 +189,35 @@ std::string quoted(std::string_view v) {
   return q;
 }
 
+// A column's cell by its name, the name looked up in the header once per log: the row
+// readers name columns by string literals, whose addresses stand for them after that.
+class Columns {
+ public:
+  explicit Columns(const ColumnIndex& index) : index_(index) {}
+  int operator()(const char* name) const {
+    for (const auto& [n, i] : seen_)
+      if (n == name) return i;
+    const int i = index_.find(std::string_view(name))->second;
+    seen_.emplace_back(name, i);
+    return i;
+  }
+
+ private:
+  const ColumnIndex& index_;
+  mutable std::vector<std::pair<const char*, int>> seen_;
+};
+
 struct RowReader {
   const std::string& file;
   int line;
   const std::vector<std::string_view>& cells;
-  const ColumnIndex& index;
+  const Columns& index;
 
   [[noreturn]] void fail(const std::string& column, const std::string& why) const {
     throw CsvLogError(file, line, "column " + column + ": " + why);
   }
-  std::string_view cell(std::string_view column) const { return cells[std::size_t(index.find(column)->second)]; }
-  double number(const std::string& column) const {
+  std::string_view cell(const char* column) const { return cells[std::size_t(index(column))]; }
+  double number(const char* column) const {
     const std::string_view c = trim(cell(column));
     double v = 0.0;
     const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
@@ -206,7 +226,7 @@ struct RowReader {
     if (!std::isfinite(v)) fail(column, quoted(c) + " is not a finite number");
     return v;
   }
-  std::vector<double> list(const std::string& column) const {
+  std::vector<double> list(const char* column) const {
     std::vector<double> out;
     const std::string_view c = cell(column);
     const char* p = c.data();
@@ -288,6 +308,16 @@ CsvLog readCsvLog(std::istream& in, const std::string& file, const CsvProgress& 
     if (!index.count(c))
       throw CsvLogError(file, lineNo, "the header has no column \"" + c + "\": this is not a run log of WMR-NMPC Lab");
   }
+  const Columns columns(index);
+  std::uint64_t fileBytes = total;
+  if (!progress) {
+    const auto here = in.tellg();
+    if (here != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
+      fileBytes = std::uint64_t(in.tellg());
+      in.seekg(here);
+    }
+    in.clear();
+  }
   constexpr int kRowsPerReport = 2048;
   while (lines.next(line, ended, lineNo + 1)) {
     ++lineNo;
@@ -304,7 +334,12 @@ CsvLog readCsvLog(std::istream& in, const std::string& file, const CsvProgress& 
     if (cells.size() != header.size())
       throw CsvLogError(file, lineNo, std::to_string(cells.size()) + " cells where the header has " +
                                           std::to_string(header.size()));
-    const RowReader r{file, lineNo, cells, index};
+    // Rows are of about one length: a long log is not grown (and moved) twenty times over.
+    // At most a run's steps (limits.hpp), should the first row be a short one.
+    if (log.records.empty() && fileBytes > 0)
+      log.records.reserve(std::size_t(std::min<std::uint64_t>(fileBytes / (line.size() + 1) + 16,
+                                                              std::uint64_t(limits::kMaxSteps) + 16)));
+    const RowReader r{file, lineNo, cells, columns};
     StepRecord rec;
     rec.k = int(log.records.size());
     rec.t = r.number("t");
