@@ -25,6 +25,9 @@ std::string logOf(int n) {
   for (int i = 0; i < n; ++i) text += "# key." + std::to_string(i) + ": " + std::to_string(i) + "\n";
   std::ostringstream rows;
   std::vector<StepRecord> one(1);
+  one[0].solve.status = SolveStatus::Solved;  // a solved step has its cost and (18) flag
+  one[0].solve.cost = 1.0;
+  one[0].solve.terminalRegion = RegionMembership{};
   one[0].solve.predictedErrors.push_back(ErrorState::Zero());
   writeCsvLog(rows, one);
   return text + rows.str();

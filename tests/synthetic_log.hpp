@@ -21,7 +21,9 @@ inline std::vector<StepRecord> syntheticRun(int rows, int plan) {
     r.ref.theta = 1.5707963267948966;
     r.xe = ErrorState(0.1 * s, -0.1 * c, 0.01 * s * c);
     r.u = Control(0.6 * c, -0.7 * s);
+    r.solve.status = SolveStatus::Solved;  // a solved step has its cost and (18) flag
     r.solve.cost = 1.0 / (1.0 + k);
+    r.solve.terminalRegion = RegionMembership{};
     r.solve.iterations = 5 + k % 7;
     r.solve.solveMs = 0.5 + 0.25 * s * s;
     r.solve.constraintViolation = 1e-9 * c * c;

@@ -3,6 +3,7 @@
 // process. Checked on the wire (the emulator's journal: VEL 0, RVEL 0, ENABLE 0, then CLOSE,
 // nothing after), in the log (every step up to the stop, the outcome), and in the exit code.
 // And a run of 10^6 steps whose memory stays flat.
+#include <QDir>
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -10,6 +11,7 @@
 #include <csignal>
 #include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -135,6 +137,51 @@ class TestCliSignals : public QObject {
     QVERIFY2(QString::fromStdString(log.outcome.message).contains("unfinished"), log.outcome.message.c_str());
     // 3 s of driving at dt = 0.2 s is 15 steps; at most 1 s of them may be missing.
     QVERIFY2(log.outcome.steps >= 9, qPrintable(QString("%1 steps, %2 SIPs before").arg(log.outcome.steps).arg(before)));
+  }
+
+  // Nothing hangs before a run: a FIFO is no scenario or options file, and a FIFO as the log
+  // is taken only when somebody reads it. A full stdout is a failure, not a success.
+  void fifosAndFullOutputs() {
+    QTemporaryDir dir;
+    const QByteArray fifo = QDir(dir.path()).filePath("pipe").toUtf8();
+    QCOMPARE(::mkfifo(fifo.constData(), 0600), 0);
+    const auto cli = [](const QStringList& args) {
+      QProcess p;
+      p.start(WMR_CLI, args);
+      p.waitForFinished(20000);
+      return std::pair<int, QString>(p.state() == QProcess::NotRunning ? p.exitCode() : -1,
+                                     QString::fromUtf8(p.readAllStandardError()));
+    };
+    auto [code, err] = cli({"run", "--scenario", QString::fromUtf8(fifo), "--quiet"});
+    QCOMPARE(code, 65);
+    QVERIFY2(err.contains("is a FIFO (a named pipe), not a file"), qPrintable(err));
+    std::tie(code, err) = cli({"run", "--scenario", "forward-90", "--solver", "ipopt", "--ipopt-options",
+                               QString::fromUtf8(fifo), "--quiet"});
+    QCOMPARE(code, 64);
+    QVERIFY2(err.contains("FIFO"), qPrintable(err));
+    std::tie(code, err) = cli({"run", "--scenario", "forward-90", "--duration", "3", "--csv",
+                               QString::fromUtf8(fifo), "--quiet"});
+    QCOMPARE(code, 64);
+    QVERIFY2(err.contains("a FIFO that nobody reads"), qPrintable(err));
+    // With a reader, the log goes through the pipe.
+    QProcess reader;
+    reader.start("cat", {QString::fromUtf8(fifo)});
+    QVERIFY(reader.waitForStarted());
+    QTest::qWait(200);
+    std::tie(code, err) = cli({"run", "--scenario", "forward-90", "--duration", "3", "--csv",
+                               QString::fromUtf8(fifo), "--quiet"});
+    QCOMPARE(code, 0);
+    QVERIFY(reader.waitForFinished(10000));
+    QVERIFY(reader.readAllStandardOutput().contains("# outcome: completed"));
+    // stdout on a full disk: every verb that prints says so.
+    for (const QStringList& args : {QStringList{"scenarios"}, QStringList{"conditions", "--scenario", "circle"},
+                                     QStringList{"--help"}, QStringList{"run", "--help"}}) {
+      QProcess p;
+      p.setStandardOutputFile("/dev/full");
+      p.start(WMR_CLI, args);
+      QVERIFY(p.waitForFinished(20000));
+      QVERIFY2(p.exitCode() == 70, qPrintable(args.join(' ')));
+    }
   }
 
   // 10^6 steps keep about the memory of 10^4: the records are not kept, the metrics take

@@ -539,6 +539,9 @@ class TestCsvLog : public QObject {
     QVERIFY(m.find("solver.ipopt_options_content"));
     QCOMPARE(*m.find("solver.ipopt_options_content"), std::string("tol=1e-07; max_iter=50"));
     std::vector<StepRecord> one(1);
+    one[0].solve.status = SolveStatus::Solved;  // a solved step has its cost and (18) flag
+    one[0].solve.cost = 1.0;
+    one[0].solve.terminalRegion = RegionMembership{};
     one[0].solve.predictedErrors.push_back(ErrorState::Zero());
     const LoggedRun info = describeLog(read(write(one, m)));
     QVERIFY(info.solver.ipoptOptionsFile.empty());
@@ -559,6 +562,9 @@ class TestCsvLog : public QObject {
     for (int i = 0; i < n; ++i) text += "# k" + std::to_string(i) + ": " + std::to_string(3 * i) + "\n";
     text += "# k7: again\n";
     std::vector<StepRecord> one(1);
+    one[0].solve.status = SolveStatus::Solved;  // a solved step has its cost and (18) flag
+    one[0].solve.cost = 1.0;
+    one[0].solve.terminalRegion = RegionMembership{};
     one[0].solve.predictedErrors.push_back(ErrorState::Zero());
     text += write(one, {});
     const CsvLog log = read(std::move(text));

@@ -97,6 +97,9 @@ void writeLongLog(const QString& path, int rows) {
     r.u = Control(0.25, -0.125);
     r.solve.iterations = 7;
     r.solve.solveMs = 1.5;
+    r.solve.status = SolveStatus::Solved;  // a solved step has its cost and (18) flag
+    r.solve.cost = 0.5;
+    r.solve.terminalRegion = RegionMembership{};
   }
   writeCsvLog(path.toStdString(), records);
 }

@@ -8,7 +8,27 @@
 #include "app/common/exit_codes.hpp"
 #include "core/scenario/scenario_io.hpp"
 
+namespace {
+
+int runVerbs(int argc, char** argv);
+
+}  // namespace
+
+// Whatever a verb printed (scenarios, conditions, --help, --version), the program has only
+// succeeded if it reached its reader: a full disk or a closed pipe is a failure (70).
 int main(int argc, char** argv) {
+  const int code = runVerbs(argc, argv);
+  std::cout.flush();
+  if (!std::cout && code == wmr::exitcode::kOk) {
+    std::cerr << "wmr-nmpc-cli: error while writing to standard output\n";
+    return wmr::exitcode::kFailure;
+  }
+  return code;
+}
+
+namespace {
+
+int runVerbs(int argc, char** argv) {
   using namespace wmr;
   CLI::App app("stabilizing NMPC for wheeled mobile robots, headless", "wmr-nmpc-cli");
   cli::Program program(
@@ -45,3 +65,5 @@ int main(int argc, char** argv) {
   std::cerr << app.help();
   return program.usageError(app, "no verb given");
 }
+
+}  // namespace

@@ -1,6 +1,7 @@
 #include "core/experiment/csv_log.hpp"
 
 #include "core/scenario/limits.hpp"
+#include "core/util/regular_file.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -380,8 +381,8 @@ CsvLog readCsvLog(std::istream& in, const std::string& file, const CsvProgress& 
       // end (CsvLogStream), over the leading "unfinished" one. Other comments are skipped.
       const std::string body = line.substr(1);
       const auto colon = body.find(':');
-      const std::string key = colon == std::string::npos ? std::string() : trim(body.substr(0, colon));
-      if (!key.empty()) log.metadata.set(key, trim(body.substr(colon + 1)));
+      const std::string key = colon == std::string::npos ? std::string() : std::string(trim(body.substr(0, colon)));
+      if (!key.empty()) log.metadata.set(key, std::string(trim(body.substr(colon + 1))));
       continue;
     }
     split(line, ',', cells);
@@ -447,6 +448,7 @@ CsvLog readCsvLog(std::istream& in, const std::string& file, const CsvProgress& 
 CsvLog readCsvLog(const std::string& path, const CsvProgress& progress) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw CsvLogError(path, 0, "is a folder, not a run log");
+  if (const std::string why = notARegularFile(path); !why.empty()) throw CsvLogError(path, 0, why);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CsvLogError(path, 0, "cannot open the file");
   return readCsvLog(in, path, progress);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -74,6 +75,13 @@ void checkLogPath(const std::string& path) {
     if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode) && !S_ISCHR(st.st_mode))
       throw std::runtime_error(path + " is not a regular file, a pipe or a device");
     if (::access(path.c_str(), W_OK) != 0) throw std::runtime_error("cannot write " + path);
+    if (S_ISFIFO(st.st_mode)) {
+      // Opened without blocking: with no reader this fails at once (ENXIO) instead of
+      // hanging the run at its first record.
+      const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd < 0) throw std::runtime_error(path + " is a FIFO that nobody reads");
+      ::close(fd);
+    }
     return;
   }
   const fs::path parent = fs::path(path).parent_path();

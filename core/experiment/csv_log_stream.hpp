@@ -49,9 +49,10 @@ class CsvLogStream final : public RunObserver {
   std::chrono::steady_clock::time_point lastFlush_;
 };
 
-// Whether `path` can take a log without opening it (opening a FIFO would block until a
-// reader comes): an existing regular file or FIFO that may be written, or a new name in a
-// directory that may be written. Throws std::runtime_error saying why not.
+// Whether `path` can take a log, without truncating it: an existing regular file or device
+// that may be written, a FIFO that somebody reads (tried without blocking: opening one
+// with no reader would hang the run), or a new name in a directory that may be written.
+// Throws std::runtime_error saying why not.
 void checkLogPath(const std::string& path);
 
 }  // namespace wmr

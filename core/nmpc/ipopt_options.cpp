@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/nmpc/ipopt_option_policy.hpp"
+#include "core/util/regular_file.hpp"
 
 namespace wmr::nmpc {
 
@@ -102,6 +103,8 @@ void applyOptions(Ipopt::IpoptApplication& app, const IpoptOptions& options,
 }
 
 IpoptOptions readOptionsFile(const std::string& path, Ipopt::IpoptApplication& app) {
+  if (const std::string why = notARegularFile(path); !why.empty())
+    throw std::invalid_argument("the Ipopt options file: " + why);
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read the Ipopt options file " + path);
   auto registered = app.RegOptions();

@@ -11,6 +11,7 @@
 #include "core/scenario/json_reader.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/util/json_io.hpp"
+#include "core/util/regular_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -192,6 +193,7 @@ std::string readScenarioText(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ScenarioError("", path + " is a directory, not a scenario file");
+  if (const std::string why = notARegularFile(path); !why.empty()) throw ScenarioError("", why);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError("", "cannot open scenario file " + path);
   // Read at most one byte more than allowed: a pipe or a device has no size to ask for.
