@@ -139,6 +139,26 @@ class TestCliSignals : public QObject {
     QVERIFY2(log.outcome.steps >= 9, qPrintable(QString("%1 steps, %2 SIPs before").arg(log.outcome.steps).arg(before)));
   }
 
+  // bench --json on Ctrl-C: the case that runs is cut, the finished cases are written.
+  void benchWritesTheFinishedCasesOnASignal() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("bench.json");
+    QProcess p;
+    p.start(WMR_CLI, {"bench", "--scenarios", "forward-90,circle,eight", "--designs", "equality,region",
+                      "--N", "10,30,60", "--repeat", "5", "--solver", "ipopt", "--json", json});
+    QVERIFY(p.waitForStarted());
+    QVERIFY(QTest::qWaitFor([&] { return p.readAllStandardOutput().contains("| equality |"); }, 60000));
+    ::kill(pid_t(p.processId()), SIGINT);
+    QVERIFY(p.waitForFinished(30000));
+    QCOMPARE(p.exitCode(), 130);
+    QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("interrupted by SIGINT (Ctrl-C)"));
+    QFile f(json);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    QVERIFY2(text.startsWith('[') && text.trimmed().endsWith(']'), text.left(200).constData());
+    QVERIFY(text.count("\"scenario\"") >= 1 && text.count("\"scenario\"") < 18);
+  }
+
   // Nothing hangs before a run: a FIFO is no scenario or options file, and a FIFO as the log
   // is taken only when somebody reads it. A full stdout is a failure, not a success.
   void fifosAndFullOutputs() {
@@ -159,9 +179,11 @@ class TestCliSignals : public QObject {
                                QString::fromUtf8(fifo), "--quiet"});
     QCOMPARE(code, 64);
     QVERIFY2(err.contains("FIFO"), qPrintable(err));
+    // A FIFO that nobody reads: the run goes on (a robot must not stop for its log), the
+    // log fails at its first record without blocking, and the run exits 70.
     std::tie(code, err) = cli({"run", "--scenario", "forward-90", "--duration", "3", "--csv",
                                QString::fromUtf8(fifo), "--quiet"});
-    QCOMPARE(code, 64);
+    QCOMPARE(code, 70);
     QVERIFY2(err.contains("a FIFO that nobody reads"), qPrintable(err));
     // With a reader, the log goes through the pipe.
     QProcess reader;

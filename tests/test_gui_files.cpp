@@ -100,6 +100,7 @@ void writeLongLog(const QString& path, int rows) {
     r.solve.status = SolveStatus::Solved;  // a solved step has its cost and (18) flag
     r.solve.cost = 0.5;
     r.solve.terminalRegion = RegionMembership{};
+    r.solve.predictedErrors.push_back(ErrorState::Zero());  // the terminal state x_eT
   }
   writeCsvLog(path.toStdString(), records);
 }

@@ -373,7 +373,8 @@ class TestScenarioIo : public QObject {
       loadScenarioFile("/dev/zero");
       QFAIL("/dev/zero was read");
     } catch (const ScenarioError& e) {
-      QVERIFY2(QString(e.what()).contains("1 MiB"), e.what());
+      // A device is no file (it never ends): refused before a byte is read.
+      QVERIFY2(QString(e.what()).contains("is a character device, not a file"), e.what());
     }
   }
 

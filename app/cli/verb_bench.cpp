@@ -7,10 +7,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/cli/common.hpp"
+#include "app/cli/interrupt.hpp"
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
 #include "core/scenario/catalogue.hpp"
@@ -88,6 +90,15 @@ int bench(const BenchArgs& args) {
     if (!jsonOut) throw UsageError("--json: cannot write " + args.json);
   }
 
+  // Ctrl-C or SIGTERM ends the loop that runs and writes the cases finished so far.
+  InterruptWatch interrupt;
+  std::mutex runningMutex;
+  ClosedLoopRunner* running = nullptr;
+  interrupt.onFirst([&](int sig) {
+    std::lock_guard lock(runningMutex);
+    if (running) running->interrupt(InterruptWatch::describe(sig));
+  });
+  const InterruptWatch::Forget forget(interrupt);
   json::Ordered records = json::Ordered::array();
   if (!args.quiet)
     std::cerr << "solver " << ro.solver.solver
@@ -106,15 +117,27 @@ int bench(const BenchArgs& args) {
         RunMetrics m;
         std::vector<std::size_t> starts;  // of each loop in pooled
         std::size_t steps = 0;            // of the shortest loop (they are all alike)
-        for (int rep = 0; rep < repeat; ++rep) {
+        bool cut = false;
+        for (int rep = 0; rep < repeat && !cut; ++rep) {
           Simulator sim;
           ClosedLoopRunner runner(s, sim, ro);
+          {
+            std::lock_guard lock(runningMutex);
+            running = &runner;
+            if (interrupt.signal()) runner.interrupt(InterruptWatch::describe(interrupt.signal()));
+          }
           const RunOutcome out = runner.run();
+          {
+            std::lock_guard lock(runningMutex);
+            running = nullptr;
+          }
+          cut = out.end == RunEnd::Interrupted;
           starts.push_back(pooled.size());
           pooled.insert(pooled.end(), runner.records().begin(), runner.records().end());
           steps = rep == 0 ? runner.records().size() : std::min(steps, runner.records().size());
           if (rep == 0) m = computeMetrics(s, runner.records(), out);
         }
+        if (cut) break;  // an interrupted case is no figure: it is left out
         // Each step of a loop solves the same problem in every repetition, so the median of
         // its repetitions drops what the scheduler added to one of them; the p99 over those
         // medians is the loop's tail without the machine's (docs/performance.md).
@@ -166,6 +189,9 @@ int bench(const BenchArgs& args) {
                                           {"prepare_median_ms", prep.empty() ? 0.0 : summarize(prep).median},
                                           {"prepare_p99_ms", prep.empty() ? 0.0 : summarize(prep).p99}});
       }
+  if (interrupt.signal())
+    std::cerr << "interrupted by " << InterruptWatch::describe(interrupt.signal()) << ": " << records.size()
+              << " cases finished; writing those\n";
   if (!args.json.empty()) {
     jsonOut << json::write(records) << "\n";
     jsonOut.flush();
@@ -174,6 +200,7 @@ int bench(const BenchArgs& args) {
   }
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing the table to stdout");
+  if (interrupt.signal()) return InterruptWatch::exitCode(interrupt.signal());
   return exitcode::kOk;
 }
 

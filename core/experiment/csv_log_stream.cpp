@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -34,7 +35,19 @@ void CsvLogStream::onStep(int lane, const StepRecord& r) {
   if (lane != lane_ || ended_ || !error_.empty()) return;
   if (!started_) {
     started_ = true;
-    out_.open(path_, std::ios::out | std::ios::trunc);
+    struct stat st {};
+    if (::stat(path_.c_str(), &st) == 0 && S_ISFIFO(st.st_mode)) {
+      // A FIFO is opened without blocking: with no reader that fails at once (ENXIO)
+      // where a plain open would hang the run at its first record. The stream opens the
+      // same pipe through the descriptor, which stays open until it has, so that the
+      // reader never sees an end between the two.
+      const int fd = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd < 0) return fail("a FIFO that nobody reads:");
+      out_.open("/proc/self/fd/" + std::to_string(fd), std::ios::out);
+      ::close(fd);
+    } else {
+      out_.open(path_, std::ios::out | std::ios::trunc);
+    }
     if (!out_) return fail("cannot write");
     // The end of the run is not known yet: its steps, final state and velocity are left to
     // the trailer, or, if the program never writes one, to the rows the reader finds.
@@ -75,13 +88,6 @@ void checkLogPath(const std::string& path) {
     if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode) && !S_ISCHR(st.st_mode))
       throw std::runtime_error(path + " is not a regular file, a pipe or a device");
     if (::access(path.c_str(), W_OK) != 0) throw std::runtime_error("cannot write " + path);
-    if (S_ISFIFO(st.st_mode)) {
-      // Opened without blocking: with no reader this fails at once (ENXIO) instead of
-      // hanging the run at its first record.
-      const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);
-      if (fd < 0) throw std::runtime_error(path + " is a FIFO that nobody reads");
-      ::close(fd);
-    }
     return;
   }
   const fs::path parent = fs::path(path).parent_path();

@@ -49,10 +49,10 @@ class CsvLogStream final : public RunObserver {
   std::chrono::steady_clock::time_point lastFlush_;
 };
 
-// Whether `path` can take a log, without truncating it: an existing regular file or device
-// that may be written, a FIFO that somebody reads (tried without blocking: opening one
-// with no reader would hang the run), or a new name in a directory that may be written.
-// Throws std::runtime_error saying why not.
+// Whether `path` can take a log, without opening it (a FIFO would block, a file would be
+// truncated): an existing regular file, FIFO or device that may be written, or a new name
+// in a directory that may be written. Throws std::runtime_error saying why not. (A FIFO
+// that nobody reads fails at the first record, without blocking.)
 void checkLogPath(const std::string& path);
 
 }  // namespace wmr
