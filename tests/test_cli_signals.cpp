@@ -209,6 +209,9 @@ class TestCliSignals : public QObject {
   // 10^6 steps keep about the memory of 10^4: the records are not kept, the metrics take
   // 12 bytes a step (the records took 3.5 KB).
   void longRunMemoryStaysFlat() {
+#if defined(__SANITIZE_ADDRESS__)
+    QSKIP("AddressSanitizer's quarantine keeps freed memory: the bound is the release build's");
+#endif
     QTemporaryDir dir;
     const auto scenarioFile = [&](int steps) {
       const QString path = dir.filePath(QString("rest-%1.wmr.json").arg(steps));

@@ -127,9 +127,10 @@ class TestGuiStudy : public QObject {
     QVERIFY(std::isfinite(m->valueOf(4)));
 
     // Hover: the readout names the cell.
+    // The move is repeated until it lands: on a loaded machine a queued replot can lay the
+    // map out anew between the computed position and the event.
     m->replot();
-    QTest::mouseMove(m, cellCentre(m, 1, 2));
-    QTRY_VERIFY(p->hoverLabel()->text().contains("q22 = 2, alpha = 8"));
+    QTRY_VERIFY((QTest::mouseMove(m, cellCentre(m, 1, 2)), p->hoverLabel()->text().contains("q22 = 2, alpha = 8")));
     QVERIFY(p->hoverLabel()->text().contains("|e|"));
 
     // Click: the main window takes the cell's settings and runs them.

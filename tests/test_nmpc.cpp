@@ -257,10 +257,14 @@ class TestNmpc : public QObject {
     QVERIFY(solver.error().empty());
     Ipopt::ApplicationReturnStatus st = Ipopt::Solve_Succeeded;
     QVERIFY_THROWS_NO_EXCEPTION(st = solver.optimize(other, false));
-    QCOMPARE(int(st), int(Ipopt::Unrecoverable_Exception));
-    QVERIFY2(solver.error().find("Ipopt threw") != std::string::npos &&
-                 solver.error().find("ReOptimizeTNLP") != std::string::npos,
-             solver.error().c_str());
+    // Ipopt 3.11 throws INVALID_WARMSTART here (measured); should another version accept the
+    // re-solve instead, nothing may escape either way, and a throw must read as a failure.
+    if (!solver.error().empty() || st != Ipopt::Solve_Succeeded) {
+      QCOMPARE(int(st), int(Ipopt::Unrecoverable_Exception));
+      QVERIFY2(solver.error().find("Ipopt threw") != std::string::npos &&
+                   solver.error().find("ReOptimizeTNLP") != std::string::npos,
+               solver.error().c_str());
+    }
     QCOMPARE(int(solver.optimize(other, false)), int(Ipopt::Solve_Succeeded));
     QVERIFY(solver.error().empty());
   }
