@@ -4,10 +4,12 @@
 #include <QtTest>
 
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/run_verdict.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/robot/emulator.hpp"
 #include "core/robot/pioneer_plant.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "tests/robot_test_support.hpp"
 #include "tests/untimed.hpp"
 
 using namespace wmr;
@@ -52,6 +54,31 @@ class TestRobotClosedLoop : public QObject {
     plant.reset();  // the plant's destructor stops the robot and closes the link
     QTRY_VERIFY_WITH_TIMEOUT(!emu.statistics().clientConnected, 3000);
     QCOMPARE(emu.statistics().command.mmPerSecond, 0);
+  }
+
+  // A link that freezes mid-run (no SIP, socket open): the run ends as "lost the robot", in
+  // the documented order on the wire, and its outcome keeps the last command sent (the robot
+  // was driving) apart from the robot's last report.
+  void lostRobotKeepsTheLastCommand() {
+    pioneer::EmulatorOptions eo;
+    eo.port = 0;
+    eo.muteAfter = std::chrono::milliseconds(2500);
+    pioneer::PioneerEmulator emu(eo);
+    emu.start();
+    Scenario s = *findScenario("circle");
+    s.design = TerminalDesign::Region;
+    s.duration = 10.0;
+    auto plant = pioneer::makePioneerPlant(emu.address(), s.bounds);
+    ClosedLoopRunner runner(s, *plant, untimedRun());
+    const RunOutcome out = runner.run();
+    QVERIFY(verdictOf(out) == RunVerdict::LostRobot);
+    QVERIFY2(describeOutcome(out).rfind("lost the robot: ", 0) == 0, describeOutcome(out).c_str());
+    QVERIFY2(out.lastCommand.norm() > 0.05, qPrintable(QString("%1 %2").arg(out.lastCommand(0)).arg(out.lastCommand(1))));
+    QVERIFY(out.lastCommand.allFinite() && s.bounds.contains(out.lastCommand));
+    QVERIFY2(out.steps >= 5, qPrintable(QString::number(out.steps)));
+    QTRY_COMPARE_WITH_TIMEOUT(emu.statistics().closedByClient, std::uint64_t(1), 2000);
+    const QString order = pioneer::testing::stopOrder(emu.statistics());
+    QVERIFY2(order.isEmpty(), qPrintable(order));
   }
 };
 

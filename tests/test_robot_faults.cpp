@@ -102,6 +102,10 @@ class TestRobotFaults : public QObject {
     const double detected = since(t0) - 1.5;
     QVERIFY(!m.ok);
     QVERIFY2(QString::fromStdString(m.error).contains("lost connection"), m.error.c_str());
+    // The reason fits the peer that the handshake named: pioneer-emu, not "a simulator".
+    QVERIFY2(QString::fromStdString(m.error).contains("pioneer-emu closed the connection (another client "
+                                                      "connected and took the robot over, or the emulator"),
+             m.error.c_str());
     QVERIFY2(detected > -0.05 && detected < 0.5, qPrintable(QString::number(detected)));
     qInfo("hang-up: step() returned ok = false %.0f ms after the emulator hung up: %s",
           detected * 1000, m.error.c_str());
