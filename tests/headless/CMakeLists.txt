@@ -28,11 +28,17 @@ wmr_check(cli_conditions EXIT 0 STDOUT "17a.*17b"
   COMMAND ${WMR_CLI} conditions --scenario forward-90)
 wmr_check(cli_conditions_json EXIT 0 STDOUT "^[ \t\r\n]*{.*}[ \t\r\n]*$"
   COMMAND ${WMR_CLI} conditions --scenario circle --json)
-# One closed loop on the embedded simulator: Ipopt, the KKT route and the runner at once.
-wmr_check(cli_run_json EXIT 0 STDOUT "\"steps\""
+# One closed loop on the embedded simulator: Ipopt, the KKT route and the runner at once;
+# and one on the default solver, the structured one.
+wmr_check(cli_run_json EXIT 0 STDOUT "\"end\": \"completed\""
   SCRATCH ${WMR_SCRATCH}/run FILES ${WMR_SCRATCH}/run/run.csv
   COMMAND ${WMR_CLI} run --scenario forward-90 --design region --duration 3 --quiet --json
-          --csv ${WMR_SCRATCH}/run/run.csv)
+          --solver ipopt --csv ${WMR_SCRATCH}/run/run.csv)
+wmr_check(cli_run_riccati_json EXIT 0 STDOUT "\"end\": \"completed\""
+  COMMAND ${WMR_CLI} run --scenario forward-90 --design region --duration 3 --quiet --json)
+# A run in which every solve failed is a failure: exit 1, in words.
+wmr_check(cli_run_every_solve_failed EXIT 1 STDOUT "failed: every solve failed .10 of 10."
+  COMMAND ${WMR_CLI} run --scenario forward-90 --design equality --N 2 --duration 3 --quiet)
 # Section V without Qt: every table and log, no figures, and the note that says why.
 wmr_check(cli_reproduce_headless EXIT 0 STDERR "no figures: .*without Qt"
   STDOUT "wrote no figures"
@@ -60,7 +66,7 @@ wmr_check(cli_scenario_error EXIT 65 STDERR "scenario error"
 # --version from project(... VERSION); the exit codes of app/common/exit_codes.hpp.
 wmr_check(cli_version EXIT 0 STDOUT "^wmr-nmpc-cli ${PROJECT_VERSION}" COMMAND ${WMR_CLI} --version)
 wmr_check(emu_version EXIT 0 STDOUT "^pioneer-emu ${PROJECT_VERSION}" COMMAND ${WMR_EMU} --version)
-wmr_check(cli_robot_unreachable EXIT 69 STDERR "fault: could not connect"
+wmr_check(cli_robot_unreachable EXIT 69 STDERR "could not connect: "
   COMMAND ${WMR_CLI} run --scenario forward-90 --duration 1 --quiet --robot tcp:127.0.0.1:1)
 wmr_check(emu_help EXIT 0 STDOUT "usage: pioneer-emu" COMMAND ${WMR_EMU} --help)
 wmr_check(emu_unknown_option EXIT 64 STDERR "unknown option" COMMAND ${WMR_EMU} --no-such-option)
