@@ -145,7 +145,7 @@ class TestCliSignals : public QObject {
     const QString json = dir.filePath("bench.json");
     QProcess p;
     p.start(WMR_CLI, {"bench", "--scenarios", "forward-90,circle,eight", "--designs", "equality,region",
-                      "--N", "10,30,60", "--repeat", "5", "--solver", "ipopt", "--json", json});
+                      "--N", "30,60", "--repeat", "3", "--solver", "ipopt", "--json", json});
     QVERIFY(p.waitForStarted());
     QVERIFY(QTest::qWaitFor([&] { return p.readAllStandardOutput().contains("| equality |"); }, 60000));
     ::kill(pid_t(p.processId()), SIGINT);
@@ -156,7 +156,7 @@ class TestCliSignals : public QObject {
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QByteArray text = f.readAll();
     QVERIFY2(text.startsWith('[') && text.trimmed().endsWith(']'), text.left(200).constData());
-    QVERIFY(text.count("\"scenario\"") >= 1 && text.count("\"scenario\"") < 18);
+    QVERIFY(text.count("\"scenario\"") >= 1 && text.count("\"scenario\"") < 12);
   }
 
   // Nothing hangs before a run: a FIFO is no scenario or options file, and a FIFO as the log
