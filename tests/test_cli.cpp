@@ -212,7 +212,7 @@ class TestCli : public QObject {
                   "--duration", "0.9", "--quiet"}).code, 0);
   }
 
-  // Issue 24: the summary printed what rounding left of zero ("-0.000"), and C with three
+  // The summary printed what rounding left of zero ("-0.000"), and C with three
   // decimals, 0.001 ms for a real-time iteration of 1.4 microseconds.
   void summaryShowsNoNegativeZeroAndTheDigitsOfC() {
     const Result r = cli({"run", "--scenario", "forward-90", "--design", "region", "--quiet",
@@ -359,7 +359,7 @@ class TestCli : public QObject {
 
   // --design compare: equality and region in lock step, a summary per lane, a JSON object
   // per design and a log per design; each lane's numbers are those of its design run alone.
-  // Issue 24: an override or a hand-edited file makes a catalogue scenario custom, and the
+  // An override or a hand-edited file makes a catalogue scenario custom, and the
   // summary, the JSON and the log say so.
   void overriddenScenarioIsNamedCustom() {
     QTemporaryDir dir;

@@ -252,7 +252,7 @@ class TestCsvLog : public QObject {
     QCOMPARE(info.outcome.steps, int(r.records.size()));
   }
 
-  // Issue 24: t = k dt was written with its float noise, "t=599.8000000000001".
+  // t = k dt was written with its float noise, "t=599.8000000000001".
   void timeColumnHasNoFloatNoise_data() {
     QTest::addColumn<double>("dt");
     QTest::addColumn<int>("decimals");  // of dt
@@ -292,7 +292,7 @@ class TestCsvLog : public QObject {
     QCOMPARE(write(log.records, {}), text);
   }
 
-  // Issue 24: a failed step's cost and terminal state were logged (terminal_in_region=1 for
+  // A failed step's cost and terminal state were logged (terminal_in_region=1 for
   // an infeasible plan); they are empty cells now, and read back as absent, also from a log
   // written before that held numbers there.
   void failedStepsHaveNoCostOrTerminalState() {
@@ -422,7 +422,7 @@ class TestCsvLog : public QObject {
     }
   }
 
-  // Issue 24: a log cut off mid-row (a run killed while writing) was refused whole.
+  // A log cut off mid-row (a run killed while writing) was refused whole.
   void truncatedLogOpensItsCompleteRows() {
     const Recorded r = record(TerminalDesign::Equality);
     const std::string text = write(r.records, runMetadata(describe(r)));

@@ -222,7 +222,7 @@ class TestGuiFiles : public QObject {
     QCOMPARE(w.session()->records(0).size(), before);
   }
 
-  // Issue 24: a goal dragged to (1, 1) and saved was still named forward-90 and described
+  // A goal dragged to (1, 1) and saved was still named forward-90 and described
   // as the paper's Table I, in the file, in the log and in the status bar after reopening.
   void customScenarioIsNamedByItsContent() {
     QTemporaryDir dir;
@@ -263,7 +263,7 @@ class TestGuiFiles : public QObject {
     QVERIFY(w.validationMessage().contains("paper Table I"));
   }
 
-  // Issue 24: two logs of different scenarios were opened as one compare run, silently.
+  // Two logs of different scenarios were opened as one compare run, silently.
   void compareOfDifferentScenariosIsRefused() {
     QTemporaryDir dir;
     gui::MainWindow w;
@@ -291,7 +291,7 @@ class TestGuiFiles : public QObject {
     QVERIFY(w.controllerPanel()->designChoice() == widgets::DesignChoice::Compare);
   }
 
-  // Issue 24: a log cut off mid-row was refused whole ("line 97: 3 cells where ...").
+  // A log cut off mid-row was refused whole ("line 97: 3 cells where ...").
   void truncatedLogOpensItsCompleteRows() {
     QTemporaryDir dir;
     gui::MainWindow w;
@@ -321,7 +321,7 @@ class TestGuiFiles : public QObject {
     box->accept();
   }
 
-  // Issue 24: a log of 10^6 rows froze the window for 12 s, then left the duration field
+  // A log of 10^6 rows froze the window for 12 s, then left the duration field
   // red and the previous scenario's path on the map.
   void largeLogOpensInTheBackground() {
     QTemporaryDir dir;

@@ -534,7 +534,7 @@ class TestRiccati : public QObject {
       if (d == TerminalDesign::Equality) QCOMPARE(r.iterations, 1);
       else QVERIFY2(r.iterations >= 1 && r.iterations <= 4, qPrintable(QString::number(r.iterations)));
       QVERIFY(r.u.allFinite() && ocp.bounds.contains(r.u));
-      // A failed step has no plan: its last iterate is no result to draw (issue 24).
+      // A failed step has no plan: its last iterate is no result to draw.
       QVERIFY(r.failed() && r.predictedStates.empty() && !r.cost && !r.terminalRegion);
     }
   }

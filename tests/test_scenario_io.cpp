@@ -378,7 +378,7 @@ class TestScenarioIo : public QObject {
     }
   }
 
-  // Issue 24: a goal dragged to (1, 1) and saved was still "forward-90, paper Table I".
+  // A goal dragged to (1, 1) and saved was still "forward-90, paper Table I".
   void namesFollowTheContent() {
     // The catalogue as it is keeps its names and descriptions, whatever the design.
     for (const Scenario& c : paperScenarios()) {

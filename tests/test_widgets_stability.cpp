@@ -110,7 +110,7 @@ class TestWidgetsStability : public QObject {
     QVERIFY(alpha->known() && alpha->valueInside());
   }
 
-  // Issue 24: forward-90 with the equality design and N = 2 fails every solve, and the view
+  // forward-90 with the equality design and N = 2 fails every solve, and the view
   // printed the failed, infeasible plan in bold as "x_eT = (1.231, -0.362, 0.421) inside
   // (18)", the log wrote terminal_in_region=1 for it.
   void failedPlanIsNeverInsideRegion() {
@@ -140,7 +140,7 @@ class TestWidgetsStability : public QObject {
     QCOMPARE(column(run.records, "fallback").count("none"), 0);
   }
 
-  // Issue 24: with N = 1 failed steps were logged and plotted with cost J = 0 (Ipopt's
+  // With N = 1 failed steps were logged and plotted with cost J = 0 (Ipopt's
   // last iterate; the Riccati solver's is another number, no more a cost).
   void failedStepsOfNOneHaveNoCost_data() {
     QTest::addColumn<QString>("solver");
@@ -169,7 +169,7 @@ class TestWidgetsStability : public QObject {
     QVERIFY2(failed > 0, "forward-90 / equality / N = 1 no longer fails a solve: pick another case");
   }
 
-  // Issue 24: at the end of forward-90 (region) the view printed "-0.000" and chose the
+  // At the end of forward-90 (region) the view printed "-0.000" and chose the
   // shaded half by the sign of rounding noise.
   void endOfForward90ShowsNoNegativeZero() {
     const Run run = closedLoop("forward-90", TerminalDesign::Region, 30);
@@ -193,7 +193,7 @@ class TestWidgetsStability : public QObject {
     }
   }
 
-  // Issue 24: "Put beta inside" set the field to 7.989987468652 while the label said
+  // "Put beta inside" set the field to 7.989987468652 while the label said
   // 7.98999 and the bar 7.99: the button puts the number that the panel then shows.
   void putBetaInsideSetsTheShownValue() {
     const Scenario s = *findScenario("circle");

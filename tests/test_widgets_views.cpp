@@ -296,7 +296,7 @@ class TestWidgetsViews : public QObject {
     QVERIFY2(text.size() <= 6, qPrintable(text));
   }
 
-  // Issue 24: at the end of forward-90 the view said "theta_eT < 0 (-2.84e-07 rad): (18)
+  // At the end of forward-90 the view said "theta_eT < 0 (-2.84e-07 rad): (18)
   // needs y_eT > 0" beside "(-0.033, -0.033, -0.000) inside (18)": rounding noise chose the
   // shaded half, and its sign was printed.
   void regionSignWithinTheTolerance() {
@@ -326,7 +326,7 @@ class TestWidgetsViews : public QObject {
     QVERIFY2(v.signText().startsWith("theta_eT = 0"), qPrintable(v.signText()));
   }
 
-  // Issue 24: a failed solve's last iterate was drawn and judged "inside (18)", and its cost
+  // A failed solve's last iterate was drawn and judged "inside (18)", and its cost
   // plotted; a failed step has no terminal state and no cost in any view.
   void failedStepHasNoTerminalStateOrCost() {
     TraceSet set;
@@ -364,7 +364,7 @@ class TestWidgetsViews : public QObject {
     QVERIFY(!v.banner().contains("inside (18)"));
   }
 
-  // Issue 24: the real-time iteration's C median read "0.00 ms" where the CLI said 0.0014.
+  // The real-time iteration's C median read "0.00 ms" where the CLI said 0.0014.
   void metricsTableShowsMicroseconds() {
     MetricsTable t;
     RunMetrics m;
