@@ -20,30 +20,13 @@
 #include <stdexcept>
 
 #include "app/cli/out_dir.hpp"
+#include "tests/cli_process.hpp"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  QString out, err;
-};
-
-Result runProgram(const QString& program, const QStringList& args,
-                  const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment(),
-                  const QString& workingDir = {}) {
-  QProcess p;
-  p.setProcessEnvironment(env);
-  if (!workingDir.isEmpty()) p.setWorkingDirectory(workingDir);
-  p.start(program, args);
-  Result r;
-  if (!p.waitForFinished(300000)) return r;
-  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
-
-Result cli(const QStringList& args) { return runProgram(QStringLiteral(WMR_CLI), args); }
+using wmr::test::Result;
+using wmr::test::cli;
+using wmr::test::runProgram;
 
 QString readFile(const QString& path) {
   QFile f(path);

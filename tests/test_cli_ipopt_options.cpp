@@ -9,23 +9,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "tests/cli_process.hpp"
+
 namespace {
 
-struct Result {
-  int code = -1;
-  QString out, err;
-};
-
-Result cli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(WMR_CLI), args);
-  Result r;
-  if (!p.waitForFinished(300000)) return r;
-  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
+using wmr::test::Result;
+using wmr::test::cli;
 
 QByteArray readFile(const QString& path) {
   QFile f(path);

@@ -19,6 +19,7 @@
 #include "core/experiment/run_metadata.hpp"
 #include "core/experiment/run_verdict.hpp"
 #include "core/robot/emulator.hpp"
+#include "tests/cli_process.hpp"
 #include "tests/robot_test_support.hpp"
 
 using namespace wmr;
@@ -165,34 +166,27 @@ class TestCliSignals : public QObject {
     QTemporaryDir dir;
     const QByteArray fifo = QDir(dir.path()).filePath("pipe").toUtf8();
     QCOMPARE(::mkfifo(fifo.constData(), 0600), 0);
-    const auto cli = [](const QStringList& args) {
-      QProcess p;
-      p.start(WMR_CLI, args);
-      p.waitForFinished(20000);
-      return std::pair<int, QString>(p.state() == QProcess::NotRunning ? p.exitCode() : -1,
-                                     QString::fromUtf8(p.readAllStandardError()));
-    };
-    auto [code, err] = cli({"run", "--scenario", QString::fromUtf8(fifo), "--quiet"});
-    QCOMPARE(code, 65);
-    QVERIFY2(err.contains("is a FIFO (a named pipe), not a file"), qPrintable(err));
-    std::tie(code, err) = cli({"run", "--scenario", "forward-90", "--solver", "ipopt", "--ipopt-options",
-                               QString::fromUtf8(fifo), "--quiet"});
-    QCOMPARE(code, 64);
-    QVERIFY2(err.contains("FIFO"), qPrintable(err));
+    wmr::test::Result r = wmr::test::cli({"run", "--scenario", QString::fromUtf8(fifo), "--quiet"});
+    QCOMPARE(r.code, 65);
+    QVERIFY2(r.err.contains("is a FIFO (a named pipe), not a file"), qPrintable(r.err));
+    r = wmr::test::cli({"run", "--scenario", "forward-90", "--solver", "ipopt", "--ipopt-options",
+                        QString::fromUtf8(fifo), "--quiet"});
+    QCOMPARE(r.code, 64);
+    QVERIFY2(r.err.contains("FIFO"), qPrintable(r.err));
     // A FIFO that nobody reads: the run goes on (a robot must not stop for its log), the
     // log fails at its first record without blocking, and the run exits 70.
-    std::tie(code, err) = cli({"run", "--scenario", "forward-90", "--duration", "3", "--csv",
-                               QString::fromUtf8(fifo), "--quiet"});
-    QCOMPARE(code, 70);
-    QVERIFY2(err.contains("a FIFO that nobody reads"), qPrintable(err));
+    r = wmr::test::cli({"run", "--scenario", "forward-90", "--duration", "3", "--csv",
+                        QString::fromUtf8(fifo), "--quiet"});
+    QCOMPARE(r.code, 70);
+    QVERIFY2(r.err.contains("a FIFO that nobody reads"), qPrintable(r.err));
     // With a reader, the log goes through the pipe.
     QProcess reader;
     reader.start("cat", {QString::fromUtf8(fifo)});
     QVERIFY(reader.waitForStarted());
     QTest::qWait(200);
-    std::tie(code, err) = cli({"run", "--scenario", "forward-90", "--duration", "3", "--csv",
-                               QString::fromUtf8(fifo), "--quiet"});
-    QCOMPARE(code, 0);
+    r = wmr::test::cli({"run", "--scenario", "forward-90", "--duration", "3", "--csv",
+                        QString::fromUtf8(fifo), "--quiet"});
+    QCOMPARE(r.code, 0);
     QVERIFY(reader.waitForFinished(10000));
     QVERIFY(reader.readAllStandardOutput().contains("# outcome: completed"));
     // stdout on a full disk: every verb that prints says so.

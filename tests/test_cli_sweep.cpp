@@ -13,25 +13,10 @@
 #include <csignal>
 #include <sys/types.h>
 
-namespace {
+#include "tests/cli_process.hpp"
 
-struct Result {
-  int code = -1;
-  QString out, err;
-};
-
-Result cli(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(WMR_CLI), args);
-  Result r;
-  if (!p.waitForFinished(600000)) return r;
-  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
-
-}  // namespace
+using wmr::test::Result;
+using wmr::test::cli;
 
 class TestCliSweep : public QObject {
   Q_OBJECT

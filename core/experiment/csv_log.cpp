@@ -100,8 +100,12 @@ std::string oneLine(std::string s) {
 
 }  // namespace
 
+void writeCsvMetadataLine(std::ostream& os, const std::string& key, const std::string& value) {
+  os << "# " << oneLine(key) << ": " << oneLine(value) << "\n";
+}
+
 void writeCsvHeader(std::ostream& os, const CsvMetadata& meta) {
-  for (const auto& [k, v] : meta.entries) os << "# " << oneLine(k) << ": " << oneLine(v) << "\n";
+  for (const auto& [k, v] : meta.entries) writeCsvMetadataLine(os, k, v);
   const auto& cols = csvColumns();
   for (std::size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
   os << "\n";

@@ -47,6 +47,8 @@ void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records,
 // Its two parts, for a log written as the run goes (CsvLogStream): the metadata and the
 // column header, then one row per record.
 void writeCsvHeader(std::ostream& os, const CsvMetadata& meta);
+// One "# key: value" line, a newline in either made a space (a trailer's, CsvLogStream).
+void writeCsvMetadataLine(std::ostream& os, const std::string& key, const std::string& value);
 void writeCsvRow(std::ostream& os, const StepRecord& r);
 // Throws std::runtime_error naming the path when it cannot be written.
 void writeCsvLog(const std::string& path, const std::vector<StepRecord>& records,

@@ -69,12 +69,7 @@ void CsvLogStream::onRunFinished(int lane, const RunOutcome& outcome) {
   if (!started_ || !error_.empty()) return;  // no step: nothing written, nothing replaced
   // The outcome's lines again, after the rows: a reader takes the last value of a key.
   for (const auto& [k, v] : metadata_(outcome).entries)
-    if (k.rfind("outcome", 0) == 0) {
-      std::string line = v;
-      for (char& c : line)
-        if (c == '\n' || c == '\r') c = ' ';
-      out_ << "# " << k << ": " << line << "\n";
-    }
+    if (k.rfind("outcome", 0) == 0) writeCsvMetadataLine(out_, k, v);
   flushIfDue(true);
   out_.close();
   if (!out_) fail("error while closing");
