@@ -199,15 +199,18 @@ class TestCli : public QObject {
   // decimals, 0.001 ms for a real-time iteration of 1.4 microseconds.
   void summaryShowsNoNegativeZeroAndTheDigitsOfC() {
     const Result r = cli({"run", "--scenario", "forward-90", "--design", "region", "--quiet",
-                          "--solver", "riccati", "--rti", "--time-limit", "3600"});
+                          "--solver", "riccati", "--rti"});
     QCOMPARE(r.code, 0);
     QVERIFY2(!QRegularExpression("-0\\.0*(?![0-9])").match(r.out).hasMatch(), qPrintable(r.out));
     const QRegularExpressionMatch m = QRegularExpression("median ([0-9.]+) ms").match(r.out);
     QVERIFY2(m.hasMatch(), qPrintable(r.out));
     const QString median = m.captured(1);
-    QVERIFY2(median.toDouble() > 0.0 && median.toDouble() < 0.01, qPrintable(r.out));
-    // Three significant digits: "0.00136", not "0.001".
-    QVERIFY2(QRegularExpression("^0\\.0*[1-9][0-9]{2}$").match(median).hasMatch(), qPrintable(median));
+    QVERIFY2(median.toDouble() > 0.0, qPrintable(r.out));
+    // Three significant digits below 1 ms ("0.00136", "0.0213", never "0.001"), two decimals
+    // from 1 ms up, however fast the machine.
+    // How long a step takes is not this test's business (benchmarks measure it).
+    QVERIFY2(QRegularExpression("^(0\\.0*[1-9][0-9]{2}|[1-9][0-9]*\\.[0-9]{2})$").match(median).hasMatch(),
+             qPrintable(median));
   }
 
   void benchWritesOneRecordPerCase_data() {
