@@ -12,7 +12,9 @@ include(GNUInstallDirs)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # pch_defines and time_macros: ccache may then cache the precompiled header and the files
+  # that include it (cmake/PrecompiledHeaders.cmake); the others are unaffected.
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_SLOPPINESS=pch_defines,time_macros "${CCACHE_PROGRAM}")
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -45,6 +47,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
 option(WMR_BUILD_GUI "Build the Qt widgets library, the desktop app and the CLI's figures" ON)
+set(WMR_SANITIZER "" CACHE STRING
+  "address or thread: the sanitizer this build is instrumented with (scripts/build.sh sets it)")
 option(WMR_BUILD_TESTS "Build the tests: the Qt Test suites, or without Qt the CLI and emulator checks" ON)
 
 add_subdirectory(core)
@@ -62,6 +66,7 @@ elseif(WMR_BUILD_TESTS)
 endif()
 if(Qt6_FOUND AND QCustomPlotQt6_FOUND)
   set(WMR_HAVE_QT ON)
+  include(cmake/PrecompiledHeaders.cmake)
   add_subdirectory(widgets)
 else()
   set(WMR_HAVE_QT OFF)

@@ -50,7 +50,7 @@ endif()
 # library so that the GUI tests drive the same code as the executable.
 add_library(wmr_gui_lib STATIC
   gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
-  gui/run_session.cpp gui/plant_factory.cpp
+  gui/run_session.cpp gui/record_mailbox.cpp gui/plant_factory.cpp
   gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp
   gui/preview.cpp gui/run_export.cpp gui/help.cpp gui/scenario_summary.cpp gui/settings_json.cpp
   gui/help_browser.cpp gui/main_window_files.cpp gui/main_window_run_files.cpp gui/run_files.cpp gui/scrubber.cpp gui/recent_files.cpp
@@ -61,6 +61,8 @@ set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wmr_gui_lib PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(wmr_gui_lib PUBLIC wmr_widgets)
+wmr_use_pch(wmr_gui_lib wmr_pch_qt)
 add_executable(wmr-nmpc gui/main.cpp)
 target_link_libraries(wmr-nmpc PRIVATE wmr_gui_lib wmr_command_line)
+wmr_use_pch(wmr-nmpc wmr_pch_qt)
 wmr_man_page(wmr-nmpc)

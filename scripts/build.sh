@@ -6,15 +6,26 @@
 #                                 any report fatal, in build-sanitize/
 #   scripts/build.sh --headless   WMR_BUILD_GUI=OFF: core, the CLI and the emulator, which
 #                                 need no Qt, in build-headless/
+#   scripts/build.sh --tsan       ThreadSanitizer, in build-tsan/
+# Arguments after the mode go to `cmake --build` (e.g. `--target tests-threads`).
 set -eu
 cd "$(dirname "$0")/.."
-if [ "${1:-}" = "--sanitize" ]; then
+mode=${1:-}
+case "$mode" in --sanitize | --headless | --tsan) shift ;; esac
+if [ "$mode" = "--sanitize" ]; then
   dir=build-sanitize
   flags="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
   [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
-elif [ "${1:-}" = "--headless" ]; then
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DWMR_SANITIZER=address
+elif [ "$mode" = "--tsan" ]; then
+  # -O1: ThreadSanitizer's own slowdown (5-15x) is the cost that matters; -O2 buys little.
+  dir=build-tsan
+  [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread" \
+    -DWMR_SANITIZER=thread
+elif [ "$mode" = "--headless" ]; then
   dir=build-headless
   [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DWMR_BUILD_GUI=OFF
@@ -22,4 +33,4 @@ else
   dir=build
   [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release
 fi
-cmake --build "$dir"
+cmake --build "$dir" "$@"

@@ -1,3 +1,4 @@
+# shellcheck shell=sh
 # Sourced by scripts/test-in-debian.sh and scripts/test-package.sh: minimal Debian roots
 # made with debootstrap and cached, and the mounts a chroot into one needs. Needs root.
 #   make_pristine SUITE DIR  debootstrap --variant=minbase into DIR once, with the release's

@@ -28,5 +28,6 @@ if [ -n "$missing" ]; then
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   echo "installing:$missing"
   $SUDO apt-get update
+  # shellcheck disable=SC2086  # $missing is a list of package names, one word each
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends $missing
 fi

@@ -64,8 +64,9 @@ chroot "$root" /usr/bin/env -i \
 
 if [ "$mode" = "--headless" ]; then
   # The point of the headless root: nothing of Qt came in, not even by a dependency.
-  qt=$(chroot "$root" dpkg-query -W -f='${Package}\n' | grep -i -E '^(lib)?qt' || true)
-  [ -z "$qt" ] || { echo "$0: the headless root holds Qt packages:" $qt >&2; exit 1; }
+  # shellcheck disable=SC2016  # ${Package} is dpkg-query's field, not the shell's
+  qt=$(chroot "$root" dpkg-query -W -f='${Package}\n' | grep -i -E '^(lib)?qt' | tr '\n' ' ' || true)
+  [ -z "$qt" ] || { echo "$0: the headless root holds Qt packages: $qt" >&2; exit 1; }
   echo "headless: the $suite root holds no Qt package"
 fi
 

@@ -5,7 +5,21 @@
 #   integration  closed loops, several layers, the CLI run as a process, the fuzzers
 #   realtime     sockets, threads and the wall clock: the robot link against the emulator
 #   gui          the widgets and the desktop app (off screen)
+#   threads      suites whose objects cross threads (the runner's stop and pause, the lock
+#                step, the studies' pool, the robot link, the GUI's run and study sessions):
+#                the ones scripts/test.sh --tsan runs under ThreadSanitizer
 #   bench        benchmarks (bench-*), registered only with -DWMR_BENCHMARKS_IN_CTEST=ON
+# A label's executables build alone as the target tests-LABEL (`--target tests-unit`), so that
+# CI runs the unit suites seconds after they compile, before the rest is built.
+# The suites' precompiled header (cmake/PrecompiledHeaders.cmake), made here so that Qt
+# Test's QT_TESTCASE_BUILDDIR is the same for the owner and every suite.
+if(TARGET wmr_pch_qt)
+  add_library(wmr_pch_qt_test STATIC ${PROJECT_SOURCE_DIR}/cmake/pch_qt.cpp)
+  target_link_libraries(wmr_pch_qt_test PRIVATE Qt6::Test Qt6::Widgets Qt6::PrintSupport
+    QCustomPlotQt6::QCustomPlotQt6 Eigen3::Eigen)
+  target_precompile_headers(wmr_pch_qt_test PRIVATE <QtTest> ${WMR_PCH_HEADERS})
+endif()
+
 function(wmr_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_LABELS)
@@ -14,11 +28,21 @@ function(wmr_add_test name)
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  # Qt's widget libraries for every suite: the precompiled header is made with their
+  # definitions, and a suite with others could not use it (the linker drops what is unused).
+  target_link_libraries(${name} PRIVATE Qt6::Test Qt6::Widgets Qt6::PrintSupport
+    QCustomPlotQt6::QCustomPlotQt6 ${T_LIBS})
+  wmr_use_pch(${name} wmr_pch_qt_test)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 600 LABELS "${T_LABELS}")
+  foreach(label ${T_LABELS})
+    if(NOT TARGET tests-${label})
+      add_custom_target(tests-${label})
+    endif()
+    add_dependencies(tests-${label} ${name})
+  endforeach()
 endfunction()
 
 wmr_add_test(test_model SOURCES test_model.cpp LIBS wmr_model LABELS unit)
@@ -35,18 +59,18 @@ wmr_add_test(test_ocp_as_data SOURCES test_ocp_as_data.cpp LIBS wmr_experiment P
 wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS wmr_nmpc PkgConfig::IPOPT LABELS unit)
 wmr_add_test(test_csv_log SOURCES test_csv_log.cpp LIBS wmr_experiment LABELS unit)
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment LABELS integration)
-wmr_add_test(test_determinism SOURCES test_determinism.cpp LIBS wmr_experiment LABELS integration)
-wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment LABELS unit)
-wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment LABELS integration)
-wmr_add_test(test_study SOURCES test_study.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_determinism SOURCES test_determinism.cpp LIBS wmr_experiment LABELS integration;threads)
+wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment LABELS unit;threads)
+wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment LABELS integration;threads)
+wmr_add_test(test_study SOURCES test_study.cpp LIBS wmr_experiment LABELS integration;threads)
 wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets LABELS integration;gui)
 wmr_add_test(test_robot_codec SOURCES test_robot_codec.cpp LIBS wmr_robot LABELS unit)
 wmr_add_test(test_robot_sip SOURCES test_robot_sip.cpp LIBS wmr_robot LABELS unit)
-wmr_add_test(test_robot_link SOURCES test_robot_link.cpp LIBS wmr_robot LABELS realtime)
+wmr_add_test(test_robot_link SOURCES test_robot_link.cpp LIBS wmr_robot LABELS realtime;threads)
 wmr_add_test(test_widgets_views SOURCES test_widgets_views.cpp LIBS wmr_widgets LABELS gui)
-wmr_add_test(test_robot_faults SOURCES test_robot_faults.cpp LIBS wmr_robot LABELS realtime)
+wmr_add_test(test_robot_faults SOURCES test_robot_faults.cpp LIBS wmr_robot LABELS realtime;threads)
 wmr_add_test(test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS wmr_robot LABELS integration)
-wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration)
+wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration;threads)
 
 # The command-line tool, run as a user runs it.
 wmr_add_test(test_cli SOURCES test_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/out_dir.cpp
@@ -58,7 +82,7 @@ if(TARGET wmr-nmpc)
   target_compile_definitions(test_cli PRIVATE WMR_GUI="$<TARGET_FILE:wmr-nmpc>")
   add_dependencies(test_cli wmr-nmpc wmr-nmpc-man)
 endif()
-wmr_add_test(test_cli_signals SOURCES test_cli_signals.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration)
+wmr_add_test(test_cli_signals SOURCES test_cli_signals.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration;threads)
 target_compile_definitions(test_cli_signals PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
 add_dependencies(test_cli_signals wmr-nmpc-cli)
 wmr_add_test(test_cli_sweep SOURCES test_cli_sweep.cpp LABELS integration)
@@ -72,16 +96,23 @@ add_dependencies(test_cli_ipopt_options wmr-nmpc-cli)
 # The desktop app's suites, when it is built (WMR_BUILD_GUI).
 if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_controller SOURCES test_gui_controller.cpp LIBS wmr_gui_lib LABELS gui)
-  wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib LABELS gui;integration)
+  wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib LABELS gui;integration;threads)
   target_compile_definitions(test_gui_run PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
   add_dependencies(test_gui_run wmr-nmpc-cli)
   wmr_add_test(test_gui_consistency SOURCES test_gui_consistency.cpp LIBS wmr_gui_lib LABELS gui)
-  wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib LABELS gui;realtime)
+  wmr_add_test(test_gui_robot SOURCES test_gui_robot.cpp LIBS wmr_gui_lib LABELS gui;realtime;threads)
   wmr_add_test(test_gui_settings SOURCES test_gui_settings.cpp LIBS wmr_gui_lib LABELS gui)
-  wmr_add_test(test_gui_scrub SOURCES test_gui_scrub.cpp LIBS wmr_gui_lib LABELS gui)
+  wmr_add_test(test_gui_scrub SOURCES test_gui_scrub.cpp LIBS wmr_gui_lib LABELS gui;threads)
   wmr_add_test(test_gui_files SOURCES test_gui_files.cpp LIBS wmr_gui_lib LABELS gui)
   target_compile_definitions(test_gui_files PRIVATE WMR_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
-  wmr_add_test(test_gui_study SOURCES test_gui_study.cpp LIBS wmr_gui_lib LABELS gui)
+  wmr_add_test(test_gui_study SOURCES test_gui_study.cpp LIBS wmr_gui_lib LABELS gui;threads)
+endif()
+
+# The sanitizer build's own check: the options that scripts/test-sanitized.sh sets reach the
+# processes that CTest starts, and the runtime applies them.
+if(WMR_SANITIZER)
+  wmr_add_test(test_sanitizer_options SOURCES test_sanitizer_options.cpp LABELS unit;threads)
+  target_compile_definitions(test_sanitizer_options PRIVATE WMR_SANITIZER_${WMR_SANITIZER})
 endif()
 
 # The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.
@@ -112,6 +143,7 @@ set(wmr_benchmarks bench-riccati bench-robustness bench-metadata bench-logs)
 if(TARGET wmr_gui_lib)
   add_executable(bench-gui bench_gui.cpp)
   set_target_properties(bench-gui PROPERTIES AUTOMOC ON)
+  wmr_use_pch(bench-gui wmr_pch_qt_test)
   target_include_directories(bench-gui PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(bench-gui PRIVATE Qt6::Test wmr_gui_lib)
   list(APPEND wmr_benchmarks bench-gui)

@@ -205,6 +205,8 @@ class TestCliSignals : public QObject {
   void longRunMemoryStaysFlat() {
 #if defined(__SANITIZE_ADDRESS__)
     QSKIP("AddressSanitizer's quarantine keeps freed memory: the bound is the release build's");
+#elif defined(__SANITIZE_THREAD__)
+    QSKIP("ThreadSanitizer's shadow memory and history grow with the run: the bound is the release build's");
 #endif
     QTemporaryDir dir;
     const auto scenarioFile = [&](int steps) {

@@ -5,6 +5,8 @@
 #include <QFile>
 #include <QTemporaryDir>
 
+#include <limits>
+
 #include "core/experiment/csv_log.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/runner.hpp"
@@ -41,6 +43,28 @@ void addParkingRows() {
     if (s.reference.kind == ReferenceKind::Parking) QTest::newRow(s.name.c_str()) << QString::fromStdString(s.name);
 }
 
+// A controller that breaks its promise: its plans leave (21) in turn upward, downward and
+// as NaN, so that the runner's own clamp is what stands between them and the plant.
+class LawlessController final : public Controller {
+ public:
+  StepResult solve(const State&, double, const Reference&) override {
+    StepResult r;
+    r.status = SolveStatus::Solved;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    switch (k_++ % 3) {
+      case 0: r.u = Control(5.0, -9.0); break;
+      case 1: r.u = Control(-3.0, 2.0); break;
+      default: r.u = Control(nan, 0.3); break;
+    }
+    return r;
+  }
+  void reset() override { k_ = 0; }
+  std::string describe() const override { return "a controller whose plans leave (21)"; }
+
+ private:
+  int k_ = 0;
+};
+
 }  // namespace
 
 class TestClosedLoop : public QObject {
@@ -54,7 +78,7 @@ class TestClosedLoop : public QObject {
     QVERIFY2(std::abs(r.m.finalError(0)) < 1e-3 && std::abs(r.m.finalError(1)) < 1e-3,
              qPrintable(QString("x_e = (%1, %2) m").arg(r.m.finalError(0)).arg(r.m.finalError(1))));
     QVERIFY2(std::abs(r.m.finalError(2)) < 1e-3, qPrintable(QString::number(r.m.finalError(2))));
-    QVERIFY(r.m.controlsInsideBounds);
+    QCOMPARE(r.m.plansOutsideBounds, 0);  // the solver kept (21) itself, before any clamp
     QCOMPARE(r.m.failures, 0);
   }
 
@@ -69,7 +93,7 @@ class TestClosedLoop : public QObject {
              qPrintable(QString("v = %1, omega = %2").arg(r.m.finalVelocity(0)).arg(r.m.finalVelocity(1))));
     QVERIFY2(r.m.finalPositionError < 0.080, qPrintable(QString::number(r.m.finalPositionError)));
     QVERIFY(std::abs(r.m.finalError(2)) < 0.01);
-    QVERIFY(r.m.controlsInsideBounds);
+    QCOMPARE(r.m.plansOutsideBounds, 0);  // the solver kept (21) itself, before any clamp
     qInfo("%s region: final x_e = (%.1f mm, %.1f mm, %.4f rad)", qPrintable(scenario),
           r.m.finalError(0) * 1000, r.m.finalError(1) * 1000, r.m.finalError(2));
     // At the stall the plan's terminal state lies on the edge of (18): |x_eT| = |y_eT|
@@ -96,7 +120,7 @@ class TestClosedLoop : public QObject {
              qPrintable(QString::number(r.m.settlingTime)));
     QVERIFY2(r.m.positionBand < 0.005, qPrintable(QString::number(r.m.positionBand)));
     QVERIFY2(r.m.orientationBand < 0.02, qPrintable(QString::number(r.m.orientationBand)));
-    QVERIFY(r.m.controlsInsideBounds);
+    QCOMPARE(r.m.plansOutsideBounds, 0);  // the solver kept (21) itself, before any clamp
     qInfo("%s: settles at %.1f s, then within %.1f mm and %.4f rad", qPrintable(scenario),
           r.m.settlingTime, r.m.positionBand * 1000, r.m.orientationBand);
   }
@@ -124,7 +148,7 @@ class TestClosedLoop : public QObject {
     const RunOutcome out = runner.run();
     const RunMetrics m = computeMetrics(s, runner.records(), out);
     QCOMPARE(int(out.end), int(RunEnd::Completed));
-    QVERIFY(m.controlsInsideBounds);
+    QCOMPARE(m.plansOutsideBounds, 0);  // the solver kept (21) itself, before any clamp
     // Stable: the error at the end is a small fraction of the initial one.
     const double e0 = std::hypot(runner.records().front().xe(0), runner.records().front().xe(1));
     QVERIFY2(m.finalPositionError < 0.1 * e0, qPrintable(QString::number(m.finalPositionError)));
@@ -192,11 +216,43 @@ class TestClosedLoop : public QObject {
              qPrintable(QString("%1 vs %2").arg(gamma).arg(m.gamma)));
   }
 
+  // The clamp on its own: whatever a controller plans, the plant receives a finite control
+  // inside (21), the record keeps the plan beside it, and the metrics count the plans.
+  void runnerClampsWhatAControllerPlans() {
+    Scenario s = *findScenario("forward-90");
+    s.duration = 30 * s.dt;
+    Simulator sim;
+    std::vector<RunLane> lanes;
+    lanes.emplace_back(s, sim, std::make_unique<LawlessController>());
+    ClosedLoopRunner runner(std::move(lanes), untimedRun());
+    const RunOutcome out = runner.run();
+    QCOMPARE(out.steps, 30);
+    const InputBounds& b = s.bounds;
+    for (const StepRecord& r : runner.records()) {
+      QVERIFY2(r.u.allFinite() && b.contains(r.u), qPrintable(QString("k = %1").arg(r.k)));
+      QVERIFY(!r.solve.u.allFinite() || !b.contains(r.solve.u));
+    }
+    const StepRecord& up = runner.records()[0];
+    QCOMPARE(up.u(0), b.vMax);
+    QCOMPARE(up.u(1), b.omegaMin);
+    const StepRecord& down = runner.records()[1];
+    QCOMPARE(down.u(0), b.vMin);
+    QCOMPARE(down.u(1), b.omegaMax);
+    const StepRecord& nan = runner.records()[2];
+    QCOMPARE(nan.u(0), 0.0);  // NaN is a stop, not a clamp to either edge
+    QCOMPARE(nan.u(1), 0.3);
+    const RunMetrics m = computeMetrics(s, runner.records(), out);
+    QVERIFY(m.controlsInsideBounds);
+    QCOMPARE(m.plansOutsideBounds, 30);
+    // The simulator moved as the clamped controls say: the robot's velocity is the last one.
+    QCOMPARE(sim.trueVelocity()(0), runner.records().back().u(0));
+  }
+
   // The baseline without terminal ingredients is what the stabilizing designs improve on.
   void noTerminalBaselineRuns() {
     const Run r = runScenario("forward-0", TerminalDesign::None);
     QCOMPARE(int(r.out.end), int(RunEnd::Completed));
-    QVERIFY(r.m.controlsInsideBounds);
+    QCOMPARE(r.m.plansOutsideBounds, 0);  // the solver kept (21) itself, before any clamp
     const Run eq = runScenario("forward-0", TerminalDesign::Equality);
     QVERIFY(r.m.finalPositionError > eq.m.finalPositionError);
   }

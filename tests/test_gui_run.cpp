@@ -1,6 +1,7 @@
 // Closed-loop runs from the window: completion at full speed, what the map and the metrics
 // show, compare mode, Step/Stop/Reset, and the exports.
 #include <QAction>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
 #include <QSignalSpy>
@@ -11,6 +12,9 @@
 #include <QProcess>
 #include <QStatusBar>
 #include <QtTest>
+
+#include <chrono>
+#include <thread>
 
 #include "app/gui/main_window.hpp"
 #include "core/experiment/csv_log.hpp"
@@ -271,6 +275,45 @@ class TestGuiRun : public QObject {
     QCOMPARE(w.session()->traces().traces[0].size(), 0);
     QCOMPARE(w.mapView()->travelledPoints(0), 0);
     QCOMPARE(w.metricsTable()->columnCount(), 0);
+  }
+
+  // A fast run while the GUI thread takes no events: the records in flight to the GUI
+  // reach the bound and stay there (the run waits for the GUI instead), and every one of the
+  // 10^5 steps still reaches the traces, in order. (6000 under ThreadSanitizer, which steps
+  // about 100 times a second here: still past the bound.)
+  void slowGuiHoldsTheRunBackWithinTheBound() {
+#if defined(__SANITIZE_THREAD__)
+    constexpr int kSteps = 6000;
+#else
+    constexpr int kSteps = 100000;
+#endif
+    Scenario s = *findScenario("forward-0");
+    s.dt = 0.001;
+    s.duration = kSteps * s.dt;
+    s.N = 10;
+    RunOptions o;
+    o.solver.solver = "riccati";
+    o.solver.realTimeIteration = true;
+    RunSession session;
+    QSignalSpy done(&session, &RunSession::finished);
+    session.start({s}, o, gui::PlantSpec{});
+    QTRY_VERIFY_WITH_TIMEOUT(session.traces().traces[0].size() > 0, 30000);
+    // The GUI thread is busy elsewhere (no events) until the runner has filled the queue,
+    // however long that takes on this machine, and for a second more: the runner must wait.
+    QElapsedTimer busy;
+    busy.start();
+    while (session.queuedPeak() < RunSession::kRecordQueue && busy.elapsed() < 300000)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    QCOMPARE(session.queuedPeak(), RunSession::kRecordQueue);
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    QCOMPARE(session.queuedPeak(), RunSession::kRecordQueue);
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 600000);
+    QCOMPARE(int(session.outcome(0).end), int(RunEnd::Completed));
+    const widgets::RunTrace& trace = session.traces().traces[0];
+    QCOMPARE(s.steps(), kSteps);
+    QCOMPARE(trace.size(), s.steps());
+    QCOMPARE(int(session.records(0).size()), s.steps());
+    QCOMPARE(session.queuedPeak(), RunSession::kRecordQueue);
   }
 
   // With MUMPS the two lanes share one solver turnstile, with ldl they solve in parallel:

@@ -1,6 +1,7 @@
 // The NMPC of core/nmpc: the stage cost's Hessian, the terminal designs'
 // open-loop properties, optimality against perturbed plans, and safe failures.
 #include <QtTest>
+#include <map>
 #include <limits>
 #include <atomic>
 #include <random>
@@ -59,12 +60,6 @@ bool insideBounds(const InputBounds& b, const Control& u) { return u.allFinite()
 class TestNmpc : public QObject {
   Q_OBJECT
  private slots:
-  // The controller's own cap of the time limit and the range that files, the CLI and the
-  // app's fields accept are one number (the controller may not see scenario's table).
-  void timeLimitCapMatchesTheLimitsTable() {
-    QCOMPARE(limits::kTimeLimit.hi, SolverOptions::kLongestTimeLimit);
-  }
-
   // The hand-written Hessian of the stage cost (7) against second-order duals of the same
   // function, at random states, controls and references (tracking: v_r != 0).
   void stageCostHessianMatchesDuals() {
@@ -389,9 +384,19 @@ class TestNmpc : public QObject {
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
     QVERIFY(!r.success());
-    QVERIFY2(r.status == SolveStatus::Infeasible || r.status == SolveStatus::IterationLimit ||
-                 r.status == SolveStatus::NumericalError,
-             toString(r.status));
+    // Ipopt proves infeasibility only locally, and how it gives up depends on its version and
+    // linear solver: it converges to a point of local infeasibility (Infeasible), its
+    // restoration phase fails (NumericalError), or its iterations run out first
+    // (IterationLimit). Each is a right answer; what must hold is the stop, and a message
+    // that says which of them it was.
+    const std::map<SolveStatus, std::string> says{
+        {SolveStatus::Infeasible, "Ipopt: converged to a point of local infeasibility"},
+        {SolveStatus::IterationLimit, "Ipopt: maximum number of iterations exceeded"},
+        {SolveStatus::NumericalError, "Ipopt: "}};
+    QVERIFY2(says.count(r.status) == 1, toString(r.status));
+    QVERIFY2(r.message.find(says.at(r.status)) != std::string::npos,
+             qPrintable(QString("%1: %2").arg(toString(r.status), QString::fromStdString(r.message))));
+    qInfo("status %s: %s", toString(r.status), r.message.c_str());
     QCOMPARE(int(r.fallback), int(StepResult::Fallback::Stop));
     QVERIFY(insideBounds(s.bounds, r.u));
     QCOMPARE(r.u, Control(0, 0));

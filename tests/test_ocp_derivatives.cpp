@@ -92,6 +92,31 @@ MatrixXd hessian(Problem& p, const VectorXd& z, double sigma, const VectorXd& la
   return H;
 }
 
+// The entries that the problem declares (structure calls), both triangles of the Hessian.
+using Pattern = Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>;
+Pattern jacobianPattern(Problem& p) {
+  std::vector<int> r(p.nnzJ), c(p.nnzJ);
+  p.nlp->eval_jac_g(p.n, nullptr, true, p.m, p.nnzJ, r.data(), c.data(), nullptr);
+  Pattern P = Pattern::Constant(p.m, p.n, false);
+  for (int k = 0; k < p.nnzJ; ++k) P(r[k], c[k]) = true;
+  return P;
+}
+Pattern hessianPattern(Problem& p) {
+  std::vector<int> r(p.nnzH), c(p.nnzH);
+  p.nlp->eval_h(p.n, nullptr, true, 1.0, p.m, nullptr, true, p.nnzH, r.data(), c.data(), nullptr);
+  Pattern P = Pattern::Constant(p.n, p.n, false);
+  for (int k = 0; k < p.nnzH; ++k) P(r[k], c[k]) = P(c[k], r[k]) = true;
+  return P;
+}
+// The first entry that finite differences see (|fd| > floor) outside the declared pattern,
+// as "(row, col) = value"; empty when there is none.
+QString entryOutside(const Pattern& P, const MatrixXd& fd, double floor) {
+  for (Eigen::Index i = 0; i < fd.rows(); ++i)
+    for (Eigen::Index j = 0; j < fd.cols(); ++j)
+      if (!P(i, j) && std::abs(fd(i, j)) > floor) return QString("(%1, %2) = %3").arg(i).arg(j).arg(fd(i, j));
+  return {};
+}
+
 // max |a - b| relative to max(1, |b|), entry by entry.
 double relativeError(const MatrixXd& a, const MatrixXd& b) {
   return ((a - b).array().abs() / b.array().abs().max(1.0)).maxCoeff();
@@ -137,8 +162,13 @@ class TestOcpDerivatives : public QObject {
       QVERIFY2(eg < 1e-6, qPrintable(QString("trial %1: gradient error %2").arg(trial).arg(eg)));
       QVERIFY2(ej < 1e-6, qPrintable(QString("trial %1: Jacobian error %2").arg(trial).arg(ej)));
       QVERIFY2(eh < 1e-5, qPrintable(QString("trial %1: Hessian error %2").arg(trial).arg(eh)));
-      // The Hessian's pattern must not drop entries that finite differences see.
+      // The declared patterns must not drop entries that finite differences see: an entry
+      // missing from the structure would be lost to Ipopt however right its value.
       QVERIFY(hFd.allFinite() && jFd.allFinite());
+      const QString outH = entryOutside(hessianPattern(p), hFd, 1e-6);
+      QVERIFY2(outH.isEmpty(), qPrintable(QString("trial %1: Hessian entry outside the pattern %2").arg(trial).arg(outH)));
+      const QString outJ = entryOutside(jacobianPattern(p), jFd, 1e-6);
+      QVERIFY2(outJ.isEmpty(), qPrintable(QString("trial %1: Jacobian entry outside the pattern %2").arg(trial).arg(outJ)));
     }
   }
 

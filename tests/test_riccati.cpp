@@ -16,6 +16,7 @@
 #include "core/experiment/controller_factory.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/runner.hpp"
+#include "core/nmpc/nmpc_controller.hpp"
 #include "core/riccati/cold_start.hpp"
 #include "core/riccati/ipm_solver.hpp"
 #include "core/riccati/log_sum.hpp"
@@ -665,9 +666,11 @@ class TestRiccati : public QObject {
     Scenario sc = *findScenario("circle");
     SolverOptions o;
     o.solver = "riccati";
-    QVERIFY(QString::fromStdString(makeController(sc, o)->describe()).contains("Riccati"));
+    const std::unique_ptr<Controller> riccati = makeController(sc, o);
+    QVERIFY(dynamic_cast<RiccatiController*>(riccati.get()) != nullptr);
     o.solver = "ipopt";
-    QVERIFY(QString::fromStdString(makeController(sc, o)->describe()).contains("Ipopt"));
+    const std::unique_ptr<Controller> ipopt = makeController(sc, o);
+    QVERIFY(dynamic_cast<NmpcController*>(ipopt.get()) != nullptr);
     o.solver = "qpoases";
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, makeController(sc, o));
   }

@@ -45,7 +45,7 @@ class TestRobotClosedLoop : public QObject {
           m.finalError(2), m.solveMs.median, m.steps);
     QVERIFY2(m.finalPositionError < maxPosition, qPrintable(QString::number(m.finalPositionError)));
     QVERIFY(std::abs(m.finalError(2)) < 0.05);
-    QVERIFY(m.controlsInsideBounds);
+    QCOMPARE(m.plansOutsideBounds, 0);  // the solver kept (21) itself, before any clamp
 
     const pioneer::EmulatorStatistics st = emu.statistics();
     QVERIFY(st.velocityCommands > 0);

@@ -6,3 +6,4 @@ add_library(wmr_widgets STATIC ${WMR_WIDGETS_SOURCES})
 target_include_directories(wmr_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr_widgets
   PUBLIC wmr_core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
+wmr_use_pch(wmr_widgets wmr_pch_qt)

@@ -4,12 +4,15 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/gui/record_mailbox.hpp"
+
 namespace wmr::gui {
 
 struct RunSession::Run {
   int generation = 0;
   std::vector<Scenario> scenarios;
   std::vector<std::unique_ptr<Plant>> plants;  // one per lane
+  std::unique_ptr<RecordMailbox> mailbox;  // the runner's records, until tick() takes them
   std::unique_ptr<Forwarder> observer;
   std::unique_ptr<ClosedLoopRunner> runner;    // after the plants: destroyed before them
   std::thread thread;
@@ -21,15 +24,13 @@ struct RunSession::Run {
   bool done = false;  // the thread has returned from runAll() and is joined
 };
 
-// Runs on the runner's thread: it only copies the record into a queued call and returns,
-// so the loop never waits for the GUI.
+// Runs on the runner's thread: a record goes to the run's bounded mailbox, which the GUI
+// empties at every frame; the loop waits only when the GUI is kRecordQueue records behind.
 class RunSession::Forwarder final : public RunObserver {
  public:
-  Forwarder(RunSession* s, int generation) : s_(s), gen_(generation) {}
-  void onStep(int lane, const StepRecord& r) override {
-    QMetaObject::invokeMethod(
-        s_, [s = s_, g = gen_, lane, r] { s->deliver(g, lane, r); }, Qt::QueuedConnection);
-  }
+  Forwarder(RunSession* s, int generation, RecordMailbox* mailbox)
+      : s_(s), gen_(generation), mailbox_(mailbox) {}
+  void onStep(int lane, const StepRecord& r) override { mailbox_->push(lane, r); }
   void onRunFinished(int lane, const RunOutcome& out) override {
     QMetaObject::invokeMethod(
         s_, [s = s_, g = gen_, lane, out] { s->laneDone(g, lane, out); }, Qt::QueuedConnection);
@@ -38,6 +39,7 @@ class RunSession::Forwarder final : public RunObserver {
  private:
   RunSession* s_;
   int gen_;
+  RecordMailbox* mailbox_;
 };
 
 RunSession::RunSession(QObject* parent) : QObject(parent) {
@@ -49,7 +51,10 @@ RunSession::RunSession(QObject* parent) : QObject(parent) {
 // At exit the threads must end before the plants and runners they use go away.
 RunSession::~RunSession() {
   if (run_) retire();
-  for (auto& r : retired_) r->runner->stop();
+  for (auto& r : retired_) {
+    r->runner->stop();
+    r->mailbox->close();  // a runner waiting for room goes on to its end
+  }
   for (auto& r : retired_)
     if (r->thread.joinable()) r->thread.join();
 }
@@ -85,7 +90,8 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
   run->outcomes.resize(n);
   run->laneDone.assign(n, false);
   run->runner = std::make_unique<ClosedLoopRunner>(std::move(lanes), options);
-  run->observer = std::make_unique<Forwarder>(this, gen);
+  run->mailbox = std::make_unique<RecordMailbox>(n, kRecordQueue);
+  run->observer = std::make_unique<Forwarder>(this, gen, run->mailbox.get());
   run->runner->addObserver(run->observer.get());
   if (paused) run->runner->pause();
   run->thread = std::thread([this, gen, runner = run->runner.get()] {
@@ -137,6 +143,7 @@ void RunSession::retire() {
   if (!run_) return;
   if (!run_->done) {
     run_->runner->stop();
+    run_->mailbox->close();  // nobody reads a retired run: its runner must not wait for room
     retired_.push_back(std::move(run_));
   }
   run_.reset();
@@ -217,16 +224,15 @@ RunDescription RunSession::description(int lane) const {
   return d;
 }
 
-void RunSession::deliver(int generation, int lane, const StepRecord& rec) {
-  if (generation != generation_ || !run_) return;  // a reset run
-  run_->pending.at(std::size_t(lane)).push_back(rec);
+std::size_t RunSession::queuedPeak() const {
+  return run_ && run_->mailbox ? run_->mailbox->peak() : 0;
 }
 
 void RunSession::laneDone(int generation, int lane, const RunOutcome& out) {
   if (generation != generation_ || !run_) return;
   run_->outcomes.at(std::size_t(lane)) = out;
   run_->laneDone.at(std::size_t(lane)) = true;
-  tick();  // the lane's steps queued before this call are all in `pending` by now
+  tick();  // the lane's steps, pushed before this call was queued, are all in the mailbox
   traces_.traces[std::size_t(lane)].finished = true;
 }
 
@@ -259,6 +265,7 @@ void RunSession::runDone(int generation, const std::string& error) {
 void RunSession::tick() {
   bool any = false;
   if (run_) {
+    if (run_->mailbox) run_->mailbox->drainInto(run_->pending);
     for (std::size_t i = 0; i < run_->pending.size(); ++i) {
       for (const StepRecord& rec : run_->pending[i]) {
         traces_.traces[i].append(rec);

@@ -1,13 +1,17 @@
 #pragma once
 // One run of the closed loop from the GUI: one lane per design (two in compare mode), each
 // with its own plant, all driven in lock step by one core ClosedLoopRunner on one thread:
-// pausing, stepping, pacing and stopping are the runner's. An observer hands every
-// StepRecord to the GUI thread through the event queue; a ~30 fps timer moves them into the
-// traces and emits frame(), so the views redraw at a bounded rate however fast the loop
-// goes. Nothing here blocks the GUI thread: a stopped run is joined when it reports back.
+// pausing, stepping, pacing and stopping are the runner's. An observer puts every
+// StepRecord into a bounded mailbox (record_mailbox.hpp); a ~30 fps timer moves them into
+// the traces and emits frame(), so the views redraw at a bounded rate however fast the loop
+// goes, and a GUI that falls behind holds the loop back instead of queueing without limit.
+// Nothing here blocks the GUI thread: a stopped run is joined when it reports back.
+// Threads: every member function on the GUI thread; the run's own thread reaches the
+// session only through the mailbox and queued calls.
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -23,6 +27,8 @@ class RunSession : public QObject {
  public:
   enum class State { Idle, Running, Paused, Finished };
   static constexpr int kFrameIntervalMs = 33;
+  // Records in flight from the runner to the GUI at most (about 14 MB of StepRecords).
+  static constexpr std::size_t kRecordQueue = 4096;
 
   explicit RunSession(QObject* parent = nullptr);
   ~RunSession() override;
@@ -66,6 +72,8 @@ class RunSession : public QObject {
   // that the time axis scrolls smoothly instead of jumping by dt.
   double displayTime() const;
   int frames() const { return frames_; }
+  // The most records that the current run ever had in flight to the GUI (<= kRecordQueue).
+  std::size_t queuedPeak() const;
 
  signals:
   void frame();
@@ -75,7 +83,6 @@ class RunSession : public QObject {
  private:
   struct Run;
   class Forwarder;
-  void deliver(int generation, int lane, const StepRecord& rec);
   void laneDone(int generation, int lane, const RunOutcome& out);
   void runDone(int generation, const std::string& error);
   void tick();

@@ -2,6 +2,8 @@
 // Runs a parameter study off the GUI thread (a core study::Study on a thread of its own,
 // whose pool uses every core) and hands the finished cells to the GUI thread in frames of
 // at most 30 per second, so that the map fills in live without flooding the event loop.
+// Threads: every member function on the GUI thread; the study's thread hands cells over
+// through a locked list that the frame timer pulls.
 #include <QObject>
 #include <QTimer>
 #include <memory>

@@ -2,7 +2,8 @@
 // The threads on which the lanes of one run solve side by side (compare mode: one lane per
 // design). A fixed set, made once per run and owned by the runner: a thread per lane and
 // step would cost more than a short solve. Lane 0 works on the caller's thread, so one lane
-// needs no thread at all.
+// needs no thread at all. Threads: forEach() on the runner's thread only; the workers run
+// the jobs it hands them and nothing else.
 #include <condition_variable>
 #include <cstdint>
 #include <exception>

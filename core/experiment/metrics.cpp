@@ -52,6 +52,8 @@ void MetricsAccumulator::add(const StepRecord& r) {
   if (r.solve.solveMs > dt_ * 1000.0) ++sums_.deadlineMisses;
   if (r.solve.failed()) ++sums_.failures;
   if (!r.u.allFinite() || !bounds_.contains(r.u)) sums_.controlsInsideBounds = false;
+  if (!r.solve.u.allFinite() || !bounds_.contains(r.solve.u, kPlanBoundTolerance))
+    ++sums_.plansOutsideBounds;
   solveMs_.push_back(r.solve.solveMs);
   iterations_.push_back(r.solve.iterations);
   if (tracking_) {

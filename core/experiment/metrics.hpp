@@ -31,6 +31,10 @@ struct RunMetrics {
   int deadlineMisses = 0;  // steps whose solve took longer than dt
   int failures = 0;        // steps that fell back to the previous plan or a stop
   bool controlsInsideBounds = true;  // every applied control inside (21)
+  // Steps whose plan (the controller's first control, StepResult::u, before the runner's
+  // clamp) left (21) by more than kPlanBoundTolerance: the solver's own promise, which the
+  // clamp would otherwise hide. Zero for a correct controller.
+  int plansOutsideBounds = 0;
 
   // Tracking: the time after which the position and orientation errors stay within their
   // steady-state bands (1.5 x their 95th percentile over the second half of the run), and
@@ -40,6 +44,10 @@ struct RunMetrics {
   double positionBand = 0.0;     // m, max |(x_e, y_e)| after settling
   double orientationBand = 0.0;  // rad, max |theta_e| after settling
 };
+
+// How far past (21) a plan may lie and still count as inside: Ipopt relaxes its bounds by
+// 1e-8 relative (bound_relax_factor) and stops at a tolerance; m/s and rad/s.
+inline constexpr double kPlanBoundTolerance = 1e-6;
 
 RunMetrics computeMetrics(const Scenario& scenario, const std::vector<StepRecord>& records,
                           const RunOutcome& outcome);

@@ -31,7 +31,8 @@ json::Ordered metricsToJson(const Scenario& s, const RunOutcome& out, const RunM
                  {"gamma", m.gamma},
                  {"deadline_misses", m.deadlineMisses},
                  {"failures", m.failures},
-                 {"controls_inside_bounds", m.controlsInsideBounds}};
+                 {"controls_inside_bounds", m.controlsInsideBounds},
+                 {"plans_outside_bounds", m.plansOutsideBounds}};
   if (m.tracking) {
     o["settling_time_s"] = m.settlingTime;
     o["position_band_m"] = m.positionBand;

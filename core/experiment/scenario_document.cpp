@@ -8,6 +8,12 @@
 
 namespace wmr {
 
+// The controller caps a time limit at kLongestTimeLimit without seeing the limits table, and
+// files, the CLI and the app accept up to the table's bound: one number, checked here where
+// both are in sight.
+static_assert(limits::kTimeLimit.hi == SolverOptions::kLongestTimeLimit,
+              "the longest time limit a file may set is the controller's cap");
+
 namespace {
 
 constexpr const char* kSolver = "solver";

@@ -11,10 +11,10 @@ namespace wmr {
 struct StepRecord {
   int k = 0;              // step index
   double t = 0.0;         // s since the start of the run
-  State x;                // measured state at t (heading continuous)
+  State x = State::Zero();  // measured state at t (heading continuous)
   ReferenceSample ref;    // x_r(t) and u_r(t)
-  ErrorState xe;          // (3) at t, theta_e wrapped to (-pi, pi]
-  Control u;              // control applied over [t, t + dt): finite, inside (21)
+  ErrorState xe = ErrorState::Zero();  // (3) at t, theta_e wrapped to (-pi, pi]
+  Control u = Control::Zero();  // control applied over [t, t + dt): finite, inside (21)
   StepResult solve;       // the NMPC's plan and statistics
 };
 

@@ -54,7 +54,7 @@ class EmulatedRobot {
   RobotConfig config(const std::string& name, const std::string& subclass) const;
 
   const State& truePose() const { return sim_.truePose(); }
-  const Control& trueVelocity() const { return sim_.trueVelocity(); }
+  Control trueVelocity() const { return sim_.trueVelocity(); }
   VelocityCommand command() const { return command_; }
   bool enabled() const { return enabled_; }
   double time() const { return time_; }

@@ -2,6 +2,8 @@
 // pioneer-emu's server: a TCP endpoint that speaks the Pioneer protocol like MobileSim or
 // AMRISim (sync exchange, OPEN, SIPs every cycle, CLOSE) over the embedded simulator,
 // and injects faults on request. In core so that tests run it in-process.
+// Threads: the server runs on its own io_context thread; start() and stop() on the owner's
+// thread, statistics() from any thread (under a mutex).
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>

@@ -2,6 +2,8 @@
 // A Pioneer 3-AT as a Plant: step() sends the control through a PioneerClient, waits out
 // the sample time in wall-clock time and returns the newest odometry. Any fault stops
 // the robot, disables its motors and closes the link; the plant then reports ok = false.
+// Threads: reset() and step() on the run's thread; stop() and shutdown() from any thread
+// (an atomic halt that step() reads, the fault under a mutex, the client's own lock).
 #include <atomic>
 #include <memory>
 #include <mutex>

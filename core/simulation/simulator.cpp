@@ -22,6 +22,7 @@ Control Simulator::quantize(const Control& u) {
 }
 
 Measurement Simulator::reset(const Pose& start) {
+  stopRequested_ = false;
   x_ = start.vector();
   vel_.setZero();
   pending_.setZero();
@@ -37,6 +38,7 @@ Measurement Simulator::step(const Control& uIn, double dt) {
     m.error = "simulator: invalid step time";
     return m;
   }
+  applyStop();
   Control u = uIn.allFinite() ? uIn : Control::Zero();
   if (options_.quantization) u = quantize(u);
   if (options_.actuationDelay) std::swap(u, pending_);
@@ -67,12 +69,16 @@ Measurement Simulator::step(const Control& uIn, double dt) {
   return measure();
 }
 
-void Simulator::stop() noexcept {
+void Simulator::stop() noexcept { stopRequested_ = true; }
+
+void Simulator::applyStop() {
+  if (!stopRequested_.exchange(false)) return;
   vel_.setZero();
   pending_.setZero();
 }
 
 Measurement Simulator::measure() {
+  applyStop();
   Measurement m;
   m.t = t_;
   m.x = x_;

@@ -8,6 +8,8 @@
 // The cells run on a pool of threads, each cell its own simulator and controller, so a
 // cell's numbers are those of the same settings run alone, whatever the thread count or the
 // order the cells finish in (the timing metrics C and deadline misses excepted).
+// Threads: run() blocks its caller while the pool works and calls back from the workers,
+// one call at a time; cancel() from any other thread.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
