@@ -1,7 +1,10 @@
 #include "app/cli/common.hpp"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
 #include <iomanip>
+#include <sstream>
 
 #include "core/experiment/run_verdict.hpp"
 #include "core/nmpc/solver_options.hpp"
@@ -195,10 +198,73 @@ SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a, const std::optiona
   return o;
 }
 
-std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, const SimulatorOptions& o) {
+void addLinkOptions(CLI::App& verb, LinkArgs& a) {
+  const std::string group = "Link (docs/robot.md, \"Timing of the link\")";
+  verb.add_option("--grid", a.grid,
+                  "with --robot: step every dt of wall clock (wall) or on the\n"
+                  "k-th new SIP, k = round(dt / SIP period) (packets; default)")
+      ->type_name("wall|packets")
+      ->check(CLI::IsMember({"wall", "packets"}).description(""))
+      ->group(group);
+  verb.add_option("--predict-delay", a.delay,
+                  "plan from the pose predicted S seconds (0-2) ahead, when the\n"
+                  "command takes effect (0 = off); auto: measure it on the robot\n"
+                  "first; peer: the plant's own (pioneer-emu 0, MobileSim/AMRISim\n"
+                  "0.15, a robot 0.1, the simulator dt with --sim-delay, else 0);\n"
+                  "default: peer with --robot, 0 on the simulator")
+      ->type_name("S|auto|peer")
+      ->group(group);
+  verb.add_option("--pose-age", a.poseAge, "carry the pose over its age (default on with --robot)")
+      ->type_name("on|off")
+      ->check(CLI::IsMember({"on", "off"}).description(""))
+      ->group(group);
+  verb.add_option("--round-commands", a.roundCommands,
+                  "round commands to whole mm/s and deg/s before recording and\n"
+                  "prediction, as the robot does (default on with --robot)")
+      ->type_name("on|off")
+      ->check(CLI::IsMember({"on", "off"}).description(""))
+      ->group(group);
+}
+
+LinkSettings linkSettingsFrom(const LinkArgs& a, bool robot) {
+  LinkSettings l;
+  l.packetGrid = robot && a.grid == "packets";
+  l.link.poseAge = a.poseAge.empty() ? robot : a.poseAge == "on";
+  l.link.roundCommands = a.roundCommands.empty() ? robot : a.roundCommands == "on";
+  if (a.delay.empty()) {
+    l.link.delay = robot ? -1.0 : 0.0;  // the peer's default; the simulator's is off
+  } else if (a.delay == "peer") {
+    l.link.delay = -1.0;
+  } else if (a.delay == "auto") {
+    if (!robot) throw UsageError("--predict-delay auto measures a robot's delay: it needs --robot");
+    l.measureDelay = true;
+  } else {
+    double d = 0.0;
+    const char* end = a.delay.data() + a.delay.size();
+    const auto r = std::from_chars(a.delay.data(), end, d);
+    if (r.ec != std::errc() || r.ptr != end || !std::isfinite(d) || d < 0.0 || d > 2.0)
+      throw UsageError("--predict-delay must be a number of seconds in 0..2, or auto (not '" + a.delay + "')");
+    l.link.delay = d;
+  }
+  return l;
+}
+
+std::string describeLink(const LinkSettings& l, bool robot, double delay) {
+  if (!robot && !l.link.any()) return {};
+  std::ostringstream os;
+  os << "grid " << (robot ? (l.packetGrid ? "packets" : "wall-clock") : "simulated") << ", delay "
+     << fixedText(delay, 3) << " s" << (l.measureDelay ? " (measured)" : "") << ", pose age "
+     << (l.link.poseAge ? "on" : "off") << ", rounding " << (l.link.roundCommands ? "on" : "off");
+  return os.str();
+}
+
+std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, const SimulatorOptions& o,
+                                 bool packetGrid) {
   if (!robot.empty()) {
     try {
-      return pioneer::makePioneerPlant(robot, s.bounds);
+      pioneer::PioneerPlantOptions po;
+      po.grid = packetGrid ? pioneer::ControlGrid::Packets : pioneer::ControlGrid::WallClock;
+      return pioneer::makePioneerPlant(robot, s.bounds, po);
     } catch (const std::exception& e) {
       throw UsageError(std::string("--robot: ") + e.what());
     }

@@ -75,8 +75,27 @@ void addSimulatorOptions(CLI::App& verb, SimulatorArgs& a);
 SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a,
                                       const std::optional<SimulatorOptions>& file = std::nullopt);
 
+// --grid, --predict-delay, --pose-age, --round-commands: what the loop knows of the link
+// (docs/robot.md, "Timing of the link"). On a robot all on by default (the peer's delay);
+// on the simulator off, so that its runs stay what they were, unless given.
+struct LinkArgs {
+  std::string grid = "packets", delay, poseAge, roundCommands;
+};
+void addLinkOptions(CLI::App& verb, LinkArgs& a);
+// The options checked for a run on a robot (`robot`) or on the simulator. measureDelay:
+// --predict-delay auto, to be measured on the robot before the run.
+struct LinkSettings {
+  LinkOptions link;
+  bool packetGrid = false;
+  bool measureDelay = false;
+};
+LinkSettings linkSettingsFrom(const LinkArgs& a, bool robot);
+// The line the log's metadata keeps ("link"), with the delay the run used.
+std::string describeLink(const LinkSettings& l, bool robot, double delay);
+
 // The embedded simulator, or the robot at `robot` (tcp:HOST:PORT | serial:DEV[:BAUD]).
-std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, const SimulatorOptions& o);
+std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, const SimulatorOptions& o,
+                                 bool packetGrid = false);
 
 void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, const RunMetrics& m,
                   const SolverOptions& solver);

@@ -23,6 +23,7 @@
 #include "core/experiment/metrics_json.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/experiment/sample_recorder.hpp"
+#include "core/robot/pioneer_plant.hpp"
 #include "core/simulation/simulator.hpp"
 #include "core/util/number_text.hpp"
 #include "core/util/version.hpp"
@@ -93,9 +94,22 @@ struct RunArgs {
   ScenarioArgs scenario;
   SolverArgs solver;
   SimulatorArgs simulator;
+  LinkArgs link;
   std::string robot, csv;
   bool json = false, quiet = false;
 };
+
+// --predict-delay auto: the robot connected and at rest, a step command timed (docs/robot.md,
+// "Measuring a robot's delay"); the run's reset() then starts from where it stands.
+double measureDelay(Plant& plant, const Scenario& s) {
+  auto* robot = dynamic_cast<pioneer::PioneerPlant*>(&plant);
+  if (!robot) throw UsageError("--predict-delay auto needs --robot");
+  const Measurement m = robot->reset(s.start);
+  if (!m.ok) throw pioneer::PioneerError(m.error);
+  const double d = robot->measureCommandDelay();
+  std::fprintf(stderr, "measured command delay: %s s\n", fixedText(d, 3).c_str());
+  return d;
+}
 
 int run(const RunArgs& args) {
   // Before the robot link's thread and the runner's workers start: they inherit the mask.
@@ -113,6 +127,9 @@ int run(const RunArgs& args) {
   // A robot keeps a real-time schedule: its solves keep the real-time limit (the runner
   // does the same for any real-time plant; set here so that the log says it).
   if (!args.robot.empty()) ro.solver.realTime = true;
+  const bool onRobot = !args.robot.empty();
+  LinkSettings link = linkSettingsFrom(args.link, onRobot);
+  ro.link = link.link;
 
   // Every output is checked before the first step (for a robot run, the robot would
   // already have driven when a write fails afterwards), without opening it: a FIFO would
@@ -137,8 +154,17 @@ int run(const RunArgs& args) {
   std::vector<std::unique_ptr<Plant>> plants;
   std::vector<RunLane> lanes;
   for (const Scenario& s : scenarios) {
-    plants.push_back(makePlant(args.robot, s, simOptions));
+    plants.push_back(makePlant(args.robot, s, simOptions, link.packetGrid));
     lanes.emplace_back(s, *plants.back());
+  }
+  if (link.measureDelay) {
+    try {
+      ro.link.delay = measureDelay(*plants.front(), scenarios.front());
+    } catch (const pioneer::PioneerError& e) {
+      plants.front()->stop();
+      std::fprintf(stderr, "could not measure the robot's command delay: %s\n", e.what());
+      return exitcode::kRobotFault;
+    }
   }
   ClosedLoopRunner runner(std::move(lanes), ro);
   SampleRecorder samples(scenarios);
@@ -150,9 +176,12 @@ int run(const RunArgs& args) {
     Plant* plant = plants[i].get();
     const std::optional<SimulatorOptions> sim =
         args.robot.empty() ? std::optional<SimulatorOptions>(simOptions) : std::nullopt;
-    logs.push_back(std::make_unique<CsvLogStream>(int(i), csvPaths[i], [s, ro, plant, sim](const RunOutcome& o) {
+    const ClosedLoopRunner* r = &runner;
+    logs.push_back(std::make_unique<CsvLogStream>(int(i), csvPaths[i], [s, ro, plant, sim, link, onRobot, r,
+                                                                         i](const RunOutcome& o) {
       return runMetadata(RunDescription{"wmr-nmpc-cli", kVersion, s, ro.solver, ro.substeps, sim,
-                                        plant->name(), o});
+                                        plant->name(), o,
+                                        describeLink(link, onRobot, r->predictionDelay(int(i)))});
     }));
     runner.addObserver(logs.back().get());
   }
@@ -235,6 +264,7 @@ VerbAction defineRun(CLI::App& verb) {
   addPacingOptions(verb, a->solver);
   addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");
   addSimulatorOptions(verb, a->simulator);
+  addLinkOptions(verb, a->link);
   verb.footer("Exits with 69 when the robot cannot be reached or faults during the run, and\n"
               "with 1 when every solve failed (the robot drove on the fallback, a stop).");
   return [a] { return run(*a); };

@@ -26,8 +26,9 @@ using wmr::pioneer::PioneerEmulator;
 // one list.
 struct Arguments {
   EmulatorOptions e;
-  double cycleMs = 100, watchdogMs = 2000, latencyMs = 0, disconnectAfterS = 0, muteAfterS = 0;
+  double cycleMs = 100, headingStep = 0, watchdogMs = 2000, latencyMs = 0, disconnectAfterS = 0, muteAfterS = 0;
   std::uint32_t seed = 1;
+  int commandLatency = 0;
   bool silent = false, quiet = false, keepOpen = false;
 };
 
@@ -55,8 +56,10 @@ void define(CLI::App& app, Arguments& a) {
       ->check([](const std::string& n) {
         return n.empty() || n.size() > 60 ? std::string("must have 1 to 60 characters") : std::string();
       });
-  // CONFIG carries the cycle in one byte.
-  app.add_option("--cycle", a.cycleMs, "SIP cycle, 10-255 (default 100)")->type_name("MS")->check(range(10, 255));
+  // CONFIG carries the cycle in one byte (rounded there); the SIPs keep the fraction.
+  app.add_option("--cycle", a.cycleMs, "SIP cycle, 10-255, fractions allowed, e.g. 100.72 as\nAMRISim's (default 100)")
+      ->type_name("MS")
+      ->check(range(10.0, 255.0));
   app.add_option("--watchdog", a.watchdogMs, "stop after MS (up to 65535) without a command, 0 = never (default 2000)")
       ->type_name("MS")
       ->check(range(0, 65535));
@@ -68,6 +71,16 @@ void define(CLI::App& app, Arguments& a) {
       ->group(sim);
   app.add_flag("--slip", s.slip, "wheel slip (95 % of v, 90 % of omega, 2 % spread)")->group(sim);
   app.add_flag("--quantize", e.robot.reportQuantized, "report pose in whole mm and degrees, as AMRISim does")
+      ->group(sim);
+  app.add_option("--command-latency", a.commandLatency,
+                 "a VEL/RVEL takes effect N cycles (0-10) after the next one\n(default 0)")
+      ->type_name("N")
+      ->check(range(0, 10))
+      ->group(sim);
+  app.add_option("--heading-step", a.headingStep,
+                 "report the heading in steps of RAD (0-0.1), e.g. 0.018\n(default 0: the SIP's own unit)")
+      ->type_name("RAD")
+      ->check(range(0.0, 0.1))
       ->group(sim);
   app.add_option("--seed", a.seed, "seed of the simulator and of the faults (default 1)")
       ->type_name("N")
@@ -103,7 +116,9 @@ void define(CLI::App& app, Arguments& a) {
 
 EmulatorOptions finish(Arguments a) {
   EmulatorOptions e = std::move(a.e);
-  e.robot.cycle = ms(a.cycleMs);
+  e.robot.cycle = std::chrono::microseconds(std::llround(1000.0 * a.cycleMs));
+  e.robot.commandLatencyCycles = a.commandLatency;
+  e.robot.headingStep = a.headingStep;
   e.robot.watchdog = ms(a.watchdogMs);
   e.robot.simulator.quantization = e.robot.reportQuantized;
   e.robot.simulator.seed = a.seed;

@@ -22,7 +22,10 @@ const std::vector<std::string>& csvColumns() {
       "fallback", "violation", "x_eT",       "y_eT",       "theta_eT",   "terminal_in_region",
       // The predicted horizon of the step, N + 1 states, space-separated in one cell each,
       // so that a loaded run shows what the controller planned at every step.
-      "plan_x",   "plan_y",    "plan_theta"};
+      "plan_x",   "plan_y",    "plan_theta",
+      // The link's timing (docs/robot.md): the pose's age and the plant's estimated
+      // measurement period, s; 0 on the simulator. Newer still: logs without them load.
+      "pose_age", "sample_period"};
   return cols;
 }
 
@@ -147,6 +150,10 @@ void writeCsvRow(std::ostream& os, const StepRecord& r) {
       num(os, s.predictedStates[j](c));
     }
   }
+  os << ",";
+  num(os, r.poseAge);
+  os << ",";
+  num(os, r.period);
   os << "\n";
 }
 
@@ -353,8 +360,9 @@ CsvLog readCsvLog(std::istream& in, const std::string& file, const CsvProgress& 
   const auto& cols = csvColumns();
   // The plan columns are the newest; a log without them loads without the horizon.
   const bool hasPlan = index.count("plan_x") && index.count("plan_y") && index.count("plan_theta");
+  const bool hasTiming = index.count("pose_age") && index.count("sample_period");
   for (const std::string& c : cols) {
-    if (c.rfind("plan_", 0) == 0) continue;
+    if (c.rfind("plan_", 0) == 0 || c == "pose_age" || c == "sample_period") continue;
     if (!index.count(c))
       throw CsvLogError(file, lineNo, "the header has no column \"" + c + "\": this is not a run log of WMR-NMPC Lab");
   }
@@ -419,6 +427,10 @@ CsvLog readCsvLog(std::istream& in, const std::string& file, const CsvProgress& 
     s.status = parseStatus(r);
     s.fallback = parseFallback(r);
     s.constraintViolation = r.number("violation");
+    if (hasTiming) {
+      rec.poseAge = r.number("pose_age");
+      rec.period = r.number("sample_period");
+    }
     // A failed step has no cost, plan or terminal state; older logs wrote the failed
     // iterate's there, which is read as what it is: nothing.
     if (s.failed()) {

@@ -44,6 +44,7 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("description", s.description);
   m.set("design", std::string(toString(s.design)));
   m.set("plant", d.plant);
+  if (!d.link.empty()) m.set("link", d.link);
   // The outcome in the words of every output; the program reads the fields after it.
   const RunOutcome& oc = d.outcome;
   m.set("outcome", describeOutcome(oc));
@@ -173,6 +174,7 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
   r.text("version", out.version);
   r.text("date", out.date);
   r.text("plant", out.plant);
+  r.text("link", out.link);
   if (const std::string* d = m.find("design")) {
     out.design = parseTerminalDesign(*d);
     if (!out.design) r.fail("design", "\"" + *d + "\" is not equality, region or none");

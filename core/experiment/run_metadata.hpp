@@ -25,6 +25,9 @@ struct RunDescription {
   std::optional<SimulatorOptions> simulator;
   std::string plant;    // Plant::name(): "simulator (ideal)", "Pioneer at tcp:..."
   RunOutcome outcome;
+  // What the loop knew of the link (docs/robot.md, "Timing of the link"), one line:
+  // "grid packets, delay 0.2 s (measured), pose age on, rounding on"; empty: nothing.
+  std::string link;
 };
 
 // The metadata of `d`, dated now (UTC, ISO 8601) unless `date` is given.
@@ -42,7 +45,7 @@ struct LoggedRun {
   std::string ipoptOptionsFile, ipoptOptionsContent;
   int substeps = 1;
   std::optional<SimulatorOptions> simulator;
-  std::string app, version, date, plant;
+  std::string app, version, date, plant, link;
   RunOutcome outcome;  // end and message from the metadata; steps and the final state from the records
 };
 LoggedRun describeLog(const CsvLog& log, const std::string& file = {});

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/experiment/controller_factory.hpp"
+#include "core/experiment/delay_prediction.hpp"
 #include "core/experiment/lane_workers.hpp"
 #include "core/model/unicycle.hpp"
 
@@ -62,6 +63,7 @@ struct ClosedLoopRunner::LaneRun {
   Measurement lastGood;  // the newest measurement with ok: a fault's own carries nothing
   StepRecord rec;  // the current step's, until it moves into the records
   Control u = Control::Zero();  // the current step's control, finite and inside (21)
+  CommandBuffer sent;           // (2): the commands sent, with the lane's delay
   RunOutcome out;
   bool running = true;
 };
@@ -74,7 +76,8 @@ ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, Plant& plant, RunOptions o
       }(), options) {}
 
 ClosedLoopRunner::ClosedLoopRunner(std::vector<RunLane> lanes, RunOptions options)
-    : lanes_(std::move(lanes)), options_(std::move(options)), records_(lanes_.size()) {
+    : lanes_(std::move(lanes)), options_(std::move(options)), records_(lanes_.size()),
+      delays_(lanes_.size(), 0.0) {
   if (lanes_.empty()) throw std::invalid_argument("a run needs at least one lane");
   for (const RunLane& l : lanes_)
     if (!l.plant) throw std::invalid_argument("a lane needs a plant");
@@ -238,6 +241,11 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
     LaneRun& r = runs[i];
     r.meas = lanes_[i].plant->reset(lanes_[i].scenario.start);
     if (r.meas.ok) r.lastGood = r.meas;
+    // After reset(): a robot's default delay depends on the peer its handshake named.
+    const double d = options_.link.delay;
+    delays_[i] = d < 0.0 ? lanes_[i].plant->defaultCommandDelay(lanes_[i].scenario.dt) : d;
+    r.sent = CommandBuffer(std::isfinite(delays_[i]) ? std::max(0.0, delays_[i]) : 0.0);
+    delays_[i] = r.sent.delay();
     if (!r.meas.ok)
       finish(i, r, RunEnd::Faulted, r.meas.error.empty() ? "the plant failed to start" : r.meas.error);
   }
@@ -270,11 +278,26 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
       rec.x = r.meas.x;
       rec.ref = r.ref->at(rec.t);
       rec.xe = errorState(r.meas.x, rec.ref.pose());
-      rec.solve = r.controller->solve(r.meas.x, rec.t, *r.ref);
+      rec.poseAge = r.meas.age;
+      rec.period = r.meas.period;
+      const LinkOptions& link = options_.link;
+      const double age = link.poseAge ? r.meas.age : 0.0;
+      const double delay = r.sent.delay();
+      if (age > 0.0 || delay > 0.0) {
+        // (2): plan from where the robot will be when this command acts, on the
+        // reference of that instant (docs/theory.md, "Prediction through the delay").
+        rec.predicted = r.sent.predict(r.meas.x, r.meas.t - age, r.meas.t + delay);
+        rec.solve = r.controller->solve(rec.predicted, rec.t + delay, *r.ref);
+      } else {
+        rec.predicted = r.meas.x;
+        rec.solve = r.controller->solve(r.meas.x, rec.t, *r.ref);
+      }
       // The NMPC already guarantees (21); the runner checks again because the plant must
       // never see anything else.
       rec.u = s.bounds.clamp(rec.solve.u);
+      if (link.roundCommands) rec.u = roundedAsRobot(rec.u, s.bounds);  // (4)
       r.u = rec.u;
+      r.sent.sent(r.meas.t, rec.u);
     });
     // On this thread, in lane order: observers see the same sequence however the lanes solved.
     for (int i : active) {

@@ -26,6 +26,20 @@
 
 namespace wmr {
 
+// What the loop knows of a real link (docs/robot.md, "Timing of the link"). All off by
+// default, and then a run is bit for bit what it was before they existed.
+struct LinkOptions {
+  // (1) The NMPC plans from the measured pose carried over its age (Measurement::age).
+  bool poseAge = false;
+  // (2) ... and on through this delay, s, over the commands sent and not yet applied
+  // (CommandBuffer); 0: off; negative: the plant's default (Plant::defaultCommandDelay).
+  double delay = 0.0;
+  // (4) The control is rounded as the robot rounds it (whole mm/s and deg/s, inside
+  // (21)) before it is recorded, sent and predicted with.
+  bool roundCommands = false;
+  bool any() const { return poseAge || delay != 0.0 || roundCommands; }
+};
+
 struct RunOptions {
   // Paced: one step per dt of wall-clock time divided by `speed`; otherwise as fast as
   // the solver goes. A real-time plant (a robot) paces itself.
@@ -39,6 +53,7 @@ struct RunOptions {
   // False: records() stays empty, the observers alone see each step, so that memory stays
   // flat however long the run (the CLI streams its log and keeps SampleRecorder's samples).
   bool keepRecords = true;
+  LinkOptions link;
 };
 
 // One closed loop of a run. The plant is borrowed and must outlive the runner.
@@ -85,6 +100,9 @@ class ClosedLoopRunner {
   const std::vector<StepRecord>& records(int lane = 0) const { return records_.at(lane); }
   // Whether the lanes' solves overlap in time (the options allow it and so does the solver).
   bool solvesInParallel() const;
+  // The delay a lane's prediction runs through, s, once run() has reset its plant (a
+  // negative LinkOptions::delay resolved to the plant's default).
+  double predictionDelay(int lane = 0) const { return delays_.at(lane); }
 
  private:
   struct LaneRun;
@@ -101,6 +119,7 @@ class ClosedLoopRunner {
   RunOptions options_;
   std::vector<RunObserver*> observers_;
   std::vector<std::vector<StepRecord>> records_;
+  std::vector<double> delays_;
 
   std::mutex mutex_;
   std::condition_variable cv_;

@@ -15,6 +15,11 @@ struct StepRecord {
   ReferenceSample ref;    // x_r(t) and u_r(t)
   ErrorState xe;          // (3) at t, theta_e wrapped to (-pi, pi]
   Control u;              // control applied over [t, t + dt): finite, inside (21)
+  // The link (docs/robot.md, "Timing of the link"): how old x was when the step began and
+  // the plant's estimated measurement period, s (0 on the simulator); the state the NMPC
+  // planned from, x itself unless the pose was carried through its age and the delay.
+  double poseAge = 0.0, period = 0.0;
+  State predicted = State::Zero();
   StepResult solve;       // the NMPC's plan and statistics
 };
 

@@ -48,6 +48,7 @@ void PioneerClient::connect(const RobotEndpoint& endpoint) {
     stats_.endpoint = endpoint.describe();
     endpoint_ = endpoint;
     snapshot_ = RobotSnapshot{};
+    timing_.clear();  // the io thread serves no stream now
     inbox_.clear();
     identity_.reset();
     config_.reset();

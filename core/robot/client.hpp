@@ -16,6 +16,7 @@
 
 #include "core/robot/byte_stream.hpp"
 #include "core/robot/client_types.hpp"
+#include "core/robot/sip_timing.hpp"
 #include "core/robot/commands.hpp"
 #include "core/robot/decoder.hpp"
 #include "core/robot/odometry.hpp"
@@ -109,6 +110,7 @@ class PioneerClient {
   Clock::time_point rateWindowStart_;
   std::uint64_t rateWindowPackets_ = 0, rateWindowSips_ = 0;
   OdometryAccumulator odometry_;
+  SipTiming timing_;
   int implausibleRun_ = 0;
   bool velocitySent_ = false;
   VelocityCommand sent_;

@@ -188,6 +188,9 @@ void PioneerClient::onSip(const Packet& p, Clock::time_point now) {
   snapshot_.valid = true;
   ++snapshot_.sequence;
   snapshot_.received = now;
+  timing_.arrived(now);
+  snapshot_.period = timing_.period();
+  snapshot_.jitter = timing_.jitter();
   snapshot_.pose = odometry_.pose();
   snapshot_.reading = readSip(*sip, factors_);
   snapshot_.raw = *sip;

@@ -69,7 +69,10 @@ struct PioneerClientOptions {
 struct RobotSnapshot {
   bool valid = false;          // a SIP has arrived since connect()
   std::uint64_t sequence = 0;  // SIPs taken in since connect()
-  Clock::time_point received;  // when the newest one arrived
+  Clock::time_point received;  // when the newest one arrived (steady clock)
+  // The robot's SIP period and the jitter of the arrivals, estimated from the last 64
+  // arrivals (SipTiming), s; 0 before two SIPs.
+  double period = 0.0, jitter = 0.0;
   // Odometry pose (m, m, rad, theta continuous) in the robot's odometry frame after
   // resetOdometry(), otherwise relative to where the robot stood at connect() (as ARIA).
   State pose = State::Zero();

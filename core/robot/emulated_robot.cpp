@@ -40,11 +40,21 @@ void EmulatedRobot::commandReceived(Clock::time_point now) {
 void EmulatedRobot::tick(Clock::time_point now) {
   if (opt_.watchdog.count() > 0 && !watchdogTripped_ && now - lastCommand_ > opt_.watchdog &&
       !command_.isZero()) {
-    command_ = VelocityCommand{};
+    stopMotion();
     watchdogTripped_ = true;
     ++watchdogStops_;
   }
-  const Control u = enabled_ ? command_.toControl() : Control::Zero();
+  // The latency counts cycles from the tick after arrival, so 0 keeps the old behaviour.
+  if (opt_.commandLatencyCycles <= 0) {
+    applied_ = command_;
+  } else {
+    while (!pending_.empty() && pending_.front().first <= ticks_) {
+      applied_ = pending_.front().second;
+      pending_.pop_front();
+    }
+  }
+  ++ticks_;
+  const Control u = enabled_ ? applied_.toControl() : Control::Zero();
   const double dt = std::chrono::duration<double>(opt_.cycle).count();
   measured_ = sim_.step(u, dt);
   time_ += dt;
@@ -53,13 +63,23 @@ void EmulatedRobot::tick(Clock::time_point now) {
 bool EmulatedRobot::setVelocity(int mmPerSecond) {
   if (!enabled_) return false;
   command_.mmPerSecond = std::clamp(mmPerSecond, -velMax_, velMax_);
+  queueCommand();
   return true;
 }
 
 bool EmulatedRobot::setRotVelocity(int degPerSecond) {
   if (!enabled_) return false;
   command_.degPerSecond = std::clamp(degPerSecond, -rotVelMax_, rotVelMax_);
+  queueCommand();
   return true;
+}
+
+void EmulatedRobot::queueCommand() {
+  if (opt_.commandLatencyCycles <= 0) return;
+  // Effective at the tick `latency` cycles after the next one.
+  const std::uint64_t at = ticks_ + std::uint64_t(opt_.commandLatencyCycles);
+  if (!pending_.empty() && pending_.back().first == at) pending_.back().second = command_;
+  else pending_.emplace_back(at, command_);
 }
 
 void EmulatedRobot::setEnabled(bool on) {
@@ -70,7 +90,10 @@ void EmulatedRobot::setEnabled(bool on) {
 void EmulatedRobot::setVelMax(int mmPerSecond) { velMax_ = std::abs(mmPerSecond); }
 void EmulatedRobot::setRotVelMax(int degPerSecond) { rotVelMax_ = std::abs(degPerSecond); }
 
-void EmulatedRobot::stopMotion() { command_ = VelocityCommand{}; }
+void EmulatedRobot::stopMotion() {
+  command_ = applied_ = VelocityCommand{};
+  pending_.clear();
+}
 
 void EmulatedRobot::resetOdometry() {
   origin_ = sim_.truePose();
@@ -101,6 +124,7 @@ Sip EmulatedRobot::sip() const {
     vMm = std::round(vMm);
     omega = degToRad(std::round(radToDeg(omega)));
   }
+  if (opt_.headingStep > 0.0) th = wrapAngle(opt_.headingStep * std::round(th / opt_.headingStep));
   Sip p;
   const bool moving = std::abs(vMm) >= 0.5 || std::abs(omega) >= 1e-4;
   p.type = moving ? kSipMoving : kSipStopped;
@@ -134,7 +158,8 @@ RobotConfig EmulatedRobot::config(const std::string& name, const std::string& su
   c.rotVelTop = c.transVelTop = c.rotAccTop = c.transAccTop = 9999;
   c.pwmMax = 400;
   c.name = name;
-  c.sipCycleMs = static_cast<std::uint8_t>(std::clamp<long long>(opt_.cycle.count(), 1, 255));
+  const auto cycleMs = std::chrono::round<std::chrono::milliseconds>(opt_.cycle).count();
+  c.sipCycleMs = static_cast<std::uint8_t>(std::clamp<long long>(cycleMs, 1, 255));
   c.frontSonar = opt_.sonarCount > 0 ? 1 : 0;
   c.watchdogMs = static_cast<std::uint16_t>(std::clamp<long long>(opt_.watchdog.count(), 0, 65535));
   c.rotVelMax = static_cast<std::uint16_t>(rotVelMax_);

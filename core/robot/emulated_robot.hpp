@@ -6,6 +6,7 @@
 // calls it from its io thread only.
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <string>
 
 #include "core/robot/commands.hpp"
@@ -19,11 +20,19 @@ namespace wmr::pioneer {
 struct EmulatedRobotOptions {
   SimulatorOptions simulator;
   ConversionFactors factors;  // how SIPs are encoded; must match the subclass reported
-  std::chrono::milliseconds cycle{100};      // SIP cycle, also the simulator's step
+  // SIP cycle, also the simulator's step. Microseconds: robots and simulators keep periods
+  // such as AMRISim's 100.72 ms, which drift against a controller's 100 ms grid.
+  std::chrono::microseconds cycle{100000};
   std::chrono::milliseconds watchdog{2000};  // 0: no watchdog
   // Report pose rounded to whole mm and degrees and velocities to whole mm/s and deg/s,
   // as AMRISim does (§4); otherwise to the resolution of the SIP fields.
   bool reportQuantized = false;
+  // The heading reported in steps of this many rad (0: the SIP field's own resolution), as
+  // a robot whose odometry counts ticks reports it (e.g. 0.018 rad).
+  double headingStep = 0.0;
+  // A VEL/RVEL takes effect this many SIP cycles after it arrives (0: at the next cycle),
+  // as a robot's firmware and motor controllers apply it (2-3 cycles seen on AMRISim).
+  int commandLatencyCycles = 0;
   int sonarCount = 16;                // AMRISim's p3at: 16 readings of 5000 (§8)
   int transVelMax = 1200, rotVelMax = 300;  // p3at.p MaxVelocity, MaxRVelocity (§3)
 };
@@ -44,7 +53,7 @@ class EmulatedRobot {
   void setEnabled(bool on);
   void setVelMax(int mmPerSecond);
   void setRotVelMax(int degPerSecond);
-  void stopMotion();
+  void stopMotion();  // at once, whatever the latency: a stop is not queued
   void resetOdometry();  // SETO: the odometry origin moves to where the robot stands
   // §6: when a client leaves, the robot is stopped, its motors disabled and its
   // odometry reset for the next connection; it stays where it is in the world.
@@ -56,16 +65,24 @@ class EmulatedRobot {
   const State& truePose() const { return sim_.truePose(); }
   const Control& trueVelocity() const { return sim_.trueVelocity(); }
   VelocityCommand command() const { return command_; }
+  // The command the wheels execute now: command() once the latency has passed.
+  VelocityCommand applied() const { return applied_; }
   bool enabled() const { return enabled_; }
   double time() const { return time_; }
   std::uint64_t watchdogStops() const { return watchdogStops_; }
 
  private:
+  void queueCommand();  // command_ as it stands, for the tick the latency says
+
   EmulatedRobotOptions opt_;
   Simulator sim_;
   Measurement measured_;  // the simulator's last (possibly noisy) measurement
   State origin_ = State::Zero();  // world pose of the odometry origin
-  VelocityCommand command_;
+  VelocityCommand command_;  // what the firmware holds as the latest command
+  // Commands not yet in effect, each with the tick at which it is; empty without latency.
+  std::deque<std::pair<std::uint64_t, VelocityCommand>> pending_;
+  VelocityCommand applied_;  // what the wheels execute now
+  std::uint64_t ticks_ = 0;
   bool enabled_ = false;
   int velMax_, rotVelMax_;
   Clock::time_point lastCommand_;

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "core/robot/frame.hpp"
 
@@ -29,6 +30,8 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 long long millis(Clock::duration d) { return std::chrono::ceil<milliseconds>(d).count(); }
 
 }  // namespace
+
+const char* toString(ControlGrid g) { return g == ControlGrid::Packets ? "packets" : "wall-clock"; }
 
 PioneerPlant::PioneerPlant(PioneerClient& client, InputBounds bounds, PioneerPlantOptions options)
     : client_(&client), bounds_(checked(bounds)), opt_(options) {}
@@ -87,7 +90,49 @@ Measurement PioneerPlant::measure(const RobotSnapshot& s) const {
   // The odometry frame has the robot at the origin after reset(); `start` places it.
   m.x = composePose(start_.vector(), s.pose);
   m.velocity = Control(s.reading.v, s.reading.omega);
+  m.age = s.valid ? std::max(0.0, seconds(Clock::now() - s.received)) : 0.0;
+  m.period = s.period;
+  m.jitter = s.jitter;
   return m;
+}
+
+double PioneerPlant::defaultCommandDelay(double) const {
+  const auto id = client_->identity();
+  if (!id) return 0.1;
+  if (id->name == "pioneer-emu") return 0.0;
+  if (id->name == "AMRISim" || id->name == "MobileSim") return 0.15;
+  return 0.1;
+}
+
+double PioneerPlant::measureCommandDelay(double speed, int tries) {
+  if (!running_) throw PioneerError("measuring the command delay needs a plant that was reset()");
+  const VelocityCommand step = quantizeWithin(Control(speed, 0.0), bounds_);
+  if (step.mmPerSecond == 0) throw PioneerError("measuring the command delay needs a speed the bounds (21) allow");
+  std::vector<double> found;
+  for (int i = 0; i < std::max(1, tries); ++i) {
+    RobotSnapshot s = client_->latest();
+    const auto sent = Clock::now();
+    if (!client_->commandVelocity(step)) throw PioneerError("lost connection to the robot: " + client_->lastError());
+    const auto giveUp = sent + 2s;
+    for (;;) {
+      s = client_->waitForSip(s.sequence, giveUp);
+      if (!client_->connected()) throw PioneerError("lost connection to the robot: " + client_->lastError());
+      if (std::abs(s.reading.v) > opt_.restSpeed && s.received > sent) break;
+      if (Clock::now() >= giveUp) {
+        client_->stop();
+        throw PioneerError("the robot did not move within 2 s of a step command of " +
+                           std::to_string(step.mmPerSecond) + " mm/s");
+      }
+    }
+    found.push_back(std::max(0.0, seconds(s.received - sent) - s.period));
+    client_->stop();
+    // At rest again before the next try, or before the run.
+    const auto until = Clock::now() + opt_.settleTimeout;
+    while (Clock::now() < until && (std::abs(s.reading.v) > opt_.restSpeed || std::abs(s.reading.omega) > opt_.restTurnRate))
+      s = client_->waitForSip(s.sequence, std::min(until, Clock::now() + 100ms));
+  }
+  std::sort(found.begin(), found.end());
+  return found[found.size() / 2];
 }
 
 Measurement PioneerPlant::fail(const std::string& why) {
@@ -196,6 +241,7 @@ Measurement PioneerPlant::reset(const Pose& start) {
   if (halted_) return stopped();  // stop() arrived while we were preparing
   running_ = true;
   last_ = s;
+  lastStepSequence_ = s.sequence;
   return measure(s);
 }
 
@@ -227,6 +273,14 @@ Measurement PioneerPlant::step(const Control& u, double dt) {
   // shorter steps later.
   if (deadline < Clock::now()) deadline = Clock::now();
   RobotSnapshot s = client_->latest();
+  // The packet grid: k new SIPs since the previous step's, the wall-clock deadline plus
+  // one period as the limit should packets be lost.
+  std::uint64_t wanted = 0;
+  if (opt_.grid == ControlGrid::Packets && s.period > 0.0) {
+    const auto k = std::max<std::uint64_t>(1, std::uint64_t(std::llround(dt / s.period)));
+    wanted = lastStepSequence_ + k;
+    deadline += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.period));
+  }
   for (;;) {
     if (halted_) return stopped();
     if (const std::string why = check(s); !why.empty()) {
@@ -234,6 +288,7 @@ Measurement PioneerPlant::step(const Control& u, double dt) {
       return fail(why);
     }
     const auto now = Clock::now();
+    if (wanted > 0 && s.sequence >= wanted) break;
     if (now >= deadline) break;
     client_->commandVelocity(cmd);  // renews it against the client's command expiry
     // Wake when the SIP timeout would expire too, so that a silent robot is reported as
@@ -241,7 +296,8 @@ Measurement PioneerPlant::step(const Control& u, double dt) {
     const auto silentAt = s.received + opt_.lostTimeout + 1ms;
     s = client_->waitForSip(s.sequence, std::min({deadline, now + 50ms, silentAt}));
   }
-  lastStepEnd_ = deadline;
+  lastStepEnd_ = wanted > 0 ? Clock::now() : deadline;
+  lastStepSequence_ = s.sequence;
   last_ = s;
   return measure(s);
 }

@@ -14,7 +14,16 @@
 
 namespace wmr::pioneer {
 
+// When step() returns (docs/robot.md, "Timing of the link"): after dt of wall-clock time
+// since the previous step (the pose handed over is then 0 to one SIP period old, and a step
+// sees one packet more or less whenever the robot's period drifts against dt), or right
+// after the k-th new SIP, k = round(dt / period), so that every step sees k new packets and
+// a pose a few ms old.
+enum class ControlGrid { WallClock, Packets };
+const char* toString(ControlGrid g);
+
 struct PioneerPlantOptions {
+  ControlGrid grid = ControlGrid::WallClock;
   // No SIP for this long is a lost connection (the client is told too, so the robot is
   // stopped even while nobody is inside step()).
   milliseconds lostTimeout{500};
@@ -54,6 +63,17 @@ class PioneerPlant final : public Plant {
   // once the bytes are out, whether or not the plant owns its client.
   void shutdown() noexcept override;
   bool realTime() const override { return true; }
+  // The delay of the peer the handshake named (docs/robot.md): pioneer-emu 0 (a command
+  // acts from the SIP cycle it arrived in), MobileSim and AMRISim 0.15 s (a command shows
+  // in the SIPs 2-3 cycles after it is sent), a robot 0.1 s.
+  double defaultCommandDelay(double dt) const override;
+  // Measures the delay at rest, before a run (the plant reset, not stepping): a step of
+  // `speed` m/s is commanded, the time until a SIP shows the robot moving is taken, less
+  // one SIP period (the motion a SIP shows began within the cycle before it), and the
+  // robot is stopped again and left to settle; `tries` times, the median returned, s.
+  // Throws PioneerError when the robot does not respond within 2 s.
+  double measureCommandDelay(double speed = 0.1, int tries = 3);
+  const PioneerPlantOptions& options() const { return opt_; }
 
   PioneerClient& client() { return *client_; }
   const InputBounds& bounds() const { return bounds_; }
@@ -78,6 +98,7 @@ class PioneerPlant final : public Plant {
   // runner thread
   Pose start_;
   Clock::time_point resetAt_, lastStepEnd_;
+  std::uint64_t lastStepSequence_ = 0;  // the SIP the previous step returned
   bool running_ = false;
   RobotSnapshot last_;
 

@@ -12,6 +12,12 @@ struct Measurement {
   double t = 0.0;             // plant time since reset, s
   State x = State::Zero();    // measured pose (x, y, theta), theta continuous (not wrapped)
   Control velocity = Control::Zero();  // measured (v, omega) when the plant knows it
+  // How old the pose is when the plant hands it over: since the robot's packet that
+  // carried it arrived (0 for the simulator, whose pose is of the instant it returns).
+  double age = 0.0;           // s
+  // The plant's own measurement period and the jitter of its arrivals as estimated online
+  // (0: unknown, or a simulator's exact grid).
+  double period = 0.0, jitter = 0.0;  // s
   bool ok = true;             // false: the plant failed (fault, lost link); see `error`
   std::string error;
 };
@@ -43,6 +49,14 @@ class Plant {
   // True when step() itself takes dt of wall-clock time (a real robot): the runner must
   // not pace the loop a second time.
   virtual bool realTime() const { return false; }
+
+  // The expected time from sending a command to the plant moving by it, s, when nobody
+  // measured it (docs/robot.md, "Timing of the link"): what the prediction through the
+  // delay uses by default. 0: commands act at once.
+  virtual double defaultCommandDelay(double dt) const {
+    (void)dt;
+    return 0.0;
+  }
 };
 
 }  // namespace wmr

@@ -16,6 +16,8 @@ class Simulator final : public Plant {
   Measurement reset(const Pose& start) override;
   Measurement step(const Control& u, double dt) override;
   void stop() noexcept override;
+  // The one-step actuation delay is dt; nothing else delays a command.
+  double defaultCommandDelay(double dt) const override { return options_.actuationDelay ? dt : 0.0; }
 
   const SimulatorOptions& options() const { return options_; }
   // The true pose and velocity, without measurement noise (for tests and plots).
