@@ -47,6 +47,7 @@ wmr_add_test(test_robot_link SOURCES test_robot_link.cpp LIBS wmr_robot LABELS r
 wmr_add_test(test_widgets_views SOURCES test_widgets_views.cpp LIBS wmr_widgets LABELS gui)
 wmr_add_test(test_robot_faults SOURCES test_robot_faults.cpp LIBS wmr_robot LABELS realtime)
 wmr_add_test(test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS wmr_robot LABELS integration)
+wmr_add_test(test_robot_link_timing SOURCES test_robot_link_timing.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration)
 wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration)
 
 # The command-line tool, run as a user runs it.

@@ -5,6 +5,7 @@
 // simulator, delay 0) identical to runs without it.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -108,8 +109,7 @@ class TestLinkPrediction : public QObject {
   }
 
   // The simulator's one-step delay is dt: the predicted state of step k is exactly where the
-  // plant reports the robot at step k + 1 (exact arcs on both sides), and the prediction
-  // shrinks the tracking error the delay causes.
+  // plant reports the robot at step k + 1 (exact arcs on both sides).
   void predictionLandsOnTheDelayedPlant() {
     SimulatorOptions delayed;
     delayed.actuationDelay = true;
@@ -122,11 +122,39 @@ class TestLinkPrediction : public QObject {
       const double d = (on.records[k].predicted - on.records[k + 1].x).norm();
       QVERIFY2(d < 1e-9, qPrintable(QString("step %1: %2 m").arg(k).arg(d)));
     }
-    const Run off = runOn("circle", TerminalDesign::Region, delayed, {});
-    const double eOn = maxErrorAfter(on.records, 10.0), eOff = maxErrorAfter(off.records, 10.0);
-    qInfo("circle, region, one-step delay: max error after 10 s %.2f mm predicted, %.2f mm not",
-          eOn * 1000, eOff * 1000);
-    QVERIFY2(eOn < 0.5 * eOff, qPrintable(QString("%1 vs %2").arg(eOn).arg(eOff)));
+  }
+
+  // On parking the reference does not move, so the prediction undoes the one-step delay
+  // exactly: the delayed plant with the prediction is the ideal plant one step later, and
+  // its controls are the ideal run's (without the prediction the delay changes them).
+  void predictionUndoesTheDelayOnParking_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<int>("design");
+    QTest::newRow("forward-90 equality") << "forward-90" << int(TerminalDesign::Equality);
+    QTest::newRow("parallel-0 region") << "parallel-0" << int(TerminalDesign::Region);
+  }
+  void predictionUndoesTheDelayOnParking() {
+    QFETCH(QString, scenario);
+    QFETCH(int, design);
+    const std::string name = scenario.toStdString();
+    const auto d = TerminalDesign(design);
+    SimulatorOptions delayed;
+    delayed.actuationDelay = true;
+    LinkOptions link;
+    link.delay = -1.0;
+    const Run ideal = runOn(name, d, {}, {});
+    const Run on = runOn(name, d, delayed, link);
+    const Run off = runOn(name, d, delayed, {});
+    QCOMPARE(on.records.size(), ideal.records.size());
+    double worst = 0.0, offWorst = 0.0;
+    for (std::size_t k = 0; k + 1 < on.records.size(); ++k) {
+      worst = std::max(worst, (on.records[k].u - ideal.records[k].u).norm());
+      worst = std::max(worst, (on.records[k + 1].x - ideal.records[k].x).norm());
+      offWorst = std::max(offWorst, (off.records[k].u - ideal.records[k].u).norm());
+    }
+    qInfo("%s: predicted vs ideal %.3g, not predicted vs ideal %.3g", qPrintable(scenario), worst, offWorst);
+    QVERIFY2(worst < 1e-6, qPrintable(QString::number(worst)));
+    QVERIFY2(offWorst > 1e-3, qPrintable(QString::number(offWorst)));
   }
 
   // Nothing to act on: the ideal simulator reports poses of age 0 and its default delay is

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/gui/plant_factory.hpp"
+#include "app/gui/robot_connection.hpp"
 #include "app/gui/run_files.hpp"
 #include "app/gui/run_session.hpp"
 #include "core/nmpc/solver_options.hpp"
@@ -97,7 +98,7 @@ class MainWindow : public QMainWindow {
   // A malformed one returns parseRobotEndpoint()'s message (also shown in the status bar)
   // and leaves the app as it was; otherwise connecting starts off the GUI thread and the
   // status line follows it. While connected, runs go to the robot.
-  QString connectToRobot(const QString& address);
+  QString connectToRobot(const QString& address, const RobotTiming& timing = {});
 
   // main_window_files.cpp: files, recent files, undo, help, scrubbing.
   // A scenario file into the panels; false (and the reason shown) when it cannot be read.

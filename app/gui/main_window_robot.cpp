@@ -1,6 +1,7 @@
 // The robot from the window's side: Robot menu and toolbar, the status line, connecting
 // and disconnecting, and what a run on a robot may not do (two designs at once).
 #include <QAction>
+#include <algorithm>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -45,13 +46,24 @@ void MainWindow::connectRobotDialog() {
   if (session_->active()) return;  // a run's plant cannot change under it
   QSettings settings;
   RobotConnectDialog d(settings.value("robot/address").toString(), this);
+  RobotTiming t;
+  t.packetGrid = settings.value("robot/packetGrid", true).toBool();
+  t.delay = RobotTiming::Delay(std::clamp(settings.value("robot/delayMode", 0).toInt(), 0, 2));
+  t.fixedDelay = std::clamp(settings.value("robot/delay", 0.2).toDouble(), 0.0, 2.0);
+  d.setTiming(t);
+  const QString measured = settings.value("robot/measuredDelay").toString();
+  d.setMeasuredDelay(measured.isEmpty() ? tr("not measured yet") : measured);
   if (d.exec() != QDialog::Accepted) return;
-  connectToRobot(d.address());
+  t = d.timing();
+  settings.setValue("robot/packetGrid", t.packetGrid);
+  settings.setValue("robot/delayMode", int(t.delay));
+  settings.setValue("robot/delay", t.fixedDelay);
+  connectToRobot(d.address(), t);
 }
 
-QString MainWindow::connectToRobot(const QString& address) {
+QString MainWindow::connectToRobot(const QString& address, const RobotTiming& timing) {
   if (session_->active()) return tr("a run is going on; stop it before connecting");
-  const QString error = robot_->connectTo(address);
+  const QString error = robot_->connectTo(address, timing);
   if (!error.isEmpty()) {
     statusBar()->showMessage(tr("Cannot connect to the robot: %1").arg(error), 15000);
     return error;
@@ -74,6 +86,13 @@ QStringList MainWindow::robotErrors() const {
   return e;
 }
 
-void MainWindow::onRobotStateChanged() { updateActions(); }
+void MainWindow::onRobotStateChanged() {
+  // The dialog shows the last measured delay the next time it opens.
+  if (const auto c = robot_->connection())
+    if (const auto d = c->measuredDelay())
+      QSettings().setValue("robot/measuredDelay", tr("%1 ms at %2").arg(*d * 1000.0, 0, 'f', 0)
+                                                     .arg(QString::fromStdString(c->endpoint().describe())));
+  updateActions();
+}
 
 }  // namespace wmr::gui

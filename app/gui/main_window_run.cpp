@@ -56,6 +56,13 @@ bool MainWindow::startRun(bool paused) {
   // simulator a solve is limited by iterations (the same control as the CLI's, on every
   // machine); a robot keeps the real-time limit.
   ro.solver.realTime = robot_->connected();
+  // On a robot the loop knows the link (docs/robot.md, "Timing of the link"): the pose's
+  // age, the delay the dialog set, the robot's rounding. The simulator's runs stay as they were.
+  if (const auto robot = robot_->connection()) {
+    ro.link.poseAge = true;
+    ro.link.delay = robot->delayForRuns();
+    ro.link.roundCommands = true;
+  }
   statusBar()->clearMessage();  // the last run's verdict is not this one's
   session_->start(lanes, ro, currentPlant(), paused);
   std::vector<TerminalDesign> designs;

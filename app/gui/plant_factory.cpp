@@ -34,6 +34,7 @@ class RobotRunPlant final : public Plant {
   // No lock: a stop must reach the robot at once, whatever else is going on.
   void stop() noexcept override { plant_->stop(); }
   bool realTime() const override { return true; }
+  double defaultCommandDelay(double dt) const override { return plant_->defaultCommandDelay(dt); }
 
  private:
   std::shared_ptr<RobotConnection> robot_;

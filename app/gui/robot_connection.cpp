@@ -4,7 +4,8 @@ namespace wmr::gui {
 
 using namespace wmr::pioneer;
 
-RobotConnection::RobotConnection(RobotEndpoint endpoint) : endpoint_(std::move(endpoint)) {}
+RobotConnection::RobotConnection(RobotEndpoint endpoint, RobotTiming timing)
+    : endpoint_(std::move(endpoint)), timing_(timing) {}
 
 RobotConnection::~RobotConnection() {
   close();
@@ -15,6 +16,28 @@ void RobotConnection::connect() {
   std::lock_guard life(lifecycle_);
   if (closed()) throw PioneerError("the connection to " + endpoint_.describe() + " was closed");
   client_.connect(endpoint_);
+  if (timing_.delay != RobotTiming::Delay::Measured) return;
+  // At rest, where the robot stands; a run's reset() puts its odometry at the start after.
+  PioneerPlant probe(client_, InputBounds{}, PioneerPlantOptions{});
+  const Measurement m = probe.reset(Pose{});
+  if (!m.ok) throw PioneerError("measuring the command delay: " + m.error);
+  const double d = probe.measureCommandDelay();
+  std::lock_guard lock(m_);
+  measured_ = d;
+}
+
+std::optional<double> RobotConnection::measuredDelay() const {
+  std::lock_guard lock(m_);
+  return measured_;
+}
+
+double RobotConnection::delayForRuns() const {
+  switch (timing_.delay) {
+    case RobotTiming::Delay::Fixed: return timing_.fixedDelay;
+    case RobotTiming::Delay::Measured: return measuredDelay().value_or(-1.0);
+    case RobotTiming::Delay::Peer: break;
+  }
+  return -1.0;
 }
 
 void RobotConnection::close() noexcept {
@@ -49,7 +72,9 @@ std::shared_ptr<PioneerPlant> RobotConnection::plantFor(const InputBounds& b) {
   }
   if (!plant) {
     // Around the shared client, so that the status line sees the same link the run drives.
-    plants_.push_back(std::make_unique<PioneerPlant>(client_, b));
+    PioneerPlantOptions o;
+    o.grid = timing_.packetGrid ? ControlGrid::Packets : ControlGrid::WallClock;
+    plants_.push_back(std::make_unique<PioneerPlant>(client_, b, o));
     plant = plants_.back().get();
   }
   return std::shared_ptr<PioneerPlant>(shared_from_this(), plant);

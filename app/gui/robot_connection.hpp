@@ -7,6 +7,7 @@
 // Qt-free; the app's threads call connect() and close(), the GUI thread only reads.
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "core/robot/client.hpp"
@@ -15,16 +16,32 @@
 
 namespace wmr::gui {
 
+// What the robot dialog sets for the runs on a connection (docs/robot.md, "Timing of the
+// link"): the control grid, and the delay the prediction runs through.
+struct RobotTiming {
+  bool packetGrid = true;  // step on the k-th new SIP; false: every dt of wall clock
+  enum class Delay { Peer, Fixed, Measured };
+  Delay delay = Delay::Peer;  // the peer's default, `fixedDelay`, or measured at connect
+  double fixedDelay = 0.2;    // s
+};
+
 class RobotConnection : public std::enable_shared_from_this<RobotConnection> {
  public:
-  explicit RobotConnection(pioneer::RobotEndpoint endpoint);
+  explicit RobotConnection(pioneer::RobotEndpoint endpoint, RobotTiming timing = {});
   // Stops the robot and closes the link (blocks for the close sequence, ~100 ms).
   ~RobotConnection();
   RobotConnection(const RobotConnection&) = delete;
   RobotConnection& operator=(const RobotConnection&) = delete;
 
-  // Blocks until connected (up to seconds); throws pioneer::PioneerError with the reason.
+  // Blocks until connected (up to seconds), and with RobotTiming::Delay::Measured until the
+  // delay is measured (a step command at rest, PioneerPlant::measureCommandDelay); throws
+  // pioneer::PioneerError with the reason.
   void connect();
+  const RobotTiming& timing() const { return timing_; }
+  // The delay measured at connect; none before, or when not asked for.
+  std::optional<double> measuredDelay() const;
+  // LinkOptions::delay for a run: the fixed or measured delay, s; negative: the peer's.
+  double delayForRuns() const;
   // Stops the robot, closes the link, and refuses later runs and reconnects. Blocks;
   // idempotent.
   void close() noexcept;
@@ -45,10 +62,12 @@ class RobotConnection : public std::enable_shared_from_this<RobotConnection> {
 
  private:
   const pioneer::RobotEndpoint endpoint_;
+  const RobotTiming timing_;
   pioneer::PioneerClient client_;  // before the plants: destroyed after them
   std::mutex lifecycle_;
   mutable std::mutex m_;
   bool closed_ = false;
+  std::optional<double> measured_;
   std::vector<std::unique_ptr<pioneer::PioneerPlant>> plants_;
 };
 

@@ -3,6 +3,8 @@
 #include <QButtonGroup>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -45,6 +47,42 @@ RobotConnectDialog::RobotConnectDialog(const QString& address, QWidget* parent) 
   for (int b : kBauds) baud_->addItem(QString::number(b), b);
   baud_->setToolTip(tr("The rate the controller is set to (9600 is ARIA's default)"));
 
+  grid_ = new QComboBox;
+  grid_->setObjectName("robotGrid");
+  grid_->addItem(tr("On packet arrival: every k-th SIP, k = dt / SIP period"), true);
+  grid_->addItem(tr("Wall clock: every dt"), false);
+  grid_->setToolTip(tr("When a step ends. On packet arrival every step sees the same number of new "
+                       "SIPs and a pose a few ms old; on the wall clock a robot whose SIP period "
+                       "drifts against dt makes a step see one SIP less now and then"));
+  delayMode_ = new QComboBox;
+  delayMode_->setObjectName("robotDelayMode");
+  delayMode_->addItem(tr("The peer's default"), int(RobotTiming::Delay::Peer));
+  delayMode_->addItem(tr("Fixed"), int(RobotTiming::Delay::Fixed));
+  delayMode_->addItem(tr("Measure at connect"), int(RobotTiming::Delay::Measured));
+  delayMode_->setToolTip(tr("The time from sending a command to the robot moving by it: the NMPC plans "
+                            "from the pose predicted that far ahead. Peer: pioneer-emu 0 ms, "
+                            "MobileSim/AMRISim 150 ms, a robot 100 ms. Measure: a step of 0.1 m/s at "
+                            "rest is timed when the link comes up (the robot moves a few cm). 0 ms "
+                            "turns the prediction off"));
+  delay_ = new QDoubleSpinBox;
+  delay_->setObjectName("robotDelay");
+  delay_->setRange(0.0, 2000.0);
+  delay_->setDecimals(0);
+  delay_->setSingleStep(10.0);
+  delay_->setSuffix(tr(" ms"));
+  measured_ = new QLabel(tr("Measured delay: not measured yet"));
+  measured_->setObjectName("robotMeasuredDelay");
+  auto* timingForm = new QFormLayout;
+  timingForm->addRow(tr("Control grid"), grid_);
+  timingForm->addRow(tr("Command delay"), delayMode_);
+  timingForm->addRow(tr("Fixed delay"), delay_);
+  timingForm->addRow(QString(), measured_);
+  auto* timingBox = new QGroupBox(tr("Timing of the link"));
+  timingBox->setLayout(timingForm);
+  connect(delayMode_, &QComboBox::currentIndexChanged, this,
+          [this] { delay_->setEnabled(timing().delay == RobotTiming::Delay::Fixed); });
+  setTiming(RobotTiming{});
+
   auto* tcpForm = new QFormLayout;
   tcpForm->addRow(tr("Host"), host_);
   tcpForm->addRow(tr("Port"), port_);
@@ -69,6 +107,7 @@ RobotConnectDialog::RobotConnectDialog(const QString& address, QWidget* parent) 
   layout->addLayout(tcpForm);
   layout->addWidget(serial_);
   layout->addLayout(serialForm);
+  layout->addWidget(timingBox);
   layout->addWidget(preview_);
   layout->addWidget(error_);
   layout->addWidget(buttons);
@@ -96,6 +135,25 @@ void RobotConnectDialog::setTcp(const QString& host, int port) {
   port_->setValue(port);
   tcp_->setChecked(true);
   updatePreview();
+}
+
+void RobotConnectDialog::setTiming(const RobotTiming& t) {
+  grid_->setCurrentIndex(t.packetGrid ? 0 : 1);
+  delayMode_->setCurrentIndex(std::max(0, delayMode_->findData(int(t.delay))));
+  delay_->setValue(t.fixedDelay * 1000.0);
+  delay_->setEnabled(t.delay == RobotTiming::Delay::Fixed);
+}
+
+RobotTiming RobotConnectDialog::timing() const {
+  RobotTiming t;
+  t.packetGrid = grid_->currentData().toBool();
+  t.delay = RobotTiming::Delay(delayMode_->currentData().toInt());
+  t.fixedDelay = delay_->value() / 1000.0;
+  return t;
+}
+
+void RobotConnectDialog::setMeasuredDelay(const QString& text) {
+  measured_->setText(tr("Measured delay: %1").arg(text));
 }
 
 void RobotConnectDialog::setSerial(const QString& device, int baud) {

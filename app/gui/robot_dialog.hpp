@@ -5,7 +5,10 @@
 // parser accepts it; otherwise its message is shown in the dialog.
 #include <QDialog>
 
+#include "app/gui/robot_connection.hpp"
+
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QRadioButton;
@@ -27,6 +30,13 @@ class RobotConnectDialog : public QDialog {
   // Why the address is refused (the parser's message); empty when it is accepted.
   QString error() const;
 
+  // The link's timing for the runs (docs/robot.md, "Timing of the link"): the grid and
+  // the delay of the prediction.
+  void setTiming(const RobotTiming& t);
+  RobotTiming timing() const;
+  // What the last connection measured ("183 ms"), or why there is nothing to show.
+  void setMeasuredDelay(const QString& text);
+
  public slots:
   void accept() override;
 
@@ -37,6 +47,9 @@ class RobotConnectDialog : public QDialog {
   QLineEdit *host_ = nullptr, *device_ = nullptr;
   QSpinBox* port_ = nullptr;
   QComboBox* baud_ = nullptr;
+  QComboBox *grid_ = nullptr, *delayMode_ = nullptr;
+  QDoubleSpinBox* delay_ = nullptr;
+  QLabel *measured_ = nullptr;
   QLabel *preview_ = nullptr, *error_ = nullptr;
 };
 

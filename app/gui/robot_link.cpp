@@ -1,6 +1,7 @@
 #include "app/gui/robot_link.hpp"
 
 #include <QMetaObject>
+#include <chrono>
 
 #include "app/gui/robot_connection.hpp"
 #include "core/robot/endpoint.hpp"
@@ -30,7 +31,7 @@ void RobotLink::launch(std::function<void()> job) {
   pool_.start(std::move(job));
 }
 
-QString RobotLink::connectTo(const QString& address) {
+QString RobotLink::connectTo(const QString& address, const RobotTiming& timing) {
   RobotEndpoint endpoint;
   try {
     endpoint = parseRobotEndpoint(address.trimmed().toStdString());
@@ -39,7 +40,7 @@ QString RobotLink::connectTo(const QString& address) {
   }
   if (active()) disconnectRobot();
   const int gen = ++generation_;
-  conn_ = std::make_shared<RobotConnection>(endpoint);
+  conn_ = std::make_shared<RobotConnection>(endpoint, timing);
   address_ = QString::fromStdString(endpoint.describe());
   lastError_.clear();
   runFault_.clear();
@@ -117,6 +118,22 @@ RobotStatus RobotLink::status() const {
   s.battery = snap.reading.battery;
   s.motorsEnabled = snap.reading.motorsEnabled;
   s.packetsPerSecond = st.packetsPerSecond;
+  s.period = snap.period;
+  s.jitter = snap.jitter;
+  s.poseAge = snap.valid ? std::chrono::duration<double>(Clock::now() - snap.received).count() : 0.0;
+  const RobotTiming& t = conn_->timing();
+  s.packetGrid = t.packetGrid;
+  const auto ms = [](double d) { return tr("%1 ms").arg(d * 1000.0, 0, 'f', 0); };
+  switch (t.delay) {
+    case RobotTiming::Delay::Fixed: s.delay = ms(t.fixedDelay); break;
+    case RobotTiming::Delay::Measured:
+      if (const auto d = conn_->measuredDelay()) s.delay = tr("%1 (measured)").arg(ms(*d));
+      else s.delay = tr("not measured");
+      break;
+    case RobotTiming::Delay::Peer:
+      s.delay = tr("%1 (the peer's)").arg(ms(peerCommandDelay(s.name.toStdString())));
+      break;
+  }
   s.lastError = st.lastError.empty() ? runFault_ : QString::fromStdString(st.lastError);
   return s;
 }

@@ -8,6 +8,8 @@
 #include <functional>
 #include <memory>
 
+#include "app/gui/robot_connection.hpp"
+
 namespace wmr::gui {
 
 class RobotConnection;
@@ -22,6 +24,11 @@ struct RobotStatus {
   double battery = 0.0;       // V
   bool motorsEnabled = false;
   double packetsPerSecond = 0.0;
+  // The link's timing (docs/robot.md): the SIP period and jitter as the client estimates
+  // them, how old the newest pose is, s; the grid and the delay runs use.
+  double period = 0.0, jitter = 0.0, poseAge = 0.0;
+  bool packetGrid = true;
+  QString delay;  // "183 ms (measured)", "the peer's (0 ms)", "200 ms"
   QString lastError;
 };
 
@@ -36,7 +43,7 @@ class RobotLink : public QObject {
   // message and changes nothing. Otherwise the old connection (if any) is closed and the
   // new one is made off the GUI thread; stateChanged() tells when it is up, and
   // connectFailed() why it did not come up.
-  QString connectTo(const QString& address);
+  QString connectTo(const QString& address, const RobotTiming& timing = {});
   // Zero velocities now, then the close sequence off the GUI thread.
   void disconnectRobot();
   // Zero velocities now; the link stays.

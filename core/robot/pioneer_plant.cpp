@@ -96,12 +96,15 @@ Measurement PioneerPlant::measure(const RobotSnapshot& s) const {
   return m;
 }
 
+double peerCommandDelay(const std::string& name) {
+  if (name == "pioneer-emu") return 0.0;
+  if (name == "AMRISim" || name == "MobileSim") return 0.15;
+  return 0.1;
+}
+
 double PioneerPlant::defaultCommandDelay(double) const {
   const auto id = client_->identity();
-  if (!id) return 0.1;
-  if (id->name == "pioneer-emu") return 0.0;
-  if (id->name == "AMRISim" || id->name == "MobileSim") return 0.15;
-  return 0.1;
+  return peerCommandDelay(id ? id->name : std::string());
 }
 
 double PioneerPlant::measureCommandDelay(double speed, int tries) {

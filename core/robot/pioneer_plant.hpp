@@ -108,6 +108,10 @@ class PioneerPlant final : public Plant {
   VelocityCommand lastCommand_;
 };
 
+// The delay a peer is known for, by the name its SYNC2 reply gives (empty: not known yet),
+// s: PioneerPlant::defaultCommandDelay.
+double peerCommandDelay(const std::string& name);
+
 // A plant for "tcp:HOST[:PORT]" or "serial:DEVICE[:BAUD]"; throws EndpointError with a
 // message for the user when the string is malformed. Does not connect yet.
 std::unique_ptr<PioneerPlant> makePioneerPlant(std::string_view address, InputBounds bounds,

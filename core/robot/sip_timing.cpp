@@ -21,17 +21,22 @@ void SipTiming::arrived(Clock::time_point t) {
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double median = sorted[sorted.size() / 2];
   if (!(median > 0.0)) return;
-  // Whole periods spanned by the window: the mean over many arrivals, which the jitter of
-  // single arrivals does not move.
-  double periods = 0.0;
-  for (const double g : gaps) periods += std::max(1.0, std::round(g / median));
-  period_ = std::chrono::duration<double>(at(n - 1) - at(0)).count() / periods;
+  // Whole periods spanned by the window: one per gap (a late packet followed by an early one
+  // is two periods, however each gap rounds), more only when the span holds more medians
+  // than arrivals (lost packets). The mean over many arrivals, which the jitter of single
+  // arrivals does not move.
+  const double span = std::chrono::duration<double>(at(n - 1) - at(0)).count();
+  const double periods = std::max(double(n - 1), std::round(span / median));
+  period_ = span / periods;
+  // The jitter of the gaps of one period (a lost packet's gap is not jitter).
   double sq = 0.0;
-  for (const double g : gaps) {
-    const double k = std::max(1.0, std::round(g / median));
-    sq += (g - k * period_) * (g - k * period_) / k;
-  }
-  jitter_ = std::sqrt(sq / periods);
+  int ones = 0;
+  for (const double g : gaps)
+    if (g < 1.5 * period_) {
+      sq += (g - period_) * (g - period_);
+      ++ones;
+    }
+  jitter_ = ones > 0 ? std::sqrt(sq / ones) : 0.0;
 }
 
 }  // namespace wmr::pioneer

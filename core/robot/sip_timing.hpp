@@ -17,8 +17,8 @@ class SipTiming {
   // One SIP arrived at `t` (the times increase).
   void arrived(Clock::time_point t);
   void clear() { *this = SipTiming{}; }
-  // Mean period over the window, s: 0 before two arrivals. A lost packet counts as the
-  // two periods it spans, so it does not lengthen the estimate.
+  // Mean period over the window, s: 0 before two arrivals. Lost packets count as the
+  // periods they span, so they do not lengthen the estimate.
   double period() const { return period_; }
   // Root mean square of each interval's deviation from that period, s.
   double jitter() const { return jitter_; }
