@@ -9,6 +9,9 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QtTest>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <memory>
 
 #include "app/gui/main_window.hpp"
@@ -166,6 +169,60 @@ class TestGuiRobot : public QObject {
     QVERIFY(!w.robotLink()->active());
     QVERIFY(w.robotStatusLine()->fullText().contains("not connected"));
     QTRY_VERIFY_WITH_TIMEOUT(!emu_->statistics().clientConnected, 3000);
+  }
+
+  // The dialog's timing of the link: the grid and the delay come out as set; with "Measure at
+  // connect" the link measures the delay of a 2-cycle latency when it comes up, the status
+  // line shows the SIP period, the pose's age, the grid and the delay, and a run on the
+  // robot logs its pose ages and the period.
+  void linkTimingFromTheDialog() {
+    pioneer::EmulatorOptions o;
+    o.port = 0;
+    o.robot.cycle = std::chrono::microseconds(100720);
+    o.robot.commandLatencyCycles = 2;
+    pioneer::PioneerEmulator lagging(o);
+    lagging.start();
+    gui::MainWindow w;
+    w.show();
+    gui::RobotConnectDialog d({}, &w);
+    QCOMPARE(d.timing().packetGrid, true);  // the default, chosen by measurement (docs/robot.md)
+    QVERIFY(d.timing().delay == gui::RobotTiming::Delay::Peer);
+    QVERIFY(!d.findChild<QDoubleSpinBox*>("robotDelay")->isEnabled());
+    auto* mode = d.findChild<QComboBox*>("robotDelayMode");
+    mode->setCurrentIndex(mode->findData(int(gui::RobotTiming::Delay::Fixed)));
+    QVERIFY(d.findChild<QDoubleSpinBox*>("robotDelay")->isEnabled());
+    d.findChild<QDoubleSpinBox*>("robotDelay")->setValue(250.0);
+    QCOMPARE(d.timing().fixedDelay, 0.25);
+    mode->setCurrentIndex(mode->findData(int(gui::RobotTiming::Delay::Measured)));
+    d.setMeasuredDelay("183 ms at tcp:127.0.0.1:8101");
+    QVERIFY(d.findChild<QLabel*>("robotMeasuredDelay")->text().contains("183 ms"));
+    d.setTcp("127.0.0.1", lagging.port());
+    d.accept();
+    QCOMPARE(d.result(), int(QDialog::Accepted));
+    QCOMPARE(w.connectToRobot(d.address(), d.timing()), QString());
+    QTRY_VERIFY_WITH_TIMEOUT(w.robotLink()->connected(), 10000);
+    const auto measured = w.robotLink()->connection()->measuredDelay();
+    QVERIFY(measured);
+    QVERIFY2(*measured > 0.07 && *measured < 0.26, qPrintable(QString::number(*measured)));
+    QTRY_VERIFY_WITH_TIMEOUT(w.robotStatusLine()->fullText().contains("SIP every 100.7"), 5000);
+    const QString line = w.robotStatusLine()->fullText();
+    QVERIFY2(line.contains("ms old") && line.contains("grid: packets") && line.contains("(measured)"),
+             qPrintable(line));
+    QCOMPARE(w.robotLink()->connection()->delayForRuns(), *measured);
+
+    prepareRun(w, "2");
+    QSignalSpy done(w.session(), &RunSession::finished);
+    w.runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 10000);
+    const auto& records = w.session()->records(0);
+    QVERIFY(records.size() >= 5);
+    for (const StepRecord& r : records) {
+      QVERIFY2(std::abs(r.period - 0.10072) < 0.002, qPrintable(QString::number(r.period)));
+      QVERIFY(r.poseAge >= 0.0 && r.poseAge < 0.1);
+      // Rounded as the robot rounds (whole mm/s), inside (21).
+      QVERIFY(std::abs(r.u(0) * 1000.0 - std::round(r.u(0) * 1000.0)) < 1e-9);
+    }
+    w.disconnectRobotAction()->trigger();
   }
 
   // Issue: a robot that fell silent mid-run read like a normal finish ("Run finished"), the
