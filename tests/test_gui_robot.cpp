@@ -196,6 +196,11 @@ class TestGuiRobot : public QObject {
     mode->setCurrentIndex(mode->findData(int(gui::RobotTiming::Delay::Measured)));
     d.setMeasuredDelay("183 ms at tcp:127.0.0.1:8101");
     QVERIFY(d.findChild<QLabel*>("robotMeasuredDelay")->text().contains("183 ms"));
+    // WMR_DIALOG_SHOT=FILE: the dialog as it stands now, for looking at it (docs/user-guide.md).
+    if (const QString shot = qEnvironmentVariable("WMR_DIALOG_SHOT"); !shot.isEmpty()) {
+      d.show();
+      QVERIFY(d.grab().save(shot));
+    }
     d.setTcp("127.0.0.1", lagging.port());
     d.accept();
     QCOMPARE(d.result(), int(QDialog::Accepted));

@@ -201,11 +201,13 @@ class TestLinkPrediction : public QObject {
   void logKeepsTheTiming() {
     StepRecord r;
     r.x = State(1, 2, 3);
+    r.xe = ErrorState::Zero();
+    r.u = Control::Zero();
     r.poseAge = 0.0375;
     r.period = 0.10072;
-    r.solve.status = SolveStatus::Solved;
-    r.solve.cost = 1.0;
-    r.solve.predictedErrors.push_back(ErrorState::Zero());
+    // A failed step: no cost, plan or terminal cells to fill in.
+    r.solve.status = SolveStatus::IterationLimit;
+    r.solve.fallback = StepResult::Fallback::Stop;
     std::ostringstream os;
     writeCsvLog(os, {r});
     std::istringstream in(os.str());

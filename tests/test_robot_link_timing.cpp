@@ -153,7 +153,8 @@ class TestRobotLinkTiming : public QObject {
       qInfo("%s", qPrintable(what));
       QVERIFY2(f.outcome.end == RunEnd::Completed, f.outcome.message.c_str());
       bool inside = true;
-      for (const StepRecord& r : f.records) inside = inside && r.u.allFinite() && InputBounds{}.contains(r.u, 0.0);
+      const InputBounds bounds = findScenario(c.scenario)->bounds;
+      for (const StepRecord& r : f.records) inside = inside && r.u.allFinite() && bounds.contains(r.u, 0.0);
       QVERIFY(inside);
       if (c.on) {
         QVERIFY2(f.maxError <= 0.015, qPrintable(what));

@@ -1,6 +1,7 @@
 #include "app/gui/robot_dialog.hpp"
 
 #include <QButtonGroup>
+#include <algorithm>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
