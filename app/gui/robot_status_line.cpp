@@ -34,13 +34,14 @@ QString RobotStatusLine::describe(const RobotStatus& s) {
     parts << tr("%1 V").arg(s.battery, 0, 'f', 1)
           << (s.motorsEnabled ? tr("motors on") : tr("motors off"));
   }
-  parts << tr("%1 packets/s").arg(s.packetsPerSecond, 0, 'f', 1);
-  // The link's timing (docs/robot.md, "Timing of the link").
+  // The link's timing first (docs/robot.md, "Timing of the link"), so that it stays in
+  // sight when the line is cut; the packet rate after it.
   if (s.period > 0.0)
     parts << tr("SIP every %1 ± %2 ms").arg(s.period * 1000.0, 0, 'f', 2).arg(s.jitter * 1000.0, 0, 'f', 1)
           << tr("pose %1 ms old").arg(s.poseAge * 1000.0, 0, 'f', 0);
   parts << (s.packetGrid ? tr("grid: packets") : tr("grid: wall clock"));
   if (!s.delay.isEmpty()) parts << tr("delay %1").arg(s.delay);
+  parts << tr("%1 packets/s").arg(s.packetsPerSecond, 0, 'f', 1);
   if (!s.lastError.isEmpty()) parts << tr("last error: %1").arg(s.lastError);
   return parts.join(QStringLiteral(" · "));
 }

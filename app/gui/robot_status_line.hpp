@@ -16,7 +16,7 @@ class RobotStatusLine : public QLabel {
   static constexpr int kRefreshMs = 250;
   // Wide enough for a connected robot's line; longer texts (errors) are elided, the
   // tooltip has them whole.
-  static constexpr int kMaxWidth = 640;
+  static constexpr int kMaxWidth = 900;
 
   explicit RobotStatusLine(const RobotLink* link, QWidget* parent = nullptr);
   // The whole line for `s`, as shown before eliding.
