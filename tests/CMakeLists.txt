@@ -59,6 +59,7 @@ wmr_add_test(test_ocp_as_data SOURCES test_ocp_as_data.cpp LIBS wmr_experiment P
 wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS wmr_nmpc PkgConfig::IPOPT LABELS unit)
 wmr_add_test(test_csv_log SOURCES test_csv_log.cpp LIBS wmr_experiment LABELS unit)
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_link_prediction SOURCES test_link_prediction.cpp LIBS wmr_experiment LABELS integration)
 wmr_add_test(test_determinism SOURCES test_determinism.cpp LIBS wmr_experiment LABELS integration;threads)
 wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment LABELS unit;threads)
 wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment LABELS integration;threads)
@@ -70,6 +71,7 @@ wmr_add_test(test_robot_link SOURCES test_robot_link.cpp LIBS wmr_robot LABELS r
 wmr_add_test(test_widgets_views SOURCES test_widgets_views.cpp LIBS wmr_widgets LABELS gui)
 wmr_add_test(test_robot_faults SOURCES test_robot_faults.cpp LIBS wmr_robot LABELS realtime;threads)
 wmr_add_test(test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS wmr_robot LABELS integration)
+wmr_add_test(test_robot_link_timing SOURCES test_robot_link_timing.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration)
 wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration;threads)
 
 # The command-line tool, run as a user runs it.
@@ -139,7 +141,12 @@ target_link_libraries(bench-metadata PRIVATE wmr_experiment)
 add_executable(bench-logs bench_logs.cpp)
 target_include_directories(bench-logs PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-logs PRIVATE wmr_experiment CLI11::CLI11)
-set(wmr_benchmarks bench-riccati bench-robustness bench-metadata bench-logs)
+# bench-link: closed loops on a lagging Pioneer link, each part of its handling on and off
+# (docs/robot.md, "Timing of the link").
+add_executable(bench-link bench_link.cpp)
+target_include_directories(bench-link PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench-link PRIVATE wmr_experiment wmr_robot CLI11::CLI11)
+set(wmr_benchmarks bench-riccati bench-robustness bench-metadata bench-logs bench-link)
 if(TARGET wmr_gui_lib)
   add_executable(bench-gui bench_gui.cpp)
   set_target_properties(bench-gui PROPERTIES AUTOMOC ON)
