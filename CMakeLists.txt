@@ -16,6 +16,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/Hardening.cmake)  # Debian's hardening flags (dpkg-buildflags)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(POLICY CMP0167)

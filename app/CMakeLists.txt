@@ -9,16 +9,21 @@ target_link_libraries(wmr_command_line PUBLIC CLI11::CLI11 wmr_util)
 # Each program's man page, made at build time by the program itself (the hidden
 # --write-man FILE) from the CLI11 definitions its --help prints: they cannot drift.
 # WMR_MAN_DIR: ${PROJECT_BINARY_DIR}/man, set in the top-level CMakeLists.txt for the tests.
+find_program(WMR_GZIP gzip REQUIRED)
 function(wmr_man_page program)
   set(page ${WMR_MAN_DIR}/${program}.1)
   add_custom_command(OUTPUT ${page}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${WMR_MAN_DIR}
     COMMAND $<TARGET_FILE:${program}> --write-man ${page}
+    # Installed compressed, as Debian's policy wants (lintian: manpage-not-compressed); -n:
+    # no name or time stamp in the header, so the same page gives the same bytes.
+    COMMAND ${WMR_GZIP} -9 -n -k -f ${page}
     DEPENDS ${program}
+    BYPRODUCTS ${page}.gz
     COMMENT "Man page ${program}.1"
     VERBATIM)
   add_custom_target(${program}-man ALL DEPENDS ${page})
-  install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endfunction()
 
 # wmr-nmpc-cli: the headless front end. It needs no Qt: the figures of `reproduce` are drawn

@@ -13,15 +13,32 @@ if("$CACHE{CMAKE_INSTALL_DOCDIR}" STREQUAL "")
 endif()
 include(GNUInstallDirs)
 
-# Where the repository is published: the AppStream homepage and the screenshots' URLs
-# (AppStream accepts only web URLs for screenshots; software centres download them).
-set(WMR_PUBLIC_URL "https://example.org/wmr-nmpc-lab" CACHE STRING
-    "Web address of the published repository, for the AppStream homepage and screenshots")
+# Where the repository is published: the package's Homepage, the AppStream homepage and the
+# screenshots' URLs (AppStream accepts only web URLs for screenshots; software centres
+# download them from WMR_PUBLIC_URL/docs/screenshots/). Empty by default, because the project
+# has no public address yet: the package then has no Homepage and the metadata no homepage
+# and no screenshots, which is true, rather than an address nobody serves. A placeholder is
+# refused (docs/packaging.md).
+set(WMR_PUBLIC_URL "" CACHE STRING
+    "Web address of the published repository (https://...), for the homepage and screenshots")
+include(${CMAKE_CURRENT_LIST_DIR}/Placeholders.cmake)
+if(NOT WMR_PUBLIC_URL STREQUAL "")
+  if(NOT WMR_PUBLIC_URL MATCHES "^https?://[^/]+")
+    message(FATAL_ERROR "WMR_PUBLIC_URL='${WMR_PUBLIC_URL}' is no web address (https://HOST/...)")
+  endif()
+  wmr_refuse_placeholder(WMR_PUBLIC_URL "${WMR_PUBLIC_URL}")
+  string(REGEX REPLACE "/+$" "" WMR_PUBLIC_URL "${WMR_PUBLIC_URL}")
+endif()
 set(WMR_RELEASE_DATE "2026-12-16" CACHE STRING "Date of release ${PROJECT_VERSION} (AppStream)")
 set(WMR_APP_ID "org.wmrnmpclab.WmrNmpcLab")  # AppStream id and desktop file name
 set(WMR_SCENARIO_DIR "${CMAKE_INSTALL_DATADIR}/wmr-nmpc/scenarios")
 
 install(TARGETS wmr-nmpc-cli pioneer-emu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# What the help and the man pages point to (app/common/command_line.cpp): the installed docs
+# and example scenarios, not the source tree's.
+target_compile_definitions(wmr_command_line PRIVATE
+  WMR_INSTALL_DOCDIR="${CMAKE_INSTALL_FULL_DOCDIR}"
+  WMR_INSTALL_SCENARIO_DIR="${CMAKE_INSTALL_PREFIX}/${WMR_SCENARIO_DIR}")
 
 # Example scenario files (docs/scenario-format.md), named NAME.wmr.json for the MIME type:
 # the catalogue's, written at build time from its code by a build tool
@@ -60,6 +77,27 @@ target_compile_definitions(wmr_gui_lib PRIVATE WMR_DOCDIR_FROM_BINDIR="${wmr_doc
 
 install(FILES ${PROJECT_SOURCE_DIR}/resources/linux/${WMR_APP_ID}.desktop
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+# The metadata's web part, only when there is a public address (WMR_PUBLIC_URL above).
+set(WMR_METAINFO_WEB "")
+if(NOT WMR_PUBLIC_URL STREQUAL "")
+  set(wmr_shot "      <image type=\"source\" width=\"1600\" height=\"1000\">${WMR_PUBLIC_URL}/docs/screenshots")
+  string(CONCAT WMR_METAINFO_WEB
+    "<url type=\"homepage\">${WMR_PUBLIC_URL}</url>\n"
+    "  <screenshots>\n"
+    "    <screenshot type=\"default\">\n"
+    "      <caption>Forward parking with the two designs side by side</caption>\n"
+    "${wmr_shot}/compare-forward-90.png</image>\n"
+    "    </screenshot>\n"
+    "    <screenshot>\n"
+    "      <caption>Tracking the figure eight with the terminal region</caption>\n"
+    "${wmr_shot}/tracking-eight.png</image>\n"
+    "    </screenshot>\n"
+    "    <screenshot>\n"
+    "      <caption>A stability condition that fails, and why</caption>\n"
+    "${wmr_shot}/stability-circle-17b-fails.png</image>\n"
+    "    </screenshot>\n"
+    "  </screenshots>")
+endif()
 configure_file(${PROJECT_SOURCE_DIR}/resources/linux/${WMR_APP_ID}.metainfo.xml.in
                ${PROJECT_BINARY_DIR}/install/${WMR_APP_ID}.metainfo.xml @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/install/${WMR_APP_ID}.metainfo.xml

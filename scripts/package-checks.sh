@@ -31,11 +31,11 @@ pioneer-emu --help >/dev/null || fail "pioneer-emu --help"
 QT_QPA_PLATFORM=offscreen wmr-nmpc --help >/dev/null || fail "wmr-nmpc --help"
 for exe in wmr-nmpc-cli pioneer-emu; do
   out=$($exe --version 2>&1) || fail "$exe --version: $out"
-  echo "$out" | grep -qF "${version%%-*}" || fail "$exe --version says '$out', not $version"
+  echo "$out" | grep -qF "${version%%[~-]*}" || fail "$exe --version says '$out', not $version"
   say "$exe --version: $out"
 done
 out=$(QT_QPA_PLATFORM=offscreen wmr-nmpc --version 2>&1) || fail "wmr-nmpc --version: $out"
-echo "$out" | grep -qF "${version%%-*}" || fail "wmr-nmpc --version says '$out', not $version"
+echo "$out" | grep -qF "${version%%[~-]*}" || fail "wmr-nmpc --version says '$out', not $version"
 # The example scenarios: the catalogue's, each the same as its catalogue name, and ours.
 scenarios=/usr/share/wmr-nmpc/scenarios
 [ "$(ls "$scenarios"/*.wmr.json | wc -l)" -ge 11 ] || fail "fewer than 11 example scenarios in $scenarios"

@@ -35,6 +35,15 @@ cache=${WMR_ROOT_CACHE:-/var/cache/wmr-nmpc-lab/roots}
 root=$cache/$suite  # --package builds where the tests ran
 [ "$mode" = "--headless" ] && root=$cache/$suite-headless
 
+# The package's Maintainer and URL: given, or this repository's git user (the root has no
+# git), checked before any root is made (scripts/package-values.sh).
+maintainer=${WMR_PACKAGE_MAINTAINER:-}
+url=${WMR_PUBLIC_URL:-}
+if [ "$mode" = "--package" ]; then
+  . "$repo/scripts/package-values.sh"
+  cd "$repo"
+  package_values || exit 64
+fi
 make_root "$suite" "$root"
 trap umount_roots EXIT INT TERM HUP
 mount_root "$root"
@@ -48,18 +57,15 @@ git -C "$repo" archive --format=tar HEAD | tar -x -C "$root$src"
 headless=""
 [ "$mode" = "--headless" ] && headless=--headless
 package=""
-[ "$mode" = "--package" ] && package="./scripts/package.sh"
+# The package, then what Debian would check of it: lintian (installed in the root from the
+# release's packages), its modes also when a user with umask 0002 makes it.
+[ "$mode" = "--package" ] &&
+  package="./scripts/package.sh && ./scripts/lint-package.sh && ./scripts/lint-package.sh --as-user"
 mkdir -p "$root/var/cache/wmr-ccache"
-# The package's Maintainer: given, or this repository's git user (the root has no git).
-maintainer=${WMR_PACKAGE_MAINTAINER:-}
-if [ -z "$maintainer" ] && name=$(git -C "$repo" config user.name) &&
-   email=$(git -C "$repo" config user.email); then
-  maintainer="$name <$email>"
-fi
 chroot "$root" /usr/bin/env -i \
   HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
   CCACHE_DIR=/var/cache/wmr-ccache \
-  WMR_PACKAGE_MAINTAINER="$maintainer" \
+  WMR_PACKAGE_MAINTAINER="$maintainer" WMR_PUBLIC_URL="$url" \
   /bin/sh -c "cd $src && ./scripts/test.sh $headless \"\$@\" && ${package:-true}" wmr-test "$@"
 
 if [ "$mode" = "--headless" ]; then
