@@ -627,6 +627,46 @@ class TestCli : public QObject {
     }
   }
 
+  // The man pages point to what the package installs: the docs in share/doc/wmr-nmpc-lab
+  // (never the source tree's docs/), a FILES section with the example scenarios' folder;
+  // wmr-nmpc(1) has the FILE a desktop passes, and each page lists the exit codes its
+  // program has, no other.
+  void manPagesNameTheInstalledFiles() {
+    const QRegularExpression codes("^\\.B (\\d+)$", QRegularExpression::MultilineOption);
+    const auto exitCodes = [&](const QString& page) {
+      QList<int> listed;
+      for (auto it = codes.globalMatch(page.mid(page.indexOf(".SH \"EXIT STATUS\""))); it.hasNext();)
+        listed << it.next().captured(1).toInt();
+      return listed;
+    };
+    QStringList names{"wmr-nmpc-cli", "pioneer-emu"};
+#ifdef WMR_GUI
+    names << "wmr-nmpc";
+#endif
+    for (const QString& name : names) {
+      const QString page = readFile(QStringLiteral(WMR_MAN_DIR "/") + name + ".1");
+      QVERIFY2(!page.isEmpty(), qPrintable(name));
+      QVERIFY2(!page.contains("docs/"), qPrintable(name + ": names the source tree's docs/"));
+      QVERIFY2(page.contains("/share/doc/wmr\\-nmpc\\-lab"), qPrintable(name));
+      const QString files = page.mid(page.indexOf(".SH FILES"));
+      QVERIFY2(page.contains(".SH FILES") && files.contains("/share/doc/wmr\\-nmpc\\-lab"), qPrintable(name));
+      if (name != "pioneer-emu")
+        QVERIFY2(files.contains("/share/wmr\\-nmpc/scenarios"), qPrintable(name));
+    }
+    const QString cliPage = readFile(QStringLiteral(WMR_MAN_DIR "/wmr-nmpc-cli.1"));
+    QVERIFY(cliPage.contains("/share/doc/wmr\\-nmpc\\-lab/theory.md"));  // --rti's help
+    QCOMPARE(exitCodes(readFile(QStringLiteral(WMR_MAN_DIR "/pioneer-emu.1"))), (QList<int>{0, 64, 70}));
+#ifdef WMR_GUI
+    const QString app = readFile(QStringLiteral(WMR_MAN_DIR "/wmr-nmpc.1"));
+    QCOMPARE(exitCodes(app), (QList<int>{0, 64, 65, wmr::exitcode::kNoDisplay}));
+    QVERIFY2(app.contains(".SH ARGUMENTS\n.TP\n\\fIFILE\\fR\n"), qPrintable(app));
+    QVERIFY2(app.contains(".B wmr\\-nmpc\n[options] [FILE]\n"), qPrintable(app));  // SYNOPSIS
+    const Result help = runProgram(QStringLiteral(WMR_GUI), {"--help"});
+    QVERIFY2(help.out.startsWith("usage: wmr-nmpc [options] [FILE]\n"), qPrintable(help.out));
+    QVERIFY2(help.out.contains("\nArguments:\n  FILE "), qPrintable(help.out));
+#endif
+  }
+
   // One exit-code table: every code it lists is what its case exits with, and the man
   // page's EXIT STATUS lists exactly the table.
   void exitCodesAreTheTable() {
@@ -690,6 +730,36 @@ class TestCli : public QObject {
     QVERIFY2(design.err.contains("--design"), qPrintable(design.err));
 #endif
   }
+
+#ifdef WMR_GUI
+  // The app without a display says that it needs one and how to go headless, and exits 69:
+  // no abort (134) and no crash dump of a library after Qt's message. Both ways: nothing
+  // set at all, and a display named that nobody serves (Qt's own failure, caught).
+  void appWithoutADisplaySaysSo() {
+    QProcessEnvironment bare;
+    bare.insert("PATH", qEnvironmentVariable("PATH"));
+    bare.insert("HOME", QDir::homePath());  // Open MPI (Debian 13's MUMPS) wants one
+    const auto checkRefusal = [](const Result& r) {
+      QCOMPARE(r.code, wmr::exitcode::kNoDisplay);
+      QVERIFY2(r.err.contains("needs a display") && r.err.contains("wmr-nmpc-cli --help") &&
+                   r.err.contains("QT_QPA_PLATFORM=offscreen"),
+               qPrintable(r.err));
+      QVERIFY2(!r.err.contains("MPI") && !r.err.contains("Abort") && !r.err.contains("Signal"),
+               qPrintable(r.err));
+    };
+    const Result none = runProgram(QStringLiteral(WMR_GUI), {}, bare);
+    checkRefusal(none);
+    QCOMPARE(none.err.count('\n'), 3);  // the advice alone: nothing of Qt's was tried
+    // A scenario on the command line is still checked first (65 for a bad one, versions()).
+    checkRefusal(runProgram(QStringLiteral(WMR_GUI), {"--scenario", "circle"}, bare));
+    QProcessEnvironment gone = bare;
+    gone.insert("DISPLAY", ":97531");
+    gone.insert("QT_QPA_PLATFORM", "xcb");
+    const Result unreachable = runProgram(QStringLiteral(WMR_GUI), {}, gone);
+    checkRefusal(unreachable);
+    QVERIFY2(unreachable.err.contains("xcb"), qPrintable(unreachable.err));  // Qt's reason first
+  }
+#endif
 };
 
 QTEST_GUILESS_MAIN(TestCli)

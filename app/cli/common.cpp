@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iomanip>
 
+#include "app/common/command_line.hpp"
 #include "core/experiment/run_verdict.hpp"
 #include "core/nmpc/solver_options.hpp"
 #include "core/robot/pioneer_plant.hpp"
@@ -91,7 +92,7 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
   a.givenSolver = verb.add_option("--solver", o.solver,
                   "the NLP solver: riccati, the structured Riccati interior\n"
                   "point method (default; reads --tol, --max-iter,\n"
-                  "--time-limit), or ipopt, the reference (docs/performance.md)")
+                  "--time-limit), or ipopt, the reference\n(" + cli::installedDocs() + "/performance.md)")
       ->type_name(joined(kSolvers, "|"));
   a.givenLinearSolver = verb.add_option("--linear-solver", o.linearSolver,
                   "Ipopt's KKT solver (default " + std::string(kLinearSolvers[0]) + ")")
@@ -99,7 +100,7 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
   a.givenRti = verb.add_flag("--rti", o.realTimeIteration,
                              "with --solver riccati: the real-time iteration, one Newton\n"
                              "step per sample prepared before the measurement, instead\n"
-                             "of a converged solve (docs/theory.md)");
+                             "of a converged solve\n(" + cli::installedDocs() + "/theory.md)");
   a.givenTol = verb.add_option("--tol", o.tolerance, tolHelp)->type_name("X");
   a.givenMaxIter = verb.add_option("--max-iter", o.maxIterations, "iterations per solve (default 100)")->type_name("N");
   verb.add_option("--substeps", a.run.substeps, "RK4 substeps of the NMPC's model per dt (default 1)")

@@ -31,13 +31,25 @@ namespace {
 int runVerbs(int argc, char** argv) {
   using namespace wmr;
   CLI::App app("stabilizing NMPC for wheeled mobile robots, headless", "wmr-nmpc-cli");
+  const std::string docs = cli::installedDocs();
   cli::Program program(
       app, {"stabilizing NMPC for wheeled mobile robots, headless",
             "The command-line front end of WMR-NMPC Lab: the paper's experiments by name, their "
             "stability conditions (17), closed loops on the embedded simulator or a Pioneer "
             "3-AT, the reproduction of section V and solve-time benchmarks. Each verb has its "
             "own options, listed below and by `wmr-nmpc-cli VERB --help`.",
-            "wmr-nmpc(1), pioneer-emu(1)"});
+            "wmr-nmpc(1), pioneer-emu(1); the command lines and exit codes in " + docs +
+                "/cli.md, scenario files in " + docs + "/scenario-format.md, logs in " + docs +
+                "/log-format.md, the reproduction in " + docs + "/reproduction.md",
+            {{cli::installedScenarios(),
+              "the example scenario files, NAME.wmr.json: one per catalogue name (what --scenario "
+              "NAME runs) and more, to copy and edit (" + docs + "/scenario-format.md)"},
+             {docs, "the documentation: the user guide, the theory as implemented, the command "
+                    "lines, the formats, the measurements, the licensing"},
+             {"./wmr-nmpc-reproduction",
+              "where reproduce writes without --out (under $HOME when the current directory "
+              "cannot be written)"}},
+            {}});
   std::vector<std::pair<CLI::App*, cli::VerbAction>> actions;
   for (const cli::Verb& v : cli::verbs()) {
     CLI::App* sub = app.add_subcommand(v.name, v.summary);

@@ -31,6 +31,18 @@ std::string synopsisTail(const CLI::App& app) {
   }
   if (!app.get_subcommands({}).empty()) out += " VERB";
   if (others) out += " [options]";
+  for (const CLI::Option* o : app.get_options()) {
+    if (hidden(o) || o->nonpositional()) continue;
+    out += o->get_required() ? " " + o->get_type_name() : " [" + o->get_type_name() + "]";
+  }
+  return out;
+}
+
+// The positional arguments, as "Arguments:" in the help and ARGUMENTS in the man page.
+std::vector<const CLI::Option*> positionals(const CLI::App& app) {
+  std::vector<const CLI::Option*> out;
+  for (const CLI::Option* o : app.get_options())
+    if (!hidden(o) && !o->nonpositional()) out.push_back(o);
   return out;
 }
 
@@ -54,6 +66,14 @@ class HelpFormatter : public CLI::Formatter {
     if (mode == CLI::AppFormatMode::Sub) return make_expanded(app);
     std::string out = make_usage(app, name);
     if (!app->get_description().empty()) out += "  " + app->get_description() + "\n";
+    if (const auto args = positionals(*app); !args.empty()) {
+      out += "\nArguments:\n";
+      for (const CLI::Option* o : args) {
+        std::string line = "  " + o->get_type_name();
+        line.resize(std::max<std::size_t>(line.size() + 2, 30), ' ');
+        out += line + o->get_description() + "\n";
+      }
+    }
     out += make_groups(app, mode) + make_subcommands(app, mode);
     if (const std::string footer = app->get_footer(); !footer.empty()) out += "\n" + footer + "\n";
     // CLI11's groups end with a blank line of their own: one blank line between parts.
@@ -142,6 +162,13 @@ void manParagraphs(std::ostream& os, const std::string& text) {
 
 std::string synopsis(const CLI::App& app) { return app.get_name() + synopsisTail(app); }
 
+// The install dirs, from cmake/Install.cmake.
+#if !defined(WMR_INSTALL_DOCDIR) || !defined(WMR_INSTALL_SCENARIO_DIR)
+#error "WMR_INSTALL_DOCDIR and WMR_INSTALL_SCENARIO_DIR come from cmake/Install.cmake"
+#endif
+std::string installedDocs() { return WMR_INSTALL_DOCDIR; }
+std::string installedScenarios() { return WMR_INSTALL_SCENARIO_DIR; }
+
 Program::Program(CLI::App& app, ManInfo man) : app_(app), man_(std::move(man)) {
   app_.formatter(std::make_shared<HelpFormatter>());
   app_.set_version_flag("--version", app_.get_name() + " " + kVersion, "print the version and exit");
@@ -216,6 +243,11 @@ std::string manPage(const CLI::App& app, const ManInfo& man) {
      << ".SH SYNOPSIS\n.B " << roff(name) << "\n" << roff(synopsisTail(app).substr(1)) << "\n"
      << ".SH DESCRIPTION\n";
   manParagraphs(os, app.get_description() + (man.description.empty() ? "" : "\n\n" + man.description));
+  if (const auto args = positionals(app); !args.empty()) {
+    os << ".SH ARGUMENTS\n";
+    for (const CLI::Option* o : args)
+      os << ".TP\n\\fI" << roff(o->get_type_name()) << "\\fR\n" << roff(o->get_description()) << "\n";
+  }
   os << ".SH OPTIONS\n";
   manOptions(os, app, f);
   const auto verbs = app.get_subcommands({});
@@ -236,8 +268,14 @@ std::string manPage(const CLI::App& app, const ManInfo& man) {
     os << ".SH NOTES\n";
     manParagraphs(os, footer);
   }
+  if (!man.files.empty()) {
+    os << ".SH FILES\n";
+    for (const ManEntry& f : man.files) os << ".TP\n.I " << roff(f.what) << "\n" << roff(f.meaning) << "\n";
+  }
   os << ".SH \"EXIT STATUS\"\n";
-  for (const auto& e : exitcode::kTable) os << ".TP\n.B " << e.code << "\n" << roff(e.meaning) << "\n";
+  if (man.exits.empty())
+    for (const auto& e : exitcode::kTable) os << ".TP\n.B " << e.code << "\n" << roff(e.meaning) << "\n";
+  for (const ManEntry& e : man.exits) os << ".TP\n.B " << e.what << "\n" << roff(e.meaning) << "\n";
   if (!man.seeAlso.empty()) os << ".SH \"SEE ALSO\"\n" << roff(man.seeAlso) << "\n";
   return os.str();
 }

@@ -6,6 +6,7 @@
 // itself is included only where options are defined.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -19,12 +20,28 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One line of a man page's FILES or EXIT STATUS: a path or a code, and what it is.
+struct ManEntry {
+  std::string what;
+  std::string meaning;
+};
+
 // The man page's parts that are not in the help.
 struct ManInfo {
   std::string summary;      // NAME line: "wmr-nmpc-cli - ..."
   std::string description;  // DESCRIPTION, paragraphs separated by blank lines
   std::string seeAlso;      // SEE ALSO, e.g. "wmr-nmpc(1), pioneer-emu(1)"
+  std::vector<ManEntry> files;  // FILES: installed paths (installedDocs(), installedScenarios())
+  // EXIT STATUS: the codes this program exits with, each with its meaning for it; empty:
+  // exit_codes.hpp's whole table (wmr-nmpc-cli, which has every one).
+  std::vector<ManEntry> exits;
 };
+
+// Where the installed programs find their docs and example scenarios (the install dirs,
+// /usr/share/doc/wmr-nmpc-lab and /usr/share/wmr-nmpc/scenarios in the package): what the
+// help and the man pages point to.
+std::string installedDocs();
+std::string installedScenarios();
 
 class Program {
  public:
@@ -49,8 +66,9 @@ class Program {
 // "run --scenario NAME [options]": the name, the required options with their value names,
 // "[options]" when there are others, "VERB" when there are subcommands.
 std::string synopsis(const CLI::App& app);
-// The man page (roff, man(7)) of `app`: NAME, SYNOPSIS, DESCRIPTION, OPTIONS, one section
-// per subcommand with its options, EXIT STATUS (exit_codes.hpp), SEE ALSO. Every option's
+// The man page (roff, man(7)) of `app`: NAME, SYNOPSIS, DESCRIPTION, ARGUMENTS (the
+// positional ones), OPTIONS, one section per subcommand with its options, FILES, EXIT STATUS
+// (exit_codes.hpp, or the program's own list), SEE ALSO. Every option's
 // line is the help's: the same formatter makes both.
 std::string manPage(const CLI::App& app, const ManInfo& man);
 

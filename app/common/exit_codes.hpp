@@ -1,6 +1,8 @@
 #pragma once
-// The exit codes of wmr-nmpc-cli, pioneer-emu and wmr-nmpc: one table, shown in each
-// program's man page (EXIT STATUS) and in docs/cli.md. 64 and above are sysexits.h's.
+// The exit codes of wmr-nmpc-cli, pioneer-emu and wmr-nmpc: one set of numbers. kTable is
+// wmr-nmpc-cli's, which has them all (its man page's EXIT STATUS, docs/cli.md); the other
+// two programs' man pages list the few they exit with (their ManInfo). 64 and above are
+// sysexits.h's.
 #include <array>
 
 namespace wmr::exitcode {
@@ -19,6 +21,8 @@ inline constexpr int kDataError = 65;  // EX_DATAERR
 // The robot (or the emulator, MobileSim, AMRISim) could not be reached, or failed during
 // the run: the run ended with a fault.
 inline constexpr int kRobotFault = 69;  // EX_UNAVAILABLE
+// wmr-nmpc only: no display to open a window on (EX_UNAVAILABLE, as a robot out of reach).
+inline constexpr int kNoDisplay = 69;
 // Anything else that failed while running, e.g. a write that did not reach the disk.
 inline constexpr int kFailure = 70;  // EX_SOFTWARE
 // Stopped by Ctrl-C (SIGINT) with what was finished written: `sweep` writes the cells that

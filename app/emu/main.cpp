@@ -146,7 +146,12 @@ int main(int argc, char** argv) {
             "OPEN, SIPs every cycle, ENABLE, SETO, VEL/RVEL, CONFIG, the watchdog and CLOSE, "
             "over the embedded simulator, for trying clients (ours or ARIA's) without a robot, "
             "MobileSim or AMRISim. SIGINT or SIGTERM stops it and logs a summary.",
-            "wmr-nmpc-cli(1), wmr-nmpc(1)"});
+            "wmr-nmpc-cli(1), wmr-nmpc(1); connecting a client in " + wmr::cli::installedDocs() +
+                "/robot.md, the protocol in " + wmr::cli::installedDocs() + "/protocol.md",
+            {{wmr::cli::installedDocs(), "the documentation, robot.md and protocol.md among it"}},
+            {{"0", "stopped by SIGINT or SIGTERM, its summary logged"},
+             {"64", "usage error: an unknown option, a value out of range"},
+             {"70", "failure while running, e.g. the port could not be listened on"}}});
   app.footer("Serves one client at a time (a new connection takes over).\n"
              "Connect with: wmr-nmpc-cli run --robot tcp:HOST:PORT (or any ARIA client: -rh HOST -rrtp PORT)");
   Arguments args;

@@ -11,6 +11,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -48,7 +49,8 @@ void define(CLI::App& app, Arguments& a) {
   app.add_option("--scenario", a.scenario, "catalogue name (forward-90, circle, ...) or scenario file")
       ->type_name("NAME");
   // A file opened from the desktop: Exec=wmr-nmpc %f (resources/linux/*.desktop).
-  app.add_option("file", a.file, "a scenario file to open, as --scenario FILE")->type_name("FILE");
+  app.add_option("file", a.file, "a scenario file to open, as --scenario FILE (what a desktop passes)")
+      ->type_name("FILE");
   app.add_option("--design", a.design, "the design(s) to run (default compare)")
       ->type_name("compare|equality|region|none")
       ->check(CLI::IsMember({"compare", "equality", "region", "none"}).description(""));
@@ -64,6 +66,32 @@ void define(CLI::App& app, Arguments& a) {
       ->type_name("FILE");
 }
 
+constexpr const char* kHeadless =
+    "wmr-nmpc: the desktop app needs a display (X11 or Wayland).\n"
+    "  Headless, use the command-line tool: wmr-nmpc-cli --help (run, reproduce, sweep, ...);\n"
+    "  or run the app off screen: QT_QPA_PLATFORM=offscreen wmr-nmpc ...\n";
+
+// Neither a display nor a platform chosen: Qt would abort (134), and Open MPI, loaded with
+// Debian 13's MUMPS, would add a crash dump to its message. Said plainly instead.
+bool noDisplay() {
+  const auto set = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v;
+  };
+  return !set("QT_QPA_PLATFORM") && !set("DISPLAY") && !set("WAYLAND_DISPLAY");
+}
+
+// A display named but unreachable (or a platform plugin that does not load) ends in Qt's
+// qFatal while QApplication is made: the same advice and exit 69, without abort()'s dump.
+void onPlatformFailure(QtMsgType type, const QMessageLogContext&, const QString& message) {
+  std::cerr << message.toStdString() << "\n";
+  if (type == QtFatalMsg) {
+    std::cerr << kHeadless;
+    std::cerr.flush();
+    std::_Exit(wmr::exitcode::kNoDisplay);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,8 +102,23 @@ int main(int argc, char** argv) {
            "the terminal-region designs side by side; Space runs. Q, R, alpha and beta are edited "
            "with the stability conditions (17a), (17b) and the admissible intervals updated as "
            "you type; a run shows the predicted terminal error in region (18). The app drives the "
-           "embedded simulator or a Pioneer 3-AT (Robot menu, or --robot).",
-           "wmr-nmpc-cli(1), pioneer-emu(1)"});
+           "embedded simulator or a Pioneer 3-AT (Robot menu, or --robot).\n\n"
+           "The app needs a display (X11 or Wayland): without one it says so and exits 69. "
+           "Headless, use wmr-nmpc-cli, or run the app off screen with QT_QPA_PLATFORM=offscreen.",
+           "wmr-nmpc-cli(1), pioneer-emu(1); the user guide in " + wmr::cli::installedDocs() +
+               "/user-guide.md (also under Help, User guide)",
+           {{wmr::cli::installedScenarios(),
+             "the example scenario files, NAME.wmr.json, each opened as FILE or with File, Open "
+             "scenario; a desktop opens a *.wmr.json file with the app (its desktop entry passes "
+             "the file as FILE)"},
+            {wmr::cli::installedDocs(), "the documentation, the user guide among it"},
+            {"$XDG_CONFIG_HOME/WMR-NMPC Lab/wmr-nmpc.json",
+             "the app's settings (default XDG_CONFIG_HOME: ~/.config)"}},
+           {{"0", "the window was closed"},
+            {"64", "usage error: an unknown option, a value out of range, FILE and --scenario both"},
+            {"65", "data error: FILE or --scenario is no catalogue name and no valid scenario file"},
+            {"69", "no display: neither DISPLAY nor WAYLAND_DISPLAY is set (and no QT_QPA_PLATFORM), "
+                   "or the display cannot be opened"}}});
   Arguments args;
   define(cl, args);
   if (const int code = program.parse(argc, argv); code >= 0) return code;
@@ -93,7 +136,13 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (noDisplay()) {
+    std::cerr << kHeadless;
+    return wmr::exitcode::kNoDisplay;
+  }
+  const QtMessageHandler before = qInstallMessageHandler(onPlatformFailure);
   QApplication app(argc, argv);
+  qInstallMessageHandler(before);
   QApplication::setOrganizationName("WMR-NMPC Lab");
   QApplication::setApplicationName("wmr-nmpc");
   QApplication::setApplicationVersion(wmr::kVersion);
