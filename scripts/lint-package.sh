@@ -11,7 +11,8 @@
 #   - the man pages are compressed and name the installed docs, not the source tree's;
 #   - changelog.gz and a DEP-5 copyright file are in usr/share/doc/wmr-nmpc-lab;
 #   - the AppStream metadata validates (appstreamcli; with the network when it names a
-#     homepage, so that its screenshots are fetched), the desktop entry too.
+#     homepage, so that its screenshots are fetched). lintian checks the desktop entry, and
+#     scripts/package-checks.sh validates it again where it is installed.
 # lintian and appstream are installed from the release's own packages when missing and the
 # script runs as root (in a Debian root of scripts/test-in-debian.sh); otherwise exit 69.
 set -eu
@@ -33,7 +34,6 @@ need() {  # need COMMAND PACKAGE
 }
 need lintian lintian
 need appstreamcli appstream
-need desktop-file-validate desktop-file-utils
 
 if [ -n "$as_user" ]; then
   # CPack reads build/ and writes below -B, but for the install's list of files, which
@@ -65,7 +65,7 @@ if [ $# -ne 1 ] || [ ! -f "$1" ]; then fail "expected one package, found: $*"; f
 deb=$1
 
 # 1. lintian. --fail-on error: warnings are printed, not fatal (docs/packaging.md lists them).
-lintian --fail-on error --no-tag-display-limit --info "$deb" >/tmp/wmr-lintian.txt 2>&1 || {
+lintian --fail-on error --tag-display-limit 0 --info "$deb" >/tmp/wmr-lintian.txt 2>&1 || {
   cat /tmp/wmr-lintian.txt
   fail "lintian reports errors on $(basename "$deb")"
 }
@@ -120,6 +120,5 @@ if [ -f "$meta" ]; then
   else
     appstreamcli validate --no-net "$meta" || fail "appstreamcli validate --no-net $meta"
   fi
-  desktop-file-validate "$tree"/usr/share/applications/*.desktop || fail "desktop-file-validate"
 fi
 echo "lint-package: $(basename "$deb"): lintian $errors errors and $warnings warnings, modes, version, $pages man pages, changelog, copyright, metadata: all as Debian wants"
