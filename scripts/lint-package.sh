@@ -8,6 +8,7 @@
 #   - the modes, whoever built it: folders 0755, files 0644 or 0755, all root:root
 #     (dpkg-deb -c), so that a builder's umask cannot leak into the package;
 #   - the version carries its release's suffix (~debNNu1, NN from /etc/os-release);
+#   - no Maintainer, Homepage or metadata address under a host reserved for examples;
 #   - the man pages are compressed and name the installed docs, not the source tree's;
 #   - changelog.gz and a DEP-5 copyright file are in usr/share/doc/wmr-nmpc-lab;
 #   - the AppStream metadata validates (appstreamcli; with the network when it names a
@@ -95,6 +96,14 @@ case "$(basename "$deb")" in
   *) fail "the file name $(basename "$deb") does not carry the version $version" ;;
 esac
 
+# The project's values: no address of a host reserved for examples (example.org was the
+# default of both), in the control file or the metadata.
+. ./scripts/package-values.sh
+for field in Maintainer Homepage; do
+  value=$(dpkg-deb --field "$deb" "$field")
+  if [ -n "$value" ] && placeholder "$value"; then fail "$field is a placeholder: $value"; fi
+done
+
 # 4. What is inside: man pages, changelog, copyright, metadata.
 tree=$(mktemp -d /tmp/wmr-lint-tree.XXXXXX)
 trap 'rm -rf "$tree" ${out:+"$out"}' EXIT INT TERM HUP  # the manifest is back with root
@@ -115,6 +124,9 @@ done
 [ "$pages" -ge 2 ] || fail "only $pages man pages"
 meta=$tree/usr/share/metainfo/org.wmrnmpclab.WmrNmpcLab.metainfo.xml
 if [ -f "$meta" ]; then
+  bad=$(grep -o 'https*://[^<"]*' "$meta" |
+    while read -r address; do if placeholder "$address"; then echo "$address"; fi; done)
+  [ -z "$bad" ] || fail "the AppStream metadata names placeholders: $bad"
   if grep -q '<url type="homepage">' "$meta"; then
     appstreamcli validate "$meta" || fail "appstreamcli validate (with the network) $meta"
   else
