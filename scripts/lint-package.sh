@@ -86,6 +86,7 @@ echo "lint-package: $(dpkg-deb -c "$deb" | wc -l) entries, folders 0755, files 0
 
 # 3. The release's own version.
 version=$(dpkg-deb --field "$deb" Version)
+# shellcheck source=/dev/null  # the release's own file
 release=$(. /etc/os-release && echo "${VERSION_ID:-}")
 case "$version" in
   *"~deb${release}u"[0-9]*) ;;
@@ -98,6 +99,7 @@ esac
 
 # The project's values: no address of a host reserved for examples (example.org was the
 # default of both), in the control file or the metadata.
+# shellcheck source=scripts/package-values.sh
 . ./scripts/package-values.sh
 for field in Maintainer Homepage; do
   value=$(dpkg-deb --field "$deb" "$field")

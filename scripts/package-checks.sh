@@ -118,6 +118,14 @@ QT_QPA_PLATFORM=offscreen wmr-nmpc /tmp/bad.wmr.json 2>/tmp/app.err || status=$?
 [ "$status" -eq 65 ] && grep -q "scenario error" /tmp/app.err ||
   fail "a bad scenario file: exit $status, $(cat /tmp/app.err)"
 say "the app opened a scenario file given on its command line, and refused a bad one"
+# No display at all: said plainly with the headless ways, exit 69, and nothing after it (on
+# Debian 13, Qt's abort used to be followed by Open MPI's crash dump).
+status=0
+env -i PATH=/usr/bin:/bin HOME=/root wmr-nmpc 2>/tmp/app.err || status=$?
+[ "$status" -eq 69 ] && grep -q "needs a display" /tmp/app.err &&
+  ! grep -q -i -e "mpi" -e "abort" -e "signal" /tmp/app.err ||
+  fail "the app without a display: exit $status, $(cat /tmp/app.err)"
+say "the app without a display says so and exits 69"
 
 # 6. The purge: the package's files are gone, and so is every folder it brought that no other
 #    package holds.

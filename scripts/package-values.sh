@@ -1,4 +1,4 @@
-# shellcheck shell=sh
+#!/bin/sh
 # Sourced by scripts/package.sh and scripts/test-in-debian.sh: the project's values for a
 # package, checked before anything is built (docs/packaging.md).
 #   package_values   sets maintainer (WMR_PACKAGE_MAINTAINER, else git's "user.name

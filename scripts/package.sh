@@ -17,6 +17,7 @@
 # scripts/lint-package.sh runs lintian on it.
 set -eu
 cd "$(dirname "$0")/.."
+# shellcheck source=scripts/package-values.sh
 . ./scripts/package-values.sh
 package_values || exit 64
 ./scripts/install-deps.sh --package

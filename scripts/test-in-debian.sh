@@ -40,6 +40,7 @@ root=$cache/$suite  # --package builds where the tests ran
 maintainer=${WMR_PACKAGE_MAINTAINER:-}
 url=${WMR_PUBLIC_URL:-}
 if [ "$mode" = "--package" ]; then
+  # shellcheck source=scripts/package-values.sh
   . "$repo/scripts/package-values.sh"
   cd "$repo"
   package_values || exit 64
