@@ -31,11 +31,11 @@ pioneer-emu --help >/dev/null || fail "pioneer-emu --help"
 QT_QPA_PLATFORM=offscreen wmr-nmpc --help >/dev/null || fail "wmr-nmpc --help"
 for exe in wmr-nmpc-cli pioneer-emu; do
   out=$($exe --version 2>&1) || fail "$exe --version: $out"
-  echo "$out" | grep -qF "${version%%-*}" || fail "$exe --version says '$out', not $version"
+  echo "$out" | grep -qF "${version%%[~-]*}" || fail "$exe --version says '$out', not $version"
   say "$exe --version: $out"
 done
 out=$(QT_QPA_PLATFORM=offscreen wmr-nmpc --version 2>&1) || fail "wmr-nmpc --version: $out"
-echo "$out" | grep -qF "${version%%-*}" || fail "wmr-nmpc --version says '$out', not $version"
+echo "$out" | grep -qF "${version%%[~-]*}" || fail "wmr-nmpc --version says '$out', not $version"
 # The example scenarios: the catalogue's, each the same as its catalogue name, and ours.
 scenarios=/usr/share/wmr-nmpc/scenarios
 [ "$(ls "$scenarios"/*.wmr.json | wc -l)" -ge 11 ] || fail "fewer than 11 example scenarios in $scenarios"
@@ -118,6 +118,14 @@ QT_QPA_PLATFORM=offscreen wmr-nmpc /tmp/bad.wmr.json 2>/tmp/app.err || status=$?
 [ "$status" -eq 65 ] && grep -q "scenario error" /tmp/app.err ||
   fail "a bad scenario file: exit $status, $(cat /tmp/app.err)"
 say "the app opened a scenario file given on its command line, and refused a bad one"
+# No display at all: said plainly with the headless ways, exit 69, and nothing after it (on
+# Debian 13, Qt's abort used to be followed by Open MPI's crash dump).
+status=0
+env -i PATH=/usr/bin:/bin HOME=/root wmr-nmpc 2>/tmp/app.err || status=$?
+[ "$status" -eq 69 ] && grep -q "needs a display" /tmp/app.err &&
+  ! grep -q -i -e "mpi" -e "abort" -e "signal" /tmp/app.err ||
+  fail "the app without a display: exit $status, $(cat /tmp/app.err)"
+say "the app without a display says so and exits 69"
 
 # 6. The purge: the package's files are gone, and so is every folder it brought that no other
 #    package holds.
