@@ -38,7 +38,8 @@ out=$(QT_QPA_PLATFORM=offscreen wmr-nmpc --version 2>&1) || fail "wmr-nmpc --ver
 echo "$out" | grep -qF "${version%%[~-]*}" || fail "wmr-nmpc --version says '$out', not $version"
 # The example scenarios: the catalogue's, each the same as its catalogue name, and ours.
 scenarios=/usr/share/wmr-nmpc/scenarios
-[ "$(ls "$scenarios"/*.wmr.json | wc -l)" -ge 11 ] || fail "fewer than 11 example scenarios in $scenarios"
+count=$(find "$scenarios" -maxdepth 1 -name '*.wmr.json' | wc -l)
+[ "$count" -ge 11 ] || fail "fewer than 11 example scenarios in $scenarios"
 for f in "$scenarios"/*.wmr.json; do
   wmr-nmpc-cli conditions --scenario "$f" >/tmp/conditions.txt || fail "the installed example $f"
   name=$(basename "$f" .wmr.json)
@@ -46,7 +47,7 @@ for f in "$scenarios"/*.wmr.json; do
     cmp -s /tmp/conditions.txt /tmp/conditions-catalogue.txt || fail "$f is not the catalogue's $name"
   fi
 done
-say "$(ls "$scenarios"/*.wmr.json | wc -l) example scenarios load; those named after the catalogue match it"
+say "$count example scenarios load; those named after the catalogue match it"
 
 # 3. reproduce from /, with no --out: as root into /wmr-nmpc-reproduction, as a user (who
 #    cannot write into /) into $HOME/wmr-nmpc-reproduction; with the figures (Qt off screen).
@@ -59,7 +60,7 @@ for f in table1.md table1.csv tracking.md fig2-forward.png fig5-tracking-errors.
   [ -s "/home/wmr-user/wmr-nmpc-reproduction/$f" ] || fail "reproduce wrote no $f"
 done
 [ ! -e /wmr-nmpc-reproduction ] || fail "reproduce as a user wrote into /"
-say "reproduce from / as a user: $(grep -c . /home/wmr-user/wmr-nmpc-reproduction/table1.csv) lines of Table I, $(ls /home/wmr-user/wmr-nmpc-reproduction/*.png | wc -l) figures in ~/wmr-nmpc-reproduction"
+say "reproduce from / as a user: $(grep -c . /home/wmr-user/wmr-nmpc-reproduction/table1.csv) lines of Table I, $(find /home/wmr-user/wmr-nmpc-reproduction -maxdepth 1 -name '*.png' | wc -l) figures in ~/wmr-nmpc-reproduction"
 
 # 4. The desktop integration, with the tools a desktop has.
 apt-get install -y --no-install-recommends desktop-file-utils appstream shared-mime-info \
@@ -90,6 +91,7 @@ say "desktop entry, AppStream metadata, icons, MIME type and docs in place and v
 # In a network namespace of its own: X's abstract sockets are per network namespace, so
 # this Xvfb cannot collide with a display of the host's.
 windows() {
+  # shellcheck disable=SC2016  # the inner shell expands its own "$@" and $i
   unshare --net xvfb-run -a -s "-screen 0 1280x800x24" sh -c '
     "$@" 2>/tmp/app.err &
     for i in $(seq 180); do
@@ -115,16 +117,18 @@ windows wmr-nmpc "$example" || fail "the app did not start with $example"
 echo '{"name": 1}' >/tmp/bad.wmr.json
 status=0
 QT_QPA_PLATFORM=offscreen wmr-nmpc /tmp/bad.wmr.json 2>/tmp/app.err || status=$?
-[ "$status" -eq 65 ] && grep -q "scenario error" /tmp/app.err ||
+if [ "$status" -ne 65 ] || ! grep -q "scenario error" /tmp/app.err; then
   fail "a bad scenario file: exit $status, $(cat /tmp/app.err)"
+fi
 say "the app opened a scenario file given on its command line, and refused a bad one"
 # No display at all: said plainly with the headless ways, exit 69, and nothing after it (on
 # Debian 13, Qt's abort used to be followed by Open MPI's crash dump).
 status=0
 env -i PATH=/usr/bin:/bin HOME=/root wmr-nmpc 2>/tmp/app.err || status=$?
-[ "$status" -eq 69 ] && grep -q "needs a display" /tmp/app.err &&
-  ! grep -q -i -e "mpi" -e "abort" -e "signal" /tmp/app.err ||
+if [ "$status" -ne 69 ] || ! grep -q "needs a display" /tmp/app.err ||
+   grep -q -i -e "mpi" -e "abort" -e "signal" /tmp/app.err; then
   fail "the app without a display: exit $status, $(cat /tmp/app.err)"
+fi
 say "the app without a display says so and exits 69"
 
 # 6. The purge: the package's files are gone, and so is every folder it brought that no other
