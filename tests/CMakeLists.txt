@@ -35,6 +35,7 @@ wmr_add_test(test_ocp_as_data SOURCES test_ocp_as_data.cpp LIBS wmr_experiment P
 wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS wmr_nmpc PkgConfig::IPOPT LABELS unit)
 wmr_add_test(test_csv_log SOURCES test_csv_log.cpp LIBS wmr_experiment LABELS unit)
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_run_edits SOURCES test_run_edits.cpp LIBS wmr_experiment LABELS integration)
 wmr_add_test(test_determinism SOURCES test_determinism.cpp LIBS wmr_experiment LABELS integration)
 wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment LABELS unit)
 wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment LABELS integration)
@@ -82,6 +83,7 @@ if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_files SOURCES test_gui_files.cpp LIBS wmr_gui_lib LABELS gui)
   target_compile_definitions(test_gui_files PRIVATE WMR_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
   wmr_add_test(test_gui_study SOURCES test_gui_study.cpp LIBS wmr_gui_lib LABELS gui)
+  wmr_add_test(test_gui_editing SOURCES test_gui_editing.cpp LIBS wmr_gui_lib LABELS gui;integration)
 endif()
 
 # The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.

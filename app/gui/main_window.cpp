@@ -184,18 +184,39 @@ void MainWindow::buildDocks() {
   }
 
 
-  validation_ = new QLabel;
-  validation_->setObjectName("validationMessage");
-  // A long message is cut, not allowed to widen the window.
-  validation_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  // The status line's texts wrap onto more lines rather than being cut or running into the
+  // run state; each is also its own tooltip. The status bar's temporary messages show in a
+  // label of their own, in place of the validation text while they last: the bar itself
+  // would paint them on one clipped line.
+  const auto wrapping = [](const char* name) {
+    auto* l = new QLabel;
+    l->setObjectName(name);
+    l->setWordWrap(true);
+    l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // Never widening the window: the width is the bar's, the height what the text needs.
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    l->setMinimumWidth(1);
+    return l;
+  };
+  validation_ = wrapping("validationMessage");
+  statusMessage_ = wrapping("statusMessage");
+  statusMessage_->hide();
   runState_ = new QLabel;
-  statusBar()->addWidget(validation_, 1);
+  runState_->setObjectName("runState");
+  statusBar()->addPermanentWidget(validation_, 1);
+  statusBar()->addPermanentWidget(statusMessage_, 1);
   statusBar()->addPermanentWidget(runState_);
+  connect(statusBar(), &QStatusBar::messageChanged, this, [this](const QString& m) {
+    statusMessage_->setText(m);
+    statusMessage_->setToolTip(m);
+    statusMessage_->setVisible(!m.isEmpty());
+    validation_->setVisible(m.isEmpty());
+  });
 
   connect(experiment_, &ExperimentPanel::presetChosen, this, &MainWindow::applyScenario);
   connect(experiment_, &ExperimentPanel::changed, this, &MainWindow::onSettingsEdited);
   connect(experiment_, &ExperimentPanel::loadRequested, this, &MainWindow::loadScenario);
-  connect(experiment_, &ExperimentPanel::saveRequested, this, &MainWindow::saveScenario);
+  connect(experiment_, &ExperimentPanel::saveRequested, this, &MainWindow::saveScenarioAs);  // "Save…" asks
   connect(controller_, &ControllerPanel::changed, this, &MainWindow::onSettingsEdited);
   connect(simulator_, &SimulatorPanel::changed, this, &MainWindow::onSettingsEdited);
   connect(stability_, &StabilityPanel::alphaSuggested, controller_, &ControllerPanel::setAlpha);
@@ -208,6 +229,7 @@ void MainWindow::applyScenario(const Scenario& s) {
     // One undoable step; the new scenario is the clean state of the unsaved-changes mark.
     SettingsUndo::Batch batch(undo_, tr("Scenario %1").arg(QString::fromStdString(s.name)));
     base_ = s;
+    scenarioPath_.clear();  // Save asks for a name until a file is opened or saved
     experiment_->setFileMessage({}, false);  // a file's "Loaded" is not this scenario's
     experiment_->setScenario(s);
     controller_->setScenario(s);
@@ -241,6 +263,7 @@ PlantSpec MainWindow::currentPlant() const {
 
 QStringList MainWindow::settingsErrors() const {
   QStringList e = experiment_->errors() + controller_->errors();
+  if (const QString d = controller_->pausedDesignError(); !d.isEmpty()) e << d;
   // The simulator's settings do not apply to a robot (and its panel is locked then).
   if (!robot_->active()) e += simulator_->errors();
   if (const QString opt = ipoptOptionsError(); !opt.isEmpty()) e << opt;
@@ -319,16 +342,24 @@ void MainWindow::updateActions() {
   const bool canRun = errors.isEmpty();
   const RunSession::State st = session_->state();
   const bool active = session_->active();
-  runAct_->setEnabled(st == RunSession::State::Paused || (!active && canRun));
+  // A paused run resumes or steps with the panels' edits, so those must be valid too.
+  runAct_->setEnabled(canRun && st != RunSession::State::Running);
   runAct_->setText(st == RunSession::State::Paused ? tr("Resume") : tr("Run"));
   pauseAct_->setEnabled(st == RunSession::State::Running);
-  stepAct_->setEnabled(active || canRun);
+  stepAct_->setEnabled(st == RunSession::State::Running || canRun);
   stopAct_->setEnabled(active);
   resetAct_->setEnabled(st != RunSession::State::Idle);
   exportCsvAct_->setEnabled(st == RunSession::State::Finished);
   exportPlotsAct_->setEnabled(st == RunSession::State::Finished);
-  for (QWidget* w : {static_cast<QWidget*>(experiment_), static_cast<QWidget*>(controller_)})
-    w->setEnabled(!active);
+  // While paused the controller's settings stay editable and apply from the next step; the
+  // scenario and the simulator are the run's plant and reference, fixed until it ends.
+  const bool paused = st == RunSession::State::Paused;
+  experiment_->setEnabled(!active);
+  experiment_->setToolTip(paused ? tr("The scenario, its reference, start and duration are the "
+                                      "paused run's own: stop the run to change them.")
+                                 : QString());
+  controller_->setRunLock(!active ? RunLock::None : paused ? RunLock::Paused : RunLock::Running,
+                          session_->laneCount());
   // On the robot the simulator's settings and the speed do not apply: it runs in real time.
   const bool robot = robot_->active();
   simulator_->setEnabled(!active && !robot);
@@ -336,17 +367,21 @@ void MainWindow::updateActions() {
   connectAct_->setEnabled(!active);
   disconnectAct_->setEnabled(robot);
   map_->setGoalEditable(!active);
-  if (!canRun && !active) {
-    validation_->setText(tr("Run disabled: %1").arg(errors.join("; ")));
+  if (!canRun && (!active || paused)) {
+    validation_->setText((paused ? tr("Resume disabled: %1") : tr("Run disabled: %1")).arg(errors.join("; ")));
     validation_->setStyleSheet("color: #b71c1c;");
   } else {
     const QString where = robot_->connected() ? tr(" on the robot") : QString();
     const QString what = active ? scenarioSummary(session_->scenario(0), session_->scenario(0))
                                 : scenarioSummary(currentScenario(), base_);
-    validation_->setText(active ? tr("Running %1%2").arg(what, where)
-                                : tr("Ready: %1. Space runs%2, Esc stops.").arg(what, where));
+    // F5 and Ctrl+Return work wherever the focus is; Space only outside a text field.
+    validation_->setText(paused   ? tr("Paused %1%2: edits to the controller apply from the next step. "
+                                       "F5 resumes, . steps, Esc stops.").arg(what, where)
+                         : active ? tr("Running %1%2").arg(what, where)
+                                  : tr("Ready: %1. F5 runs%2, Esc stops.").arg(what, where));
     validation_->setStyleSheet({});
   }
+  validation_->setToolTip(validation_->text());
   static const char* names[] = {"idle", "running", "paused", "finished"};
   runState_->setText(tr("%1  t = %2 s").arg(names[int(st)]).arg(session_->displayTime(), 0, 'f', 1));
 }

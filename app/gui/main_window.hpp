@@ -132,7 +132,7 @@ class MainWindow : public QMainWindow {
   void step();
   void stop();
   void resetRun();
-  void toggleRun();    // Space: run, pause, resume
+  void toggleRun();    // Space (outside text fields): run, pause, resume
   void connectRobotDialog();
   void disconnectRobot();  // stops a run on the robot first
 
@@ -154,7 +154,8 @@ class MainWindow : public QMainWindow {
   void buildActions();
   void buildMenus();
   void loadScenario();
-  void saveScenario();
+  void saveScenario();    // Ctrl+S: over the current file, or asks when there is none
+  void saveScenarioAs();  // Ctrl+Shift+S: always asks
   void exportCsvDialog();
   std::string runName() const;  // the scenario of the run on screen, for export file names
   void exportPlotsDialog();
@@ -166,6 +167,7 @@ class MainWindow : public QMainWindow {
   void prepareViews(const std::vector<TerminalDesign>& designs);
   std::vector<Scenario> laneScenarios() const;
   bool startRun(bool paused);
+  bool applyPausedEdits();  // false (and the reason shown) when the run cannot take them
   // main_window_files.cpp
   void buildFileSupport();  // scrubber, recent files, undo stack, title, shortcuts
   void openRunDialog(bool overlay);
@@ -197,6 +199,7 @@ class MainWindow : public QMainWindow {
   widgets::MetricsTable* metrics_ = nullptr;
   QLabel* validation_ = nullptr;
   QLabel* runState_ = nullptr;
+  QLabel* statusMessage_ = nullptr;  // the status bar's temporary message, whole
   QComboBox* speed_ = nullptr;
   QAction *runAct_ = nullptr, *pauseAct_ = nullptr, *stepAct_ = nullptr, *stopAct_ = nullptr,
           *resetAct_ = nullptr, *toggleAct_ = nullptr, *exportCsvAct_ = nullptr,
@@ -212,6 +215,7 @@ class MainWindow : public QMainWindow {
   RunLoader* loader_ = nullptr;
   QPointer<QProgressDialog> loadDialog_;  // while a large log is read
   QString document_;  // the scenario, file or run the title names
+  QString scenarioPath_;  // the scenario file opened or saved last, for Save; empty: none
   std::vector<widgets::MetricsColumn> overlayColumns_;  // Table I of the overlaid runs
   StudyDock* study_ = nullptr;
   QByteArray defaultLayout_;

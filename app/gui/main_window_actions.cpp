@@ -31,7 +31,12 @@ void MainWindow::buildActions() {
   QStyle* st = style();
   runAct_ = new QAction(st->standardIcon(QStyle::SP_MediaPlay), tr("Run"), this);
   runAct_->setObjectName("runAction");
-  runAct_->setToolTip(tr("Run the closed loop (Space); resumes a paused run"));
+  runAct_->setToolTip(tr("Run the closed loop (F5 or Ctrl+Return, from any field; Space outside "
+                         "text fields); resumes a paused run with its edits"));
+  // Keys that no text field takes for itself, so they run from wherever the focus is.
+  runAct_->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence(Qt::CTRL | Qt::Key_Return),
+                         QKeySequence(Qt::CTRL | Qt::Key_Enter)});
+  addAction(runAct_);
   pauseAct_ = new QAction(st->standardIcon(QStyle::SP_MediaPause), tr("Pause"), this);
   pauseAct_->setObjectName("pauseAction");
   stepAct_ = new QAction(st->standardIcon(QStyle::SP_MediaSkipForward), tr("Step"), this);
@@ -82,7 +87,10 @@ void MainWindow::buildActions() {
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open scenario…"), QKeySequence::Open, this, &MainWindow::loadScenario);
-  file->addAction(tr("&Save scenario…"), QKeySequence::Save, this, &MainWindow::saveScenario);
+  file->addAction(tr("&Save scenario"), QKeySequence::Save, this, &MainWindow::saveScenario)
+      ->setObjectName("saveAction");
+  file->addAction(tr("Save scenario &as…"), QKeySequence::SaveAs, this, &MainWindow::saveScenarioAs)
+      ->setObjectName("saveAsAction");
   file->addSeparator();
   file->addActions({openRunAct_, overlayAct_, clearOverlayAct_});
   file->addMenu(recent_->menu());
@@ -125,6 +133,18 @@ void MainWindow::loadScenario() {
 }
 
 void MainWindow::saveScenario() {
+  if (scenarioPath_.isEmpty()) {
+    saveScenarioAs();
+    return;
+  }
+  if (!settingsErrors().isEmpty()) {
+    QMessageBox::warning(this, tr("Cannot save scenario"), settingsErrors().join('\n'));
+    return;
+  }
+  saveScenarioFile(scenarioPath_);
+}
+
+void MainWindow::saveScenarioAs() {
   // The panels' errors only: what the robot forbids (compare) is no reason not to save.
   if (!settingsErrors().isEmpty()) {
     QMessageBox::warning(this, tr("Cannot save scenario"), settingsErrors().join('\n'));

@@ -53,6 +53,11 @@ void MainWindow::buildFileSupport() {
   connect(experiment_, &ExperimentPanel::changed, undo_, [this] { undo_->capture(); });
   connect(controller_, &ControllerPanel::changed, undo_, [this] { undo_->capture(); });
   connect(simulator_, &SimulatorPanel::changed, undo_, [this] { undo_->capture(); });
+  // Undo puts values back; which widgets take input follows from them, never from a snapshot.
+  connect(undo_, &SettingsUndo::restored, this, [this] {
+    experiment_->refreshEnabled();
+    controller_->refreshEnabled();
+  });
   connect(undo_, &SettingsUndo::restored, this, &MainWindow::onSettingsEdited);
   connect(undo_->stack(), &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
   undoAct_ = undo_->stack()->createUndoAction(this, tr("&Undo"));
@@ -139,6 +144,7 @@ bool MainWindow::openScenarioFile(const QString& path) {
     }
     undo_->markClean();
     experiment_->setFileMessage(tr("Loaded %1").arg(QFileInfo(path).fileName()), false);
+    scenarioPath_ = path;
     recent_->add(path);
     setDocument(QFileInfo(path).fileName());
     return true;
@@ -161,6 +167,7 @@ bool MainWindow::saveScenarioFile(const QString& path) {
     // A file holds one design; compare mode saves the first of the two (equality).
     saveScenarioDocument(currentScenarioDocument(), path.toStdString());
     experiment_->setFileMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), false);
+    scenarioPath_ = path;
     undo_->markClean();
     recent_->add(path);
     setDocument(QFileInfo(path).fileName());

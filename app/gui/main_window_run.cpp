@@ -67,7 +67,7 @@ bool MainWindow::startRun(bool paused) {
 
 void MainWindow::run() {
   if (session_->state() == RunSession::State::Paused) {
-    session_->resume();
+    if (applyPausedEdits()) session_->resume();
     return;
   }
   if (!session_->active()) startRun(false);
@@ -76,8 +76,33 @@ void MainWindow::run() {
 void MainWindow::pause() { session_->pause(); }
 
 void MainWindow::step() {
+  if (session_->state() == RunSession::State::Paused && !applyPausedEdits()) return;
   if (!session_->active() && !startRun(true)) return;
   session_->stepOnce();
+}
+
+// The panels' controller settings, edited while paused, go to the run before it moves on:
+// core builds the new controllers now and swaps them in at the next step.
+bool MainWindow::applyPausedEdits() {
+  if (!validationErrors().isEmpty()) return false;
+  std::vector<Scenario> lanes;
+  // A compare run keeps its lanes' designs (the panel cannot change them while paused).
+  for (int i = 0; i < session_->laneCount(); ++i) {
+    Scenario s = session_->solvingScenario(i);
+    const Scenario panel = currentScenario();
+    if (session_->laneCount() == 1) s.design = panel.design;
+    s.N = panel.N;
+    s.weights = panel.weights;
+    s.gains = panel.gains;
+    lanes.push_back(s);
+  }
+  SolverOptions solver = currentSolverOptions();
+  solver.realTime = robot_->connected();  // as startRun() sets it
+  if (const QString e = session_->changeControllers(lanes, solver); !e.isEmpty()) {
+    statusBar()->showMessage(tr("The edit cannot apply to this run: %1").arg(e));
+    return false;
+  }
+  return true;
 }
 
 void MainWindow::stop() { session_->stop(); }

@@ -53,6 +53,9 @@ OpenedRun readRunFile(const QString& path, const CsvProgress& progress) {
   d.plant = r.info.plant;
   d.outcome = r.info.outcome;
   r.lane.records = std::move(log.records);
+  // The steps where a paused run's edit took effect: marked in the plots as in the run.
+  for (int k : r.info.changedAt)
+    if (k < int(r.lane.records.size())) r.lane.records[std::size_t(k)].controllerChanged = true;
   return r;
 }
 

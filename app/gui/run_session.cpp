@@ -18,6 +18,9 @@ struct RunSession::Run {
   std::vector<RunOutcome> outcomes;
   std::vector<RunDescription> described;  // outcome filled in by description()
   std::vector<bool> laneDone;
+  // Per lane: what it was last asked to solve with (the start, or changeControllers()).
+  std::vector<Scenario> solving;
+  std::vector<SolverOptions> solvingSolver;
   bool done = false;  // the thread has returned from runAll() and is joined
 };
 
@@ -29,6 +32,10 @@ class RunSession::Forwarder final : public RunObserver {
   void onStep(int lane, const StepRecord& r) override {
     QMetaObject::invokeMethod(
         s_, [s = s_, g = gen_, lane, r] { s->deliver(g, lane, r); }, Qt::QueuedConnection);
+  }
+  void onControllerChanged(int lane, const ControllerChange& c) override {
+    QMetaObject::invokeMethod(
+        s_, [s = s_, g = gen_, lane, c] { s->changed(g, lane, c); }, Qt::QueuedConnection);
   }
   void onRunFinished(int lane, const RunOutcome& out) override {
     QMetaObject::invokeMethod(
@@ -81,6 +88,8 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
     run->described.push_back(std::move(d));
   }
   const std::size_t n = scenarios.size();
+  run->solving = scenarios;
+  run->solvingSolver.assign(n, options.solver);
   run->pending.resize(n);
   run->outcomes.resize(n);
   run->laneDone.assign(n, false);
@@ -126,6 +135,46 @@ void RunSession::stepOnce() {
 
 void RunSession::stop() {
   if (run_ && !run_->done) run_->runner->stop();
+}
+
+namespace {
+bool sameController(const Scenario& a, const Scenario& b) {
+  const Weights& p = a.weights;
+  const Weights& q = b.weights;
+  return a.design == b.design && a.N == b.N && p.q11 == q.q11 && p.q22 == q.q22 && p.q33 == q.q33 &&
+         p.r11 == q.r11 && p.r22 == q.r22 && a.gains.alpha == b.gains.alpha && a.gains.beta == b.gains.beta;
+}
+bool sameSolver(const SolverOptions& a, const SolverOptions& b) {
+  return a.solver == b.solver && a.realTimeIteration == b.realTimeIteration && a.tolerance == b.tolerance &&
+         a.maxIterations == b.maxIterations && a.timeLimit == b.timeLimit && a.linearSolver == b.linearSolver &&
+         a.ipoptOptionsFile == b.ipoptOptionsFile && a.realTime == b.realTime;
+}
+}  // namespace
+
+QString RunSession::changeControllers(const std::vector<Scenario>& lanes, const SolverOptions& solver) {
+  if (!active() || !run_->runner) return tr("no run to change");
+  if (lanes.size() != run_->scenarios.size()) return tr("a run keeps its number of lanes");
+  for (std::size_t i = 0; i < lanes.size(); ++i) {
+    if (sameController(lanes[i], run_->solving[i]) && sameSolver(solver, run_->solvingSolver[i])) continue;
+    try {
+      run_->runner->changeController(int(i), lanes[i], solver);
+    } catch (const std::exception& e) {
+      return QString::fromUtf8(e.what());
+    }
+    run_->solving[i] = lanes[i];
+    run_->solvingSolver[i] = solver;
+  }
+  return {};
+}
+
+Scenario RunSession::solvingScenario(int lane) const {
+  if (!run_ || run_->solving.empty()) return scenario(lane);
+  return run_->solving.at(std::size_t(lane));
+}
+
+SolverOptions RunSession::solvingSolver(int lane) const {
+  if (!run_ || run_->solvingSolver.empty()) return description(lane).solver;
+  return run_->solvingSolver.at(std::size_t(lane));
 }
 
 void RunSession::setSpeed(double speed) {
@@ -220,6 +269,11 @@ RunDescription RunSession::description(int lane) const {
 void RunSession::deliver(int generation, int lane, const StepRecord& rec) {
   if (generation != generation_ || !run_) return;  // a reset run
   run_->pending.at(std::size_t(lane)).push_back(rec);
+}
+
+void RunSession::changed(int generation, int lane, const ControllerChange& c) {
+  if (generation != generation_ || !run_) return;
+  run_->described.at(std::size_t(lane)).changes.push_back(c);
 }
 
 void RunSession::laneDone(int generation, int lane, const RunOutcome& out) {

@@ -35,6 +35,14 @@ class RunSession : public QObject {
   void stepOnce();
   void stop();
   void setSpeed(double speed);
+  // While paused, the panels' edits: from the next step every lane solves with its scenario's
+  // design, N, Q, R, alpha and beta and with `solver` (a new controller, built now). Empty
+  // when taken; otherwise core's reason, and the run goes on as it was. Lanes whose settings
+  // equal what they solve with are left alone.
+  QString changeControllers(const std::vector<Scenario>& lanes, const SolverOptions& solver);
+  // The settings the lane solves with now (its start's, or its last change's).
+  Scenario solvingScenario(int lane) const;
+  SolverOptions solvingSolver(int lane) const;
   // Stops whatever runs and forgets it; the traces become empty ones for `designs`.
   void reset(const std::vector<TerminalDesign>& designs);
 
@@ -77,6 +85,7 @@ class RunSession : public QObject {
   class Forwarder;
   void deliver(int generation, int lane, const StepRecord& rec);
   void laneDone(int generation, int lane, const RunOutcome& out);
+  void changed(int generation, int lane, const ControllerChange& c);
   void runDone(int generation, const std::string& error);
   void tick();
   void setState(State s);

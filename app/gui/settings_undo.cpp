@@ -102,8 +102,9 @@ SettingsUndo::Snapshot SettingsUndo::snapshot() const {
   s.reserve(qsizetype(widgets_.size()));
   for (QWidget* w : widgets_) {
     if (auto* e = qobject_cast<QLineEdit*>(w)) s << e->text();
-    // One entry per widget (a list appended as such would add its elements).
-    else if (auto* c = qobject_cast<QComboBox*>(w)) s << QVariant(QVariantList{c->currentIndex(), c->isEnabled()});
+    // Values only: whether a widget is enabled is the window's to say (a run locks the
+    // panels), so an undo after a run must never bring back the run's greyed state.
+    else if (auto* c = qobject_cast<QComboBox*>(w)) s << c->currentIndex();
     else if (auto* k = qobject_cast<QStackedWidget*>(w)) s << k->currentIndex();
     else if (auto* b = qobject_cast<QAbstractButton*>(w)) s << b->isChecked();
     else if (auto* g = qobject_cast<QGroupBox*>(w)) s << g->isChecked();
@@ -151,9 +152,7 @@ void SettingsUndo::restore(const Snapshot& s) {
       std::optional<QSignalBlocker> block;
       if (quiet) block.emplace(w);
       if (auto* c = qobject_cast<QComboBox*>(w)) {
-        const QVariantList v = s[qsizetype(i)].toList();
-        c->setCurrentIndex(v.value(0).toInt());
-        c->setEnabled(v.value(1).toBool());
+        c->setCurrentIndex(s[qsizetype(i)].toInt());
       } else if (auto* k = qobject_cast<QStackedWidget*>(w)) {
         k->setCurrentIndex(s[qsizetype(i)].toInt());
       } else if (auto* b = qobject_cast<QAbstractButton*>(w)) {

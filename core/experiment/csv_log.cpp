@@ -57,6 +57,21 @@ void CsvMetadata::set(const std::string& key, std::string value) {
   entries.emplace_back(key, std::move(value));
 }
 
+// t = k dt carries the float noise of the product (2999 x 0.2 = 599.8000000000001): the
+// shortest decimal within 1e-12 s of t, which reads back as t to that, and to the bit when
+// t has no shorter form.
+std::string timeText(double t) {
+  char buf[48];
+  for (int decimals = 0; decimals <= 12 && std::abs(t) < 1e15; ++decimals) {
+    const auto r = std::to_chars(buf, buf + sizeof buf, t, std::chars_format::fixed, decimals);
+    double back = 0.0;
+    std::from_chars(buf, r.ptr, back);
+    if (std::abs(back - t) <= 1e-12) return std::string(buf, r.ptr);
+  }
+  const auto r = std::to_chars(buf, buf + sizeof buf, t);
+  return std::string(buf, r.ptr);
+}
+
 namespace {
 
 void num(std::ostream& os, double v) {
@@ -65,22 +80,7 @@ void num(std::ostream& os, double v) {
   os.write(buf, r.ptr - buf);
 }
 
-// t = k dt carries the float noise of the product (2999 x 0.2 = 599.8000000000001): the
-// shortest decimal within 1e-12 s of t, which reads back as t to that, and to the bit when
-// t has no shorter form.
-void timeCell(std::ostream& os, double t) {
-  char buf[48];
-  for (int decimals = 0; decimals <= 12 && std::abs(t) < 1e15; ++decimals) {
-    const auto r = std::to_chars(buf, buf + sizeof buf, t, std::chars_format::fixed, decimals);
-    double back = 0.0;
-    std::from_chars(buf, r.ptr, back);
-    if (std::abs(back - t) <= 1e-12) {
-      os.write(buf, r.ptr - buf);
-      return;
-    }
-  }
-  num(os, t);
-}
+void timeCell(std::ostream& os, double t) { os << timeText(t); }
 
 const char* fallbackName(StepResult::Fallback f) {
   switch (f) {

@@ -42,6 +42,10 @@ struct CsvMetadata {
   const std::pair<std::string, std::string>* indexed(const std::string& key) const;
 };
 
+// A time as the `t` column writes it: k dt without the product's float noise (0.9, not
+// 0.8999999999999999).
+std::string timeText(double t);
+
 void writeCsvLog(std::ostream& os, const std::vector<StepRecord>& records,
                  const CsvMetadata& meta = {});
 // Its two parts, for a log written as the run goes (CsvLogStream): the metadata and the

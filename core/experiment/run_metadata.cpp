@@ -32,6 +32,17 @@ std::string nowUtc() {
 
 }  // namespace
 
+std::string describeChange(const ControllerChange& c) {
+  const Scenario& s = c.scenario;
+  return "k=" + std::to_string(c.k) + "; t=" + timeText(c.t) + "; design=" + std::string(toString(s.design)) +
+         "; N=" + std::to_string(s.N) + "; Q=" + num(s.weights.q11) + " " + num(s.weights.q22) + " " +
+         num(s.weights.q33) + "; R=" + num(s.weights.r11) + " " + num(s.weights.r22) +
+         "; alpha=" + num(s.gains.alpha) + "; beta=" + num(s.gains.beta) + "; solver=" + c.solver.solver +
+         "; rti=" + flag(c.solver.realTimeIteration) + "; tolerance=" + num(c.solver.tolerance) +
+         "; max_iterations=" + std::to_string(c.solver.maxIterations) +
+         "; linear_solver=" + c.solver.linearSolver;
+}
+
 CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   // The name and description that the scenario's content calls for, whoever ran it.
   const Scenario s = labelledByContent(d.scenario);
@@ -102,6 +113,8 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
     m.set("simulator.seed", std::to_string(so.seed));
     m.set("simulator.substeps", std::to_string(so.substeps));
   }
+  for (std::size_t i = 0; i < d.changes.size(); ++i)
+    m.set("controller.change." + std::to_string(i + 1), describeChange(d.changes[i]));
   // The scenario file's text on one line, its members in their order.
   m.set("scenario.json", nlohmann::ordered_json::parse(scenarioToJson(s)).dump());
   return m;
@@ -221,6 +234,19 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
     r.integer("simulator.seed", so.seed);
     r.integer("simulator.substeps", so.substeps);
     out.simulator = so;
+  }
+  // Where a paused run's edits took effect; the rest of each value is for the reader.
+  for (int i = 1;; ++i) {
+    const std::string key = "controller.change." + std::to_string(i);
+    const std::string* v = m.find(key);
+    if (!v) break;
+    int k = -1;
+    const char* end = v->data() + v->size();
+    const bool prefixed = v->rfind("k=", 0) == 0;
+    const auto parsed = std::from_chars(v->data() + (prefixed ? 2 : 0), end, k);
+    if (!prefixed || parsed.ec != std::errc() || k < 0 || (parsed.ptr != end && *parsed.ptr != ';'))
+      r.fail(key, "\"" + *v + "\" does not start with k=STEP");
+    out.changedAt.push_back(k);
   }
   RunOutcome& oc = out.outcome;
   if (const std::string* e = m.find("outcome.end")) {

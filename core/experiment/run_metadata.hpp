@@ -25,7 +25,13 @@ struct RunDescription {
   std::optional<SimulatorOptions> simulator;
   std::string plant;    // Plant::name(): "simulator (ideal)", "Pioneer at tcp:..."
   RunOutcome outcome;
+  // Controllers changed while the run was paused, in order (scenario and solver above are
+  // the run's start): the keys controller.change.1, .2, ...
+  std::vector<ControllerChange> changes;
 };
+
+// One change as its metadata value: "k=12; t=3.6; design=region; N=20; Q=1 1 0.2; ...".
+std::string describeChange(const ControllerChange& c);
 
 // The metadata of `d`, dated now (UTC, ISO 8601) unless `date` is given.
 CsvMetadata runMetadata(const RunDescription& d, const std::string& date = {});
@@ -44,6 +50,7 @@ struct LoggedRun {
   std::optional<SimulatorOptions> simulator;
   std::string app, version, date, plant;
   RunOutcome outcome;  // end and message from the metadata; steps and the final state from the records
+  std::vector<int> changedAt;  // the steps k of controller.change.1, .2, ...
 };
 LoggedRun describeLog(const CsvLog& log, const std::string& file = {});
 

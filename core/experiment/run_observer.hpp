@@ -17,6 +17,9 @@ class RunObserver {
   // Once per lane, before any plant is reset.
   virtual void onRunStarted(int /*lane*/, const Scenario& /*scenario*/,
                             const std::string& /*plantName*/) {}
+  // A lane's controller changed (ClosedLoopRunner::changeController): before the onStep of
+  // the change's step, the first that the new controller solves.
+  virtual void onControllerChanged(int /*lane*/, const ControllerChange& /*change*/) {}
   // Every step of every lane, before its control is applied to the lane's plant.
   virtual void onStep(int /*lane*/, const StepRecord& /*record*/) {}
   // When that lane ends: a lane that faults or completes early reports before the others.

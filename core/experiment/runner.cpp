@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "core/experiment/controller_factory.hpp"
 #include "core/experiment/lane_workers.hpp"
@@ -64,6 +65,7 @@ struct ClosedLoopRunner::LaneRun {
   Control u = Control::Zero();  // the current step's control, finite and inside (21)
   RunOutcome out;
   bool running = true;
+  bool changed = false;  // the controller was replaced before this step
 };
 
 ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, Plant& plant, RunOptions options)
@@ -74,7 +76,8 @@ ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, Plant& plant, RunOptions o
       }(), options) {}
 
 ClosedLoopRunner::ClosedLoopRunner(std::vector<RunLane> lanes, RunOptions options)
-    : lanes_(std::move(lanes)), options_(std::move(options)), records_(lanes_.size()) {
+    : lanes_(std::move(lanes)), options_(std::move(options)), records_(lanes_.size()),
+      changes_(lanes_.size()), pending_(lanes_.size()) {
   if (lanes_.empty()) throw std::invalid_argument("a run needs at least one lane");
   for (const RunLane& l : lanes_)
     if (!l.plant) throw std::invalid_argument("a lane needs a plant");
@@ -137,6 +140,48 @@ void ClosedLoopRunner::setSpeed(double speed) {
   cv_.notify_all();  // a step waiting out a slow speed takes the new one at once
 }
 
+namespace {
+bool samePose(const Pose& a, const Pose& b) { return a.x == b.x && a.y == b.y && a.theta == b.theta; }
+
+// What a controller change may not touch: the plant, the reference and the log's time grid
+// were made from them when the run started.
+std::string fixedDuringRun(const Scenario& run, const Scenario& s) {
+  if (s.dt != run.dt) return "dt (every row of the run is at t = k dt, and Table I integrates over dt)";
+  if (s.duration != run.duration) return "the duration";
+  if (s.bounds.vMin != run.bounds.vMin || s.bounds.vMax != run.bounds.vMax ||
+      s.bounds.omegaMin != run.bounds.omegaMin || s.bounds.omegaMax != run.bounds.omegaMax)
+    return "the input bounds (21) (the plant was made with them)";
+  if (!samePose(s.start, run.start)) return "the start pose";
+  if (s.reference.kind != run.reference.kind || !samePose(s.reference.goal, run.reference.goal))
+    return "the reference";
+  return {};
+}
+}  // namespace
+
+void ClosedLoopRunner::changeController(int lane, const Scenario& settings, const SolverOptions& solver) {
+  if (lane < 0 || lane >= laneCount()) throw std::invalid_argument("no lane " + std::to_string(lane));
+  // lanes_[lane].scenario changes only on the runner's thread, at a step's start under the
+  // lock, when the change below takes effect.
+  auto p = std::make_unique<PendingChange>();
+  {
+    std::lock_guard lock(mutex_);
+    if (const std::string what = fixedDuringRun(lanes_[lane].scenario, settings); !what.empty())
+      throw std::invalid_argument(what + " cannot change during a run; stop it and run again");
+    p->change.scenario = lanes_[lane].scenario;
+  }
+  Scenario& s = p->change.scenario;
+  s.design = settings.design;
+  s.N = settings.N;
+  s.weights = settings.weights;
+  s.gains = settings.gains;
+  p->change.solver = solver;
+  SolverOptions made = solver;
+  made.realTime = made.realTime || lanes_[lane].plant->realTime();
+  p->controller = makeController(s, made, options_.substeps);  // throws for settings it refuses
+  std::lock_guard lock(mutex_);
+  pending_[std::size_t(lane)] = std::move(p);
+}
+
 bool ClosedLoopRunner::waitToProceed(bool& waited) {
   std::unique_lock lock(mutex_);
   waited = false;
@@ -196,6 +241,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
   state_ = RunnerState::Running;
   EndOnExit guard{lanes_, state_};
   for (auto& r : records_) r.clear();
+  for (auto& c : changes_) c.clear();
 
   std::vector<LaneRun> runs(n);
   for (int i = 0; i < n; ++i) {
@@ -259,6 +305,22 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
       break;
     }
     if (waited) pacer.restart();  // a pause is not lateness
+    {
+      // Edits made while paused take effect here, before any lane solves step k.
+      std::lock_guard lock(mutex_);
+      for (int i : active) {
+        std::unique_ptr<PendingChange> p = std::move(pending_[std::size_t(i)]);
+        if (!p) continue;
+        LaneRun& r = runs[i];
+        r.made = std::move(p->controller);
+        r.controller = r.made.get();
+        r.changed = true;
+        lanes_[i].scenario = p->change.scenario;
+        p->change.k = k;
+        p->change.t = k * lanes_[i].scenario.dt;
+        changes_[i].push_back(std::move(p->change));
+      }
+    }
 
     forActive(parallelSolves, [&](int i) {
       const Scenario& s = lanes_[i].scenario;
@@ -271,6 +333,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
       rec.ref = r.ref->at(rec.t);
       rec.xe = errorState(r.meas.x, rec.ref.pose());
       rec.solve = r.controller->solve(r.meas.x, rec.t, *r.ref);
+      rec.controllerChanged = std::exchange(r.changed, false);
       // The NMPC already guarantees (21); the runner checks again because the plant must
       // never see anything else.
       rec.u = s.bounds.clamp(rec.solve.u);
@@ -278,6 +341,8 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
     });
     // On this thread, in lane order: observers see the same sequence however the lanes solved.
     for (int i : active) {
+      if (runs[i].rec.controllerChanged)
+        for (RunObserver* o : observers_) o->onControllerChanged(i, changes_[i].back());
       for (RunObserver* o : observers_) o->onStep(i, runs[i].rec);
       if (runs[i].rec.solve.failed()) ++runs[i].out.failedSolves;
       if (options_.keepRecords) records_[i].push_back(std::move(runs[i].rec));

@@ -15,6 +15,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "core/control/controller.hpp"
@@ -77,12 +78,22 @@ class ClosedLoopRunner {
   // program, not the user's Stop. Safe from any thread, not from a signal handler.
   void interrupt(std::string why);
   void setSpeed(double speed);
+  // A paused run's edit (docs/user-guide.md, "Editing while paused"): from the lane's next
+  // step on it solves with `settings`' design, N, Q, R, alpha and beta and with `solver`, on
+  // a controller built here, on the calling thread, so that settings no solver takes throw
+  // std::invalid_argument now and the run goes on as it was. The run's time grid and plant
+  // stay: a `settings` whose dt, duration, reference, start or bounds (21) differ from the
+  // lane's throws too. A later call before that step replaces an earlier one; a lane that
+  // has ended ignores it. Safe from any thread while runAll() runs.
+  void changeController(int lane, const Scenario& settings, const SolverOptions& solver);
   RunnerState state() const { return state_.load(); }
 
   int laneCount() const { return int(lanes_.size()); }
   const Scenario& scenario(int lane = 0) const { return lanes_.at(lane).scenario; }
   // A lane's recorded steps; read them after run() returned (or from an observer).
   const std::vector<StepRecord>& records(int lane = 0) const { return records_.at(lane); }
+  // A lane's controller changes, in the order they took effect; read after run() returned.
+  const std::vector<ControllerChange>& changes(int lane = 0) const { return changes_.at(lane); }
   // Whether the lanes' solves overlap in time (the options allow it and so does the solver).
   bool solvesInParallel() const;
 
@@ -101,6 +112,12 @@ class ClosedLoopRunner {
   RunOptions options_;
   std::vector<RunObserver*> observers_;
   std::vector<std::vector<StepRecord>> records_;
+  std::vector<std::vector<ControllerChange>> changes_;
+  struct PendingChange {
+    ControllerChange change;  // k and t filled in when it takes effect
+    std::unique_ptr<Controller> controller;
+  };
+  std::vector<std::unique_ptr<PendingChange>> pending_;  // per lane, under mutex_
 
   std::mutex mutex_;
   std::condition_variable cv_;

@@ -4,7 +4,9 @@
 
 #include "core/model/types.hpp"
 #include "core/control/step_result.hpp"
+#include "core/nmpc/solver_options.hpp"
 #include "core/reference/reference.hpp"
+#include "core/scenario/scenario.hpp"
 
 namespace wmr {
 
@@ -16,6 +18,18 @@ struct StepRecord {
   ErrorState xe;          // (3) at t, theta_e wrapped to (-pi, pi]
   Control u;              // control applied over [t, t + dt): finite, inside (21)
   StepResult solve;       // the NMPC's plan and statistics
+  // The first step solved by a controller that a paused run's edit put in place
+  // (ClosedLoopRunner::changeController): its solve is a cold start.
+  bool controllerChanged = false;
+};
+
+// A controller changed mid-run: from step k (at t) on, the lane solves (7) with
+// `scenario`'s design, N, Q, R, alpha, beta, and with `solver`.
+struct ControllerChange {
+  int k = 0;
+  double t = 0.0;
+  Scenario scenario;
+  SolverOptions solver;
 };
 
 // How a run ended, as the runner saw it; RunVerdict (run_verdict.hpp) says what that means.

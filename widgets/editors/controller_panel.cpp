@@ -83,6 +83,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                          "Equality: x_e(t+T) = 0, (8)-(9). Region: terminal cost (12) and "
                          "terminal region (18), (10).\nCompare runs the two stabilizing "
                          "designs side by side, each on its own identical simulator."));
+  design_->setProperty("help", design_->toolTip());  // setRunLock() adds to it
   design_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   design_->setMinimumContentsLength(16);
   connect(design_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
@@ -215,6 +216,12 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   svForm->addRow(tr("options file"), row({ipoptOptionsFile_, browse}));
   top->addWidget(sv);
 
+  runNote_ = new QLabel;
+  runNote_->setObjectName("pausedNote");
+  runNote_->setWordWrap(true);
+  runNote_->setVisible(false);
+  top->insertWidget(0, runNote_);
+
   errorLabel_ = new QLabel;
   errorLabel_->setObjectName("controllerErrors");
   errorLabel_->setWordWrap(true);
@@ -227,10 +234,13 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   setSolverOptions(SolverOptions{});
 }
 
-// Ipopt's own settings wait, greyed, while the structured solver is chosen.
+// Ipopt's own settings wait, greyed, while the structured solver is chosen; the real-time
+// iteration is the structured solver's alone, so Ipopt unticks it: a greyed tick would read
+// as in effect.
 void ControllerPanel::updateSolverFields() {
   const bool ipopt = solver_->currentData().toString() == QStringLiteral("ipopt");
   linearSolver_->setEnabled(ipopt);
+  if (ipopt) rti_->setChecked(false);
   rti_->setEnabled(!ipopt);
   ipoptOptionsFile_->setEnabled(ipopt);
   if (ipoptBrowse_) ipoptBrowse_->setEnabled(ipopt);
@@ -348,6 +358,37 @@ void ControllerPanel::onEdited() {
   horizon_->setText(dt && n ? tr("T = %1 s").arg(*dt * *n, 0, 'f', 2) : tr("T = ?"));
   errorLabel_->setText(errors().join('\n'));
   emit changed();
+}
+
+void ControllerPanel::setRunLock(RunLock lock, int lanes) {
+  if (lock == lock_ && lanes == lockedLanes_) return;  // called on every frame of a run
+  lock_ = lock;
+  lockedLanes_ = lanes;
+  const bool paused = lock == RunLock::Paused;
+  setEnabled(lock != RunLock::Running);
+  const QString fixed =
+      tr("Fixed until the run ends: the run's rows are at t = k dt, and the plant was made "
+         "with the input bounds (21). Stop the run to change it.");
+  for (const char* n : {"dt", "vMin", "vMax", "omegaMin", "omegaMax"}) {
+    field(n)->setEnabled(!paused);
+    field(n)->setLockNote(paused ? fixed : QString());
+  }
+  const bool compare = lanes > 1;
+  design_->setEnabled(!(paused && compare));
+  const QString designHelp = design_->property("help").toString();
+  design_->setToolTip(paused && compare
+                          ? designHelp + "\n\n" + tr("A compare run keeps its two designs until it ends: stop it to choose one.")
+                          : designHelp);
+  runNote_->setVisible(paused);
+  runNote_->setText(
+      tr("Paused: the design, N, the weights, the gains and the solver apply from the next step "
+         "(a new controller). dt and the input bounds wait for the next run.%1")
+          .arg(compare ? tr(" A compare run keeps its two designs.") : QString()));
+}
+
+QString ControllerPanel::pausedDesignError() const {
+  if (lock_ != RunLock::Paused || lockedLanes_ > 1 || designChoice() != DesignChoice::Compare) return {};
+  return tr("design: a paused run of one design cannot become a compare run; stop it to compare");
 }
 
 QStringList ControllerPanel::errors() const {

@@ -24,6 +24,12 @@ class NumberField;
 enum class DesignChoice { Compare, Equality, Region, None };
 std::vector<TerminalDesign> designsOf(DesignChoice c);
 
+// What a run leaves editable in the panel: everything before and after it, nothing while it
+// runs, and while it is paused what takes effect from its next step (a new controller:
+// design, N, Q, R, alpha, beta, the solver); dt and the input bounds (21) then wait for the
+// next run, greyed, and say why (docs/user-guide.md, "Editing while paused").
+enum class RunLock { None, Running, Paused };
+
 class ControllerPanel : public QWidget {
   Q_OBJECT
  public:
@@ -40,6 +46,16 @@ class ControllerPanel : public QWidget {
   void setDesignChoice(DesignChoice c);
   void setAlpha(double a);  // as if typed, emits changed()
   void setBeta(double b);
+
+  // `lanes`: the paused run's; a compare run keeps its two designs, a single one cannot
+  // become a compare run.
+  void setRunLock(RunLock lock, int lanes = 1);
+  // Which fields take input, as the solver choice says (after an undo put values back).
+  void refreshEnabled() { updateSolverFields(); }
+  RunLock runLock() const { return lock_; }
+  // The design choice cannot apply to the paused run (compare chosen for one lane); empty
+  // when it can.
+  QString pausedDesignError() const;
 
   QStringList errors() const;
   NumberField* field(const QString& name) const;  // "q11", "alpha", "vMax", ...
@@ -61,6 +77,9 @@ class ControllerPanel : public QWidget {
   QLineEdit* ipoptOptionsFile_ = nullptr;  // checked by the app, which owns the solver
   QLabel* horizon_ = nullptr;
   QLabel* errorLabel_ = nullptr;
+  QLabel* runNote_ = nullptr;  // while paused: what applies from the next step, what waits
+  RunLock lock_ = RunLock::None;
+  int lockedLanes_ = 1;
   std::map<QString, NumberField*> fields_;
   std::vector<NumberField*> inOrder_;  // as laid out: the order errors() reports them in
   bool loading_ = false;

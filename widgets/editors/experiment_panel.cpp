@@ -260,6 +260,9 @@ void ExperimentPanel::setGoal(const Pose& goal) {
   onGoalEdited();
 }
 
+// The heading of a paper's goal is chosen only with one of the paper's goals.
+void ExperimentPanel::refreshEnabled() { thetaR_->setEnabled(parking_->currentIndex() != kCustom); }
+
 void ExperimentPanel::onGoalEdited() {
   if (loading_) return;
   parking_->setCurrentIndex(kCustom);

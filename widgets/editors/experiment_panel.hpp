@@ -28,6 +28,8 @@ class ExperimentPanel : public QWidget {
 
   // A goal dragged on the map: a custom goal from now on.
   void setGoal(const Pose& goal);
+  // Which choices take input, as the others' values say (after an undo put values back).
+  void refreshEnabled();
   // Result of the last file operation, shown under the buttons (red when an error).
   void setFileMessage(const QString& text, bool error);
   // The settings moved on from the file last loaded or saved: its message says so.

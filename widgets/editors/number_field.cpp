@@ -112,7 +112,14 @@ void NumberField::restyle() {
   QPalette p = QApplication::palette(this);
   if (!error_.isEmpty()) p.setColor(QPalette::Base, QColor(255, 224, 224));
   setPalette(p);
-  setToolTip(error_.isEmpty() ? help_ : help_ + "\n\n" + error_);
+  QString tip = error_.isEmpty() ? help_ : help_ + "\n\n" + error_;
+  if (!lockNote_.isEmpty()) tip += "\n\n" + lockNote_;
+  setToolTip(tip);
+}
+
+void NumberField::setLockNote(const QString& note) {
+  lockNote_ = note;
+  restyle();
 }
 
 }  // namespace wmr::widgets

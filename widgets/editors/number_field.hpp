@@ -50,6 +50,9 @@ class NumberField : public QLineEdit {
   void setExtraError(const QString& e);
   // The equation this field belongs to, kept in front of the error in the tooltip.
   void setHelp(const QString& help);
+  // Why the field cannot be edited now (a paused run keeps dt): in the tooltip after the help;
+  // empty clears it.
+  void setLockNote(const QString& note);
 
  signals:
   void edited();  // every keystroke, valid or not
@@ -62,6 +65,7 @@ class NumberField : public QLineEdit {
   QString name_;
   NumberRule rule_;
   QString help_;
+  QString lockNote_;
   QString ruleError_;
   QString extraError_;
   QString error_;

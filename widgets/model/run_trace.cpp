@@ -9,6 +9,7 @@ namespace wmr::widgets {
 
 void RunTrace::append(const StepRecord& r) {
   t.push_back(r.t);
+  if (r.controllerChanged) controllerChanges.push_back(r.t);
   x.push_back(r.x(0));
   y.push_back(r.x(1));
   theta.push_back(r.x(2));
@@ -56,6 +57,7 @@ void RunTrace::clear() {
   termAt.clear();
   planX.clear();
   planY.clear();
+  controllerChanges.clear();
   last.reset();
   finished = false;
 }

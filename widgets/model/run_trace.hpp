@@ -39,6 +39,9 @@ struct RunTrace {
   // without a plan (a failed one); and the predicted horizon (N + 1 positions), for scrubbing.
   QVector<int> termAt;
   QVector<QVector<double>> planX, planY;
+  // The times of the steps whose controller a paused run's edit replaced
+  // (StepRecord::controllerChanged).
+  QVector<double> controllerChanges;
 
   std::optional<StepRecord> last;  // the latest step, with its predicted horizon
   bool finished = false;

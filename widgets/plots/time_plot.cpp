@@ -126,6 +126,7 @@ void TimePlot::clearAll() {
   clearGraphs();
   for (const Level& l : levels_) removeItem(l.line);
   levels_.clear();
+  clearEventLines();
   cursor_->setVisible(false);
   readout_->setVisible(false);
   // A new run starts from the axes of a fresh plot, not from the last run's ranges.

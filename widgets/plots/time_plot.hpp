@@ -40,6 +40,11 @@ class TimePlot : public QCustomPlot {
   // a click or a drag in the plot asks for the step at the cursor's time (Ctrl+drag pans).
   void setStepLine(std::optional<double> t);
   std::optional<double> stepLine() const;
+  // A dashed vertical line at t: the step from which a paused run's edit took effect
+  // (time_plot_events.cpp); cleared with the series.
+  void addEventLine(double t);
+  QVector<double> eventLines() const;
+  void clearEventLines();
   void setSeeking(bool on) { seeking_ = on; }
   bool seeking() const { return seeking_; }
 
@@ -71,6 +76,7 @@ class TimePlot : public QCustomPlot {
   QCPItemText* readout_ = nullptr;
   bool hover_ = false;
   QCPItemStraightLine* stepLine_ = nullptr;  // made on first use
+  std::vector<QCPItemStraightLine*> events_;
   bool seeking_ = false;
   bool seekDrag_ = false;
 };

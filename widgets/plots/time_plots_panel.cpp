@@ -132,6 +132,9 @@ void TimePlotsPanel::refresh(const TraceSet& set, double now, bool running) {
     put(kSolver, 2 * i, tr.solveMs);
     put(kSolver, 2 * i + 1, tr.iterations);
     put(kCost, i, tr.cost);
+    for (double at : tr.controllerChanges)
+      if (at >= t.front())
+        for (TimePlot* p : plots_) p->addEventLine(at);
     if (tracking_ && i == 0) {
       put(kV, traces, tr.vRef);
       put(kOmega, traces, tr.omegaRef);
