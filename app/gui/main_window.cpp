@@ -61,6 +61,25 @@ QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWi
   }
   return d;
 }
+// A status-bar text that wraps: one line when it fits, as many as it needs at the bar's width
+// when not. The layout gets its height from sizeHint() at the width it has (a layout that
+// asked heightForWidth() would ask at a squeezed width, one word a line), and never a width
+// of its own, so that a long text cannot widen the window.
+class WrappingLabel : public QLabel {
+ public:
+  QSize minimumSizeHint() const override { return {1, fontMetrics().height()}; }
+  QSize sizeHint() const override {
+    return {1, std::max(fontMetrics().height(), QLabel::heightForWidth(std::max(width(), 200)))};
+  }
+  bool hasHeightForWidth() const override { return false; }
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override {
+    QLabel::resizeEvent(e);
+    if (e->oldSize().width() != e->size().width()) updateGeometry();  // fewer or more lines now
+  }
+};
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -189,7 +208,7 @@ void MainWindow::buildDocks() {
   // label of their own, in place of the validation text while they last: the bar itself
   // would paint them on one clipped line.
   const auto wrapping = [](const char* name) {
-    auto* l = new QLabel;
+    auto* l = new WrappingLabel;
     l->setObjectName(name);
     l->setWordWrap(true);
     l->setTextInteractionFlags(Qt::TextSelectableByMouse);
