@@ -49,6 +49,7 @@ endif()
 # wmr-nmpc: the desktop app. Its wiring (window, run session, plant factory, exports) is a
 # library so that the GUI tests drive the same code as the executable.
 add_library(wmr_gui_lib STATIC
+  gui/main_window_view.cpp
   gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
   gui/run_session.cpp gui/plant_factory.cpp
   gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp

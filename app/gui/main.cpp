@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QIcon>
 #include <QMessageBox>
+#include <QScreen>
 #include <QThreadPool>
 #include <QTimer>
 
@@ -40,8 +41,9 @@ const std::map<std::string, DesignChoice> kDesigns = {{"compare", DesignChoice::
 const std::vector<std::string> kSpeeds = {"1", "2", "5", "10", "max"};
 
 struct Arguments {
-  std::string file, scenario, design, speed, robot, ipoptOptions;
-  bool run = false;
+  std::string file, scenario, design, speed, robot, ipoptOptions, screenshot;
+  double screenshotDelay = 2.0;
+  bool run = false, presentation = false;
 };
 
 void define(CLI::App& app, Arguments& a) {
@@ -62,6 +64,16 @@ void define(CLI::App& app, Arguments& a) {
                  "an Ipopt options file (\"name value\" lines) applied over the\n"
                  "app's own options; ./ipopt.opt is never read")
       ->type_name("FILE");
+  app.add_flag("--presentation", a.presentation,
+               "start in presentation mode (View > Presentation mode, Ctrl+Shift+P)");
+  // scripts/screenshots.sh makes the user guide's screenshots with these.
+  app.add_option("--screenshot", a.screenshot,
+                 "write a PNG of the whole screen once the window has settled, then quit")
+      ->type_name("FILE");
+  app.add_option("--screenshot-delay", a.screenshotDelay,
+                 "seconds from the window's first show to --screenshot (default 2)")
+      ->type_name("SECONDS")
+      ->check(CLI::Range(0.0, 600.0).description(""));
 }
 
 }  // namespace
@@ -114,7 +126,20 @@ int main(int argc, char** argv) {
     o.ipoptOptionsFile = args.ipoptOptions;
     w.controllerPanel()->setSolverOptions(o);  // checked like a typed name: Run stays off if bad
   }
+  if (args.presentation) w.setPresentation(true);
   w.show();
+  if (!args.screenshot.empty()) {
+    const QString path = QString::fromStdString(args.screenshot);
+    QTimer::singleShot(int(args.screenshotDelay * 1000), &w, [&w, path] {
+      const QPixmap shot = w.screen()->grabWindow(0);
+      if (shot.isNull() || !shot.save(path, "PNG")) {
+        std::cerr << "wmr-nmpc: cannot write the screenshot " << path.toStdString() << "\n";
+        QApplication::exit(wmr::exitcode::kFailure);
+        return;
+      }
+      w.close();
+    });
+  }
   if (!args.robot.empty()) {
     if (const QString e = w.connectToRobot(QString::fromStdString(args.robot)); !e.isEmpty()) {
       QMessageBox::warning(&w, "wmr-nmpc", e);

@@ -55,6 +55,8 @@ QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWi
     area->setWidget(content);
     area->setWidgetResizable(true);
     area->setFrameShape(QFrame::NoFrame);
+    // Small enough for a 1024 x 600 screen at scale 2 (512 x 300): the panel scrolls there.
+    area->setMinimumSize(80, 48);
     d->setWidget(area);
   } else {
     d->setWidget(content);
@@ -69,15 +71,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   robot_ = new RobotLink(this);
   // The first start: 1600 x 1000, or what the screen offers (a 1280 x 800 laptop); later
   // starts restore the saved geometry.
-  QSize size(1600, 1000);
-  if (const QScreen* screen = QGuiApplication::primaryScreen())
-    size = size.boundedTo(screen->availableGeometry().size());
-  resize(size);
+  resize(firstSize());
   buildDocks();
   buildActions();
   buildRobotActions();
   buildFileSupport();
+  buildViewSupport();
   buildMenus();
+  arrangeDocks();
   connect(session_, &RunSession::frame, this, &MainWindow::onFrame);
   connect(session_, &RunSession::finished, this, &MainWindow::onFinished);
   connect(session_, &RunSession::stateChanged, this, &MainWindow::updateActions);
@@ -105,7 +106,11 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
 
 void MainWindow::showEvent(QShowEvent* e) {
   QMainWindow::showEvent(e);
-  QTimer::singleShot(0, this, &MainWindow::unclipDocks);  // a restored geometry may be larger
+  fitToScreen();
+  QTimer::singleShot(0, this, [this] {
+    fitToScreen();  // the frame's margins are known once it is up
+    unclipDocks();  // a restored geometry may be larger
+  });
 }
 
 void MainWindow::unclipDocks() {
@@ -146,7 +151,9 @@ void MainWindow::buildDocks() {
   auto* dCtl = dock(this, tr("Controller"), "dock-controller", controller_, true);
   auto* dSim = dock(this, tr("Simulator"), "dock-simulator", simulator_, true);
   auto* dStab = dock(this, tr("Stability (17)-(18)"), "dock-stability", stability_, true);
-  auto* dPlots = dock(this, tr("Time plots"), "dock-plots", plots_, false);
+  // The plots scroll too: six of them below the map need more height than a projector at
+  // scale 2 (a 960 x 540 screen) has.
+  auto* dPlots = dock(this, tr("Time plots"), "dock-plots", plots_, true);
   auto* dMet = dock(this, tr("Metrics (Table I)"), "dock-metrics", metrics_, false);
   addDockWidget(Qt::LeftDockWidgetArea, dExp);
   addDockWidget(Qt::LeftDockWidgetArea, dCtl);
@@ -159,30 +166,8 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::BottomDockWidgetArea, study_);
   tabifyDockWidget(dPlots, study_);
   dPlots->raise();
-  resizeDocks({dExp, dCtl}, {330, 670}, Qt::Vertical);
-  // Side panels in proportion to the window, so the map and the plots keep room on a
-  // 1280 x 800 screen.
-  const int w = width();
-  // Never narrower than the controller's fields (a 1024 px screen cut them), never more
-  // than 400 px.
-  const int left = std::clamp(w * 28 / 100, controller_->minimumSizeHint().width() + 24, 400);
-  resizeDocks({dExp, dStab}, {left, std::min(430, w * 31 / 100)}, Qt::Horizontal);
-  resizeDocks({dStab, dMet}, {700, 300}, Qt::Vertical);
-  resizeDocks({dPlots}, {400}, Qt::Vertical);
-  // A short screen (a 1280 x 800 laptop) has no height for the stability panel above the
-  // metrics: they share the right side as tabs, stability in front, the metrics raised at the
-  // end of a run (onFinished).
-  if (height() < kTallEnough) {
-    tabifyDockWidget(dStab, dMet);
-    dStab->raise();
-    // Likewise on the left: the experiment, controller and simulator panels each get the
-    // whole height, the controller in front (the weights are what a session tunes).
-    tabifyDockWidget(dExp, dCtl);
-    tabifyDockWidget(dCtl, dSim);
-    dCtl->raise();
-    resizeDocks({dPlots}, {height() * 40 / 100}, Qt::Vertical);
-  }
-
+  // Their sizes, and whether panels share a side or stack as tabs: arrangeDocks(), once
+  // the toolbars and the status bar are there (main_window_view.cpp).
 
   validation_ = new QLabel;
   validation_->setObjectName("validationMessage");

@@ -125,6 +125,10 @@ class MainWindow : public QMainWindow {
   QAction* exportCsvAction() const { return exportCsvAct_; }
   QAction* exportPlotsAction() const { return exportPlotsAct_; }
   QAction* helpAction() const { return helpAct_; }
+  // main_window_view.cpp: presentation mode (View menu, Ctrl+Shift+P), saved with the layout.
+  QAction* presentationAction() const { return presentationAct_; }
+  bool presentation() const;
+  void setPresentation(bool on);
 
  public slots:
   void run();          // starts a run, or resumes a paused one
@@ -140,10 +144,10 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;
   void showEvent(QShowEvent* e) override;
+  void childEvent(QChildEvent* e) override;
 
  private:
   // main_window.cpp: panels and their wiring.
-  static constexpr int kTallEnough = 900;  // px of window height for stability above metrics
   void buildDocks();
   void unclipDocks();
   void onSettingsEdited();
@@ -175,6 +179,11 @@ class MainWindow : public QMainWindow {
   void redrawWithOverlays();
   void setDocument(const QString& name);
   void updateTitle();
+  // main_window_view.cpp
+  void buildViewSupport();
+  void arrangeDocks();
+  QSize firstSize() const;  // the window's size at a first start on this screen
+  void fitToScreen();
   // main_window_robot.cpp: the robot's menu, toolbar actions, status line and run rules.
   void buildRobotActions();
   QStringList settingsErrors() const;  // the panels' own, robot or not
@@ -205,6 +214,7 @@ class MainWindow : public QMainWindow {
   RobotStatusLine* robotStatus_ = nullptr;
   QAction *undoAct_ = nullptr, *redoAct_ = nullptr, *helpAct_ = nullptr, *openRunAct_ = nullptr,
           *overlayAct_ = nullptr, *clearOverlayAct_ = nullptr;
+  QAction* presentationAct_ = nullptr;
   Scrubber* scrub_ = nullptr;
   RecentFiles* recent_ = nullptr;
   SettingsUndo* undo_ = nullptr;

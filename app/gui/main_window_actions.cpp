@@ -105,6 +105,7 @@ void MainWindow::buildMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
   view->addSeparator();
+  view->addAction(presentationAct_);
   view->addAction(tr("Fit map"), this, [this] { map_->fitAll(); });
   view->addAction(tr("Reset layout"), this, [this] { restoreState(defaultLayout_); });
 
@@ -183,6 +184,7 @@ void MainWindow::restoreLayout() {
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
+  setPresentation(settings.value("window/presentation", false).toBool());
   const int speed = settings.value("run/speed", 0).toInt();
   if (speed >= 0 && speed < int(speeds().size())) speed_->setCurrentIndex(speed);
 }
@@ -191,6 +193,7 @@ void MainWindow::saveLayout() const {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());
+  settings.setValue("window/presentation", presentation());
   settings.setValue("run/speed", speed_->currentIndex());
 }
 

@@ -4,6 +4,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QTimer>
 #include <stdexcept>
 
@@ -25,7 +26,15 @@ StudyDock::StudyDock(MainWindow* window)
     : QDockWidget(QObject::tr("Study"), window), window_(window) {
   setObjectName("dock-study");
   panel_ = new StudyPanel;
-  setWidget(panel_);
+  // Scrolled when the bottom of the window is smaller than the fields beside the map (a
+  // projector at scale 2): the dock shares its room with the time plots as a tab, and its
+  // minimum would be theirs.
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panel_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setMinimumSize(80, 48);
+  setWidget(scroll);
   session_ = new StudySession(this);
   connect(panel_, &StudyPanel::runRequested, this, &StudyDock::runStudy);
   connect(panel_, &StudyPanel::cancelRequested, this, &StudyDock::cancelStudy);

@@ -1,9 +1,10 @@
 #include "widgets/common/design_style.hpp"
 
+#include "widgets/common/view_style.hpp"
+
 namespace wmr::widgets {
 
-// Colour-blind safe pair (blue / orange) for the two designs the paper compares.
-QColor designColor(TerminalDesign d) {
+static QColor baseColor(TerminalDesign d) {
   switch (d) {
     case TerminalDesign::Equality: return QColor(0, 114, 178);
     case TerminalDesign::Region: return QColor(230, 120, 0);
@@ -11,6 +12,10 @@ QColor designColor(TerminalDesign d) {
   }
   return QColor(Qt::black);
 }
+
+// Colour-blind safe pair (blue / orange) for the two designs the paper compares, darker
+// in presentation mode.
+QColor designColor(TerminalDesign d) { return Theme::instance().color(baseColor(d)); }
 
 QString designLabel(TerminalDesign d) { return QString::fromUtf8(toString(d).data()); }
 

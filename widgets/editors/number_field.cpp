@@ -7,6 +7,7 @@
 #include <QLocale>
 #include <cmath>
 
+#include "widgets/common/view_style.hpp"
 #include "widgets/editors/field_labels.hpp"
 
 namespace wmr::widgets {
@@ -60,6 +61,17 @@ QString NumberField::unreadable(const QString& text) {
   if (whole && errno == ERANGE)
     return tr("\"%1\" is too large for a double (above about 1.8e308)").arg(text);
   if (whole && !std::isfinite(v)) return tr("\"%1\" is not a finite number").arg(text);
+  // Every number of the app takes the point, as files do, whatever the locale: a decimal
+  // comma is said to be one, with the number it would have been.
+  if (text.count(',') == 1 && !text.contains('.')) {
+    QString pointed = text;
+    pointed.replace(',', '.');
+    bool ok = false;
+    QLocale::c().toDouble(pointed, &ok);
+    if (ok) return tr("\"%1\" has a decimal comma: use a point, %2").arg(text, pointed);
+  }
+  if (text.contains(','))
+    return tr("\"%1\" is not a number: use a point for decimals and no separators").arg(text);
   return tr("\"%1\" is not a number").arg(text);
 }
 
@@ -68,8 +80,9 @@ void NumberField::revalidate() {
   ruleError_.clear();
   const QString text = this->text().trimmed();
   bool ok = false;
-  // The C locale: a scenario typed as 0.125 means the same everywhere.
-  const double v = QLocale::c().toDouble(text, &ok);
+  // The point, whatever the locale: a scenario typed as 0.125 means the same everywhere, and
+  // "1,000" is refused rather than read as a thousand where it meant one.
+  const double v = numberLocale().toDouble(text, &ok);
   if (text.isEmpty()) {
     ruleError_ = tr("empty");
   } else if (!ok || !std::isfinite(v)) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/common/view_style.hpp"
 #include "widgets/map/robot_shape.hpp"
 
 namespace wmr::widgets {
@@ -20,7 +21,8 @@ QCPCurve* curve(QCustomPlot* p, const QPen& pen, const QString& name = {}) {
 
 MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   setObjectName("mapView");
-  setMinimumSize(260, 200);
+  setMinimumSize(160, 90);  // a 1024 x 600 screen at scale 2 is 512 x 300
+  followTheme(this);
   xAxis->setLabel("x (m)");
   yAxis->setLabel("y (m)");
   setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "widgets/common/number_format.hpp"
+#include "widgets/common/view_style.hpp"
 
 namespace wmr::widgets {
 
@@ -12,10 +13,14 @@ TimePlot::TimePlot(const QString& title, const QString& yLabel, const QString& y
                    QWidget* parent)
     : QCustomPlot(parent) {
   setMinimumSize(150, 110);  // six fit below the map at 1280 x 800
+  followTheme(this);
   plotLayout()->insertRow(0);
   QFont tf = font();
   tf.setBold(true);
   title_ = new QCPTextElement(this, title, tf);
+  // At small type the underscore of "x_e" falls below the text's box, which clipped it
+  // ("x e, y e"); its margin has the room.
+  title_->setTextFlags(Qt::AlignCenter | Qt::TextDontClip);
   titles_ = {title};
   plotLayout()->addElement(0, 0, title_);
   xAxis->setLabel("t (s)");

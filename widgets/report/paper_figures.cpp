@@ -1,5 +1,7 @@
 #include "widgets/report/paper_figures.hpp"
 
+#include "widgets/common/view_style.hpp"
+
 #include <qcustomplot.h>
 
 #include <cmath>
@@ -28,6 +30,7 @@ struct Grid {
   QCustomPlot plot;
   std::vector<QCPAxisRect*> rects;
   Grid(int rows, int cols, const QStringList& titles) {
+    plot.setLocale(numberLocale());  // a figure is a file: the point, whatever the locale
     plot.plotLayout()->clear();
     int i = 0;
     for (int r = 0; r < rows; ++r)

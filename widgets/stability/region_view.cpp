@@ -8,6 +8,7 @@
 
 #include "core/stability/conditions.hpp"
 #include "widgets/common/number_format.hpp"
+#include "widgets/common/view_style.hpp"
 
 namespace wmr::widgets {
 
@@ -36,6 +37,7 @@ RegionView::RegionView(QWidget* parent) : QWidget(parent) {
   plot_ = new QCustomPlot;
   plot_->setObjectName("regionPlot");
   plot_->setMinimumHeight(150);
+  followTheme(plot_);
   plot_->xAxis->setLabel("x_eT (m)");
   plot_->yAxis->setLabel("y_eT (m)");
   plot_->setToolTip(tr("Region (18): |x_eT| >= |y_eT| (light) and y_eT theta_eT < 0 (dark half, "

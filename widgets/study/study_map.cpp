@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/experiment/study/study_boundary.hpp"
+#include "widgets/common/view_style.hpp"
 
 namespace wmr::widgets {
 
@@ -19,6 +20,7 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 StudyMap::StudyMap(QWidget* parent) : QCustomPlot(parent) {
   setObjectName("studyMap");
   setMinimumSize(200, 160);
+  followTheme(this);
   title_ = new QCPTextElement(this, QString(), QFont(font().family(), 10, QFont::Bold));
   plotLayout()->insertRow(0);
   plotLayout()->addElement(0, 0, title_);
@@ -238,7 +240,8 @@ void StudyMap::refresh() {
   QString title;
   if (config_.axes.empty()) {
     // Before any study: nothing ran, so no scenario and no design to name.
-    title = tr("No study yet: choose a preset or the axes, then Run study");
+    // On two lines: one is wider than the map beside the fields at 1600 x 1000.
+    title = tr("No study yet:\nchoose a preset or the axes, then Run study");
   } else {
     title = QString::fromStdString(config_.base.scenario.name);
     const auto designs = config_.designs();
