@@ -254,20 +254,24 @@ class TestGuiGeometry : public QObject {
   // Issue: at 1366 x 768 and below the plot titles read "x e, y e": the underscores fell
   // below the title's box at small type and were clipped. Drawn with and without them, the
   // titles must differ, at the small type of a narrow plot and at the normal one.
+  // Drawn at the scales of the screens above too (a projector at 2).
   void plotTitlesKeepTheirUnderscores_data() {
     QTest::addColumn<int>("width");
-    QTest::newRow("narrow (small type)") << 240;
-    QTest::newRow("wide") << 480;
+    QTest::addColumn<double>("scale");
+    for (double scale : {1.0, 1.5, 2.0}) {
+      QTest::addRow("narrow (small type) @%g", scale) << 240 << scale;
+      QTest::addRow("wide @%g", scale) << 480 << scale;
+    }
   }
   void plotTitlesKeepTheirUnderscores() {
     QFETCH(int, width);
-    const auto draw = [width](const QString& title) {
+    QFETCH(double, scale);
+    const auto draw = [width, scale](const QString& title) {
       widgets::TimePlot p(title, "m");
       p.resize(width, 160);
-      p.show();
+      p.show();  // the narrow plot's small type is set as it is laid out
       if (!QTest::qWaitForWindowExposed(&p)) return QImage();
-      p.replot();
-      return p.grab().toImage();
+      return p.toPixmap(width, 160, scale).toImage();
     };
     const QImage with = draw("x_e, y_e (3)"), without = draw("x e, y e (3)");
     QVERIFY(!with.isNull() && with.size() == without.size());

@@ -114,6 +114,8 @@ void MainWindow::showEvent(QShowEvent* e) {
 }
 
 void MainWindow::unclipDocks() {
+  // Presentation mode keeps the map large; its panels scroll (main_window_view.cpp).
+  if (presentation()) return;
   // What each panel misses of its content (its scroll bars' ranges); docks that share a tab
   // group share one size, so the group takes the largest need of its members.
   std::map<QDockWidget*, QSize> need;

@@ -68,7 +68,14 @@ void MainWindow::arrangeDocks() {
   // Side panels in proportion to the window, so that the map and the plots keep room; the
   // left one never narrower than the controller's fields (a 1024 px screen cut them) where
   // the window has the width, never more than 400 px.
+  // In presentation mode the map comes first: the robot and its horizon are what the room
+  // looks at, and the panels' larger type scrolls.
   const int w = width();
+  if (presentation()) {
+    resizeDocks({dExp, dStab}, {w * 24 / 100, w * 24 / 100}, Qt::Horizontal);
+    resizeDocks({dPlots}, {room * 30 / 100}, Qt::Vertical);
+    return;
+  }
   const int fields = controller_->minimumSizeHint().width() + 24;
   const int left = std::min(std::clamp(w * 28 / 100, fields, 400), w * 36 / 100);
   resizeDocks({dExp, dStab}, {left, std::min(430, w * 31 / 100)}, Qt::Horizontal);
@@ -102,9 +109,11 @@ void MainWindow::setPresentation(bool on) {
   // The designs' colours are taken when a run's views are made: an idle window shows the
   // new ones at once, a run keeps its own until the next.
   if (changed && session_->state() == RunSession::State::Idle) resetRun();
-  QTimer::singleShot(0, this, [this] {
+  // The panels laid out anew for the new type: the map large in presentation mode.
+  if (changed) QTimer::singleShot(0, this, [this] {
     fitToScreen();
-    unclipDocks();
+    arrangeDocks();
+    if (!presentation()) unclipDocks();
   });
 }
 
