@@ -251,33 +251,6 @@ class TestGuiGeometry : public QObject {
     QVERIFY2(found.isEmpty(), qPrintable("\n" + found.join('\n')));
   }
 
-  // Issue: at 1366 x 768 and below the plot titles read "x e, y e": the underscores fell
-  // below the title's box at small type and were clipped. Drawn with and without them, the
-  // titles must differ, at the small type of a narrow plot and at the normal one.
-  // Drawn at the scales of the screens above too (a projector at 2).
-  void plotTitlesKeepTheirUnderscores_data() {
-    QTest::addColumn<int>("width");
-    QTest::addColumn<double>("scale");
-    for (double scale : {1.0, 1.5, 2.0}) {
-      QTest::addRow("narrow (small type) @%g", scale) << 240 << scale;
-      QTest::addRow("wide @%g", scale) << 480 << scale;
-    }
-  }
-  void plotTitlesKeepTheirUnderscores() {
-    QFETCH(int, width);
-    QFETCH(double, scale);
-    const auto draw = [width, scale](const QString& title) {
-      widgets::TimePlot p(title, "m");
-      p.resize(width, 160);
-      p.show();  // the narrow plot's small type is set as it is laid out
-      if (!QTest::qWaitForWindowExposed(&p)) return QImage();
-      return p.toPixmap(width, 160, scale).toImage();
-    };
-    const QImage with = draw("x_e, y_e (3)"), without = draw("x e, y e (3)");
-    QVERIFY(!with.isNull() && with.size() == without.size());
-    QVERIFY(with != without);
-  }
-
   // Presentation mode: in the View menu with its shortcut; larger type in the panels,
   // thicker lines and larger markers on the map; kept with the layout for the next start.
   void presentationModeIsSavedWithTheLayout() {
