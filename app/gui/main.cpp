@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   wmr::cli::Program program(
       cl, {"stabilizing NMPC for wheeled mobile robots, the desktop app",
            "Opens on the paper's forward parking to (2, 2, pi/2) with the terminal-equality and "
-           "the terminal-region designs side by side; Space runs. Q, R, alpha and beta are edited "
+           "the terminal-region designs side by side; F5 runs. Q, R, alpha and beta are edited "
            "with the stability conditions (17a), (17b) and the admissible intervals updated as "
            "you type; a run shows the predicted terminal error in region (18). The app drives the "
            "embedded simulator or a Pioneer 3-AT (Robot menu, or --robot).\n\n"
