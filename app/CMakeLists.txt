@@ -25,9 +25,26 @@ endfunction()
 # behind cli/figures.hpp, by widgets/report when the GUI is built and by nobody otherwise.
 add_executable(wmr-nmpc-cli
   cli/main.cpp cli/verbs.cpp cli/verb_catalogue.cpp
-  cli/common.cpp cli/interrupt.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/out_dir.cpp cli/verb_bench.cpp cli/verb_sweep.cpp)
+  cli/common.cpp cli/interrupt.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/out_dir.cpp cli/verb_bench.cpp cli/verb_sweep.cpp
+  cli/verb_robustness.cpp cli/progress_line.cpp cli/study_run.cpp cli/transport_common.cpp)
 target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core wmr_command_line)
+# sweep and robustness over MPI's ranks (cli/transport_mpi.cpp) when Open MPI is found:
+# Debian's libopenmpi-dev (scripts/install-deps.sh). Core stays free of MPI.
+option(WMR_WITH_MPI "Build the MPI path of sweep and robustness when MPI is found" ON)
+if(WMR_WITH_MPI)
+  # The C API from C++ (the project enables no C): no deprecated C++ bindings.
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(WMR_WITH_MPI AND MPI_CXX_FOUND)
+  target_sources(wmr-nmpc-cli PRIVATE cli/transport_mpi.cpp)
+  target_link_libraries(wmr-nmpc-cli PRIVATE MPI::MPI_CXX)
+  set(WMR_CLI_MPI ON PARENT_SCOPE)
+else()
+  target_sources(wmr-nmpc-cli PRIVATE cli/transport_none.cpp)
+  set(WMR_CLI_MPI OFF PARENT_SCOPE)
+endif()
 if(WMR_BUILD_GUI)
   target_sources(wmr-nmpc-cli PRIVATE cli/figures_qt.cpp)
   target_link_libraries(wmr-nmpc-cli PRIVATE wmr_widgets)

@@ -11,7 +11,7 @@
 set -eu
 PACKAGES="cmake ninja-build ccache g++ pkg-config \
   libeigen3-dev coinor-libipopt-dev libboost-dev \
-  liblapack-dev libblas-dev nlohmann-json3-dev libcli11-dev"
+  liblapack-dev libblas-dev nlohmann-json3-dev libcli11-dev libopenmpi-dev openmpi-bin"
 GUI_PACKAGES="qt6-base-dev qt6-base-dev-tools libqcustomplot-dev libgl-dev xvfb xauth imagemagick"
 case "${1:-}" in
   --headless) ;;

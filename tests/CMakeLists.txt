@@ -39,6 +39,7 @@ wmr_add_test(test_determinism SOURCES test_determinism.cpp LIBS wmr_experiment L
 wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment LABELS unit)
 wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment LABELS integration)
 wmr_add_test(test_study SOURCES test_study.cpp LIBS wmr_experiment LABELS integration)
+wmr_add_test(test_study_points SOURCES test_study_points.cpp LIBS wmr_experiment LABELS integration)
 wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets LABELS integration;gui)
 wmr_add_test(test_robot_codec SOURCES test_robot_codec.cpp LIBS wmr_robot LABELS unit)
 wmr_add_test(test_robot_sip SOURCES test_robot_sip.cpp LIBS wmr_robot LABELS unit)
@@ -65,6 +66,10 @@ wmr_add_test(test_cli_sweep SOURCES test_cli_sweep.cpp LABELS integration)
 target_compile_definitions(test_cli_sweep PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
   WMR_CLI_DRAWS=$<BOOL:${WMR_BUILD_GUI}>)
 add_dependencies(test_cli_sweep wmr-nmpc-cli)
+wmr_add_test(test_cli_studies SOURCES test_cli_studies.cpp LABELS integration)
+target_compile_definitions(test_cli_studies PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
+  WMR_CLI_DRAWS=$<BOOL:${WMR_BUILD_GUI}> WMR_CLI_MPI=$<BOOL:${WMR_CLI_MPI}>)
+add_dependencies(test_cli_studies wmr-nmpc-cli)
 wmr_add_test(test_cli_ipopt_options SOURCES test_cli_ipopt_options.cpp LABELS integration)
 target_compile_definitions(test_cli_ipopt_options PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
 add_dependencies(test_cli_ipopt_options wmr-nmpc-cli)

@@ -180,8 +180,10 @@ class TestCliSweep : public QObject {
     QTest::newRow("out of range") << base + QStringList{"--param", "N=0:20:3"} << "--param: 'N=0:20:3': N = 0 is outside";
     QTest::newRow("same twice") << base + QStringList{"--param", "alpha=1,2", "--param", "alpha=3,4"}
                                 << "--param: both axes sweep alpha";
-    QTest::newRow("three") << base + QStringList{"--param", "alpha=1,2", "--param", "beta=1,2", "--param", "N=10,20"}
-                           << "--param: at most two";
+    QStringList nine = base;
+    for (const char* p : {"q11", "q22", "q33", "r11", "r22", "alpha", "beta", "N", "dt"})
+      nine << "--param" << QString(p) + "=" + (QString(p) == "N" ? "10,20" : QString(p) == "dt" ? "0.1,0.2" : "1,2");
+    QTest::newRow("nine") << nine << "--param: at most 8 axes";
     QTest::newRow("none") << base << "--param is required";
     QTest::newRow("two values to one --param") << base + QStringList{"--param", "alpha=1,2", "beta=1,2"}
                                                << "unexpected argument 'beta=1,2'";

@@ -1,11 +1,12 @@
 #pragma once
-// The figures of `reproduce` and the map of `sweep --png` are the CLI's only use of Qt. A build with the GUI draws them
+// The figures of `reproduce` and the maps of `sweep --png` and `robustness --png` are the CLI's only use of Qt. A build with the GUI draws them
 // (figures_qt.cpp, through widgets/report); a headless build, on a robot's PC without Qt,
 // links figures_none.cpp and still writes every table and log.
 #include <string>
 #include <vector>
 
 #include "core/experiment/reproduction.hpp"
+#include "core/experiment/study/robustness.hpp"
 #include "core/experiment/study/study.hpp"
 
 namespace wmr::cli {
@@ -22,5 +23,9 @@ std::vector<std::string> renderFigures(const Reproduction& r, const std::string&
 // like renderFigures().
 void renderStudyMap(const study::StudyConfig& c, const std::vector<study::CellResult>& cells,
                     const std::string& metric, int lane, const std::string& path);
+
+// The map of a robustness study's starts, coloured by outcome (widgets/study/robustness_map).
+void renderRobustnessMap(const study::RobustnessConfig& c, const std::vector<Pose>& starts,
+                         const std::vector<std::optional<study::RobustnessLoop>>& loops, const std::string& path);
 
 }  // namespace wmr::cli

@@ -18,4 +18,9 @@ void renderStudyMap(const study::StudyConfig&, const std::vector<study::CellResu
   throw std::runtime_error("no map: " + figuresUnavailable());
 }
 
+void renderRobustnessMap(const study::RobustnessConfig&, const std::vector<Pose>&,
+                         const std::vector<std::optional<study::RobustnessLoop>>&, const std::string&) {
+  throw std::runtime_error("no map: " + figuresUnavailable());
+}
+
 }  // namespace wmr::cli

@@ -1,9 +1,11 @@
 // Figures through QCustomPlot, which renders through QWidget and so needs a QApplication;
 // the off-screen platform needs no display.
 #include <QApplication>
+#include <cmath>
 
 #include "app/cli/figures.hpp"
 #include "widgets/report/paper_figures.hpp"
+#include "widgets/study/robustness_map.hpp"
 #include "widgets/study/study_map.hpp"
 
 namespace wmr::cli {
@@ -38,6 +40,15 @@ void renderStudyMap(const study::StudyConfig& c, const std::vector<study::CellRe
   map.refresh();
   map.replot();
   if (!map.savePng(QString::fromStdString(path), 900, 700))
+    throw std::runtime_error("cannot save " + path);
+}
+
+void renderRobustnessMap(const study::RobustnessConfig& c, const std::vector<Pose>& starts,
+                         const std::vector<std::optional<study::RobustnessLoop>>& loops, const std::string& path) {
+  Application app;
+  const int n = c.combinations(), columns = n <= 3 ? n : int(std::ceil(std::sqrt(double(n))));
+  const int rows = (n + columns - 1) / columns;
+  if (!widgets::saveRobustnessMap(c, starts, loops, QString::fromStdString(path), 560 * columns, 560 * rows))
     throw std::runtime_error("cannot save " + path);
 }
 

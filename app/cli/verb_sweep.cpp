@@ -1,15 +1,10 @@
-// `sweep`: a parameter study, one or two settings over a grid of closed loops
-// (core/experiment/study), as a CSV table, JSON and a heat map with the (17) boundary.
+// `sweep`: a parameter study, one or more settings over a grid (or a Latin hypercube) of
+// closed loops (core/experiment/study), as a CSV table, JSON and a heat map with the (17)
+// boundary (of a two-parameter slice past two), on threads or MPI's ranks, with a journal.
 #include <CLI/CLI.hpp>
-#include <mutex>
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <mutex>
-#include <stop_token>
-#include <thread>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,11 +15,15 @@
 #include "app/cli/common.hpp"
 #include "app/cli/interrupt.hpp"
 #include "app/cli/figures.hpp"
+#include "app/cli/progress_line.hpp"
+#include "app/cli/study_run.hpp"
+#include "app/cli/transport.hpp"
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
 #include "core/experiment/study/presets.hpp"
 #include "core/experiment/study/study.hpp"
 #include "core/experiment/study/study_io.hpp"
+#include "core/experiment/study/study_slice.hpp"
 #include "core/experiment/study/study_spread.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/experiment/scenario_document.hpp"
@@ -55,9 +54,11 @@ std::string wrapped(const std::string& list, std::size_t width = 56) {
 
 // What the command line gives, as parsed; checked and turned into a study by sweepOptions().
 struct SweepArgs {
-  std::string scenario, preset, design, metric, show, csv, png;
-  std::vector<std::string> params;
-  int threads = 0;
+  std::string scenario, preset, design, metric, show, csv, png, slice;
+  std::vector<std::string> params, at;
+  int threads = 0, samples = 0;
+  unsigned long long seed = 1;
+  StudyRunArgs run;
   HorizonArgs horizon;
   bool keepAdmissible = false, json = false, quiet = false, speedup = false;
   SolverArgs solver;
@@ -72,7 +73,47 @@ struct SweepOptions {
   int threads = 0;
   std::optional<std::string> csv, png;
   bool json = false, quiet = false, speedup = false;
+  // Past two axes: the slice the map shows, nothing for the default (study_slice.hpp).
+  std::optional<study::Slice> slice;
+  StudyRunArgs run;
 };
+
+// --slice a,b and --at c=v,...: the slice of a grid of three or more axes that --png draws.
+std::optional<study::Slice> sliceOptions(const SweepArgs& a, const study::StudyConfig& c) {
+  const auto axisOf = [&](const std::string& name, const char* flag) {
+    const auto p = study::findParam(name);
+    for (std::size_t k = 0; p && k < c.axes.size(); ++k)
+      if (c.axes[k].param == *p) return int(k);
+    throw UsageError(std::string(flag) + ": '" + name + "' is not a swept parameter");
+  };
+  if (c.axes.size() < 3) {
+    if (!a.slice.empty() || !a.at.empty()) throw UsageError("--slice and --at: for three or more --param");
+    return std::nullopt;
+  }
+  if (a.slice.empty() && a.at.empty()) return std::nullopt;
+  study::Slice s{0, 1, {}};
+  for (const study::StudyAxis& x : c.axes) s.at.push_back(study::nearestOnAxis(x, study::valueOf(c.base, x.param)));
+  if (!a.slice.empty()) {
+    const std::size_t comma = a.slice.find(',');
+    if (comma == std::string::npos) throw UsageError("--slice: two swept parameters, as x,y");
+    s.a = axisOf(a.slice.substr(0, comma), "--slice");
+    s.b = axisOf(a.slice.substr(comma + 1), "--slice");
+    if (s.a == s.b) throw UsageError("--slice: two different parameters");
+  }
+  for (const std::string& item : a.at) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) throw UsageError("--at: NAME=VALUE, not '" + item + "'");
+    const int k = axisOf(item.substr(0, eq), "--at");
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str() + eq + 1, &end);
+    const auto& values = c.axes[std::size_t(k)].values;
+    if (end == item.c_str() + eq + 1 || *end || std::find(values.begin(), values.end(), v) == values.end())
+      throw UsageError("--at: " + item + " is not a value of the grid of " + item.substr(0, eq));
+    s.at[std::size_t(k)] = v;
+  }
+  if (a.slice.empty()) throw UsageError("--at: give --slice too");
+  return s;
+}
 
 // Every check of the verb in one place, each message naming its flag; outputs are probed
 // before the first cell runs.
@@ -99,8 +140,12 @@ SweepOptions sweepOptions(const SweepArgs& a) {
       throw UsageError(std::string("--param: ") + e.what());
     }
   }
-  if (o.config.axes.empty()) throw UsageError("--param is required (once or twice), e.g. --param q22=log:0.5:20:16");
-  if (o.config.axes.size() > 2) throw UsageError("--param: at most two, one per axis of the map");
+  if (o.config.axes.empty()) throw UsageError("--param is required (once per axis), e.g. --param q22=log:0.5:20:16");
+  if (o.config.axes.size() > std::size_t(study::kMaxStudyAxes))
+    throw UsageError("--param: at most " + std::to_string(study::kMaxStudyAxes) + " axes");
+  if (a.samples < 0 || a.samples > study::kMaxStudyCells)
+    throw UsageError("--samples must be in [1, " + std::to_string(study::kMaxStudyCells) + "]");
+  if (a.samples > 0) o.config.samples = study::latinHypercube(o.config.axes, a.samples, a.seed);
 
   Scenario& s = o.config.base.scenario;
   if (!a.design.empty()) {
@@ -141,6 +186,13 @@ SweepOptions sweepOptions(const SweepArgs& a) {
   if (o.png && !figuresUnavailable().empty())
     throw UsageError("--png: cannot draw the map: " + figuresUnavailable() +
                      "; the CSV and --json outputs work without it");
+  if (o.png && !o.config.samples.empty())
+    throw UsageError("--png: a map needs a grid; --samples draws scattered points (the CSV has them all)");
+  o.slice = sliceOptions(a, o.config);
+  o.run = a.run;
+  if (o.run.journal.empty() && o.csv) o.run.journal = *o.csv + ".journal";
+  if (o.run.resume && o.run.journal.empty())
+    throw UsageError("--resume: give the study's --journal FILE (or its --csv FILE, beside which it is kept)");
   o.json = a.json;
   o.quiet = a.quiet;
   o.speedup = a.speedup;
@@ -155,72 +207,12 @@ SweepOptions sweepOptions(const SweepArgs& a) {
   return o;
 }
 
-// One line per cell while the cells are slow, at most two a second when they are fast, and
-// one every 5 s between cells (the elapsed time goes on; "estimating..." until a cell has
-// finished and given the estimate a basis).
-class ProgressLine {
- public:
-  explicit ProgressLine(bool quiet) : quiet_(quiet) {}
-  ~ProgressLine() { stop(); }
-  // A study of `total` cells starts now: its first line, then the ticks.
-  void start(int total) {
-    if (quiet_) return;
-    stop();
-    std::lock_guard lock(mutex_);
-    start_ = std::chrono::steady_clock::now();
-    shown_ = study::StudyProgress{};
-    shown_.total = total;
-    print();
-    ticker_ = std::jthread([this](std::stop_token stop) {
-      std::unique_lock lock(mutex_);
-      while (!stop.stop_requested()) {
-        wake_.wait_for(lock, stop, std::chrono::seconds(1), [] { return false; });
-        if (!stop.stop_requested() && std::chrono::steady_clock::now() - last_ >= std::chrono::seconds(5)) print();
-      }
-    });
-  }
-  void stop() {
-    if (ticker_.joinable()) {
-      ticker_.request_stop();
-      ticker_.join();
-    }
-  }
-  void operator()(const study::StudyProgress& p) {
-    if (quiet_) return;
-    std::lock_guard lock(mutex_);
-    shown_ = p;
-    // The first cell always: it gives the estimate its basis.
-    if (p.done > 1 && p.done < p.total && std::chrono::steady_clock::now() - last_ < std::chrono::milliseconds(500))
-      return;
-    print();
-  }
-
- private:
-  void print() {  // under mutex_
-    last_ = std::chrono::steady_clock::now();
-    const study::StudyProgress& p = shown_;
-    const double now = std::max(p.elapsedS, std::chrono::duration<double>(last_ - start_).count());
-    char estimate[64] = ", estimating...";
-    if (p.done == p.total) estimate[0] = '\0';
-    else if (const auto left = p.remainingAt(now))
-      std::snprintf(estimate, sizeof estimate, ", about %.1f s left", *left);
-    std::fprintf(stderr, "  %d/%d cells (%3.0f %%)  %.1f s elapsed%s\n", p.done, p.total,
-                 p.total > 0 ? 100.0 * p.done / p.total : 0.0, now, estimate);
-  }
-
-  bool quiet_;
-  std::mutex mutex_;
-  std::condition_variable_any wake_;
-  std::chrono::steady_clock::time_point start_{}, last_{};
-  study::StudyProgress shown_;
-  std::jthread ticker_;
-};
-
 double runTimed(study::Study& st, std::vector<study::CellResult>& out, const study::Study::CellCallback& cb,
-                ProgressLine& progress) {
+                ProgressLine& progress, const study::StudyWhere& where = {}) {
   const auto t0 = std::chrono::steady_clock::now();
-  progress.start(st.config().cells());
-  out = st.run(cb);
+  if (st.threads() > 0 && (!where.transport || where.transport->writer()))
+    progress.start(st.config().cells(), where.journal ? int(where.journal->done().size()) : 0);
+  out = st.run(cb, where);
   progress.stop();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -260,17 +252,32 @@ void reportFailedPoints(const study::StudyConfig& c, const std::vector<study::Ce
 int sweep(const SweepArgs& args) {
   const SweepOptions o = sweepOptions(args);
   const study::StudyConfig& c = o.config;
+  // Ctrl-C or SIGTERM cancels the running cells at their next step, from the watch's thread:
+  // a study stops within a second, not when its running cells end. Before MPI starts its
+  // threads, which inherit the watch's blocked signals.
+  InterruptWatch interrupt;
+  const std::unique_ptr<study::PointTransport> transport = makeTransport(o.threads);
+  const bool writer = transport->writer();
+  if (o.speedup && transport->workers() > 1 && !dynamic_cast<study::LocalTransport*>(transport.get()))
+    throw UsageError("--speedup: compares thread counts in one process; under MPI time -np 1 against -np K");
   std::string axes;
   for (const study::StudyAxis& a : c.axes) axes += (axes.empty() ? "" : " x ") + a.text();
+  if (!c.samples.empty()) axes += ", " + std::to_string(c.samples.size()) + " Latin hypercube samples";
   study::Study st(c, o.threads);
-  std::fprintf(stderr, "sweeping %s, design %s, over %s: %d cells on %d thread%s\n",
-               c.base.scenario.name.c_str(),
-               c.compare ? "compare" : std::string(toString(c.base.scenario.design)).c_str(), axes.c_str(),
-               c.cells(), st.threads(), st.threads() == 1 ? "" : "s");
-  ProgressLine progress(o.quiet);
-  // Ctrl-C or SIGTERM cancels the running cells at their next step, from the watch's thread:
-  // a study stops within a second, not when its running cells end.
-  InterruptWatch interrupt;
+  const std::string where = dynamic_cast<study::LocalTransport*>(transport.get())
+                                ? std::to_string(st.threads()) + (st.threads() == 1 ? " thread" : " threads")
+                                : transport->describe();
+  std::unique_ptr<study::Journal> journal;
+  if (writer) {
+    journal = openJournal(o.run, study::studyIdentity(c));
+    std::fprintf(stderr, "sweeping %s, design %s, over %s: %d cells on %s\n", c.base.scenario.name.c_str(),
+                 c.compare ? "compare" : std::string(toString(c.base.scenario.design)).c_str(), axes.c_str(),
+                 c.cells(), where.c_str());
+    if (journal && !journal->done().empty())
+      std::fprintf(stderr, "resuming: %zu of %d cells done in %s\n", journal->done().size(), c.cells(),
+                   journal->path().c_str());
+  }
+  ProgressLine progress(o.quiet || !writer, "cells");
   std::mutex runningMutex;
   study::Study* running = &st;
   interrupt.onFirst([&](int) {
@@ -289,6 +296,7 @@ int sweep(const SweepArgs& args) {
   std::vector<study::CellResult> cells, single;
   json::Ordered timing;
   double wall = 0.0;
+  const study::StudyWhere at{transport.get(), journal.get()};
   if (o.speedup) {
     // The same study on one thread first, then on all of them, in one process.
     study::Study one(c, 1);
@@ -305,25 +313,43 @@ int sweep(const SweepArgs& args) {
     timing = {{"wall_s_one_thread", wall1}, {"wall_s", wall}, {"threads", st.threads()},
               {"speedup", wall1 / wall}, {"identical", same}};
   } else {
-    wall = runTimed(st, cells, onCell, progress);
+    wall = runTimed(st, cells, onCell, progress, at);
+    if (!writer) return exitcode::kOk;  // another rank writes
     std::fprintf(stderr, "%d cells in %.2f s\n", c.cells(), wall);
   }
   int done = 0;
   for (const study::CellResult& r : cells) done += r.done ? 1 : 0;
-  if (done < c.cells())
+  if (done < c.cells()) {
     std::fprintf(stderr, "interrupted%s%s: %d of %d cells finished; writing those\n",
                  interrupt.signal() ? " by " : "", interrupt.signal() ? InterruptWatch::describe(interrupt.signal()) : "",
                  done, c.cells());
+    sayHowToResume(journal.get());
+  }
   reportFailedPoints(c, cells);
 
   // The map's metric against its noise floor: "constant within ..." rather than bands.
-  const study::MetricSpread spread = study::spreadOf(c, cells, *study::findMetric(o.metric), o.lane);
-  std::fprintf(stderr, "%s\n", study::spreadText(spread, *study::findMetric(o.metric)).c_str());
+  const study::MetricInfo& metric = *study::findMetric(o.metric);
+  const study::MetricSpread spread = study::spreadOf(c, cells, metric, o.lane);
+  std::fprintf(stderr, "%s\n", study::spreadText(spread, metric).c_str());
+  const bool withTiming = !o.run.noTiming;
   if (o.csv) {
-    study::writeCsv(*o.csv, c, cells);
+    study::writeCsv(*o.csv, c, cells, withTiming);
     std::fprintf(stderr, "wrote %s\n", o.csv->c_str());
   }
-  if (o.png) {
+  if (o.png && c.axes.size() > 2) {
+    // A slice: the pair the user named, or the one that explains most of the metric.
+    const study::Slice slice = o.slice ? *o.slice : study::defaultSlice(c, cells, metric, o.lane);
+    std::string fixed;
+    for (std::size_t k = 0; k < c.axes.size(); ++k)
+      if (int(k) != slice.a && int(k) != slice.b)
+        fixed += (fixed.empty() ? "" : ",") + std::string(study::info(c.axes[k].param).name) + "=" +
+                 study::number(slice.at[k]);
+    renderStudyMap(study::sliceConfig(c, slice), study::sliceCells(c, cells, slice), o.metric, o.lane, *o.png);
+    std::fprintf(stderr, "wrote %s: the slice --slice %s,%s --at %s%s\n", o.png->c_str(),
+                 std::string(study::info(c.axes[std::size_t(slice.a)].param).name).c_str(),
+                 std::string(study::info(c.axes[std::size_t(slice.b)].param).name).c_str(), fixed.c_str(),
+                 o.slice ? "" : " (the pair that explains most of the metric's variance)");
+  } else if (o.png) {
     renderStudyMap(c, cells, o.metric, o.lane, *o.png);
     std::fprintf(stderr, "wrote %s\n", o.png->c_str());
   }
@@ -341,12 +367,14 @@ int sweep(const SweepArgs& args) {
     if (!timing.is_null()) out["timing"] = std::move(timing);
     std::cout << json::write(out) << "\n";
   } else if (!o.csv) {
-    study::writeCsv(std::cout, c, cells);
+    study::writeCsv(std::cout, c, cells, withTiming);
   }
   std::cout.flush();
   if (!std::cout) throw std::runtime_error("error while writing to stdout");
   if (interrupt.signal()) return InterruptWatch::exitCode(interrupt.signal());
-  return done < c.cells() ? exitcode::kInterrupted : exitcode::kOk;
+  if (done < c.cells()) return exitcode::kInterrupted;
+  finishJournal(std::move(journal));
+  return exitcode::kOk;
 }
 
 }  // namespace
@@ -361,7 +389,7 @@ VerbAction defineSweep(CLI::App& verb) {
       ->type_name("NAME");
   // Once per axis; each occurrence takes one value, so that a stray word is an error.
   verb.add_option("--param", a->params,
-                  "a swept setting, once per axis (x, then y). SPEC is\n"
+                  "a swept setting, once per axis (x, y, then more). SPEC is\n"
                   "LO:HI:COUNT (evenly spaced), log:LO:HI:COUNT or V1,V2,...\n"
                   "NAME: " + wrapped(study::paramNames(), 50) + "\n"
                   "(noise: sigma in m and rad, 0 off; delay: 0 or 1;\n"
@@ -387,12 +415,27 @@ VerbAction defineSweep(CLI::App& verb) {
   verb.add_option("--png", a->png, "the heat map with a colour bar and the (17) boundary")->type_name("FILE");
   verb.add_flag("--json", a->json, "print the study as JSON");
   verb.add_option("--threads", a->threads,
-                  "worker threads (default 0: every core); the numbers do\n"
-                  "not depend on it")
+                  "worker threads (default 0: every core; under mpirun or\n"
+                  "srun one per rank); the numbers do not depend on it")
       ->type_name("N");
   verb.add_flag("--speedup", a->speedup,
                 "run the study on one thread, then on --threads, and\n"
                 "report both wall times and their ratio");
+  verb.add_option("--samples", a->samples,
+                  "a seeded Latin hypercube of N points over the axes'\n"
+                  "ranges instead of their full grid")
+      ->type_name("N");
+  verb.add_option("--seed", a->seed, "seed of --samples (default 1)")->type_name("S");
+  verb.add_option("--slice", a->slice,
+                  "three or more --param: the pair --png draws (default:\n"
+                  "the pair that explains most of the metric's variance)")
+      ->type_name("X,Y");
+  verb.add_option("--at", a->at,
+                  "the other axes' values of that slice (default: the\n"
+                  "grid values nearest the scenario's)")
+      ->type_name("NAME=V,...")
+      ->delimiter(',');
+  addStudyRunOptions(verb, a->run, "cells");
   verb.add_flag("--quiet", a->quiet, "no progress lines on stderr");
   addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");
   a->solver.givenTimeLimit->description(
@@ -402,8 +445,10 @@ VerbAction defineSweep(CLI::App& verb) {
   for (const char* name : {"--sim-noise", "--sim-delay", "--sim-accel", "--sim-slip", "--sim-quantize", "--sim-seed"})
     a->simulatorOptions.push_back(verb.get_option(name));
   verb.footer(
-      "Give --scenario and one or two --param, or --preset (its own axes, which --param\n"
-      "replaces). Ctrl-C stops the study and writes the cells finished so far (exit 130).");
+      "Give --scenario and one or more --param, or --preset (its own axes, which --param\n"
+      "replaces). Ctrl-C stops the study and writes the cells finished so far (exit 130);\n"
+      "--resume with the same command runs the others. `mpirun -np K wmr-nmpc-cli sweep ...`\n"
+      "spreads the cells over K ranks; rank 0 writes the same rows as one process.");
   return [a] { return sweep(*a); };
 }
 

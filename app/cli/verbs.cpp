@@ -16,8 +16,13 @@ const std::vector<Verb>& verbs() {
       {"bench", "per-step solve time (median, p95, p99, max) and iterations of the closed loops",
        defineBench},
       {"sweep",
-       "a parameter study: one or two settings swept over a grid of closed loops, one row per grid point",
+       "a parameter study: one or more settings swept over a grid (or a Latin hypercube) of closed "
+       "loops, one row per point",
        defineSweep},
+      {"robustness",
+       "seeded random starts around a parking goal under the designs, solvers and horizons compared, "
+       "paired: a summary table, every loop, a map",
+       defineRobustness},
   };
   return list;
 }

@@ -31,5 +31,6 @@ VerbAction defineRun(CLI::App& verb);
 VerbAction defineReproduce(CLI::App& verb);
 VerbAction defineBench(CLI::App& verb);
 VerbAction defineSweep(CLI::App& verb);
+VerbAction defineRobustness(CLI::App& verb);
 
 }  // namespace wmr::cli

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <thread>
 
+#include "core/experiment/scenario_document.hpp"
+#include "core/experiment/study/cell_codec.hpp"
 #include "core/simulation/simulator.hpp"
 
 namespace wmr::study {
@@ -14,13 +16,35 @@ std::vector<TerminalDesign> StudyConfig::designs() const {
   return {base.scenario.design};
 }
 
+int StudyConfig::cells() const {
+  if (!samples.empty()) return int(samples.size());
+  const double n = gridSize();
+  return n > double(kMaxStudyCells) ? kMaxStudyCells + 1 : int(n);
+}
+
+double StudyConfig::gridSize() const {
+  if (axes.empty()) return 0.0;
+  double n = 1.0;
+  for (const StudyAxis& a : axes) n *= double(a.values.size());
+  return n;
+}
+
+std::vector<double> StudyConfig::valuesAt(int index) const {
+  if (!samples.empty()) return samples.at(std::size_t(index));
+  std::vector<double> v;
+  for (const StudyAxis& a : axes) {
+    const int n = int(a.values.size());
+    v.push_back(a.values.at(std::size_t(index % n)));
+    index /= n;
+  }
+  return v;
+}
+
 CellSettings StudyConfig::cell(int index) const {
   CellSettings c = base;
-  const int cols = columns();
-  const int col = index % cols, row = index / cols;
+  const std::vector<double> v = valuesAt(index);
   // apply() cannot fail here once validate() passed: it checked every value of every axis.
-  apply(c, axes[0].param, axes[0].values.at(std::size_t(col)));
-  if (axes.size() > 1) apply(c, axes[1].param, axes[1].values.at(std::size_t(row)));
+  for (std::size_t k = 0; k < axes.size(); ++k) apply(c, axes[k].param, v[k]);
   c.scenario.design = designs().front();
   if (keepGainsAdmissible) keepAdmissible(c.scenario.weights, c.scenario.gains);
   return c;
@@ -34,31 +58,50 @@ void keepAdmissible(const Weights& w, TerminalGains& g) {
 }
 
 void validate(const StudyConfig& c) {
-  if (c.axes.empty() || c.axes.size() > 2)
-    throw StudyError("a study sweeps one or two parameters, not " + std::to_string(c.axes.size()));
-  if (c.axes.size() == 2 && c.axes[0].param == c.axes[1].param)
-    throw StudyError("both axes sweep " + std::string(info(c.axes[0].param).name) +
-                     "; sweep two different parameters");
+  if (c.axes.empty() || c.axes.size() > std::size_t(kMaxStudyAxes))
+    throw StudyError("a study sweeps one to " + std::to_string(kMaxStudyAxes) + " parameters, not " +
+                     std::to_string(c.axes.size()));
+  for (std::size_t i = 0; i < c.axes.size(); ++i)
+    for (std::size_t k = i + 1; k < c.axes.size(); ++k)
+      if (c.axes[i].param == c.axes[k].param)
+        throw StudyError((c.axes.size() == 2 ? "both axes sweep " : "two axes sweep ") +
+                         std::string(info(c.axes[i].param).name) + "; sweep different parameters");
   for (const StudyAxis& a : c.axes)
     if (a.values.empty()) throw StudyError(std::string(info(a.param).name) + " has no values");
-  if (double(c.columns()) * c.rows() > kMaxStudyCells)
-    throw StudyError(std::to_string(c.columns()) + " x " + std::to_string(c.rows()) +
-                     " cells are more than the limit of " + std::to_string(kMaxStudyCells));
-  // Each axis's values against the base (the other axis at its own values cannot make
-  // them wrong: no two parameters limit each other except N and dt through a run's size,
-  // checked at the extremes below).
+  if (c.samples.empty() && c.gridSize() > kMaxStudyCells) {
+    std::string sizes;
+    for (const StudyAxis& a : c.axes) sizes += (sizes.empty() ? "" : " x ") + std::to_string(a.values.size());
+    throw StudyError(sizes + " cells are more than the limit of " + std::to_string(kMaxStudyCells) +
+                     " (--samples draws fewer)");
+  }
+  if (c.samples.size() > std::size_t(kMaxStudyCells))
+    throw StudyError(std::to_string(c.samples.size()) + " samples are more than the limit of " +
+                     std::to_string(kMaxStudyCells));
+  // Each axis's values against the base (no two parameters limit each other except N and dt
+  // through a run's size, checked at the grid's corners, or at every sample, below).
   for (const StudyAxis& a : c.axes)
     for (double v : a.values) {
       CellSettings s = c.base;
       if (auto e = apply(s, a.param, v)) throw StudyError(*e);
     }
-  if (c.axes.size() == 2)
-    for (double v0 : {c.axes[0].values.front(), c.axes[0].values.back()})
-      for (double v1 : {c.axes[1].values.front(), c.axes[1].values.back()}) {
-        CellSettings s = c.base;
-        apply(s, c.axes[0].param, v0);
-        if (auto e = apply(s, c.axes[1].param, v1)) throw StudyError(*e);
-      }
+  const auto together = [&](const std::vector<double>& v) {
+    CellSettings s = c.base;
+    for (std::size_t k = 0; k < c.axes.size(); ++k)
+      if (auto e = apply(s, c.axes[k].param, v[k])) throw StudyError(*e);
+  };
+  if (!c.samples.empty()) {
+    for (const std::vector<double>& v : c.samples) {
+      if (v.size() != c.axes.size()) throw StudyError("a sample without a value for every axis");
+      together(v);
+    }
+  } else if (c.axes.size() > 1) {
+    for (unsigned corner = 0; corner < (1u << c.axes.size()); ++corner) {
+      std::vector<double> v;
+      for (std::size_t k = 0; k < c.axes.size(); ++k)
+        v.push_back((corner >> k) & 1u ? c.axes[k].values.back() : c.axes[k].values.front());
+      together(v);
+    }
+  }
   const CellSettings& b = c.base;
   if (!(b.scenario.bounds.vMin <= 0.0 && b.scenario.bounds.omegaMin <= 0.0))
     throw StudyError("the base scenario's bounds (21) must contain zero");
@@ -70,18 +113,14 @@ Study::Study(StudyConfig config, int threads) : config_(std::move(config)) {
   if (!config_.solver.solvesInParallel()) threads_ = 1;
 }
 
-void Study::cancel() {
-  cancel_ = true;
-  std::lock_guard lock(activeMutex_);
-  for (ClosedLoopRunner* r : active_)
-    if (r) r->stop();
-}
+void Study::cancel() { stop_.request_stop(); }
 
-CellResult Study::runCell(int index, int worker) {
+CellResult Study::runCell(int index, std::stop_token stop) const {
   CellResult out;
   out.index = index;
   out.column = index % config_.columns();
-  out.row = index / config_.columns();
+  out.row = index / config_.columns() % config_.rows();
+  if (!config_.samples.empty()) out.column = out.row = 0;
   const CellSettings c = config_.cell(index);
   std::vector<Scenario> lanesScenarios;
   for (TerminalDesign d : config_.designs()) {
@@ -97,27 +136,22 @@ CellResult Study::runCell(int index, int worker) {
   RunOptions ro;
   ro.solver = config_.solver;
   ro.substeps = config_.substeps;
-  // The pool already keeps every core busy with cells; lanes of one cell take turns (the
+  // The workers already keep every core busy with cells; lanes of one cell take turns (the
   // numbers do not depend on it, tests/test_lockstep.cpp).
   ro.parallelLanes = false;
+  if (stop.stop_requested()) return out;
   ClosedLoopRunner runner(std::move(lanes), ro);
-  {
-    std::lock_guard lock(activeMutex_);
-    if (cancel_) return out;
-    active_[std::size_t(worker)] = &runner;
-  }
   std::vector<RunOutcome> outcomes;
-  try {
-    outcomes = runner.runAll();
-  } catch (const std::exception& e) {
-    out.error = e.what();
-  }
   {
-    std::lock_guard lock(activeMutex_);
-    active_[std::size_t(worker)] = nullptr;
+    const std::stop_callback halt(stop, [&] { runner.stop(); });
+    try {
+      outcomes = runner.runAll();
+    } catch (const std::exception& e) {
+      out.error = e.what();
+    }
   }
   if (!out.error.empty()) {
-    out.done = !cancel_;
+    out.done = !stop.stop_requested();
     return out;
   }
   for (const RunOutcome& o : outcomes)
@@ -128,64 +162,79 @@ CellResult Study::runCell(int index, int worker) {
   return out;
 }
 
-std::vector<CellResult> Study::run(const CellCallback& onCell) {
-  validate(config_);
-  const int total = config_.cells();
-  std::vector<CellResult> results(static_cast<std::size_t>(total));
-  for (int i = 0; i < total; ++i) {
-    results[std::size_t(i)].index = i;
-    results[std::size_t(i)].column = i % config_.columns();
-    results[std::size_t(i)].row = i / config_.columns();
-  }
-  const int workers = std::min(threads_, total);
-  active_.assign(std::size_t(workers), nullptr);
-  std::atomic<int> next{0};
-  std::mutex reportMutex;
-  int done = 0;
-  double cellSeconds = 0.0;  // the finished cells' wall time, summed
-  const auto start = std::chrono::steady_clock::now();
-  std::exception_ptr failure;
+namespace {
 
-  // Cells are handed out in index order; each lands in its own slot, so the result does not
-  // depend on which worker ran it or when.
-  const auto work = [&](int worker) {
-    while (!cancel_) {
-      const int i = next++;
-      if (i >= total) return;
-      CellResult r;
-      const auto cellStart = std::chrono::steady_clock::now();
-      try {
-        r = runCell(i, worker);
-      } catch (...) {
-        std::lock_guard lock(reportMutex);
-        if (!failure) failure = std::current_exception();
-        cancel();
-        return;
-      }
-      std::lock_guard lock(reportMutex);
-      if (!r.done) continue;
-      const auto now = std::chrono::steady_clock::now();
-      results[std::size_t(i)] = std::move(r);
-      ++done;
-      cellSeconds += std::chrono::duration<double>(now - cellStart).count();
-      StudyProgress p;
-      p.done = done;
-      p.total = total;
-      p.workers = workers;
-      p.elapsedS = std::chrono::duration<double>(now - start).count();
-      // The cells left, each of the mean wall time so far, on the workers that still have
-      // one (the running ones' progress unknown: the estimate errs long by less than a cell).
-      const int left = total - done;
-      p.etaS = left > 0 ? cellSeconds / done * left / std::min(workers, left) : 0.0;
-      if (onCell) onCell(results[std::size_t(i)], p);
-    }
+bool failed(const CellResult& r) {
+  if (!r.error.empty()) return true;
+  for (const CellMetrics& m : r.lanes)
+    if (m.run.failures > 0) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<CellResult> Study::run(const CellCallback& onCell, const StudyWhere& where) {
+  validate(config_);
+  LocalTransport local(threads_);
+  PointTransport& transport = where.transport ? *where.transport : local;
+  const int total = config_.cells();
+  std::vector<CellResult> results;
+  const auto work = [this](int i, std::stop_token stop) -> std::optional<std::string> {
+    const CellResult r = runCell(i, stop);
+    if (!r.done) return std::nullopt;
+    return encodeCell(r);
   };
-  std::vector<std::jthread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  pool.clear();  // joins
-  if (failure) std::rethrow_exception(failure);
+  if (!transport.writer()) {
+    transport.run({}, work, {}, stop_.get_token());
+    return results;
+  }
+  results.resize(static_cast<std::size_t>(total));
+  for (int i = 0; i < total; ++i) {
+    CellResult& r = results[std::size_t(i)];
+    r.index = i;
+    r.column = config_.samples.empty() ? i % config_.columns() : 0;
+    r.row = config_.samples.empty() ? i / config_.columns() % config_.rows() : 0;
+  }
+  StudyProgress p;
+  p.total = total;
+  p.workers = std::min(transport.workers(), std::max(1, total));
+  std::vector<int> todo;
+  if (where.journal)
+    for (const auto& [i, line] : where.journal->done())
+      if (i < total) {
+        decodeCell(config_, line, results[std::size_t(i)]);
+        ++p.done;
+        p.failures += failed(results[std::size_t(i)]) ? 1 : 0;
+      }
+  p.resumed = p.done;
+  for (int i = 0; i < total; ++i)
+    if (!results[std::size_t(i)].done) todo.push_back(i);
+  const auto start = std::chrono::steady_clock::now();
+  // Each cell lands in its own slot, decoded from the same line the journal keeps: the
+  // results do not depend on which worker ran a cell, when, or whether it was resumed.
+  const PointDone done = [&](int i, const std::string& line) {
+    CellResult& r = results[std::size_t(i)];
+    decodeCell(config_, line, r);
+    if (where.journal) where.journal->append(i, line);
+    ++p.done;
+    p.failures += failed(r) ? 1 : 0;
+    p.elapsedS = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int ran = p.done - p.resumed, left = total - p.done;
+    p.etaS = left > 0 ? p.elapsedS / ran * left : 0.0;
+    if (onCell) onCell(r, p);
+  };
+  transport.run(todo, work, done, stop_.get_token());
   return results;
+}
+
+std::string studyIdentity(const StudyConfig& c) {
+  std::string s = scenarioDocumentToJson({c.base.scenario, c.solver, c.base.simulator});
+  s += "\ncompare " + std::to_string(int(c.compare)) + " admissible " + std::to_string(int(c.keepGainsAdmissible)) +
+       " substeps " + std::to_string(c.substeps) + " seed " + std::to_string(c.base.simulator.seed) + "\n";
+  for (const StudyAxis& a : c.axes) s += a.text() + "\n";
+  for (const std::vector<double>& v : c.samples)
+    for (double x : v) putNumber(s, x);
+  return s;
 }
 
 }  // namespace wmr::study

@@ -1,13 +1,16 @@
 #pragma once
 // A parameter study: one scenario, a design (or the equality and region designs side by
-// side), one or two swept parameters, and a closed loop for every point of their grid.
+// side), one or more swept parameters, and a closed loop for every point of their grid (or
+// of a seeded Latin hypercube over their ranges, study_sampling.hpp).
 // The paper's questions are about regions of parameter space (which alpha and beta make the
 // terminal region stabilizing, how short N can be before the terminal equality becomes
 // infeasible, where the region design stalls); a study answers one in a single view.
 //
-// The cells run on a pool of threads, each cell its own simulator and controller, so a
-// cell's numbers are those of the same settings run alone, whatever the thread count or the
-// order the cells finish in (the timing metrics C and deadline misses excepted).
+// The cells run where a PointTransport puts them (this process's threads, or MPI's ranks),
+// each cell its own simulator and controller, so a cell's numbers are those of the same
+// settings run alone, whatever the worker count or the order the cells finish in (the timing
+// metrics C and deadline misses excepted). Each finished cell crosses as one line of text
+// (cell_codec.hpp), which a Journal keeps for a resume.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -18,6 +21,8 @@
 #include <vector>
 
 #include "core/experiment/runner.hpp"
+#include "core/experiment/study/journal.hpp"
+#include "core/experiment/study/point_pool.hpp"
 #include "core/experiment/study/param_spec.hpp"
 #include "core/experiment/study/study_metrics.hpp"
 
@@ -26,7 +31,10 @@ namespace wmr::study {
 struct StudyConfig {
   CellSettings base;        // the scenario and simulator every cell starts from
   bool compare = false;     // each cell runs equality and region in lock step
-  std::vector<StudyAxis> axes;  // one (x) or two (x, y)
+  std::vector<StudyAxis> axes;  // x, y, then the others (kMaxStudyAxes at most)
+  // The points of a Latin hypercube, one value per axis each (study_sampling.hpp); empty:
+  // the full grid of the axes' values.
+  std::vector<std::vector<double>> samples;
   // Each cell's alpha and beta moved to the nearest point of their admissible intervals of
   // (17a) and (17b) for that cell's Q and R (left alone where already inside, or where no
   // value is admissible): a sweep of the weights that keeps the design stabilizing.
@@ -41,16 +49,22 @@ struct StudyConfig {
   std::vector<TerminalDesign> designs() const;
   int columns() const { return axes.empty() ? 0 : int(axes[0].values.size()); }
   int rows() const { return axes.size() > 1 ? int(axes[1].values.size()) : 1; }
-  int cells() const { return columns() * rows(); }
-  // Cell `index` (row-major: index = row * columns + column) as a scenario and simulator,
-  // design set (the first design's in compare mode).
+  int cells() const;
+  // The grid's points: the product of the axes' sizes (as a double: it may be past int).
+  double gridSize() const;
+  // The axes' values at cell `index`: on the grid the first axis varies fastest (two axes:
+  // index = row * columns + column), or the sample's.
+  std::vector<double> valuesAt(int index) const;
+  // Cell `index` as a scenario and simulator, design set (the first design's in compare mode).
   CellSettings cell(int index) const;
 };
 
 // StudyConfig::keepGainsAdmissible for one cell's weights and gains.
 void keepAdmissible(const Weights& w, TerminalGains& g);
 
-// Checks a study before any cell runs: one or two axes on different parameters, at most
+inline constexpr int kMaxStudyAxes = 8;
+
+// Checks a study before any cell runs: one to kMaxStudyAxes axes on different parameters, at most
 // kMaxStudyCells cells, every cell's settings valid for the base scenario (a goal swept on a
 // tracking scenario, a run too long at some N). Throws StudyError naming what is wrong.
 void validate(const StudyConfig& c);
@@ -63,20 +77,31 @@ struct CellResult {
 };
 
 struct StudyProgress {
-  int done = 0, total = 0;
+  int done = 0, total = 0;  // `done` counts the cells read back from a journal too
   double elapsedS = 0.0;  // wall time since the study started, when `done` last changed
-  // Estimated remaining wall time at elapsedS: the finished cells' mean wall time times the
-  // cells left, shared by the workers. No basis (0) before the first cell finishes.
+  // Estimated remaining wall time at elapsedS: the cells left at this run's rate so far. No
+  // basis (0) before the first cell of this run finishes.
   double etaS = 0.0;
   int workers = 1;
+  int resumed = 0;   // cells of `done` read back from the journal
+  int failures = 0;  // done cells with a failed solve or an error (any design)
 
-  bool estimated() const { return done > 0; }
+  bool estimated() const { return done > resumed; }
+  // Cells of this run per second.
+  double rate() const { return elapsedS > 0.0 ? (done - resumed) / elapsedS : 0.0; }
   // The estimate carried on to `nowS` seconds after the start (a clock that ticks between
   // cells); nothing before the first cell finished.
   std::optional<double> remainingAt(double nowS) const {
     if (!estimated()) return std::nullopt;
     return std::max(0.0, elapsedS + etaS - nowS);
   }
+};
+
+// Where a study's cells run (default: this process's threads) and the journal that keeps
+// them (default: none). A journal's cells are not run again.
+struct StudyWhere {
+  PointTransport* transport = nullptr;
+  Journal* journal = nullptr;
 };
 
 class Study {
@@ -91,22 +116,26 @@ class Study {
   // Called after each cell, from the worker that ran it, one call at a time.
   using CellCallback = std::function<void(const CellResult&, const StudyProgress&)>;
   // Runs every cell (blocking); returns them all in index order, the cancelled ones with
-  // done = false. Validates first (StudyError).
-  std::vector<CellResult> run(const CellCallback& onCell = {});
+  // done = false. Validates first (StudyError). On a process that is not the transport's
+  // writer it serves the writer and returns nothing.
+  std::vector<CellResult> run(const CellCallback& onCell = {}, const StudyWhere& where = {});
   // From any thread: no new cell starts, the running ones stop at their next step and are
   // dropped; the finished ones are kept.
   void cancel();
-  bool cancelled() const { return cancel_.load(); }
+  bool cancelled() const { return stop_.stop_requested(); }
+
+  // One cell, stopped at its next step by `stop` (then done = false).
+  CellResult runCell(int index, std::stop_token stop) const;
 
  private:
-  CellResult runCell(int index, int worker);
-
   StudyConfig config_;
   int threads_;
-  std::atomic<bool> cancel_{false};
-  std::mutex activeMutex_;
-  std::vector<ClosedLoopRunner*> active_;  // per worker, under activeMutex_
+  std::stop_source stop_;
 };
+
+// A text that names what defines a study's cells (scenario, simulator, solver, designs,
+// axes or samples), for its journal's fingerprint.
+std::string studyIdentity(const StudyConfig& c);
 
 // The threads a study gets by default: every core.
 int defaultThreads();

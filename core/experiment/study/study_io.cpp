@@ -19,27 +19,30 @@ void num(std::ostream& os, double v) {
 
 }  // namespace
 
-std::vector<std::string> csvHeader(const StudyConfig& c) {
+std::vector<std::string> csvHeader(const StudyConfig& c, bool timing) {
   std::vector<std::string> h;
   for (const StudyAxis& a : c.axes) h.emplace_back(info(a.param).name);
   for (const char* col : {"design", "end", "error", "steps"}) h.emplace_back(col);
-  for (const MetricInfo& m : metrics()) h.emplace_back(m.name);
+  for (const MetricInfo& m : metrics())
+    if (timing || !m.timing) h.emplace_back(m.name);
   for (const char* col : {"c17a_holds", "c17b_holds"}) h.emplace_back(col);
   return h;
 }
 
-void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResult>& cells) {
-  const std::vector<std::string> h = csvHeader(c);
+void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResult>& cells, bool timing) {
+  const std::vector<std::string> h = csvHeader(c, timing);
+  std::size_t shown = 0;
+  for (const MetricInfo& mi : metrics()) shown += timing || !mi.timing ? 1 : 0;
   for (std::size_t i = 0; i < h.size(); ++i) os << (i ? "," : "") << h[i];
   os << "\n";
   const std::vector<TerminalDesign> designs = c.designs();
   for (const CellResult& r : cells) {
     if (!r.done) continue;
+    const std::vector<double> values = c.valuesAt(r.index);
     for (std::size_t lane = 0; lane < designs.size(); ++lane) {
-      num(os, c.axes[0].values[std::size_t(r.column)]);
-      if (c.axes.size() > 1) {
-        os << ",";
-        num(os, c.axes[1].values[std::size_t(r.row)]);
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        if (k) os << ",";
+        num(os, values[k]);
       }
       os << "," << toString(designs[lane]) << ",";
       if (!r.error.empty()) {
@@ -48,13 +51,14 @@ void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResu
         for (char& ch : e)
           if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
         os << "error," << e << ",0";
-        for (std::size_t k = 0; k < metrics().size() + 2; ++k) os << ",";
+        for (std::size_t k = 0; k < shown + 2; ++k) os << ",";
         os << "\n";
         continue;
       }
       const CellMetrics& m = r.lanes.at(lane);
       os << key(m.verdict) << ",," << m.run.steps;
       for (const MetricInfo& mi : metrics()) {
+        if (!timing && mi.timing) continue;
         os << ",";
         num(os, mi.value(m));
       }
@@ -64,10 +68,10 @@ void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResu
   }
 }
 
-void writeCsv(const std::string& path, const StudyConfig& c, const std::vector<CellResult>& cells) {
+void writeCsv(const std::string& path, const StudyConfig& c, const std::vector<CellResult>& cells, bool timing) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
-  writeCsv(f, c, cells);
+  writeCsv(f, c, cells, timing);
   f.flush();
   if (!f) throw std::runtime_error("error while writing " + path);
 }
@@ -86,8 +90,8 @@ json::Ordered toJson(const StudyConfig& c, const std::vector<CellResult>& cells)
     if (!r.done) continue;
     ++done;
     json::Ordered cell = {{"column", r.column}, {"row", r.row}};
-    cell[std::string(info(c.axes[0].param).name)] = c.axes[0].values[std::size_t(r.column)];
-    if (c.axes.size() > 1) cell[std::string(info(c.axes[1].param).name)] = c.axes[1].values[std::size_t(r.row)];
+    const std::vector<double> values = c.valuesAt(r.index);
+    for (std::size_t k = 0; k < values.size(); ++k) cell[std::string(info(c.axes[k].param).name)] = values[k];
     if (!r.error.empty()) {
       cell["error"] = r.error;
     } else {

@@ -10,10 +10,13 @@
 
 namespace wmr::study {
 
-std::vector<std::string> csvHeader(const StudyConfig& c);
-void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResult>& cells);
+// `timing` false leaves out the metrics read off the wall clock (MetricInfo::timing), so that
+// two runs of a study, on one process or many, resumed or not, write the same bytes.
+std::vector<std::string> csvHeader(const StudyConfig& c, bool timing = true);
+void writeCsv(std::ostream& os, const StudyConfig& c, const std::vector<CellResult>& cells, bool timing = true);
 // Throws std::runtime_error naming the file when it cannot be written.
-void writeCsv(const std::string& path, const StudyConfig& c, const std::vector<CellResult>& cells);
+void writeCsv(const std::string& path, const StudyConfig& c, const std::vector<CellResult>& cells,
+              bool timing = true);
 
 // Members in a fixed order (scenario, simulator, solver, axes, cells_total, cells_done,
 // cells), each cell's as the CSV's columns.
