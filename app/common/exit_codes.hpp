@@ -38,7 +38,7 @@ inline constexpr std::array<Entry, 8> kTable = {{
     {kDataError, "data error: an unknown scenario name, a file that is not a valid scenario, weights that admit no stability report"},
     {kRobotFault, "robot fault: the robot could not be reached or failed during the run"},
     {kFailure, "failure while running, e.g. a write that did not complete"},
-    {kInterrupted, "interrupted by Ctrl-C (SIGINT): a run stopped its robot and finished its log with the outcome interrupted, a sweep or robustness study wrote the points finished so far (--resume does the rest)"},
+    {kInterrupted, "interrupted by Ctrl-C (SIGINT): a run stopped its robot and finished its log with the outcome interrupted, a sweep or robustness study wrote the points finished so far, which a resumed run keeps"},
     {kTerminated, "ended by SIGTERM, with the robot stopped and the log or the cells finished so far written, as for Ctrl-C"},
 }};
 
