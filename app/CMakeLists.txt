@@ -56,6 +56,7 @@ add_library(wmr_gui_lib STATIC
   gui/help_browser.cpp gui/main_window_files.cpp gui/main_window_run_files.cpp gui/run_files.cpp gui/scrubber.cpp gui/recent_files.cpp
   gui/settings_undo.cpp gui/run_loader.cpp
   gui/study_dock.cpp gui/study_session.cpp
+  gui/help_pages.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})

@@ -82,6 +82,8 @@ if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_files SOURCES test_gui_files.cpp LIBS wmr_gui_lib LABELS gui)
   target_compile_definitions(test_gui_files PRIVATE WMR_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
   wmr_add_test(test_gui_study SOURCES test_gui_study.cpp LIBS wmr_gui_lib LABELS gui)
+  wmr_add_test(test_gui_help SOURCES test_gui_help.cpp LIBS wmr_gui_lib LABELS gui)
+  target_compile_definitions(test_gui_help PRIVATE WMR_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The structured Riccati interior point solver (core/riccati), against dense KKT solves and Ipopt.

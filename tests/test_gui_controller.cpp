@@ -145,6 +145,58 @@ class TestGuiController : public QObject {
     QVERIFY(!w.validationMessage().contains("q22"));
   }
 
+  // Issue: alpha = "abc" or q33 = "0,5" blanked both gains bars with "no interval without
+  // valid Q, R", although Q and R were valid and the other interval could be computed.
+  void oneWrongFieldKeepsTheOtherCondition_data() {
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("text");
+    QTest::newRow("alpha abc") << "alpha" << "abc";
+    QTest::newRow("q33 comma") << "q33" << "0,5";
+    QTest::newRow("q33 negative") << "q33" << "-1";
+    QTest::newRow("r11 empty") << "r11" << "";
+  }
+
+  void oneWrongFieldKeepsTheOtherCondition() {
+    QFETCH(QString, field);
+    QFETCH(QString, text);
+    gui::MainWindow w;
+    auto* cp = w.controllerPanel();
+    widgets::StabilityPanel* sp = w.stabilityPanel();
+    test::typeInto(cp->field(field), text);
+    if (cp->field(field)->valid()) QSKIP("this build reads the text as a number");
+    const QString error = cp->field(field)->error();
+    QVERIFY(error.startsWith(field + ":"));
+    const bool hits17a = field == "alpha" || field == "q11" || field == "q22" || field == "r11";
+    const ConditionsTable::Row bad = hits17a ? ConditionsTable::k17a : ConditionsTable::k17b;
+    const ConditionsTable::Row good = hits17a ? ConditionsTable::k17b : ConditionsTable::k17a;
+    const ConditionsTable* t = sp->conditions();
+    // The condition that does not need the field is still evaluated, with core's numbers.
+    const Scenario s = *findScenario("forward-90");
+    const StabilityReport r = expected(s.weights, s.gains);
+    checkShown(t, good == ConditionsTable::k17a ? r.c17a : r.c17b, good);
+    QCOMPARE(t->text(bad, ConditionsTable::kStatus), QString("invalid input"));
+    // The message blames the field, not "Q, R".
+    QVERIFY2(sp->summary().contains(error), qPrintable(sp->summary()));
+    widgets::IntervalBar* alpha = sp->alphaBar();
+    widgets::IntervalBar* beta = sp->betaBar();
+    if (field == "alpha") {
+      // alpha's interval needs only Q and R: it stays, without a marker.
+      QVERIFY(alpha->known() && beta->known());
+      QVERIFY(!alpha->valueInside());
+      QVERIFY2(sp->alphaText().contains("admissible [4, 4]"), qPrintable(sp->alphaText()));
+    } else {
+      widgets::IntervalBar* kept = hits17a ? beta : alpha;
+      widgets::IntervalBar* lost = hits17a ? alpha : beta;
+      QVERIFY(kept->known() && kept->valueInside());
+      QVERIFY(!lost->known());
+      const QString lostText = hits17a ? sp->alphaText() : sp->betaText();
+      QVERIFY2(lostText.contains(error), qPrintable(lostText));
+      QVERIFY2(!lostText.contains("without valid Q, R"), qPrintable(lostText));
+    }
+    const QString keptText = hits17a ? sp->betaText() : sp->alphaText();
+    QVERIFY2(keptText.contains("admissible ["), qPrintable(keptText));
+  }
+
   // The KKT solver choice reaches the solver options that runs are started with.
   void kktSolverChoiceReachesRuns() {
     gui::MainWindow w;

@@ -4,6 +4,7 @@
 
 #include "core/scenario/catalogue.hpp"
 #include "core/stability/conditions.hpp"
+#include "core/stability/remedies.hpp"
 
 using namespace wmr;
 
@@ -81,6 +82,73 @@ class TestStability : public QObject {
     QVERIFY(origin.insideClosed());
     const RegionMembership edge = terminalRegionMembership(ErrorState(0.2, 0.2, 0.0));
     QVERIFY(edge.xDominates && edge.signClosed && !edge.signStrict);
+  }
+  // One bad input leaves what does not need it: a bad alpha keeps (17b) and alpha's own
+  // interval (Q, R only); a bad q33 keeps (17a) and its interval.
+  void partsWithValidInputsAreComputed() {
+    const Scenario s = *findScenario("circle");
+    const StabilityReport full = checkStability(s.weights, s.gains);
+    TerminalGains g = s.gains;
+    g.alpha = std::numeric_limits<double>::quiet_NaN();
+    StabilityReport r = checkStability(s.weights, g);
+    QVERIFY(!r.valid());
+    QVERIFY(!r.has17a && r.has17b && r.hasAlphaInterval && r.hasBetaInterval);
+    QCOMPARE(r.c17b.margin, full.c17b.margin);
+    QCOMPARE(r.alphaInterval.lo, full.alphaInterval.lo);
+    Weights w = s.weights;
+    w.q33 = -1.0;
+    r = checkStability(w, s.gains);
+    QVERIFY(r.has17a && !r.has17b && r.hasAlphaInterval && !r.hasBetaInterval);
+    QCOMPARE(r.c17a.margin, full.c17a.margin);
+    QCOMPARE(int(r.invalid.size()), 1);
+    QVERIFY(r.invalid[0].rfind("q33 ", 0) == 0);
+  }
+
+  // Each remedy, applied alone, makes its condition hold; its direction raises the margin.
+  void remediesMakeTheConditionHold_data() {
+    QTest::addColumn<double>("alpha");
+    QTest::addColumn<double>("beta");
+    QTest::addColumn<double>("r11");
+    QTest::newRow("alpha below its point") << 3.0 << 1.0 << 0.125;
+    QTest::newRow("beta above its interval") << 4.0 << 1.3 << 0.125;
+    QTest::newRow("no alpha admissible") << 4.0 << 1.0 << 1.0;
+  }
+  void remediesMakeTheConditionHold() {
+    QFETCH(double, alpha);
+    QFETCH(double, beta);
+    QFETCH(double, r11);
+    Weights w;
+    w.r11 = r11;
+    const TerminalGains g{alpha, beta};
+    const StabilityReport before = checkStability(w, g);
+    QVERIFY(!before.satisfied());
+    for (int c = 0; c < 2; ++c) {
+      const bool failing = c == 0 ? !before.c17a.satisfied : !before.c17b.satisfied;
+      const std::vector<Remedy> moves = c == 0 ? remedies17a(w, g) : remedies17b(w, g);
+      QCOMPARE(moves.empty(), !failing);
+      if (!failing) continue;
+      QVERIFY(moves.front().gain);  // the free move first
+      int applied = 0;
+      for (const Remedy& m : moves) {
+        Weights w2 = w;
+        TerminalGains g2 = g;
+        double* p = m.parameter == "alpha" ? &g2.alpha : m.parameter == "beta" ? &g2.beta
+                  : m.parameter == "q11" ? &w2.q11 : m.parameter == "q22" ? &w2.q22
+                  : m.parameter == "q33" ? &w2.q33 : m.parameter == "r11" ? &w2.r11 : &w2.r22;
+        // A small step the remedy's way raises the margin.
+        const double m0 = c == 0 ? before.c17a.margin : before.c17b.margin;
+        const double saved = *p;
+        *p = saved + m.direction * 1e-6 * std::max(1.0, std::abs(saved));
+        const StabilityReport nudged = checkStability(w2, g2);
+        QVERIFY2((c == 0 ? nudged.c17a.margin : nudged.c17b.margin) > m0, m.parameter.c_str());
+        if (!m.target) continue;
+        *p = *m.target;
+        const StabilityReport after = checkStability(w2, g2);
+        QVERIFY2(c == 0 ? after.c17a.satisfied : after.c17b.satisfied, m.parameter.c_str());
+        ++applied;
+      }
+      QVERIFY(applied >= 1);
+    }
   }
 };
 

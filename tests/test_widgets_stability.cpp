@@ -3,6 +3,7 @@
 // only what is true (a failed solve is no plan "inside (18)"; no "-0.000").
 #include <QLabel>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QtTest>
 #include <sstream>
@@ -18,11 +19,15 @@
 #include "core/stability/conditions.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/model/run_trace.hpp"
+#include "widgets/stability/condition_note.hpp"
 #include "widgets/stability/interval_bar.hpp"
 #include "widgets/stability/region_view.hpp"
 #include "widgets/stability/stability_panel.hpp"
 
 using namespace wmr;
+
+Q_DECLARE_METATYPE(wmr::Weights)
+Q_DECLARE_METATYPE(wmr::TerminalGains)
 
 namespace {
 
@@ -190,6 +195,87 @@ class TestWidgetsStability : public QObject {
     for (int k = 0; k < set.steps(); ++k) {
       v.showStep(set, k);
       QVERIFY2(!v.banner().contains("-0.000"), qPrintable(QString("step %1: %2").arg(k).arg(v.banner())));
+    }
+  }
+
+  // (17a), (17b) read as ASCII ("alpha^2") in a tooltip: they are set as equations beside
+  // their checks, with what they mean, the margin with its sign and a move that makes a
+  // failing one hold. Every number the note suggests is applied here and must make it hold.
+  void notesRenderTheConditionsAndMovesThatHold_data() {
+    QTest::addColumn<Weights>("w");
+    QTest::addColumn<TerminalGains>("g");
+    const Scenario circle = *findScenario("circle");
+    QTest::newRow("circle: (17b) by 0.01") << circle.weights << circle.gains;
+    QTest::newRow("parking, alpha 3") << Weights{} << TerminalGains{3.0, 1.0};
+    QTest::newRow("no alpha can do it") << Weights{1.0, 1.0, 0.2, 1.0, 0.8} << TerminalGains{4.0, 1.0};
+    QTest::newRow("beta too large") << Weights{} << TerminalGains{4.0, 1.2};
+  }
+  void notesRenderTheConditionsAndMovesThatHold() {
+    QFETCH(Weights, w);
+    QFETCH(TerminalGains, g);
+    widgets::StabilityPanel panel;
+    panel.evaluate(w, g);
+    const StabilityReport r = checkStability(w, g);
+    const std::pair<widgets::ConditionNote*, const ConditionCheck*> notes[] = {
+        {panel.note17a(), &r.c17a}, {panel.note17b(), &r.c17b}};
+    int moves = 0;
+    for (const auto& [note, check] : notes) {
+      const QString html = note->text();
+      QVERIFY2(!html.contains("^2") && !html.contains(">="), qPrintable(html));
+      QVERIFY2(html.contains("<sup>2</sup>") && html.contains("≥"), qPrintable(html));
+      QVERIFY2(html.contains(note == panel.note17a() ? "r<sub>11</sub>" : "r<sub>22</sub>"), qPrintable(html));
+      QVERIFY2(html.contains(QString("Margin <b>%1</b>").arg(widgets::signedText(check->margin))), qPrintable(html));
+      if (check->margin < 0) QVERIFY2(html.contains("<b>−"), qPrintable(html));
+      if (check->satisfied) {
+        QVERIFY2(!html.contains("To make it hold"), qPrintable(html));
+        continue;
+      }
+      QVERIFY2(html.contains("To make it hold"), qPrintable(html));
+      static const QRegularExpression move(R"((raise|lower) (\w+) to ([-0-9.e+]+))");
+      for (auto m = move.globalMatch(html); m.hasNext();) {
+        const auto hit = m.next();
+        Weights w2 = w;
+        TerminalGains g2 = g;
+        const QString name = hit.captured(2);
+        const double v = hit.captured(3).toDouble();
+        double* p = name == "alpha" ? &g2.alpha : name == "beta" ? &g2.beta : name == "q11" ? &w2.q11
+                  : name == "q22" ? &w2.q22 : name == "q33" ? &w2.q33 : name == "r11" ? &w2.r11
+                  : name == "r22" ? &w2.r22 : nullptr;
+        QVERIFY2(p, qPrintable(name));
+        QCOMPARE(hit.captured(1) == "raise", v > *p);
+        *p = v;
+        const StabilityReport after = checkStability(w2, g2);
+        QVERIFY2((note == panel.note17a() ? after.c17a : after.c17b).satisfied,
+                 qPrintable(hit.captured(0) + " leaves it failing: " + html));
+        ++moves;
+      }
+    }
+    QVERIFY(r.satisfied() || moves > 0);
+  }
+
+  // (18) beside its view: the equation, and the margins of the region design's terminal
+  // state at every step shown, as core's membership computes them.
+  void regionNoteShowsTheMarginsOfTheTerminalState() {
+    const Run run = closedLoop("forward-90", TerminalDesign::Region, 30);
+    widgets::TraceSet set;
+    set.reset({TerminalDesign::Region});
+    widgets::RegionView v;
+    v.configure(set);
+    QVERIFY2(v.note()->text().contains("|x<sub>eT</sub>| ≥ |y<sub>eT</sub>|"), qPrintable(v.note()->text()));
+    QVERIFY(!v.note()->text().contains("Margins: |"));
+    for (const StepRecord& r : run.records) set.traces[0].append(r);
+    for (int k = 0; k < set.steps(); k += 5) {
+      v.showStep(set, k);
+      const StepResult& s = run.records[std::size_t(k)].solve;
+      const QString html = v.note()->text();
+      if (s.failed() || s.predictedErrors.empty()) {
+        QVERIFY(!html.contains("Margins: |"));
+        continue;
+      }
+      const RegionMembership m = terminalRegionMembership(s.predictedErrors.back());
+      QVERIFY2(html.contains(widgets::signedText(m.xDominance)), qPrintable(html));
+      QVERIFY2(html.contains(widgets::signedText(-m.signProduct)), qPrintable(html));
+      QCOMPARE(html.contains("outside."), !m.insideClosed());
     }
   }
 

@@ -1,5 +1,7 @@
 #include "app/gui/main_window.hpp"
 
+#include <limits>
+
 #include <QGuiApplication>
 #include <algorithm>
 #include <map>
@@ -281,16 +283,18 @@ void MainWindow::onSettingsEdited() {
 }
 
 // (17a), (17b) and the admissible gains, recomputed on every keystroke: they cost nothing.
+// A field that does not parse is NaN, so that the other condition is still shown.
 void MainWindow::updateStability() {
   QStringList bad;
-  for (const char* n : {"q11", "q22", "q33", "r11", "r22", "alpha", "beta"})
-    if (!controller_->field(n)->valid()) bad << controller_->field(n)->error();
-  if (!bad.isEmpty()) {
-    stability_->setInvalid(bad);
-    return;
-  }
-  const Scenario s = currentScenario();
-  stability_->setReport(checkStability(s.weights, s.gains), s.gains);
+  const auto read = [&](const char* n) {
+    const auto* f = controller_->field(n);
+    if (f->valid() && f->value()) return *f->value();
+    bad << f->error();
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const Weights w{read("q11"), read("q22"), read("q33"), read("r11"), read("r22")};
+  const TerminalGains g{read("alpha"), read("beta")};
+  stability_->evaluate(w, g, bad);
 }
 
 void MainWindow::updatePreview() {

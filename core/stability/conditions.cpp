@@ -54,15 +54,21 @@ StabilityReport checkStability(const Weights& w, const TerminalGains& g) {
   need(positive(w.r22), "r22", "must be a positive finite number");
   need(std::isfinite(g.alpha) && g.alpha >= 0.0, "alpha", "must be a finite number >= 0");
   need(std::isfinite(g.beta) && g.beta >= 0.0, "beta", "must be a finite number >= 0");
-  if (!r.valid()) return r;
-
+  // Each part needs only its own inputs, so that one bad field leaves the other condition.
+  const bool qr17a = positive(w.q11) && positive(w.q22) && positive(w.r11);
+  const bool qr17b = positive(w.q33) && positive(w.r22);
+  r.hasAlphaInterval = qr17a;
+  r.hasBetaInterval = qr17b;
+  r.has17a = qr17a && std::isfinite(g.alpha) && g.alpha >= 0.0;
+  r.has17b = qr17b && std::isfinite(g.beta) && g.beta >= 0.0;
   const double a = g.alpha, b = g.beta;
   // (17a) alpha - q11 - r11 alpha^2 >= q22
-  r.c17a = check(a - w.q11 - w.r11 * a * a, w.q22, std::max({a, w.q11, w.r11 * a * a, w.q22}));
+  if (r.has17a)
+    r.c17a = check(a - w.q11 - w.r11 * a * a, w.q22, std::max({a, w.q11, w.r11 * a * a, w.q22}));
   // (17b) beta - q33 - r22 beta^2 >= 0
-  r.c17b = check(b - w.q33 - w.r22 * b * b, 0.0, std::max({b, w.q33, w.r22 * b * b}));
-  r.alphaInterval = admissible(w.r11, w.q11 + w.q22);
-  r.betaInterval = admissible(w.r22, w.q33);
+  if (r.has17b) r.c17b = check(b - w.q33 - w.r22 * b * b, 0.0, std::max({b, w.q33, w.r22 * b * b}));
+  if (r.hasAlphaInterval) r.alphaInterval = admissible(w.r11, w.q11 + w.q22);
+  if (r.hasBetaInterval) r.betaInterval = admissible(w.r22, w.q33);
   return r;
 }
 

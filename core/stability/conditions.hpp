@@ -39,9 +39,14 @@ struct Interval {
 
 struct StabilityReport {
   // Weights and gains that are not finite or not positive (Q and R must be positive
-  // definite; alpha, beta >= 0). When any is listed the checks below are not meaningful.
+  // definite; alpha, beta >= 0). When any is listed, only the parts below whose own inputs
+  // are valid are computed (the has* flags): a bad beta leaves (17a) and alpha's interval.
   std::vector<std::string> invalid;
   bool valid() const { return invalid.empty(); }
+  bool hasAlphaInterval = false;  // q11, q22, r11 valid
+  bool hasBetaInterval = false;   // q33, r22 valid
+  bool has17a = false;            // and alpha
+  bool has17b = false;            // and beta
 
   ConditionCheck c17a;  // alpha - q11 - r11 alpha^2 >= q22
   ConditionCheck c17b;  // beta - q33 - r22 beta^2 >= 0

@@ -122,8 +122,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                       add("beta", kNonNegative,
                           tr("beta of the terminal controller u2 = -beta theta_eT (15); "
                              "(17b) needs beta - q33 - r22 beta^2 >= 0."))}));
-  wt->setToolTip(tr("Q and R of the stage cost (13); alpha and beta of the terminal "
-                    "controller (15), used by the terminal cost (12)."));
+  // alpha and beta never enter the optimisation: the terminal cost (12) is 1/2 x_e(T)' x_e(T).
+  wt->setToolTip(tr("Q and R (13) weigh the stage cost (7). alpha and beta are the gains of the "
+                    "terminal controller (15), which certifies (16) through (17a), (17b); "
+                    "they never enter the optimisation."));
   top->addWidget(wt);
 
   auto* bd = new QGroupBox(tr("Input bounds (21): min, max"));

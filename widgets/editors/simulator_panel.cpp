@@ -31,8 +31,8 @@ QGroupBox* SimulatorPanel::group(const QString& title, const QString& help) {
 
 SimulatorPanel::SimulatorPanel(QWidget* parent) : QWidget(parent) {
   auto* top = new QVBoxLayout(this);
-  auto* intro = new QLabel(tr("The plant is a unicycle (1) integrated finely; the NMPC does "
-                              "not model the effects below."));
+  auto* intro = new QLabel(tr("The plant is the unicycle (1), its arcs integrated exactly in "
+                              "substeps; the NMPC does not model the effects below."));
   intro->setWordWrap(true);
   top->addWidget(intro);
 

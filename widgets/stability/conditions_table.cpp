@@ -13,8 +13,9 @@ ConditionsTable::ConditionsTable(QWidget* parent) : QTableWidget(2, 4, parent) {
   verticalHeaderItem(k17a)->setToolTip(tr("(17a): alpha - q11 - r11 alpha^2 >= q22"));
   verticalHeaderItem(k17b)->setToolTip(tr("(17b): beta - q33 - r22 beta^2 >= 0"));
   setToolTip(tr("(17a) alpha - q11 - r11 alpha^2 >= q22 and (17b) beta - q33 - r22 beta^2 >= 0:\n"
-                "with both, the terminal cost (12) decreases in region (18) under the "
-                "terminal controller (15), which makes the region design stabilizing."));
+                "with both, the terminal controller (15) makes the terminal cost (12) "
+                "decrease at least as fast as the stage cost (7) grows inside region (18), "
+                "which is (16) and makes the region design stabilizing."));
   horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   horizontalHeader()->setSectionResizeMode(kStatus, QHeaderView::ResizeToContents);
   verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -47,6 +48,7 @@ void ConditionsTable::setRow(Row r, const ConditionCheck& c) {
   item(r, kRhs)->setText(num(c.rhs));
   item(r, kMargin)->setText(num(c.margin));
   QTableWidgetItem* s = item(r, kStatus);
+  s->setToolTip(QString());
   s->setText(!c.satisfied ? tr("FAIL") : c.tight ? tr("pass (equality)") : tr("pass"));
   s->setBackground(c.satisfied ? QColor(200, 230, 201) : QColor(255, 205, 210));
   s->setForeground(c.satisfied ? QColor(27, 94, 32) : QColor(183, 28, 28));
@@ -64,14 +66,16 @@ void ConditionsTable::setReport(const StabilityReport& rep) {
 }
 
 void ConditionsTable::setInvalid(const QString& why) {
-  for (int r = 0; r < 2; ++r) {
-    for (int c = 0; c < 3; ++c) item(r, c)->setText(QStringLiteral("—"));
-    item(r, kStatus)->setText(tr("invalid input"));
-    item(r, kStatus)->setBackground(QColor(255, 224, 178));
-    item(r, kStatus)->setForeground(QColor(120, 60, 0));
-    item(r, kStatus)->setToolTip(why);
-    passed_[r] = false;
-  }
+  for (int r = 0; r < 2; ++r) setRowInvalid(Row(r), why);
+}
+
+void ConditionsTable::setRowInvalid(Row r, const QString& why) {
+  for (int c = 0; c < 3; ++c) item(r, c)->setText(QStringLiteral("—"));
+  item(r, kStatus)->setText(tr("invalid input"));
+  item(r, kStatus)->setBackground(QColor(255, 224, 178));
+  item(r, kStatus)->setForeground(QColor(120, 60, 0));
+  item(r, kStatus)->setToolTip(why);
+  passed_[r] = false;
   updateGeometry();
 }
 

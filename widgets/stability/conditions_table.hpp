@@ -17,6 +17,10 @@ class ConditionsTable : public QTableWidget {
   void setReport(const StabilityReport& r);
   // Weights that cannot be checked: the rows say so instead of showing stale numbers.
   void setInvalid(const QString& why);
+  // One row that cannot be checked (its own weights or gain are wrong); the other stays.
+  void setRowInvalid(Row r, const QString& why);
+  // One row's numbers, whatever the other row shows.
+  void setCheck(Row r, const ConditionCheck& c) { setRow(r, c); }
 
   QString text(Row r, Column c) const;
   bool passed(Row r) const { return passed_[r]; }

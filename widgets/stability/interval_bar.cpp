@@ -87,6 +87,7 @@ void IntervalBar::paintEvent(QPaintEvent*) {
       p.drawText(QPointF(band.right() - hiW, height() - 1), hiText);
     }
   }
+  if (!std::isfinite(value_)) return;  // the gain's own field does not parse: no marker
   const QColor marker = valueInside() ? QColor(27, 94, 32) : QColor(198, 40, 40);
   p.setPen(QPen(marker, 3));
   const double x = px(value_);

@@ -8,6 +8,7 @@
 
 #include "core/stability/conditions.hpp"
 #include "widgets/common/number_format.hpp"
+#include "widgets/stability/condition_note.hpp"
 
 namespace wmr::widgets {
 
@@ -56,6 +57,8 @@ RegionView::RegionView(QWidget* parent) : QWidget(parent) {
   }
   plot_->xAxis->setRange(-extent_, extent_);
   plot_->yAxis->setRange(-extent_, extent_);
+  note_ = new ConditionNote(Condition::C18);
+  l->addWidget(note_);
   l->addWidget(plot_, 1);
   sign_ = new QLabel;
   sign_->setObjectName("regionSign");
@@ -115,6 +118,7 @@ void RegionView::configure(const TraceSet& set) {
   plot_->xAxis->setRange(-extent_, extent_);
   plot_->yAxis->setRange(-extent_, extent_);
   shadeSign(0.0);
+  note_->setRegion(std::nullopt);
   banner_->setText(tr("Predicted terminal error: appears during a run."));
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -143,12 +147,22 @@ void RegionView::refresh(const TraceSet& set) {
     if (int(i) == primary) {
       const int term = rt.termAt[n - 1];
       shadeSign(term >= 0 ? std::optional<double>(rt.termTheta[term]) : std::nullopt);
+      noteMargins(rt, n - 1);
     }
   }
   if (!lines.isEmpty()) banner_->setText(lines.join("<br>"));
   plot_->xAxis->setRange(-extent_, extent_);
   plot_->yAxis->setRange(-extent_, extent_);
   plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void RegionView::noteMargins(const RunTrace& rt, int step) {
+  const int term = rt.termAt[step];
+  if (rt.design != TerminalDesign::Region || term < 0) {
+    note_->setRegion(std::nullopt);
+    return;
+  }
+  note_->setRegion(terminalRegionMembership(ErrorState(rt.termX[term], rt.termY[term], rt.termTheta[term])));
 }
 
 bool RegionView::inside(int trace) const { return lanes_.at(trace).inside; }

@@ -16,6 +16,10 @@ class QCPCurve;
 class QLabel;
 
 namespace wmr::widgets {
+class ConditionNote;
+}
+
+namespace wmr::widgets {
 
 class RegionView : public QWidget {
   Q_OBJECT
@@ -38,6 +42,8 @@ class RegionView : public QWidget {
   int exits(int trace) const;  // steps so far whose terminal state was outside
   QString banner() const;
   QString signText() const;   // what the shading of y_eT theta_eT < 0 stands for
+  // (18) as an equation with its meaning and the margins of the region design's terminal state.
+  ConditionNote* note() const { return note_; }
   QCustomPlot* plot() const { return plot_; }
 
  private:
@@ -53,6 +59,8 @@ class RegionView : public QWidget {
   };
   // theta_eT of the solve that decides the shading; none when it failed.
   void shadeSign(std::optional<double> thetaE);
+  // The note's margins: the terminal state of step `step` of rt when it runs the region design.
+  void noteMargins(const RunTrace& rt, int step);
   // The banner's line for step `step` of rt, with the exits and failures of its first
   // `steps` steps (region_view_scrub.cpp).
   QString bannerLine(const RunTrace& rt, int step, int exits, int failures, int steps) const;
@@ -64,6 +72,7 @@ class RegionView : public QWidget {
   QCPCurve* halfLeft_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* sign_ = nullptr;
+  ConditionNote* note_ = nullptr;
   std::vector<Lane> lanes_;
   double extent_ = 0.1;
   int generation_ = -1;

@@ -82,6 +82,7 @@ void RegionView::showStep(const TraceSet& set, int k) {
     if (int(i) == primary) {
       const int own = rt.termAt[step];
       shadeSign(own >= 0 ? std::optional<double>(rt.termTheta[own]) : std::nullopt);
+      noteMargins(rt, step);
     }
   }
   if (!lines.isEmpty()) banner_->setText(lines.join("<br>"));

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "widgets/common/number_format.hpp"
+#include "widgets/stability/condition_note.hpp"
 #include "widgets/stability/conditions_table.hpp"
 #include "widgets/stability/interval_bar.hpp"
 #include "widgets/stability/region_view.hpp"
@@ -45,6 +46,10 @@ StabilityPanel::StabilityPanel(QWidget* parent) : QWidget(parent) {
   summary_->setObjectName("stabilitySummary");
   summary_->setWordWrap(true);
   cl->addWidget(summary_);
+  note17a_ = new ConditionNote(Condition::C17a);
+  note17b_ = new ConditionNote(Condition::C17b);
+  cl->addWidget(note17a_);
+  cl->addWidget(note17b_);
   top->addWidget(cond);
 
   auto* gains = new QGroupBox(tr("Admissible gains of (15)"));
@@ -92,8 +97,88 @@ StabilityPanel::StabilityPanel(QWidget* parent) : QWidget(parent) {
 
 static QString describeInterval(const char* name, const Interval& iv, double v) {
   if (iv.empty) return QObject::tr("no %1 satisfies the condition for these Q, R").arg(name);
+  if (!std::isfinite(v))
+    return QObject::tr("%1 admissible [%2, %3]").arg(name, gainText(iv.lo), gainText(iv.hi));
   return QObject::tr("%1 = %2, admissible [%3, %4]")
       .arg(name, gainText(v), gainText(iv.lo), gainText(iv.hi));
+}
+
+namespace {
+// The errors of the fields named: "q33: ..." blames q33, not "Q, R".
+QStringList errorsOf(const QStringList& errors, std::initializer_list<const char*> names) {
+  QStringList out;
+  for (const QString& e : errors)
+    for (const char* n : names)
+      if (e.startsWith(QLatin1String(n) + ':')) out << e;
+  return out;
+}
+
+// What core lists as invalid, for the fields the caller gave no error of (a value that
+// parses but that core refuses).
+QStringList coreErrorsOf(const StabilityReport& r, std::initializer_list<const char*> names) {
+  QStringList out;
+  for (const std::string& e : r.invalid)
+    for (const char* n : names)
+      if (e.rfind(std::string(n) + ' ', 0) == 0) out << QString::fromStdString(e);
+  return out;
+}
+}  // namespace
+
+void StabilityPanel::evaluate(const Weights& w, const TerminalGains& g, const QStringList& fieldErrors) {
+  const StabilityReport r = checkStability(w, g);
+  if (r.valid()) {
+    setReport(r, g);
+    note17a_->setCheck(r.c17a, remedies17a(w, g), r.alphaInterval);
+    note17b_->setCheck(r.c17b, remedies17b(w, g), r.betaInterval);
+    return;
+  }
+  setEnabled(true);
+  gains_ = g;
+  const auto blame = [&](std::initializer_list<const char*> names) {
+    QStringList e = errorsOf(fieldErrors, names);
+    if (e.isEmpty()) e = coreErrorsOf(r, names);
+    return e.join("; ");
+  };
+  const QString why17a = blame({"q11", "q22", "r11", "alpha"});
+  const QString why17b = blame({"q33", "r22", "beta"});
+  const QString whyAlphaIv = blame({"q11", "q22", "r11"});
+  const QString whyBetaIv = blame({"q33", "r22"});
+  QStringList all = fieldErrors;
+  if (all.isEmpty()) for (const std::string& e : r.invalid) all << QString::fromStdString(e);
+  summary_->setText(tr("Cannot evaluate all of (17): %1").arg(all.join("; ")));
+  summary_->setStyleSheet("color: #b71c1c;");
+  if (r.has17a) {
+    table_->setCheck(ConditionsTable::k17a, r.c17a);
+    note17a_->setCheck(r.c17a, remedies17a(w, g), r.alphaInterval);
+  } else {
+    note17a_->setUnknown(why17a);
+  }
+  if (r.has17b) {
+    table_->setCheck(ConditionsTable::k17b, r.c17b);
+    note17b_->setCheck(r.c17b, remedies17b(w, g), r.betaInterval);
+  } else {
+    note17b_->setUnknown(why17b);
+  }
+  if (!r.has17a) table_->setRowInvalid(ConditionsTable::k17a, why17a);
+  if (!r.has17b) table_->setRowInvalid(ConditionsTable::k17b, why17b);
+  // Each bar needs only its own Q, R entries; its marker needs its own gain.
+  const auto bar = [](IntervalBar* b, QLabel* text, QPushButton* fix, bool has, const Interval& iv,
+                      double v, const char* name, const QString& why) {
+    if (!has) {
+      b->setUnknown();
+      text->setText(QObject::tr("%1: no interval while %2").arg(name, why));
+      fix->setEnabled(false);
+      return;
+    }
+    b->setInterval(iv.empty, iv.lo, iv.hi);
+    b->setValue(v);
+    text->setText(describeInterval(name, iv, v));
+    fix->setEnabled(std::isfinite(v) && !iv.empty && !iv.contains(v));
+  };
+  alphaIv_ = r.alphaInterval;
+  betaIv_ = r.betaInterval;
+  bar(alphaBar_, alphaText_, alphaFix_, r.hasAlphaInterval, alphaIv_, g.alpha, "alpha", whyAlphaIv);
+  bar(betaBar_, betaText_, betaFix_, r.hasBetaInterval, betaIv_, g.beta, "beta", whyBetaIv);
 }
 
 void StabilityPanel::setReport(const StabilityReport& r, const TerminalGains& g) {
@@ -116,6 +201,8 @@ void StabilityPanel::setReport(const StabilityReport& r, const TerminalGains& g)
   betaText_->setText(describeInterval("beta", betaIv_, g.beta));
   alphaFix_->setEnabled(!alphaIv_.empty && !alphaIv_.contains(g.alpha));
   betaFix_->setEnabled(!betaIv_.empty && !betaIv_.contains(g.beta));
+  note17a_->setCheck(r.c17a, {});
+  note17b_->setCheck(r.c17b, {});
 }
 
 void StabilityPanel::setInvalid(const QStringList& errors) {
@@ -129,7 +216,12 @@ void StabilityPanel::setInvalid(const QStringList& errors) {
   betaText_->setText(tr("beta: no interval without valid Q, R"));
   alphaFix_->setEnabled(false);
   betaFix_->setEnabled(false);
+  note17a_->setUnknown(errors.join("; "));
+  note17b_->setUnknown(errors.join("; "));
 }
+
+QString StabilityPanel::alphaText() const { return alphaText_->text(); }
+QString StabilityPanel::betaText() const { return betaText_->text(); }
 
 QString StabilityPanel::summary() const { return summary_->text(); }
 

@@ -11,6 +11,7 @@ class QPushButton;
 
 namespace wmr::widgets {
 
+class ConditionNote;
 class ConditionsTable;
 class IntervalBar;
 class RegionView;
@@ -24,8 +25,12 @@ class StabilityPanel : public QWidget {
  public:
   explicit StabilityPanel(QWidget* parent = nullptr);
 
+  // The weights and gains as the fields read, NaN for a field that does not parse, with the
+  // fields' own errors: each condition and interval is shown when its own inputs are valid,
+  // and one that is not blames the field that is wrong (`fieldErrors` starts with its name).
+  void evaluate(const Weights& w, const TerminalGains& g, const QStringList& fieldErrors = {});
   void setReport(const StabilityReport& r, const TerminalGains& g);
-  // Fields that do not parse: the conditions cannot be evaluated.
+  // Nothing can be evaluated (no value at all): both conditions and bars say so.
   void setInvalid(const QStringList& errors);
 
   ConditionsTable* conditions() const { return table_; }
@@ -35,6 +40,10 @@ class StabilityPanel : public QWidget {
   QPushButton* alphaFix() const { return alphaFix_; }
   QPushButton* betaFix() const { return betaFix_; }
   QString summary() const;
+  ConditionNote* note17a() const { return note17a_; }
+  ConditionNote* note17b() const { return note17b_; }
+  QString alphaText() const;
+  QString betaText() const;
 
  signals:
   // A gain the user asked for (button or click on a bar); the window writes it into the
@@ -52,6 +61,8 @@ class StabilityPanel : public QWidget {
   QPushButton* alphaFix_ = nullptr;
   QPushButton* betaFix_ = nullptr;
   RegionView* region_ = nullptr;
+  ConditionNote* note17a_ = nullptr;
+  ConditionNote* note17b_ = nullptr;
   Interval alphaIv_, betaIv_;
   TerminalGains gains_;
 };
