@@ -231,7 +231,7 @@ class TestWidgetsStability : public QObject {
         continue;
       }
       QVERIFY2(html.contains("To make it hold"), qPrintable(html));
-      static const QRegularExpression move(R"((raise|lower) (\w+) to ([-0-9.e+]+))");
+      static const QRegularExpression move(R"((raise|lower) (\w+) to (-?[0-9]+(?:\.[0-9]+)?(?:e[-+]?[0-9]+)?))");
       for (auto m = move.globalMatch(html); m.hasNext();) {
         const auto hit = m.next();
         Weights w2 = w;
