@@ -117,6 +117,8 @@ if(TARGET wmr_gui_lib)
   wmr_add_test(test_gui_editing SOURCES test_gui_editing.cpp LIBS wmr_gui_lib LABELS gui;integration)
   wmr_add_test(test_gui_geometry SOURCES test_gui_geometry.cpp LIBS wmr_gui_lib LABELS gui)
   wmr_add_test(test_gui_locale SOURCES test_gui_locale.cpp LIBS wmr_gui_lib LABELS gui)
+  wmr_add_test(test_gui_help SOURCES test_gui_help.cpp LIBS wmr_gui_lib LABELS gui)
+  target_compile_definitions(test_gui_help PRIVATE WMR_SOURCE_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The sanitizer build's own check: the options that scripts/test-sanitized.sh sets reach the
