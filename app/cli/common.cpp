@@ -200,7 +200,7 @@ SimulatorOptions simulatorOptionsFrom(const SimulatorArgs& a, const std::optiona
 }
 
 void addLinkOptions(CLI::App& verb, LinkArgs& a) {
-  const std::string group = "Link (docs/robot.md, \"Timing of the link\")";
+  const std::string group = "Link (" + cli::installedDocs() + "/robot.md, \"Timing of the link\")";
   verb.add_option("--grid", a.grid,
                   "with --robot: step every dt of wall clock (wall) or on the\n"
                   "k-th new SIP, k = round(dt / SIP period) (packets; default)")

@@ -73,6 +73,10 @@ class WrappingLabel : public QLabel {
  public:
   QSize minimumSizeHint() const override { return {1, fontMetrics().height()}; }
   QSize sizeHint() const override {
+    // On a screen under 400 px tall (1024 x 600 at scale 2) a second line would push the
+    // window past the screen: one line there, the whole message in the tooltip.
+    const QScreen* s = screen();
+    if (s && s->availableGeometry().height() < 400) return {1, fontMetrics().height()};
     return {1, std::max(fontMetrics().height(), QLabel::heightForWidth(std::max(width(), 200)))};
   }
   bool hasHeightForWidth() const override { return false; }

@@ -37,7 +37,7 @@ RegionView::RegionView(QWidget* parent) : QWidget(parent) {
   l->setContentsMargins(0, 0, 0, 0);
   plot_ = new QCustomPlot;
   plot_->setObjectName("regionPlot");
-  plot_->setMinimumHeight(150);
+  plot_->setMinimumHeight(110);
   followTheme(plot_);
   plot_->xAxis->setLabel("x_eT (m)");
   plot_->yAxis->setLabel("y_eT (m)");
