@@ -21,6 +21,12 @@ include(GNUInstallDirs)
 # refused (docs/packaging.md).
 set(WMR_PUBLIC_URL "" CACHE STRING
     "Web address of the published repository (https://...), for the homepage and screenshots")
+# A build folder configured before there was no default keeps the old placeholder in its
+# cache: that value was ours, not the user's, so it goes.
+if(WMR_PUBLIC_URL STREQUAL "https://example.org/wmr-nmpc-lab")
+  set_property(CACHE WMR_PUBLIC_URL PROPERTY VALUE "")
+  set(WMR_PUBLIC_URL "")
+endif()
 include(${CMAKE_CURRENT_LIST_DIR}/Placeholders.cmake)
 if(NOT WMR_PUBLIC_URL STREQUAL "")
   if(NOT WMR_PUBLIC_URL MATCHES "^https?://[^/]+")

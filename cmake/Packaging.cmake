@@ -8,6 +8,11 @@
 # address of its own yet): scripts/package.sh takes WMR_PACKAGE_MAINTAINER or git's user and
 # refuses a placeholder, and so does this file (docs/packaging.md).
 set(WMR_PACKAGE_MAINTAINER "" CACHE STRING "The Maintainer field of the .deb: Name <mail>")
+if(WMR_PACKAGE_MAINTAINER STREQUAL "WMR-NMPC Lab developers <wmr-nmpc-lab@example.org>")
+  # the old default, left in the cache of a build folder configured before (Install.cmake)
+  set_property(CACHE WMR_PACKAGE_MAINTAINER PROPERTY VALUE "")
+  set(WMR_PACKAGE_MAINTAINER "")
+endif()
 if(NOT WMR_PACKAGE_MAINTAINER STREQUAL "")
   if(NOT WMR_PACKAGE_MAINTAINER MATCHES "^[^<>]+ <[^<>@ ]+@[^<>@ ]+>$")
     message(FATAL_ERROR "WMR_PACKAGE_MAINTAINER='${WMR_PACKAGE_MAINTAINER}' is not 'Name <mail>'")
