@@ -8,6 +8,12 @@
 #                    *.example, *.invalid, *.test, localhost: RFC 2606, RFC 6761), which
 #                    cmake/Placeholders.cmake refuses too.
 placeholder() {
+  # A test package (CI's: WMR_PACKAGE_FOR_TESTS=1, never published) may name a mail host
+  # under .test, the name RFC 6761 keeps for testing; nothing else, and no web address.
+  if [ "${WMR_PACKAGE_FOR_TESTS:-}" = 1 ] &&
+     printf '%s\n' "$1" | tr '[:upper:]' '[:lower:]' | grep -Eq '^[^<>]+ <[^<>@ ]+@[a-z0-9.-]+\.test>$'; then
+    return 1
+  fi
   printf '%s\n' "$1" | tr '[:upper:]' '[:lower:]' |
     grep -Eq '(^|[@./])(example\.(org|com|net)|[a-z0-9-]+\.(example|invalid|test)|localhost)([/:>]|$)'
 }

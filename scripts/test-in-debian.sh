@@ -67,6 +67,7 @@ chroot "$root" /usr/bin/env -i \
   HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
   CCACHE_DIR=/var/cache/wmr-ccache \
   WMR_PACKAGE_MAINTAINER="$maintainer" WMR_PUBLIC_URL="$url" \
+  WMR_PACKAGE_FOR_TESTS="${WMR_PACKAGE_FOR_TESTS:-}" \
   /bin/sh -c "cd $src && ./scripts/test.sh $headless \"\$@\" && ${package:-true}" wmr-test "$@"
 
 if [ "$mode" = "--headless" ]; then
