@@ -35,10 +35,11 @@ QString headingSlug(const QString& heading) {
   return out;
 }
 
-QString linkPageMentions(const QString& markdown) {
-  // Not inside `code`, not the target or text of a link already, not in a fenced block.
-  static const QRegularExpression mention(
-      R"((?<!\]\()(?<![\[/\w`.-])docs/([a-z][a-z0-9-]*\.md)(#[a-z0-9_-]+)?(?![\w`\]]))");
+namespace {
+// Calls `edit` on every line of `markdown` outside fenced code blocks (and not on the fences),
+// and returns the text with the edited lines.
+template <class Edit>
+QString editProseLines(const QString& markdown, Edit edit) {
   QStringList lines = markdown.split('\n');
   bool fenced = false;
   for (QString& line : lines) {
@@ -46,7 +47,17 @@ QString linkPageMentions(const QString& markdown) {
       fenced = !fenced;
       continue;
     }
-    if (fenced) continue;
+    if (!fenced) edit(line);
+  }
+  return lines.join('\n');
+}
+}  // namespace
+
+QString linkPageMentions(const QString& markdown) {
+  // Not inside `code`, not the target or text of a link already, not in a fenced block.
+  static const QRegularExpression mention(
+      R"((?<!\]\()(?<![\[/\w`.-])docs/([a-z][a-z0-9-]*\.md)(#[a-z0-9_-]+)?(?![\w`\]]))");
+  return editProseLines(markdown, [](QString& line) {
     QString out;
     qsizetype from = 0;
     for (auto it = mention.globalMatch(line); it.hasNext();) {
@@ -59,21 +70,14 @@ QString linkPageMentions(const QString& markdown) {
       from = m.capturedEnd();
     }
     if (from > 0) line = out + line.mid(from);
-  }
-  return lines.join('\n');
+  });
 }
 
 QString renderScripts(const QString& markdown) {
   // x_{k+1}, P_{k+1}ᵀ, μ^{1.5}: the braced forms the docs write for indices and powers.
   static const QRegularExpression script(R"(([_^])\{([^{}`\n]{1,24})\})");
-  QStringList lines = markdown.split('\n');
-  bool fenced = false;
-  for (QString& line : lines) {
-    if (line.trimmed().startsWith(QLatin1String("```"))) {
-      fenced = !fenced;
-      continue;
-    }
-    if (fenced || !line.contains('{')) continue;
+  return editProseLines(markdown, [](QString& line) {
+    if (!line.contains('{')) return;
     // Code spans stay as written: only the parts between them change.
     QStringList parts = line.split('`');
     for (qsizetype i = 0; i < parts.size(); i += 2)
@@ -81,8 +85,7 @@ QString renderScripts(const QString& markdown) {
     line = parts.join('`');
     line.replace(QLatin1String("<_>"), QLatin1String("<sub>")).replace(QLatin1String("</_>"), QLatin1String("</sub>"));
     line.replace(QLatin1String("<^>"), QLatin1String("<sup>")).replace(QLatin1String("</^>"), QLatin1String("</sup>"));
-  }
-  return lines.join('\n');
+  });
 }
 
 QString helpPageMarkdown(const QString& file) {
