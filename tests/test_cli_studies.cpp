@@ -54,6 +54,12 @@ Result mpirun(int ranks, const QStringList& args) {
   env.insert("OMPI_MCA_btl", "self,vader,tcp");
   env.insert("OMPI_MCA_btl_tcp_if_include", "lo");
   env.insert("OMPI_MCA_oob_tcp_if_include", "lo");
+#if defined(__SANITIZE_ADDRESS__)
+  // Open MPI keeps some of MPI_Init's allocations past MPI_Finalize, and its libraries have
+  // no frame pointers: the full unwinder gives LeakSanitizer the Open MPI frames that
+  // scripts/sanitizer.supp names, so that only those are left out.
+  env.insert("ASAN_OPTIONS", env.value("ASAN_OPTIONS") + ":fast_unwind_on_malloc=0");
+#endif
   return wmr::test::runProgram(QStandardPaths::findExecutable("mpirun"),
                                QStringList{"--oversubscribe", "-np", QString::number(ranks), WMR_CLI} + args, env);
 }

@@ -279,10 +279,11 @@ class TestGuiRun : public QObject {
 
   // A fast run while the GUI thread takes no events: the records in flight to the GUI
   // reach the bound and stay there (the run waits for the GUI instead), and every one of the
-  // 10^5 steps still reaches the traces, in order. (6000 under ThreadSanitizer, which steps
-  // about 100 times a second here: still past the bound.)
+  // 10^5 steps still reaches the traces, in order. (6000 under ThreadSanitizer and
+  // AddressSanitizer, which step 10-100 times slower: still past the bound, and inside
+  // Qt Test's 300 s per test function.)
   void slowGuiHoldsTheRunBackWithinTheBound() {
-#if defined(__SANITIZE_THREAD__)
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
     constexpr int kSteps = 6000;
 #else
     constexpr int kSteps = 100000;
@@ -307,7 +308,7 @@ class TestGuiRun : public QObject {
     QCOMPARE(session.queuedPeak(), RunSession::kRecordQueue);
     std::this_thread::sleep_for(std::chrono::seconds(1));
     QCOMPARE(session.queuedPeak(), RunSession::kRecordQueue);
-    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 600000);
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 240000);
     QCOMPARE(int(session.outcome(0).end), int(RunEnd::Completed));
     const widgets::RunTrace& trace = session.traces().traces[0];
     QCOMPARE(s.steps(), kSteps);
