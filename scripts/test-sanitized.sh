@@ -19,7 +19,8 @@ mode=${1:-}
 case "$mode" in
   --sanitize)
     dir=build-sanitize
-    ./scripts/build.sh --sanitize
+    # The suites and the programs they start, not the benchmarks (tests-all).
+    ./scripts/build.sh --sanitize --target tests-all
     ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
     LSAN_OPTIONS="suppressions=$here/scripts/sanitizer.supp:print_suppressions=0"
     UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

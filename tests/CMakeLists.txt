@@ -10,7 +10,9 @@
 #                the ones scripts/test.sh --tsan runs under ThreadSanitizer
 #   bench        benchmarks (bench-*), registered only with -DWMR_BENCHMARKS_IN_CTEST=ON
 # A label's executables build alone as the target tests-LABEL (`--target tests-unit`), so that
-# CI runs the unit suites seconds after they compile, before the rest is built.
+# CI runs the unit suites seconds after they compile, before the rest is built; tests-all
+# builds every suite and the programs they start, without the benchmarks (the sanitizer
+# stage's target).
 # The suites' precompiled header (cmake/PrecompiledHeaders.cmake), made here so that Qt
 # Test's QT_TESTCASE_BUILDDIR is the same for the owner and every suite.
 if(TARGET wmr_pch_qt)
@@ -37,7 +39,7 @@ function(wmr_add_test name)
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 600 LABELS "${T_LABELS}")
-  foreach(label ${T_LABELS})
+  foreach(label all ${T_LABELS})
     if(NOT TARGET tests-${label})
       add_custom_target(tests-${label})
     endif()
