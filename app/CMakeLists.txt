@@ -70,6 +70,9 @@ endif()
 
 # wmr-nmpc: the desktop app. Its wiring (window, run session, plant factory, exports) is a
 # library so that the GUI tests drive the same code as the executable.
+# The help's pages and screenshots (6 MB) as a resource object written by rcc itself: as a
+# C++ array, one translation unit took 39 s of every build and every edit of the docs.
+qt_add_big_resources(wmr_gui_resources ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 add_library(wmr_gui_lib STATIC
   gui/main_window_view.cpp
   gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
@@ -80,8 +83,8 @@ add_library(wmr_gui_lib STATIC
   gui/settings_undo.cpp gui/run_loader.cpp
   gui/study_dock.cpp gui/study_session.cpp
   gui/help_pages.cpp
-  ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
-set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
+  ${wmr_gui_resources})
+set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wmr_gui_lib PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(wmr_gui_lib PUBLIC wmr_widgets)

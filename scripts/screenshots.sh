@@ -26,6 +26,8 @@ window-1280x800                1280x800  1  --speed max --run --screenshot-delay
 compare-forward-90-1280x800    1280x800  1  --speed max --run --screenshot-delay 12
 window-1024x768                1024x768  1  --speed max --run --screenshot-delay 12
 presentation-1920x1080-2       1920x1080 2  --presentation --run --screenshot-delay 7
+window-1920x1080-2             1920x1080 2  --speed max --run --screenshot-delay 12
+help-viewer                    1600x1000 1  --help-page theory.md#stability-conditions-16-18--corestabilityconditions --screenshot-delay 4
 '
 [ -x "$app" ] || { echo "screenshots.sh: no $app; build it first (scripts/build.sh)" >&2; exit 1; }
 command -v Xvfb >/dev/null || { echo "screenshots.sh: Xvfb is needed (apt install xvfb)" >&2; exit 1; }

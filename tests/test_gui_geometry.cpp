@@ -75,6 +75,14 @@ QStringList problems(gui::MainWindow& w, bool atDefaultSize) {
   for (QWidget* c : controls)
     if (onScreen(c) && !avail.contains(globalRect(c)))
       out << c->objectName() + " " + rectText(globalRect(c)) + " outside the screen";
+  // The map keeps a share of the window that shows the robot and its horizon: at scale 2 on
+  // 1920 x 1080 the side panels and the plots once left it 340 x 120 px. (Below 800 x 450
+  // the bars alone need most of the window.)
+  const QSize window = w.size(), mapSize = w.centralWidget()->size();
+  if ((window.width() >= 800 && mapSize.width() < std::min(440, window.width() * 40 / 100)) ||
+      (window.height() >= 450 && mapSize.height() < std::min(270, window.height() * 30 / 100)))
+    out << QString("map squeezed to %1 x %2 px in a %3 x %4 window")
+               .arg(mapSize.width()).arg(mapSize.height()).arg(window.width()).arg(window.height());
   // A dock on screen keeps room to show its content (it scrolls if short), and its title.
   for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
     if (!onScreen(d) || d->isFloating()) continue;

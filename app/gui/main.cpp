@@ -22,6 +22,7 @@
 
 #include "app/common/command_line.hpp"
 #include "app/common/exit_codes.hpp"
+#include "app/gui/help_browser.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/robot_link.hpp"
 #include "app/gui/settings_json.hpp"
@@ -42,7 +43,7 @@ const std::map<std::string, DesignChoice> kDesigns = {{"compare", DesignChoice::
 const std::vector<std::string> kSpeeds = {"1", "2", "5", "10", "max"};
 
 struct Arguments {
-  std::string file, scenario, design, speed, robot, ipoptOptions, screenshot;
+  std::string file, scenario, design, speed, robot, ipoptOptions, screenshot, helpPage;
   double screenshotDelay = 2.0;
   bool run = false, presentation = false;
 };
@@ -66,6 +67,10 @@ void define(CLI::App& app, Arguments& a) {
                  "an Ipopt options file (\"name value\" lines) applied over the\n"
                  "app's own options; ./ipopt.opt is never read")
       ->type_name("FILE");
+  app.add_option("--help-page", a.helpPage,
+                 "open the help at a page of its contents and, after '#', the heading of\n"
+                 "that title or GitHub anchor (theory.md#metrics)")
+      ->type_name("PAGE[#HEADING]");
   app.add_flag("--presentation", a.presentation,
                "start in presentation mode (View > Presentation mode, Ctrl+Shift+P)");
   // scripts/screenshots.sh makes the user guide's screenshots with these.
@@ -177,6 +182,16 @@ int main(int argc, char** argv) {
   }
   if (args.presentation) w.setPresentation(true);
   w.show();
+  if (!args.helpPage.empty()) {
+    const QString at = QString::fromStdString(args.helpPage);
+    const qsizetype hash = at.indexOf('#');
+    w.showHelp();
+    if (!w.helpBrowser()->open(at.left(hash), hash < 0 ? QString() : at.mid(hash + 1))) {
+      std::cerr << "wmr-nmpc: --help-page: no page '" << at.left(hash).toStdString()
+                << "' with that heading in the help (its pages: Help > User guide)\n";
+      return wmr::exitcode::kUsage;
+    }
+  }
   if (!args.screenshot.empty()) {
     const QString path = QString::fromStdString(args.screenshot);
     QTimer::singleShot(int(args.screenshotDelay * 1000), &w, [&w, path] {

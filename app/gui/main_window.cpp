@@ -124,6 +124,7 @@ MainWindow::~MainWindow() = default;
 // the window has it; shrinking leaves the user's sizes alone.
 void MainWindow::resizeEvent(QResizeEvent* e) {
   QMainWindow::resizeEvent(e);
+  keepMapRoom();
   if (e->oldSize().isValid() && (e->size().width() > e->oldSize().width() ||
                                  e->size().height() > e->oldSize().height()))
     QTimer::singleShot(0, this, &MainWindow::unclipDocks);

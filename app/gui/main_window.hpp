@@ -185,6 +185,7 @@ class MainWindow : public QMainWindow {
   // main_window_view.cpp
   void buildViewSupport();
   void arrangeDocks();
+  void keepMapRoom();
   QSize firstSize() const;  // the window's size at a first start on this screen
   void fitToScreen();
   // main_window_robot.cpp: the robot's menu, toolbar actions, status line and run rules.

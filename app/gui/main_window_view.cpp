@@ -21,6 +21,7 @@
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
 #include "widgets/editors/simulator_panel.hpp"
+#include "widgets/map/map_view.hpp"
 #include "widgets/metrics/metrics_table.hpp"
 #include "widgets/stability/stability_panel.hpp"
 
@@ -78,8 +79,29 @@ void MainWindow::arrangeDocks() {
   }
   const int fields = controller_->minimumSizeHint().width() + 24;
   const int left = std::min(std::clamp(w * 28 / 100, fields, 400), w * 36 / 100);
-  resizeDocks({dExp, dStab}, {left, std::min(430, w * 31 / 100)}, Qt::Horizontal);
+  const int right = std::min(430, w * 31 / 100);
+  keepMapRoom();
+  if (w >= 800 && w - left - right < map_->minimumWidth()) {
+    // Too narrow for panels on both sides (a projector at scale 2 is 960 px wide): the
+    // stability and metrics panels join the left side's tabs, and the map keeps the rest.
+    tabifyDockWidget(dSim, dStab);
+    tabifyDockWidget(dStab, dMet);
+    dCtl->raise();
+    resizeDocks({dExp}, {left}, Qt::Horizontal);
+  } else {
+    resizeDocks({dExp, dStab}, {left, right}, Qt::Horizontal);
+  }
   resizeDocks({dPlots}, {std::min(400, room * 42 / 100)}, Qt::Vertical);
+}
+
+// The map is what the app is about: panels that grow to show their content (unclipDocks)
+// or a user's dragging stop at this share of the window, and scroll instead. It follows
+// the window's size, so a smaller window can still shrink; on a netbook at scale 2 (512 x
+// 300) the toolbars and the status bar need what there is, and the map takes what is left.
+void MainWindow::keepMapRoom() {
+  const QSize own(160, 90);  // the map's own minimum (widgets/map/map_view.cpp)
+  map_->setMinimumSize(width() >= 800 ? std::max(own.width(), std::min(480, width() * 45 / 100)) : own.width(),
+                       height() >= 450 ? std::max(own.height(), std::min(300, height() * 35 / 100)) : own.height());
 }
 
 void MainWindow::buildViewSupport() {
