@@ -732,6 +732,25 @@ class TestCli : public QObject {
   }
 
 #ifdef WMR_GUI
+  // --help-page opens the help at a page and heading (the screenshot script's help shot);
+  // a page or heading that is not in the help is a usage error that names it.
+  void appOpensTheHelpAtAPage() {
+    QTemporaryDir dir;
+    QProcessEnvironment off = QProcessEnvironment::systemEnvironment();
+    off.insert("QT_QPA_PLATFORM", "offscreen");
+    off.insert("XDG_CONFIG_HOME", dir.filePath("config"));
+    const QString shot = dir.filePath("help.png");
+    const Result ok = runProgram(QStringLiteral(WMR_GUI),
+                                 {"--help-page", "user-guide.md#presentation-mode", "--screenshot", shot, "--screenshot-delay", "0.5"}, off);
+    QVERIFY2(ok.code == 0, qPrintable(ok.err));
+    QVERIFY(QFileInfo(shot).size() > 0);
+    for (const QString& wrong : {QString("nope.md"), QString("theory.md#no-such-heading")}) {
+      const Result bad = runProgram(QStringLiteral(WMR_GUI), {"--help-page", wrong}, off);
+      QCOMPARE(bad.code, wmr::exitcode::kUsage);
+      QVERIFY2(bad.err.contains("--help-page") && bad.err.contains(wrong.section('#', 0, 0)), qPrintable(bad.err));
+    }
+  }
+
   // The app without a display says that it needs one and how to go headless, and exits 69:
   // no abort (134) and no crash dump of a library after Qt's message. Both ways: nothing
   // set at all, and a display named that nobody serves (Qt's own failure, caught).

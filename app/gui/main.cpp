@@ -69,7 +69,7 @@ void define(CLI::App& app, Arguments& a) {
       ->type_name("FILE");
   app.add_option("--help-page", a.helpPage,
                  "open the help at a page of its contents and, after '#', the heading of\n"
-                 "that title or GitHub anchor (theory.md#metrics)")
+                 "that title or GitHub anchor (user-guide.md#presentation-mode)")
       ->type_name("PAGE[#HEADING]");
   app.add_flag("--presentation", a.presentation,
                "start in presentation mode (View > Presentation mode, Ctrl+Shift+P)");
