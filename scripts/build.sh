@@ -12,22 +12,17 @@ set -eu
 cd "$(dirname "$0")/.."
 mode=${1:-}
 case "$mode" in --sanitize | --headless | --tsan) shift ;; esac
-# The sanitizer builds use -O1 -g1 (line tables only: reports still name file and line). On
-# core/riccati/lq_solver.cpp under ASan, GCC 12 took 32.7 s with -O2 -g and 16.0 s with
-# -O1 -g1 (docs/reliability.md, CI).
-sanitizer_opt="-O1 -g1 -DNDEBUG"
 if [ "$mode" = "--sanitize" ]; then
   dir=build-sanitize
   flags="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
   [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$sanitizer_opt" \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DWMR_SANITIZER=address
 elif [ "$mode" = "--tsan" ]; then
-  # ThreadSanitizer's own slowdown (5-15x) is the cost that matters; -O2 buys little.
+  # -O1: ThreadSanitizer's own slowdown (5-15x) is the cost that matters; -O2 buys little.
   dir=build-tsan
   [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$sanitizer_opt" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread" \
     -DWMR_SANITIZER=thread
 elif [ "$mode" = "--headless" ]; then
