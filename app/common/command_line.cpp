@@ -163,11 +163,12 @@ void manParagraphs(std::ostream& os, const std::string& text) {
 std::string synopsis(const CLI::App& app) { return app.get_name() + synopsisTail(app); }
 
 // The install dirs, from cmake/Install.cmake.
-#if !defined(WMR_INSTALL_DOCDIR) || !defined(WMR_INSTALL_SCENARIO_DIR)
-#error "WMR_INSTALL_DOCDIR and WMR_INSTALL_SCENARIO_DIR come from cmake/Install.cmake"
+#if !defined(WMR_INSTALL_DOCDIR) || !defined(WMR_INSTALL_SCENARIO_DIR) || !defined(WMR_INSTALL_LESSON_DIR)
+#error "WMR_INSTALL_DOCDIR, WMR_INSTALL_SCENARIO_DIR and WMR_INSTALL_LESSON_DIR come from cmake/Install.cmake"
 #endif
 std::string installedDocs() { return WMR_INSTALL_DOCDIR; }
 std::string installedScenarios() { return WMR_INSTALL_SCENARIO_DIR; }
+std::string installedLessons() { return WMR_INSTALL_LESSON_DIR; }
 
 Program::Program(CLI::App& app, ManInfo man) : app_(app), man_(std::move(man)) {
   app_.formatter(std::make_shared<HelpFormatter>());
