@@ -67,6 +67,11 @@ wmr_add_test(test_run_edits SOURCES test_run_edits.cpp LIBS wmr_experiment LABEL
 wmr_add_test(test_determinism SOURCES test_determinism.cpp LIBS wmr_experiment LABELS integration;threads)
 wmr_add_test(test_simulation SOURCES test_simulation.cpp LIBS wmr_experiment LABELS unit;threads)
 wmr_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS wmr_experiment LABELS integration;threads)
+# Lessons: the shipped ones from the build tree's copy (build/lessons), the CLI as a process.
+wmr_add_test(test_lessons_shipped SOURCES test_lessons_shipped.cpp LIBS wmr_lesson LABELS integration)
+target_compile_definitions(test_lessons_shipped PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
+  WMR_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons")
+add_dependencies(test_lessons_shipped wmr-nmpc-cli wmr-lesson-files)
 wmr_add_test(test_study SOURCES test_study.cpp LIBS wmr_experiment LABELS integration;threads)
 wmr_add_test(test_study_points SOURCES test_study_points.cpp LIBS wmr_experiment LABELS integration;threads)
 wmr_add_test(test_reproduce SOURCES test_reproduce.cpp LIBS wmr_widgets LABELS integration;gui)
