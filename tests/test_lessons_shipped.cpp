@@ -12,6 +12,7 @@
 #include <set>
 
 #include "core/lesson/evaluate.hpp"
+#include "core/lesson/lane.hpp"
 #include "core/lesson/lesson_io.hpp"
 #include "core/lesson/progress.hpp"
 #include "tests/cli_process.hpp"
@@ -93,7 +94,7 @@ class TestLessonsShipped : public QObject {
         ++questions;
         const Question& q = *step.question;
         // Before a run of these settings no answer counts.
-        if (!s.lastRunSettings || !sameSettings(*s.lastRunSettings, s.current))
+        if (!ranCurrent(s))
           for (int k = 0; k < int(q.choices.size()); ++k) QVERIFY(!checkChoice(q, k, s).correct);
         runCurrent(s);
         StepProgress& sp = p.steps[i];

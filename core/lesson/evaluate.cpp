@@ -101,8 +101,7 @@ Verdict minimal(const Condition& c, const LessonState& s) {
   const study::ParamInfo& pi = study::info(c.param);
   const double v = study::valueOf(s.current, c.param);
   LessonState at = s;
-  at.lastRunSettings = s.current;
-  at.lastRun = runSettings(s.current, s.compare, s.solver);
+  recordRun(at, runSettings(s.current, s.compare, s.solver));
   const Verdict here = evaluate(inner, at);
   const std::string name = std::string(pi.name);
   if (!here.holds) return {false, "at " + name + " = " + num(v) + ": " + here.why};
@@ -110,8 +109,7 @@ Verdict minimal(const Condition& c, const LessonState& s) {
   if (const auto refused = study::apply(below, c.param, v - c.step))
     return {true, "at " + name + " = " + num(v) + ": " + here.why + "; and " + *refused};
   at.current = below;
-  at.lastRunSettings = below;
-  at.lastRun = runSettings(below, s.compare, s.solver);
+  recordRun(at, runSettings(below, s.compare, s.solver));
   const Verdict less = evaluate(inner, at);
   if (less.holds)
     return {false, "not the smallest: at " + name + " = " + num(v - c.step) + " too, " + less.why};

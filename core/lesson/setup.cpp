@@ -15,7 +15,16 @@ bool sameSettings(const study::CellSettings& a, const study::CellSettings& b) {
 }
 
 bool ranCurrent(const LessonState& s) {
-  return !s.lastRun.empty() && s.lastRunSettings && sameSettings(*s.lastRunSettings, s.current);
+  return !s.lastRun.empty() && s.lastRunSettings && sameSettings(*s.lastRunSettings, s.current) &&
+         s.lastRunCompare == s.compare && s.lastRunSolver.solver == s.solver.solver &&
+         s.lastRunSolver.realTimeIteration == s.solver.realTimeIteration;
+}
+
+void recordRun(LessonState& s, std::vector<LaneResult> lanes) {
+  s.lastRun = std::move(lanes);
+  s.lastRunSettings = s.current;
+  s.lastRunCompare = s.compare;
+  s.lastRunSolver = s.solver;
 }
 
 const LaneResult* laneFor(const LessonState& s, std::optional<TerminalDesign> design, std::string& why) {
@@ -91,9 +100,6 @@ std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool co
   return out;
 }
 
-void runCurrent(LessonState& s) {
-  s.lastRun = runSettings(s.current, s.compare, s.solver);
-  s.lastRunSettings = s.current;
-}
+void runCurrent(LessonState& s) { recordRun(s, runSettings(s.current, s.compare, s.solver)); }
 
 }  // namespace wmr::lesson

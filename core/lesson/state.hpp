@@ -24,7 +24,15 @@ struct LessonState {
   // (the step's setup sets them: applySetup(const Setup&, LessonState&)).
   bool compare = false;                        // equality and region side by side
   SolverOptions solver;                        // solver and realTimeIteration of the setup
+  // How the last run was made: a run counts for the current settings only when these match
+  // too (recordRun sets them).
+  bool lastRunCompare = false;
+  SolverOptions lastRunSolver;
 };
+
+// Stores a finished run of the current settings (what the app calls after a run ends, with
+// one LaneResult per lane): lastRun, lastRunSettings, lastRunCompare, lastRunSolver.
+void recordRun(LessonState& s, std::vector<LaneResult> lanes);
 
 // Whether two settings are the same for every purpose of a run (scenario and simulator).
 bool sameSettings(const study::CellSettings& a, const study::CellSettings& b);
