@@ -3,8 +3,10 @@
 // manifest text (the one below unless given) and the Markdown files it names.
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QString>
 #include <QTemporaryDir>
+#include <stdexcept>
 #include <string>
 
 namespace wmr::test {

@@ -3,6 +3,7 @@
 // setups, progress and its report. The lessons' runs are tests/test_lessons_shipped.cpp's.
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 #include <filesystem>
 
 #include "core/lesson/condition_io.hpp"
@@ -58,9 +59,9 @@ class TestLesson : public QObject {
     const Step& s = l.steps[0];
     QVERIFY(s.text.find("The robot parks.") != std::string::npos);
     QCOMPARE(*s.setup.scenario, std::string("forward-90"));
-    QCOMPARE(*s.setup.design, TerminalDesign::Region);
+    QVERIFY(*s.setup.design == TerminalDesign::Region);
     QCOMPARE(s.setup.params.size(), std::size_t(1));
-    QCOMPARE(s.setup.params[0].first, study::Param::N);
+    QVERIFY(s.setup.params[0].first == study::Param::N);
     QCOMPARE(s.setup.params[0].second, 12.0);
     QCOMPARE(*s.setup.duration, 6.0);
     QCOMPARE(s.setup.highlight, (std::vector<std::string>{"map", "stability"}));
@@ -79,7 +80,7 @@ class TestLesson : public QObject {
       QTest::newRow(name) << from << to << field << reason;
     };
     row("format", "\"wmr-nmpc-lesson/1\"", "\"wmr-nmpc-lesson/2\"", "format", "expected \"wmr-nmpc-lesson/1\"");
-    row("unknown member", "\"summary\"", "\"sumary\"", "sumary", "unknown member");
+    row("unknown member", "\"summary\"", "\"sumary\": \"x\", \"summary\"", "sumary", "unknown member");
     row("title type", "\"A tiny lesson\"", "7", "title", "must be a string, got number");
     row("id characters", "\"id\": \"tiny\"", "\"id\": \"Tiny Lesson\"", "id", "may hold only a-z");
     row("no steps", "\"steps\": [", "\"steps\": [], \"x\": [", "steps", "must hold 1 to 50 steps");
@@ -229,7 +230,7 @@ class TestLesson : public QObject {
     s.params = {{study::Param::N, 7}, {study::Param::Q33, 0.5}};
     const study::CellSettings after = applySetup(s, before);
     QCOMPARE(after.scenario.name, std::string("forward-90"));
-    QCOMPARE(after.scenario.design, TerminalDesign::None);
+    QVERIFY(after.scenario.design == TerminalDesign::None);
     QCOMPARE(after.scenario.N, 7);
     QCOMPARE(after.scenario.weights.q33, 0.5);
     QCOMPARE(after.scenario.duration, 12.0);

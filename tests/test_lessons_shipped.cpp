@@ -129,6 +129,7 @@ class TestLessonsShipped : public QObject {
         QVERIFY2(yes.holds, (where + " fails done: " + yes.why).c_str());
         p.steps[i].checkPassed = true;
         p.steps[i].tries = 2;
+        s.current = s.atStepStart;  // the next step starts from this one's setup, as lesson check does
       }
     }
     QVERIFY2(questions > 0 && checks > 0, "each lesson asks and checks");
@@ -193,7 +194,7 @@ class TestLessonsShipped : public QObject {
     LessonState s;
     applySetup(l.steps[0].setup, s);
     QCOMPARE(s.current.scenario.N, 12);
-    QCOMPARE(s.current.scenario.design, TerminalDesign::Region);
+    QVERIFY(s.current.scenario.design == TerminalDesign::Region);
     runCurrent(s);
     QCOMPARE(s.lastRun.size(), std::size_t(1));
     QCOMPARE(s.lastRun[0].metrics.run.steps, 20);  // 6 s at dt = 0.3 s
@@ -228,7 +229,7 @@ class TestLessonsShipped : public QObject {
     setup.design = TerminalDesign::Equality;
     setup.duration = 3;
     applySetup(setup, s);
-    const double n = WMR_MIN_EQUALITY_N;  // forward-90's shortest feasible horizon (docs/lessons-format.md)
+    const double n = 17;  // forward-90's shortest feasible horizon: every solve fails up to N = 16
     QVERIFY(!study::apply(s.current, Param::N, n));
     const Verdict at = evaluate(*c, s);
     QVERIFY2(at.holds, at.why.c_str());

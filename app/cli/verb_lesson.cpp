@@ -139,7 +139,6 @@ VerbAction defineLesson(CLI::App& verb) {
   auto a = std::make_shared<LessonArgs>();
   verb.add_option("action", a->action, "check: validate each lesson folder; list: the lessons under a folder")
       ->required()
-      ->check(CLI::IsMember({"check", "list"}))
       ->type_name("check|list");
   verb.add_option("paths", a->paths,
                   "check: one or more lesson folders (DIR/lesson.json); list: the folder of lessons (default: the "
@@ -149,7 +148,11 @@ VerbAction defineLesson(CLI::App& verb) {
               "(deterministic: the iteration limit ends a solve), evaluates every choice and every check on that "
               "run and prints each result and why. Exit 0 when every lesson is well formed (a check that the "
               "step's own setup does not pass is the student's task), 65 with FILE: FIELD: reason otherwise.");
-  return [a] { return a->action == "check" ? check(a->paths) : list(a->paths); };
+  return [a] {
+    if (a->action == "check") return check(a->paths);
+    if (a->action == "list") return list(a->paths);
+    throw UsageError("unknown action '" + a->action + "' (check or list)");
+  };
 }
 
 }  // namespace wmr::cli
