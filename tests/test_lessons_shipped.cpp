@@ -15,6 +15,7 @@
 #include "core/lesson/lane.hpp"
 #include "core/lesson/lesson_io.hpp"
 #include "core/lesson/progress.hpp"
+#include "core/util/json_io.hpp"
 #include "tests/cli_process.hpp"
 #include "tests/lesson_fixture.hpp"
 

@@ -22,6 +22,10 @@ struct LessonArgs {
   std::vector<std::string> paths;
 };
 
+std::string count(std::size_t n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
 std::string laneText(const lesson::LessonState& s) {
   std::string out;
   for (const lesson::LaneResult& l : s.lastRun)
@@ -102,8 +106,8 @@ int check(const std::vector<std::string>& dirs) {
   for (const std::string& dir : dirs) {
     try {
       const lesson::Lesson l = lesson::loadLesson(dir);
-      std::cout << "lesson '" << l.id << "': " << l.title << " (" << l.steps.size() << " steps, " << l.images.size()
-                << " images, every file inside " << dir << ")\n";
+      std::cout << "lesson '" << l.id << "': " << l.title << " (" << count(l.steps.size(), "step") << ", "
+                << count(l.images.size(), "image") << ", every file inside " << dir << ")\n";
       lesson::LessonState s;
       for (std::size_t i = 0; i < l.steps.size(); ++i) checkStep(l, i, s);
       std::cout << "lesson '" << l.id << "': well formed\n";
@@ -124,7 +128,7 @@ int list(const std::vector<std::string>& roots) {
   for (const fs::path& f : folders) {
     try {
       const lesson::Lesson l = lesson::loadLesson(f);
-      std::cout << f.filename().string() << "  " << l.title << " (" << l.steps.size() << " steps)\n";
+      std::cout << f.filename().string() << "  " << l.title << " (" << count(l.steps.size(), "step") << ")\n";
     } catch (const lesson::LessonError& e) {
       std::cerr << "wmr-nmpc-cli lesson: " << e.what() << "\n";
       code = exitcode::kDataError;
