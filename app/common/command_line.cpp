@@ -258,6 +258,12 @@ std::string manPage(const CLI::App& app, const ManInfo& man) {
       // The marker lets tests/test_cli.cpp compare this section with `VERB --help`.
       os << ".\\\" verb: " << v->get_name() << "\n"
          << ".SS \"" << roff(name + " " + synopsis(*v)) << "\"\n" << roff(v->get_description()) << "\n";
+      // A verb's positional arguments, as its help lists them.
+      if (const auto args = positionals(*v); !args.empty()) {
+        os << ".PP\nArguments:\n";
+        for (const CLI::Option* o : args)
+          os << ".TP\n\\fI" << roff(o->get_type_name()) << "\\fR\n" << roff(o->get_description()) << "\n";
+      }
       manOptions(os, *v, f);
       if (const std::string footer = v->get_footer(); !footer.empty()) {
         os << ".PP\n";
