@@ -84,6 +84,10 @@ wmr_add_test(test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS wmr_robot LA
 wmr_add_test(test_robot_link_timing SOURCES test_robot_link_timing.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration)
 wmr_add_test(test_robot_closed_loop SOURCES test_robot_closed_loop.cpp LIBS wmr_robot wmr_experiment LABELS realtime;integration;threads)
 
+# The CLI's signal watch in-process: signals reach it from threads that predate it.
+wmr_add_test(test_interrupt_watch SOURCES test_interrupt_watch.cpp ${PROJECT_SOURCE_DIR}/app/cli/interrupt.cpp
+  LABELS unit;threads)
+
 # The command-line tool, run as a user runs it.
 wmr_add_test(test_cli SOURCES test_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/out_dir.cpp
   LIBS Boost::headers Threads::Threads LABELS integration)

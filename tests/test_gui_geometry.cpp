@@ -80,7 +80,7 @@ QStringList problems(gui::MainWindow& w, bool atDefaultSize) {
   // the bars alone need most of the window.)
   const QSize window = w.size(), mapSize = w.centralWidget()->size();
   if ((window.width() >= 800 && mapSize.width() < std::min(440, window.width() * 40 / 100)) ||
-      (window.height() >= 450 && mapSize.height() < std::min(270, window.height() * 30 / 100)))
+      (window.height() >= 450 && mapSize.height() < std::min(230, window.height() * 25 / 100)))
     out << QString("map squeezed to %1 x %2 px in a %3 x %4 window")
                .arg(mapSize.width()).arg(mapSize.height()).arg(window.width()).arg(window.height());
   // A dock on screen keeps room to show its content (it scrolls if short), and its title.

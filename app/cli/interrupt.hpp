@@ -4,11 +4,16 @@
 // outcome "interrupted", a sweep writes the cells that finished. A second signal exits at
 // once, with 128 + the signal, after `onSecond` (the robot's stop commands) has run.
 //
-// The signals are taken by a thread of the watch's own (sigtimedwait), so that what they
-// trigger runs in an ordinary context, never in a signal handler. Construct the watch before
-// any other thread starts (the robot link's, the runner's workers): threads inherit the
-// blocked signals, so that none of them is ended by one.
+// A handler (sigaction) only writes the signal's number into a pipe, whichever thread the
+// kernel picks, and a thread of the watch's own reads it, so that what a signal triggers runs
+// in an ordinary context, never in a signal handler. Handlers, not a blocked mask: a mask
+// holds only in the threads started after it, and on Debian 13 Open MPI (loaded with MUMPS)
+// starts threads before main, to which the kernel delivered SIGTERM with its default action.
+// A signal ignored when the watch starts (nohup, a shell's background job) stays ignored.
+// One watch at a time. Threading: construct and destroy on one thread; the callbacks run on
+// the watch's thread.
 #include <atomic>
+#include <csignal>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -18,7 +23,7 @@ namespace wmr::cli {
 class InterruptWatch {
  public:
   InterruptWatch();
-  ~InterruptWatch();  // restores the signal mask: a signal after the work ends kills as usual
+  ~InterruptWatch();  // restores the dispositions: a signal after the work ends kills as usual
   InterruptWatch(const InterruptWatch&) = delete;
   InterruptWatch& operator=(const InterruptWatch&) = delete;
 
@@ -49,6 +54,9 @@ class InterruptWatch {
   std::function<void()> second_;
   std::atomic<int> signal_{0};
   std::atomic<bool> done_{false};
+  int pipe_[2] = {-1, -1};
+  struct sigaction before_[2];  // SIGINT's and SIGTERM's dispositions before the watch
+  bool installed_[2] = {false, false};
   std::thread thread_;
 };
 

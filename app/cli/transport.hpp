@@ -16,8 +16,7 @@ int mpiJobSize();
 // Why this build cannot spread points over MPI ranks; empty when it can.
 std::string mpiUnavailable();
 // The job's ranks when mpiJobSize() > 1 (rank 0 hands out the points one at a time and
-// writes; MPI is initialised now, so make it after the InterruptWatch, whose blocked signals
-// MPI's threads then inherit), else `threads` threads. Throws std::runtime_error for a job of
+// writes; MPI is initialised now), else `threads` threads. Throws std::runtime_error for a job of
 // several ranks in a build without MPI, whose ranks would each run the whole study.
 std::unique_ptr<study::PointTransport> makeTransport(int threads);
 

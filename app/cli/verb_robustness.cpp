@@ -101,7 +101,7 @@ int robustness(const RobustnessArgs& a) {
   if (run.resume && run.journal.empty())
     throw UsageError("--resume: give the study's --journal FILE (or its --csv FILE, beside which it is kept)");
 
-  InterruptWatch interrupt;  // before MPI's threads, which inherit its blocked signals
+  InterruptWatch interrupt;
   const std::unique_ptr<study::PointTransport> transport =
       makeTransport(a.threads > 0 ? a.threads : study::defaultThreads());
   const bool writer = transport->writer();

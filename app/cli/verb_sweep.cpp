@@ -253,8 +253,7 @@ int sweep(const SweepArgs& args) {
   const SweepOptions o = sweepOptions(args);
   const study::StudyConfig& c = o.config;
   // Ctrl-C or SIGTERM cancels the running cells at their next step, from the watch's thread:
-  // a study stops within a second, not when its running cells end. Before MPI starts its
-  // threads, which inherit the watch's blocked signals.
+  // a study stops within a second, not when its running cells end.
   InterruptWatch interrupt;
   const std::unique_ptr<study::PointTransport> transport = makeTransport(o.threads);
   const bool writer = transport->writer();

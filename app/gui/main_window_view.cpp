@@ -101,7 +101,7 @@ void MainWindow::arrangeDocks() {
 void MainWindow::keepMapRoom() {
   const QSize own(160, 90);  // the map's own minimum (widgets/map/map_view.cpp)
   map_->setMinimumSize(width() >= 800 ? std::max(own.width(), std::min(480, width() * 45 / 100)) : own.width(),
-                       height() >= 450 ? std::max(own.height(), std::min(300, height() * 35 / 100)) : own.height());
+                       height() >= 450 ? std::max(own.height(), std::min(260, height() * 30 / 100)) : own.height());
 }
 
 void MainWindow::buildViewSupport() {
