@@ -142,24 +142,31 @@ void MainWindow::showEvent(QShowEvent* e) {
 void MainWindow::unclipDocks() {
   // Presentation mode keeps the map large; its panels scroll (main_window_view.cpp).
   if (presentation()) return;
-  // What each panel misses of its content (its scroll bars' ranges); docks that share a tab
-  // group share one size, so the group takes the largest need of its members.
-  std::map<QDockWidget*, QSize> need;
-  for (QDockWidget* d : findChildren<QDockWidget*>()) {
-    auto* area = qobject_cast<QScrollArea*>(d->widget());
-    if (!area || !area->widget() || d->isFloating() || d->isHidden()) continue;
-    need[d] = {area->horizontalScrollBar()->maximum(), area->verticalScrollBar()->maximum()};
+  // resizeDocks may give a dock less than it was asked for (seen at 1600 x 1000: the plots
+  // asked 263 px and got 260, 1 px short of their content), so ask again, for more each
+  // time, until nothing scrolls; the layout runs at once, so each pass measures the last.
+  for (int pass = 0, extra = 0; pass < 6; ++pass, extra = 2 * extra + 4) {
+    // What each panel misses of its content (its scroll bars' ranges); docks that share a
+    // tab group share one size, so the group takes the largest need of its members.
+    std::map<QDockWidget*, QSize> need;
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+      auto* area = qobject_cast<QScrollArea*>(d->widget());
+      if (!area || !area->widget() || d->isFloating() || d->isHidden()) continue;
+      need[d] = {area->horizontalScrollBar()->maximum(), area->verticalScrollBar()->maximum()};
+    }
+    QList<QDockWidget*> wide, tall;
+    QList<int> widths, heights;
+    for (auto [d, n] : need) {
+      for (QDockWidget* other : tabifiedDockWidgets(d))
+        if (auto it = need.find(other); it != need.end()) n = n.expandedTo(it->second);
+      if (n.width() > 0) wide << d, widths << d->width() + n.width() + 2 + extra;
+      if (n.height() > 0) tall << d, heights << d->height() + n.height() + 2 + extra;
+    }
+    if (wide.isEmpty() && tall.isEmpty()) return;
+    if (!wide.isEmpty()) resizeDocks(wide, widths, Qt::Horizontal);
+    if (!tall.isEmpty()) resizeDocks(tall, heights, Qt::Vertical);
+    layout()->activate();
   }
-  QList<QDockWidget*> wide, tall;
-  QList<int> widths, heights;
-  for (auto [d, n] : need) {
-    for (QDockWidget* other : tabifiedDockWidgets(d))
-      if (auto it = need.find(other); it != need.end()) n = n.expandedTo(it->second);
-    if (n.width() > 0) wide << d, widths << d->width() + n.width() + 2;
-    if (n.height() > 0) tall << d, heights << d->height() + n.height() + 2;
-  }
-  if (!wide.isEmpty()) resizeDocks(wide, widths, Qt::Horizontal);
-  if (!tall.isEmpty()) resizeDocks(tall, heights, Qt::Vertical);
 }
 
 void MainWindow::buildDocks() {
