@@ -31,7 +31,7 @@ endfunction()
 add_executable(wmr-nmpc-cli
   cli/main.cpp cli/verbs.cpp cli/verb_catalogue.cpp
   cli/common.cpp cli/interrupt.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/out_dir.cpp cli/verb_bench.cpp cli/verb_sweep.cpp
-  cli/verb_robustness.cpp cli/progress_line.cpp cli/study_run.cpp cli/transport_common.cpp)
+  cli/verb_robustness.cpp cli/verb_lesson.cpp cli/lesson_paths.cpp cli/progress_line.cpp cli/study_run.cpp cli/transport_common.cpp)
 target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core wmr_command_line)
 # sweep and robustness over MPI's ranks (cli/transport_mpi.cpp) when Open MPI is found:

@@ -38,13 +38,15 @@ endif()
 set(WMR_RELEASE_DATE "2026-12-16" CACHE STRING "Date of release ${PROJECT_VERSION} (AppStream)")
 set(WMR_APP_ID "org.wmrnmpclab.WmrNmpcLab")  # AppStream id and desktop file name
 set(WMR_SCENARIO_DIR "${CMAKE_INSTALL_DATADIR}/wmr-nmpc/scenarios")
+set(WMR_LESSON_DIR "${CMAKE_INSTALL_DATADIR}/wmr-nmpc-lab/lessons")
 
 install(TARGETS wmr-nmpc-cli pioneer-emu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # What the help and the man pages point to (app/common/command_line.cpp): the installed docs
 # and example scenarios, not the source tree's.
 target_compile_definitions(wmr_command_line PRIVATE
   WMR_INSTALL_DOCDIR="${CMAKE_INSTALL_FULL_DOCDIR}"
-  WMR_INSTALL_SCENARIO_DIR="${CMAKE_INSTALL_PREFIX}/${WMR_SCENARIO_DIR}")
+  WMR_INSTALL_SCENARIO_DIR="${CMAKE_INSTALL_PREFIX}/${WMR_SCENARIO_DIR}"
+  WMR_INSTALL_LESSON_DIR="${CMAKE_INSTALL_PREFIX}/${WMR_LESSON_DIR}")
 
 # Example scenario files (docs/scenario-format.md), named NAME.wmr.json for the MIME type:
 # the catalogue's, written at build time from its code by a build tool
@@ -62,6 +64,20 @@ add_custom_command(OUTPUT ${wmr_catalogue_dir}/.written
 add_custom_target(wmr-catalogue-files ALL DEPENDS ${wmr_catalogue_dir}/.written)
 install(DIRECTORY ${wmr_catalogue_dir}/ ${PROJECT_SOURCE_DIR}/resources/scenarios/
         DESTINATION ${WMR_SCENARIO_DIR} FILES_MATCHING PATTERN "*.wmr.json")
+
+# The guided lessons (docs/lessons-format.md): a folder each, installed as they are in
+# resources/lessons, and copied into the build tree (build/lessons) at every build, where the
+# uninstalled programs and the tests find them.
+file(GLOB_RECURSE wmr_lesson_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/lessons/*)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/lessons/.copied
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${PROJECT_BINARY_DIR}/lessons
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/resources/lessons ${PROJECT_BINARY_DIR}/lessons
+  COMMAND ${CMAKE_COMMAND} -E touch ${PROJECT_BINARY_DIR}/lessons/.copied
+  DEPENDS ${wmr_lesson_sources}
+  COMMENT "Copying the lessons into the build tree")
+add_custom_target(wmr-lesson-files ALL DEPENDS ${PROJECT_BINARY_DIR}/lessons/.copied)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/lessons/ DESTINATION ${WMR_LESSON_DIR}
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.md" PATTERN "*.png")
 
 # The docs with their screenshots and figures, as in docs/ (their links are relative), and
 # the README with its links to docs/ made relative to the folder they now share.

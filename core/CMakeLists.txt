@@ -79,9 +79,12 @@ wmr_layer(experiment
   DEPS wmr_control wmr_nmpc wmr_riccati wmr_ocp wmr_scenario wmr_simulation wmr_model wmr_reference
        wmr_util wmr_stability
   SOURCES ${WMR_STUDY_SOURCES})
+# lesson: guided lessons as data (docs/lessons-format.md): the strict reader, the conditions
+# evaluated on the app's state, the setups, the answers, progress and its report.
+wmr_layer(lesson DEPS wmr_experiment)
 
 # wmr_core: every layer, for the executables and the widgets, which sit above all of them.
 add_library(wmr_core INTERFACE)
 target_link_libraries(wmr_core INTERFACE
   wmr_util wmr_model wmr_problem wmr_reference wmr_stability wmr_ocp wmr_control wmr_nmpc
-  wmr_riccati wmr_scenario wmr_simulation wmr_robot wmr_experiment)
+  wmr_riccati wmr_scenario wmr_simulation wmr_robot wmr_experiment wmr_lesson)

@@ -172,16 +172,16 @@ class TestCli : public QObject {
   // exist printed the main usage and exited 0.
   void unknownVerbIsAnErrorEvenWithHelp_data() {
     QTest::addColumn<QStringList>("args");
-    QTest::newRow("lesson --help") << QStringList{"lesson", "--help"};
-    QTest::newRow("lesson") << QStringList{"lesson"};
-    QTest::newRow("--help lesson") << QStringList{"--help", "lesson"};
-    QTest::newRow("lesson --version") << QStringList{"lesson", "--version"};
+    QTest::newRow("tutor --help") << QStringList{"tutor", "--help"};
+    QTest::newRow("tutor") << QStringList{"tutor"};
+    QTest::newRow("--help tutor") << QStringList{"--help", "tutor"};
+    QTest::newRow("tutor --version") << QStringList{"tutor", "--version"};
   }
   void unknownVerbIsAnErrorEvenWithHelp() {
     QFETCH(QStringList, args);
     const Result r = cli(args);
     QCOMPARE(r.code, 64);
-    QVERIFY2(r.err.contains("unknown verb 'lesson'"), qPrintable(r.err));
+    QVERIFY2(r.err.contains("unknown verb 'tutor'"), qPrintable(r.err));
     QVERIFY(r.out.isEmpty());
     QCOMPARE(cli({"run", "--help"}).code, 0);  // a verb's help is still help
   }

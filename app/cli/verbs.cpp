@@ -23,6 +23,10 @@ const std::vector<Verb>& verbs() {
        "seeded random starts around a parking goal under the designs, solvers and horizons compared, "
        "paired: a summary table, every loop, a map",
        defineRobustness},
+      {"lesson",
+       "check a guided lesson's folder (every setup applies, every choice and check evaluates on a real run, "
+       "every file exists) or list the installed lessons",
+       defineLesson},
   };
   return list;
 }

@@ -32,5 +32,6 @@ VerbAction defineReproduce(CLI::App& verb);
 VerbAction defineBench(CLI::App& verb);
 VerbAction defineSweep(CLI::App& verb);
 VerbAction defineRobustness(CLI::App& verb);
+VerbAction defineLesson(CLI::App& verb);
 
 }  // namespace wmr::cli

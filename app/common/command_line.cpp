@@ -163,11 +163,12 @@ void manParagraphs(std::ostream& os, const std::string& text) {
 std::string synopsis(const CLI::App& app) { return app.get_name() + synopsisTail(app); }
 
 // The install dirs, from cmake/Install.cmake.
-#if !defined(WMR_INSTALL_DOCDIR) || !defined(WMR_INSTALL_SCENARIO_DIR)
-#error "WMR_INSTALL_DOCDIR and WMR_INSTALL_SCENARIO_DIR come from cmake/Install.cmake"
+#if !defined(WMR_INSTALL_DOCDIR) || !defined(WMR_INSTALL_SCENARIO_DIR) || !defined(WMR_INSTALL_LESSON_DIR)
+#error "WMR_INSTALL_DOCDIR, WMR_INSTALL_SCENARIO_DIR and WMR_INSTALL_LESSON_DIR come from cmake/Install.cmake"
 #endif
 std::string installedDocs() { return WMR_INSTALL_DOCDIR; }
 std::string installedScenarios() { return WMR_INSTALL_SCENARIO_DIR; }
+std::string installedLessons() { return WMR_INSTALL_LESSON_DIR; }
 
 Program::Program(CLI::App& app, ManInfo man) : app_(app), man_(std::move(man)) {
   app_.formatter(std::make_shared<HelpFormatter>());
@@ -257,6 +258,12 @@ std::string manPage(const CLI::App& app, const ManInfo& man) {
       // The marker lets tests/test_cli.cpp compare this section with `VERB --help`.
       os << ".\\\" verb: " << v->get_name() << "\n"
          << ".SS \"" << roff(name + " " + synopsis(*v)) << "\"\n" << roff(v->get_description()) << "\n";
+      // A verb's positional arguments, as its help lists them.
+      if (const auto args = positionals(*v); !args.empty()) {
+        os << ".PP\nArguments:\n";
+        for (const CLI::Option* o : args)
+          os << ".TP\n\\fI" << roff(o->get_type_name()) << "\\fR\n" << roff(o->get_description()) << "\n";
+      }
       manOptions(os, *v, f);
       if (const std::string footer = v->get_footer(); !footer.empty()) {
         os << ".PP\n";

@@ -42,6 +42,8 @@ struct ManInfo {
 // help and the man pages point to.
 std::string installedDocs();
 std::string installedScenarios();
+// The installed lessons (share/wmr-nmpc-lab/lessons, docs/lessons-format.md).
+std::string installedLessons();
 
 class Program {
  public:

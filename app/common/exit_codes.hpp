@@ -39,7 +39,7 @@ inline constexpr std::array<Entry, 8> kTable = {{
     {kOk, "success"},
     {kControlFailed, "the run ran, but every solve failed: the robot got the fallback (a stop), not the design's control; the log and metrics are written"},
     {kUsage, "usage error: unknown verb or option, a value out of range, a missing option, an output that cannot be written"},
-    {kDataError, "data error: an unknown scenario name, a file that is not a valid scenario, weights that admit no stability report"},
+    {kDataError, "data error: an unknown scenario name, a file that is not a valid scenario, weights that admit no stability report, a lesson that is not well formed"},
     {kRobotFault, "robot fault: the robot could not be reached or failed during the run"},
     {kFailure, "failure while running, e.g. a write that did not complete"},
     {kInterrupted, "interrupted by Ctrl-C (SIGINT): a run stopped its robot and finished its log with the outcome interrupted, a sweep or robustness study wrote the points finished so far, which a resumed run keeps"},
