@@ -104,6 +104,22 @@ class TestLesson : public QObject {
     row("duration range", "\"duration\": 6", "\"duration\": -1", "steps[0].setup.duration", "out of range");
     row("highlight unknown", "\"stability\"]", "\"stabilty\"]", "steps[0].setup.highlight[1]", "unknown id 'stabilty'");
     row("setup member", "\"duration\": 6", "\"duration\": 6, \"speed\": 2", "steps[0].setup.speed", "unknown member");
+    // One per object that a reader checks: each used to throw from the reader's destructor,
+    // which leaked the object being returned with g++ 12 (core/scenario/json_reader.hpp).
+    row("step member", "\"title\": \"Park\",", "\"title\": \"Park\", \"titel\": \"x\",", "steps[0].titel",
+        "unknown member");
+    row("question member", "\"prompt\": \"Where", "\"promt\": 1, \"prompt\": \"Where",
+        "steps[0].question.promt", "unknown member");
+    row("choice member", "{\"text\": \"at the goal\",", "{\"text\": \"at the goal\", \"right\": true,",
+        "steps[0].question.choices[0].right", "unknown member");
+    row("check member", "\"task\": \"Keep R.\",", "\"task\": \"Keep R.\", \"tsk\": 1,", "steps[0].check.tsk",
+        "unknown member");
+    row("condition member", "{\"stability\": \"17b\", \"holds\": true}",
+        "{\"stability\": \"17b\", \"holds\": true, \"hold\": true}", "steps[0].check.pass_when.all[0].hold",
+        "unknown member");
+    row("minimal member", "{\"stability\": \"17b\", \"holds\": true}",
+        "{\"minimal\": {\"param\": \"N\", \"holds\": {\"ran\": true}, \"stop\": 3}}",
+        "steps[0].check.pass_when.all[0].minimal.stop", "unknown member");
     row("question kind", "\"choices\"", "\"choice\"", "steps[0].question", "exactly one of choices and number");
     row("one choice", "{\"text\": \"at the goal\", \"correct_if\": {\"metric\": \"e_mm\", \"below\": 1}},", "",
         "steps[0].question.choices", "at least two choices");

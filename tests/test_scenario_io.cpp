@@ -177,6 +177,14 @@ class TestScenarioIo : public QObject {
                                   << "whole number";
     QTest::newRow("unknown member") << "\"duration\"" << "\"durration\": 1, \"duration\"" << "durration"
                                     << "unknown member";
+    // Each object's reader: the check used to throw from its destructor, which leaked the
+    // object being returned with g++ 12 (core/scenario/json_reader.hpp).
+    QTest::newRow("controller member") << "\"alpha\": 4" << "\"alfa\": 4, \"alpha\": 4" << "controller.alfa"
+                                       << "unknown member";
+    QTest::newRow("bounds member") << "\"v_min\"" << "\"vmin\": 0, \"v_min\"" << "bounds.vmin" << "unknown member";
+    QTest::newRow("start member") << "\"start\": {" << "\"start\": {\"z\": 0, " << "start.z" << "unknown member";
+    QTest::newRow("reference member") << "\"type\": \"parking\"" << "\"type\": \"parking\", \"speed\": 1"
+                                      << "reference.speed" << "unknown member";
     QTest::newRow("short Q") << "\"Q\": [1, 1," << "\"Q\": [" << "controller.Q"
                              << "must have 3 entries";
     QTest::newRow("positive v_min") << "\"v_min\": -0.25" << "\"v_min\": 0.25" << "bounds.v_min"

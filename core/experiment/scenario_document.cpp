@@ -43,6 +43,7 @@ SolverOptions readSolver(const json::Document& v) {
   o.maxIterations = static_cast<int>(r.number("max_iterations", o.maxIterations, false, limits::kIterations, true));
   o.timeLimit = r.number("time_limit", o.timeLimit, false, limits::kTimeLimit);
   o.ipoptOptionsFile = r.string("ipopt_options", o.ipoptOptionsFile, false);
+  r.finish();
   return o;
 }
 
@@ -69,6 +70,7 @@ SimulatorOptions readSimulator(const json::Document& v) {
   o.quantization = r.boolean("quantization", o.quantization);
   o.seed = static_cast<std::uint32_t>(r.number("seed", o.seed, false, limits::kSeed, true));
   o.substeps = static_cast<int>(r.number("substeps", o.substeps, false, limits::kSimulatorSubsteps, true));
+  r.finish();
   return o;
 }
 

@@ -148,7 +148,9 @@ ConditionPtr readCondition(const json::Document& v, const std::string& path) {
                                             "the closed loops that minimal runs");
     if (hasMinimal(*holds)) throw ScenarioError(m.field("holds"), "must not hold another minimal");
     c->children = {holds};
+    m.finish();
   }
+  r.finish();
   return c;
 }
 

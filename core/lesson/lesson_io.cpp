@@ -99,6 +99,7 @@ Setup readSetup(const json::Document& v, const std::string& path) {
         throw ScenarioError(index(r.field("highlight"), i), "unknown id '" + s.highlight[i] + "' (known: " + known + ")");
       }
   }
+  r.finish();
   return s;
 }
 
@@ -120,6 +121,7 @@ Question readQuestion(const json::Document& v, const std::string& path) {
       Choice ch;
       ch.text = text(c, "text", true);
       ch.correctIf = readCondition(c.required("correct_if"), c.field("correct_if"));
+      c.finish();
       q.choices.push_back(std::move(ch));
     }
   } else {
@@ -128,7 +130,9 @@ Question readQuestion(const json::Document& v, const std::string& path) {
     q.metric = readMetric(n.required("metric"), n.field("metric"));
     if (const json::Document* d = n.optional("design")) q.design = readDesign(*d, n.field("design"));
     q.tolerance = n.number("tolerance", 0, true, limits::Range{0.0, 1e300});
+    n.finish();
   }
+  r.finish();
   return q;
 }
 
@@ -139,6 +143,7 @@ Check readCheck(const json::Document& v, const std::string& path) {
   c.passWhen = readCondition(r.required("pass_when"), r.field("pass_when"));
   if (const json::Document* h = r.optional("hints")) c.hints = strings(*h, r.field("hints"));
   c.success = text(r, "success", true);
+  r.finish();
   return c;
 }
 
@@ -174,6 +179,7 @@ Step readStep(const json::Document& v, const std::string& path, const fs::path& 
     checkImages(folder, s.question->explanation, r.field("question") + ".explanation", l);
   }
   if (const json::Document* m = r.optional("check")) s.check = readCheck(*m, r.field("check"));
+  r.finish();
   return s;
 }
 
@@ -200,6 +206,7 @@ Lesson readManifest(const json::Document& doc, const fs::path& folder) {
   // A lesson starts from settings of its own, not from whatever the app had.
   if (!l.steps.front().setup.scenario)
     throw ScenarioError("steps[0].setup.scenario", "missing: the first step names the catalogue scenario the lesson starts from");
+  r.finish();
   return l;
 }
 

@@ -30,6 +30,7 @@ StepProgress readStep(const json::Document& v, const std::string& path, const St
   p.checkPassed = r.boolean("check_passed", false);
   if (p.checkPassed && !step.check) throw ScenarioError(r.field("check_passed"), "step '" + step.id + "' has no check");
   p.tries = int(r.number("tries", 0, false, limits::Range{0, 1e9}, true));
+  r.finish();
   return p;
 }
 
@@ -75,6 +76,7 @@ Progress progressFromJson(std::string_view text, const Lesson& l) {
                                        std::to_string(l.steps.size()) + " steps");
     for (std::size_t i = 0; i < steps.size(); ++i)
       p.steps.push_back(readStep(steps[i], "steps[" + std::to_string(i) + "]", l.steps[i]));
+    r.finish();
     return p;
   } catch (const json::ParseError& e) {
     throw LessonError("", e.path, e.reason);

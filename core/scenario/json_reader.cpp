@@ -13,10 +13,14 @@ JsonObjectReader::JsonObjectReader(const json::Document& v, std::string path) : 
     throw ScenarioError(path_.empty() ? "(document)" : path_, std::string("must be an object, got ") + v_.type_name());
 }
 
-JsonObjectReader::~JsonObjectReader() noexcept(false) {
-  if (std::uncaught_exceptions() > 0) return;
+void JsonObjectReader::finish() {
+  finished_ = true;
   for (const auto& [k, val] : v_.items())
     if (!used_.count(k)) throw ScenarioError(field(k), "unknown member");
+}
+
+JsonObjectReader::~JsonObjectReader() noexcept(false) {
+  if (!finished_ && std::uncaught_exceptions() == 0) finish();
 }
 
 std::string JsonObjectReader::field(const std::string& key) const {

@@ -17,7 +17,11 @@ class JsonObjectReader {
  public:
   // `path` is the object's own JSON path, empty for the document.
   JsonObjectReader(const json::Document& v, std::string path);
-  // Checks that every member was asked for, unless an error is already on its way.
+  // Checks that every member was asked for: call it before returning what was read. A value
+  // returned by copy elision while a destructor throws is never destroyed with g++ 12 (GCC
+  // bug 33799, fixed in 13), so the check the destructor still makes, if finish() was not
+  // called, would leak a refused object's strings and vectors there.
+  void finish();
   ~JsonObjectReader() noexcept(false);
 
   std::string field(const std::string& key) const;
@@ -42,6 +46,7 @@ class JsonObjectReader {
   const json::Document& v_;
   std::string path_;
   std::set<std::string> used_;
+  bool finished_ = false;
 };
 
 }  // namespace wmr

@@ -30,6 +30,7 @@ Pose readPose(const json::Document& v, const std::string& path) {
   p.x = r.number("x", 0, true, limits::kPosition);
   p.y = r.number("y", 0, true, limits::kPosition);
   p.theta = r.number("theta", 0, true, limits::kAngle);
+  r.finish();
   return p;
 }
 
@@ -44,6 +45,7 @@ ReferenceSpec readReference(const json::Document& v, const std::string& path) {
   if (type == "parking") {
     spec.kind = ReferenceKind::Parking;
     spec.goal = readPose(r.required("goal"), r.field("goal"));
+    r.finish();
     return spec;
   }
   if (type == "circle") {
@@ -71,6 +73,7 @@ ReferenceSpec readReference(const json::Document& v, const std::string& path) {
   p.py = r.number("py", p.py, all, limits::kAngle);
   if (p.ax * p.wx == 0.0 && p.ay * p.wy == 0.0)
     throw ScenarioError(path, "the trajectory does not move (ax*wx and ay*wy are both 0)");
+  r.finish();
   return spec;
 }
 
@@ -146,6 +149,7 @@ Scenario scenarioFromDocument(const json::Document& doc, const std::vector<std::
     s.weights = Weights{q[0], q[1], q[2], rr[0], rr[1]};
     s.gains.alpha = c.number("alpha", 0, true, limits::kGain);
     s.gains.beta = c.number("beta", 0, true, limits::kGain);
+    c.finish();
   }
   if (const json::Document* b = r.optional("bounds")) {
     Reader br(*b, "bounds");
@@ -154,9 +158,11 @@ Scenario scenarioFromDocument(const json::Document& doc, const std::vector<std::
     bo.vMax = br.number("v_max", bo.vMax, true, limits::kVMax);
     bo.omegaMin = br.number("omega_min", bo.omegaMin, true, limits::kOmegaMin);
     bo.omegaMax = br.number("omega_max", bo.omegaMax, true, limits::kOmegaMax);
+    br.finish();
   }
   if (s.duration < s.dt) throw ScenarioError("duration", "shorter than one step dt");
   if (auto e = limits::runSizeError(s)) throw ScenarioError("duration", *e);
+  r.finish();
   return s;
 }
 
