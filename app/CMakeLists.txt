@@ -80,6 +80,7 @@ add_library(wmr_gui_lib STATIC
   gui/settings_undo.cpp gui/run_loader.cpp
   gui/study_dock.cpp gui/study_session.cpp
   gui/help_pages.cpp
+  gui/hand_drive.cpp gui/lesson_dock.cpp gui/lesson_library.cpp gui/main_window_lessons.cpp
   ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.qrc)
 set_target_properties(wmr_gui_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(wmr_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})

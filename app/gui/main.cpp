@@ -22,6 +22,7 @@
 
 #include "app/common/command_line.hpp"
 #include "app/common/exit_codes.hpp"
+#include "app/gui/lesson_dock.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/robot_link.hpp"
 #include "app/gui/settings_json.hpp"
@@ -42,8 +43,9 @@ const std::map<std::string, DesignChoice> kDesigns = {{"compare", DesignChoice::
 const std::vector<std::string> kSpeeds = {"1", "2", "5", "10", "max"};
 
 struct Arguments {
-  std::string file, scenario, design, speed, robot, ipoptOptions, screenshot;
+  std::string file, scenario, design, speed, robot, ipoptOptions, screenshot, lesson;
   double screenshotDelay = 2.0;
+  int lessonStep = 0, lessonAnswer = 0;  // 1-based; 0: none given
   bool run = false, presentation = false;
 };
 
@@ -68,6 +70,16 @@ void define(CLI::App& app, Arguments& a) {
       ->type_name("FILE");
   app.add_flag("--presentation", a.presentation,
                "start in presentation mode (View > Presentation mode, Ctrl+Shift+P)");
+  app.add_option("--lesson", a.lesson, "open the lesson in DIR (a folder with lesson.json) at the step\n"
+                                        "its saved progress left")
+      ->type_name("DIR");
+  app.add_option("--lesson-step", a.lessonStep, "with --lesson: go to step K (1 is the first)")
+      ->type_name("K")
+      ->check(CLI::Range(1, 1000).description(""));
+  app.add_option("--lesson-answer", a.lessonAnswer, "with --lesson: answer the step's question with choice K\n"
+                                                    "(1 is the first) before any run")
+      ->type_name("K")
+      ->check(CLI::Range(1, 100).description(""));
   // scripts/screenshots.sh makes the user guide's screenshots with these.
   app.add_option("--screenshot", a.screenshot,
                  "write a PNG of the whole screen once the window has settled, then quit")
@@ -128,7 +140,8 @@ int main(int argc, char** argv) {
              "the app's settings (default XDG_CONFIG_HOME: ~/.config)"}},
            {{"0", "the window was closed"},
             {"64", "usage error: an unknown option, a value out of range, FILE and --scenario both"},
-            {"65", "data error: FILE or --scenario is no catalogue name and no valid scenario file"},
+            {"65", "data error: FILE or --scenario is no catalogue name and no valid scenario file, "
+                   "or --lesson DIR is no valid lesson"},
             {"69", "no display: neither DISPLAY nor WAYLAND_DISPLAY is set (and no QT_QPA_PLATFORM), "
                    "or the display cannot be opened"}}});
   Arguments args;
@@ -137,6 +150,8 @@ int main(int argc, char** argv) {
   if (!args.file.empty() && !args.scenario.empty())
     return program.usageError(cl, "a scenario file or --scenario, not both");
   if (!args.file.empty()) args.scenario = args.file;
+  if ((args.lessonStep || args.lessonAnswer) && args.lesson.empty())
+    return program.usageError(cl, "--lesson-step and --lesson-answer need --lesson DIR");
   // A scenario is resolved before the window, so that a typo is said where it was typed.
   std::optional<wmr::ScenarioDocument> scenario;
   if (!args.scenario.empty()) {
@@ -177,6 +192,15 @@ int main(int argc, char** argv) {
   }
   if (args.presentation) w.setPresentation(true);
   w.show();
+  if (!args.lesson.empty()) {
+    // A malformed lesson is said as a scenario is, with its file, field and reason.
+    if (const QString e = w.lessonDock()->openLesson(QString::fromStdString(args.lesson)); !e.isEmpty()) {
+      std::cerr << "wmr-nmpc: lesson error: " << e.toStdString() << "\n";
+      return wmr::exitcode::kDataError;
+    }
+    if (args.lessonStep) w.lessonDock()->goToStep(args.lessonStep - 1);
+    if (args.lessonAnswer) w.lessonDock()->answerChoice(args.lessonAnswer - 1);
+  }
   if (!args.screenshot.empty()) {
     const QString path = QString::fromStdString(args.screenshot);
     QTimer::singleShot(int(args.screenshotDelay * 1000), &w, [&w, path] {

@@ -98,6 +98,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // starts restore the saved geometry.
   resize(firstSize());
   buildDocks();
+  buildLessons();
   buildActions();
   buildRobotActions();
   buildFileSupport();
@@ -116,6 +117,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   undo_->markClean();
   defaultLayout_ = saveState();
   restoreLayout();
+  buildLessonsLayout();
 }
 
 MainWindow::~MainWindow() = default;

@@ -8,6 +8,7 @@
 #include <QPointer>
 #include <QProgressDialog>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "app/gui/plant_factory.hpp"
@@ -38,7 +39,9 @@ class TimePlotsPanel;
 
 namespace wmr::gui {
 
+class HandDrive;
 class HelpBrowser;
+class LessonDock;
 class RecentFiles;
 class RobotLink;
 class RunLoader;
@@ -126,6 +129,13 @@ class MainWindow : public QMainWindow {
   QAction* exportCsvAction() const { return exportCsvAct_; }
   QAction* exportPlotsAction() const { return exportPlotsAct_; }
   QAction* helpAction() const { return helpAct_; }
+  // main_window_lessons.cpp: guided lessons and driving by hand.
+  LessonDock* lessonDock() const { return lessons_; }
+  HandDrive* handDrive() const { return drive_; }
+  // A run of one lane driven by `controller` in place of the NMPC (driving by hand): the
+  // panels' scenario for `duration` s, in real time. False when the settings cannot run or
+  // a run is active.
+  bool startDrivenRun(std::unique_ptr<Controller> controller, double duration);
   // main_window_view.cpp: presentation mode (View menu, Ctrl+Shift+P), saved with the layout.
   QAction* presentationAction() const { return presentationAct_; }
   bool presentation() const;
@@ -187,6 +197,9 @@ class MainWindow : public QMainWindow {
   void arrangeDocks();
   QSize firstSize() const;  // the window's size at a first start on this screen
   void fitToScreen();
+  // main_window_lessons.cpp
+  void buildLessons();
+  void buildLessonsLayout();  // after the saved layout: no lesson and no drive at a start
   // main_window_robot.cpp: the robot's menu, toolbar actions, status line and run rules.
   void buildRobotActions();
   QStringList settingsErrors() const;  // the panels' own, robot or not
@@ -229,6 +242,8 @@ class MainWindow : public QMainWindow {
   QString scenarioPath_;  // the scenario file opened or saved last, for Save; empty: none
   std::vector<widgets::MetricsColumn> overlayColumns_;  // Table I of the overlaid runs
   StudyDock* study_ = nullptr;
+  LessonDock* lessons_ = nullptr;
+  HandDrive* drive_ = nullptr;
   QByteArray defaultLayout_;
   RunSession* session_ = nullptr;
   Scenario base_;  // name and description of the preset or file the panels started from

@@ -106,9 +106,13 @@ void MainWindow::buildMenus() {
   QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
   runMenu->addActions({runAct_, pauseAct_, stepAct_, stopAct_, resetAct_});
   runMenu->addAction(toggleAct_);
+  runMenu->addSeparator();
+  runMenu->addAction(drive_->action());
 
   QMenu* robotMenu = menuBar()->addMenu(tr("R&obot"));
   robotMenu->addActions({connectAct_, disconnectAct_});
+
+  menuBar()->addMenu(lessons_->menu());
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
@@ -119,6 +123,7 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(helpAct_);
+  help->addMenu(lessons_->menu());
   help->addAction(tr("&About WMR-NMPC Lab"), this, [this] { showAbout(this); });
   help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }

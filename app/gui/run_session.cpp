@@ -67,8 +67,11 @@ RunSession::~RunSession() {
 }
 
 void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions& options,
-                       const PlantSpec& plant, bool paused) {
+                       const PlantSpec& plant, bool paused,
+                       std::vector<std::unique_ptr<Controller>> controllers) {
   if (scenarios.empty()) throw std::invalid_argument("a run needs at least one scenario");
+  if (!controllers.empty() && controllers.size() != scenarios.size())
+    throw std::invalid_argument("a run's controllers are one per lane");
   std::vector<TerminalDesign> designs;
   for (const Scenario& s : scenarios) designs.push_back(s.design);
   reset(designs);
@@ -81,9 +84,10 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
   run->generation = gen;
   run->scenarios = scenarios;
   std::vector<RunLane> lanes;
-  for (const Scenario& s : scenarios) {
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = scenarios[i];
     run->plants.push_back(makePlant(plant));
-    lanes.emplace_back(s, *run->plants.back());
+    lanes.emplace_back(s, *run->plants.back(), controllers.empty() ? nullptr : std::move(controllers[i]));
     RunDescription d;
     d.scenario = s;
     d.solver = options.solver;

@@ -1,0 +1,51 @@
+// Guided lessons (lesson_dock.*) and driving by hand (hand_drive.*) in the window: their docks
+// and the run that hand driving starts.
+#include <QDockWidget>
+#include <QStatusBar>
+
+#include "app/gui/hand_drive.hpp"
+#include "app/gui/lesson_dock.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/robot_link.hpp"
+#include "widgets/editors/controller_panel.hpp"
+
+namespace wmr::gui {
+
+void MainWindow::buildLessons() {
+  drive_ = new HandDrive(this);
+  lessons_ = new LessonDock(this);
+  // The lesson beside the map, above the stability panel; the drive pad below the panels.
+  auto* dStab = findChild<QDockWidget*>("dock-stability");
+  addDockWidget(Qt::RightDockWidgetArea, lessons_);
+  splitDockWidget(lessons_, dStab, Qt::Vertical);
+  addDockWidget(Qt::LeftDockWidgetArea, drive_->dock());
+  lessons_->hide();
+  drive_->dock()->hide();
+}
+
+void MainWindow::buildLessonsLayout() {
+  // A layout saved while a lesson was open would show an empty lesson panel.
+  lessons_->hide();
+  drive_->dock()->hide();
+}
+
+bool MainWindow::startDrivenRun(std::unique_ptr<Controller> controller, double duration) {
+  if (session_->active() || !validationErrors().isEmpty()) return false;
+  Scenario s = currentScenario();
+  s.duration = duration;
+  updatePreview();
+  RunOptions ro;
+  ro.paced = true;
+  ro.speed = 1.0;  // a person drives in real time, whatever the speed box says
+  ro.solver = currentSolverOptions();
+  ro.solver.realTime = robot_->connected();
+  statusBar()->clearMessage();
+  std::vector<std::unique_ptr<Controller>> controllers;
+  controllers.push_back(std::move(controller));
+  session_->start({s}, ro, currentPlant(), false, std::move(controllers));
+  prepareViews({s.design});
+  updateActions();
+  return true;
+}
+
+}  // namespace wmr::gui
