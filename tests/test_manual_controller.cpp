@@ -48,19 +48,19 @@ class TestManualController : public QObject {
     auto command = std::make_shared<ManualCommand>(kBounds);
     ManualController c(command, 0.1, 0.6, 2.0);  // 0.06 m/s and 0.2 rad/s per step
     for (int i = 0; i < 3; ++i) command->nudge(0.1, 0.1);
-    QCOMPARE(command->target(), Control(0.3, 0.3));
+    QVERIFY((command->target() - Control(0.3, 0.3)).norm() < 1e-12);
     StepResult r = c.solve(State::Zero(), 0.0, kRef);
     QVERIFY(std::abs(r.u(0) - 0.06) < 1e-12 && std::abs(r.u(1) - 0.2) < 1e-12);
     for (int k = 0; k < 10; ++k) r = c.solve(State::Zero(), 0.0, kRef);
     QVERIFY((r.u - Control(0.3, 0.3)).norm() < 1e-12);
     command->nudge(10.0, 10.0);  // far past (21): the bound
-    QCOMPARE(command->target(), Control(kBounds.vMax, kBounds.omegaMax));
+    QVERIFY(command->target() == Control(kBounds.vMax, kBounds.omegaMax));
     command->release(true, true);
-    QCOMPARE(command->target(), Control::Zero());
+    QVERIFY(command->target() == Control(0.0, 0.0));
     r = c.solve(State::Zero(), 0.0, kRef);
     QVERIFY(r.u(0) > 0.2 && r.u(0) < 0.3);  // slowing, not stopped at once
     for (int k = 0; k < 10; ++k) r = c.solve(State::Zero(), 0.0, kRef);
-    QCOMPARE(r.u, Control::Zero());
+    QVERIFY(r.u == Control(0.0, 0.0));
     c.reset();
     command->setTarget(Control(-1.0, 0.0));
     QCOMPARE(command->target()(0), kBounds.vMin);

@@ -118,6 +118,8 @@ void HandDrive::nudge(Direction d) {
 }
 
 void HandDrive::hold(Direction d, bool down) {
+  // A pad button pressed before the mode is on (a lesson's step shows the pad) starts it.
+  if (!command_ && down && !window_->session()->active()) setActive(true);
   if (!command_) return;
   bool& h = held_[int(d)];
   if (down == h) return;
@@ -146,7 +148,8 @@ bool HandDrive::eventFilter(QObject* o, QEvent* e) {
   if (!w || w->window() != window_) return false;
   auto* k = static_cast<QKeyEvent*>(e);
   const auto d = directionOf(k->key());
-  if (!d || k->modifiers() & ~Qt::KeypadModifier) return false;
+  const Qt::KeyboardModifiers mods = k->modifiers() & ~Qt::KeyboardModifiers(Qt::KeypadModifier);
+  if (!d || mods != Qt::NoModifier) return false;
   e->accept();
   if (t == QEvent::KeyPress && !k->isAutoRepeat()) hold(*d, true);
   if (t == QEvent::KeyRelease && !k->isAutoRepeat()) hold(*d, false);

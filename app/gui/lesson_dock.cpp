@@ -8,6 +8,7 @@
 #include <QInputDialog>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPageSize>
 #include <QPdfWriter>
 #include <QSaveFile>
 #include <QScrollArea>

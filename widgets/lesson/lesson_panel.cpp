@@ -165,6 +165,8 @@ void LessonPanel::setView(const LessonView& v) {
     if (newStep) {
       for (QAbstractButton* b : choices_->buttons()) {
         choices_->removeButton(b);
+        b->hide();
+        b->setParent(nullptr);  // gone from the panel now (findChild, the layout), deleted later
         b->deleteLater();
       }
       for (int i = 0; i < v.choices.size(); ++i) {
