@@ -4,7 +4,7 @@
 #   scripts/screenshots.sh NAME...      only those shots
 # Each shot is the app (build/app/wmr-nmpc; WMR_NMPC=... for another) alone on an Xvfb
 # screen of its own size, at its QT_SCALE_FACTOR, with settings of its own (the first
-# start's layout, never the user's), started with its options and --screenshot, which writes
+# start's layout and no lesson progress, never the user's), started with its options and --screenshot, which writes
 # the whole screen once the window has settled and quits. DISPLAY_NUMBER (default 91) is the
 # first X display tried.
 #
@@ -26,6 +26,8 @@ window-1280x800                1280x800  1  --speed max --run --screenshot-delay
 compare-forward-90-1280x800    1280x800  1  --speed max --run --screenshot-delay 12
 window-1024x768                1024x768  1  --speed max --run --screenshot-delay 12
 presentation-1920x1080-2       1920x1080 2  --presentation --run --screenshot-delay 7
+lesson-step                    1600x1000 1  --lesson build/lessons/03-terminal-equality --lesson-step 1 --screenshot-delay 3
+lesson-step-after-run          1600x1000 1  --lesson build/lessons/03-terminal-equality --lesson-step 1 --lesson-answer 1 --speed max --run --screenshot-delay 12
 '
 [ -x "$app" ] || { echo "screenshots.sh: no $app; build it first (scripts/build.sh)" >&2; exit 1; }
 command -v Xvfb >/dev/null || { echo "screenshots.sh: Xvfb is needed (apt install xvfb)" >&2; exit 1; }
@@ -42,9 +44,9 @@ shoot() {  # NAME SIZE SCALE OPTIONS...
   Xvfb ":$display" -screen 0 "${size}x24" -nolisten tcp >/dev/null 2>&1 &
   xvfb=$!
   sleep 1
-  rm -rf "$tmp/config"
+  rm -rf "$tmp/config" "$tmp/data"
   # shellcheck disable=SC2086 # the options are words of the table
-  XDG_CONFIG_HOME="$tmp/config" QT_SCALE_FACTOR="$scale" DISPLAY=":$display" \
+  XDG_CONFIG_HOME="$tmp/config" XDG_DATA_HOME="$tmp/data" QT_SCALE_FACTOR="$scale" DISPLAY=":$display" \
     "$app" "$@" --screenshot "$out/$name.png" </dev/null
   kill "$xvfb" 2>/dev/null || true
   wait "$xvfb" 2>/dev/null || true
