@@ -167,20 +167,20 @@ class TestGuiLessons : public QObject {
 
     // The check fails (forward-90's N is 30): a hint per failed try.
     QVERIFY(!labelShown(panel, "lessonHints"));
-    QTest::mouseClick(panel->checkButton(), Qt::LeftButton);
+    panel->checkButton()->click();
     QTRY_VERIFY_WITH_TIMEOUT(!d->checking(), 10000);
     QVERIFY(!d->progress().steps[0].checkPassed);
     QCOMPARE(d->progress().steps[0].tries, 1);
     QVERIFY(labelText(panel, "lessonCheckWhy").contains("N"));
     QVERIFY(labelText(panel, "lessonHints").contains("Open the Controller panel."));
     QVERIFY(!labelText(panel, "lessonHints").contains("Type 15"));
-    QTest::mouseClick(panel->checkButton(), Qt::LeftButton);
+    panel->checkButton()->click();
     QTRY_VERIFY_WITH_TIMEOUT(!d->checking(), 10000);
     QVERIFY(labelText(panel, "lessonHints").contains("Type 15 into N."));
     QVERIFY(!labelShown(panel, "lessonSuccess"));
     // Then it passes.
     test::typeInto(w.controllerPanel()->field("N"), "15");
-    QTest::mouseClick(panel->checkButton(), Qt::LeftButton);
+    panel->checkButton()->click();
     QTRY_VERIFY_WITH_TIMEOUT(!d->checking(), 10000);
     QVERIFY(d->progress().steps[0].checkPassed);
     QCOMPARE(d->progress().steps[0].tries, 3);
@@ -188,7 +188,7 @@ class TestGuiLessons : public QObject {
     QVERIFY(labelText(panel, "lessonSuccess").contains("A short horizon it is."));
 
     // Next: the second step's setup, and a question answered wrong before the run.
-    QTest::mouseClick(panel->nextButton(), Qt::LeftButton);
+    panel->nextButton()->click();
     QCOMPARE(d->progress().step, 1);
     QCOMPARE(w.controllerPanel()->designChoice(), DesignChoice::Region);
     QCOMPARE(*w.controllerPanel()->field("N")->value(), 10.0);
@@ -198,7 +198,7 @@ class TestGuiLessons : public QObject {
     auto* wrong = panel->findChild<QRadioButton*>("lessonChoice1");
     QVERIFY(wrong && wrong->text() == "at the goal");
     wrong->click();
-    QTest::mouseClick(panel->answerButton(), Qt::LeftButton);
+    panel->answerButton()->click();
     QCOMPARE(d->progress().steps[1].choice, std::optional<int>(1));
     QVERIFY(!d->progress().steps[1].answered);
     QVERIFY(labelText(panel, "lessonVerdict").contains("Now run it"));
@@ -218,7 +218,7 @@ class TestGuiLessons : public QObject {
     auto* right = panel->findChild<QRadioButton*>("lessonChoice0");
     QVERIFY(right && !right->isChecked() && right->isEnabled());
     right->click();
-    QTest::mouseClick(panel->answerButton(), Qt::LeftButton);
+    panel->answerButton()->click();
     runToEnd(w);
     QTRY_VERIFY_WITH_TIMEOUT(d->progress().steps[1].answered, 10000);
     QVERIFY(d->progress().steps[1].correct);

@@ -31,6 +31,7 @@
 #include "widgets/editors/simulator_panel.hpp"
 #include "widgets/lesson/highlight_frame.hpp"
 #include "widgets/lesson/lesson_panel.hpp"
+#include "widgets/map/map_view.hpp"
 #include "widgets/plots/time_plot.hpp"
 #include "widgets/plots/time_plots_panel.hpp"
 
@@ -213,9 +214,14 @@ void LessonDock::enterStep(int k) {
   setupError_.clear();
   refreshState();
   lesson::LessonState s = state_;
+  const lesson::Setup& setup = step().setup;
+  // A step that sets nothing (text, a question on the settings as they are) leaves the
+  // panels, the design choice included, as the student has them.
+  const bool setsSomething = setup.scenario || setup.design || setup.compare || !setup.params.empty() ||
+                             setup.solver || setup.realTimeIteration || setup.duration;
   try {
-    lesson::applySetup(step().setup, s);
-    applyToWindow(s);
+    lesson::applySetup(setup, s);
+    if (setsSomething) applyToWindow(s);
   } catch (const std::exception& e) {
     setupError_ = tr("This step's setup cannot be applied: %1").arg(qs(e.what()));
   }
@@ -238,19 +244,22 @@ void LessonDock::clearHighlights() {
 void LessonDock::highlight(const std::vector<std::string>& ids) {
   clearHighlights();
   const auto dock = [this](const char* name) { return window_->findChild<QDockWidget*>(name); };
-  const auto plots = [this](std::initializer_list<int> which) {
+  // The time plots by their export names (TimePlotsPanel::plotNames(), in plots()' order).
+  const auto plots = [this](std::initializer_list<const char*> which) {
     QList<QWidget*> out;
-    for (int i : which) out << window_->timePlots()->plots().at(std::size_t(i));
+    const auto& names = widgets::TimePlotsPanel::plotNames();
+    for (const char* n : which)
+      for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == QLatin1String(n)) out << window_->timePlots()->plots().at(i);
     return out;
   };
-  using P = widgets::TimePlotsPanel;
   for (const std::string& id : ids) {
     QList<QWidget*> targets;
     QDockWidget* raiseDock = nullptr;
     if (id == "map") targets << window_->mapView();
-    else if (id == "errors") targets = plots({P::kPosition, P::kHeading}), raiseDock = dock("dock-plots");
-    else if (id == "controls") targets = plots({P::kV, P::kOmega}), raiseDock = dock("dock-plots");
-    else if (id == "compute") targets = plots({P::kSolver}), raiseDock = dock("dock-plots");
+    else if (id == "errors") targets = plots({"position-error", "heading-error"}), raiseDock = dock("dock-plots");
+    else if (id == "controls") targets = plots({"v", "omega"}), raiseDock = dock("dock-plots");
+    else if (id == "compute") targets = plots({"computation"}), raiseDock = dock("dock-plots");
     else if (id == "stability") raiseDock = dock("dock-stability");
     else if (id == "controller") raiseDock = dock("dock-controller");
     else if (id == "experiment") raiseDock = dock("dock-experiment");

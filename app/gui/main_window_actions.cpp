@@ -17,6 +17,8 @@
 #include "app/gui/help.hpp"
 #include "app/gui/recent_files.hpp"
 #include "app/gui/main_window.hpp"
+#include "app/gui/hand_drive.hpp"
+#include "app/gui/lesson_dock.hpp"
 #include "app/gui/robot_link.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
