@@ -142,7 +142,7 @@ QString LessonDock::openLesson(const QString& dir) {
   progress_ = std::move(p);
   answerWhy_.clear();
   state_ = {};
-  runSettings_.reset();
+  runStart_.reset();
   show();
   raise();
   panel_->setView({});  // a new lesson: its text and choices set anew
@@ -314,9 +314,12 @@ bool LessonDock::refuseDuringRun() {
 void LessonDock::onSessionChanged() {
   RunSession* s = window_->session();
   const bool active = s->active();
-  if (active && !wasActive_) runSettings_ = windowSettings();
-  if (!active && wasActive_ && s->state() == RunSession::State::Finished && runSettings_) onRunFinished();
-  if (!active) runSettings_.reset();
+  if (active && !wasActive_) {
+    refreshState();
+    runStart_ = state_;
+  }
+  if (!active && wasActive_ && s->state() == RunSession::State::Finished && runStart_) onRunFinished();
+  if (!active) runStart_.reset();
   wasActive_ = active;
 }
 
@@ -327,8 +330,13 @@ void LessonDock::onRunFinished() {
     const Scenario& sc = s->scenario(i);
     lanes.push_back({sc.design, study::cellMetrics(sc, s->records(i), s->outcome(i))});
   }
-  state_.lastRun = std::move(lanes);
-  state_.lastRunSettings = *runSettings_;
+  // Recorded as of the run's start: its settings, design choice and solver.
+  lesson::LessonState ran = *runStart_;
+  lesson::recordRun(ran, std::move(lanes));
+  state_.lastRun = std::move(ran.lastRun);
+  state_.lastRunSettings = std::move(ran.lastRunSettings);
+  state_.lastRunCompare = ran.lastRunCompare;
+  state_.lastRunSolver = ran.lastRunSolver;
   if (!lesson_) return;
   judgeAnswer();
   updateView();

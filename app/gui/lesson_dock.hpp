@@ -106,7 +106,7 @@ class LessonDock : public QDockWidget {
   QMap<int, QString> answerWhy_;  // per step, this session's verdicts
   QStringList highlighted_;
   QList<QPointer<widgets::HighlightFrame>> frames_;
-  std::optional<study::CellSettings> runSettings_;  // the settings of the run in progress
+  std::optional<lesson::LessonState> runStart_;  // the state as the run in progress started
   bool wasActive_ = false;
   bool checking_ = false;
   int checkGeneration_ = 0;
