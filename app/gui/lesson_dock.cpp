@@ -16,6 +16,7 @@
 #include <QStatusBar>
 #include <QTextDocument>
 #include <QThreadPool>
+#include <QTimer>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -143,7 +144,16 @@ QString LessonDock::openLesson(const QString& dir) {
   answerWhy_.clear();
   state_ = {};
   runStart_.reset();
-  show();
+  if (isHidden()) {
+    show();
+    // The lesson is what the student reads: most of its column, the panels below it scroll
+    // (once the window has laid the dock out: a first show sets the docks' sizes itself).
+    QTimer::singleShot(100, this, [this] {
+      auto* below = window_->findChild<QDockWidget*>("dock-stability");
+      if (below && !below->isHidden() && window_->dockWidgetArea(below) == window_->dockWidgetArea(this))
+        window_->resizeDocks({this, below}, {window_->height() * 6 / 10, window_->height() * 3 / 10}, Qt::Vertical);
+    });
+  }
   raise();
   panel_->setView({});  // a new lesson: its text and choices set anew
   goToStep(progress_.step);

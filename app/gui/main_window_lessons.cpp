@@ -14,11 +14,12 @@ namespace wmr::gui {
 void MainWindow::buildLessons() {
   drive_ = new HandDrive(this);
   lessons_ = new LessonDock(this);
-  // The lesson beside the map, above the stability panel; the drive pad below the panels.
+  // The lesson beside the map, above the stability panel; the drive pad a tab beside the
+  // controller, so that driving takes no room from the map.
   auto* dStab = findChild<QDockWidget*>("dock-stability");
   addDockWidget(Qt::RightDockWidgetArea, lessons_);
   splitDockWidget(lessons_, dStab, Qt::Vertical);
-  addDockWidget(Qt::LeftDockWidgetArea, drive_->dock());
+  tabifyDockWidget(findChild<QDockWidget*>("dock-simulator"), drive_->dock());
   lessons_->hide();
   drive_->dock()->hide();
 }

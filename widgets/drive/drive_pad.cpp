@@ -31,6 +31,7 @@ DrivePad::DrivePad(QWidget* parent) : QWidget(parent) {
     auto* p = new QPushButton(QString::fromUtf8(b.text));
     p->setObjectName(b.name);
     p->setMinimumSize(48, 40);
+    p->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
     p->setFocusPolicy(Qt::NoFocus);  // the arrow keys stay the window's
     connect(p, &QPushButton::pressed, this, [this, d = b.d] { emit held(d, true); });
     connect(p, &QPushButton::released, this, [this, d = b.d] { emit held(d, false); });
@@ -41,9 +42,11 @@ DrivePad::DrivePad(QWidget* parent) : QWidget(parent) {
   stop->setObjectName("driveStop");
   stop->setToolTip(tr("Slow to a stop"));
   stop->setMinimumSize(48, 40);
+  stop->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   stop->setFocusPolicy(Qt::NoFocus);
   connect(stop, &QPushButton::clicked, this, &DrivePad::stopRequested);
   grid->addWidget(stop, 1, 1);
+  grid->setColumnStretch(3, 1);  // the pad keeps its size; the room is left of nothing
   top->addLayout(grid);
   readout_ = new QLabel;
   readout_->setObjectName("driveReadout");
