@@ -250,6 +250,7 @@ class TestGuiHelp : public QObject {
         {"dock-simulator", "Simulator panel"},   {"dock-stability", "Stability panel"},
         {"dock-plots", "Time plots"},            {"dock-metrics", "Metrics"},
         {"dock-study", "Parameter studies (the Study dock)"},
+        {"dock-lesson", "Guided lessons"},      {"dock-drive", "Driving by hand"},
         {"toolbar-run", "Running"},              {"toolbar-scrub", "Scrubbing a run"},
         {"toolbar-robot", "Connect to a robot"}, {"mapView", "Map"}};
     QStringList panels;

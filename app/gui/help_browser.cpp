@@ -374,6 +374,7 @@ QString helpSectionFor(const QWidget* w) {
       {"dock-simulator", "Simulator panel"},   {"dock-stability", "Stability panel"},
       {"dock-plots", "Time plots"},            {"dock-metrics", "Metrics"},
       {"dock-study", "Parameter studies (the Study dock)"},
+      {"dock-lesson", "Guided lessons"},      {"dock-drive", "Driving by hand"},
       {"mapView", "Map"},                      {"toolbar-scrub", "Scrubbing a run"},
       {"toolbar-run", "Running"},             {"toolbar-robot", "Connect to a robot"}};
   for (const QWidget* p = w; p; p = p->parentWidget())
