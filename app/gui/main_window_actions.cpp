@@ -17,6 +17,8 @@
 #include "app/gui/help.hpp"
 #include "app/gui/recent_files.hpp"
 #include "app/gui/main_window.hpp"
+#include "app/gui/hand_drive.hpp"
+#include "app/gui/lesson_dock.hpp"
 #include "app/gui/robot_link.hpp"
 #include "core/scenario/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
@@ -106,9 +108,13 @@ void MainWindow::buildMenus() {
   QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
   runMenu->addActions({runAct_, pauseAct_, stepAct_, stopAct_, resetAct_});
   runMenu->addAction(toggleAct_);
+  runMenu->addSeparator();
+  runMenu->addAction(drive_->action());
 
   QMenu* robotMenu = menuBar()->addMenu(tr("R&obot"));
   robotMenu->addActions({connectAct_, disconnectAct_});
+
+  menuBar()->addMenu(lessons_->menu());
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
@@ -119,6 +125,7 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(helpAct_);
+  help->addMenu(lessons_->menu());
   help->addAction(tr("&About WMR-NMPC Lab"), this, [this] { showAbout(this); });
   help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }
