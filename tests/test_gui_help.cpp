@@ -252,7 +252,7 @@ class TestGuiHelp : public QObject {
         {"dock-study", "Parameter studies (the Study dock)"},
         {"dock-lesson", "Guided lessons"},      {"dock-drive", "Driving by hand"},
         {"toolbar-run", "Running"},              {"toolbar-scrub", "Scrubbing a run"},
-        {"toolbar-robot", "Connect to a robot"}, {"mapView", "Map"}};
+        {"toolbar-robot", "Connect to a robot"}, {"toolbar-lessons", "Guided lessons"}, {"mapView", "Map"}};
     QStringList panels;
     for (const QDockWidget* d : w.findChildren<QDockWidget*>()) panels << d->objectName();
     for (const QToolBar* t : w.findChildren<QToolBar*>()) panels << t->objectName();

@@ -11,11 +11,13 @@
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTextBrowser>
+#include <QToolButton>
 #include <cmath>
 
 #include "app/gui/hand_drive.hpp"
@@ -138,6 +140,29 @@ class TestGuiLessons : public QObject {
     drive->action()->trigger();
     QVERIFY(!drive->active());
     QTRY_VERIFY_WITH_TIMEOUT(!w.session()->active(), 10000);
+  }
+
+  // A student who opens the app sees the lessons beside Run: the button's menu lists the
+  // shipped lessons by title, and one of them opens the lesson panel at its first step.
+  void lessonsButtonOpensAShippedLesson() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* button = w.findChild<QToolButton*>("lessonsButton");
+    QVERIFY(button);
+    QVERIFY(button->isVisible());
+    QVERIFY(QRect(QPoint(0, 0), w.size()).contains(QRect(button->mapTo(&w, QPoint(0, 0)), button->size())));
+    QMenu* menu = button->menu();
+    QVERIFY(menu);
+    emit menu->aboutToShow();
+    QStringList titles;
+    for (QAction* a : menu->actions()) titles << a->text();
+    QVERIFY2(titles.contains("The robot and its error"), qPrintable(titles.join(" | ")));
+    QVERIFY2(titles.contains("Real time"), qPrintable(titles.join(" | ")));
+    menu->actions().front()->trigger();
+    QVERIFY(w.lessonDock()->isVisible());
+    QCOMPARE(w.lessonDock()->progress().step, 0);
+    w.lessonDock()->closeLesson();
   }
 
   void stepsThroughALesson() {

@@ -376,7 +376,8 @@ QString helpSectionFor(const QWidget* w) {
       {"dock-study", "Parameter studies (the Study dock)"},
       {"dock-lesson", "Guided lessons"},      {"dock-drive", "Driving by hand"},
       {"mapView", "Map"},                      {"toolbar-scrub", "Scrubbing a run"},
-      {"toolbar-run", "Running"},             {"toolbar-robot", "Connect to a robot"}};
+      {"toolbar-run", "Running"},             {"toolbar-robot", "Connect to a robot"},
+      {"toolbar-lessons", "Guided lessons"}};
   for (const QWidget* p = w; p; p = p->parentWidget())
     for (const auto& [name, heading] : byName)
       if (p->objectName() == name) return heading;

@@ -101,6 +101,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildLessons();
   buildActions();
   buildRobotActions();
+  buildLessonsToolBar();
   buildFileSupport();
   buildViewSupport();
   buildMenus();

@@ -200,6 +200,7 @@ class MainWindow : public QMainWindow {
   void fitToScreen();
   // main_window_lessons.cpp
   void buildLessons();
+  void buildLessonsToolBar();  // the Lessons button: the lessons a student sees at a start
   void buildLessonsLayout();  // after the saved layout: no lesson and no drive at a start
   // main_window_robot.cpp: the robot's menu, toolbar actions, status line and run rules.
   void buildRobotActions();

@@ -2,6 +2,9 @@
 // and the run that hand driving starts.
 #include <QDockWidget>
 #include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QToolButton>
 
 #include "app/gui/hand_drive.hpp"
 #include "app/gui/lesson_dock.hpp"
@@ -22,6 +25,22 @@ void MainWindow::buildLessons() {
   tabifyDockWidget(findChild<QDockWidget*>("dock-simulator"), drive_->dock());
   lessons_->hide();
   drive_->dock()->hide();
+}
+
+// The Lessons menu as a button beside Run and the robot's: a student who opens the app sees
+// where the lessons are without looking through the menus.
+void MainWindow::buildLessonsToolBar() {
+  auto* button = new QToolButton;
+  button->setObjectName("lessonsButton");
+  button->setText(tr("Lessons"));
+  button->setIcon(style()->standardIcon(QStyle::SP_FileDialogInfoView));
+  button->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  button->setPopupMode(QToolButton::InstantPopup);
+  button->setMenu(lessons_->menu());
+  button->setToolTip(tr("Guided lessons: the paper's argument as experiments to predict, run and check"));
+  auto* tb = addToolBar(tr("Lessons"));
+  tb->setObjectName("toolbar-lessons");
+  tb->addWidget(button);
 }
 
 void MainWindow::buildLessonsLayout() {
