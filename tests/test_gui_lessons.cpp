@@ -55,7 +55,7 @@ const char* kManifest = R"({
       "setup": { "scenario": "forward-90", "design": "region", "params": {"N": 10}, "duration": 3,
                  "solver": "riccati", "highlight": ["metrics"] },
       "question": { "prompt": "Where is the robot after 3 s?",
-                    "choices": [ {"text": "far from the goal", "correct_if": {"metric": "e_mm", "above": 100}},
+                    "choices": [ {"text": "far from the goal: at 0.6 m/s at most, and with a turn to make on the way, three seconds are not enough to cover the 2.8 m to it", "correct_if": {"metric": "e_mm", "above": 100}},
                                  {"text": "at the goal", "correct_if": {"metric": "e_mm", "at_most": 100}} ],
                     "explanation": "At 0.6 m/s it cannot cover 2.8 m in 3 s." } }
   ]
@@ -221,7 +221,16 @@ class TestGuiLessons : public QObject {
     QCOMPARE(w.currentSolverOptions().solver, std::string("riccati"));
     QCOMPARE(d->highlighted(), QStringList({"metrics"}));
     auto* wrong = panel->findChild<QRadioButton*>("lessonChoice1");
-    QVERIFY(wrong && wrong->text() == "at the goal");
+    QVERIFY(wrong && labelText(panel, "lessonChoiceText1") == "at the goal");
+    // A long choice wraps: it asks the panel for less width than its text's one line (a radio
+    // button's own text never wraps, and widened the panel past its dock).
+    auto* longChoice = panel->findChild<QLabel*>("lessonChoiceText0");
+    QVERIFY(longChoice && longChoice->wordWrap());
+    QVERIFY(longChoice->parentWidget()->minimumSizeHint().width() <
+            QFontMetrics(longChoice->font()).horizontalAdvance(longChoice->text()) / 3);
+    // Its text selects it, as a radio button's own text would.
+    QTest::mouseClick(panel->findChild<QLabel*>("lessonChoiceText0"), Qt::LeftButton);
+    QVERIFY(panel->findChild<QRadioButton*>("lessonChoice0")->isChecked());
     wrong->click();
     panel->answerButton()->click();
     QCOMPARE(d->progress().steps[1].choice, std::optional<int>(1));
@@ -277,7 +286,7 @@ class TestGuiLessons : public QObject {
     const QString text = QString::fromUtf8(f.readAll());
     QVERIFY(text.contains("Ada Lovelace"));
     QVERIFY(text.contains("A lesson of the GUI suite"));
-    QVERIFY(text.contains("far from the goal"));  // the answer given
+    QVERIFY(text.contains("far from the goal:"));  // the answer given
     d->exportReport(pdf, "Ada Lovelace");
     QFile p(pdf);
     QVERIFY(p.open(QIODevice::ReadOnly));

@@ -1,6 +1,7 @@
 #include "widgets/lesson/lesson_panel.hpp"
 
 #include <QButtonGroup>
+#include <QEvent>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -165,15 +166,29 @@ void LessonPanel::setView(const LessonView& v) {
     if (newStep) {
       for (QAbstractButton* b : choices_->buttons()) {
         choices_->removeButton(b);
-        b->hide();
-        b->setParent(nullptr);  // gone from the panel now (findChild, the layout), deleted later
-        b->deleteLater();
+        QWidget* row = b->parentWidget();
+        row->hide();
+        row->setParent(nullptr);  // gone from the panel now (findChild, the layout), deleted later
+        row->deleteLater();
       }
+      // A radio button's own text never wraps: a long choice would widen the panel past its
+      // dock and cut the text. The text is a wrapping label beside the button instead.
       for (int i = 0; i < v.choices.size(); ++i) {
-        auto* r = new QRadioButton(v.choices[i]);
+        auto* row = new QWidget;
+        auto* h = new QHBoxLayout(row);
+        h->setContentsMargins(0, 0, 0, 0);
+        auto* r = new QRadioButton;
         r->setObjectName(QStringLiteral("lessonChoice%1").arg(i));
+        r->setAccessibleName(v.choices[i]);
+        auto* text = new QLabel(v.choices[i]);
+        text->setObjectName(QStringLiteral("lessonChoiceText%1").arg(i));
+        text->setWordWrap(true);
+        text->setProperty("lessonChoice", i);
+        text->installEventFilter(this);
+        h->addWidget(r, 0, Qt::AlignTop);
+        h->addWidget(text, 1);
         choices_->addButton(r, i);
-        choiceLayout_->addWidget(r);
+        choiceLayout_->addWidget(row);
       }
       number_->setText(v.number ? significantText(*v.number) : QString());
     }
@@ -186,7 +201,7 @@ void LessonPanel::setView(const LessonView& v) {
     }
     choiceBox_->setVisible(!v.numberQuestion);
     number_->setVisible(v.numberQuestion);
-    for (QAbstractButton* b : choices_->buttons()) b->setEnabled(!v.answered);
+    for (QAbstractButton* b : choices_->buttons()) b->parentWidget()->setEnabled(!v.answered);
     number_->setEnabled(!v.answered);
     answer_->setEnabled(!v.answered);
     QString verdict = v.answerNote;
@@ -215,6 +230,14 @@ void LessonPanel::setView(const LessonView& v) {
     success_->setText(v.passed ? v.success : QString());
     success_->setVisible(v.passed && !v.success.isEmpty());
   }
+}
+
+bool LessonPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::MouseButtonRelease) {
+    const QVariant i = watched->property("lessonChoice");
+    if (QAbstractButton* b = i.isValid() ? choices_->button(i.toInt()) : nullptr; b && b->isEnabled()) b->click();
+  }
+  return QWidget::eventFilter(watched, event);
 }
 
 }  // namespace wmr::widgets

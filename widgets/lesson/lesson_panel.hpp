@@ -42,6 +42,9 @@ class LessonPanel : public QWidget {
   void exportRequested();
   void closeRequested();
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;  // a choice's text selects it
+
  private:
   void submitAnswer();
   static QLabel* markdownLabel(const char* name);
