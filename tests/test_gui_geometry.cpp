@@ -121,6 +121,17 @@ QStringList problems(gui::MainWindow& w, bool atDefaultSize) {
                  .arg(c->width())
                  .arg(c->minimumSizeHint().width());
   }
+  // From a projector at scale 2 (960 px) up, every toolbar button and the speed box are in
+  // the row, none behind the toolbar's "»" (MainWindow::fitToolBars drops texts first).
+  if (w.width() >= 900)
+    for (QToolBar* t : w.findChildren<QToolBar*>()) {
+      if (w.toolBarArea(t) != Qt::TopToolBarArea || t->isHidden()) continue;
+      for (QAction* a : t->actions()) {
+        QWidget* b = t->widgetForAction(a);
+        if (b && !a->isSeparator() && !b->isVisible())
+          out << QString("%1: \"%2\" behind the toolbar's extension").arg(t->objectName(), a->text().isEmpty() ? QString(b->metaObject()->className()) : a->text());
+      }
+    }
   for (widgets::TimePlot* p : w.timePlots()->plots()) {
     const auto* title = qobject_cast<QCPTextElement*>(p->plotLayout()->element(0, 0));
     if (onScreen(p) && title && QFontMetrics(title->font()).horizontalAdvance(p->shownTitle()) > p->width())

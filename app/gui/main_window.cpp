@@ -128,6 +128,7 @@ MainWindow::~MainWindow() = default;
 void MainWindow::resizeEvent(QResizeEvent* e) {
   QMainWindow::resizeEvent(e);
   keepMapRoom();
+  fitToolBars();
   if (e->oldSize().isValid() && (e->size().width() > e->oldSize().width() ||
                                  e->size().height() > e->oldSize().height()))
     QTimer::singleShot(0, this, &MainWindow::unclipDocks);

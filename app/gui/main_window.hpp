@@ -196,6 +196,7 @@ class MainWindow : public QMainWindow {
   void buildViewSupport();
   void arrangeDocks();
   void keepMapRoom();
+  void fitToolBars();  // text beside the icons while the top toolbars fit in one row
   QSize firstSize() const;  // the window's size at a first start on this screen
   void fitToScreen();
   // main_window_lessons.cpp

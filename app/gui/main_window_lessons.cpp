@@ -40,7 +40,10 @@ void MainWindow::buildLessonsToolBar() {
   button->setToolTip(tr("Guided lessons: the paper's argument as experiments to predict, run and check"));
   auto* tb = addToolBar(tr("Lessons"));
   tb->setObjectName("toolbar-lessons");
+  tb->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   tb->addWidget(button);
+  // A widget's button does not follow the toolbar's style by itself (fitToolBars sets it).
+  connect(tb, &QToolBar::toolButtonStyleChanged, button, &QToolButton::setToolButtonStyle);
 }
 
 void MainWindow::buildLessonsLayout() {

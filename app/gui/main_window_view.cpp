@@ -81,6 +81,7 @@ void MainWindow::arrangeDocks() {
   const int left = std::min(std::clamp(w * 28 / 100, fields, 400), w * 36 / 100);
   const int right = std::min(430, w * 31 / 100);
   keepMapRoom();
+  fitToolBars();
   if (w >= 800 && w - left - right < map_->minimumWidth()) {
     // Too narrow for panels on both sides (a projector at scale 2 is 960 px wide): the
     // stability and metrics panels join the left side's tabs, and the map keeps the rest.
@@ -102,6 +103,20 @@ void MainWindow::keepMapRoom() {
   const QSize own(160, 90);  // the map's own minimum (widgets/map/map_view.cpp)
   map_->setMinimumSize(width() >= 800 ? std::max(own.width(), std::min(480, width() * 45 / 100)) : own.width(),
                        height() >= 450 ? std::max(own.height(), std::min(260, height() * 30 / 100)) : own.height());
+}
+
+// A projector at scale 2 is 960 px wide: with their texts, Run's, the robot's and the Lessons
+// toolbars do not fit in a row, and Qt hides the speed box and Disconnect behind "»". The
+// robot's and the lessons' buttons then show their icons only (their tooltips still name them).
+void MainWindow::fitToolBars() {
+  auto* run = findChild<QToolBar*>("toolbar-run");
+  QList<QToolBar*> compact = {findChild<QToolBar*>("toolbar-robot"), findChild<QToolBar*>("toolbar-lessons")};
+  if (!run || compact.contains(nullptr)) return;
+  for (QToolBar* t : compact) t->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  int need = run->sizeHint().width();
+  for (QToolBar* t : compact) need += t->sizeHint().width();
+  if (need > width())
+    for (QToolBar* t : compact) t->setToolButtonStyle(Qt::ToolButtonIconOnly);
 }
 
 void MainWindow::buildViewSupport() {
