@@ -1,3 +1,4 @@
+#include "app/gui/dock_scroll.hpp"
 #include "app/gui/lesson_dock.hpp"
 
 #include <QApplication>
@@ -11,7 +12,6 @@
 #include <QPageSize>
 #include <QPdfWriter>
 #include <QSaveFile>
-#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTextDocument>
@@ -50,12 +50,7 @@ QString rendered(const std::string& markdown) { return renderScripts(qs(markdown
 LessonDock::LessonDock(MainWindow* window) : QDockWidget(tr("Lesson"), window), window_(window) {
   setObjectName("dock-lesson");
   panel_ = new widgets::LessonPanel;
-  auto* area = new QScrollArea;
-  area->setWidget(panel_);
-  area->setWidgetResizable(true);
-  area->setFrameShape(QFrame::NoFrame);
-  area->setMinimumSize(80, 48);
-  setWidget(area);
+  setWidget(dockScrollArea(panel_));
   hide();
 
   connect(panel_, &widgets::LessonPanel::backRequested, this, &LessonDock::back);

@@ -1,3 +1,4 @@
+#include "app/gui/dock_scroll.hpp"
 #include "app/gui/main_window.hpp"
 
 #include <limits>
@@ -52,17 +53,7 @@ QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWi
                   bool scroll) {
   auto* d = new QDockWidget(title, w);
   d->setObjectName(name);
-  if (scroll) {
-    auto* area = new QScrollArea;
-    area->setWidget(content);
-    area->setWidgetResizable(true);
-    area->setFrameShape(QFrame::NoFrame);
-    // Small enough for a 1024 x 600 screen at scale 2 (512 x 300): the panel scrolls there.
-    area->setMinimumSize(80, 48);
-    d->setWidget(area);
-  } else {
-    d->setWidget(content);
-  }
+  d->setWidget(scroll ? dockScrollArea(content) : content);
   return d;
 }
 // A status-bar text that wraps: one line when it fits, as many as it needs at the bar's width

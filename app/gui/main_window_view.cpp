@@ -100,7 +100,7 @@ void MainWindow::arrangeDocks() {
 // the window's size, so a smaller window can still shrink; on a netbook at scale 2 (512 x
 // 300) the toolbars and the status bar need what there is, and the map takes what is left.
 void MainWindow::keepMapRoom() {
-  const QSize own(160, 90);  // the map's own minimum (widgets/map/map_view.cpp)
+  const QSize own = widgets::MapView::kOwnMinimum;
   map_->setMinimumSize(width() >= 800 ? std::max(own.width(), std::min(480, width() * 45 / 100)) : own.width(),
                        height() >= 450 ? std::max(own.height(), std::min(260, height() * 30 / 100)) : own.height());
 }

@@ -1,10 +1,10 @@
+#include "app/gui/dock_scroll.hpp"
 #include "app/gui/study_dock.hpp"
 
 #include <QComboBox>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMessageBox>
-#include <QScrollArea>
 #include <QTimer>
 #include <stdexcept>
 
@@ -29,12 +29,7 @@ StudyDock::StudyDock(MainWindow* window)
   // Scrolled when the bottom of the window is smaller than the fields beside the map (a
   // projector at scale 2): the dock shares its room with the time plots as a tab, and its
   // minimum would be theirs.
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(panel_);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setMinimumSize(80, 48);
-  setWidget(scroll);
+  setWidget(dockScrollArea(panel_));
   session_ = new StudySession(this);
   connect(panel_, &StudyPanel::runRequested, this, &StudyDock::runStudy);
   connect(panel_, &StudyPanel::cancelRequested, this, &StudyDock::cancelStudy);

@@ -21,7 +21,7 @@ QCPCurve* curve(QCustomPlot* p, const QPen& pen, const QString& name = {}) {
 
 MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   setObjectName("mapView");
-  setMinimumSize(160, 90);  // a 1024 x 600 screen at scale 2 is 512 x 300
+  setMinimumSize(kOwnMinimum);
   followTheme(this);
   xAxis->setLabel("x (m)");
   yAxis->setLabel("y (m)");

@@ -17,6 +17,9 @@ class MapView : public QCustomPlot {
   Q_OBJECT
  public:
   explicit MapView(QWidget* parent = nullptr);
+  // Its own minimum: a 1024 x 600 screen at scale 2 is 512 x 300. The window raises it on
+  // larger screens (MainWindow::keepMapRoom) and never lowers it below this.
+  static constexpr QSize kOwnMinimum{160, 90};
 
   void setReferencePath(const QVector<double>& x, const QVector<double>& y);
   void setGoal(const std::optional<Pose>& goal);
