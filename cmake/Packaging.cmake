@@ -72,6 +72,13 @@ find_program(WMR_GZIP gzip REQUIRED)
 execute_process(COMMAND ${WMR_GZIP} -9 -n -k -f ${PROJECT_BINARY_DIR}/install/changelog)
 install(FILES ${PROJECT_BINARY_DIR}/install/copyright ${PROJECT_BINARY_DIR}/install/changelog.gz
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Without a public address the metadata has no homepage, which AppStream 1.0 (Debian 13 on)
+# warns about: the one lintian override, explained in the file (docs/packaging.md). Debian
+# 12's AppStream 0.16 does not warn, and its lintian refuses the tag as unknown (alien-tag).
+if(WMR_PUBLIC_URL STREQUAL "" AND wmr_os_id STREQUAL "debian" AND wmr_os_version GREATER_EQUAL 13)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/debian/lintian-overrides
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides RENAME wmr-nmpc-lab)
+endif()
 
 # The package's modes must not depend on the builder's umask (a user's 0002 made every folder
 # 0775): the folders CPack and install() create are 0755, the files keep install()'s 0644 and

@@ -11,9 +11,9 @@
 #   - no Maintainer, Homepage or metadata address under a host reserved for examples;
 #   - the man pages are compressed and name the installed docs, not the source tree's;
 #   - changelog.gz and a DEP-5 copyright file are in usr/share/doc/wmr-nmpc-lab;
-#   - the AppStream metadata validates (appstreamcli; with the network when it names a
-#     homepage, so that its screenshots are fetched). lintian checks the desktop entry, and
-#     scripts/package-checks.sh validates it again where it is installed.
+#   - the AppStream metadata validates (scripts/validate-metainfo.sh: appstreamcli, with the
+#     network when it names a homepage, so that its screenshots are fetched). lintian checks
+#     the desktop entry, and scripts/package-checks.sh validates both again where installed.
 # lintian and appstream are installed from the release's own packages when missing and the
 # script runs as root (in a Debian root of scripts/test-in-debian.sh); otherwise exit 69.
 set -eu
@@ -129,10 +129,6 @@ if [ -f "$meta" ]; then
   bad=$(grep -o 'https*://[^<"]*' "$meta" |
     while read -r address; do if placeholder "$address"; then echo "$address"; fi; done)
   [ -z "$bad" ] || fail "the AppStream metadata names placeholders: $bad"
-  if grep -q '<url type="homepage">' "$meta"; then
-    appstreamcli validate "$meta" || fail "appstreamcli validate (with the network) $meta"
-  else
-    appstreamcli validate --no-net "$meta" || fail "appstreamcli validate --no-net $meta"
-  fi
+  ./scripts/validate-metainfo.sh "$meta" || fail "scripts/validate-metainfo.sh $meta"
 fi
 echo "lint-package: $(basename "$deb"): lintian $errors errors and $warnings warnings, modes, version, $pages man pages, changelog, copyright, metadata: all as Debian wants"

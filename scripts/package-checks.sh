@@ -68,7 +68,7 @@ apt-get install -y --no-install-recommends desktop-file-utils appstream shared-m
 app=/usr/share/applications/org.wmrnmpclab.WmrNmpcLab.desktop
 meta=/usr/share/metainfo/org.wmrnmpclab.WmrNmpcLab.metainfo.xml
 desktop-file-validate "$app" || fail "desktop-file-validate $app"
-appstreamcli validate --no-net "$meta" || fail "appstreamcli validate --no-net $meta"
+sh /tmp/validate-metainfo.sh "$meta" || fail "validate-metainfo.sh $meta"
 for size in 16 22 24 32 48 64 128 256; do
   [ -s "/usr/share/icons/hicolor/${size}x${size}/apps/wmr-nmpc.png" ] || fail "no ${size}x${size} icon"
 done

@@ -47,7 +47,7 @@ mount --bind "$archives" "$work/var/cache/apt/archives"
 mounted="$work/var/cache/apt/archives $mounted"
 cp /etc/resolv.conf "$work/etc/resolv.conf" 2>/dev/null || true
 cp "$deb" "$work/tmp/"
-cp "$repo/scripts/package-checks.sh" "$work/tmp/"
+cp "$repo/scripts/package-checks.sh" "$repo/scripts/validate-metainfo.sh" "$work/tmp/"
 
 # /proc of the new PID namespace, mounted in the copy by unshare.
 start=$(date +%s)
