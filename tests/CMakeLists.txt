@@ -147,7 +147,6 @@ wmr_add_test(test_riccati SOURCES test_riccati.cpp LIBS wmr_experiment wmr_ricca
 
 # Benchmarks, not tests: they print figures and assert nothing about time
 # (docs/performance.md). bench-riccati: the per-step solve times of both solvers;
-# bench-robustness: the failures of both solvers from seeded random cold starts;
 # bench-metadata: the time to read a log of many metadata lines;
 # bench-logs: the time to read a run log of 10^6 rows;
 # bench-gui: the desktop app fed by closed loops at full speed, frames per second and
@@ -157,9 +156,6 @@ option(WMR_BENCHMARKS_IN_CTEST "Register the benchmarks as CTest tests labelled 
 add_executable(bench-riccati bench_riccati.cpp)
 target_include_directories(bench-riccati PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-riccati PRIVATE wmr_experiment wmr_riccati CLI11::CLI11)
-add_executable(bench-robustness bench_robustness.cpp)
-target_include_directories(bench-robustness PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bench-robustness PRIVATE wmr_experiment wmr_riccati CLI11::CLI11)
 add_executable(bench-metadata bench_metadata.cpp)
 target_include_directories(bench-metadata PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-metadata PRIVATE wmr_experiment)
@@ -171,7 +167,7 @@ target_link_libraries(bench-logs PRIVATE wmr_experiment CLI11::CLI11)
 add_executable(bench-link bench_link.cpp)
 target_include_directories(bench-link PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-link PRIVATE wmr_experiment wmr_robot CLI11::CLI11)
-set(wmr_benchmarks bench-riccati bench-robustness bench-metadata bench-logs bench-link)
+set(wmr_benchmarks bench-riccati bench-metadata bench-logs bench-link)
 if(TARGET wmr_gui_lib)
   add_executable(bench-gui bench_gui.cpp)
   set_target_properties(bench-gui PROPERTIES AUTOMOC ON)

@@ -158,8 +158,9 @@ class TestClosedLoop : public QObject {
 
   // The CSV log reads back, and gamma recomputed from it equals the reported one.
   // Random starts from which every cold Ipopt solve failed, so that the robot, at rest,
-  // failed the same way at every step (bench-robustness, seed 1): a cold start that fails
-  // now tries the next (the seeded start, the roll-out), and the loops park.
+  // failed the same way at every step (found on 2026-12-16, seed 1, by the benchmark that the
+  // `robustness` verb replaced): a cold start that fails now tries the next (the seeded
+  // start, the roll-out), and the loops park.
   void coldStartsThatFailTryTheNext_data() {
     QTest::addColumn<QString>("scenario");
     QTest::addColumn<double>("x0");

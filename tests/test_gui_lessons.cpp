@@ -240,7 +240,7 @@ class TestGuiLessons : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(d->progress().steps[1].answered, 10000);
     QVERIFY(!d->progress().steps[1].correct);
     QVERIFY(labelText(panel, "lessonVerdict").startsWith("Not quite"));
-    QVERIFY(labelText(panel, "lessonVerdict").contains("e_mm"));
+    QVERIFY(labelText(panel, "lessonVerdict").contains("final |e| = "));
     QVERIFY(labelShown(panel, "lessonExplanation"));
     QVERIFY(!panel->answerButton()->isEnabled());  // judged: locked
 

@@ -289,10 +289,10 @@ class TestLesson : public QObject {
     const LessonState s = regionStall();
     const Verdict no = evaluate(*cond(R"({"metric": "e_mm", "below": 10})"), s);
     QVERIFY(!no.holds);
-    QCOMPARE(no.why, std::string("e_mm = 12 mm, not below 10 mm"));
+    QCOMPARE(no.why, std::string("final |e| = 12 mm, not below 10 mm"));
     const Verdict yes = evaluate(*cond(R"({"metric": "e_mm", "below": 20})"), s);
     QVERIFY(yes.holds);
-    QCOMPARE(yes.why, std::string("e_mm = 12 mm, below 20 mm"));
+    QCOMPARE(yes.why, std::string("final |e| = 12 mm, below 20 mm"));
     QVERIFY(evaluate(*cond(R"({"metric": "xe_mm", "above": 0})"), s).holds);
     QVERIFY(!evaluate(*cond(R"({"metric": "xe_mm", "at_most": 11.9})"), s).holds);
     QVERIFY(evaluate(*cond(R"({"metric": "xe_mm", "at_least": 11.99})"), s).holds);
@@ -314,7 +314,7 @@ class TestLesson : public QObject {
     QVERIFY(evaluate(*cond(R"({"metric": "e_mm", "design": "equality", "below": 1})"), s).holds);
     const Verdict r = evaluate(*cond(R"({"metric": "xe_mm", "design": "region", "below": 0})"), s);
     QVERIFY(r.holds);
-    QCOMPARE(r.why, std::string("xe_mm (region) = -20 mm, below 0 mm"));
+    QCOMPARE(r.why, std::string("final x_e (region design) = -20 mm, below 0 mm"));
     // Two lanes and no design: the lesson must say which.
     QVERIFY_THROWS_EXCEPTION(LessonError, evaluate(*cond(R"({"metric": "e_mm", "below": 1})"), s));
     const LessonState one = regionStall();
@@ -370,7 +370,7 @@ class TestLesson : public QObject {
     const auto either = cond(R"({"any": [{"param": "N", "below": 5}, {"metric": "e_mm", "below": 20}]})");
     const auto neither = cond(R"({"any": [{"param": "N", "below": 5}, {"metric": "e_mm", "below": 10}]})");
     QVERIFY(!evaluate(*both, s).holds);
-    QCOMPARE(evaluate(*both, s).why, std::string("e_mm = 12 mm, not below 10 mm"));
+    QCOMPARE(evaluate(*both, s).why, std::string("final |e| = 12 mm, not below 10 mm"));
     QVERIFY(evaluate(*either, s).holds);
     const Verdict n = evaluate(*neither, s);
     QVERIFY(!n.holds);
@@ -383,6 +383,24 @@ class TestLesson : public QObject {
     QVERIFY(evaluate(*both, LessonState{}).why == "no run yet");
   }
 
+  // A yes-or-no metric reads as yes or no with what the condition asks, never as "= 1".
+  void yesOrNoMetricsSayYesOrNo() {
+    LessonState s = regionStall();
+    const ConditionPtr atRest = cond(R"({"metric": "at_rest", "at_least": 1})");
+    const Verdict moving = evaluate(*atRest, s);
+    QVERIFY(!moving.holds);
+    QCOMPARE(moving.why, std::string("at rest at the end: no (asked: yes)"));
+    s.lastRun.front().metrics.atRest = true;
+    const Verdict still = evaluate(*atRest, s);
+    QVERIFY(still.holds);
+    QCOMPARE(still.why, std::string("at rest at the end: yes (asked: yes)"));
+    QCOMPARE(evaluate(*cond(R"({"metric": "at_rest", "below": 1})"), s).why,
+             std::string("at rest at the end: yes (asked: no)"));
+    // A bound that yes and no both meet says the number.
+    QCOMPARE(evaluate(*cond(R"({"metric": "at_rest", "at_least": 0})"), s).why,
+             std::string("at rest at the end (1 yes, 0 no) = 1, at least 0"));
+  }
+
   void answersBothWays() {
     QTemporaryDir dir;
     QVERIFY(test::writeLesson(dir.path()));
@@ -391,7 +409,7 @@ class TestLesson : public QObject {
     QVERIFY(!checkChoice(q, 0, s).correct);
     const AnswerResult right = checkChoice(q, 1, s);
     QVERIFY(right.correct);
-    QCOMPARE(right.why, std::string("e_mm = 12 mm, at least 1 mm"));
+    QCOMPARE(right.why, std::string("final |e| = 12 mm, at least 1 mm"));
     QVERIFY(!checkChoice(q, 2, s).correct);
     LessonState moved = s;
     moved.current.scenario.N = 5;
@@ -405,7 +423,7 @@ class TestLesson : public QObject {
     QVERIFY(checkNumber(n, 12.4, s).correct);
     const AnswerResult off = checkNumber(n, 13, s);
     QVERIFY(!off.correct);
-    QCOMPARE(off.why, std::string("the run gave xe_mm = 12 mm; 13 is off by 1 mm, more than 0.5 mm"));
+    QCOMPARE(off.why, std::string("the run gave final x_e = 12 mm; 13 is off by 1 mm, more than 0.5 mm"));
     QVERIFY(!checkNumber(n, std::nan(""), s).correct);
     QVERIFY(!checkNumber(n, 12, moved).correct);
   }

@@ -38,7 +38,7 @@ AnswerResult checkNumber(const Question& q, double answer, const LessonState& s)
   const std::string u = m.unit.empty() ? "" : " " + std::string(m.unit);
   const double off = std::abs(answer - v);
   const bool right = std::isfinite(answer) && off <= q.tolerance;
-  return {right, "the run gave " + q.metric + " = " + study::number(v) + u + "; " + study::number(answer) +
+  return {right, "the run gave " + sentenceName(m) + " = " + study::number(v) + u + "; " + study::number(answer) +
                      (right ? " is within " : " is off by " + study::number(off) + u + ", more than ") +
                      study::number(q.tolerance) + u};
 }

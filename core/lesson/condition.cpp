@@ -24,9 +24,7 @@ bool compare(double value, Compare c, double bound) {
   return false;
 }
 
-namespace {
-
-std::string words(Compare c) {
+std::string_view words(Compare c) {
   switch (c) {
     case Compare::Below: return "below";
     case Compare::Above: return "above";
@@ -35,6 +33,8 @@ std::string words(Compare c) {
   }
   return "";
 }
+
+namespace {
 
 std::string names(const std::vector<study::Param>& ps) {
   std::string out;
@@ -56,9 +56,9 @@ std::string Condition::describe() const {
     case Kind::Any: return "any of (" + joined(children, "; ") + ")";
     case Kind::Not: return "not (" + children.at(0)->describe() + ")";
     case Kind::Metric:
-      return metric + (design ? " (" + std::string(toString(*design)) + ")" : "") + " " + words(cmp) + " " +
+      return metric + (design ? " (" + std::string(toString(*design)) + ")" : "") + " " + std::string(words(cmp)) + " " +
              study::number(bound) + (anyRun ? " on the last run" : "");
-    case Kind::Param: return std::string(study::info(param).name) + " " + words(cmp) + " " + study::number(bound);
+    case Kind::Param: return std::string(study::info(param).name) + " " + std::string(words(cmp)) + " " + study::number(bound);
     case Kind::Stability: return "(" + which + ") " + (holds ? "holds" : "fails");
     case Kind::Unchanged: return names(params) + " unchanged";
     case Kind::ChangedOnly: return "only " + names(params) + " changed";

@@ -14,6 +14,7 @@ namespace wmr::lesson {
 // How a number is compared with a bound.
 enum class Compare { Below, Above, AtMost, AtLeast };
 std::string_view toString(Compare c);  // "below", "above", "at_most", "at_least"
+std::string_view words(Compare c);     // as a sentence says it: "below", "at most", ...
 bool compare(double value, Compare c, double bound);
 
 struct Condition {

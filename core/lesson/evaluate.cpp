@@ -1,6 +1,7 @@
 #include "core/lesson/evaluate.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "core/experiment/study/study_metrics.hpp"
 #include "core/lesson/lane.hpp"
@@ -14,20 +15,21 @@ using Kind = Condition::Kind;
 
 std::string num(double v) { return study::number(v); }
 
-std::string words(Compare c) {
-  switch (c) {
-    case Compare::Below: return "below";
-    case Compare::Above: return "above";
-    case Compare::AtMost: return "at most";
-    case Compare::AtLeast: return "at least";
-  }
-  return "";
-}
-
 // "= 12.3 mm, below 10 mm" or "= 12.3 mm, not below 10 mm".
 std::string against(double v, const Condition& c, std::string_view unit, bool holds) {
   const std::string u = unit.empty() ? "" : " " + std::string(unit);
-  return " = " + num(v) + u + ", " + (holds ? "" : "not ") + words(c.cmp) + " " + num(c.bound) + u;
+  return " = " + num(v) + u + ", " + (holds ? "" : "not ") + std::string(words(c.cmp)) + " " + num(c.bound) + u;
+}
+
+// A yes-or-no metric (its label ends "(1 yes, 0 no)", such as at_rest) is said as yes or no,
+// with the answer the condition asks for; nullopt when the bound accepts both or neither.
+std::optional<std::string> asYesOrNo(const study::MetricInfo& m, double v, const Condition& c) {
+  constexpr std::string_view flag = " (1 yes, 0 no)";
+  if (!m.label.ends_with(flag) || (v != 0.0 && v != 1.0)) return std::nullopt;
+  const bool yesPasses = compare(1.0, c.cmp, c.bound), noPasses = compare(0.0, c.cmp, c.bound);
+  if (yesPasses == noPasses) return std::nullopt;
+  const std::string_view stem = m.label.substr(0, m.label.size() - flag.size());
+  return std::string(stem) + ": " + (v == 1.0 ? "yes" : "no") + " (asked: " + (yesPasses ? "yes" : "no") + ")";
 }
 
 Verdict metric(const Condition& c, const LessonState& s) {
@@ -39,8 +41,9 @@ Verdict metric(const Condition& c, const LessonState& s) {
   const study::MetricInfo& m = *study::findMetric(c.metric);
   const double v = m.value(lane->metrics);
   const bool holds = compare(v, c.cmp, c.bound);
-  return {holds, c.metric + (s.lastRun.size() > 1 || c.design ? " (" + std::string(toString(lane->design)) + ")" : "") +
-                     against(v, c, m.unit, holds)};
+  const std::string lanes = s.lastRun.size() > 1 || c.design ? ", " + std::string(toString(lane->design)) + " design" : "";
+  if (const std::optional<std::string> yesNo = asYesOrNo(m, v, c)) return {holds, *yesNo + lanes};
+  return {holds, sentenceName(m) + (lanes.empty() ? "" : " (" + lanes.substr(2) + ")") + against(v, c, m.unit, holds)};
 }
 
 Verdict param(const Condition& c, const LessonState& s) {

@@ -40,6 +40,15 @@ const LaneResult* laneFor(const LessonState& s, std::optional<TerminalDesign> de
   return nullptr;
 }
 
+std::string sentenceName(const study::MetricInfo& m) {
+  std::string label(m.label);
+  const std::string unit = " (" + std::string(m.unit) + ")";
+  if (!m.unit.empty() && label.size() > unit.size() && label.ends_with(unit)) label.resize(label.size() - unit.size());
+  // A definition after the name ("final |e| = |(x_e, y_e)|") would read as a second "=".
+  if (const std::size_t def = label.find(" = "); def != std::string::npos) label.resize(def);
+  return label;
+}
+
 study::CellSettings applySetup(const Setup& setup, study::CellSettings settings) {
   if (setup.scenario) {
     const auto s = findScenario(*setup.scenario);

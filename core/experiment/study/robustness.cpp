@@ -217,8 +217,9 @@ void writeOnlyOneFailed(std::ostream& os, const RobustnessConfig& c, const std::
     if (failed != 1 || nk < 2) continue;
     const Pose& p = starts[std::size_t(s)];
     char buf[256];
-    std::snprintf(buf, sizeof buf, "start %d (%.17g, %.17g, %.17g): only %s failed (%d steps)\n", s, p.x, p.y,
-                  p.theta, c.combination(which).text().c_str(), loops[std::size_t(s * nk + which)]->failedSteps);
+    const int steps = loops[std::size_t(s * nk + which)]->failedSteps;
+    std::snprintf(buf, sizeof buf, "start %d (%.17g, %.17g, %.17g): only %s failed, %d failed step%s\n", s, p.x,
+                  p.y, p.theta, c.combination(which).text().c_str(), steps, steps == 1 ? "" : "s");
     os << buf;
   }
 }
