@@ -268,6 +268,26 @@ class TestGuiStudy : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
   }
 
+  // Once a cell of this run has finished, the status gives the rate and the failures so far,
+  // as the CLI's progress line does; cells read back from a journal count in neither.
+  void progressSaysTheRateAndTheFailures() {
+    StudyPanel p;
+    study::StudyProgress pr;
+    pr.total = 10;
+    pr.done = 3;
+    pr.resumed = 1;
+    pr.elapsedS = 1.0;
+    pr.etaS = 4.0;
+    pr.failures = 1;
+    p.setProgress(pr);
+    const QString text = p.statusLabel()->text();
+    QVERIFY2(text.startsWith("3 of 10 cells, 1.0 s elapsed, about "), qPrintable(text));
+    QVERIFY2(text.endsWith(" left\n2 cells/s, 1 failed"), qPrintable(text));
+    pr.done = pr.resumed;  // none of this run yet: no basis for a rate
+    p.setProgress(pr);
+    QVERIFY2(!p.statusLabel()->text().contains("cells/s"), qPrintable(p.statusLabel()->text()));
+  }
+
   // The map's ticks sit at round values, and a heading's at fractions of pi.
   void mapTicksAreRoundAndHeadingsInPi() {
     gui::MainWindow w;

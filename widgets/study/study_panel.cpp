@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -261,7 +262,13 @@ void StudyPanel::showProgress() {
   QString estimate = tr("estimating\u2026");
   if (left && *left >= 0.5) estimate = tr("about %1 left").arg(seconds(*left));
   else if (left) estimate = tr("nearly done");
-  setStatus(tr("%1 of %2 cells, %3 elapsed, %4").arg(p.done).arg(p.total).arg(seconds(now), estimate));
+  // The rate and the failures as the CLI's progress line gives them, once a cell of this run
+  // has finished and given the rate a basis; on a line of their own, so that a narrow dock
+  // does not break "cells/s" at its slash.
+  const QString rate = p.estimated() ? tr("\n%1 cells/s, %n failed", nullptr, p.failures)
+                                           .arg(QLocale().toString(p.rate(), 'g', 3))
+                                     : QString();
+  setStatus(tr("%1 of %2 cells, %3 elapsed, %4").arg(p.done).arg(p.total).arg(seconds(now), estimate) + rate);
 }
 
 void StudyPanel::setStatus(const QString& text, bool error) {
