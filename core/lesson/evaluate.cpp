@@ -41,9 +41,11 @@ Verdict metric(const Condition& c, const LessonState& s) {
   const study::MetricInfo& m = *study::findMetric(c.metric);
   const double v = m.value(lane->metrics);
   const bool holds = compare(v, c.cmp, c.bound);
-  const std::string lanes = s.lastRun.size() > 1 || c.design ? ", " + std::string(toString(lane->design)) + " design" : "";
-  if (const std::optional<std::string> yesNo = asYesOrNo(m, v, c)) return {holds, *yesNo + lanes};
-  return {holds, sentenceName(m) + (lanes.empty() ? "" : " (" + lanes.substr(2) + ")") + against(v, c, m.unit, holds)};
+  // Which design's run, where the run had two or the condition names one.
+  const std::string which = s.lastRun.size() > 1 || c.design ? std::string(toString(lane->design)) + " design" : "";
+  if (const std::optional<std::string> yesNo = asYesOrNo(m, v, c))
+    return {holds, *yesNo + (which.empty() ? "" : ", " + which)};
+  return {holds, sentenceName(m) + (which.empty() ? "" : " (" + which + ")") + against(v, c, m.unit, holds)};
 }
 
 Verdict param(const Condition& c, const LessonState& s) {
