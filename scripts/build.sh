@@ -15,14 +15,19 @@ case "$mode" in --sanitize | --headless | --tsan) shift ;; esac
 if [ "$mode" = "--sanitize" ]; then
   dir=build-sanitize
   flags="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
+  # -O1 -g1, as for ThreadSanitizer below: the sanitizers' checks are the cost that matters,
+  # and line tables are all a report needs to name the file and the line. Against -O2 -g it
+  # compiles in 40-52 % less time (docs/reliability.md).
   [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DWMR_SANITIZER=address
 elif [ "$mode" = "--tsan" ]; then
   # -O1: ThreadSanitizer's own slowdown (5-15x) is the cost that matters; -O2 buys little.
+  # -g1: line tables, enough for a report's stacks.
   dir=build-tsan
   [ -f "$dir/build.ninja" ] || cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread" \
     -DWMR_SANITIZER=thread
 elif [ "$mode" = "--headless" ]; then

@@ -18,9 +18,13 @@ make_pristine() {
     apt-get update
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends debootstrap
   fi
+  mkdir -p "$(dirname "$2")"
+  # One maker at a time: CI makes roots in the background (scripts/test-in-debian.sh
+  # --prepare) while a stage may already ask for the same one.
+  (
+  flock 9
   if [ ! -f "$2/.wmr-root-ready" ]; then
     rm -rf "$2"
-    mkdir -p "$(dirname "$2")"
     debootstrap --variant=minbase "$1" "$2" "$mirror"
     cat >"$2/etc/apt/sources.list" <<EOS
 deb $mirror $1 main
@@ -29,16 +33,21 @@ deb http://deb.debian.org/debian-security $1-security main
 EOS
     touch "$2/.wmr-root-ready"
   fi
+  ) 9>"$2.lock"
 }
 
 make_root() {
+  mkdir -p "$(dirname "$2")"
+  (
+  flock 9
   if [ ! -f "$2/.wmr-root-ready" ]; then
     _pristine=$(dirname "$2")/$1-pristine
     make_pristine "$1" "$_pristine"
-    rm -rf "$2"
+    rm -rf "$2" "$2.partial"
     cp -a "$_pristine" "$2.partial"
     mv "$2.partial" "$2"
   fi
+  ) 9>"$2.lock"
 }
 
 mounted=""

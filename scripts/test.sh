@@ -12,6 +12,11 @@
 #                                                emulator link no Qt library
 set -eu
 cd "$(dirname "$0")/.."
+# As many suites at once as there are cores: many of them wait on sockets, timers and child
+# processes, and one at a time left a core idle for half of the run (docs/reliability.md).
+# A -j among the arguments, or CTEST_PARALLEL_LEVEL, still decides.
+CTEST_PARALLEL_LEVEL=${CTEST_PARALLEL_LEVEL:-$(nproc)}
+export CTEST_PARALLEL_LEVEL
 if [ "${1:-}" = "--headless" ]; then
   shift
   ./scripts/install-deps.sh --headless

@@ -35,6 +35,10 @@ function(wmr_add_test name)
   target_link_libraries(${name} PRIVATE Qt6::Test Qt6::Widgets Qt6::PrintSupport
     QCustomPlotQt6::QCustomPlotQt6 ${T_LIBS})
   wmr_use_pch(${name} wmr_pch_qt_test)
+  # Every suite includes its own .moc, so AUTOMOC's mocs_compilation.cpp is empty: without
+  # the precompiled header it compiles in a blink instead of loading 400 MB for nothing.
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
+    PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
