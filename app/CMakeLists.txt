@@ -10,11 +10,19 @@ target_link_libraries(wmr_command_line PUBLIC CLI11::CLI11 wmr_util)
 # --write-man FILE) from the CLI11 definitions its --help prints: they cannot drift.
 # WMR_MAN_DIR: ${PROJECT_BINARY_DIR}/man, set in the top-level CMakeLists.txt for the tests.
 find_program(WMR_GZIP gzip REQUIRED)
+# In the AddressSanitizer build the program runs here under LeakSanitizer, with the
+# project's suppressions (scripts/sanitizer.supp): Open MPI 5's libraries (Debian 13) leak
+# as they load, before main, and the build failed on that.
+set(WMR_RUN_BUILT_PROGRAM "")
+if(WMR_SANITIZER STREQUAL "address")
+  set(WMR_RUN_BUILT_PROGRAM ${CMAKE_COMMAND} -E env
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/scripts/sanitizer.supp:print_suppressions=0")
+endif()
 function(wmr_man_page program)
   set(page ${WMR_MAN_DIR}/${program}.1)
   add_custom_command(OUTPUT ${page}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${WMR_MAN_DIR}
-    COMMAND $<TARGET_FILE:${program}> --write-man ${page}
+    COMMAND ${WMR_RUN_BUILT_PROGRAM} $<TARGET_FILE:${program}> --write-man ${page}
     # Installed compressed, as Debian's policy wants (lintian: manpage-not-compressed); -n:
     # no name or time stamp in the header, so the same page gives the same bytes.
     COMMAND ${WMR_GZIP} -9 -n -k -f ${page}
