@@ -28,6 +28,21 @@ using wmr::test::Result;
 using wmr::test::cli;
 using wmr::test::runProgram;
 
+#ifdef WMR_GUI
+// A user's environment without a display: PATH, and a home (Debian 13's MUMPS initialises
+// Open MPI when the program loads, and Open MPI refuses to start without HOME). The
+// sanitizers' options pass through, as they are the test run's and not the user's: without
+// LeakSanitizer's suppressions, Open MPI 5's leak at load time failed every run.
+QProcessEnvironment environmentWithoutADisplay() {
+  QProcessEnvironment bare;  // no DISPLAY, no WAYLAND_DISPLAY, no QT_QPA_PLATFORM
+  bare.insert("PATH", qEnvironmentVariable("PATH"));
+  bare.insert("HOME", QDir::homePath());
+  for (const char* name : {"ASAN_OPTIONS", "LSAN_OPTIONS", "UBSAN_OPTIONS", "TSAN_OPTIONS"})
+    if (qEnvironmentVariableIsSet(name)) bare.insert(name, qEnvironmentVariable(name));
+  return bare;
+}
+#endif
+
 QString readFile(const QString& path) {
   QFile f(path);
   return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
@@ -711,11 +726,7 @@ class TestCli : public QObject {
     QCOMPARE(runProgram(QStringLiteral(WMR_EMU), {"--version"}).out.trimmed(),
              QString("pioneer-emu " WMR_PROJECT_VERSION));
 #ifdef WMR_GUI
-    QProcessEnvironment bare;  // no DISPLAY, no WAYLAND_DISPLAY, no QT_QPA_PLATFORM
-    bare.insert("PATH", qEnvironmentVariable("PATH"));
-    // A user without a display still has a home: Debian 13's MUMPS initialises Open MPI when
-    // the program loads, and Open MPI refuses to start without HOME.
-    bare.insert("HOME", QDir::homePath());
+    const QProcessEnvironment bare = environmentWithoutADisplay();
     const Result version = runProgram(QStringLiteral(WMR_GUI), {"--version"}, bare);
     QCOMPARE(version.code, 0);
     QCOMPARE(version.out.trimmed(), QString("wmr-nmpc " WMR_PROJECT_VERSION));
@@ -755,9 +766,7 @@ class TestCli : public QObject {
   // no abort (134) and no crash dump of a library after Qt's message. Both ways: nothing
   // set at all, and a display named that nobody serves (Qt's own failure, caught).
   void appWithoutADisplaySaysSo() {
-    QProcessEnvironment bare;
-    bare.insert("PATH", qEnvironmentVariable("PATH"));
-    bare.insert("HOME", QDir::homePath());  // Open MPI (Debian 13's MUMPS) wants one
+    const QProcessEnvironment bare = environmentWithoutADisplay();
     const auto checkRefusal = [](const Result& r) {
       QCOMPARE(r.code, wmr::exitcode::kNoDisplay);
       QVERIFY2(r.err.contains("needs a display") && r.err.contains("wmr-nmpc-cli --help") &&
