@@ -90,12 +90,10 @@ if [ -n "$sanitize" ]; then
     -DWMR_BUILD_TESTS=OFF >/dev/null && $package"
 fi
 if [ -n "$prepare" ]; then
-  # What the other modes install as they go (lintian and appstream: scripts/lint-package.sh).
+  # What the other modes install as they go; lintian and appstream come with
+  # scripts/lint-package.sh itself.
   tests="./scripts/install-deps.sh ${headless:---package}"
   package=""
-  [ -n "$headless" ] || package="{ { command -v lintian && command -v appstreamcli; } >/dev/null ||
-    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-      --no-install-recommends lintian appstream >/dev/null; }; }"
   set --
 fi
 mkdir -p "$root/var/cache/wmr-ccache"
