@@ -43,7 +43,8 @@ configure_file(util/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/ut
 target_include_directories(wmr_util PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # model: the unicycle (1), its error state and dynamics (3)-(5), angles.
 wmr_layer(model DEPS Eigen3::Eigen)
-# problem: what a design is made of: terminal design, weights, gains, input bounds (21).
+# problem: what a design is made of: terminal design, weights, gains, input bounds (21),
+# membership of the terminal region (18).
 wmr_layer(problem DEPS wmr_model)
 # reference: the parking pose and the parametric trajectories (19), (20).
 wmr_layer(reference DEPS wmr_model)
@@ -52,9 +53,10 @@ wmr_layer(stability DEPS wmr_model wmr_problem wmr_util)
 # ocp: the optimal control problem as data (dims, stage cost, model, terminal ingredient),
 # apart from any solver.
 wmr_layer(ocp DEPS wmr_model wmr_problem wmr_reference wmr_util)
-# control: what a closed loop asks of a controller, what one step returns, and the fallback
-# and reference sampling every controller shares.
-wmr_layer(control DEPS wmr_model wmr_problem wmr_reference wmr_stability)
+# control: what a closed loop asks of a controller, what one step returns, the options every
+# solver reads, and the MPC wrapper over any solver of the Ocp: checks, deadline, the chain
+# of starts, fallback and the step's result, written once.
+wmr_layer(control DEPS wmr_model wmr_problem wmr_reference wmr_ocp)
 # nmpc: the NMPC on Ipopt, the only layer that sees Ipopt. Exactly one KKT route is
 # compiled, the one of the Ipopt version found (core/nmpc/kkt_route.hpp).
 wmr_layer(nmpc
@@ -64,7 +66,7 @@ wmr_layer(nmpc
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/nmpc/kkt_route_ipopt${WMR_IPOPT_ROUTE}.cpp)
 # riccati: the structured interior point method for the same Ocp, a Riccati recursion per
 # Newton step over fixed-size stage blocks; no Ipopt.
-wmr_layer(riccati DEPS wmr_control wmr_ocp wmr_model wmr_util wmr_nmpc)
+wmr_layer(riccati DEPS wmr_control wmr_ocp wmr_model wmr_util)
 # scenario: one experiment as a value, the paper's catalogue, files, the limits table.
 wmr_layer(scenario DEPS wmr_model wmr_problem wmr_reference wmr_util)
 # simulation: the Plant interface and the embedded simulator.

@@ -38,7 +38,7 @@ Figures run(Scenario sc, const std::string& solver, int repeat, bool smoothRows 
   for (int rep = 0; rep < repeat; ++rep) {
     Simulator plant;
     RunOptions o;
-    o.solver.solver = solver;
+    o.solver.solver = *solverKind(solver);
     o.solver.timeLimit = 0.0;  // the default: measure, do not cut
     std::unique_ptr<Controller> c = makeController(sc, o.solver, o.substeps);
     if (auto* rc = dynamic_cast<RiccatiController*>(c.get()); rc && smoothRows) {

@@ -56,18 +56,18 @@ inline std::vector<DocumentCase> documentCases() {
   std::vector<DocumentCase> out;
   for (const Scenario& s : paperScenarios()) {
     out.push_back({s.name + " without settings", {s, std::nullopt, std::nullopt}});
-    out.push_back({s.name + " defaults", {s, SolverOptions{}, SimulatorOptions{}}});
-    ScenarioDocument on{s, SolverOptions{}, SimulatorOptions{}};
-    on.solver->solver = "riccati";
-    on.solver->realTimeIteration = true;
-    on.solver->linearSolver = "mumps";
-    on.solver->ipoptOptionsFile = "/tmp/wmr-nmpc-test/ipopt options.opt";
+    out.push_back({s.name + " defaults", {s, SolverSettings{}, SimulatorOptions{}}});
+    ScenarioDocument on{s, SolverSettings{}, SimulatorOptions{}};
+    on.solver->solver = SolverKind::Riccati;
+    on.solver->riccati.realTimeIteration = true;
+    on.solver->ipopt.linearSolver = "mumps";
+    on.solver->ipopt.optionsFile = "/tmp/wmr-nmpc-test/ipopt options.opt";
     SimulatorOptions& so = *on.simulator;
     so.noise = so.actuationDelay = so.accelerationLimits = so.slip = so.quantization = true;
     out.push_back({s.name + " every effect", on});
     for (const SettingEdge& e : settingEdges()) {
       for (const double v : endsOf(*e.range)) {
-        ScenarioDocument d{s, SolverOptions{}, SimulatorOptions{}};
+        ScenarioDocument d{s, SolverSettings{}, SimulatorOptions{}};
         e.set(d, v);
         out.push_back({s.name + " " + e.field + " = " + std::to_string(v), d});
       }

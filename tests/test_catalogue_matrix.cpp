@@ -11,7 +11,7 @@
 #include "core/experiment/controller_factory.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/model/unicycle.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/simulation/simulator.hpp"
 #include "tests/untimed.hpp"
@@ -54,7 +54,7 @@ class TestCatalogueMatrix : public QObject {
     // The closed loop on the default KKT solver.
     Simulator plant;
     RunOptions options = untimedRun();
-    options.solver.linearSolver = reference;
+    options.solver.ipopt.linearSolver = reference;
     ClosedLoopRunner runner(sc, plant, options);
     const RunOutcome out = runner.run();
     QCOMPARE(int(out.end), int(RunEnd::Completed));
@@ -66,8 +66,8 @@ class TestCatalogueMatrix : public QObject {
     std::vector<std::unique_ptr<Controller>> others;
     for (std::string_view name : kLinearSolvers)
       if (name != reference) {
-        SolverOptions o = untimed();
-        o.linearSolver = std::string(name);
+        SolverSettings o = untimed();
+        o.ipopt.linearSolver = std::string(name);
         others.push_back(makeController(sc, o));
       }
 

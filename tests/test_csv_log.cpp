@@ -25,7 +25,7 @@ namespace {
 
 struct Recorded {
   Scenario scenario;
-  SolverOptions solver;
+  SolverSettings solver;
   SimulatorOptions sim;
   std::vector<StepRecord> records;
   RunOutcome outcome;
@@ -150,10 +150,10 @@ class TestCsvLog : public QObject {
     QCOMPARE(info.solver.maxIterations, r.solver.maxIterations);
     QCOMPARE(info.solver.timeLimit, r.solver.timeLimit);
     QCOMPARE(info.solver.warmStart, r.solver.warmStart);
-    QCOMPARE(info.solver.linearSolver, r.solver.linearSolver);
-    QCOMPARE(info.solver.solver, r.solver.solver);
-    QCOMPARE(info.ipoptOptionsFile, r.solver.ipoptOptionsFile);
-    QVERIFY(info.solver.ipoptOptionsFile.empty());  // named, never applied
+    QCOMPARE(info.solver.ipopt.linearSolver, r.solver.ipopt.linearSolver);
+    QVERIFY(info.solver.solver == r.solver.solver);
+    QCOMPARE(info.ipoptOptionsFile, r.solver.ipopt.optionsFile);
+    QVERIFY(info.solver.ipopt.optionsFile.empty());  // named, never applied
     QVERIFY(info.simulator.has_value());
     const SimulatorOptions& s = *info.simulator;
     QCOMPARE(s.noise, r.sim.noise);
@@ -533,8 +533,8 @@ class TestCsvLog : public QObject {
     f.close();
     RunDescription d;
     d.scenario = *findScenario("forward-90");
-    d.solver.solver = "ipopt";
-    d.solver.ipoptOptionsFile = opt.toStdString();
+    d.solver.solver = SolverKind::Ipopt;
+    d.solver.ipopt.optionsFile = opt.toStdString();
     const CsvMetadata m = runMetadata(d, "2026-12-16T09:00:00Z");
     QVERIFY(m.find("solver.ipopt_options_content"));
     QCOMPARE(*m.find("solver.ipopt_options_content"), std::string("tol=1e-07; max_iter=50"));
@@ -544,10 +544,10 @@ class TestCsvLog : public QObject {
     one[0].solve.terminalRegion = RegionMembership{};
     one[0].solve.predictedErrors.push_back(ErrorState::Zero());
     const LoggedRun info = describeLog(read(write(one, m)));
-    QVERIFY(info.solver.ipoptOptionsFile.empty());
+    QVERIFY(info.solver.ipopt.optionsFile.empty());
     QCOMPARE(info.ipoptOptionsFile, opt.toStdString());
     QCOMPARE(info.ipoptOptionsContent, std::string("tol=1e-07; max_iter=50"));
-    d.solver.ipoptOptionsFile.clear();
+    d.solver.ipopt.optionsFile.clear();
     QVERIFY(!runMetadata(d).find("solver.ipopt_options_content"));
   }
 

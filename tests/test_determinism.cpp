@@ -97,9 +97,9 @@ class TestDeterminism : public QObject {
   Q_OBJECT
  private slots:
   void defaultLimitIsIterationsUnlessRealTime() {
-    SolverOptions o;
+    SolverSettings o;
     QVERIFY(!o.dependsOnMachine());
-    QCOMPARE(o.wallClockLimit(0.2), SolverOptions::kLongestTimeLimit);
+    QCOMPARE(o.wallClockLimit(0.2), SolverSettings::kLongestTimeLimit);
     o.realTime = true;  // a robot, --paced
     QVERIFY(o.dependsOnMachine());
     QCOMPARE(o.wallClockLimit(0.2), 0.8 * 0.2);
@@ -130,7 +130,7 @@ class TestDeterminism : public QObject {
     QFETCH(int, steps);
     const Scenario s = scenario(name.toStdString(), TerminalDesign(design), dt, steps);
     RunOptions o;  // as `run` without --paced, and the app on the simulator
-    o.solver.solver = solver.toStdString();
+    o.solver.solver = *solverKind(solver.toStdString());
     QVERIFY(!o.solver.dependsOnMachine());
     const Result quiet = run(s, o);
     Result loaded;

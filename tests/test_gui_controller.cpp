@@ -202,25 +202,25 @@ class TestGuiController : public QObject {
     gui::MainWindow w;
     auto* nlp = w.findChild<QComboBox*>("solver");
     nlp->setCurrentIndex(nlp->findData(QStringLiteral("ipopt")));  // the KKT solver is Ipopt's
-    QCOMPARE(w.currentSolverOptions().linearSolver, std::string("ldl"));
+    QCOMPARE(w.currentSolverOptions().ipopt.linearSolver, std::string("ldl"));
     auto* combo = w.findChild<QComboBox*>("linearSolver");
     QVERIFY(combo);
     combo->setCurrentIndex(combo->findData(QStringLiteral("mumps")));
-    QCOMPARE(w.currentSolverOptions().linearSolver, std::string("mumps"));
+    QCOMPARE(w.currentSolverOptions().ipopt.linearSolver, std::string("mumps"));
   }
 
   // The structured solver is the default, and a choice of the panel like the KKT solver:
   // Ipopt's own settings grey out, and a run on it parks as the Ipopt run does.
   void structuredSolverChoiceRunsTheLoop() {
     gui::MainWindow w;
-    QCOMPARE(w.currentSolverOptions().solver, std::string("riccati"));
+    QVERIFY(w.currentSolverOptions().solver == SolverKind::Riccati);
     auto* combo = w.findChild<QComboBox*>("solver");
     QVERIFY(combo);
-    QCOMPARE(combo->count(), int(kSolvers.size()));
+    QCOMPARE(combo->count(), int(kSolverNames.size()));
     combo->setCurrentIndex(combo->findData(QStringLiteral("ipopt")));
     QVERIFY(w.findChild<QComboBox*>("linearSolver")->isEnabled());
     combo->setCurrentIndex(combo->findData(QStringLiteral("riccati")));
-    QCOMPARE(w.currentSolverOptions().solver, std::string("riccati"));
+    QVERIFY(w.currentSolverOptions().solver == SolverKind::Riccati);
     QVERIFY(!w.findChild<QComboBox*>("linearSolver")->isEnabled());
     QVERIFY(!w.findChild<QLineEdit*>("ipoptOptionsFile")->isEnabled());
     // An options file of Ipopt's is no reason to refuse a Riccati run.
@@ -251,10 +251,10 @@ class TestGuiController : public QObject {
     combo->setCurrentIndex(combo->findData(QStringLiteral("ipopt")));
     QVERIFY(!rti->isEnabled());
     rti->setChecked(true);
-    QVERIFY(!w.currentSolverOptions().realTimeIteration);  // Ipopt has none
+    QVERIFY(!w.currentSolverOptions().riccati.realTimeIteration);  // Ipopt has none
     combo->setCurrentIndex(combo->findData(QStringLiteral("riccati")));
     QVERIFY(rti->isEnabled());
-    QVERIFY(w.currentSolverOptions().realTimeIteration);
+    QVERIFY(w.currentSolverOptions().riccati.realTimeIteration);
     w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Region);
     QSignalSpy done(w.session(), &gui::RunSession::finished);
     w.setSpeedIndex(4);
@@ -305,7 +305,7 @@ class TestGuiController : public QObject {
     };
     write("max_iter 50\n");
     edit->setText(path);
-    QCOMPARE(w.currentSolverOptions().ipoptOptionsFile, path.toStdString());
+    QCOMPARE(w.currentSolverOptions().ipopt.optionsFile, path.toStdString());
     QVERIFY2(w.validationErrors().isEmpty(), qPrintable(w.validationErrors().join("; ")));
     QVERIFY(w.runAction()->isEnabled());
     write("max_iter 50\nbarrier_magic 3\n");
@@ -317,7 +317,7 @@ class TestGuiController : public QObject {
     edit->setText(path);
     QVERIFY(w.runAction()->isEnabled());
     edit->clear();
-    QVERIFY(w.currentSolverOptions().ipoptOptionsFile.empty());
+    QVERIFY(w.currentSolverOptions().ipopt.optionsFile.empty());
   }
 
   void otherFieldsValidateToo() {

@@ -218,11 +218,11 @@ class TestGuiEditing : public QObject {
     auto* rti = w.findChild<QCheckBox*>("rti");
     solver->setCurrentIndex(solver->findData(QStringLiteral("riccati")));
     rti->setChecked(true);
-    QVERIFY(w.currentSolverOptions().realTimeIteration);
+    QVERIFY(w.currentSolverOptions().riccati.realTimeIteration);
     solver->setCurrentIndex(solver->findData(QStringLiteral("ipopt")));
     QVERIFY(!rti->isEnabled());
     QVERIFY(!rti->isChecked());
-    QVERIFY(!w.currentSolverOptions().realTimeIteration);
+    QVERIFY(!w.currentSolverOptions().riccati.realTimeIteration);
     // Undo brings the structured solver back with its tick.
     w.undoAction()->trigger();
     QCOMPARE(solver->currentData().toString(), QString("riccati"));

@@ -419,7 +419,7 @@ class TestGuiFiles : public QObject {
   void everyFileTheAppSavesOpensUnchanged() {
     QTemporaryDir dir;
     auto cases = wmr::testing::documentCases();
-    ScenarioDocument odd{*findScenario("eight"), SolverOptions{}, SimulatorOptions{}};
+    ScenarioDocument odd{*findScenario("eight"), SolverSettings{}, SimulatorOptions{}};
     odd.solver->timeLimit = 0.123;
     odd.solver->tolerance = 1.5e-7;
     odd.simulator->noisePosition = 0.1 + 0.2;

@@ -218,7 +218,7 @@ class TestGuiLessons : public QObject {
     QCOMPARE(w.controllerPanel()->designChoice(), DesignChoice::Region);
     QCOMPARE(*w.controllerPanel()->field("N")->value(), 10.0);
     QCOMPARE(w.currentScenario().duration, 3.0);
-    QCOMPARE(w.currentSolverOptions().solver, std::string("riccati"));
+    QVERIFY(w.currentSolverOptions().solver == SolverKind::Riccati);
     QCOMPARE(d->highlighted(), QStringList({"metrics"}));
     auto* wrong = panel->findChild<QRadioButton*>("lessonChoice1");
     QVERIFY(wrong && labelText(panel, "lessonChoiceText1") == "at the goal");

@@ -293,8 +293,8 @@ class TestGuiRun : public QObject {
     s.duration = kSteps * s.dt;
     s.N = 10;
     RunOptions o;
-    o.solver.solver = "riccati";
-    o.solver.realTimeIteration = true;
+    o.solver.solver = SolverKind::Riccati;
+    o.solver.riccati.realTimeIteration = true;
     RunSession session;
     QSignalSpy done(&session, &RunSession::finished);
     session.start({s}, o, gui::PlantSpec{});
@@ -333,7 +333,7 @@ class TestGuiRun : public QObject {
     auto* solver = w.findChild<QComboBox*>("linearSolver");
     QVERIFY(solver);
     solver->setCurrentIndex(solver->findData(linearSolver));
-    QCOMPARE(QString::fromStdString(w.currentSolverOptions().linearSolver), linearSolver);
+    QCOMPARE(QString::fromStdString(w.currentSolverOptions().ipopt.linearSolver), linearSolver);
     for (int k = 1; k <= 3; ++k) {
       w.stepAction()->trigger();
       QTRY_VERIFY_WITH_TIMEOUT(w.session()->traces().traces[0].size() == k &&

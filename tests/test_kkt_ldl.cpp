@@ -313,9 +313,10 @@ class TestKktLdl : public QObject {
     const char* solvers[2] = {"ldl", "mumps"};
     for (int k = 0; k < 2; ++k) {
       wmr::SolverOptions o;
-      o.linearSolver = solvers[k];
       o.tolerance = 1e-8;
-      wmr::nmpc::IpoptSolver solver(o);
+      wmr::IpoptSettings ipopt;
+      ipopt.linearSolver = solvers[k];
+      wmr::nmpc::IpoptSolver solver(o, ipopt);
       Hs071* p = new Hs071;
       Ipopt::SmartPtr<Ipopt::TNLP> nlp = p;
       QCOMPARE(int(solver.optimize(nlp, true)), int(Ipopt::Solve_Succeeded));

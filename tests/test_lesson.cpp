@@ -271,18 +271,18 @@ class TestLesson : public QObject {
     LessonState st;
     st.current = after;
     Setup rti;
-    rti.solver = "riccati";
+    rti.solver = SolverKind::Riccati;
     rti.realTimeIteration = true;
     rti.compare = true;
     rti.params = {{study::Param::R11, 0.2}};
     applySetup(rti, st);
-    QVERIFY(st.compare && st.solver.realTimeIteration);
-    QCOMPARE(st.solver.solver, std::string("riccati"));
+    QVERIFY(st.compare && st.solver.riccati.realTimeIteration);
+    QVERIFY(st.solver.solver == SolverKind::Riccati);
     QCOMPARE(st.atStepStart.scenario.weights.r11, 0.2);
     Setup ipopt;
-    ipopt.solver = "ipopt";
+    ipopt.solver = SolverKind::Ipopt;
     applySetup(ipopt, st);
-    QVERIFY(!st.compare && !st.solver.realTimeIteration);
+    QVERIFY(!st.compare && !st.solver.riccati.realTimeIteration);
   }
 
   void metricConditionBothWays() {

@@ -80,7 +80,7 @@ class TestLockstep : public QObject {
     QFETCH(QString, linearSolver);
     QFETCH(bool, parallelLanes);
     RunOptions ro = untimedRun();
-    ro.solver.linearSolver = linearSolver.toStdString();
+    ro.solver.ipopt.linearSolver = linearSolver.toStdString();
     ro.parallelLanes = parallelLanes;
     const std::vector<Scenario> scenarios = compareLanes("forward-90");
 

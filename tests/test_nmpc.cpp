@@ -122,20 +122,20 @@ class TestNmpc : public QObject {
       f.write(text);
       return dir.filePath(name).toStdString();
     };
-    SolverOptions o = untimed();
-    o.ipoptOptionsFile = write("iter.opt", "# three iterations at most\nmax_iter 3   # per solve\n");
+    SolverSettings o = untimed();
+    o.ipopt.optionsFile = write("iter.opt", "# three iterations at most\nmax_iter 3   # per solve\n");
     {
-      NmpcController c(s, o);
+      NmpcController c(s, o, o.ipopt);
       const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
       QCOMPARE(int(r.status), int(SolveStatus::IterationLimit));
       QCOMPARE(r.iterations, 3);
       QVERIFY(insideBounds(s.bounds, r.u));
     }
     const auto refusal = [&](const char* text) -> std::string {
-      SolverOptions bad;
-      bad.ipoptOptionsFile = write("bad.opt", text);
+      SolverSettings bad;
+      bad.ipopt.optionsFile = write("bad.opt", text);
       try {
-        NmpcController c(s, bad);
+        NmpcController c(s, bad, bad.ipopt);
       } catch (const std::invalid_argument& e) {
         return e.what();
       }
@@ -153,9 +153,9 @@ class TestNmpc : public QObject {
     QVERIFY2(negative.find("max_iter") != std::string::npos, negative.c_str());
     const std::string missing = refusal("print_level\n");
     QVERIFY2(missing.find("no value") != std::string::npos, missing.c_str());
-    SolverOptions absent;
-    absent.ipoptOptionsFile = dir.filePath("nosuch.opt").toStdString();
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NmpcController(s, absent));
+    SolverSettings absent;
+    absent.ipopt.optionsFile = dir.filePath("nosuch.opt").toStdString();
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NmpcController(s, absent, absent.ipopt));
   }
 
   // What an options file may not set is refused when the controller is made, with the
@@ -197,12 +197,12 @@ class TestNmpc : public QObject {
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write(("tol 1e-7\n" + text + "\n").toUtf8());
     f.close();
-    SolverOptions o = untimed();
-    o.solver = "ipopt";
-    o.ipoptOptionsFile = path.toStdString();
+    SolverSettings o = untimed();
+    o.solver = SolverKind::Ipopt;
+    o.ipopt.optionsFile = path.toStdString();
     std::string what = "accepted";
     try {
-      NmpcController c(settingsFor("forward-90", TerminalDesign::Equality), o);
+      NmpcController c(settingsFor("forward-90", TerminalDesign::Equality), o, o.ipopt);
     } catch (const std::invalid_argument& e) {
       what = e.what();
     }
@@ -233,10 +233,10 @@ class TestNmpc : public QObject {
   void ipoptExceptionsFailTheSolve() {
     const Scenario sc = *findScenario("forward-90");
     const Ocp ocp = makeOcp(ocpSettings(sc));
-    SolverOptions o = untimed();
-    o.solver = "ipopt";
-    o.linearSolver = "mumps";  // Ipopt's own route on either version
-    nmpc::IpoptSolver solver(o);
+    SolverSettings o = untimed();
+    o.solver = SolverKind::Ipopt;
+    o.ipopt.linearSolver = "mumps";  // Ipopt's own route on either version
+    nmpc::IpoptSolver solver(o, o.ipopt);
     solver.set(nmpc::startOptions(false));
     std::vector<ReferenceSample> refs(ocp.dims.N + 1);
     const State x0(sc.start.x, sc.start.y, sc.start.theta);
@@ -302,8 +302,8 @@ class TestNmpc : public QObject {
     const auto ref = sc.reference.make();
     for (TerminalDesign d : {TerminalDesign::Region, TerminalDesign::None}) {
       const OcpSettings s = settingsFor(sc.name, d, 1);
-      SolverOptions o = untimed();
-      NmpcController c(s, o);
+      SolverSettings o = untimed();
+      NmpcController c(s, o, o.ipopt);
       State x = sc.start.vector();
       for (int k = 0; k < 60; ++k) {
         const StepResult r = c.solve(x, k * s.dt, *ref);
@@ -442,9 +442,9 @@ class TestNmpc : public QObject {
   // The time limit stops a solve and the step still returns a safe control.
   void timeLimitIsHonoured() {
     const OcpSettings s = settingsFor("parallel-0", TerminalDesign::Equality, 120);
-    SolverOptions o;
+    SolverSettings o;
     o.timeLimit = 1e-4;
-    NmpcController c(s, o);
+    NmpcController c(s, o, o.ipopt);
     ParkingReference ref(Pose{0, 2, 0});
     for (int i = 0; i < 3; ++i) {  // Ipopt 3.11's own limit would stay tripped after one hit
       const StepResult r = c.solve(State(0, 0, 0), 0.0, ref);
@@ -463,12 +463,12 @@ class TestNmpc : public QObject {
   }
   void concurrentControllers() {
     QFETCH(QString, linearSolver);
-    SolverOptions o = untimed();
-    o.linearSolver = linearSolver.toStdString();
+    SolverSettings o = untimed();
+    o.ipopt.linearSolver = linearSolver.toStdString();
     ParkingReference ref(Pose{2, 2, M_PI / 2});
     std::atomic<int> solved{0};
     const auto work = [&](TerminalDesign d) {
-      NmpcController c(settingsFor("forward-90", d), o);
+      NmpcController c(settingsFor("forward-90", d), o, o.ipopt);
       State x(0, 0, 0);
       for (int k = 0; k < 15; ++k) {
         const StepResult r = c.solve(x, 0.3 * k, ref);
@@ -540,10 +540,10 @@ class TestNmpc : public QObject {
     const Scenario sc = *findScenario(scenario.toStdString());
     const auto ref = sc.reference.make();
     const OcpSettings s = settingsFor(sc.name, *parseTerminalDesign(design.toStdString()));
-    SolverOptions withLdl = untimed(), withMumps = untimed();
-    withMumps.linearSolver = "mumps";
-    NmpcController ldl(s, withLdl), mumps(s, withMumps);
-    QCOMPARE(ldl.options().linearSolver, std::string("ldl"));  // the default
+    SolverSettings withLdl = untimed(), withMumps = untimed();
+    withMumps.ipopt.linearSolver = "mumps";
+    NmpcController ldl(s, withLdl, withLdl.ipopt), mumps(s, withMumps, withMumps.ipopt);
+    QCOMPARE(ldl.ipoptSettings().linearSolver, std::string("ldl"));  // the default
     State x = sc.start.vector();
     int ldlIterations = 0, mumpsIterations = 0;
     const int steps = 25;
@@ -563,10 +563,10 @@ class TestNmpc : public QObject {
   }
 
   void unknownLinearSolverIsRefused() {
-    SolverOptions o;
-    o.linearSolver = "ma57";
+    SolverSettings o;
+    o.ipopt.linearSolver = "ma57";
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             NmpcController(settingsFor("forward-90", TerminalDesign::Equality), o));
+                             NmpcController(settingsFor("forward-90", TerminalDesign::Equality), o, o.ipopt));
   }
 
   // Tracking: the reference heading is unwrapped to the robot's, so a robot that has

@@ -231,8 +231,8 @@ class TestRiccati : public QObject {
     const RunOutcome out = runner.run();
     QCOMPARE(int(out.end), int(RunEnd::Completed));
 
-    SolverOptions o = run.solver;
-    o.solver = "riccati";
+    SolverSettings o = run.solver;
+    o.solver = SolverKind::Riccati;
     const auto riccati = makeController(sc, o);
     const auto ref = sc.reference.make();
     int both = 0, onlyIpopt = 0, onlyRiccati = 0, otherMinimum = 0, iterI = 0, iterR = 0;
@@ -353,8 +353,8 @@ class TestRiccati : public QObject {
     sc.design = TerminalDesign(design);
     const auto loop = [&](bool rti) {
       RunOptions o = untimedRun();
-      o.solver.solver = "riccati";
-      o.solver.realTimeIteration = rti;
+      o.solver.solver = SolverKind::Riccati;
+      o.solver.riccati.realTimeIteration = rti;
       Simulator sim;
       ClosedLoopRunner runner(sc, sim, o);
       const RunOutcome out = runner.run();
@@ -513,7 +513,7 @@ class TestRiccati : public QObject {
     sc.N = N;
     Simulator plant;
     RunOptions o;
-    o.solver.solver = "riccati";
+    o.solver.solver = SolverKind::Riccati;
     ClosedLoopRunner runner(sc, plant, untimedRun(o));
     const RunOutcome outcome = runner.run();
     for (const StepRecord& r : runner.records()) QVERIFY2(r.solve.success(), qPrintable(describeStep(r)));
@@ -525,7 +525,7 @@ class TestRiccati : public QObject {
   // other three pieces where the plan has not reached the first (IpmSolver::otherPieces).
   void iterationLimitIsReported() {
     for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region}) {
-      SolverOptions o = untimed();
+      SolverSettings o = untimed();
       o.maxIterations = 1;
       const Ocp ocp = ocpFor("parallel-0", d);
       RiccatiController c(ocp, o);
@@ -541,7 +541,7 @@ class TestRiccati : public QObject {
   }
 
   void timeLimitIsReported() {
-    SolverOptions o;
+    SolverSettings o;
     o.timeLimit = 1e-7;
     const Ocp ocp = ocpFor("parallel-0", TerminalDesign::Equality, 120);
     RiccatiController c(ocp, o);
@@ -558,7 +558,7 @@ class TestRiccati : public QObject {
   void gaussNewtonReachesTheSameSolution() {
     for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region}) {
       const Ocp ocp = ocpFor("forward-90", d);
-      SolverOptions o = untimed();
+      SolverSettings o = untimed();
       o.tolerance = kTightTolerance;
       RiccatiController exact(ocp, o), gn(ocp, o);
       RiccatiOptions g = gn.riccatiOptions();
@@ -590,7 +590,7 @@ class TestRiccati : public QObject {
     QFETCH(QString, scenario);
     QFETCH(int, design);
     const Ocp ocp = ocpFor(scenario.toStdString(), TerminalDesign(design));
-    SolverOptions o = untimed();
+    SolverSettings o = untimed();
     o.tolerance = kTightTolerance;
     RiccatiController monotone(ocp, o), mehrotra(ocp, o);
     RiccatiOptions pc = mehrotra.riccatiOptions();
@@ -624,7 +624,7 @@ class TestRiccati : public QObject {
     Scenario sc = *findScenario("eight");
     sc.design = TerminalDesign::Region;
     const Ocp ocp = makeOcp(ocpSettings(sc));
-    const SolverOptions o = untimed();
+    const SolverSettings o = untimed();
     RiccatiController pieces(ocp, o), smooth(ocp, o);
     QVERIFY(pieces.riccatiOptions().regularPieces);
     RiccatiOptions so = smooth.riccatiOptions();
@@ -664,15 +664,17 @@ class TestRiccati : public QObject {
 
   void factoryBuildsTheChosenSolver() {
     Scenario sc = *findScenario("circle");
-    SolverOptions o;
-    o.solver = "riccati";
+    SolverSettings o;
+    o.solver = SolverKind::Riccati;
     const std::unique_ptr<Controller> riccati = makeController(sc, o);
     QVERIFY(dynamic_cast<RiccatiController*>(riccati.get()) != nullptr);
-    o.solver = "ipopt";
+    o.solver = SolverKind::Ipopt;
     const std::unique_ptr<Controller> ipopt = makeController(sc, o);
     QVERIFY(dynamic_cast<NmpcController*>(ipopt.get()) != nullptr);
-    o.solver = "qpoases";
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, makeController(sc, o));
+    // Names reach the factory only through the one table: an unknown one is refused there.
+    QVERIFY(!solverKind("qpoases"));
+    QVERIFY(solverKind(toString(SolverKind::Riccati)) == SolverKind::Riccati);
+    QVERIFY(solverKind(toString(SolverKind::Ipopt)) == SolverKind::Ipopt);
   }
 };
 

@@ -67,8 +67,8 @@ class TestRunEdits : public QObject {
   // controller, and it is exactly what a new controller of those settings solves there.
   void pausedRunTakesTheNewControllerFromItsNextStep() {
     const Scenario s = shortParking();
-    SolverOptions ipopt = untimed();
-    ipopt.solver = "ipopt";
+    SolverSettings ipopt = untimed();
+    ipopt.solver = SolverKind::Ipopt;
     RunOptions ro = untimedRun();
     ro.solver = ipopt;
     Simulator sim;
@@ -87,8 +87,8 @@ class TestRunEdits : public QObject {
     edited.N = 20;
     edited.weights.q11 = 2.0;
     edited.gains.alpha = 5.0;
-    SolverOptions riccati = untimed();
-    riccati.solver = "riccati";
+    SolverSettings riccati = untimed();
+    riccati.solver = SolverKind::Riccati;
     runner.changeController(0, edited, riccati);
     runner.resume();
     loop.join();
@@ -108,7 +108,7 @@ class TestRunEdits : public QObject {
     QCOMPARE(c.scenario.N, 20);
     QCOMPARE(c.scenario.weights.q11, 2.0);
     QCOMPARE(c.scenario.gains.alpha, 5.0);
-    QCOMPARE(QString::fromStdString(c.solver.solver), QString("riccati"));
+    QVERIFY(c.solver.solver == SolverKind::Riccati);
     QVERIFY(runner.scenario().design == TerminalDesign::Region);
     // The change's step, solved by a new controller of the new settings at the same state.
     auto fresh = makeController(c.scenario, riccati);
@@ -134,7 +134,6 @@ class TestRunEdits : public QObject {
     QTest::newRow("bounds") << "vMax" << "input bounds (21)";
     QTest::newRow("goal") << "goal" << "reference";
     QTest::newRow("N = 0") << "N" << "N";
-    QTest::newRow("unknown solver") << "solver" << "solver";
   }
   void refusedChangesLeaveTheRunAsItWas() {
     QFETCH(QString, what);
@@ -149,13 +148,12 @@ class TestRunEdits : public QObject {
     runner.stepOnce();
     watch.waitForSteps(1);
     Scenario bad = s;
-    SolverOptions o = untimed();
+    SolverSettings o = untimed();
     if (what == "dt") bad.dt = 0.2;
     if (what == "duration") bad.duration = 6.0;
     if (what == "vMax") bad.bounds.vMax = 0.2;
     if (what == "goal") bad.reference.goal.x = 1.0;
     if (what == "N") bad.N = 0;
-    if (what == "solver") o.solver = "qp";
     QString error;
     try {
       runner.changeController(0, bad, o);

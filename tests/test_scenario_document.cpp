@@ -14,9 +14,9 @@ using namespace wmr::testing;
 
 namespace {
 
-bool sameSolver(const SolverOptions& a, const SolverOptions& b) {
-  return a.solver == b.solver && a.realTimeIteration == b.realTimeIteration && a.linearSolver == b.linearSolver && a.tolerance == b.tolerance &&
-         a.maxIterations == b.maxIterations && a.timeLimit == b.timeLimit && a.ipoptOptionsFile == b.ipoptOptionsFile;
+bool sameSolver(const SolverSettings& a, const SolverSettings& b) {
+  return a.solver == b.solver && a.riccati.realTimeIteration == b.riccati.realTimeIteration && a.ipopt.linearSolver == b.ipopt.linearSolver && a.tolerance == b.tolerance &&
+         a.maxIterations == b.maxIterations && a.timeLimit == b.timeLimit && a.ipopt.optionsFile == b.ipopt.optionsFile;
 }
 
 bool sameSimulator(const SimulatorOptions& a, const SimulatorOptions& b) {
@@ -79,7 +79,7 @@ class TestScenarioDocument : public QObject {
         replaced(text, "\"bounds\"", "\"solver\": {\"tolerance\": 1e-8}, \"simulator\": {\"slip\": true}, \"bounds\"");
     const ScenarioDocument d = scenarioDocumentFromJson(withSections);
     QCOMPARE(d.solver->tolerance, 1e-8);
-    QCOMPARE(d.solver->maxIterations, SolverOptions{}.maxIterations);
+    QCOMPARE(d.solver->maxIterations, SolverSettings{}.maxIterations);
     QVERIFY(d.simulator->slip);
     QCOMPARE(d.simulator->slipLinear, SimulatorOptions{}.slipLinear);
   }
@@ -116,7 +116,7 @@ class TestScenarioDocument : public QObject {
   // Every limited setting just beyond the top of its range is refused by name.
   void beyondTheRangeIsRefused() {
     for (const SettingEdge& e : settingEdges()) {
-      ScenarioDocument d{*findScenario("circle"), SolverOptions{}, SimulatorOptions{}};
+      ScenarioDocument d{*findScenario("circle"), SolverSettings{}, SimulatorOptions{}};
       const double beyond = e.range->hi * (1 + 1e-12) + 1;
       // Written through the JSON text: the integers of the options cannot hold it.
       std::string text = scenarioDocumentToJson(d);
@@ -138,7 +138,7 @@ class TestScenarioDocument : public QObject {
 
   // A bare-scenario reader does not drop the sections silently: it refuses them by name.
   void bareScenarioReaderRefusesSettings() {
-    const ScenarioDocument d{*findScenario("eight"), SolverOptions{}, SimulatorOptions{}};
+    const ScenarioDocument d{*findScenario("eight"), SolverSettings{}, SimulatorOptions{}};
     try {
       scenarioFromJson(scenarioDocumentToJson(d));
       QFAIL("accepted");

@@ -45,7 +45,7 @@ Run closedLoop(const std::string& name, TerminalDesign d, int N, const std::stri
   r.scenario.N = N;
   Simulator plant;
   RunOptions ro = testing::untimedRun();
-  if (!solver.empty()) ro.solver.solver = solver;
+  if (!solver.empty()) ro.solver.solver = *solverKind(solver);
   ClosedLoopRunner runner(r.scenario, plant, ro);
   r.outcome = runner.run();
   r.records = runner.records();

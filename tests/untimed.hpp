@@ -1,15 +1,15 @@
 #pragma once
 // Tests of mathematics must not depend on the speed of the machine (a sanitizer build, a
 // loaded CI host): their solves run without a wall-clock limit, which is the default of a run
-// that keeps no real-time schedule (SolverOptions::wallClockLimit). Only the tests about the
+// that keeps no real-time schedule (SolverSettings::wallClockLimit). Only the tests about the
 // deadline set one, and they miss it on purpose.
 #include "core/experiment/runner.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/scenario/limits.hpp"
 
 namespace wmr::testing {
 
-inline SolverOptions untimed(SolverOptions o = {}) {
+inline SolverSettings untimed(SolverSettings o = {}) {
   o.timeLimit = 0.0;
   o.realTime = false;
   return o;

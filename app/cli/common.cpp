@@ -8,7 +8,7 @@
 
 #include "app/common/command_line.hpp"
 #include "core/experiment/run_verdict.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/robot/pioneer_plant.hpp"
 #include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_io.hpp"
@@ -91,16 +91,17 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s) {
 }
 
 void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp) {
-  SolverOptions& o = a.run.solver;
-  a.givenSolver = verb.add_option("--solver", o.solver,
+  SolverSettings& o = a.run.solver;
+  a.solver = std::string(toString(o.solver));
+  a.givenSolver = verb.add_option("--solver", a.solver,
                   "the NLP solver: riccati, the structured Riccati interior\n"
                   "point method (default; reads --tol, --max-iter,\n"
                   "--time-limit), or ipopt, the reference\n(" + cli::installedDocs() + "/performance.md)")
-      ->type_name(joined(kSolvers, "|"));
-  a.givenLinearSolver = verb.add_option("--linear-solver", o.linearSolver,
+      ->type_name(joined(kSolverNameList, "|"));
+  a.givenLinearSolver = verb.add_option("--linear-solver", o.ipopt.linearSolver,
                   "Ipopt's KKT solver (default " + std::string(kLinearSolvers[0]) + ")")
       ->type_name(joined(kLinearSolvers, "|"));
-  a.givenRti = verb.add_flag("--rti", o.realTimeIteration,
+  a.givenRti = verb.add_flag("--rti", o.riccati.realTimeIteration,
                              "with --solver riccati: the real-time iteration, one Newton\n"
                              "step per sample prepared before the measurement, instead\n"
                              "of a converged solve\n(" + cli::installedDocs() + "/theory.md)");
@@ -115,7 +116,7 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
   a.givenIpoptOptions = verb.add_option("--ipopt-options", a.ipoptOptions,
                   "Ipopt options (\"name value\" lines) over core's;\n./ipopt.opt is never read")
       ->type_name("FILE");
-  verb.add_option("--ipopt-print", o.printLevel, "Ipopt's console output level (0-12, default 0)")
+  verb.add_option("--ipopt-print", o.ipopt.printLevel, "Ipopt's console output level (0-12, default 0)")
       ->type_name("N");
 }
 
@@ -124,18 +125,18 @@ void addPacingOptions(CLI::App& verb, SolverArgs& a) {
   verb.add_option("--speed", a.run.speed, "with --paced: F times real time (default 1)")->type_name("F");
 }
 
-RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions>& file) {
+RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverSettings>& file) {
   RunOptions ro = a.run;
   std::string ipoptOptions = a.ipoptOptions;
   if (file) {
-    SolverOptions& o = ro.solver;
+    SolverSettings& o = ro.solver;
     if (!a.givenSolver->count()) o.solver = file->solver;
-    if (!a.givenRti->count()) o.realTimeIteration = file->realTimeIteration;
-    if (!a.givenLinearSolver->count()) o.linearSolver = file->linearSolver;
+    if (!a.givenRti->count()) o.riccati.realTimeIteration = file->riccati.realTimeIteration;
+    if (!a.givenLinearSolver->count()) o.ipopt.linearSolver = file->ipopt.linearSolver;
     if (!a.givenTol->count()) o.tolerance = file->tolerance;
     if (!a.givenMaxIter->count()) o.maxIterations = file->maxIterations;
     if (!a.givenTimeLimit->count()) o.timeLimit = file->timeLimit;
-    if (!a.givenIpoptOptions->count()) ipoptOptions = file->ipoptOptionsFile;
+    if (!a.givenIpoptOptions->count()) ipoptOptions = file->ipopt.optionsFile;
   }
   // A paced run keeps a real-time schedule, and its solves the real-time limit.
   ro.solver.realTime = ro.paced;
@@ -144,20 +145,24 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions
     throw UsageError("--tol must be in " + limits::kTolerance.text());
   if (!limits::kIterations.contains(ro.solver.maxIterations))
     throw UsageError("--max-iter must be in " + limits::kIterations.text());
-  if (ro.solver.printLevel < 0 || ro.solver.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
+  if (ro.solver.ipopt.printLevel < 0 || ro.solver.ipopt.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
   if (!limits::kTimeLimit.contains(ro.solver.timeLimit))
     throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() +
                      " s (0: none, or 80 % of dt with --paced or --robot)");
-  if (!isSolver(ro.solver.solver)) throw UsageError("--solver must be " + joined(kSolvers, " or "));
-  if (ro.solver.realTimeIteration && ro.solver.solver != "riccati")
+  if (a.givenSolver->count() || !file) {
+    const auto kind = solverKind(a.solver);
+    if (!kind) throw UsageError("--solver must be " + joined(kSolverNameList, " or "));
+    ro.solver.solver = *kind;
+  }
+  if (ro.solver.riccati.realTimeIteration && ro.solver.solver != SolverKind::Riccati)
     throw UsageError("--rti needs --solver riccati (the real-time iteration is the structured solver's)");
-  if (!isLinearSolver(ro.solver.linearSolver))
+  if (!isLinearSolver(ro.solver.ipopt.linearSolver))
     throw UsageError("--linear-solver must be " + joined(kLinearSolvers, " or "));
   // Ipopt's own settings on the structured solver would be ignored without a word.
-  if (ro.solver.solver != "ipopt") {
+  if (ro.solver.solver != SolverKind::Ipopt) {
     if (a.givenLinearSolver->count()) throw UsageError("--linear-solver is Ipopt's: add --solver ipopt");
     if (a.givenIpoptOptions->count()) throw UsageError("--ipopt-options is Ipopt's: add --solver ipopt");
-    if (a.run.solver.printLevel != 0) throw UsageError("--ipopt-print is Ipopt's: add --solver ipopt");
+    if (a.run.solver.ipopt.printLevel != 0) throw UsageError("--ipopt-print is Ipopt's: add --solver ipopt");
   }
   if (!ipoptOptions.empty()) {
     try {
@@ -167,7 +172,7 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions
                                                                  : "the scenario file's solver.ipopt_options: ") +
                        e.what());
     }
-    ro.solver.ipoptOptionsFile = ipoptOptions;
+    ro.solver.ipopt.optionsFile = ipoptOptions;
   }
   if (!limits::kModelSubsteps.contains(ro.substeps))
     throw UsageError("--substeps must be in " + limits::kModelSubsteps.text());
@@ -274,7 +279,7 @@ std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, co
 }
 
 void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, const RunMetrics& m,
-                  const SolverOptions& solver) {
+                  const SolverSettings& solver) {
   // Through fixedText and millisecondsText (core/util/number_text.hpp): no "-0.0", and a
   // solve time of microseconds keeps its digits.
   const auto f = [](double v, int decimals) { return fixedText(v, decimals); };

@@ -53,6 +53,7 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s);
 struct SolverArgs {
   RunOptions run;
   std::string ipoptOptions;
+  std::string solver{toString(SolverKind::Riccati)};  // --solver, a name of kSolverNames
   CLI::Option *givenSolver = nullptr, *givenRti = nullptr, *givenLinearSolver = nullptr, *givenTol = nullptr,
               *givenMaxIter = nullptr, *givenTimeLimit = nullptr, *givenIpoptOptions = nullptr;
 };
@@ -61,7 +62,7 @@ void addPacingOptions(CLI::App& verb, SolverArgs& a);
 // The settings checked; an Ipopt options file is read now, so that a typo in it stops the
 // run before its first step. `file`: a scenario file's solver settings, which the flags
 // that were given override.
-RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverOptions>& file = std::nullopt);
+RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverSettings>& file = std::nullopt);
 
 // --sim-noise, --sim-delay, --sim-accel, --sim-slip, --sim-quantize, --sim-seed
 struct SimulatorArgs {
@@ -98,6 +99,6 @@ std::unique_ptr<Plant> makePlant(const std::string& robot, const Scenario& s, co
                                  bool packetGrid = false);
 
 void printMetrics(std::ostream& os, const Scenario& s, const RunOutcome& out, const RunMetrics& m,
-                  const SolverOptions& solver);
+                  const SolverSettings& solver);
 
 }  // namespace wmr::cli

@@ -101,8 +101,8 @@ int bench(const BenchArgs& args) {
   const InterruptWatch::Forget forget(interrupt);
   json::Ordered records = json::Ordered::array();
   if (!args.quiet)
-    std::cerr << "solver " << ro.solver.solver
-            << (ro.solver.solver == "ipopt" ? ", KKT solver " + ro.solver.linearSolver : std::string())
+    std::cerr << "solver " << toString(ro.solver.solver)
+            << (ro.solver.solver == SolverKind::Ipopt ? ", KKT solver " + ro.solver.ipopt.linearSolver : std::string())
             << ", " << repeat
             << (repeat == 1 ? " loop" : " loops") << " per case\n";
   std::cout << "| design | scenario | N | steps | median (ms) | p95 (ms) | p99 (ms) | max (ms) | "
@@ -171,9 +171,9 @@ int bench(const BenchArgs& args) {
                                           {"N", N},
                                           {"steps", m.steps},
                                           {"repeat", repeat},
-                                          {"solver", ro.solver.solver},
-                                          {"rti", ro.solver.realTimeIteration},
-                                          {"linear_solver", ro.solver.linearSolver},
+                                          {"solver", std::string(toString(ro.solver.solver))},
+                                          {"rti", ro.solver.riccati.realTimeIteration},
+                                          {"linear_solver", ro.solver.ipopt.linearSolver},
                                           {"median_ms", m.solveMs.median},
                                           {"mean_ms", m.solveMs.mean},
                                           {"p95_ms", m.solveMs.p95},

@@ -55,7 +55,12 @@ study::RobustnessConfig robustnessConfig(const RobustnessArgs& a) {
     if (!design) throw UsageError("--designs: equality, region or none, not '" + d + "'");
     c.designs.push_back(*design);
   }
-  c.solvers = a.solvers;
+  c.solvers.clear();
+  for (const std::string& s : a.solvers) {
+    const auto kind = solverKind(s);
+    if (!kind) throw UsageError("--solvers: unknown solver '" + s + "' (riccati or ipopt)");
+    c.solvers.push_back(*kind);
+  }
   c.horizons = a.horizons;
   c.starts = a.starts;
   c.seed = a.seed;

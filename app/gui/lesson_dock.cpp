@@ -205,9 +205,9 @@ void LessonDock::applyToWindow(const lesson::LessonState& s) {
                                               : d == TerminalDesign::Equality ? DesignChoice::Equality
                                               : d == TerminalDesign::Region   ? DesignChoice::Region
                                                                               : DesignChoice::None);
-  SolverOptions o = window_->currentSolverOptions();
+  SolverSettings o = window_->currentSolverOptions();
   o.solver = s.solver.solver;
-  o.realTimeIteration = s.solver.realTimeIteration;
+  o.riccati.realTimeIteration = s.solver.riccati.realTimeIteration;
   window_->controllerPanel()->setSolverOptions(o);
 }
 

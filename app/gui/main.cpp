@@ -191,8 +191,8 @@ int main(int argc, char** argv) {
   if (!args.speed.empty())
     w.setSpeedIndex(int(std::find(kSpeeds.begin(), kSpeeds.end(), args.speed) - kSpeeds.begin()));
   if (!args.ipoptOptions.empty()) {
-    wmr::SolverOptions o = w.currentSolverOptions();
-    o.ipoptOptionsFile = args.ipoptOptions;
+    wmr::SolverSettings o = w.currentSolverOptions();
+    o.ipopt.optionsFile = args.ipoptOptions;
     w.controllerPanel()->setSolverOptions(o);  // checked like a typed name: Run stays off if bad
   }
   if (args.presentation) w.setPresentation(true);

@@ -264,8 +264,8 @@ Scenario MainWindow::currentScenario() const {
   return labelledByContent(std::move(s));
 }
 
-SolverOptions MainWindow::currentSolverOptions() const {
-  SolverOptions o;
+SolverSettings MainWindow::currentSolverOptions() const {
+  SolverSettings o;
   controller_->applyTo(o);
   return o;
 }
@@ -292,9 +292,9 @@ QStringList MainWindow::settingsErrors() const {
 // The user's Ipopt options file, checked by core against the options Ipopt registers; again
 // only when its name or its modification time changes, since this runs on every keystroke.
 QString MainWindow::ipoptOptionsError() const {
-  const SolverOptions o = currentSolverOptions();
-  const QString path = QString::fromStdString(o.ipoptOptionsFile);
-  if (path.isEmpty() || o.solver != "ipopt") return {};  // the file is Ipopt's alone
+  const SolverSettings o = currentSolverOptions();
+  const QString path = QString::fromStdString(o.ipopt.optionsFile);
+  if (path.isEmpty() || o.solver != SolverKind::Ipopt) return {};  // the file is Ipopt's alone
   const QDateTime modified = QFileInfo(path).lastModified();
   if (path != ipoptCheck_.path || modified != ipoptCheck_.modified) {
     ipoptCheck_ = {path, modified, {}};

@@ -15,7 +15,7 @@
 #include "app/gui/robot_connection.hpp"
 #include "app/gui/run_files.hpp"
 #include "app/gui/run_session.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace wmr {
@@ -67,7 +67,7 @@ class MainWindow : public QMainWindow {
   // simulator's settings when the file has them (what Save writes and Open reads).
   void applyScenarioDocument(const ScenarioDocument& d);
   ScenarioDocument currentScenarioDocument() const;
-  SolverOptions currentSolverOptions() const;
+  SolverSettings currentSolverOptions() const;
   PlantSpec currentPlant() const;
   // What keeps Run disabled, in words; empty when the settings can run.
   QStringList validationErrors() const;

@@ -103,7 +103,7 @@ bool MainWindow::applyPausedEdits() {
     s.gains = panel.gains;
     lanes.push_back(s);
   }
-  SolverOptions solver = currentSolverOptions();
+  SolverSettings solver = currentSolverOptions();
   solver.realTime = robot_->connected();  // as startRun() sets it
   if (const QString e = session_->changeControllers(lanes, solver); !e.isEmpty()) {
     statusBar()->showMessage(tr("The edit cannot apply to this run: %1").arg(e));

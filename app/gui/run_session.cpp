@@ -23,7 +23,7 @@ struct RunSession::Run {
   std::vector<bool> laneDone;
   // Per lane: what it was last asked to solve with (the start, or changeControllers()).
   std::vector<Scenario> solving;
-  std::vector<SolverOptions> solvingSolver;
+  std::vector<SolverSettings> solvingSolver;
   bool done = false;  // the thread has returned from runAll() and is joined
 };
 
@@ -154,14 +154,14 @@ bool sameController(const Scenario& a, const Scenario& b) {
   return a.design == b.design && a.N == b.N && p.q11 == q.q11 && p.q22 == q.q22 && p.q33 == q.q33 &&
          p.r11 == q.r11 && p.r22 == q.r22 && a.gains.alpha == b.gains.alpha && a.gains.beta == b.gains.beta;
 }
-bool sameSolver(const SolverOptions& a, const SolverOptions& b) {
-  return a.solver == b.solver && a.realTimeIteration == b.realTimeIteration && a.tolerance == b.tolerance &&
-         a.maxIterations == b.maxIterations && a.timeLimit == b.timeLimit && a.linearSolver == b.linearSolver &&
-         a.ipoptOptionsFile == b.ipoptOptionsFile && a.realTime == b.realTime;
+bool sameSolver(const SolverSettings& a, const SolverSettings& b) {
+  return a.solver == b.solver && a.riccati.realTimeIteration == b.riccati.realTimeIteration && a.tolerance == b.tolerance &&
+         a.maxIterations == b.maxIterations && a.timeLimit == b.timeLimit && a.ipopt.linearSolver == b.ipopt.linearSolver &&
+         a.ipopt.optionsFile == b.ipopt.optionsFile && a.realTime == b.realTime;
 }
 }  // namespace
 
-QString RunSession::changeControllers(const std::vector<Scenario>& lanes, const SolverOptions& solver) {
+QString RunSession::changeControllers(const std::vector<Scenario>& lanes, const SolverSettings& solver) {
   if (!active() || !run_->runner) return tr("no run to change");
   if (lanes.size() != run_->scenarios.size()) return tr("a run keeps its number of lanes");
   for (std::size_t i = 0; i < lanes.size(); ++i) {
@@ -182,7 +182,7 @@ Scenario RunSession::solvingScenario(int lane) const {
   return run_->solving.at(std::size_t(lane));
 }
 
-SolverOptions RunSession::solvingSolver(int lane) const {
+SolverSettings RunSession::solvingSolver(int lane) const {
   if (!run_ || run_->solvingSolver.empty()) return description(lane).solver;
   return run_->solvingSolver.at(std::size_t(lane));
 }

@@ -47,10 +47,10 @@ class RunSession : public QObject {
   // design, N, Q, R, alpha and beta and with `solver` (a new controller, built now). Empty
   // when taken; otherwise core's reason, and the run goes on as it was. Lanes whose settings
   // equal what they solve with are left alone.
-  QString changeControllers(const std::vector<Scenario>& lanes, const SolverOptions& solver);
+  QString changeControllers(const std::vector<Scenario>& lanes, const SolverSettings& solver);
   // The settings the lane solves with now (its start's, or its last change's).
   Scenario solvingScenario(int lane) const;
-  SolverOptions solvingSolver(int lane) const;
+  SolverSettings solvingSolver(int lane) const;
   // Stops whatever runs and forgets it; the traces become empty ones for `designs`.
   void reset(const std::vector<TerminalDesign>& designs);
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/model/types.hpp"
-#include "core/stability/conditions.hpp"
+#include "core/problem/region_membership.hpp"
 
 namespace wmr {
 

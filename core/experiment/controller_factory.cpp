@@ -18,16 +18,15 @@ OcpSettings ocpSettings(const Scenario& s, int substeps) {
   return o;
 }
 
-std::unique_ptr<Controller> makeController(const Scenario& s, const SolverOptions& options,
+std::unique_ptr<Controller> makeController(const Scenario& s, const SolverSettings& settings,
                                            int substeps) {
-  if (!isSolver(options.solver)) {
-    std::string names;
-    for (const std::string_view n : kSolvers) names += (names.empty() ? "" : " or ") + std::string(n);
-    throw std::invalid_argument("NMPC: the solver must be " + names + ", not \"" + options.solver + "\"");
+  switch (settings.solver) {
+    case SolverKind::Riccati:
+      return std::make_unique<RiccatiController>(ocpSettings(s, substeps), settings, settings.riccati);
+    case SolverKind::Ipopt:
+      return std::make_unique<NmpcController>(ocpSettings(s, substeps), settings, settings.ipopt);
   }
-  if (options.solver == "riccati")
-    return std::make_unique<RiccatiController>(ocpSettings(s, substeps), options);
-  return std::make_unique<NmpcController>(ocpSettings(s, substeps), options);
+  throw std::logic_error("makeController: a solver kind without a controller");
 }
 
 }  // namespace wmr

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "core/control/controller.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/ocp/ocp.hpp"
-#include "core/nmpc/solver_options.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace wmr {
@@ -13,10 +13,10 @@ namespace wmr {
 // The optimal control problem (6)-(7) that the scenario's design, dt, N, Q, R and (21) pose.
 OcpSettings ocpSettings(const Scenario& s, int substeps = 1);
 
-// The NMPC for the scenario, on Ipopt or on the structured Riccati solver
-// (SolverOptions::solver). Throws std::invalid_argument for settings no solver can take
-// (N < 1, an unknown solver or KKT solver).
-std::unique_ptr<Controller> makeController(const Scenario& s, const SolverOptions& options,
+// The NMPC for the scenario on the solver the settings choose, with that solver's own
+// settings. Throws std::invalid_argument for settings no solver can take (N < 1, an unknown
+// KKT solver).
+std::unique_ptr<Controller> makeController(const Scenario& s, const SolverSettings& settings,
                                            int substeps = 1);
 
 }  // namespace wmr

@@ -92,13 +92,13 @@ std::string table1Csv(const Reproduction& r) {
 }
 
 std::string reproductionProvenance(const Reproduction& r) {
-  const SolverOptions& o = r.solver;
+  const SolverSettings& o = r.solver;
   std::ostringstream os;
-  os << "Solved by " << (o.solver == "ipopt" ? "Ipopt (KKT solver " + o.linearSolver + ")"
-                                             : std::string(o.realTimeIteration
+  os << "Solved by " << (o.solver == SolverKind::Ipopt ? "Ipopt (KKT solver " + o.ipopt.linearSolver + ")"
+                                             : std::string(o.riccati.realTimeIteration
                                                                ? "the structured Riccati solver's real-time iteration"
                                                                : "the structured Riccati interior point solver"))
-     << " (--solver " << o.solver << "), tolerance " << o.tolerance << ", at most "
+     << " (--solver " << toString(o.solver) << "), tolerance " << o.tolerance << ", at most "
      << o.maxIterations << " iterations per solve, ";
   if (o.dependsOnMachine())
     os << "a wall-clock limit of "

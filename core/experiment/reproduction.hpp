@@ -20,7 +20,7 @@ struct ReproducedRun {
 
 struct Reproduction {
   std::vector<ReproducedRun> runs;
-  SolverOptions solver;  // what solved every run: the tables say so
+  SolverSettings solver;  // what solved every run: the tables say so
 };
 
 // Which solver made the tables, its limits, and the runs whose solves failed, in words.

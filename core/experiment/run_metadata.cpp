@@ -37,10 +37,10 @@ std::string describeChange(const ControllerChange& c) {
   return "k=" + std::to_string(c.k) + "; t=" + timeText(c.t) + "; design=" + std::string(toString(s.design)) +
          "; N=" + std::to_string(s.N) + "; Q=" + num(s.weights.q11) + " " + num(s.weights.q22) + " " +
          num(s.weights.q33) + "; R=" + num(s.weights.r11) + " " + num(s.weights.r22) +
-         "; alpha=" + num(s.gains.alpha) + "; beta=" + num(s.gains.beta) + "; solver=" + c.solver.solver +
-         "; rti=" + flag(c.solver.realTimeIteration) + "; tolerance=" + num(c.solver.tolerance) +
+         "; alpha=" + num(s.gains.alpha) + "; beta=" + num(s.gains.beta) + "; solver=" + std::string(toString(c.solver.solver)) +
+         "; rti=" + flag(c.solver.riccati.realTimeIteration) + "; tolerance=" + num(c.solver.tolerance) +
          "; max_iterations=" + std::to_string(c.solver.maxIterations) +
-         "; linear_solver=" + c.solver.linearSolver;
+         "; linear_solver=" + c.solver.ipopt.linearSolver;
 }
 
 CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
@@ -79,9 +79,9 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("controller.substeps", std::to_string(d.substeps));
   m.set("bounds.v", num(s.bounds.vMin) + " " + num(s.bounds.vMax));
   m.set("bounds.omega", num(s.bounds.omegaMin) + " " + num(s.bounds.omegaMax));
-  const SolverOptions& o = d.solver;
-  m.set("solver.solver", o.solver);
-  m.set("solver.rti", flag(o.realTimeIteration));
+  const SolverSettings& o = d.solver;
+  m.set("solver.solver", std::string(toString(o.solver)));
+  m.set("solver.rti", flag(o.riccati.realTimeIteration));
   m.set("solver.tolerance", num(o.tolerance));
   m.set("solver.max_iterations", std::to_string(o.maxIterations));
   m.set("solver.time_limit", num(o.timeLimit));
@@ -92,11 +92,11 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
                                    " s per solve, so the control depends on the machine's speed and load"
                              : "yes: no wall-clock limit, the iteration limit ends a solve");
   m.set("solver.warm_start", flag(o.warmStart));
-  m.set("solver.linear_solver", o.linearSolver);
-  m.set("solver.ipopt_options", o.ipoptOptionsFile);
+  m.set("solver.linear_solver", o.ipopt.linearSolver);
+  m.set("solver.ipopt_options", o.ipopt.optionsFile);
   // What the file said, read again now: a path alone says nothing once the file changes.
-  if (!o.ipoptOptionsFile.empty())
-    m.set("solver.ipopt_options_content", nmpc::ipoptOptionsContent(o.ipoptOptionsFile));
+  if (!o.ipopt.optionsFile.empty())
+    m.set("solver.ipopt_options_content", nmpc::ipoptOptionsContent(o.ipopt.optionsFile));
   if (d.simulator) {
     const SimulatorOptions& so = *d.simulator;
     m.set("simulator.noise", flag(so.noise));
@@ -205,17 +205,19 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
     else out.design = out.scenario->design;
   }
   r.integer("controller.substeps", out.substeps);
-  SolverOptions& o = out.solver;
-  r.text("solver.solver", o.solver);
-  r.onOff("solver.rti", o.realTimeIteration);
-  if (!isSolver(o.solver)) r.fail("solver.solver", "\"" + o.solver + "\" is not ipopt or riccati");
+  SolverSettings& o = out.solver;
+  std::string solver(toString(o.solver));
+  r.text("solver.solver", solver);
+  if (const auto kind = solverKind(solver)) o.solver = *kind;
+  else r.fail("solver.solver", "\"" + solver + "\" is not ipopt or riccati");
+  r.onOff("solver.rti", o.riccati.realTimeIteration);
   r.number("solver.tolerance", o.tolerance);
   r.integer("solver.max_iterations", o.maxIterations);
   r.number("solver.time_limit", o.timeLimit);
   if (m.find("solver.real_time")) r.onOff("solver.real_time", o.realTime);
   r.onOff("solver.warm_start", o.warmStart);
-  r.text("solver.linear_solver", o.linearSolver);
-  if (!isLinearSolver(o.linearSolver)) r.fail("solver.linear_solver", "\"" + o.linearSolver + "\" is not ldl or mumps");
+  r.text("solver.linear_solver", o.ipopt.linearSolver);
+  if (!isLinearSolver(o.ipopt.linearSolver)) r.fail("solver.linear_solver", "\"" + o.ipopt.linearSolver + "\" is not ldl or mumps");
   // Named, never applied: a log that is opened must not choose the options of the next run.
   r.text("solver.ipopt_options", out.ipoptOptionsFile);
   r.text("solver.ipopt_options_content", out.ipoptOptionsContent);

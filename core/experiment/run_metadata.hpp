@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/experiment/csv_log.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/simulator_options.hpp"
 
@@ -19,7 +19,7 @@ struct RunDescription {
   std::string app;      // "wmr-nmpc", "wmr-nmpc-cli"
   std::string version;  // the project's version (WMR_VERSION)
   Scenario scenario;    // with the lane's design
-  SolverOptions solver;
+  SolverSettings solver;
   int substeps = 1;     // RK4 substeps of the NMPC's model (RunOptions::substeps)
   // The simulator's settings; none for a robot run.
   std::optional<SimulatorOptions> simulator;
@@ -45,7 +45,7 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date = {});
 struct LoggedRun {
   std::optional<Scenario> scenario;  // from scenario.json; none in a log without it
   std::optional<TerminalDesign> design;
-  SolverOptions solver;  // without an Ipopt options file, whatever the log names
+  SolverSettings solver;  // without an Ipopt options file, whatever the log names
   // The Ipopt options file the run used and what it said (solver.ipopt_options and
   // solver.ipopt_options_content): for the reader to see, not applied to solver.
   std::string ipoptOptionsFile, ipoptOptionsContent;

@@ -160,7 +160,7 @@ std::string fixedDuringRun(const Scenario& run, const Scenario& s) {
 }
 }  // namespace
 
-void ClosedLoopRunner::changeController(int lane, const Scenario& settings, const SolverOptions& solver) {
+void ClosedLoopRunner::changeController(int lane, const Scenario& settings, const SolverSettings& solver) {
   if (lane < 0 || lane >= laneCount()) throw std::invalid_argument("no lane " + std::to_string(lane));
   // lanes_[lane].scenario changes only on the runner's thread, at a step's start under the
   // lock, when the change below takes effect.
@@ -177,7 +177,7 @@ void ClosedLoopRunner::changeController(int lane, const Scenario& settings, cons
   s.weights = settings.weights;
   s.gains = settings.gains;
   p->change.solver = solver;
-  SolverOptions made = solver;
+  SolverSettings made = solver;
   made.realTime = made.realTime || lanes_[lane].plant->realTime();
   p->controller = makeController(s, made, options_.substeps);  // throws for settings it refuses
   std::lock_guard lock(mutex_);
@@ -255,8 +255,8 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
       r.controller = l.controller.get();
     } else {
       // A robot keeps a real-time schedule whatever the options say: its solves keep the
-      // real-time limit (SolverOptions::wallClockLimit).
-      SolverOptions solver = options_.solver;
+      // real-time limit (SolverSettings::wallClockLimit).
+      SolverSettings solver = options_.solver;
       solver.realTime = solver.realTime || l.plant->realTime();
       r.made = makeController(l.scenario, solver, options_.substeps);
       r.controller = r.made.get();

@@ -7,7 +7,7 @@
 //
 // run() blocks on the calling thread; pause(), resume(), stepOnce(), stop() and setSpeed()
 // may be called from any other thread. When every lane's solver may run in parallel
-// (SolverOptions::solvesInParallel()) the lanes of a step solve at the same time on the
+// (SolverSettings::solvesInParallel()) the lanes of a step solve at the same time on the
 // runner's own threads, otherwise one after the other; either way each lane's records are
 // bit for bit those of that lane run alone, since no lane reads another's state.
 #include <atomic>
@@ -21,7 +21,7 @@
 #include "core/control/controller.hpp"
 #include "core/experiment/run_observer.hpp"
 #include "core/experiment/step_record.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/plant.hpp"
 
@@ -46,7 +46,7 @@ struct RunOptions {
   // the solver goes. A real-time plant (a robot) paces itself.
   bool paced = false;
   double speed = 1.0;
-  SolverOptions solver;
+  SolverSettings solver;
   int substeps = 1;        // RK4 substeps of the NMPC's model
   // False: the lanes solve one after the other even where they could overlap (the tests
   // compare both ways; results do not depend on it).
@@ -100,7 +100,7 @@ class ClosedLoopRunner {
   // stay: a `settings` whose dt, duration, reference, start or bounds (21) differ from the
   // lane's throws too. A later call before that step replaces an earlier one; a lane that
   // has ended ignores it. Safe from any thread while runAll() runs.
-  void changeController(int lane, const Scenario& settings, const SolverOptions& solver);
+  void changeController(int lane, const Scenario& settings, const SolverSettings& solver);
   RunnerState state() const { return state_.load(); }
 
   int laneCount() const { return int(lanes_.size()); }

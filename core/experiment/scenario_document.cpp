@@ -11,7 +11,7 @@ namespace wmr {
 // The controller caps a time limit at kLongestTimeLimit without seeing the limits table, and
 // files, the CLI and the app accept up to the table's bound: one number, checked here where
 // both are in sight.
-static_assert(limits::kTimeLimit.hi == SolverOptions::kLongestTimeLimit,
+static_assert(limits::kTimeLimit.hi == SolverSettings::kLongestTimeLimit,
               "the longest time limit a file may set is the controller's cap");
 
 namespace {
@@ -19,7 +19,7 @@ namespace {
 constexpr const char* kSolver = "solver";
 constexpr const char* kSimulator = "simulator";
 
-// One of a fixed list of names (kSolvers, kLinearSolvers), or an error that lists them.
+// One of a fixed list of names (kSolverNameList, kLinearSolvers), or an error that lists them.
 template <class Names>
 std::string oneOf(JsonObjectReader& r, const std::string& key, const std::string& fallback, const Names& names) {
   const std::string v = r.string(key, fallback, false);
@@ -31,26 +31,26 @@ std::string oneOf(JsonObjectReader& r, const std::string& key, const std::string
   throw ScenarioError(r.field(key), "unknown name \"" + v + "\" (expected " + list + ")");
 }
 
-SolverOptions readSolver(const json::Document& v) {
+SolverSettings readSolver(const json::Document& v) {
   JsonObjectReader r(v, kSolver);
-  SolverOptions o;
-  o.solver = oneOf(r, "solver", o.solver, kSolvers);
-  o.realTimeIteration = r.boolean("rti", o.realTimeIteration);
-  if (o.realTimeIteration && o.solver != "riccati")
+  SolverSettings o;
+  o.solver = *solverKind(oneOf(r, "solver", std::string(toString(o.solver)), kSolverNameList));
+  o.riccati.realTimeIteration = r.boolean("rti", o.riccati.realTimeIteration);
+  if (o.riccati.realTimeIteration && o.solver != SolverKind::Riccati)
     throw ScenarioError(r.field("rti"), "the real-time iteration needs the solver riccati");
-  o.linearSolver = oneOf(r, "linear_solver", o.linearSolver, kLinearSolvers);
+  o.ipopt.linearSolver = oneOf(r, "linear_solver", o.ipopt.linearSolver, kLinearSolvers);
   o.tolerance = r.number("tolerance", o.tolerance, false, limits::kTolerance);
   o.maxIterations = static_cast<int>(r.number("max_iterations", o.maxIterations, false, limits::kIterations, true));
   o.timeLimit = r.number("time_limit", o.timeLimit, false, limits::kTimeLimit);
-  o.ipoptOptionsFile = r.string("ipopt_options", o.ipoptOptionsFile, false);
+  o.ipopt.optionsFile = r.string("ipopt_options", o.ipopt.optionsFile, false);
   r.finish();
   return o;
 }
 
-json::Ordered writeSolver(const SolverOptions& o) {
-  return {{"solver", o.solver},         {"rti", o.realTimeIteration}, {"linear_solver", o.linearSolver},
+json::Ordered writeSolver(const SolverSettings& o) {
+  return {{"solver", std::string(toString(o.solver))},       {"rti", o.riccati.realTimeIteration}, {"linear_solver", o.ipopt.linearSolver},
           {"tolerance", o.tolerance},   {"max_iterations", o.maxIterations},
-          {"time_limit", o.timeLimit},  {"ipopt_options", o.ipoptOptionsFile}};
+          {"time_limit", o.timeLimit},  {"ipopt_options", o.ipopt.optionsFile}};
 }
 
 SimulatorOptions readSimulator(const json::Document& v) {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/simulator_options.hpp"
 
@@ -18,7 +18,7 @@ struct ScenarioDocument {
   Scenario scenario;
   // The solver's settings that the app's Controller panel holds: solver, realTimeIteration, linearSolver,
   // tolerance, maxIterations, timeLimit, ipoptOptionsFile (the rest keep their defaults).
-  std::optional<SolverOptions> solver;
+  std::optional<SolverSettings> solver;
   std::optional<SimulatorOptions> simulator;
 };
 

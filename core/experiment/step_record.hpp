@@ -4,7 +4,7 @@
 
 #include "core/model/types.hpp"
 #include "core/control/step_result.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/reference/reference.hpp"
 #include "core/scenario/scenario.hpp"
 
@@ -34,7 +34,7 @@ struct ControllerChange {
   int k = 0;
   double t = 0.0;
   Scenario scenario;
-  SolverOptions solver;
+  SolverSettings solver;
 };
 
 // How a run ended, as the runner saw it; RunVerdict (run_verdict.hpp) says what that means.

@@ -32,7 +32,7 @@ void applySetup(const Setup& setup, LessonState& s);
 // unpaced, no wall-clock limit (the iteration limit ends a solve), so deterministic.
 // Throws LessonError when the controller refuses the settings.
 std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool compare,
-                                    const SolverOptions& solver);
+                                    const SolverSettings& solver);
 // runSettings on s.current, stored as the last run.
 void runCurrent(LessonState& s);
 

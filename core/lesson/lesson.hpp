@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/control/solver_options.hpp"
 #include "core/experiment/study/study_param.hpp"
 #include "core/lesson/condition.hpp"
 #include "core/problem/terminal_design.hpp"
@@ -31,7 +32,7 @@ struct Setup {                                 // what a step applies before the
   std::optional<TerminalDesign> design;        // "equality" | "region" | "none"
   bool compare = false;                        // run the equality and region designs side by side
   std::vector<std::pair<study::Param, double>> params;  // applied in order with study::apply
-  std::optional<std::string> solver;           // "ipopt" | "riccati"
+  std::optional<SolverKind> solver;
   std::optional<bool> realTimeIteration;
   std::optional<double> duration;              // s
   std::vector<std::string> highlight;          // ids of highlightIds()

@@ -6,7 +6,7 @@
 
 #include "core/lesson/condition_io.hpp"
 #include "core/lesson/lesson_files.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/json_reader.hpp"
 
@@ -79,13 +79,14 @@ Setup readSetup(const json::Document& v, const std::string& path) {
   }
   if (const json::Document* m = r.optional("solver")) {
     if (!m->is_string()) throw ScenarioError(r.field("solver"), mustBe("a string", *m));
-    s.solver = m->get<std::string>();
-    if (!isSolver(*s.solver)) throw ScenarioError(r.field("solver"), "unknown solver '" + *s.solver + "' (known: riccati, ipopt)");
+    const std::string name = m->get<std::string>();
+    s.solver = solverKind(name);
+    if (!s.solver) throw ScenarioError(r.field("solver"), "unknown solver '" + name + "' (known: riccati, ipopt)");
   }
   if (const json::Document* m = r.optional("real_time_iteration")) {
     if (!m->is_boolean()) throw ScenarioError(r.field("real_time_iteration"), mustBe("true or false", *m));
     s.realTimeIteration = m->get<bool>();
-    if (*s.realTimeIteration && s.solver == "ipopt")
+    if (*s.realTimeIteration && s.solver == SolverKind::Ipopt)
       throw ScenarioError(r.field("real_time_iteration"), "the real-time iteration is the riccati solver's, not ipopt's");
   }
   if (r.optional("duration")) s.duration = r.number("duration", 0, true, limits::kDuration);

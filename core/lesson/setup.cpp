@@ -17,7 +17,7 @@ bool sameSettings(const study::CellSettings& a, const study::CellSettings& b) {
 bool ranCurrent(const LessonState& s) {
   return !s.lastRun.empty() && s.lastRunSettings && sameSettings(*s.lastRunSettings, s.current) &&
          s.lastRunCompare == s.compare && s.lastRunSolver.solver == s.solver.solver &&
-         s.lastRunSolver.realTimeIteration == s.solver.realTimeIteration;
+         s.lastRunSolver.riccati.realTimeIteration == s.solver.riccati.realTimeIteration;
 }
 
 void recordRun(LessonState& s, std::vector<LaneResult> lanes) {
@@ -77,13 +77,13 @@ void applySetup(const Setup& setup, LessonState& s) {
   s.compare = setup.compare;
   if (setup.solver) {
     s.solver.solver = *setup.solver;
-    if (*setup.solver != "riccati") s.solver.realTimeIteration = false;
+    if (*setup.solver != SolverKind::Riccati) s.solver.riccati.realTimeIteration = false;
   }
-  if (setup.realTimeIteration) s.solver.realTimeIteration = *setup.realTimeIteration;
+  if (setup.realTimeIteration) s.solver.riccati.realTimeIteration = *setup.realTimeIteration;
   s.atStepStart = s.current;
 }
 
-std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool compare, const SolverOptions& solver) {
+std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool compare, const SolverSettings& solver) {
   study::StudyConfig config;
   config.base = settings;
   config.compare = compare;

@@ -6,7 +6,7 @@
 
 #include "core/experiment/study/study_metrics.hpp"
 #include "core/experiment/study/study_param.hpp"
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 
 namespace wmr::lesson {
 
@@ -23,11 +23,11 @@ struct LessonState {
   // Added to the shared API: how runs are made, for the `minimal` condition's own runs
   // (the step's setup sets them: applySetup(const Setup&, LessonState&)).
   bool compare = false;                        // equality and region side by side
-  SolverOptions solver;                        // solver and realTimeIteration of the setup
+  SolverSettings solver;                        // solver and realTimeIteration of the setup
   // How the last run was made: a run counts for the current settings only when these match
   // too (recordRun sets them).
   bool lastRunCompare = false;
-  SolverOptions lastRunSolver;
+  SolverSettings lastRunSolver;
 };
 
 // Stores a finished run of the current settings (what the app calls after a run ends, with

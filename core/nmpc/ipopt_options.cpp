@@ -17,9 +17,9 @@
 
 namespace wmr::nmpc {
 
-IpoptOptions commonOptions(const SolverOptions& options) {
+IpoptOptions commonOptions(const SolverOptions& options, const IpoptSettings& ipopt) {
   return {
-      {"print_level", std::clamp(options.printLevel, 0, 12)},
+      {"print_level", std::clamp(ipopt.printLevel, 0, 12)},
       {"sb", std::string("yes")},  // no banner
       {"hessian_approximation", std::string("exact")},
       {"mu_strategy", std::string("adaptive")},

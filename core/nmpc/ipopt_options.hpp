@@ -5,7 +5,8 @@
 #include <variant>
 #include <vector>
 
-#include "core/nmpc/solver_options.hpp"
+#include "core/control/solver_options.hpp"
+#include "core/nmpc/ipopt_settings.hpp"
 
 namespace Ipopt {
 class IpoptApplication;
@@ -20,7 +21,7 @@ struct IpoptOption {
 using IpoptOptions = std::vector<IpoptOption>;
 
 // What every solve of core uses, whatever the start (the KKT route's own options apart).
-IpoptOptions commonOptions(const SolverOptions& options);
+IpoptOptions commonOptions(const SolverOptions& options, const IpoptSettings& ipopt);
 // What differs between a cold and a warm start (the shifted previous plan).
 IpoptOptions startOptions(bool warm);
 

@@ -49,18 +49,19 @@ void initialize(Ipopt::IpoptApplication& app) {
 
 }  // namespace
 
-IpoptSolver::IpoptSolver(const SolverOptions& options) : app_(newApplication(true)) {
-  if (!isLinearSolver(options.linearSolver))
+IpoptSolver::IpoptSolver(const SolverOptions& options, const IpoptSettings& ipopt)
+    : app_(newApplication(true)) {
+  if (!isLinearSolver(ipopt.linearSolver))
     throw std::invalid_argument("the KKT solver must be ldl or mumps, not \"" +
-                                options.linearSolver + "\"");
-  const bool ldl = options.linearSolver == "ldl";
+                                ipopt.linearSolver + "\"");
+  const bool ldl = ipopt.linearSolver == "ldl";
   route_ = std::make_unique<KktRoute>(ldl);
-  applyOptions(*app_, commonOptions(options), "core's Ipopt options");
+  applyOptions(*app_, commonOptions(options, ipopt), "core's Ipopt options");
   applyOptions(*app_, route_->options(), "core's Ipopt options");
-  if (!ldl) applyOptions(*app_, {{"linear_solver", options.linearSolver}}, "core's Ipopt options");
-  if (!options.ipoptOptionsFile.empty()) {
-    user_ = readUserOptions(options.ipoptOptionsFile);
-    applyOptions(*app_, user_, options.ipoptOptionsFile);
+  if (!ldl) applyOptions(*app_, {{"linear_solver", ipopt.linearSolver}}, "core's Ipopt options");
+  if (!ipopt.optionsFile.empty()) {
+    user_ = readUserOptions(ipopt.optionsFile);
+    applyOptions(*app_, user_, ipopt.optionsFile);
   }
   std::string solver;
   app_->Options()->GetStringValue("linear_solver", solver, "");
@@ -121,8 +122,8 @@ std::string ipoptOptionsContent(const std::string& path) {
 
 }  // namespace wmr::nmpc
 
-// Declared with SolverOptions (solver_options.hpp, which stays free of Ipopt's headers);
+// Declared with IpoptSettings (ipopt_settings.hpp, which stays free of Ipopt's headers);
 // defined here, where the KKT route is known.
-bool wmr::SolverOptions::solvesInParallel() const {
+bool wmr::IpoptSettings::solvesInParallel() const {
   return linearSolver != "mumps" || nmpc::KktRoute::ipoptSerializesMumps();
 }

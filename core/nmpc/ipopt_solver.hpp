@@ -8,14 +8,13 @@
 
 #include "core/nmpc/ipopt_options.hpp"
 #include "core/nmpc/kkt_route.hpp"
-#include "core/nmpc/solver_options.hpp"
 
 namespace wmr::nmpc {
 
 class IpoptSolver {
  public:
   // Throws std::invalid_argument for an unknown KKT solver or a bad user options file.
-  explicit IpoptSolver(const SolverOptions& options);
+  IpoptSolver(const SolverOptions& options, const IpoptSettings& ipopt);
   ~IpoptSolver();
   IpoptSolver(const IpoptSolver&) = delete;
   IpoptSolver& operator=(const IpoptSolver&) = delete;

@@ -1,39 +1,25 @@
 #pragma once
-// The stabilizing NMPC: one optimal control problem per step, solved by Ipopt, with a
-// warm start from the previous plan and a safe fallback when a solve fails.
-#include <memory>
-
-#include "core/control/controller.hpp"
-#include "core/ocp/ocp.hpp"
-#include "core/nmpc/solver_options.hpp"
+// The stabilizing NMPC on Ipopt: the MPC wrapper (core/control/mpc_controller.hpp) over
+// IpoptOcpSolver, which keeps what is Ipopt's own: one application per kind of start, the
+// shifted primal-dual warm start, the seed problem, and the lock Debian's MUMPS needs.
+#include "core/control/mpc_controller.hpp"
+#include "core/nmpc/ipopt_settings.hpp"
 
 namespace wmr {
 
-class NmpcController final : public Controller {
+class NmpcController final : public MpcController {
  public:
-  NmpcController(const OcpSettings& settings, const SolverOptions& options = {});
+  // Throws std::invalid_argument for a problem no solver can take, an unknown KKT solver
+  // or a bad options file of the user's.
+  NmpcController(const OcpSettings& settings, const SolverOptions& options = {},
+                 const IpoptSettings& ipopt = {});
   // Any problem, a terminal ingredient of the caller's own included.
-  NmpcController(Ocp ocp, const SolverOptions& options = {});
-  ~NmpcController() override;
-  NmpcController(const NmpcController&) = delete;
-  NmpcController& operator=(const NmpcController&) = delete;
+  NmpcController(Ocp ocp, const SolverOptions& options = {}, const IpoptSettings& ipopt = {});
 
-  // Solves the problem for measured state x at time t and returns the control to apply
-  // (always finite and inside (21)) with the whole plan and the solver's statistics. Never
-  // throws: whatever is thrown fails the step, with its message, and the fallback applies.
-  StepResult solve(const State& x, double t, const Reference& ref) override;
-
-  // Forgets the previous plan: the next solve starts cold.
-  void reset() override;
-  std::string describe() const override;
-
-  const Ocp& ocp() const;
-  const SolverOptions& options() const;
+  const IpoptSettings& ipoptSettings() const { return ipopt_; }
 
  private:
-  StepResult solveStep(const State& x, double t, const Reference& ref);
-  struct Memory;
-  std::unique_ptr<Memory> m_;
+  IpoptSettings ipopt_;
 };
 
 }  // namespace wmr

@@ -2,19 +2,19 @@
 
 #include <stdexcept>
 
-
 namespace wmr::nmpc {
 
 namespace {
 
-SolverOptions quiet(SolverOptions options) {
-  options.printLevel = 0;
-  return options;
+IpoptSettings quiet(IpoptSettings ipopt) {
+  ipopt.printLevel = 0;
+  return ipopt;
 }
 
 }  // namespace
 
-RegionSeed::RegionSeed(const Ocp& ocp, const SolverOptions& options) : solver_(quiet(options)) {
+RegionSeed::RegionSeed(const Ocp& ocp, const SolverOptions& options, const IpoptSettings& ipopt)
+    : solver_(options, quiet(ipopt)) {
   solver_.set(startOptions(false));
   nlp_ = new OcpNlp(ocp.with(TerminalDesign::None));
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/model/types.hpp"
+#include "core/problem/region_membership.hpp"  // (18), which the conditions explain
 #include "core/problem/weights.hpp"
 
 namespace wmr {
@@ -57,28 +58,5 @@ struct StabilityReport {
 };
 
 StabilityReport checkStability(const Weights& w, const TerminalGains& g);
-
-// The tolerance of (18)'s rows, as the solvers meet them: a value within it of zero is zero
-// for every decision about the region (membership, and which half y_eT theta_eT < 0 asks
-// for), so that the sign of rounding noise decides nothing the user reads.
-inline constexpr double kRegionTolerance = 1e-6;
-
-// The sign of theta_eT as (18) reads it: -1, +1, or 0 within kRegionTolerance (then only
-// the closed form y_eT theta_eT <= 0 holds, whatever y_eT is).
-int regionThetaSign(double thetaE, double tol = kRegionTolerance);
-
-// Membership of a terminal error state in region (18): |x_eT| >= |y_eT| and
-// y_eT theta_eT < 0. The optimizer can only impose the closed form y theta <= 0.
-struct RegionMembership {
-  double xDominance = 0.0;  // |x_eT| - |y_eT|, >= 0 required
-  double signProduct = 0.0;  // y_eT * theta_eT, < 0 required (strict)
-  bool xDominates = false;
-  bool signStrict = false;   // y theta < 0, the paper's strict condition
-  bool signClosed = false;   // y theta <= tol, what the optimizer imposes
-  bool insideStrict() const { return xDominates && signStrict; }
-  bool insideClosed() const { return xDominates && signClosed; }
-};
-
-RegionMembership terminalRegionMembership(const ErrorState& xeT, double tol = kRegionTolerance);
 
 }  // namespace wmr

@@ -143,9 +143,9 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   auto* svForm = new QFormLayout(sv);
   solver_ = new QComboBox;
   solver_->setObjectName("solver");
-  // The names are core's (kSolvers); the words are the panel's.
-  for (std::string_view name : kSolvers)
-    solver_->addItem(name == "ipopt" ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured)"),
+  // The names are core's (kSolverNames); the words are the panel's.
+  for (const auto& [kind, name] : kSolverNames)
+    solver_->addItem(kind == SolverKind::Ipopt ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured)"),
                      QString::fromUtf8(name.data(), int(name.size())));
   solver_->setToolTip(
       tr("Ipopt: the general NLP solver, with the app's own KKT solve (the reference).\n"
@@ -233,7 +233,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
 
   Scenario defaults;
   setScenario(defaults);
-  setSolverOptions(SolverOptions{});
+  setSolverOptions(SolverSettings{});
 }
 
 // Ipopt's own settings wait, greyed, while the structured solver is chosen; the real-time
@@ -272,18 +272,19 @@ void ControllerPanel::setScenario(const Scenario& s) {
   onEdited();
 }
 
-void ControllerPanel::setSolverOptions(const SolverOptions& o) {
+void ControllerPanel::setSolverOptions(const SolverSettings& o) {
   loading_ = true;
   field("tolerance")->setValue(o.tolerance);
   field("maxIterations")->setValue(o.maxIterations);
   field("timeLimitMs")->setValue(o.timeLimit * 1000.0);
-  const int solver = linearSolver_->findData(QString::fromStdString(o.linearSolver));
+  const int solver = linearSolver_->findData(QString::fromStdString(o.ipopt.linearSolver));
   linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
-  const int method = solver_->findData(QString::fromStdString(o.solver));
+  const std::string_view name = toString(o.solver);
+  const int method = solver_->findData(QString::fromUtf8(name.data(), int(name.size())));
   solver_->setCurrentIndex(method < 0 ? 0 : method);
-  rti_->setChecked(o.realTimeIteration);
+  rti_->setChecked(o.riccati.realTimeIteration);
   updateSolverFields();
-  ipoptOptionsFile_->setText(QString::fromStdString(o.ipoptOptionsFile));
+  ipoptOptionsFile_->setText(QString::fromStdString(o.ipopt.optionsFile));
   loading_ = false;
   onEdited();
 }
@@ -309,14 +310,14 @@ void ControllerPanel::applyTo(Scenario& s) const {
   s.design = designs.front();
 }
 
-void ControllerPanel::applyTo(SolverOptions& o) const {
+void ControllerPanel::applyTo(SolverSettings& o) const {
   if (auto v = field("tolerance")->value()) o.tolerance = *v;
   if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
   if (auto v = field("timeLimitMs")->value()) o.timeLimit = *v / 1000.0;
-  o.linearSolver = linearSolver_->currentData().toString().toStdString();
-  o.solver = solver_->currentData().toString().toStdString();
-  o.realTimeIteration = o.solver == "riccati" && rti_->isChecked();
-  o.ipoptOptionsFile = ipoptOptionsFile_->text().trimmed().toStdString();
+  o.ipopt.linearSolver = linearSolver_->currentData().toString().toStdString();
+  o.solver = solverKind(solver_->currentData().toString().toStdString()).value_or(SolverKind::Riccati);
+  o.riccati.realTimeIteration = o.solver == SolverKind::Riccati && rti_->isChecked();
+  o.ipopt.optionsFile = ipoptOptionsFile_->text().trimmed().toStdString();
 }
 
 DesignChoice ControllerPanel::designChoice() const {

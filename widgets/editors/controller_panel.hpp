@@ -8,7 +8,7 @@
 #include <map>
 #include <vector>
 
-#include "core/nmpc/solver_options.hpp"
+#include "core/experiment/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 
 class QCheckBox;
@@ -39,8 +39,8 @@ class ControllerPanel : public QWidget {
   void setScenario(const Scenario& s);
   // Writes the valid fields into s (invalid ones leave s as it was).
   void applyTo(Scenario& s) const;
-  void setSolverOptions(const SolverOptions& o);
-  void applyTo(SolverOptions& o) const;
+  void setSolverOptions(const SolverSettings& o);
+  void applyTo(SolverSettings& o) const;
 
   DesignChoice designChoice() const;
   void setDesignChoice(DesignChoice c);
@@ -70,7 +70,7 @@ class ControllerPanel : public QWidget {
 
   QComboBox* design_ = nullptr;
   QComboBox* linearSolver_ = nullptr;
-  QComboBox* solver_ = nullptr;  // ipopt or riccati (kSolvers)
+  QComboBox* solver_ = nullptr;  // ipopt or riccati (kSolverNames)
   QCheckBox* rti_ = nullptr;     // the real-time iteration (riccati only)
   QWidget* ipoptBrowse_ = nullptr;
   void updateSolverFields();

@@ -17,7 +17,7 @@
 namespace wmr::study {
 
 std::string RobustnessConfig::Combination::text() const {
-  return std::string(toString(design)) + " " + solver + " N=" + std::to_string(N);
+  return std::string(toString(design)) + " " + std::string(toString(solver)) + " N=" + std::to_string(N);
 }
 
 RobustnessConfig::Combination RobustnessConfig::combination(int k) const {
@@ -51,8 +51,6 @@ void validate(const RobustnessConfig& c) {
     throw StudyError("the starts surround a parking goal: " + c.base.name + " is not a parking scenario");
   if (c.designs.empty() || c.solvers.empty() || c.horizons.empty())
     throw StudyError("give at least one design, one solver and one horizon");
-  for (const std::string& s : c.solvers)
-    if (!isSolver(s)) throw StudyError("unknown solver '" + s + "' (ipopt or riccati)");
   for (int N : c.horizons)
     if (!limits::kN.contains(N)) throw StudyError("horizon N=" + std::to_string(N) + " outside " + limits::kN.text());
   if (c.starts < 1 || double(c.starts) * c.combinations() > 1e7)
@@ -135,7 +133,7 @@ void writeRobustnessCsv(std::ostream& os, const RobustnessConfig& c, const std::
     const RobustnessConfig::Combination k = c.combination(int(i) % c.combinations());
     const Pose& p = starts[std::size_t(s)];
     os << s << "," << num(p.x) << "," << num(p.y) << "," << num(p.theta) << "," << toString(k.design) << ","
-       << k.solver << "," << k.N << "," << key(l.verdict) << "," << l.steps << "," << l.failedSteps << ","
+       << toString(k.solver) << "," << k.N << "," << key(l.verdict) << "," << l.steps << "," << l.failedSteps << ","
        << num(1000.0 * l.finalError) << "," << num(l.gamma);
     if (timing) os << "," << num(l.cMedianMs) << "," << num(l.loopS);
     os << "\n";
@@ -192,7 +190,7 @@ void writeRobustnessSummary(std::ostream& os, const RobustnessConfig& c,
     const RobustnessConfig::Combination m = c.combination(k);
     const double largest = finals.empty() ? NAN : *std::max_element(finals.begin(), finals.end());
     std::snprintf(buf, sizeof buf, "| %s | %s | %d | %d | %d | %d | %d | %d | %.1f mm | %.1f mm | %d |", 
-                  std::string(toString(m.design)).c_str(), m.solver.c_str(), m.N, n, withFailure, failedSteps,
+                  std::string(toString(m.design)).c_str(), std::string(toString(m.solver)).c_str(), m.N, n, withFailure, failedSteps,
                   everyFailed, away, 1000.0 * median(finals), 1000.0 * largest, nk > 1 ? alone : 0);
     os << buf;
     if (timing) {

@@ -25,9 +25,9 @@ enum class StartRegion { Box, Ring };
 struct RobustnessConfig {
   Scenario base;               // a parking scenario: its goal is the centre of the starts
   SimulatorOptions simulator;
-  SolverOptions solver;        // tolerance, limits; `solver` replaced by each of `solvers`
+  SolverSettings solver;        // tolerance, limits; `solver` replaced by each of `solvers`
   std::vector<TerminalDesign> designs{TerminalDesign::Region};
-  std::vector<std::string> solvers{"riccati"};
+  std::vector<SolverKind> solvers{SolverKind::Riccati};
   std::vector<int> horizons{30};
   int starts = 100;
   std::uint64_t seed = 1;
@@ -37,7 +37,7 @@ struct RobustnessConfig {
 
   struct Combination {
     TerminalDesign design;
-    std::string solver;
+    SolverKind solver;
     int N;
     std::string text() const;  // "region riccati N=30"
   };

@@ -44,7 +44,7 @@ struct StudyConfig {
   // No wall-clock limit per solve unless one is set (a study never keeps a real-time
   // schedule): a cell's numbers must not depend on how busy the machine is. The timing
   // metrics still say what a real-time loop would have seen.
-  SolverOptions solver;
+  SolverSettings solver;
   int substeps = 1;
 
   // The designs of a cell, in lane order.
@@ -109,7 +109,7 @@ struct StudyWhere {
 class Study {
  public:
   // threads <= 0: every core (std::thread::hardware_concurrency()). A solver that cannot
-  // solve in parallel (SolverOptions::solvesInParallel()) gets one thread whatever is asked.
+  // solve in parallel (SolverSettings::solvesInParallel()) gets one thread whatever is asked.
   explicit Study(StudyConfig config, int threads = 0);
 
   const StudyConfig& config() const { return config_; }

@@ -34,7 +34,7 @@ struct MetricInfo {
   std::string_view unit;   // as a caption prints it after a number; "" for a pure number
   // Depends on the wall clock (C, deadline misses): not part of a study's determinism.
   bool timing = false;
-  // The metric's noise floor per unit of the solver's tolerance (SolverOptions::tolerance),
+  // The metric's noise floor per unit of the solver's tolerance (SolverSettings::tolerance),
   // in the metric's unit: two cells closer than that differ by what the solver leaves
   // unsolved, not by their settings. 0 for values that are exact (counts, flags, the
   // closed forms of (17)) or read off the wall clock.
