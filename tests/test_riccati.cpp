@@ -472,7 +472,7 @@ class TestRiccati : public QObject {
   // before the restoration and the second start (the robot held still at 2-3 m): no step
   // fails now, and each ends near the goal (the design's stall, under 0.1 m).
   // The last two rows, at N = 10: the cone (18) the start's roll-out ends on cannot be
-  // reached in 3 s, another can (IpmSolver::otherPieces); before, every step failed (infeasible
+  // reached in 3 s, another can (PieceSearch::otherPieces); before, every step failed (infeasible
   // on forward-90, the iteration limit on parallel-0).
   void coldStartsFarFromTheGoalReachIt_data() {
     QTest::addColumn<QString>("scenario");
@@ -522,7 +522,7 @@ class TestRiccati : public QObject {
   }
 
   // The limit holds per attempt: the equality design makes one; the region's cones try the
-  // other three pieces where the plan has not reached the first (IpmSolver::otherPieces).
+  // other three pieces where the plan has not reached the first (PieceSearch::otherPieces).
   void iterationLimitIsReported() {
     for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region}) {
       SolverOptions o = untimed();

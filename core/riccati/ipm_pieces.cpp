@@ -1,36 +1,52 @@
-#include "core/riccati/ipm_solver.hpp"
+#include "core/riccati/ipm_pieces.hpp"
 
-// The terminal set as pieces (TerminalPieces, RiccatiOptions::regularPieces): which piece a
-// solve is on, and the moves to a neighbour downhill of a solution.
+#include <utility>
+
+#include "core/riccati/ipm_solver.hpp"
 
 namespace wmr::riccati {
 
-bool IpmSolver::selectPiece() {
+PieceSearch::PieceSearch(IpmSolver& solver, std::shared_ptr<TerminalPieces> pieces,
+                         const RiccatiDims& d)
+    : s_(solver), pieces_(std::move(pieces)), kept_(d) {}
+
+bool PieceSearch::select() {
   if (!pieces_) return false;
   // The selected piece while it holds x_N, to within the rows' relaxation: on the line where
   // two pieces meet, the signs of rounding errors would otherwise pick one at random.
-  if (terminalSidesHold(0.0)) return false;
-  const int p = pieces_->pieceOf(it_.x[d_.N], refs_[d_.N]);
+  if (sidesHold(0.0)) return false;
+  const int N = s_.d_.N;
+  const int p = pieces_->pieceOf(s_.it_.x[N], s_.refs_[N]);
   if (p == pieces_->piece()) return false;
   pieces_->setPiece(p);
-  it_.y.setZero();
+  s_.it_.y.setZero();
   return true;
 }
 
-bool IpmSolver::terminalSidesHold(double tol) const {
+IpmResult PieceSearch::solve(bool warm, std::chrono::steady_clock::time_point deadline,
+                             double muStart) {
+  select();
+  if (!pieces_) return s_.iterate(warm, deadline, muStart);
+  kept_ = s_.it_;  // the start, for the other pieces
+  const IpmResult res = s_.iterate(warm, deadline, muStart);
+  return moveAcross(otherPieces(res, warm, deadline, muStart), deadline);
+}
+
+bool PieceSearch::sidesHold(double tol) const {
+  const int N = s_.d_.N;
   TermVec h;
-  fn_.terminalRows(it_.x[d_.N], refs_[d_.N], h);
-  for (int j = 0; j < d_.ni; ++j)
-    if (inSign_[j] * (h(inRow_[j]) - inBound_[j]) < -tol) return false;
+  s_.fn_.terminalRows(s_.it_.x[N], s_.refs_[N], h);
+  for (int j = 0; j < s_.d_.ni; ++j)
+    if (s_.inSign_[j] * (h(s_.inRow_[j]) - s_.inBound_[j]) < -tol) return false;
   return true;
 }
 
-int IpmSolver::downhillPiece() const {
-  if (!pieces_) return -1;
+int PieceSearch::downhill() const {
+  const int N = s_.d_.N;
   double m[kMaxTerminalRows] = {};
-  for (int j = 0; j < d_.ne; ++j) m[eqRow_[j]] += it_.nu(j);
-  for (int j = 0; j < d_.ni; ++j) m[inRow_[j]] += inSign_[j] * it_.y(j);
-  return pieces_->neighbourDownhill(it_.x[d_.N], refs_[d_.N], m);
+  for (int j = 0; j < s_.d_.ne; ++j) m[s_.eqRow_[j]] += s_.it_.nu(j);
+  for (int j = 0; j < s_.d_.ni; ++j) m[s_.inRow_[j]] += s_.inSign_[j] * s_.it_.y(j);
+  return pieces_->neighbourDownhill(s_.it_.x[N], s_.refs_[N], m);
 }
 
 // The piece that holds the start's x_N need not be the one the plan can reach: from far
@@ -39,20 +55,20 @@ int IpmSolver::downhillPiece() const {
 // parallel-0 from (-2.49, -1.00, -2.30): the iteration limit, the terminal rows still
 // violated by metres). Such a solve tries the other pieces from the same start (kept_) while
 // the deadline allows; an iteration limit with the rows met is the caller's budget spent.
-IpmResult IpmSolver::otherPieces(IpmResult res, bool warm,
-                                 std::chrono::steady_clock::time_point deadline, double muStart) {
+IpmResult PieceSearch::otherPieces(IpmResult res, bool warm,
+                                   std::chrono::steady_clock::time_point deadline, double muStart) {
   const auto outOfReach = [&](const IpmResult& r) {
     return r.status == IpmStatus::Infeasible ||
-           (r.status == IpmStatus::IterationLimit && !terminalSidesHold(o_.feasTolerance));
+           (r.status == IpmStatus::IterationLimit && !sidesHold(s_.o_.feasTolerance));
   };
   if (!outOfReach(res)) return res;
   const int first = pieces_->piece(), n = pieces_->pieces();
   int iterations = res.iterations;
   for (int k = 1; k < n && std::chrono::steady_clock::now() < deadline; ++k) {
-    it_ = kept_;
+    s_.it_ = kept_;
     pieces_->setPiece((first + k) % n);
-    it_.y.setZero();
-    IpmResult tried = iterate(warm, deadline, muStart);
+    s_.it_.y.setZero();
+    IpmResult tried = s_.iterate(warm, deadline, muStart);
     tried.iterations = iterations += tried.iterations;
     res = tried;
     if (!outOfReach(res)) break;
@@ -60,31 +76,31 @@ IpmResult IpmSolver::otherPieces(IpmResult res, bool warm,
   return res;
 }
 
-IpmResult IpmSolver::moveAcrossPieces(IpmResult res, std::chrono::steady_clock::time_point deadline) {
+IpmResult PieceSearch::moveAcross(IpmResult res, std::chrono::steady_clock::time_point deadline) {
   // A solution on (or next to) a face that its piece shares with a neighbour, where the
   // multipliers say the whole set (18) lets the cost fall across it, is not the problem's
   // local minimum but its piece's: solve again on the neighbour from it, and keep whichever
   // is lower. Each move accepted lowers the cost, so the pieces cannot cycle; at most one
   // move per piece.
   for (int move = 0; move + 1 < pieces_->pieces() && solved(res.status); ++move) {
-    const int next = downhillPiece();
+    const int next = downhill();
     if (next < 0 || std::chrono::steady_clock::now() >= deadline) break;
     const int from = pieces_->piece();
-    const double before = cost();
-    kept_ = it_;
+    const double before = s_.cost();
+    kept_ = s_.it_;
     pieces_->setPiece(next);
     // The neighbour's rows start on their faces (slacks from the rows, initialize()) with
     // multipliers of the size held at the vertex, not restarted from the barrier.
-    it_.y.setConstant(o_.pieceMoveMultiplier);
-    IpmResult moved = iterate(true, deadline, 0.0);
+    s_.it_.y.setConstant(s_.o_.pieceMoveMultiplier);
+    IpmResult moved = s_.iterate(true, deadline, 0.0);
     moved.iterations += res.iterations;
     moved.restorations += res.restorations;
     moved.regularisations += res.regularisations;
-    if (solved(moved.status) && cost() < before) {
+    if (solved(moved.status) && s_.cost() < before) {
       res = moved;
       continue;
     }
-    it_ = kept_;
+    s_.it_ = kept_;
     pieces_->setPiece(from);
     res.iterations = moved.iterations;
     break;

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/riccati/log_sum.hpp"
-
 namespace wmr::riccati {
 
 namespace {
@@ -40,10 +38,14 @@ RiccatiDims dimsOf(const Ocp& ocp) {
 }
 
 IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options)
-    : pieces_(options.regularPieces ? ocp.terminal->regularPieces() : nullptr),
-      ocp_(onPieces(ocp, pieces_)), d_(dimsOf(ocp_)), o_(options), fn_(ocp_), refs_(ocp.dims.N + 1), it_(d_),
-      trial_(d_), ev_(d_.N), lq_(d_), solver_(d_), sol_(d_), dzl_(d_.N), dzu_(d_.N), ds_(d_.ni),
-      dy_(d_.ni), dd_(d_.ni), tl_(d_.N), tu_(d_.N), ty_(d_.ni), kept_(d_) {
+    : IpmSolver(ocp, options, options.regularPieces ? ocp.terminal->regularPieces() : nullptr) {}
+
+IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options,
+                     std::shared_ptr<TerminalPieces> pieces)
+    : ocp_(onPieces(ocp, pieces)), d_(dimsOf(ocp_)), o_(options), fn_(ocp_), refs_(ocp.dims.N + 1),
+      it_(d_), trial_(d_), ev_(d_.N), lq_(d_), solver_(d_), sol_(d_), dzl_(d_.N), dzu_(d_.N),
+      ds_(d_.ni), dy_(d_.ni), dd_(d_.ni), tl_(d_.N), tu_(d_.N), ty_(d_.ni),
+      pieces_(*this, std::move(pieces), d_), search_(o_) {
   const auto relaxed = [&](double b, double side) {
     return b + side * o_.boundRelaxFactor * std::max(1.0, std::abs(b));
   };
@@ -169,15 +171,14 @@ IpmSolver::Residuals IpmSolver::residuals(const Iterate& it, double mu) const {
     complementarity(it.s(j), it.y(j));
   }
   r.dual = std::max(r.dual, rxN.lpNorm<Eigen::Infinity>());
-  constexpr double sMax = 100.0;
   double sumY = it.nu.lpNorm<1>() + it.y.lpNorm<1>(), sumZ = it.y.lpNorm<1>();
   for (int k = 0; k < N; ++k) {
     sumY += it.lambda[k].lpNorm<1>();
     sumZ += it.zl[k].lpNorm<1>() + it.zu[k].lpNorm<1>();
   }
   const double nz = 4.0 * N + d_.ni, ny = 3.0 * N + d_.ne + d_.ni;
-  r.sd = std::max(sMax, (sumY + sumZ) / (ny + nz)) / sMax;
-  r.sc = std::max(sMax, sumZ / nz) / sMax;
+  r.sd = std::max(o_.sMax, (sumY + sumZ) / (ny + nz)) / o_.sMax;
+  r.sc = std::max(o_.sMax, sumZ / nz) / o_.sMax;
   return r;
 }
 
@@ -242,22 +243,24 @@ void IpmSolver::barrierRhs(const Iterate& it) {
   }
 }
 
-// Inertia control (Ipopt's rule): the smallest delta, first 1e-4 or a third of the last
-// one, then up by 8 (or 100 without history), for which the KKT matrix has the inertia of a
-// minimum; the terminal multiplier's Schur block gets a small dual regularisation deltaC
-// only when the rows are (numerically) dependent, where the constraint qualification fails.
+// Inertia control (Ipopt's rule): the smallest delta, first deltaFirst or a fraction of the
+// last one, then up by perturbIncFact (perturbIncFactFirst without history), for which the
+// KKT matrix has the inertia of a minimum; the terminal multiplier's Schur block gets a
+// small dual regularisation deltaC only when the rows are (numerically) dependent, where the
+// constraint qualification fails.
 bool IpmSolver::factorRegularised(double mu) {
   delta_ = 0.0;
   deltaC_ = 0.0;
   LqSolver::Factor f = solver_.factor(lq_, 0.0, 0.0);
   if (f == LqSolver::Factor::Ok) return true;
-  const double deltaC = o_.deltaC * std::pow(std::max(mu, 1e-20), 0.25);
+  const double deltaC = o_.deltaC * std::pow(std::max(mu, 1e-20), o_.deltaCExponent);
   if (f == LqSolver::Factor::SchurSingular || f == LqSolver::Factor::Singular) {
     deltaC_ = deltaC;
     if ((f = solver_.factor(lq_, 0.0, deltaC_)) == LqSolver::Factor::Ok) return true;
   }
-  delta_ = lastGoodDelta_ > 0.0 ? std::max(o_.deltaMin, lastGoodDelta_ / 3.0) : o_.deltaFirst;
-  const double grow = lastGoodDelta_ > 0.0 ? 8.0 : 100.0;
+  delta_ = lastGoodDelta_ > 0.0 ? std::max(o_.deltaMin, lastGoodDelta_ / o_.perturbDecrease)
+                                : o_.deltaFirst;
+  const double grow = lastGoodDelta_ > 0.0 ? o_.perturbIncFact : o_.perturbIncFactFirst;
   while (delta_ <= o_.deltaMax) {
     f = solver_.factor(lq_, delta_, deltaC_);
     if (f == LqSolver::Factor::Ok) {
@@ -345,79 +348,6 @@ double IpmSolver::predictorCorrector(const Iterate& it) {
   solver_.solve(lq_, sol_);
   recoverSteps(it);
   return mu;
-}
-
-// The barrier objective of the barrier problem: the cost minus mu times the logarithms of
-// every slack; and theta, the l1 norm of the continuity rows, the terminal equalities and
-// d - s. The filter reads both; the l1 merit is phi + rho theta (Nocedal & Wright (19.26)).
-// A stage's cost and its x_{k+1} by the model come from `stageAt`, the terminal cost and rows
-// from `terminalAt`.
-template <class StageAt, class TerminalAt>
-bool IpmSolver::merit(const Iterate& it, double mu, StageAt stageAt, TerminalAt terminalAt,
-                      double& phi, double& theta) const {
-  const int N = d_.N;
-  double f = 0.0, l1 = 0.0;
-  LogSum barrier;
-  for (int k = 0; k < N; ++k) {
-    double cost;
-    Vec3 next;
-    stageAt(k, cost, next);
-    f += cost;
-    l1 += (it.x[k + 1] - next).lpNorm<1>();
-    for (int i = 0; i < 2; ++i)
-      barrier.add((it.u[k](i) - lo_(i)) * (hi_(i) - it.u[k](i)));
-  }
-  TermVec h;
-  double fN;
-  terminalAt(fN, h);
-  f += fN;
-  for (int j = 0; j < d_.ne; ++j) l1 += std::abs(h(eqRow_[j]) - rowLo_[eqRow_[j]]);
-  for (int j = 0; j < d_.ni; ++j) {
-    l1 += std::abs(inSign_[j] * (h(inRow_[j]) - inBound_[j]) - it.s(j));
-    barrier.add(it.s(j));
-  }
-  phi = f - mu * barrier.value();
-  theta = l1;
-  return std::isfinite(phi) && std::isfinite(theta);
-}
-
-bool IpmSolver::meritParts(const Iterate& it, double mu, double& phi, double& theta) const {
-  const auto stageAt = [&](int k, double& cost, Vec3& next) {
-    cost = fn_.stageCost(it.x[k], it.u[k], refs_[k]);
-    next = fn_.next(it.x[k], it.u[k]);
-  };
-  const auto terminalAt = [&](double& cost, TermVec& h) {
-    cost = fn_.terminalCost(it.x[d_.N], refs_[d_.N]);
-    fn_.terminalRows(it.x[d_.N], refs_[d_.N], h);
-  };
-  return merit(it, mu, stageAt, terminalAt, phi, theta);
-}
-
-// The line search's reference point is the iterate just evaluated: its stage costs and
-// increments are the roll-out's to the last bit (OcpFunctions::stage), so one roll-out per
-// iteration is saved.
-bool IpmSolver::meritPartsEvaluated(const Iterate& it, double mu, double& phi, double& theta) const {
-  const auto stageAt = [&](int k, double& cost, Vec3& next) {
-    cost = ev_[k].cost;
-    next = it.x[k] + ev_[k].inc;
-  };
-  const auto terminalAt = [&](double& cost, TermVec& h) { cost = term_.cost, h = term_.h; };
-  return merit(it, mu, stageAt, terminalAt, phi, theta);
-}
-
-// The slope of the barrier objective along the step (the merit's slope without its
-// penalty term, which is -rho |c|_1 for a step that satisfies the linearised rows).
-double IpmSolver::barrierSlopeAndGradient(const Iterate& it, double mu) const {
-  double g = 0.0;
-  for (int k = 0; k < d_.N; ++k) {
-    g += ev_[k].lu.dot(sol_.du[k]);
-    if (k > 0) g += ev_[k].lx.dot(sol_.dx[k]);
-    for (int i = 0; i < 2; ++i)
-      g -= mu * sol_.du[k](i) * (1.0 / (it.u[k](i) - lo_(i)) - 1.0 / (hi_(i) - it.u[k](i)));
-  }
-  g += term_.grad.dot(sol_.dx[d_.N]);
-  for (int j = 0; j < d_.ni; ++j) g -= mu * ds_(j) / it.s(j);
-  return g;
 }
 
 }  // namespace wmr::riccati

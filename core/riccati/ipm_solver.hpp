@@ -13,8 +13,9 @@
 
 #include "core/ocp/ocp.hpp"
 #include "core/riccati/dims.hpp"
-#include "core/riccati/filter.hpp"
 #include "core/riccati/ipm_memory.hpp"
+#include "core/riccati/ipm_pieces.hpp"
+#include "core/riccati/line_search.hpp"
 #include "core/riccati/lq_solver.hpp"
 #include "core/riccati/ocp_functions.hpp"
 
@@ -88,6 +89,9 @@ class IpmSolver {
   double lastDeltaC() const { return deltaC_; }
 
  private:
+  friend class PieceSearch;
+  IpmSolver(const Ocp& ocp, const RiccatiOptions& options, std::shared_ptr<TerminalPieces> pieces);
+
   struct Residuals {
     double primal = 0.0, dual = 0.0, compl0 = 0.0, complMu = 0.0, l1 = 0.0;
     // Ipopt's scaling of the dual residual and the complementarity by the multipliers' mean
@@ -96,7 +100,28 @@ class IpmSolver {
     double sd = 1.0, sc = 1.0;
   };
   void initialize(bool warm, double mu);
+  // The iteration on the selected piece from it_: start() (initialize() and the barrier to
+  // begin with), then per iteration the stopping tests (stops()), the barrier rule
+  // (lowerBarrier()), the Newton step, the line search (lineSearch()) and the step taken,
+  // with a restoration (restoreOnce()) where the search fails or the violation stalls.
   IpmResult iterate(bool warm, std::chrono::steady_clock::time_point deadline, double muStart);
+  double start(bool warm, double muStart);
+  // Whether the iteration ends at an iterate with residuals r: solved, acceptable for long
+  // enough, the iteration limit or the deadline; its status and message into res.
+  bool stops(const Residuals& r, int iter, std::chrono::steady_clock::time_point deadline,
+             int& acceptableCount, IpmResult& res) const;
+  // The monotone barrier rule: the barrier after mu at it_, r updated to it.
+  double lowerBarrier(double mu, Residuals& r) const;
+  // The line search along the Newton step in sol_, from the fraction to the boundary aP.
+  MeritLineSearch::Step lineSearch(double mu, double l1, double aP);
+  // Whether the Newton step is below the precision of the iterate.
+  bool tinyStep() const;
+  // restore(), at most maxRestorations times per solve, counted in res; a new filter and
+  // stall count after it.
+  bool restoreOnce(double mu, IpmResult& res);
+  // Counts an iteration; whether the violation above infeasibleViolation has stalled.
+  bool stalled(double primal);
+
   bool evaluate(const Iterate& it, bool second);  // derivatives at `it` into ev_ and term_
   Residuals residuals(const Iterate& it, double mu) const;
   // The Newton system at `it` with every complementarity target mu: matrices and
@@ -125,24 +150,8 @@ class IpmSolver {
   // it_ moved to trial_ (primal) and its multipliers along the step.
   void takeStep(double alpha, double aD, double mu);
   bool restore(double mu);
-  // The piece of the terminal set that holds it_'s x_N; a change restarts the multipliers
-  // of the terminal rows (y = 0: initialize() sets them from the barrier).
-  bool selectPiece();
-  // Whether it_'s x_N meets every terminal inequality side to within tol (past the
-  // relaxed bound).
-  bool terminalSidesHold(double tol) const;
-  // The neighbouring piece downhill of the solution in it_ (TerminalPieces::
-  // neighbourDownhill), -1: none.
-  int downhillPiece() const;
-  // After a solve from kept_ that did not reach its piece (infeasible, or the iteration limit
-  // with the terminal rows violated): the same start on the other pieces, until one does.
-  IpmResult otherPieces(IpmResult res, bool warm, std::chrono::steady_clock::time_point deadline,
-                        double muStart);
-  // After a solve ending in `res`: the moves to downhill neighbours while they lower the cost.
-  IpmResult moveAcrossPieces(IpmResult res, std::chrono::steady_clock::time_point deadline);
 
-  std::shared_ptr<TerminalPieces> pieces_;  // null: the ingredient's own rows
-  Ocp ocp_;
+  Ocp ocp_;  // on the pieces' rows when there are pieces
   RiccatiDims d_;
   RiccatiOptions o_;
   OcpFunctions fn_;
@@ -172,8 +181,13 @@ class IpmSolver {
   // barrier's step, mu minus the affine step's product for Mehrotra's corrector.
   std::vector<Vec2> tl_, tu_;
   TermVec ty_;
-  Iterate kept_;  // the start while other pieces are tried; the solution while a neighbour is
-  Filter filter_;
+  PieceSearch pieces_;
+  MeritLineSearch search_;
+  // The violation stallIterations ago (-1: none yet) and the iterations since.
+  struct Stall {
+    double ref = -1.0;
+    int count = 0;
+  } stall_;
   double delta_ = 0.0, deltaC_ = 0.0, lastGoodDelta_ = 0.0;
   double rtiMu_ = 0.0;  // the barrier of the prepared step; 0: none prepared
 };

@@ -16,7 +16,7 @@ bool IpmSolver::prepare(double mu) {
   // As a warm start: the controls pushed just inside the relaxed box (21), the multipliers
   // floored within a factor of mu / slack, the slacks of the terminal inequalities from
   // their rows (of the piece that holds the prediction's x_N).
-  selectPiece();
+  pieces_.select();
   initialize(true, mu);
   it_.hasDuals = true;
   if (!evaluate(it_, true)) return false;
