@@ -13,7 +13,6 @@
 #include "core/nmpc/ipopt_solver.hpp"
 #include "core/nmpc/nmpc_controller.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
-#include "core/util/dual.hpp"
 #include "core/nmpc/warm_start.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "tests/untimed.hpp"
@@ -60,30 +59,6 @@ bool insideBounds(const InputBounds& b, const Control& u) { return u.allFinite()
 class TestNmpc : public QObject {
   Q_OBJECT
  private slots:
-  // The hand-written Hessian of the stage cost (7) against second-order duals of the same
-  // function, at random states, controls and references (tracking: v_r != 0).
-  void stageCostHessianMatchesDuals() {
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> d(-3, 3);
-    using H5 = ad::Dual2<5>;
-    for (int trial = 0; trial < 200; ++trial) {
-      const ReferenceSample r{d(rng), d(rng), d(rng), d(rng) / 3, d(rng) / 3};
-      const double x = d(rng), y = d(rng), th = d(rng), v = d(rng) / 3, w = d(rng) / 3;
-      const double q[5] = {1 + d(rng), 1 + d(rng), 1 + d(rng), 1 + d(rng), 1 + d(rng)};
-      double H[25];
-      const StageCost cost{Weights{q[0], q[1], q[2], q[3], q[4]}};
-      cost.hessian(x, y, th, v, r, H);
-      const H5 l = cost.value(ad::seed2<5>(x, 0), ad::seed2<5>(y, 1), ad::seed2<5>(th, 2),
-                              ad::seed2<5>(v, 3), ad::seed2<5>(w, 4), r);
-      for (int a = 0; a < 5; ++a)
-        for (int b = 0; b < 5; ++b) {
-          const double ref = ad::hessian(l, std::max(a, b), std::min(a, b));
-          QVERIFY2(std::abs(H[5 * a + b] - ref) < 1e-10 * std::max(1.0, std::abs(ref)),
-                   qPrintable(QString("(%1,%2): %3 vs %4").arg(a).arg(b).arg(H[5 * a + b]).arg(ref)));
-        }
-    }
-  }
-
   // Ipopt reads no options file of its own: an ipopt.opt in the working directory, which
   // Ipopt's default Initialize() would read and which core could not override, changes
   // nothing.

@@ -9,9 +9,11 @@
 
 #include "core/experiment/controller_factory.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
+#include "core/ocp/error_derivatives.hpp"
 #include "core/ocp/terminal_region_pieces.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/util/dual.hpp"
+#include "tests/stage_cost_duals.hpp"
 
 using namespace wmr;
 using Eigen::MatrixXd;
@@ -189,27 +191,78 @@ class TestOcpDerivatives : public QObject {
     QVERIFY(relativeError(wrong, gFd) > 1e-4);
   }
 
-  // The structured solver's written-out stage gradient (StageCost::valueAndGradient) is
-  // the dual numbers' gradient of the stage cost (7) that Ipopt gets, at random states,
-  // controls and reference samples.
-  void stageGradientIsTheDualNumbers() {
+  // The stage cost's closed form (StageCost::evaluate, both solvers') against dual numbers of
+  // its definition (tests/stage_cost_duals.hpp), at random states, controls, weights and
+  // reference samples (tracking: v_r != 0), with the library's sine and cosine (Ipopt's path)
+  // and the model's kernel (the structured solver's): the value (the library's to the last
+  // bit: the same arithmetic), the gradient and the Hessian.
+  void stageCostIsTheDualNumbers_data() {
+    QTest::addColumn<bool>("kernel");
+    QTest::newRow("library") << false;
+    QTest::newRow("kernel") << true;
+  }
+  void stageCostIsTheDualNumbers() {
+    QFETCH(bool, kernel);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> p(-3.0, 3.0), a(-7.0, 7.0), w(0.05, 5.0);
-    using D5 = ad::Dual<double, 5>;
+    using H5 = ad::Dual2<5>;
     for (int trial = 0; trial < 300; ++trial) {
       StageCost c;
       c.w = Weights{w(rng), w(rng), w(rng), w(rng), w(rng)};
       ReferenceSample r;
       r.x = p(rng), r.y = p(rng), r.theta = a(rng), r.v = 0.3 * p(rng), r.omega = 0.2 * p(rng);
       const double z[5] = {p(rng), p(rng), a(rng), 0.3 * p(rng), 0.3 * p(rng)};
-      double g[5];
-      const double l = c.valueAndGradient(z[0], z[1], z[2], z[3], z[4], r, g);
-      const D5 d = c.value(ad::seed1<5>(z[0], 0), ad::seed1<5>(z[1], 1), ad::seed1<5>(z[2], 2),
-                           ad::seed1<5>(z[3], 3), ad::seed1<5>(z[4], 4), r);
-      QVERIFY(std::abs(l - d.v) <= 1e-13 * std::max(1.0, std::abs(d.v)));
-      for (int i = 0; i < 5; ++i)
-        QVERIFY2(std::abs(g[i] - d.d[i]) <= 1e-12 * std::max(1.0, std::abs(d.d[i])),
-                 qPrintable(QString("trial %1, d/dz%2: %3 vs %4").arg(trial).arg(i).arg(g[i]).arg(d.d[i])));
+      double g[5], H[25];
+      const double l =
+          kernel ? c.evaluate<unicycle::KernelTrig>(z[0], z[1], z[2], z[3], z[4], r, g, H)
+                 : c.evaluate(z[0], z[1], z[2], z[3], z[4], r, g, H);
+      H5 s[5];
+      for (int i = 0; i < 5; ++i) s[i] = ad::seed2<5>(z[i], i);
+      const H5 d = test::stageCostOf(c, s[0], s[1], s[2], s[3], s[4], r);
+      const double value = ad::value(d);
+      if (kernel)
+        QVERIFY(std::abs(l - value) <= 1e-13 * std::max(1.0, std::abs(value)));
+      else
+        QVERIFY2(l == value, qPrintable(QString("trial %1: %2 vs %3").arg(trial).arg(l, 0, 'g', 17)
+                                            .arg(value, 0, 'g', 17)));
+      for (int i = 0; i < 5; ++i) {
+        const double ref = ad::gradient(d, i);
+        QVERIFY2(std::abs(g[i] - ref) <= 1e-12 * std::max(1.0, std::abs(ref)),
+                 qPrintable(QString("trial %1, d/dz%2: %3 vs %4").arg(trial).arg(i).arg(g[i]).arg(ref)));
+        for (int j = 0; j < 5; ++j) {
+          const double ref2 = ad::hessian(d, std::max(i, j), std::min(i, j));
+          QVERIFY2(std::abs(H[5 * i + j] - ref2) < 1e-10 * std::max(1.0, std::abs(ref2)),
+                   qPrintable(QString("trial %1, (%2,%3): %4 vs %5")
+                                  .arg(trial).arg(i).arg(j).arg(H[5 * i + j]).arg(ref2)));
+        }
+      }
+    }
+  }
+
+  // The error state's derivatives in closed form (error_derivatives.hpp) against dual
+  // numbers of the model's error state (3).
+  void errorDerivativesAreTheDualNumbers() {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> p(-3.0, 3.0), a(-7.0, 7.0);
+    using H3 = ad::Dual2<3>;
+    for (int trial = 0; trial < 300; ++trial) {
+      ReferenceSample r;
+      r.x = p(rng), r.y = p(rng), r.theta = a(rng);
+      const State x(p(rng), p(rng), a(rng));
+      const ErrorDerivatives d = errorDerivatives(x, r);
+      const auto e = unicycle::error(ad::seed2<3>(x(0), 0), ad::seed2<3>(x(1), 1),
+                                     ad::seed2<3>(x(2), 2), r.x, r.y, r.theta);
+      const H3* ref[3] = {&e.xe, &e.ye, &e.the};
+      for (int i = 0; i < 3; ++i) {
+        QVERIFY(d.e[i] == ad::value(*ref[i]));
+        for (int j = 0; j < 3; ++j) {
+          QVERIFY(std::abs(d.J[i][j] - ad::gradient(*ref[i], j)) <= 1e-14);
+          for (int k = 0; k < 3; ++k) {
+            const double h = i < 2 ? d.H[i][j][k] : 0.0;  // theta_e does not curve
+            QVERIFY(std::abs(h - ad::hessian(*ref[i], std::max(j, k), std::min(j, k))) <= 1e-14);
+          }
+        }
+      }
     }
   }
 };

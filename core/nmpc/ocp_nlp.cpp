@@ -12,7 +12,6 @@ namespace {
 constexpr double kInf = TerminalIngredient::kNoBound;
 
 using D3 = ad::Dual<double, 3>;
-using D5 = ad::Dual<double, 5>;
 
 }  // namespace
 
@@ -75,7 +74,7 @@ void OcpNlp::hessian(const double* z, double sigma, const double* lambda, Triple
     const State xk = stateAt(z, k);
     const int u = L_.u(k);
     double l[25];
-    ocp_.stage.hessian(xk(0), xk(1), xk(2), z[u], refs_[k], l);
+    ocp_.stage.evaluate(xk(0), xk(1), xk(2), z[u], z[u + 1], refs_[k], nullptr, l);
     const auto d = ocp_.model.increment(ad::seed2<3>(xk(2), 0), ad::seed2<3>(z[u], 1),
                                         ad::seed2<3>(z[u + 1], 2));
     const double lx = lambda[L_.continuityRow(k)], ly = lambda[L_.continuityRow(k) + 1];
@@ -143,7 +142,7 @@ double OcpNlp::cost(const double* z) const {
   for (int k = 0; k < L_.N; ++k) {  // (7)
     const State xk = stateAt(z, k);
     const int u = L_.u(k);
-    J += ocp_.model.dt * ocp_.stage.value(xk(0), xk(1), xk(2), z[u], z[u + 1], refs_[k]);
+    J += ocp_.model.dt * ocp_.stage.evaluate(xk(0), xk(1), xk(2), z[u], z[u + 1], refs_[k]);
   }
   return J + ocp_.terminal->cost(stateAt(z, L_.N), refs_[L_.N]);
 }
@@ -159,13 +158,12 @@ bool OcpNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* z, bool, Ipopt::Nu
   for (int k = 0; k < L_.N; ++k) {
     const State xk = stateAt(z, k);
     const int u = L_.u(k);
-    const D5 l = ocp_.stage.value(ad::seed1<5>(xk(0), 0), ad::seed1<5>(xk(1), 1),
-                                  ad::seed1<5>(xk(2), 2), ad::seed1<5>(z[u], 3),
-                                  ad::seed1<5>(z[u + 1], 4), refs_[k]);
+    double l[5];
+    ocp_.stage.evaluate(xk(0), xk(1), xk(2), z[u], z[u + 1], refs_[k], l);
     if (k > 0)
-      for (int i = 0; i < 3; ++i) grad[L_.x(k) + i] += dt * l.d[i];
-    grad[u] += dt * l.d[3];
-    grad[u + 1] += dt * l.d[4];
+      for (int i = 0; i < 3; ++i) grad[L_.x(k) + i] += dt * l[i];
+    grad[u] += dt * l[3];
+    grad[u + 1] += dt * l[4];
   }
   ocp_.terminal->addCostGradient(stateAt(z, L_.N), refs_[L_.N], grad + L_.x(L_.N));
   for (int i = 0; i < n; ++i)

@@ -19,8 +19,7 @@ OcpFunctions::OcpFunctions(const Ocp& ocp) : ocp_(ocp), rows_(ocp.terminal->rows
 }
 
 double OcpFunctions::stageCost(const State& x, const Control& u, const ReferenceSample& r) const {
-  return ocp_.model.dt *
-         ocp_.stage.value<double, unicycle::KernelTrig>(x(0), x(1), x(2), u(0), u(1), r);
+  return ocp_.model.dt * ocp_.stage.evaluate<unicycle::KernelTrig>(x(0), x(1), x(2), u(0), u(1), r);
 }
 
 Vec3 OcpFunctions::next(const State& x, const Control& u) const {
@@ -32,8 +31,8 @@ void OcpFunctions::stage(const State& x, const Control& u, const ReferenceSample
                          bool second, StageEval& out) const {
   const double dt = ocp_.model.dt;
   double g[5];
-  out.cost = dt * ocp_.stage.valueAndGradient(x(0), x(1), x(2), u(0), u(1), r, g,
-                                              second ? out.H : nullptr);
+  out.cost = dt * ocp_.stage.evaluate<unicycle::KernelTrig>(x(0), x(1), x(2), u(0), u(1), r, g,
+                                                           second ? out.H : nullptr);
   out.lx = dt * Vec3(g[0], g[1], g[2]);
   out.lu = dt * Vec2(g[3], g[4]);
   // The increment depends on (theta, v, omega) only: (x, y) enter x_{k+1} with identity.
