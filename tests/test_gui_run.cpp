@@ -94,6 +94,27 @@ class TestGuiRun : public QObject {
     QVERIFY(heading->readoutAt(records[5].t).contains(QString::number(records[5].xe(2), 'g', 4)));
   }
 
+  // The settings are validated when they change and when the run changes state, never per
+  // frame: validating stats the Ipopt options file and summarises the scenario, which a
+  // 30 Hz redraw must not pay for.
+  void validationFollowsEditsNotFrames() {
+    gui::MainWindow w;
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::Equality);
+    w.show();
+    QSignalSpy frames(w.session(), &RunSession::frame);
+    const int before = w.validationCount();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setSpeedIndex(3);  // ten times real time: forward-90's 30 s in about 3 s of frames
+    QSignalSpy done(w.session(), &RunSession::finished);
+    w.runAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
+    const int validations = w.validationCount() - before;
+    QVERIFY2(frames.count() >= 30, qPrintable(QString::number(frames.count())));
+    // Starting, running and finishing: a handful, whatever the number of frames.
+    QVERIFY2(validations <= 8, qPrintable(QStringLiteral("%1 validations over %2 frames")
+                                              .arg(validations).arg(frames.count())));
+  }
+
   // A design that fails every solve (a terminal equality two steps ahead of a goal 2.8 m
   // away) does not read as a normal finish: the outcome, the status bar and the exported
   // figures' caption say "failed", in the CLI's words.

@@ -277,6 +277,7 @@ PlantSpec MainWindow::currentPlant() const {
 }
 
 QStringList MainWindow::settingsErrors() const {
+  ++validations_;
   QStringList e = experiment_->errors() + controller_->errors();
   if (const QString d = controller_->pausedDesignError(); !d.isEmpty()) e << d;
   // The simulator's settings do not apply to a robot (and its panel is locked then).
@@ -399,8 +400,12 @@ void MainWindow::updateActions() {
     validation_->setStyleSheet({});
   }
   validation_->setToolTip(validation_->text());
+  updateRunState();
+}
+
+void MainWindow::updateRunState() {
   static const char* names[] = {"idle", "running", "paused", "finished"};
-  runState_->setText(tr("%1  t = %2 s").arg(names[int(st)]).arg(session_->displayTime(), 0, 'f', 1));
+  runState_->setText(tr("%1  t = %2 s").arg(names[int(session_->state())]).arg(session_->displayTime(), 0, 'f', 1));
 }
 
 }  // namespace wmr::gui

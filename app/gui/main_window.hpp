@@ -72,6 +72,9 @@ class MainWindow : public QMainWindow {
   // What keeps Run disabled, in words; empty when the settings can run.
   QStringList validationErrors() const;
   QString validationMessage() const;
+  // For tests: how many times the panels' settings were validated (on edits and changes of
+  // state, never per frame of a run).
+  int validationCount() const { return validations_; }
 
   void setSpeedIndex(int index);
   // Exports of the last run; throw std::runtime_error on failure.
@@ -178,6 +181,7 @@ class MainWindow : public QMainWindow {
   void saveLayout() const;
   // main_window_run.cpp: a run's frames and its end.
   void onFrame();
+  void updateRunState();  // the state and time readout, each frame
   void onFinished();
   void prepareViews(const std::vector<TerminalDesign>& designs);
   std::vector<Scenario> laneScenarios() const;
@@ -212,6 +216,7 @@ class MainWindow : public QMainWindow {
     QDateTime modified;
     QString error;
   };
+  mutable int validations_ = 0;
   mutable IpoptOptionsCheck ipoptCheck_;  // the last check, redone when the file changes
   QStringList robotErrors() const;     // what the robot forbids now (compare, connecting)
   void onRobotStateChanged();

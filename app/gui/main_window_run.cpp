@@ -133,7 +133,9 @@ void MainWindow::onFrame() {
   map_->refresh(t);
   plots_->refresh(t, session_->displayTime(), session_->state() == RunSession::State::Running);
   stability_->region()->refresh(t);
-  updateActions();
+  // The actions and the validation follow edits and changes of state (stateChanged), not
+  // the frames: validating stats the Ipopt options file and summarises the scenario.
+  updateRunState();
 }
 
 void MainWindow::onFinished() {
