@@ -4,9 +4,9 @@
 // reference over the horizon, sets the step's deadline (SolverOptions::wallClockLimit),
 // walks the chain of starts, falls back on the previous plan (else a stop) when a solve
 // fails, and fills every field of the StepResult. NmpcController (core/nmpc) and
-// RiccatiController (core/riccati) are this with their solver. Threading: one step at a
-// time; different controllers may run on different threads (SolverSettings says when their
-// solves may overlap).
+// RiccatiController (core/riccati) are this with their solver.
+// Threads: one call at a time on any one thread; different controllers step on different
+// threads at once when SolverSettings::solvesInParallel() allows (the runner's lanes).
 #include <functional>
 #include <memory>
 #include <vector>

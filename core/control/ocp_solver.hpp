@@ -3,8 +3,8 @@
 // control problem (6)-(7): take the problem of one step, solve it from one kind of start,
 // hand back the plan, keep or shift its warm start. The checks, the deadline, the order of
 // the starts, the fallback and the StepResult are the wrapper's, written once for every
-// solver (as OCS2's MPC_BASE sits over its SolverBase). Threading: one step at a time, on
-// the thread of the controller that owns it.
+// solver (as OCS2's MPC_BASE sits over its SolverBase).
+// Threads: called only by the controller that owns it, on that controller's thread.
 #include <chrono>
 #include <mutex>
 #include <string>
