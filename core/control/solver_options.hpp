@@ -11,9 +11,10 @@
 namespace wmr {
 
 // The solvers core offers. The default is the structured solver: from 2000 random cold
-// starts of the region design it fails 1 step in 1 loop where Ipopt fails 1005 in 15, it is
-// even with Ipopt on the equality design, and it is 20-50 times faster (docs/performance.md,
-// "The default solver"). Ipopt is the reference.
+// starts of the region design it fails 1 step in 1 loop where Ipopt fails 1005 in 15, and it
+// is 20-50 times faster; on the equality design it fails 9 of 400 starts where Ipopt parks,
+// Ipopt none where it parks (docs/performance.md, "The default solver"). Ipopt is the
+// reference.
 enum class SolverKind {
   Riccati,  // core/riccati: the structured interior point method, a Riccati recursion per Newton step
   Ipopt,    // core/nmpc: the same problem through Ipopt
