@@ -104,8 +104,9 @@ StepResult MpcController::step(const State& x, double t, const Reference& ref) {
   }
 
   // The real-time iteration's feedback when the step prepared is this one (same time, same
-  // reference); otherwise a converged solve.
-  const bool feedback = prepared_ && solver_->realTimeIteration() && preparedRef_ == &ref &&
+  // reference; only a solver with a real-time iteration prepares one); otherwise a converged
+  // solve.
+  const bool feedback = prepared_ && preparedRef_ == &ref &&
                         std::abs(t - preparedT_) <= 1e-9 * std::max(1.0, std::abs(t));
   prepared_ = false;
   // The reference over the horizon, its heading unwrapped to the robot's so that theta_e of

@@ -73,16 +73,16 @@ const char* describeIpopt(Ipopt::ApplicationReturnStatus st) {
 
 IpoptOcpSolver::IpoptOcpSolver(const Ocp& ocp, const SolverOptions& options,
                                const IpoptSettings& ipopt, double timeLimit)
-    : ocp_(ocp), options_(options), ipopt_(ipopt) {
+    : ocp_(ocp), ipopt_(ipopt) {
   const auto lock = lockFor(usesMumps());
   for (const bool w : {false, true}) {
     StartSolver& k = w ? warm_ : cold_;
-    k.solver = std::make_unique<IpoptSolver>(options_, ipopt_);
+    k.solver = std::make_unique<IpoptSolver>(options, ipopt_);
     k.solver->set(startOptions(w));
     k.solver->setTimeLimit(timeLimit);
   }
   nlp_ = new OcpNlp(ocp_);
-  if (ocp_.terminal->rows() > 0) seed_.emplace(ocp_, options_, ipopt_);
+  if (ocp_.terminal->rows() > 0) seed_.emplace(ocp_, options, ipopt_);
 }
 
 IpoptOcpSolver::~IpoptOcpSolver() {

@@ -44,7 +44,6 @@ class IpoptOcpSolver final : public OcpSolver {
   const std::optional<PrimalDual>& seeded();
 
   const Ocp& ocp_;
-  SolverOptions options_;
   IpoptSettings ipopt_;
   StartSolver cold_, warm_;
   Ipopt::SmartPtr<OcpNlp> nlp_;
