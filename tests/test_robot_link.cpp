@@ -129,9 +129,11 @@ class TestRobotLink : public QObject {
     client.close();
     qInfo("close: %.0f ms", since(tclose) * 1000);
     QVERIFY(!client.connected());
+    // The emulator counts the CLOSE when it reads it and drops the session a moment later
+    // on its own thread, so the snapshot may see the one without the other.
+    QTRY_VERIFY_WITH_TIMEOUT(!emu.statistics().clientConnected, 3000);
     es = emu.statistics();
     QCOMPARE(es.closedByClient, std::uint64_t(1));
-    QVERIFY(!es.clientConnected);
     QCOMPARE(es.badChecksums, std::uint64_t(0));
   }
 
