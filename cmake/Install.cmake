@@ -53,7 +53,7 @@ target_compile_definitions(wmr_command_line PRIVATE
 # (app/tools/export_scenarios.cpp), and those in resources/scenarios.
 add_executable(wmr-export-scenarios ${PROJECT_SOURCE_DIR}/app/tools/export_scenarios.cpp)
 target_include_directories(wmr-export-scenarios PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(wmr-export-scenarios PRIVATE wmr_scenario)
+target_link_libraries(wmr-export-scenarios PRIVATE wmr_settings)
 set(wmr_catalogue_dir ${PROJECT_BINARY_DIR}/install/scenarios)
 add_custom_command(OUTPUT ${wmr_catalogue_dir}/.written
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${wmr_catalogue_dir}

@@ -74,12 +74,16 @@ wmr_layer(simulation DEPS wmr_model)
 # robot: the Pioneer protocol, its Boost.Asio client, PioneerPlant and the emulator.
 wmr_layer(robot DEPS wmr_model wmr_problem wmr_simulation Boost::headers Threads::Threads)
 target_compile_definitions(wmr_robot PUBLIC BOOST_ASIO_NO_DEPRECATED)
+# settings: a run's settings as one value and the one table of its parameters (name, file
+# member, log key, flag, unit, range, help, get/set); the scenario files read and written
+# through it.
+wmr_layer(settings DEPS wmr_scenario wmr_simulation wmr_control wmr_nmpc wmr_riccati wmr_util)
 # experiment: the closed-loop runner, metrics, logs and the reproduction of section V; its
 # study/ folder, the parameter studies over grids of closed loops, joins the same library.
 file(GLOB WMR_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiment/study/*.cpp)
 wmr_layer(experiment
-  DEPS wmr_control wmr_nmpc wmr_riccati wmr_ocp wmr_scenario wmr_simulation wmr_model wmr_reference
-       wmr_util wmr_stability
+  DEPS wmr_settings wmr_control wmr_nmpc wmr_riccati wmr_ocp wmr_scenario wmr_simulation wmr_model
+       wmr_reference wmr_util wmr_stability
   SOURCES ${WMR_STUDY_SOURCES})
 # lesson: guided lessons as data (docs/lessons-format.md): the strict reader, the conditions
 # evaluated on the app's state, the setups, the answers, progress and its report.
@@ -89,4 +93,4 @@ wmr_layer(lesson DEPS wmr_experiment)
 add_library(wmr_core INTERFACE)
 target_link_libraries(wmr_core INTERFACE
   wmr_util wmr_model wmr_problem wmr_reference wmr_stability wmr_ocp wmr_control wmr_nmpc
-  wmr_riccati wmr_scenario wmr_simulation wmr_robot wmr_experiment wmr_lesson)
+  wmr_riccati wmr_scenario wmr_simulation wmr_settings wmr_robot wmr_experiment wmr_lesson)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/experiment/scenario_document.hpp"
+#include "core/settings/scenario_document.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
 

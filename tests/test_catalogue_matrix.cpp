@@ -11,7 +11,7 @@
 #include "core/experiment/controller_factory.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/model/unicycle.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/simulation/simulator.hpp"
 #include "tests/untimed.hpp"

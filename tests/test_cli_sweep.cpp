@@ -174,7 +174,7 @@ class TestCliSweep : public QObject {
     QTest::addColumn<QString>("says");
     const QStringList base{"sweep", "--scenario", "forward-90"};
     QTest::newRow("unknown parameter") << base + QStringList{"--param", "q23=1:2:3"}
-                                       << "--param: unknown parameter 'q23'; the parameters are q11";
+                                       << "--param: unknown parameter 'q23'; the parameters are dt, N, q11";
     QTest::newRow("bad range") << base + QStringList{"--param", "alpha=1:x:3"} << "--param: 'alpha=1:x:3': HI must be a number";
     QTest::newRow("log of zero") << base + QStringList{"--param", "q22=log:0:20:16"} << "--param: 'q22=log:0:20:16': a log range";
     QTest::newRow("out of range") << base + QStringList{"--param", "N=0:20:3"} << "--param: 'N=0:20:3': N = 0 is outside";

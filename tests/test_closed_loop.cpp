@@ -234,11 +234,11 @@ class TestClosedLoop : public QObject {
       QVERIFY(!r.solve.u.allFinite() || !b.contains(r.solve.u));
     }
     const StepRecord& up = runner.records()[0];
-    QCOMPARE(up.u(0), b.vMax);
-    QCOMPARE(up.u(1), b.omegaMin);
+    QCOMPARE(up.u(0), b.v_max);
+    QCOMPARE(up.u(1), b.omega_min);
     const StepRecord& down = runner.records()[1];
-    QCOMPARE(down.u(0), b.vMin);
-    QCOMPARE(down.u(1), b.omegaMax);
+    QCOMPARE(down.u(0), b.v_min);
+    QCOMPARE(down.u(1), b.omega_max);
     const StepRecord& nan = runner.records()[2];
     QCOMPARE(nan.u(0), 0.0);  // NaN is a stop, not a clamp to either edge
     QCOMPARE(nan.u(1), 0.3);

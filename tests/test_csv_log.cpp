@@ -14,7 +14,7 @@
 #include "core/experiment/run_metadata.hpp"
 #include "core/experiment/runner.hpp"
 #include "core/scenario/catalogue.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/scenario/scenario_label.hpp"
 #include "core/simulation/simulator.hpp"
 #include "tests/untimed.hpp"

@@ -213,14 +213,14 @@ class TestFuzzProtocol : public QObject {
     const std::vector<double> odd = {nan, inf, -inf, 1e300, -1e300, 0.6000001, -0.2500001, 5e-324};
     std::uniform_real_distribution<double> any(-3, 3);
     const auto pick = [&] { return rng() % 3 == 0 ? odd[rng() % odd.size()] : any(rng); };
-    const double vMax = bounds.vMax * 1000 + 0.5, vMin = bounds.vMin * 1000 - 0.5;
-    const double wMax = bounds.omegaMax * 180 / M_PI + 0.5, wMin = bounds.omegaMin * 180 / M_PI - 0.5;
+    const double v_max = bounds.v_max * 1000 + 0.5, v_min = bounds.v_min * 1000 - 0.5;
+    const double wMax = bounds.omega_max * 180 / M_PI + 0.5, wMin = bounds.omega_min * 180 / M_PI - 0.5;
     for (int k = 0; k < 40; ++k) {
       const Control u(pick(), pick());
       m = plant.step(u, 0.05);
       QVERIFY2(m.ok, m.error.c_str());
       const VelocityCommand c = emu.statistics().command;
-      QVERIFY2(c.mmPerSecond >= vMin && c.mmPerSecond <= vMax && c.degPerSecond >= wMin && c.degPerSecond <= wMax,
+      QVERIFY2(c.mmPerSecond >= v_min && c.mmPerSecond <= v_max && c.degPerSecond >= wMin && c.degPerSecond <= wMax,
                qPrintable(QString("step %1: asked (%2, %3), robot runs %4 mm/s, %5 deg/s")
                               .arg(k).arg(u(0)).arg(u(1)).arg(c.mmPerSecond).arg(c.degPerSecond)));
       const Control sent = plant.lastCommand();

@@ -12,7 +12,7 @@
 #include "core/experiment/runner.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/simulation/simulator.hpp"
 
 using namespace wmr;
@@ -100,9 +100,9 @@ bool insideLimits(const Scenario& s) {
          L::kDuration.contains(s.duration) && L::kDt.contains(s.dt) && L::kN.contains(s.N) &&
          L::kWeight.contains(w.q11) && L::kWeight.contains(w.q22) && L::kWeight.contains(w.q33) &&
          L::kWeight.contains(w.r11) && L::kWeight.contains(w.r22) && L::kGain.contains(s.gains.alpha) &&
-         L::kGain.contains(s.gains.beta) && L::kVMin.contains(s.bounds.vMin) &&
-         L::kVMax.contains(s.bounds.vMax) && L::kOmegaMin.contains(s.bounds.omegaMin) &&
-         L::kOmegaMax.contains(s.bounds.omegaMax) && !L::runSizeError(s) && s.steps() >= 1;
+         L::kGain.contains(s.gains.beta) && L::kVMin.contains(s.bounds.v_min) &&
+         L::kVMax.contains(s.bounds.v_max) && L::kOmegaMin.contains(s.bounds.omega_min) &&
+         L::kOmegaMax.contains(s.bounds.omega_max) && !L::runSizeError(s) && s.steps() >= 1;
 }
 
 }  // namespace

@@ -343,12 +343,12 @@ class TestGuiController : public QObject {
     test::typeInto(cp->field("dt"), "0.3");
     test::typeInto(w.experimentPanel()->field("duration"), "30");
     QVERIFY(w.runAction()->isEnabled());
-    test::typeInto(cp->field("vMax"), "-0.1");  // 0 must lie in (21)
+    test::typeInto(cp->field("v_max"), "-0.1");  // 0 must lie in (21)
     QVERIFY(!w.runAction()->isEnabled());
     // Messages name the field as the panel does, not by its code name.
-    QVERIFY2(w.validationMessage().contains("v max (m/s)") && !w.validationMessage().contains("vMax"),
+    QVERIFY2(w.validationMessage().contains("v max (m/s)") && !w.validationMessage().contains("v_max"),
              qPrintable(w.validationMessage()));
-    test::typeInto(cp->field("vMax"), "0.6");
+    test::typeInto(cp->field("v_max"), "0.6");
     test::typeInto(w.experimentPanel()->field("duration"), "-3");
     QVERIFY(!w.runAction()->isEnabled());
     QVERIFY(w.validationMessage().contains("duration"));

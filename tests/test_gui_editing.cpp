@@ -23,7 +23,7 @@
 #include "app/gui/main_window.hpp"
 #include "app/gui/settings_undo.hpp"
 #include "app/gui/study_dock.hpp"
-#include "core/experiment/scenario_document.hpp"
+#include "core/settings/scenario_document.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
@@ -114,7 +114,7 @@ class TestGuiEditing : public QObject {
     QVERIFY(c->field("N")->isEnabled() && c->field("q11")->isEnabled() && solver->isEnabled());
     QVERIFY(!c->field("dt")->isEnabled());
     QVERIFY(c->field("dt")->toolTip().contains("Fixed until the run ends"));
-    QVERIFY(!c->field("vMax")->isEnabled());
+    QVERIFY(!c->field("v_max")->isEnabled());
     QVERIFY(!w.experimentPanel()->isEnabled());
     QVERIFY(w.experimentPanel()->toolTip().contains("stop the run"));
     QVERIFY(w.findChild<QLabel*>("pausedNote")->isVisible());

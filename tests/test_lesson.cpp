@@ -61,7 +61,7 @@ class TestLesson : public QObject {
     QCOMPARE(*s.setup.scenario, std::string("forward-90"));
     QVERIFY(*s.setup.design == TerminalDesign::Region);
     QCOMPARE(s.setup.params.size(), std::size_t(1));
-    QVERIFY(s.setup.params[0].first == study::Param::N);
+    QVERIFY(s.setup.params[0].first == study::param("N"));
     QCOMPARE(s.setup.params[0].second, 12.0);
     QCOMPARE(*s.setup.duration, 6.0);
     QCOMPARE(s.setup.highlight, (std::vector<std::string>{"map", "stability"}));
@@ -105,7 +105,7 @@ class TestLesson : public QObject {
     row("highlight unknown", "\"stability\"]", "\"stabilty\"]", "steps[0].setup.highlight[1]", "unknown id 'stabilty'");
     row("setup member", "\"duration\": 6", "\"duration\": 6, \"speed\": 2", "steps[0].setup.speed", "unknown member");
     // One per object that a reader checks: each used to throw from the reader's destructor,
-    // which leaked the object being returned with g++ 12 (core/scenario/json_reader.hpp).
+    // which leaked the object being returned with g++ 12 (core/settings/json_reader.hpp).
     row("step member", "\"title\": \"Park\",", "\"title\": \"Park\", \"titel\": \"x\",", "steps[0].titel",
         "unknown member");
     row("question member", "\"prompt\": \"Where", "\"promt\": 1, \"prompt\": \"Where",
@@ -243,7 +243,7 @@ class TestLesson : public QObject {
     s.scenario = "forward-90";
     s.design = TerminalDesign::None;
     s.duration = 12;
-    s.params = {{study::Param::N, 7}, {study::Param::Q33, 0.5}};
+    s.params = {{study::param("N"), 7}, {study::param("q33"), 0.5}};
     const study::CellSettings after = applySetup(s, before);
     QCOMPARE(after.scenario.name, std::string("forward-90"));
     QVERIFY(after.scenario.design == TerminalDesign::None);
@@ -253,13 +253,13 @@ class TestLesson : public QObject {
     QVERIFY(!after.simulator.noise);  // a named scenario starts on a simulator without effects
     // Without a scenario the settings carry on.
     Setup more;
-    more.params = {{study::Param::Noise, 0.01}};
+    more.params = {{study::param("noise"), 0.01}};
     const study::CellSettings on = applySetup(more, after);
     QCOMPARE(on.scenario.N, 7);
     QVERIFY(on.simulator.noise);
     // A value apply() refuses names the field.
     Setup bad;
-    bad.params = {{study::Param::N, 0}};
+    bad.params = {{study::param("N"), 0}};
     try {
       applySetup(bad, after);
       QFAIL("applied");
@@ -274,7 +274,7 @@ class TestLesson : public QObject {
     rti.solver = SolverKind::Riccati;
     rti.realTimeIteration = true;
     rti.compare = true;
-    rti.params = {{study::Param::R11, 0.2}};
+    rti.params = {{study::param("r11"), 0.2}};
     applySetup(rti, st);
     QVERIFY(st.compare && st.solver.riccati.realTimeIteration);
     QVERIFY(st.solver.solver == SolverKind::Riccati);

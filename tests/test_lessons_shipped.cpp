@@ -216,7 +216,7 @@ class TestLessonsShipped : public QObject {
   void minimalHoldsAtTheSmallestValueOnly() {
     const auto c = std::make_shared<Condition>();
     c->kind = Condition::Kind::Minimal;
-    c->param = Param::N;
+    c->param = study::param("N");
     c->step = 1;
     auto failures = std::make_shared<Condition>();
     failures->kind = Condition::Kind::Metric;
@@ -231,13 +231,13 @@ class TestLessonsShipped : public QObject {
     setup.duration = 3;
     applySetup(setup, s);
     const double n = 17;  // forward-90's shortest feasible horizon: every solve fails up to N = 16
-    QVERIFY(!study::apply(s.current, Param::N, n));
+    QVERIFY(!study::apply(s.current, study::param("N"), n));
     const Verdict at = evaluate(*c, s);
     QVERIFY2(at.holds, at.why.c_str());
-    QVERIFY(!study::apply(s.current, Param::N, n + 1));
+    QVERIFY(!study::apply(s.current, study::param("N"), n + 1));
     const Verdict above = evaluate(*c, s);
     QVERIFY2(!above.holds && above.why.find("not the smallest") == 0, above.why.c_str());
-    QVERIFY(!study::apply(s.current, Param::N, n - 1));
+    QVERIFY(!study::apply(s.current, study::param("N"), n - 1));
     QVERIFY(!evaluate(*c, s).holds);
   }
 };

@@ -54,7 +54,7 @@ class TestManualController : public QObject {
     for (int k = 0; k < 10; ++k) r = c.solve(State::Zero(), 0.0, kRef);
     QVERIFY((r.u - Control(0.3, 0.3)).norm() < 1e-12);
     command->nudge(10.0, 10.0);  // far past (21): the bound
-    QVERIFY(command->target() == Control(kBounds.vMax, kBounds.omegaMax));
+    QVERIFY(command->target() == Control(kBounds.v_max, kBounds.omega_max));
     command->release(true, true);
     QVERIFY(command->target() == Control(0.0, 0.0));
     r = c.solve(State::Zero(), 0.0, kRef);
@@ -63,7 +63,7 @@ class TestManualController : public QObject {
     QVERIFY(r.u == Control(0.0, 0.0));
     c.reset();
     command->setTarget(Control(-1.0, 0.0));
-    QCOMPARE(command->target()(0), kBounds.vMin);
+    QCOMPARE(command->target()(0), kBounds.v_min);
   }
 
   // The runner drives the simulator with it while another thread moves the target, broken

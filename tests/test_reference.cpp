@@ -37,20 +37,20 @@ class TestReference : public QObject {
     const double period = p.period();
     QVERIFY(period > 0);
     const InputBounds b;
-    double vMax = -1e9, vMin = 1e9, wMax = -1e9, wMin = 1e9;
+    double v_max = -1e9, v_min = 1e9, wMax = -1e9, wMin = 1e9;
     for (double t = 0; t <= period; t += 0.005) {
       const auto s = tr.at(t);
-      vMax = std::max(vMax, s.v);
-      vMin = std::min(vMin, s.v);
+      v_max = std::max(v_max, s.v);
+      v_min = std::min(v_min, s.v);
       wMax = std::max(wMax, s.omega);
       wMin = std::min(wMin, s.omega);
       QVERIFY2(b.contains(s.control()),
                qPrintable(QString("t=%1 v_r=%2 omega_r=%3").arg(t).arg(s.v).arg(s.omega)));
     }
-    qInfo("period %.3f s: v_r in [%.4f, %.4f] m/s, omega_r in [%.4f, %.4f] rad/s", period, vMin,
-          vMax, wMin, wMax);
+    qInfo("period %.3f s: v_r in [%.4f, %.4f] m/s, omega_r in [%.4f, %.4f] rad/s", period, v_min,
+          v_max, wMin, wMax);
     if (kind == 0) {  // a circle of radius 2 m at 0.25 rad/s: v_r = 0.5, omega_r = 0.25
-      QVERIFY(std::abs(vMax - 0.5) < 1e-9 && std::abs(vMin - 0.5) < 1e-9);
+      QVERIFY(std::abs(v_max - 0.5) < 1e-9 && std::abs(v_min - 0.5) < 1e-9);
       QVERIFY(std::abs(std::abs(wMax) - 0.25) < 1e-9);
     }
   }

@@ -133,9 +133,9 @@ class TestRobotCodec : public QObject {
     QCOMPARE(quantizeWithin(Control(std::nan(""), INFINITY), paper), (VelocityCommand{0, 0}));
     // omega_max = 0.209 rad/s = 11.97 deg/s: rounding gives 12 deg/s = 0.20944, outside.
     InputBounds tight;
-    tight.omegaMax = 0.209;
-    tight.omegaMin = -0.209;
-    tight.vMax = 0.1234;  // 123.4 mm/s: 123 is the largest whole value inside
+    tight.omega_max = 0.209;
+    tight.omega_min = -0.209;
+    tight.v_max = 0.1234;  // 123.4 mm/s: 123 is the largest whole value inside
     QCOMPARE(quantizeWithin(Control(0.2, 0.209), tight), (VelocityCommand{123, 11}));
     QCOMPARE(quantizeWithin(Control(0.0, -0.209), tight), (VelocityCommand{0, -11}));
     std::mt19937 rng(3);

@@ -355,7 +355,7 @@ class TestRobotFaults : public QObject {
     }
     QVERIFY_THROWS_EXCEPTION(EndpointError, makePioneerPlant("tcp:host:99999", InputBounds{}));
     InputBounds inverted;
-    inverted.vMin = 0.1;
+    inverted.v_min = 0.1;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, PioneerPlant(client, inverted));
   }
 };

@@ -231,7 +231,7 @@ class TestRobotLink : public QObject {
     std::this_thread::sleep_for(50ms);
     QCOMPARE(client.lastCommandSent(), (VelocityCommand{600, -40}));
     InputBounds slow;
-    slow.vMax = 0.1;
+    slow.v_max = 0.1;
     client.setCommandBounds(slow);
     QVERIFY(client.commandVelocity(VelocityCommand{300, 5}));
     std::this_thread::sleep_for(50ms);

@@ -131,7 +131,7 @@ class TestRunEdits : public QObject {
     QTest::addColumn<QString>("words");
     QTest::newRow("dt") << "dt" << "dt";
     QTest::newRow("duration") << "duration" << "duration";
-    QTest::newRow("bounds") << "vMax" << "input bounds (21)";
+    QTest::newRow("bounds") << "v_max" << "input bounds (21)";
     QTest::newRow("goal") << "goal" << "reference";
     QTest::newRow("N = 0") << "N" << "N";
   }
@@ -151,7 +151,7 @@ class TestRunEdits : public QObject {
     SolverSettings o = untimed();
     if (what == "dt") bad.dt = 0.2;
     if (what == "duration") bad.duration = 6.0;
-    if (what == "vMax") bad.bounds.vMax = 0.2;
+    if (what == "v_max") bad.bounds.v_max = 0.2;
     if (what == "goal") bad.reference.goal.x = 1.0;
     if (what == "N") bad.N = 0;
     QString error;

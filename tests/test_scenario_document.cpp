@@ -5,8 +5,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "core/experiment/scenario_document.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_document.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "tests/scenario_documents.hpp"
 
 using namespace wmr;

@@ -7,7 +7,7 @@
 
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/scenario/scenario_label.hpp"
 
 using namespace wmr;
@@ -26,8 +26,8 @@ bool same(const Scenario& a, const Scenario& b) {
          a.start.theta == b.start.theta && a.duration == b.duration && a.design == b.design &&
          a.dt == b.dt && a.N == b.N && w.q11 == v.q11 && w.q22 == v.q22 && w.q33 == v.q33 &&
          w.r11 == v.r11 && w.r22 == v.r22 && a.gains.alpha == b.gains.alpha &&
-         a.gains.beta == b.gains.beta && a.bounds.vMin == b.bounds.vMin &&
-         a.bounds.omegaMax == b.bounds.omegaMax;
+         a.gains.beta == b.gains.beta && a.bounds.v_min == b.bounds.v_min &&
+         a.bounds.omega_max == b.bounds.omega_max;
 }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -81,14 +81,14 @@ class TestScenarioIo : public QObject {
     };
     const std::vector<Edge> edges{
         {"controller.dt", &limits::kDt, [](Scenario& s) -> double& { return s.dt; }},
-        {"controller.Q[1]", &limits::kWeight, [](Scenario& s) -> double& { return s.weights.q22; }},
-        {"controller.R[0]", &limits::kWeight, [](Scenario& s) -> double& { return s.weights.r11; }},
+        {"controller.q22", &limits::kWeight, [](Scenario& s) -> double& { return s.weights.q22; }},
+        {"controller.r11", &limits::kWeight, [](Scenario& s) -> double& { return s.weights.r11; }},
         {"controller.alpha", &limits::kGain, [](Scenario& s) -> double& { return s.gains.alpha; }},
         {"controller.beta", &limits::kGain, [](Scenario& s) -> double& { return s.gains.beta; }},
         {"start.x", &limits::kPosition, [](Scenario& s) -> double& { return s.start.x; }},
         {"start.theta", &limits::kAngle, [](Scenario& s) -> double& { return s.start.theta; }},
-        {"bounds.v_max", &limits::kVMax, [](Scenario& s) -> double& { return s.bounds.vMax; }},
-        {"bounds.omega_min", &limits::kOmegaMin, [](Scenario& s) -> double& { return s.bounds.omegaMin; }},
+        {"bounds.v_max", &limits::kVMax, [](Scenario& s) -> double& { return s.bounds.v_max; }},
+        {"bounds.omega_min", &limits::kOmegaMin, [](Scenario& s) -> double& { return s.bounds.omega_min; }},
     };
     for (const Scenario& base : paperScenarios()) {
       for (const Edge& e : edges) {
@@ -167,8 +167,8 @@ class TestScenarioIo : public QObject {
     QTest::addColumn<QString>("to");
     QTest::addColumn<QString>("field");
     QTest::addColumn<QString>("reason");
-    QTest::newRow("negative weight") << "\"Q\": [1," << "\"Q\": [-1,"
-                                     << "controller.Q[0]" << "out of range";
+    QTest::newRow("negative weight") << "\"q11\": 1," << "\"q11\": -1,"
+                                     << "controller.q11" << "out of range";
     QTest::newRow("string weight") << "\"alpha\": 4" << "\"alpha\": \"four\""
                                    << "controller.alpha" << "must be a number";
     QTest::newRow("unknown design") << "\"equality\"" << "\"terminal\""
@@ -178,15 +178,21 @@ class TestScenarioIo : public QObject {
     QTest::newRow("unknown member") << "\"duration\"" << "\"durration\": 1, \"duration\"" << "durration"
                                     << "unknown member";
     // Each object's reader: the check used to throw from its destructor, which leaked the
-    // object being returned with g++ 12 (core/scenario/json_reader.hpp).
+    // object being returned with g++ 12 (core/settings/json_reader.hpp).
     QTest::newRow("controller member") << "\"alpha\": 4" << "\"alfa\": 4, \"alpha\": 4" << "controller.alfa"
                                        << "unknown member";
     QTest::newRow("bounds member") << "\"v_min\"" << "\"vmin\": 0, \"v_min\"" << "bounds.vmin" << "unknown member";
     QTest::newRow("start member") << "\"start\": {" << "\"start\": {\"z\": 0, " << "start.z" << "unknown member";
     QTest::newRow("reference member") << "\"type\": \"parking\"" << "\"type\": \"parking\", \"speed\": 1"
                                       << "reference.speed" << "unknown member";
-    QTest::newRow("short Q") << "\"Q\": [1, 1," << "\"Q\": [" << "controller.Q"
+    // Version 1's arrays, still read (tests/data/main-2026-12): checked as before, and never
+    // beside the weights' own members.
+    QTest::newRow("short Q") << "\"q11\": 1," << "\"Q\": [1, 1], \"R\": [1, 1], \"q11\": 1," << "controller.Q"
                              << "must have 3 entries";
+    QTest::newRow("negative R") << "\"q11\": 1," << "\"Q\": [1, 1, 1], \"R\": [1, -1], \"q11\": 1,"
+                                << "controller.R[1]" << "out of range";
+    QTest::newRow("weights twice") << "\"q11\": 1," << "\"Q\": [1, 1, 0.2], \"R\": [0.125, 0.8], \"q11\": 1,"
+                                   << "controller.q11" << "given twice";
     QTest::newRow("positive v_min") << "\"v_min\": -0.25" << "\"v_min\": 0.25" << "bounds.v_min"
                                     << "out of range";
     QTest::newRow("syntax") << "\"name\":" << "\"name\" " << "" << "line";

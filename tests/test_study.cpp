@@ -57,7 +57,7 @@ class TestStudy : public QObject {
  private slots:
   void parsesRangesAndLists() {
     const StudyAxis lin = parseAxis("alpha=1:30:16");
-    QCOMPARE(lin.param, Param::Alpha);
+    QCOMPARE(lin.param, study::param("alpha"));
     QCOMPARE(lin.scale, AxisScale::Linear);
     QCOMPARE(int(lin.values.size()), 16);
     QCOMPARE(lin.values.front(), 1.0);
@@ -74,11 +74,11 @@ class TestStudy : public QObject {
       QVERIFY(std::abs(lg.values[i] / lg.values[i - 1] - ratio) < 1e-12);
 
     const StudyAxis list = parseAxis("N=30,10,20");
-    QCOMPARE(list.param, Param::N);
+    QCOMPARE(list.param, study::param("N"));
     QCOMPARE(list.values, (std::vector<double>{10, 20, 30}));  // a map's axis runs one way
     QCOMPARE(parseAxis("theta_r=1.5708").values.size(), std::size_t(1));
-    QCOMPARE(parseAxis("Q22=1,2").param, Param::Q22);  // names ignore case
-    QCOMPARE(parseAxis("goal_x=1,2").param, Param::GoalX);
+    QCOMPARE(parseAxis("Q22=1,2").param, study::param("q22"));  // names ignore case
+    QCOMPARE(parseAxis("goal_x=1,2").param, study::param("x_r"));
     QCOMPARE(parseAxis("q22=log:0.5:20:16").text(), std::string("q22=log:0.5:20:16"));
 
     // Cell units: each grid value at its own index, between them linear (in log on a log axis).
@@ -91,7 +91,7 @@ class TestStudy : public QObject {
   void refusesWhatCannotBeSwept_data() {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("says");
-    QTest::newRow("unknown name") << "q23=1:2:3" << "unknown parameter 'q23'; the parameters are q11, q22";
+    QTest::newRow("unknown name") << "q23=1:2:3" << "unknown parameter 'q23'; the parameters are dt, N, q11, q22";
     QTest::newRow("no =") << "q22" << "NAME=LO:HI:COUNT";
     QTest::newRow("bad number") << "alpha=1:x:4" << "HI must be a number";
     QTest::newRow("two parts") << "alpha=1:4" << "a range is LO:HI:COUNT";
@@ -374,8 +374,8 @@ class TestStudy : public QObject {
     // A span narrower than pi/12: round degrees.
     const QStringList narrow = labels(axisTicks(parseAxis("theta_r=1.5:1.6:5"), 8));
     QCOMPARE(narrow, (QStringList{"86\u00b0", "87\u00b0", "88\u00b0", "89\u00b0", "90\u00b0", "91\u00b0"}));
-    QCOMPARE(QString::fromStdString(valueText(Param::ThetaR, 1.5707963267948966)), pi + "/2");
-    QCOMPARE(QString::fromStdString(valueText(Param::Q22, 0.84974)), QString("0.8497"));
+    QCOMPARE(QString::fromStdString(valueText(study::param("theta_r"), 1.5707963267948966)), pi + "/2");
+    QCOMPARE(QString::fromStdString(valueText(study::param("q22"), 0.84974)), QString("0.8497"));
   }
 
   void csvHasOneRowPerPointAndDesign() {

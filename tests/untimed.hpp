@@ -4,7 +4,7 @@
 // that keeps no real-time schedule (SolverSettings::wallClockLimit). Only the tests about the
 // deadline set one, and they miss it on purpose.
 #include "core/experiment/runner.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/scenario/limits.hpp"
 
 namespace wmr::testing {

@@ -8,11 +8,13 @@
 
 #include "app/common/command_line.hpp"
 #include "core/experiment/run_verdict.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/robot/pioneer_plant.hpp"
 #include "core/scenario/limits.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/scenario/scenario_label.hpp"
+#include "core/settings/parameter.hpp"
+#include "core/settings/run_settings.hpp"
 #include "core/simulation/simulator.hpp"
 #include "core/util/number_text.hpp"
 
@@ -30,20 +32,36 @@ std::string joined(const Names& names, const std::string& separator) {
 
 }  // namespace
 
-void addHorizonOptions(CLI::App& verb, HorizonArgs& a, const std::string& durationHelp) {
-  a.givenN = verb.add_option("--N", a.N, "horizon, overrides the scenario's")->type_name("N");
-  a.givenDt = verb.add_option("--dt", a.dt, "sampling time, overrides the scenario's")->type_name("S");
-  a.givenDuration = verb.add_option("--duration", a.duration, durationHelp)->type_name("S");
+void addParameterOptions(CLI::App& verb, ParameterArgs& a, const std::string& durationHelp) {
+  const std::string group = "Problem (each overrides the scenario's)";
+  for (const settings::Parameter& p : settings::parameters()) {
+    if (!p.inFile()) continue;
+    ParameterArgs::Flag& f = a.flags.emplace_back(ParameterArgs::Flag{&p});
+    const std::string unit = p.unit.empty() ? "" : " " + std::string(p.unit);
+    const std::string help = (p.name == "duration" ? durationHelp : std::string(p.help)) + ";\nin " +
+                             p.range.text() + unit;
+    f.option = verb.add_option(p.flag(), f.value, help)
+                   ->type_name(p.integer ? "N" : p.unit == "s" ? "S" : "X")
+                   ->group(group);
+  }
 }
 
-void applyHorizon(const HorizonArgs& a, Scenario& s) {
-  if (a.givenN->count()) s.N = a.N;
-  if (!limits::kN.contains(s.N)) throw UsageError("--N must be in " + limits::kN.text());
-  if (a.givenDt->count()) s.dt = a.dt;
-  if (!limits::kDt.contains(s.dt)) throw UsageError("--dt must be in " + limits::kDt.text() + " s");
-  if (a.givenDuration->count()) s.duration = a.duration;
-  if (!limits::kDuration.contains(s.duration))
-    throw UsageError("--duration must be in " + limits::kDuration.text() + " s");
+void applyParameters(const ParameterArgs& a, Scenario& s) {
+  RunSettings settings;
+  settings.scenario = std::move(s);
+  for (const ParameterArgs::Flag& f : a.flags) {
+    if (!f.option->count()) continue;
+    const settings::Parameter& p = *f.parameter;
+    if (!p.range.contains(f.value))
+      throw UsageError(p.flag() + " must be in " + p.range.text() +
+                       (p.unit.empty() || p.integer ? "" : " " + std::string(p.unit)));
+    if (p.integer && f.value != std::round(f.value)) throw UsageError(p.flag() + " must be a whole number");
+    p.assign(settings, f.value);
+    if (p.section == settings::Section::Goal && settings.scenario.reference.kind != ReferenceKind::Parking)
+      throw UsageError(p.flag() + ": " + std::string(p.name) + " is a parking goal's, and " +
+                       settings.scenario.name + " tracks a trajectory");
+  }
+  s = std::move(settings.scenario);
   if (!(s.duration >= s.dt)) throw UsageError("--duration must be at least one dt");
   if (auto e = limits::runSizeError(s)) throw UsageError("--duration, --dt, --N: " + *e);
 }
@@ -67,7 +85,7 @@ void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare) {
                     "compare: equality and region in lock step, one step of\n"
                     "each at a time, metrics for both (not with --robot)")
         ->type_name("NAME");
-  addHorizonOptions(verb, a.horizon, "length of the run, overrides the scenario's");
+  addParameterOptions(verb, a.parameters, "length of the run");
 }
 
 std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s) {
@@ -77,7 +95,7 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s) {
     compare = !design;
     if (design) s.design = *design;
   }
-  applyHorizon(a.horizon, s);
+  applyParameters(a.parameters, s);
   // A catalogue scenario that an override or an edited file changed is named as custom.
   s = labelledByContent(std::move(s));
   if (!compare) return {s};

@@ -2,6 +2,7 @@
 // Options shared by the verbs that run closed loops (run, reproduce, bench): each group is
 // defined once on a verb's CLI11 subcommand (help, man page and parser from one place) and
 // checked once after parsing, with the flag named in every message.
+#include <deque>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -11,7 +12,7 @@
 #include "app/common/command_line.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/runner.hpp"
-#include "core/experiment/scenario_document.hpp"
+#include "core/settings/scenario_document.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/plant.hpp"
 #include "core/simulation/simulator_options.hpp"
@@ -21,26 +22,36 @@ class App;
 class Option;
 }  // namespace CLI
 
+namespace wmr::settings {
+struct Parameter;
+}
+
 namespace wmr::cli {
 
-// --N, --dt and --duration over a scenario's (run and sweep).
-struct HorizonArgs {
-  int N = 0;
-  double dt = 0.0, duration = 0.0;
-  CLI::Option *givenN = nullptr, *givenDt = nullptr, *givenDuration = nullptr;
+// One flag per parameter of the table that a scenario file holds (core/settings/parameter.hpp:
+// --N, --dt, --q11, ..., --v_min, ..., --start_x, --x_r, --duration, and any registered one),
+// each overriding the scenario's (run and sweep); the help, the type and the range come
+// from the table.
+struct ParameterArgs {
+  struct Flag {
+    const settings::Parameter* parameter;
+    double value = 0.0;
+    CLI::Option* option = nullptr;
+  };
+  std::deque<Flag> flags;  // CLI11 holds the addresses of the values
 };
-void addHorizonOptions(CLI::App& verb, HorizonArgs& a, const std::string& durationHelp);
-// The flags given, applied to `s` and checked against limits.hpp with the flag named,
-// together with the size of the run.
-void applyHorizon(const HorizonArgs& a, Scenario& s);
+void addParameterOptions(CLI::App& verb, ParameterArgs& a, const std::string& durationHelp);
+// The flags given, applied to `s` and checked against the table with the flag named, together
+// with the size of the run.
+void applyParameters(const ParameterArgs& a, Scenario& s);
 // --design: equality, region or none (its design), or, where `compare` allows it, compare
 // (nothing: both stabilizing designs); empty keeps the scenario's.
 std::optional<TerminalDesign> designFlag(const std::string& design, bool compare);
 
-// --scenario NAME|FILE with --design, --N, --dt, --duration overrides.
+// --scenario NAME|FILE with --design and the parameters' overrides.
 struct ScenarioArgs {
   std::string scenario, design;
-  HorizonArgs horizon;
+  ParameterArgs parameters;
 };
 // `compare`: --design also takes compare (run's lock step of equality and region).
 void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare);

@@ -6,7 +6,7 @@
 #include "app/cli/verbs.hpp"
 #include "app/common/command_line.hpp"
 #include "app/common/exit_codes.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 
 namespace {
 

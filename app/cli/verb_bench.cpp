@@ -17,8 +17,8 @@
 #include "app/common/exit_codes.hpp"
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
-#include "core/experiment/scenario_document.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_document.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/simulation/simulator.hpp"
 #include "core/util/json_io.hpp"
 

@@ -8,8 +8,8 @@
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
 #include "core/scenario/catalogue.hpp"
-#include "core/experiment/scenario_document.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_document.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/stability/conditions.hpp"
 #include "core/stability/report_json.hpp"
 

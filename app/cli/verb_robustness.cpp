@@ -18,7 +18,7 @@
 #include "app/cli/transport.hpp"
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
-#include "core/experiment/scenario_document.hpp"
+#include "core/settings/scenario_document.hpp"
 #include "core/experiment/study/param_spec.hpp"
 #include "core/experiment/study/robustness.hpp"
 #include "core/scenario/limits.hpp"

@@ -26,8 +26,8 @@
 #include "core/experiment/study/study_slice.hpp"
 #include "core/experiment/study/study_spread.hpp"
 #include "core/scenario/limits.hpp"
-#include "core/experiment/scenario_document.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_document.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/util/json_io.hpp"
 
 namespace wmr::cli {
@@ -59,7 +59,7 @@ struct SweepArgs {
   int threads = 0, samples = 0;
   unsigned long long seed = 1;
   StudyRunArgs run;
-  HorizonArgs horizon;
+  ParameterArgs parameters;
   bool keepAdmissible = false, json = false, quiet = false, speedup = false;
   SolverArgs solver;
   SimulatorArgs simulator;
@@ -153,7 +153,7 @@ SweepOptions sweepOptions(const SweepArgs& a) {
     o.config.compare = !design;
     if (design) s.design = *design;
   }
-  applyHorizon(a.horizon, s);
+  applyParameters(a.parameters, s);
   if (a.keepAdmissible) o.config.keepGainsAdmissible = true;
   if (file.simulator || std::any_of(a.simulatorOptions.begin(), a.simulatorOptions.end(),
                                     [](const CLI::Option* opt) { return opt->count() > 0; }))
@@ -402,7 +402,7 @@ VerbAction defineSweep(CLI::App& verb) {
                   "compare: both stabilizing designs in every cell")
       ->type_name("NAME");
   verb.add_flag("--keep-admissible", a->keepAdmissible, "move alpha and beta of each cell into (17a), (17b)");
-  addHorizonOptions(verb, a->horizon, "length of each run, overrides the scenario's");
+  addParameterOptions(verb, a->parameters, "length of each run");
   verb.add_option("--metric", a->metric,
                   "the map's metric (default e_mm, or the preset's):\n" + wrapped(study::metricNames()))
       ->type_name("M");

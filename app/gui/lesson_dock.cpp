@@ -187,7 +187,7 @@ void LessonDock::closeLesson() {
 }
 
 study::CellSettings LessonDock::windowSettings() const {
-  return {window_->currentScenario(), window_->simulatorPanel()->options()};
+  return {.scenario = window_->currentScenario(), .simulator = window_->simulatorPanel()->options()};
 }
 
 void LessonDock::refreshState() {

@@ -27,8 +27,8 @@
 #include "app/gui/main_window.hpp"
 #include "app/gui/robot_link.hpp"
 #include "app/gui/settings_json.hpp"
-#include "core/experiment/scenario_document.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_document.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/util/version.hpp"
 #include "widgets/editors/controller_panel.hpp"
 

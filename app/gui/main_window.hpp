@@ -15,7 +15,7 @@
 #include "app/gui/robot_connection.hpp"
 #include "app/gui/run_files.hpp"
 #include "app/gui/run_session.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace wmr {

@@ -20,7 +20,7 @@
 #include "app/gui/hand_drive.hpp"
 #include "app/gui/lesson_dock.hpp"
 #include "app/gui/robot_link.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/experiment_panel.hpp"
 #include "widgets/map/map_view.hpp"

@@ -67,7 +67,7 @@ std::shared_ptr<PioneerPlant> RobotConnection::plantFor(const InputBounds& b) {
   PioneerPlant* plant = nullptr;
   for (auto& p : plants_) {
     const InputBounds& o = p->bounds();
-    if (o.vMin == b.vMin && o.vMax == b.vMax && o.omegaMin == b.omegaMin && o.omegaMax == b.omegaMax)
+    if (o.v_min == b.v_min && o.v_max == b.v_max && o.omega_min == b.omega_min && o.omega_max == b.omega_max)
       plant = p.get();
   }
   if (!plant) {

@@ -77,7 +77,7 @@ bool StudyDock::runStudy() {
   }
   study::StudyConfig c;
   try {
-    c = panel_->config(study::CellSettings{window_->currentScenario(), window_->simulatorPanel()->options()});
+    c = panel_->config(study::CellSettings{.scenario = window_->currentScenario(), .simulator = window_->simulatorPanel()->options()});
   } catch (const study::StudyError& e) {
     panel_->setStatus(QString::fromStdString(e.what()), true);
     return false;

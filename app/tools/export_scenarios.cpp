@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "core/scenario/catalogue.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -2,7 +2,7 @@
 // How a step's optimal control problem is solved, as every solver reads it: which solver,
 // its tolerance and iteration limit, the time limit and the warm start. Each solver's own
 // settings sit in its folder (core/nmpc/ipopt_settings.hpp, core/riccati/
-// riccati_settings.hpp); core/experiment/solver_settings.hpp holds all three for a run.
+// riccati_settings.hpp); core/settings/solver_settings.hpp holds all three for a run.
 #include <algorithm>
 #include <array>
 #include <optional>

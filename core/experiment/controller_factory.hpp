@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "core/control/controller.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/ocp/ocp.hpp"
 #include "core/scenario/scenario.hpp"
 

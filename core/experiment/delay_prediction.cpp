@@ -53,8 +53,8 @@ double nearestInside(double x, double unit, double lo, double hi) {
 Control roundedAsRobot(const Control& u, const InputBounds& bounds) {
   const Control c = bounds.clamp(u);
   // Clamped once more: n x unit may sit an ulp outside a bound that is a whole unit.
-  return bounds.clamp(Control(nearestInside(c(0), 0.001, bounds.vMin, bounds.vMax),
-                              nearestInside(c(1), degToRad(1.0), bounds.omegaMin, bounds.omegaMax)));
+  return bounds.clamp(Control(nearestInside(c(0), 0.001, bounds.v_min, bounds.v_max),
+                              nearestInside(c(1), degToRad(1.0), bounds.omega_min, bounds.omega_max)));
 }
 
 }  // namespace wmr

@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/experiment/run_verdict.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/parameter.hpp"
+#include "core/settings/run_settings.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/scenario/scenario_label.hpp"
 
 namespace wmr {
@@ -33,14 +35,18 @@ std::string nowUtc() {
 }  // namespace
 
 std::string describeChange(const ControllerChange& c) {
-  const Scenario& s = c.scenario;
-  return "k=" + std::to_string(c.k) + "; t=" + timeText(c.t) + "; design=" + std::string(toString(s.design)) +
-         "; N=" + std::to_string(s.N) + "; Q=" + num(s.weights.q11) + " " + num(s.weights.q22) + " " +
-         num(s.weights.q33) + "; R=" + num(s.weights.r11) + " " + num(s.weights.r22) +
-         "; alpha=" + num(s.gains.alpha) + "; beta=" + num(s.gains.beta) + "; solver=" + std::string(toString(c.solver.solver)) +
-         "; rti=" + flag(c.solver.riccati.realTimeIteration) + "; tolerance=" + num(c.solver.tolerance) +
-         "; max_iterations=" + std::to_string(c.solver.maxIterations) +
-         "; linear_solver=" + c.solver.ipopt.linearSolver;
+  RunSettings settings;
+  settings.scenario = c.scenario;
+  std::string out = "k=" + std::to_string(c.k) + "; t=" + timeText(c.t) +
+                    "; design=" + std::string(toString(c.scenario.design));
+  // The controller's parameters but dt, which waits for the next run (controller_panel.hpp).
+  for (const settings::Parameter& p : settings::parameters())
+    if (p.section == settings::Section::Controller && p.name != "dt")
+      out += "; " + std::string(p.name) + "=" + num(p.value(settings));
+  const SolverSettings& o = c.solver;
+  return out + "; solver=" + std::string(toString(o.solver)) + "; rti=" + flag(o.riccati.realTimeIteration) +
+         "; tolerance=" + num(o.tolerance) + "; max_iterations=" + std::to_string(o.maxIterations) +
+         "; linear_solver=" + o.ipopt.linearSolver;
 }
 
 CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
@@ -70,15 +76,13 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("outcome.final_velocity", num(oc.finalVelocity(0)) + " " + num(oc.finalVelocity(1)));
   m.set("outcome.last_command", num(oc.lastCommand(0)) + " " + num(oc.lastCommand(1)));
   // For the reader of the file; the program reads them from scenario.json.
-  m.set("controller.dt", num(s.dt));
-  m.set("controller.N", std::to_string(s.N));
-  m.set("controller.Q", num(s.weights.q11) + " " + num(s.weights.q22) + " " + num(s.weights.q33));
-  m.set("controller.R", num(s.weights.r11) + " " + num(s.weights.r22));
-  m.set("controller.alpha", num(s.gains.alpha));
-  m.set("controller.beta", num(s.gains.beta));
+  // Every parameter of the table at its path ("controller.q11", "bounds.v_min", "start.x"),
+  // registered ones too; for the reader of the file, the program reads them from scenario.json.
+  RunSettings settings;
+  settings.scenario = s;
+  for (const settings::Parameter& p : settings::parameters())
+    if (p.inFile()) m.set(p.path(), num(p.value(settings)));
   m.set("controller.substeps", std::to_string(d.substeps));
-  m.set("bounds.v", num(s.bounds.vMin) + " " + num(s.bounds.vMax));
-  m.set("bounds.omega", num(s.bounds.omegaMin) + " " + num(s.bounds.omegaMax));
   const SolverSettings& o = d.solver;
   m.set("solver.solver", std::string(toString(o.solver)));
   m.set("solver.rti", flag(o.riccati.realTimeIteration));

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/experiment/csv_log.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/simulator_options.hpp"
 

@@ -150,8 +150,8 @@ bool samePose(const Pose& a, const Pose& b) { return a.x == b.x && a.y == b.y &&
 std::string fixedDuringRun(const Scenario& run, const Scenario& s) {
   if (s.dt != run.dt) return "dt (every row of the run is at t = k dt, and Table I integrates over dt)";
   if (s.duration != run.duration) return "the duration";
-  if (s.bounds.vMin != run.bounds.vMin || s.bounds.vMax != run.bounds.vMax ||
-      s.bounds.omegaMin != run.bounds.omegaMin || s.bounds.omegaMax != run.bounds.omegaMax)
+  if (s.bounds.v_min != run.bounds.v_min || s.bounds.v_max != run.bounds.v_max ||
+      s.bounds.omega_min != run.bounds.omega_min || s.bounds.omega_max != run.bounds.omega_max)
     return "the input bounds (21) (the plant was made with them)";
   if (!samePose(s.start, run.start)) return "the start pose";
   if (s.reference.kind != run.reference.kind || !samePose(s.reference.goal, run.reference.goal))

@@ -21,7 +21,7 @@
 #include "core/control/controller.hpp"
 #include "core/experiment/run_observer.hpp"
 #include "core/experiment/step_record.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/plant.hpp"
 

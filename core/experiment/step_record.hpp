@@ -4,7 +4,7 @@
 
 #include "core/model/types.hpp"
 #include "core/control/step_result.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/reference/reference.hpp"
 #include "core/scenario/scenario.hpp"
 

@@ -39,7 +39,7 @@ struct Condition {
   Compare cmp = Compare::Below;
   double bound = 0.0;
   // Param, Minimal
-  study::Param param = study::Param::N;
+  study::Param param = study::param("N");
   double step = 1.0;  // Minimal
   // Stability: "17a" or "17b"; Stability and Ran: what is asked for
   std::string which;

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/experiment/study/study_metrics.hpp"
-#include "core/scenario/json_reader.hpp"
+#include "core/settings/json_reader.hpp"
 
 namespace wmr::lesson {
 

@@ -69,7 +69,7 @@ Verdict stability(const Condition& c, const LessonState& s) {
 std::vector<study::Param> changedParams(const LessonState& s) {
   std::vector<study::Param> out;
   for (const study::ParamInfo& p : study::params())
-    if (study::valueOf(s.current, p.param) != study::valueOf(s.atStepStart, p.param)) out.push_back(p.param);
+    if (study::valueOf(s.current, &p) != study::valueOf(s.atStepStart, &p)) out.push_back(&p);
   return out;
 }
 

@@ -6,9 +6,9 @@
 
 #include "core/lesson/condition_io.hpp"
 #include "core/lesson/lesson_files.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/scenario/catalogue.hpp"
-#include "core/scenario/json_reader.hpp"
+#include "core/settings/json_reader.hpp"
 
 namespace wmr::lesson {
 

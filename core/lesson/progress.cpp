@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scenario/json_reader.hpp"
+#include "core/settings/json_reader.hpp"
 #include "core/util/json_io.hpp"
 
 namespace wmr::lesson {

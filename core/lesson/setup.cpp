@@ -1,6 +1,6 @@
 #include "core/lesson/evaluate.hpp"
 
-#include "core/experiment/scenario_document.hpp"
+#include "core/settings/scenario_document.hpp"
 #include "core/experiment/study/study.hpp"
 #include "core/lesson/lane.hpp"
 #include "core/scenario/catalogue.hpp"
@@ -89,7 +89,7 @@ std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool co
   config.compare = compare;
   // One cell: a list axis holding the settings' own N.
   study::StudyAxis axis;
-  axis.param = study::Param::N;
+  axis.param = study::param("N");
   axis.values = {double(settings.scenario.N)};
   config.axes = {axis};
   config.solver = solver;

@@ -6,7 +6,7 @@
 
 #include "core/experiment/study/study_metrics.hpp"
 #include "core/experiment/study/study_param.hpp"
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 
 namespace wmr::lesson {
 

@@ -114,8 +114,8 @@ bool OcpNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* 
   for (int i = 0; i < n; ++i) x_l[i] = -kInf, x_u[i] = kInf;
   for (int k = 0; k < L_.N; ++k) {  // (21)
     const InputBounds& b = ocp_.bounds;
-    x_l[L_.u(k)] = b.vMin, x_u[L_.u(k)] = b.vMax;
-    x_l[L_.u(k) + 1] = b.omegaMin, x_u[L_.u(k) + 1] = b.omegaMax;
+    x_l[L_.u(k)] = b.v_min, x_u[L_.u(k)] = b.v_max;
+    x_l[L_.u(k) + 1] = b.omega_min, x_u[L_.u(k) + 1] = b.omega_max;
   }
   constraintBounds(g_l, g_u);
   return true;

@@ -49,8 +49,8 @@ IpmSolver::IpmSolver(const Ocp& ocp, const RiccatiOptions& options,
   const auto relaxed = [&](double b, double side) {
     return b + side * o_.boundRelaxFactor * std::max(1.0, std::abs(b));
   };
-  lo_ = Vec2(relaxed(ocp_.bounds.vMin, -1), relaxed(ocp_.bounds.omegaMin, -1));
-  hi_ = Vec2(relaxed(ocp_.bounds.vMax, 1), relaxed(ocp_.bounds.omegaMax, 1));
+  lo_ = Vec2(relaxed(ocp_.bounds.v_min, -1), relaxed(ocp_.bounds.omega_min, -1));
+  hi_ = Vec2(relaxed(ocp_.bounds.v_max, 1), relaxed(ocp_.bounds.omega_max, 1));
   const int m = ocp_.terminal->rows();
   ocp_.terminal->bounds(rowLo_, rowHi_);
   int e = 0, n = 0;

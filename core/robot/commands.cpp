@@ -69,8 +69,8 @@ VelocityCommand quantizeVelocity(double v, double omega) {
 
 VelocityCommand quantizeWithin(const Control& u, const InputBounds& bounds) {
   const Control c = bounds.clamp(u);
-  return {nearestInside(c(0), 0.001, bounds.vMin, bounds.vMax),
-          nearestInside(c(1), degToRad(1.0), bounds.omegaMin, bounds.omegaMax)};
+  return {nearestInside(c(0), 0.001, bounds.v_min, bounds.v_max),
+          nearestInside(c(1), degToRad(1.0), bounds.omega_min, bounds.omega_max)};
 }
 
 }  // namespace wmr::pioneer

@@ -16,10 +16,10 @@ using namespace std::chrono_literals;
 namespace {
 
 InputBounds checked(InputBounds b) {
-  const bool finite = std::isfinite(b.vMin) && std::isfinite(b.vMax) &&
-                      std::isfinite(b.omegaMin) && std::isfinite(b.omegaMax);
+  const bool finite = std::isfinite(b.v_min) && std::isfinite(b.v_max) &&
+                      std::isfinite(b.omega_min) && std::isfinite(b.omega_max);
   // Zero must be inside: it is what a fault commands.
-  if (!finite || b.vMin > 0.0 || b.vMax < 0.0 || b.omegaMin > 0.0 || b.omegaMax < 0.0)
+  if (!finite || b.v_min > 0.0 || b.v_max < 0.0 || b.omega_min > 0.0 || b.omega_max < 0.0)
     throw std::invalid_argument(
         "PioneerPlant: the input bounds (21) must be finite and contain zero");
   return b;

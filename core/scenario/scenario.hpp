@@ -2,6 +2,7 @@
 // A scenario: one of the paper's experiments (section IV), or a user's own. It holds what
 // the controller needs (dt, N, Q, R, alpha, beta, bounds (21)) and what the run needs
 // (reference, start pose, duration).
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,6 +39,9 @@ struct Scenario {
   Weights weights;
   TerminalGains gains;
   InputBounds bounds;
+  // The values of registered parameters (core/settings/parameter.hpp: a terminal design's,
+  // a test's weight), by name; the built-in ones are the members above.
+  std::map<std::string, double, std::less<>> extra;
 
   double horizon() const { return N * dt; }
   int steps() const;  // closed-loop steps in `duration`

@@ -70,8 +70,8 @@ std::vector<std::string> contentDifferences(const Scenario& a, const Scenario& b
   if (!same(a.gains.alpha, b.gains.alpha)) out.push_back("alpha");
   if (!same(a.gains.beta, b.gains.beta)) out.push_back("beta");
   const InputBounds &ba = a.bounds, &bb = b.bounds;
-  if (!same(ba.vMin, bb.vMin) || !same(ba.vMax, bb.vMax) || !same(ba.omegaMin, bb.omegaMin) ||
-      !same(ba.omegaMax, bb.omegaMax))
+  if (!same(ba.v_min, bb.v_min) || !same(ba.v_max, bb.v_max) || !same(ba.omega_min, bb.omega_min) ||
+      !same(ba.omega_max, bb.omega_max))
     out.push_back("bounds");
   return out;
 }

@@ -11,6 +11,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "core/settings/parameter.hpp"
+#include "core/settings/run_settings.hpp"
 #include "widgets/common/row.hpp"
 #include "widgets/editors/number_field.hpp"
 
@@ -29,22 +31,25 @@ std::vector<TerminalDesign> designsOf(DesignChoice c) {
 namespace {
 enum RuleKind { kPositive, kNonNegative, kAny, kCount };
 
-// The fields whose values a scenario file holds take their ranges from core's table, so
-// that everything the panel accepts can be saved and loaded again.
+// The solver's fields take their ranges from core's limits too, so that everything the panel
+// accepts can be saved and loaded again (the parameters' fields from the table, parameter()).
 std::optional<NumberRule> limitOf(const QString& name, const QString& why) {
-  if (name == "dt") return NumberRule::within(limits::kDt, why);
-  if (name == "N") return NumberRule::within(limits::kN, why, true);
-  if (name.startsWith('q') || name.startsWith('r')) return NumberRule::within(limits::kWeight, why);
-  if (name == "alpha" || name == "beta") return NumberRule::within(limits::kGain, why);
-  if (name == "vMin") return NumberRule::within(limits::kVMin, why);
-  if (name == "vMax") return NumberRule::within(limits::kVMax, why);
-  if (name == "omegaMin") return NumberRule::within(limits::kOmegaMin, why);
-  if (name == "omegaMax") return NumberRule::within(limits::kOmegaMax, why);
   if (name == "timeLimitMs") return NumberRule::within(limits::kTimeLimit, why, false, 1000.0);
   if (name == "tolerance") return NumberRule::within(limits::kTolerance, why);
   if (name == "maxIterations") return NumberRule::within(limits::kIterations, why, true);
   return std::nullopt;
 }
+
+// The equation a parameter's field belongs to, named in its errors.
+QString whyOf(const settings::Parameter& p) {
+  if (p.section == settings::Section::Bounds) return ControllerPanel::tr("input bounds (21)");
+  if (p.name == "dt" || p.name == "N") return ControllerPanel::tr("T = N dt of (7)");
+  if (p.name == "alpha" || p.name == "beta") return ControllerPanel::tr("gain of (15)");
+  if (p.conditions) return ControllerPanel::tr("Q, R positive definite (13)");
+  return {};
+}
+
+QString text(std::string_view v) { return QString::fromUtf8(v.data(), int(v.size())); }
 
 NumberRule ruleOf(int kind, const QString& why) {
   switch (kind) {
@@ -57,14 +62,28 @@ NumberRule ruleOf(int kind, const QString& why) {
 }  // namespace
 
 NumberField* ControllerPanel::add(const QString& name, int ruleKind, const QString& help) {
-  QString why;
-  if (name.startsWith('q') || name.startsWith('r')) why = tr("Q, R positive definite (13)");
-  if (name == "alpha" || name == "beta") why = tr("gain of (15)");
-  if (name == "dt" || name == "N") why = tr("T = N dt of (7)");
-  auto* f = new NumberField(name, limitOf(name, why).value_or(ruleOf(ruleKind, why)));
+  auto* f = new NumberField(name, limitOf(name, {}).value_or(ruleOf(ruleKind, {})));
   f->setHelp(help);
   fields_[name] = f;
   inOrder_.push_back(f);
+  connect(f, &NumberField::edited, this, &ControllerPanel::onEdited);
+  return f;
+}
+
+NumberField* ControllerPanel::parameter(const char* name) {
+  const settings::Parameter* p = settings::findParameter(name);
+  return p ? parameter(*p) : nullptr;
+}
+
+// A parameter's field is the table's row: its name, range, whole numbers or not, and help.
+NumberField* ControllerPanel::parameter(const settings::Parameter& p) {
+  const QString name = text(p.name);
+  auto* f = new NumberField(name, NumberRule::within(p.range, whyOf(p), p.integer));
+  f->setHelp(text(p.help) + "; " + tr("in %1").arg(QString::fromStdString(p.range.text())) +
+             (p.unit.empty() ? QString() : " " + text(p.unit)) + ".");
+  fields_[name] = f;
+  inOrder_.push_back(f);
+  parameters_.emplace_back(&p, f);
   connect(f, &NumberField::edited, this, &ControllerPanel::onEdited);
   return f;
 }
@@ -100,29 +119,14 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   // never move under the cursor when the text changes.
   horizon_->setFixedWidth(horizon_->fontMetrics().horizontalAdvance(QStringLiteral("T = 20000.00 s")) + 4);
   hzForm->addRow(tr("dt (s)"),
-                 row({add("dt", kPositive, tr("Controller sample time dt (s): the "
-                                              "discretisation step of (7).")),
-                      new QLabel(tr("N")),
-                      add("N", kCount, tr("Prediction steps N; the horizon is T = N dt (7).")),
-                      horizon_}));
+                 row({parameter("dt"), new QLabel(tr("N")), parameter("N"), horizon_}));
   top->addWidget(hz);
 
   auto* wt = new QGroupBox(tr("Weights (13)"));
   auto* wtForm = new QFormLayout(wt);
-  const QString qHelp = tr("Q = diag(q11, q22, q33) weighs the error state x_e in (7), (13); "
-                           "enters (17a) (q11, q22) and (17b) (q33).");
-  const QString rHelp = tr("R = diag(r11, r22) weighs the error control u_e in (7), (13); "
-                           "enters (17a) (r11) and (17b) (r22).");
-  wtForm->addRow(tr("Q = diag"), row({add("q11", kPositive, qHelp), add("q22", kPositive, qHelp),
-                                      add("q33", kPositive, qHelp)}));
-  wtForm->addRow(tr("R = diag"), row({add("r11", kPositive, rHelp), add("r22", kPositive, rHelp)}));
-  wtForm->addRow(tr("alpha, beta"),
-                 row({add("alpha", kNonNegative,
-                          tr("alpha of the terminal controller u1 = -alpha x_eT (15); "
-                             "(17a) needs alpha - q11 - r11 alpha^2 >= q22.")),
-                      add("beta", kNonNegative,
-                          tr("beta of the terminal controller u2 = -beta theta_eT (15); "
-                             "(17b) needs beta - q33 - r22 beta^2 >= 0."))}));
+  wtForm->addRow(tr("Q = diag"), row({parameter("q11"), parameter("q22"), parameter("q33")}));
+  wtForm->addRow(tr("R = diag"), row({parameter("r11"), parameter("r22")}));
+  wtForm->addRow(tr("alpha, beta"), row({parameter("alpha"), parameter("beta")}));
   // alpha and beta never enter the optimisation: the terminal cost (12) is 1/2 x_e(T)' x_e(T).
   wt->setToolTip(tr("Q and R (13) weigh the stage cost (7). alpha and beta are the gains of the "
                     "terminal controller (15), which certifies (16) through (17a), (17b); "
@@ -131,13 +135,25 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
 
   auto* bd = new QGroupBox(tr("Input bounds (21): min, max"));
   auto* bdForm = new QFormLayout(bd);
-  const QString bHelp = tr("Input saturation (21): v_min <= v <= v_max (m/s), "
-                           "omega_min <= omega <= omega_max (rad/s). 0 must lie inside so that "
-                           "the robot can stop.");
-  bdForm->addRow(tr("v (m/s)"), row({add("vMin", kAny, bHelp), add("vMax", kAny, bHelp)}));
-  bdForm->addRow(tr("omega (rad/s)"),
-                 row({add("omegaMin", kAny, bHelp), add("omegaMax", kAny, bHelp)}));
+  bdForm->addRow(tr("v (m/s)"), row({parameter("v_min"), parameter("v_max")}));
+  bdForm->addRow(tr("omega (rad/s)"), row({parameter("omega_min"), parameter("omega_max")}));
   top->addWidget(bd);
+
+  // Every other parameter of the controller or the bounds in the table (a registered one: a
+  // terminal design's, a new weight) gets its field here, without an edit to this panel.
+  QGroupBox* more = nullptr;
+  QFormLayout* moreForm = nullptr;
+  for (const settings::Parameter& p : settings::parameters()) {
+    const bool panels = p.section == settings::Section::Controller || p.section == settings::Section::Bounds;
+    if (!panels || field(text(p.name))) continue;
+    if (!more) {
+      more = new QGroupBox(tr("More parameters"));
+      more->setObjectName("moreParameters");
+      moreForm = new QFormLayout(more);
+    }
+    moreForm->addRow(QString::fromStdString(p.axisLabel()), parameter(p));
+  }
+  if (more) top->addWidget(more);
 
   auto* sv = new QGroupBox(tr("Solver"));
   auto* svForm = new QFormLayout(sv);
@@ -255,19 +271,9 @@ NumberField* ControllerPanel::field(const QString& name) const {
 
 void ControllerPanel::setScenario(const Scenario& s) {
   loading_ = true;
-  field("dt")->setValue(s.dt);
-  field("N")->setValue(s.N);
-  field("q11")->setValue(s.weights.q11);
-  field("q22")->setValue(s.weights.q22);
-  field("q33")->setValue(s.weights.q33);
-  field("r11")->setValue(s.weights.r11);
-  field("r22")->setValue(s.weights.r22);
-  field("alpha")->setValue(s.gains.alpha);
-  field("beta")->setValue(s.gains.beta);
-  field("vMin")->setValue(s.bounds.vMin);
-  field("vMax")->setValue(s.bounds.vMax);
-  field("omegaMin")->setValue(s.bounds.omegaMin);
-  field("omegaMax")->setValue(s.bounds.omegaMax);
+  RunSettings settings;
+  settings.scenario = s;
+  for (const auto& [p, f] : parameters_) f->setValue(p->value(settings));
   loading_ = false;
   onEdited();
 }
@@ -290,22 +296,11 @@ void ControllerPanel::setSolverOptions(const SolverSettings& o) {
 }
 
 void ControllerPanel::applyTo(Scenario& s) const {
-  const auto set = [this](const char* name, double& target) {
-    if (auto v = field(name)->value()) target = *v;
-  };
-  set("dt", s.dt);
-  if (auto n = field("N")->value()) s.N = int(*n);
-  set("q11", s.weights.q11);
-  set("q22", s.weights.q22);
-  set("q33", s.weights.q33);
-  set("r11", s.weights.r11);
-  set("r22", s.weights.r22);
-  set("alpha", s.gains.alpha);
-  set("beta", s.gains.beta);
-  set("vMin", s.bounds.vMin);
-  set("vMax", s.bounds.vMax);
-  set("omegaMin", s.bounds.omegaMin);
-  set("omegaMax", s.bounds.omegaMax);
+  RunSettings settings;
+  settings.scenario = std::move(s);
+  for (const auto& [p, f] : parameters_)
+    if (auto v = f->value()) p->assign(settings, *v);  // the field checked it against p's range
+  s = std::move(settings.scenario);
   const auto designs = designsOf(designChoice());
   s.design = designs.front();
 }
@@ -341,7 +336,7 @@ void ControllerPanel::setBeta(double b) {
 // Checks that involve two fields: an empty box (21) or one without 0 leaves the
 // optimizer no feasible stop.
 void ControllerPanel::crossCheck() {
-  for (const auto& [lo, hi] : {std::pair{"vMin", "vMax"}, std::pair{"omegaMin", "omegaMax"}}) {
+  for (const auto& [lo, hi] : {std::pair{"v_min", "v_max"}, std::pair{"omega_min", "omega_max"}}) {
     NumberField* a = field(lo);
     NumberField* b = field(hi);
     a->setExtraError({});
@@ -372,7 +367,7 @@ void ControllerPanel::setRunLock(RunLock lock, int lanes) {
   const QString fixed =
       tr("Fixed until the run ends: the run's rows are at t = k dt, and the plant was made "
          "with the input bounds (21). Stop the run to change it.");
-  for (const char* n : {"dt", "vMin", "vMax", "omegaMin", "omegaMax"}) {
+  for (const char* n : {"dt", "v_min", "v_max", "omega_min", "omega_max"}) {
     field(n)->setEnabled(!paused);
     field(n)->setLockNote(paused ? fixed : QString());
   }

@@ -6,15 +6,20 @@
 #include <QStringList>
 #include <QWidget>
 #include <map>
+#include <utility>
 #include <vector>
 
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 
 class QCheckBox;
 class QComboBox;
 class QLineEdit;
 class QLabel;
+
+namespace wmr::settings {
+struct Parameter;
+}
 
 namespace wmr::widgets {
 
@@ -58,13 +63,16 @@ class ControllerPanel : public QWidget {
   QString pausedDesignError() const;
 
   QStringList errors() const;
-  NumberField* field(const QString& name) const;  // "q11", "alpha", "vMax", ...
+  NumberField* field(const QString& name) const;  // "q11", "alpha", "v_max", ...
 
  signals:
   void changed();
 
  private:
   NumberField* add(const QString& name, int ruleKind, const QString& help);
+  // The field of a row of the table of parameters (core/settings/parameter.hpp).
+  NumberField* parameter(const settings::Parameter& p);
+  NumberField* parameter(const char* name);
   void crossCheck();
   void onEdited();
 
@@ -81,7 +89,9 @@ class ControllerPanel : public QWidget {
   RunLock lock_ = RunLock::None;
   int lockedLanes_ = 1;
   std::map<QString, NumberField*> fields_;
-  std::vector<NumberField*> inOrder_;  // as laid out: the order errors() reports them in
+  std::vector<NumberField*> inOrder_;
+  // The parameters' fields, bound to their rows: setScenario() and applyTo() go through them.
+  std::vector<std::pair<const settings::Parameter*, NumberField*>> parameters_;  // as laid out: the order errors() reports them in
   bool loading_ = false;
 };
 

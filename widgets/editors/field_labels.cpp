@@ -9,10 +9,10 @@ QString fieldLabel(const QString& name) {
   // The same words as the panels' rows (controller, experiment, simulator).
   static const QHash<QString, const char*> labels = {
       {"dt", "dt (s)"},
-      {"vMin", "v min (m/s)"},
-      {"vMax", "v max (m/s)"},
-      {"omegaMin", "omega min (rad/s)"},
-      {"omegaMax", "omega max (rad/s)"},
+      {"v_min", "v min (m/s)"},
+      {"v_max", "v max (m/s)"},
+      {"omega_min", "omega min (rad/s)"},
+      {"omega_max", "omega max (rad/s)"},
       {"tolerance", "tolerance"},
       {"maxIterations", "max iter"},
       {"timeLimitMs", "time limit (ms)"},

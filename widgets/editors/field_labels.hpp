@@ -1,6 +1,6 @@
 #pragma once
 // The words a panel shows for each of its number fields, for messages that name a field:
-// "v max (m/s): must be > 0", not the code name "vMax".
+// "v max (m/s): must be > 0", not the code name "v_max".
 #include <QString>
 
 namespace wmr::widgets {

@@ -99,10 +99,10 @@ void TimePlotsPanel::configure(const TraceSet& set, double dt, const InputBounds
     plots_[kOmega]->addSeries("omega_r", QPen(kRef, 1.4, Qt::DashLine));
   }
   const QPen bound(kBound, 1.2, Qt::DashDotLine);
-  plots_[kV]->addLevel(b.vMax, bound, tr("v_max (21)"));
-  plots_[kV]->addLevel(b.vMin, bound, tr("v_min (21)"));
-  plots_[kOmega]->addLevel(b.omegaMax, bound, tr("omega_max (21)"));
-  plots_[kOmega]->addLevel(b.omegaMin, bound, tr("omega_min (21)"));
+  plots_[kV]->addLevel(b.v_max, bound, tr("v_max (21)"));
+  plots_[kV]->addLevel(b.v_min, bound, tr("v_min (21)"));
+  plots_[kOmega]->addLevel(b.omega_max, bound, tr("omega_max (21)"));
+  plots_[kOmega]->addLevel(b.omega_min, bound, tr("omega_min (21)"));
   plots_[kSolver]->addLevel(dt * 1000.0, QPen(kBound, 1.5, Qt::DashLine), tr("deadline dt"));
   plots_[kPosition]->addLevel(0.0, QPen(QColor(0, 0, 0, 60)), tr("zero"));
   for (TimePlot* p : plots_) {

@@ -71,7 +71,7 @@ void StudyMap::setAxisTicks(QCPAxis* axis, const study::StudyAxis& a) {
   axis->setTicker(t);
   const int n = int(a.values.size());
   const study::ParamInfo& pi = study::info(a.param);
-  QString label = QString::fromUtf8(pi.label.data(), int(pi.label.size()));
+  QString label = QString::fromStdString(pi.axisLabel());
   if (a.scale == study::AxisScale::Log) label += " [log scale]";
   axis->setLabel(label);
   axis->setRange(-0.5, n - 0.5);
@@ -300,7 +300,7 @@ QString StudyMap::describeCell(int index) const {
   QStringList parts;
   const auto axisText = [&](const study::StudyAxis& a, int i) {
     const double v = a.values[std::size_t(i)];
-    QString text = QString::fromUtf8(study::info(a.param).name.data()) + " = " + num(v);
+    QString text = QString::fromUtf8(study::info(a.param).name.data(), int(study::info(a.param).name.size())) + " = " + num(v);
     if (study::isAngle(a.param)) text += " rad (" + qs(study::angleText(v)) + ")";
     return text;
   };

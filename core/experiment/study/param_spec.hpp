@@ -20,7 +20,7 @@ struct StudyError : std::invalid_argument {
 enum class AxisScale { List, Linear, Log };
 
 struct StudyAxis {
-  Param param = Param::Q22;
+  Param param = study::param("q22");
   AxisScale scale = AxisScale::List;
   std::vector<double> values;  // the grid, strictly monotone for ranges
 

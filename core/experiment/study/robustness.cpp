@@ -11,7 +11,7 @@
 #include "core/experiment/study/param_spec.hpp"
 #include "core/experiment/study/splitmix.hpp"
 #include "core/scenario/limits.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/simulation/simulator.hpp"
 
 namespace wmr::study {

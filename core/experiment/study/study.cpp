@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <thread>
 
-#include "core/experiment/scenario_document.hpp"
+#include "core/settings/scenario_document.hpp"
 #include "core/experiment/study/cell_codec.hpp"
 #include "core/simulation/simulator.hpp"
 
@@ -103,7 +103,7 @@ void validate(const StudyConfig& c) {
     }
   }
   const CellSettings& b = c.base;
-  if (!(b.scenario.bounds.vMin <= 0.0 && b.scenario.bounds.omegaMin <= 0.0))
+  if (!(b.scenario.bounds.v_min <= 0.0 && b.scenario.bounds.omega_min <= 0.0))
     throw StudyError("the base scenario's bounds (21) must contain zero");
 }
 

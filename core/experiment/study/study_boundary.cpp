@@ -14,23 +14,14 @@ namespace {
 // (17) at a map point; the weights and gains set directly, since a point between or beyond
 // the cells may lie outside a field's range (then the weights are invalid).
 StabilityReport reportAt(const StudyConfig& c, double x, double y) {
-  Weights w = c.base.scenario.weights;
-  TerminalGains g = c.base.scenario.gains;
+  RunSettings at = c.base;
   const auto set = [&](const StudyAxis& a, double index) {
-    const double v = a.valueAt(index);
-    switch (a.param) {
-      case Param::Q11: w.q11 = v; break;
-      case Param::Q22: w.q22 = v; break;
-      case Param::Q33: w.q33 = v; break;
-      case Param::R11: w.r11 = v; break;
-      case Param::R22: w.r22 = v; break;
-      case Param::Alpha: g.alpha = v; break;
-      case Param::Beta: g.beta = v; break;
-      default: break;
-    }
+    if (a.param->conditions) a.param->assign(at, a.valueAt(index));
   };
   set(c.axes.at(0), x);
   if (c.axes.size() > 1) set(c.axes[1], y);
+  Weights w = at.scenario.weights;
+  TerminalGains g = at.scenario.gains;
   if (c.keepGainsAdmissible) keepAdmissible(w, g);
   return checkStability(w, g);
 }

@@ -80,7 +80,7 @@ json::Ordered toJson(const StudyConfig& c, const std::vector<CellResult>& cells)
   json::Ordered axes = json::Ordered::array();
   for (const StudyAxis& a : c.axes)
     axes.push_back({{"param", std::string(info(a.param).name)},
-                    {"label", std::string(info(a.param).label)},
+                    {"label", info(a.param).axisLabel()},
                     {"spec", a.text()},
                     {"values", a.values}});
   const std::vector<TerminalDesign> designs = c.designs();

@@ -33,7 +33,7 @@ void saveScenarioFile(const Scenario& s, const std::string& path);
 // A catalogue name ("forward-90") or the path of a scenario file.
 Scenario resolveScenario(const std::string& nameOrPath);
 
-// For files that hold more than the scenario (core/experiment/scenario_document.hpp adds how
+// For files that hold more than the scenario (core/settings/scenario_document.hpp adds how
 // the run is solved and simulated): the scenario's members of a parsed document, with the
 // members named in `sections` left to the caller; the scenario's members in file order; the
 // text of a file, refused past 1 MiB; and the parse, its errors as ScenarioError.

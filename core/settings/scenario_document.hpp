@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "core/experiment/solver_settings.hpp"
+#include "core/settings/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/simulator_options.hpp"
 

@@ -1,4 +1,4 @@
-#include "core/scenario/json_reader.hpp"
+#include "core/settings/json_reader.hpp"
 
 #include <cmath>
 #include <exception>

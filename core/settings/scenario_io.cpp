@@ -1,4 +1,4 @@
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "core/scenario/catalogue.hpp"
-#include "core/scenario/json_reader.hpp"
+#include "core/settings/json_reader.hpp"
 #include "core/scenario/limits.hpp"
+#include "core/settings/parameter.hpp"
+#include "core/settings/run_settings.hpp"
 #include "core/util/json_io.hpp"
 #include "core/util/regular_file.hpp"
 
@@ -20,7 +22,9 @@ namespace wmr {
 namespace {
 
 constexpr const char* kFormat = "wmr-nmpc-scenario";
-constexpr int kVersion = 1;
+// Version 2 holds each weight under its own name ("q11"), as the log, the flags and the
+// studies spell it; version 1 (main until 2026-12) held the arrays "Q" and "R".
+constexpr int kVersion = 2;
 
 using Reader = JsonObjectReader;
 
@@ -85,6 +89,44 @@ json::Ordered writeReference(const ReferenceSpec& spec) {
                       {"cy", p.cy}, {"ay", p.ay}, {"wy", p.wy}, {"py", p.py}};
 }
 
+// The members of one file object that the table of parameters puts there. The built-in
+// rows of the controller are required (or Q and R as version 1's arrays); the bounds,
+// and every registered row, keep their values where a file leaves them out.
+bool isWeight(std::string_view name) {
+  for (const char* w : {"q11", "q22", "q33", "r11", "r22"})
+    if (name == w) return true;
+  return false;
+}
+
+void readSection(Reader& r, settings::Section section, Scenario& s, bool weightsInArrays) {
+  RunSettings rs;
+  rs.scenario = std::move(s);
+  for (const settings::Parameter& p : settings::parameters()) {
+    if (p.section != section) continue;
+    if (weightsInArrays && isWeight(p.name)) {
+      if (r.optional(p.fileKey()))
+        throw ScenarioError(r.field(p.fileKey()), "the weights are given twice, here and in Q and R");
+      continue;
+    }
+    const bool required = section == settings::Section::Controller && p.get != nullptr;
+    const double v = r.number(p.fileKey(), p.value(rs), required, p.range, p.integer);
+    p.assign(rs, v);  // its range checked by number(); the run's size once all is read
+  }
+  s = std::move(rs.scenario);
+}
+
+json::Ordered writeSection(settings::Section section, const Scenario& s) {
+  RunSettings rs;
+  rs.scenario = s;
+  json::Ordered o = json::Ordered::object();
+  for (const settings::Parameter& p : settings::parameters()) {
+    if (p.section != section) continue;
+    if (p.integer) o[p.fileKey()] = std::llround(p.value(rs));
+    else o[p.fileKey()] = p.value(rs);
+  }
+  return o;
+}
+
 // A name is one line of text: it heads the log's metadata, the app's title and file names,
 // where a control character (a NUL above all, which the log's reader refuses) would break
 // them. A description may hold tabs and line breaks (the log writes them as spaces).
@@ -120,10 +162,10 @@ Scenario scenarioFromDocument(const json::Document& doc, const std::vector<std::
   const std::string format = r.string("format", kFormat, false);
   if (format != kFormat)
     throw ScenarioError("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
-  const double version = r.number("version", kVersion, false, limits::Range{1, 1e9});
-  if (version != kVersion)
-    throw ScenarioError("version", "unsupported version " + std::to_string(version) +
-                                       " (this build reads version 1)");
+  const double version = r.number("version", kVersion, false, limits::Range{1, 1e9}, true);
+  if (version > kVersion)
+    throw ScenarioError("version", "unsupported version " + settings::numberText(version) +
+                                       " (this build reads versions 1 and 2)");
   s.name = r.string("name", "", true);
   if (s.name.empty()) throw ScenarioError("name", "must not be empty");
   refuseControlCharacters("name", s.name, false);
@@ -141,23 +183,20 @@ Scenario scenarioFromDocument(const json::Document& doc, const std::vector<std::
       throw ScenarioError("controller.design",
                           "unknown design \"" + design + "\" (expected equality, region or none)");
     s.design = *d;
-    s.dt = c.number("dt", 0.3, true, limits::kDt);
-    s.N = static_cast<int>(c.number("N", 30, true, limits::kN, true));
+    // Version 1 (and a hand-written file that names no version) may hold Q and R as arrays;
     // Q and R must be positive definite (paper, after (7)).
-    const auto q = Reader::numbers(c.required("Q"), "controller.Q", 3, limits::kWeight);
-    const auto rr = Reader::numbers(c.required("R"), "controller.R", 2, limits::kWeight);
-    s.weights = Weights{q[0], q[1], q[2], rr[0], rr[1]};
-    s.gains.alpha = c.number("alpha", 0, true, limits::kGain);
-    s.gains.beta = c.number("beta", 0, true, limits::kGain);
+    const bool arrays = c.optional("Q") || c.optional("R");
+    if (arrays) {
+      const auto q = Reader::numbers(c.required("Q"), "controller.Q", 3, limits::kWeight);
+      const auto rr = Reader::numbers(c.required("R"), "controller.R", 2, limits::kWeight);
+      s.weights = Weights{q[0], q[1], q[2], rr[0], rr[1]};
+    }
+    readSection(c, settings::Section::Controller, s, arrays);
     c.finish();
   }
   if (const json::Document* b = r.optional("bounds")) {
     Reader br(*b, "bounds");
-    InputBounds& bo = s.bounds;
-    bo.vMin = br.number("v_min", bo.vMin, true, limits::kVMin);
-    bo.vMax = br.number("v_max", bo.vMax, true, limits::kVMax);
-    bo.omegaMin = br.number("omega_min", bo.omegaMin, true, limits::kOmegaMin);
-    bo.omegaMax = br.number("omega_max", bo.omegaMax, true, limits::kOmegaMax);
+    readSection(br, settings::Section::Bounds, s, false);
     br.finish();
   }
   if (s.duration < s.dt) throw ScenarioError("duration", "shorter than one step dt");
@@ -169,7 +208,8 @@ Scenario scenarioFromDocument(const json::Document& doc, const std::vector<std::
 std::string scenarioToJson(const Scenario& s) { return json::write(scenarioToDocument(s)) + "\n"; }
 
 json::Ordered scenarioToDocument(const Scenario& s) {
-  const Weights& w = s.weights;
+  json::Ordered controller = {{"design", std::string(toString(s.design))}};
+  controller.update(writeSection(settings::Section::Controller, s));
   return {
       {"format", kFormat},
       {"version", kVersion},
@@ -178,17 +218,8 @@ json::Ordered scenarioToDocument(const Scenario& s) {
       {"reference", writeReference(s.reference)},
       {"start", writePose(s.start)},
       {"duration", s.duration},
-      {"controller", json::Ordered{{"design", std::string(toString(s.design))},
-                                  {"dt", s.dt},
-                                  {"N", s.N},
-                                  {"Q", json::Ordered::array({w.q11, w.q22, w.q33})},
-                                  {"R", json::Ordered::array({w.r11, w.r22})},
-                                  {"alpha", s.gains.alpha},
-                                  {"beta", s.gains.beta}}},
-      {"bounds", json::Ordered{{"v_min", s.bounds.vMin},
-                              {"v_max", s.bounds.vMax},
-                              {"omega_min", s.bounds.omegaMin},
-                              {"omega_max", s.bounds.omegaMax}}},
+      {"controller", controller},
+      {"bounds", writeSection(settings::Section::Bounds, s)},
   };
 }
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/scenario/limits.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/scenario_io.hpp"
 #include "core/util/json_io.hpp"
 
 namespace wmr {

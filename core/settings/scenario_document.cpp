@@ -1,10 +1,10 @@
-#include "core/experiment/scenario_document.hpp"
+#include "core/settings/scenario_document.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "core/scenario/catalogue.hpp"
-#include "core/scenario/json_reader.hpp"
-#include "core/scenario/scenario_io.hpp"
+#include "core/settings/json_reader.hpp"
+#include "core/settings/scenario_io.hpp"
 
 namespace wmr {
 
