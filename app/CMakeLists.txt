@@ -36,12 +36,16 @@ endfunction()
 
 # wmr-nmpc-cli: the headless front end. It needs no Qt: the figures of `reproduce` are drawn
 # behind cli/figures.hpp, by widgets/report when the GUI is built and by nobody otherwise.
-add_executable(wmr-nmpc-cli
-  cli/main.cpp cli/verbs.cpp cli/verb_catalogue.cpp
+# Its verbs are a library, so that a test build can link a second executable from the same
+# objects with a row of its own in the table of parameters (tests/new_weight.cpp).
+add_library(wmr_cli STATIC
+  cli/verbs.cpp cli/verb_catalogue.cpp
   cli/common.cpp cli/interrupt.cpp cli/verb_run.cpp cli/verb_reproduce.cpp cli/out_dir.cpp cli/verb_bench.cpp cli/verb_sweep.cpp
   cli/verb_robustness.cpp cli/verb_lesson.cpp cli/lesson_paths.cpp cli/progress_line.cpp cli/study_run.cpp cli/transport_common.cpp)
-target_include_directories(wmr-nmpc-cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(wmr-nmpc-cli PRIVATE wmr_core wmr_command_line)
+target_include_directories(wmr_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wmr_cli PUBLIC wmr_core wmr_command_line)
+add_executable(wmr-nmpc-cli cli/main.cpp)
+target_link_libraries(wmr-nmpc-cli PRIVATE wmr_cli)
 # sweep and robustness over MPI's ranks (cli/transport_mpi.cpp) when Open MPI is found:
 # Debian's libopenmpi-dev (scripts/install-deps.sh). Core stays free of MPI.
 option(WMR_WITH_MPI "Build the MPI path of sweep and robustness when MPI is found" ON)
@@ -51,18 +55,18 @@ if(WMR_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 if(WMR_WITH_MPI AND MPI_CXX_FOUND)
-  target_sources(wmr-nmpc-cli PRIVATE cli/transport_mpi.cpp)
-  target_link_libraries(wmr-nmpc-cli PRIVATE MPI::MPI_CXX)
+  target_sources(wmr_cli PRIVATE cli/transport_mpi.cpp)
+  target_link_libraries(wmr_cli PUBLIC MPI::MPI_CXX)
   set(WMR_CLI_MPI ON PARENT_SCOPE)
 else()
-  target_sources(wmr-nmpc-cli PRIVATE cli/transport_none.cpp)
+  target_sources(wmr_cli PRIVATE cli/transport_none.cpp)
   set(WMR_CLI_MPI OFF PARENT_SCOPE)
 endif()
 if(WMR_BUILD_GUI)
-  target_sources(wmr-nmpc-cli PRIVATE cli/figures_qt.cpp)
-  target_link_libraries(wmr-nmpc-cli PRIVATE wmr_widgets)
+  target_sources(wmr_cli PRIVATE cli/figures_qt.cpp)
+  target_link_libraries(wmr_cli PUBLIC wmr_widgets)
 else()
-  target_sources(wmr-nmpc-cli PRIVATE cli/figures_none.cpp)
+  target_sources(wmr_cli PRIVATE cli/figures_none.cpp)
 endif()
 
 # pioneer-emu: the Pioneer protocol over the embedded simulator (core/robot/emulator.*).

@@ -120,6 +120,14 @@ add_dependencies(test_cli_ipopt_options wmr-nmpc-cli)
 
 # The desktop app's suites, when it is built (WMR_BUILD_GUI).
 if(TARGET wmr_gui_lib)
+  # A weight added as one row (new_weight.cpp), seen by the files, the log, the studies and
+  # the Controller panel in the suite, and by the flags of a CLI linked with the same row.
+  add_executable(wmr-nmpc-cli-new-weight ${PROJECT_SOURCE_DIR}/app/cli/main.cpp new_weight.cpp)
+  target_link_libraries(wmr-nmpc-cli-new-weight PRIVATE wmr_cli)
+  wmr_add_test(test_parameters SOURCES test_parameters.cpp new_weight.cpp LIBS wmr_widgets wmr_experiment LABELS unit;gui)
+  target_compile_definitions(test_parameters PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
+    WMR_CLI_NEW_WEIGHT="$<TARGET_FILE:wmr-nmpc-cli-new-weight>" WMR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(test_parameters wmr-nmpc-cli wmr-nmpc-cli-new-weight)
   wmr_add_test(test_gui_controller SOURCES test_gui_controller.cpp LIBS wmr_gui_lib LABELS gui)
   wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib LABELS gui;integration;threads)
   target_compile_definitions(test_gui_run PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")
