@@ -2,14 +2,18 @@
 # Compares two folders of closed-loop logs (as `wmr-nmpc-cli reproduce --out DIR` writes them
 # in DIR/logs) in every header line and every column but the times: the date of the run and
 # the solve_ms and prepare_ms columns, which the clock gives. A refactoring that claims no
-# change in behaviour must leave everything else identical, to the last digit.
-# usage: scripts/compare-logs.sh OLD_DIR NEW_DIR
+# change in behaviour must leave everything else identical, to the last digit. With
+# --records, the header lines are left out: for a change that renames metadata keys on
+# purpose (docs/log-format.md says which), whose records must still be identical.
+# usage: scripts/compare-logs.sh [--records] OLD_DIR NEW_DIR
 set -eu
-[ $# -eq 2 ] || { echo "usage: $0 OLD_DIR NEW_DIR" >&2; exit 2; }
+records=0
+if [ "${1:-}" = --records ]; then records=1; shift; fi
+[ $# -eq 2 ] || { echo "usage: $0 [--records] OLD_DIR NEW_DIR" >&2; exit 2; }
 strip() {
-  awk -F, -v OFS=, '
+  awk -F, -v OFS=, -v records="$records" '
     /^# date:/ { next }
-    /^#/ { print; next }
+    /^#/ { if (!records) print; next }
     !header { header = 1; for (i = 1; i <= NF; ++i) if ($i == "solve_ms" || $i == "prepare_ms") drop[i] = 1 }
     { for (i in drop) $i = ""; print }
   ' "$1"

@@ -97,7 +97,8 @@ wmr_add_test(test_interrupt_watch SOURCES test_interrupt_watch.cpp ${PROJECT_SOU
 wmr_add_test(test_cli SOURCES test_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/out_dir.cpp
   LIBS Boost::headers Threads::Threads LABELS integration)
 target_compile_definitions(test_cli PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
-  WMR_EMU="$<TARGET_FILE:pioneer-emu>" WMR_MAN_DIR="${WMR_MAN_DIR}" WMR_PROJECT_VERSION="${PROJECT_VERSION}")
+  WMR_EMU="$<TARGET_FILE:pioneer-emu>" WMR_MAN_DIR="${WMR_MAN_DIR}" WMR_PROJECT_VERSION="${PROJECT_VERSION}"
+  WMR_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(test_cli wmr-nmpc-cli pioneer-emu wmr-nmpc-cli-man pioneer-emu-man)
 if(TARGET wmr-nmpc)
   target_compile_definitions(test_cli PRIVATE WMR_GUI="$<TARGET_FILE:wmr-nmpc>")

@@ -646,6 +646,22 @@ class TestCli : public QObject {
   // (never the source tree's docs/), a FILES section with the example scenarios' folder;
   // wmr-nmpc(1) has the FILE a desktop passes, and each page lists the exit codes its
   // program has, no other.
+  // docs/parameters.md holds the table of parameters as the CLI prints it, and the man page
+  // lists a flag for each row that a file holds (both made from the one table).
+  void parametersDocIsTheTable() {
+    const Result r = cli({"parameters", "--markdown"});
+    QCOMPARE(r.code, 0);
+    const QString doc = readFile(QStringLiteral(WMR_DOCS_DIR "/parameters.md"));
+    const QString begin = "<!-- parameters: begin (wmr-nmpc-cli parameters --markdown) -->\n";
+    const qsizetype from = doc.indexOf(begin), to = doc.indexOf("<!-- parameters: end -->");
+    QVERIFY2(from >= 0 && to > from, "docs/parameters.md has lost its markers");
+    QCOMPARE(doc.mid(from + begin.size(), to - from - begin.size()), r.out);
+    const QString page = readFile(QStringLiteral(WMR_MAN_DIR "/wmr-nmpc-cli.1"));
+    for (const char* flag : {"q11", "r22", "alpha", "v_min", "omega_max", "start_theta", "x_r"})
+      QVERIFY2(page.contains(QString("\\-\\-") + flag) || page.contains(QString("--") + flag), flag);
+    QVERIFY(cli({"parameters"}).out.contains("bounds.omega_min"));
+  }
+
   void manPagesNameTheInstalledFiles() {
     const QRegularExpression codes("^\\.B (\\d+)$", QRegularExpression::MultilineOption);
     const auto exitCodes = [&](const QString& page) {

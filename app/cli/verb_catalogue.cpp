@@ -1,4 +1,5 @@
-// `scenarios` and `conditions`: the catalogue and the stability report (17)-(18).
+// `scenarios`, `parameters` and `conditions`: the catalogue, the table of parameters and the
+// stability report (17)-(18).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iomanip>
@@ -8,6 +9,7 @@
 #include "app/cli/verbs.hpp"
 #include "app/common/exit_codes.hpp"
 #include "core/scenario/catalogue.hpp"
+#include "core/settings/parameter_docs.hpp"
 #include "core/settings/scenario_document.hpp"
 #include "core/settings/scenario_io.hpp"
 #include "core/stability/conditions.hpp"
@@ -27,6 +29,15 @@ VerbAction defineScenarios(CLI::App& verb) {
     }
     for (const auto& s : paperScenarios())
       std::cout << std::left << std::setw(14) << s.name << s.description << "\n";
+    return exitcode::kOk;
+  };
+}
+
+VerbAction defineParameters(CLI::App& verb) {
+  auto markdown = std::make_shared<bool>(false);
+  verb.add_flag("--markdown", *markdown, "the table as docs/parameters.md holds it");
+  return [markdown] {
+    std::cout << (*markdown ? settings::parameterTableMarkdown() : settings::parameterTableText());
     return exitcode::kOk;
   };
 }

@@ -5,6 +5,9 @@ namespace wmr::cli {
 const std::vector<Verb>& verbs() {
   static const std::vector<Verb> list = {
       {"scenarios", "list the paper's experiments by name", defineScenarios},
+      {"parameters",
+       "list the parameters a run has: name, file member and log key, flag, unit, range, meaning",
+       defineParameters},
       {"conditions",
        "print the stability conditions (17a), (17b), the admissible alpha and beta, region (18)",
        defineConditions},

@@ -26,6 +26,7 @@ struct Verb {
 const std::vector<Verb>& verbs();
 
 VerbAction defineScenarios(CLI::App& verb);
+VerbAction defineParameters(CLI::App& verb);
 VerbAction defineConditions(CLI::App& verb);
 VerbAction defineRun(CLI::App& verb);
 VerbAction defineReproduce(CLI::App& verb);

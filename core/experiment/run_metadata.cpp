@@ -77,11 +77,13 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   m.set("outcome.last_command", num(oc.lastCommand(0)) + " " + num(oc.lastCommand(1)));
   // For the reader of the file; the program reads them from scenario.json.
   // Every parameter of the table at its path ("controller.q11", "bounds.v_min", "start.x"),
-  // registered ones too; for the reader of the file, the program reads them from scenario.json.
+  // registered ones too, a parking goal's only for parking; for the reader of the file, the
+  // program reads them from scenario.json.
   RunSettings settings;
   settings.scenario = s;
   for (const settings::Parameter& p : settings::parameters())
-    if (p.inFile()) m.set(p.path(), num(p.value(settings)));
+    if (p.inFile() && (p.section != settings::Section::Goal || s.reference.kind == ReferenceKind::Parking))
+      m.set(p.path(), num(p.value(settings)));
   m.set("controller.substeps", std::to_string(d.substeps));
   const SolverSettings& o = d.solver;
   m.set("solver.solver", std::string(toString(o.solver)));
