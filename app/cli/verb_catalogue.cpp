@@ -35,7 +35,7 @@ VerbAction defineScenarios(CLI::App& verb) {
 
 VerbAction defineParameters(CLI::App& verb) {
   auto markdown = std::make_shared<bool>(false);
-  verb.add_flag("--markdown", *markdown, "the table as docs/parameters.md holds it");
+  verb.add_flag("--markdown", *markdown, "the table in Markdown, as the installed parameters.md holds it");
   return [markdown] {
     std::cout << (*markdown ? settings::parameterTableMarkdown() : settings::parameterTableText());
     return exitcode::kOk;
