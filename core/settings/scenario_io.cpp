@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "core/scenario/catalogue.hpp"
-#include "core/settings/json_reader.hpp"
 #include "core/scenario/limits.hpp"
+#include "core/settings/json_reader.hpp"
 #include "core/settings/parameter.hpp"
 #include "core/settings/run_settings.hpp"
 #include "core/util/json_io.hpp"
@@ -89,15 +89,16 @@ json::Ordered writeReference(const ReferenceSpec& spec) {
                       {"cy", p.cy}, {"ay", p.ay}, {"wy", p.wy}, {"py", p.py}};
 }
 
-// The members of one file object that the table of parameters puts there. The built-in
-// rows of the controller are required (or Q and R as version 1's arrays); the bounds,
-// and every registered row, keep their values where a file leaves them out.
+// The rows that version 1 held in its "Q" and "R" arrays.
 bool isWeight(std::string_view name) {
   for (const char* w : {"q11", "q22", "q33", "r11", "r22"})
     if (name == w) return true;
   return false;
 }
 
+// The members of one file object that the table of parameters puts there. The built-in
+// rows of the controller are required (the weights may be version 1's arrays instead); the
+// bounds, and every registered row, keep their values where a file leaves them out.
 void readSection(Reader& r, settings::Section section, Scenario& s, bool weightsInArrays) {
   RunSettings rs;
   rs.scenario = std::move(s);
