@@ -39,9 +39,9 @@ class TestCliSweep : public QObject {
     for (int i = 1; i < lines.size(); ++i) {
       const QStringList row = lines[i].split(',');
       const auto col = [&](const char* name) { return row[head.indexOf(name)].toDouble(); };
-      // q22 = 1 is forward-90's own, the cells that `run` (which has no --q22) can repeat.
-      if (row[1] != "1") continue;
-      const Result one = cli({"run", "--scenario", "forward-90", "--design", "region", "--N", row[0], "--json", "--quiet"});
+      // Every cell is the run with the same two flags (both are rows of the one table).
+      const Result one = cli({"run", "--scenario", "forward-90", "--design", "region", "--N", row[0], "--q22", row[1],
+                              "--json", "--quiet"});
       QCOMPARE(one.code, 0);
       const QJsonObject m = QJsonDocument::fromJson(one.out.toUtf8()).object();
       QCOMPARE(col("xe_mm"), m["xe_mm"].toDouble());
