@@ -24,6 +24,10 @@ wmr_check(cli_help EXIT 0 STDOUT "usage: wmr-nmpc-cli VERB.*reproduce .options."
   COMMAND ${WMR_CLI} --help)
 wmr_check(cli_scenarios EXIT 0 STDOUT "forward-90.*parallel-270.*circle.*eight"
   COMMAND ${WMR_CLI} scenarios)
+wmr_check(cli_parameters EXIT 0 STDOUT "q11 +controller.q11.*v_min +bounds.v_min"
+  COMMAND ${WMR_CLI} parameters)
+wmr_check(cli_parameter_flag_range EXIT 64 STDERR "--q22 must be in .0, 1000000."
+  COMMAND ${WMR_CLI} run --scenario forward-90 --q22 -1)
 wmr_check(cli_conditions EXIT 0 STDOUT "17a.*17b"
   COMMAND ${WMR_CLI} conditions --scenario forward-90)
 wmr_check(cli_conditions_json EXIT 0 STDOUT "^[ \t\r\n]*{.*}[ \t\r\n]*$"
