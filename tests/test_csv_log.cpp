@@ -55,10 +55,10 @@ RunDescription describe(const Recorded& r) {
   RunDescription d;
   d.app = "test";
   d.version = "9.8.7";
-  d.scenario = r.scenario;
-  d.solver = r.solver;
-  d.substeps = 3;
-  d.simulator = r.sim;
+  d.settings.scenario = r.scenario;
+  d.settings.solver = r.solver;
+  d.settings.substeps = 3;
+  d.settings.simulator = r.sim;
   d.plant = "simulator (test)";
   d.outcome = r.outcome;
   return d;
@@ -188,7 +188,7 @@ class TestCsvLog : public QObject {
   void robotRunHasNoSimulatorSettings() {
     const Recorded r = record(TerminalDesign::Equality);
     RunDescription d = describe(r);
-    d.simulator.reset();
+    d.simulated = false;
     d.plant = "Pioneer robot 'emu' (p3at) at tcp:127.0.0.1:8101";
     const CsvLog log = read(write(r.records, runMetadata(d)));
     for (const auto& [k, v] : log.metadata.entries) QVERIFY2(k.rfind("simulator.", 0) != 0, k.c_str());
@@ -497,7 +497,7 @@ class TestCsvLog : public QObject {
   void logNamesACustomScenarioByItsContent() {
     const Recorded r = record(TerminalDesign::Equality);
     RunDescription d = describe(r);
-    d.scenario.reference.goal = Pose{1.0, 1.0, std::numbers::pi / 2};
+    d.settings.scenario.reference.goal = Pose{1.0, 1.0, std::numbers::pi / 2};
     const std::string text = write(r.records, runMetadata(d));
     QVERIFY2(text.find("# scenario: custom-forward-90\n") != std::string::npos, text.substr(0, 400).c_str());
     QVERIFY(text.find("# description: Custom parking to (1 m, 1 m, 90 deg), from forward-90 (changed: goal)\n") !=
@@ -505,7 +505,7 @@ class TestCsvLog : public QObject {
     QCOMPARE(describeLog(read(text)).scenario->name, std::string("custom-forward-90"));
     // A log written before names followed content reads as what it holds.
     CsvLog old = read(text);
-    Scenario claimed = d.scenario;
+    Scenario claimed = d.settings.scenario;
     claimed.name = "forward-90";
     claimed.description = findScenario("forward-90")->description;
     old.metadata.set("scenario.json", scenarioToJson(claimed).substr(0, scenarioToJson(claimed).size() - 1));
@@ -532,9 +532,9 @@ class TestCsvLog : public QObject {
     f.write("tol 1e-7\nmax_iter 50\n");
     f.close();
     RunDescription d;
-    d.scenario = *findScenario("forward-90");
-    d.solver.solver = SolverKind::Ipopt;
-    d.solver.ipopt.optionsFile = opt.toStdString();
+    d.settings.scenario = *findScenario("forward-90");
+    d.settings.solver.solver = SolverKind::Ipopt;
+    d.settings.solver.ipopt.optionsFile = opt.toStdString();
     const CsvMetadata m = runMetadata(d, "2026-12-16T09:00:00Z");
     QVERIFY(m.find("solver.ipopt_options_content"));
     QCOMPARE(*m.find("solver.ipopt_options_content"), std::string("tol=1e-07; max_iter=50"));
@@ -547,7 +547,7 @@ class TestCsvLog : public QObject {
     QVERIFY(info.solver.ipopt.optionsFile.empty());
     QCOMPARE(info.ipoptOptionsFile, opt.toStdString());
     QCOMPARE(info.ipoptOptionsContent, std::string("tol=1e-07; max_iter=50"));
-    d.solver.ipopt.optionsFile.clear();
+    d.settings.solver.ipopt.optionsFile.clear();
     QVERIFY(!runMetadata(d).find("solver.ipopt_options_content"));
   }
 

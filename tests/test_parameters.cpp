@@ -120,8 +120,8 @@ class TestParameters : public QObject {
   void newWeightInTheLog() {
     RunDescription d;
     d.app = "test";
-    d.scenario = *findScenario("forward-90");
-    d.scenario.extra["q_test"] = 3.25;
+    d.settings.scenario = *findScenario("forward-90");
+    d.settings.scenario.extra["q_test"] = 3.25;
     const CsvMetadata m = runMetadata(d, "2026-12-21T00:00:00Z");
     QVERIFY(m.find("controller.q_test") != nullptr);
     QCOMPARE(qs(*m.find("controller.q_test")), QString("3.25"));

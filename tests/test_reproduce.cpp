@@ -29,7 +29,7 @@ class TestReproduce : public QObject {
     RunDescription how;
     how.app = "test";
     how.version = "1.2.3";
-    how.solver.tolerance = 1e-8;
+    how.settings.solver.tolerance = 1e-8;
     writeReproduction(rep, dir.path().toStdString(), how);
 
     QFile table(dir.filePath("table1.csv"));

@@ -73,8 +73,8 @@ int reproduce(const ReproduceArgs& args) {
   RunDescription how;
   how.app = "wmr-nmpc-cli";
   how.version = kVersion;
-  how.solver = ro.solver;
-  how.substeps = ro.substeps;
+  how.settings.solver = ro.solver;
+  how.settings.substeps = ro.substeps;
   writeReproduction(rep, out, how);
   std::cout << "wrote " << out << "/table1.md, table1.csv, tracking.md and " << rep.runs.size()
             << " logs in " << out << "/logs\n";

@@ -172,16 +172,22 @@ int run(const RunArgs& args) {
   std::vector<std::unique_ptr<CsvLogStream>> logs;
   for (std::size_t i = 0; i < csvPaths.size(); ++i) {
     // The log says what produced it (docs/log-format.md), so that the app can open it.
-    const Scenario& s = scenarios[i];
+    // The lane's settings, whole, as the log records them.
+    RunDescription d;
+    d.app = "wmr-nmpc-cli";
+    d.version = kVersion;
+    d.settings = RunSettings{.scenario = scenarios[i], .solver = ro.solver, .simulator = simOptions,
+                             .substeps = ro.substeps};
+    d.simulated = !onRobot;
     Plant* plant = plants[i].get();
-    const std::optional<SimulatorOptions> sim =
-        args.robot.empty() ? std::optional<SimulatorOptions>(simOptions) : std::nullopt;
     const ClosedLoopRunner* r = &runner;
-    logs.push_back(std::make_unique<CsvLogStream>(int(i), csvPaths[i], [s, ro, plant, sim, link, onRobot, r,
+    logs.push_back(std::make_unique<CsvLogStream>(int(i), csvPaths[i], [d, plant, link, onRobot, r,
                                                                          i](const RunOutcome& o) {
-      return runMetadata(RunDescription{"wmr-nmpc-cli", kVersion, s, ro.solver, ro.substeps, sim,
-                                        plant->name(), o,
-                                        describeLink(link, onRobot, r->predictionDelay(int(i)))});
+      RunDescription ended = d;
+      ended.plant = plant->name();
+      ended.outcome = o;
+      ended.link = describeLink(link, onRobot, r->predictionDelay(int(i)));
+      return runMetadata(ended);
     }));
     runner.addObserver(logs.back().get());
   }

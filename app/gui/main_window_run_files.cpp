@@ -124,7 +124,7 @@ QString MainWindow::showOpenedRun(const QStringList& paths, std::vector<OpenedRu
   }
   // Equality before region, as compare mode runs them.
   std::stable_sort(runs.begin(), runs.end(), [](const OpenedRun& a, const OpenedRun& b) {
-    return a.lane.description.scenario.design < b.lane.description.scenario.design;
+    return a.lane.description.settings.scenario.design < b.lane.description.settings.scenario.design;
   });
   const OpenedRun& first = runs.front();
   QString longer;
@@ -132,16 +132,16 @@ QString MainWindow::showOpenedRun(const QStringList& paths, std::vector<OpenedRu
     SettingsUndo::Batch batch(undo_, tr("Open run %1").arg(QFileInfo(first.path).fileName()));
     // A log is a recording: one longer than a run can be set to is shown whole, and the
     // panels hold the longest run they can (the field is not left red).
-    applyScenario(settableScenario(first.lane.description.scenario, &longer));
-    const bool compare = runs.size() == 2 && runs[0].lane.description.scenario.design == TerminalDesign::Equality &&
-                         runs[1].lane.description.scenario.design == TerminalDesign::Region;
-    const TerminalDesign d = first.lane.description.scenario.design;
+    applyScenario(settableScenario(first.lane.description.settings.scenario, &longer));
+    const bool compare = runs.size() == 2 && runs[0].lane.description.settings.scenario.design == TerminalDesign::Equality &&
+                         runs[1].lane.description.settings.scenario.design == TerminalDesign::Region;
+    const TerminalDesign d = first.lane.description.settings.scenario.design;
     controller_->setDesignChoice(compare ? DesignChoice::Compare
                                  : d == TerminalDesign::Equality ? DesignChoice::Equality
                                  : d == TerminalDesign::Region   ? DesignChoice::Region
                                                                  : DesignChoice::None);
-    controller_->setSolverOptions(first.lane.description.solver);
-    if (first.lane.description.simulator) simulator_->setOptions(*first.lane.description.simulator);
+    controller_->setSolverOptions(first.lane.description.settings.solver);
+    if (first.lane.description.simulated) simulator_->setOptions(first.lane.description.settings.simulator);
   }
   undo_->markClean();
   const QStringList cut = truncations(runs);
@@ -200,9 +200,9 @@ QString MainWindow::showOverlaidRun(const QStringList& paths, std::vector<Opened
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunDescription& d = runs[i].lane.description;
     // An overlay of another scenario says which: the views put it beside this run's.
-    if (session_->laneCount() > 0 && !sameContent(d.scenario, session_->scenario(0)))
-      added[i].label += QStringLiteral(" (%1)").arg(QString::fromStdString(d.scenario.name));
-    const RunMetrics m = computeMetrics(d.scenario, runs[i].lane.records, d.outcome);
+    if (session_->laneCount() > 0 && !sameContent(d.settings.scenario, session_->scenario(0)))
+      added[i].label += QStringLiteral(" (%1)").arg(QString::fromStdString(d.settings.scenario.name));
+    const RunMetrics m = computeMetrics(d.settings.scenario, runs[i].lane.records, d.outcome);
     const QString outcome = QString::fromStdString(describeOutcome(d.outcome));
     overlayColumns_.push_back({added[i].label, added[i].color, m, outcome, hasMetrics(d.outcome)});
     traces.push_back(std::move(added[i]));

@@ -34,22 +34,23 @@ OpenedRun readRunFile(const QString& path, const CsvProgress& progress) {
   RunDescription& d = r.lane.description;
   r.hasScenario = r.info.scenario.has_value();
   if (r.info.scenario) {
-    d.scenario = *r.info.scenario;
+    d.settings.scenario = *r.info.scenario;
   } else {
     // A log without metadata: the default scenario of its design, dt from its times.
-    d.scenario = *findScenario("forward-90");
-    d.scenario.name = QFileInfo(path).completeBaseName().toStdString();
-    d.scenario.description = "a run log without metadata";
-    d.scenario.design = r.info.design.value_or(TerminalDesign::Equality);
+    d.settings.scenario = *findScenario("forward-90");
+    d.settings.scenario.name = QFileInfo(path).completeBaseName().toStdString();
+    d.settings.scenario.description = "a run log without metadata";
+    d.settings.scenario.design = r.info.design.value_or(TerminalDesign::Equality);
     if (log.records.size() > 1 && limits::kDt.contains(log.records[1].t - log.records[0].t))
-      d.scenario.dt = log.records[1].t - log.records[0].t;
-    d.scenario.duration = log.records.back().t + d.scenario.dt;
+      d.settings.scenario.dt = log.records[1].t - log.records[0].t;
+    d.settings.scenario.duration = log.records.back().t + d.settings.scenario.dt;
   }
   d.app = r.info.app;
   d.version = r.info.version;
-  d.solver = r.info.solver;
-  d.substeps = r.info.substeps;
-  d.simulator = r.info.simulator;
+  d.settings.solver = r.info.solver;
+  d.settings.substeps = r.info.substeps;
+  d.simulated = r.info.simulator.has_value();
+  if (r.info.simulator) d.settings.simulator = *r.info.simulator;
   d.plant = r.info.plant;
   d.outcome = r.info.outcome;
   r.lane.records = std::move(log.records);
@@ -80,15 +81,15 @@ std::vector<OpenedRun> readRunFiles(const QStringList& paths, const CsvProgress&
 
 QString differentScenarios(const std::vector<OpenedRun>& runs) {
   if (runs.size() < 2) return {};
-  const Scenario& first = runs.front().lane.description.scenario;
+  const Scenario& first = runs.front().lane.description.settings.scenario;
   std::vector<std::string> changed;
   for (const OpenedRun& r : runs)
-    for (const std::string& d : contentDifferences(first, r.lane.description.scenario))
+    for (const std::string& d : contentDifferences(first, r.lane.description.settings.scenario))
       if (std::find(changed.begin(), changed.end(), d) == changed.end()) changed.push_back(d);
   if (changed.empty()) return {};
   QStringList each, what;
   for (const OpenedRun& r : runs) {
-    const Scenario& s = r.lane.description.scenario;
+    const Scenario& s = r.lane.description.settings.scenario;
     each << QStringLiteral("%1: %2 (%3), %4")
                 .arg(QFileInfo(r.path).fileName(), QString::fromStdString(s.name),
                      QString::fromUtf8(toString(s.design).data()), QString::fromStdString(s.description));
@@ -130,7 +131,7 @@ std::vector<widgets::RunTrace> overlayTraces(const std::vector<OpenedRun>& runs)
   std::vector<widgets::RunTrace> out;
   for (const OpenedRun& r : runs) {
     widgets::RunTrace t;
-    t.design = r.lane.description.scenario.design;
+    t.design = r.lane.description.settings.scenario.design;
     // "run-equality.csv" of compare mode already names its design.
     const QString stem = QFileInfo(r.path).completeBaseName();
     const QString design = QString::fromUtf8(toString(t.design).data());

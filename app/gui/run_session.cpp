@@ -89,10 +89,9 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
     run->plants.push_back(makePlant(plant));
     lanes.emplace_back(s, *run->plants.back(), controllers.empty() ? nullptr : std::move(controllers[i]));
     RunDescription d;
-    d.scenario = s;
-    d.solver = options.solver;
-    d.substeps = options.substeps;
-    if (!plant.robot) d.simulator = plant.simulator;
+    d.settings = RunSettings{.scenario = s, .solver = options.solver, .simulator = plant.simulator,
+                             .substeps = options.substeps};
+    d.simulated = !plant.robot;
     d.plant = run->plants.back()->name();
     run->described.push_back(std::move(d));
   }
@@ -183,7 +182,7 @@ Scenario RunSession::solvingScenario(int lane) const {
 }
 
 SolverSettings RunSession::solvingSolver(int lane) const {
-  if (!run_ || run_->solvingSolver.empty()) return description(lane).solver;
+  if (!run_ || run_->solvingSolver.empty()) return description(lane).settings.solver;
   return run_->solvingSolver.at(std::size_t(lane));
 }
 
@@ -215,7 +214,7 @@ void RunSession::reset(const std::vector<TerminalDesign>& designs) {
 void RunSession::load(std::vector<RecordedLane> lanes) {
   if (lanes.empty()) throw std::invalid_argument("a run needs at least one lane");
   std::vector<TerminalDesign> designs;
-  for (const RecordedLane& l : lanes) designs.push_back(l.description.scenario.design);
+  for (const RecordedLane& l : lanes) designs.push_back(l.description.settings.scenario.design);
   reset(designs);
   auto run = std::make_unique<Run>();
   run->generation = generation_;
@@ -227,7 +226,7 @@ void RunSession::load(std::vector<RecordedLane> lanes) {
       lastT_ = std::max(lastT_, r.t);
     }
     traces_.traces[i].finished = true;
-    run->scenarios.push_back(l.description.scenario);
+    run->scenarios.push_back(l.description.settings.scenario);
     run->outcomes.push_back(l.description.outcome);
     run->described.push_back(std::move(l.description));
     run->recorded.push_back(std::move(l.records));

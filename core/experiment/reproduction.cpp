@@ -195,10 +195,11 @@ void writeAll(const Reproduction& r, const std::string& dir, const RunDescriptio
     CsvMetadata meta;
     if (how) {
       RunDescription d = *how;
-      d.scenario = run.scenario;
+      d.settings.scenario = run.scenario;
       d.outcome = run.outcome;
-      d.simulator = SimulatorOptions{};  // section V runs on the ideal simulator
-      d.plant = Simulator(*d.simulator).name();
+      d.settings.simulator = SimulatorOptions{};  // section V runs on the ideal simulator
+      d.simulated = true;
+      d.plant = Simulator(d.settings.simulator).name();
       meta = runMetadata(d);
     }
     writeCsvLog(dir + "/" + run.logFile, run.records, meta);

@@ -51,7 +51,7 @@ std::string describeChange(const ControllerChange& c) {
 
 CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   // The name and description that the scenario's content calls for, whoever ran it.
-  const Scenario s = labelledByContent(d.scenario);
+  const Scenario s = labelledByContent(d.settings.scenario);
   CsvMetadata m;
   m.set("format", kLogFormat);
   m.set("app", d.app);
@@ -84,8 +84,8 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   for (const settings::Parameter& p : settings::parameters())
     if (p.inFile() && (p.section != settings::Section::Goal || s.reference.kind == ReferenceKind::Parking))
       m.set(p.path(), num(p.value(settings)));
-  m.set("controller.substeps", std::to_string(d.substeps));
-  const SolverSettings& o = d.solver;
+  m.set("controller.substeps", std::to_string(d.settings.substeps));
+  const SolverSettings& o = d.settings.solver;
   m.set("solver.solver", std::string(toString(o.solver)));
   m.set("solver.rti", flag(o.riccati.realTimeIteration));
   m.set("solver.tolerance", num(o.tolerance));
@@ -103,8 +103,8 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   // What the file said, read again now: a path alone says nothing once the file changes.
   if (!o.ipopt.optionsFile.empty())
     m.set("solver.ipopt_options_content", nmpc::ipoptOptionsContent(o.ipopt.optionsFile));
-  if (d.simulator) {
-    const SimulatorOptions& so = *d.simulator;
+  if (d.simulated) {
+    const SimulatorOptions& so = d.settings.simulator;
     m.set("simulator.noise", flag(so.noise));
     m.set("simulator.noise_position", num(so.noisePosition));
     m.set("simulator.noise_heading", num(so.noiseHeading));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/experiment/csv_log.hpp"
+#include "core/settings/run_settings.hpp"
 #include "core/settings/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/simulator_options.hpp"
@@ -18,18 +19,17 @@ inline constexpr const char* kLogFormat = "wmr-nmpc-log 1";
 struct RunDescription {
   std::string app;      // "wmr-nmpc", "wmr-nmpc-cli"
   std::string version;  // the project's version (WMR_VERSION)
-  Scenario scenario;    // with the lane's design
-  SolverSettings solver;
-  int substeps = 1;     // RK4 substeps of the NMPC's model (RunOptions::substeps)
-  // The simulator's settings; none for a robot run.
-  std::optional<SimulatorOptions> simulator;
+  // The run's settings, whole: the scenario with the lane's design, the solver, the model's
+  // substeps and the simulator's effects, written into the metadata as they are.
+  RunSettings settings;
+  bool simulated = true;  // false: a robot run, whose log has no simulator section
   std::string plant;    // Plant::name(): "simulator (ideal)", "Pioneer at tcp:..."
   RunOutcome outcome;
   // What the loop knew of the link (docs/robot.md, "Timing of the link"), one line:
   // "grid packets, delay 0.2 s (measured), pose age on, rounding on"; empty: nothing.
   std::string link;
-  // Controllers changed while the run was paused, in order (scenario and solver above are
-  // the run's start): the keys controller.change.1, .2, ...
+  // Controllers changed while the run was paused, in order (the settings above are the
+  // run's start): the keys controller.change.1, .2, ...
   std::vector<ControllerChange> changes;
 };
 
