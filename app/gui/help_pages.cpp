@@ -11,9 +11,9 @@ namespace wmr::gui {
 
 const QStringList& helpPageFiles() {
   static const QStringList files = {
-      "user-guide.md",      "theory.md",    "reproduction.md", "cli.md",
-      "scenario-format.md", "log-format.md", "robot.md",       "protocol.md",
-      "performance.md",     "reliability.md", "architecture.md"};
+      "user-guide.md",      "theory.md",      "reproduction.md", "cli.md",
+      "scenario-format.md", "parameters.md",  "log-format.md",   "robot.md",
+      "protocol.md",        "performance.md", "reliability.md",  "architecture.md"};
   return files;
 }
 
