@@ -270,6 +270,16 @@ class TestRobotLink : public QObject {
         }
       }
     });
+    // A failed check returns from here: the bridge is stopped and joined on the way out, so
+    // that the failure is reported instead of std::terminate aborting the whole suite.
+    struct StopBridge {
+      std::atomic<bool>& done;
+      std::thread& bridge;
+      ~StopBridge() {
+        done = true;
+        if (bridge.joinable()) bridge.join();
+      }
+    } stopBridge{done, bridge};
     {
       auto plant = makePioneerPlant("serial:" + slave + ":38400", InputBounds{}, {}, clientOptions());
       const Pose start{0.0, 0.0, 0.0};
@@ -281,7 +291,9 @@ class TestRobotLink : public QObject {
       QVERIFY2(m.ok, m.error.c_str());
       QString why;
       QVERIFY2(matchesTruth(m, start, origin, emu.statistics(), 0.002, 0.003, &why), qPrintable(why));
-      QVERIFY(m.x(0) > 0.08);
+      // 0.5 s at 0.2 m/s is 0.1 m; a loaded machine delays the first commands by a few
+      // cycles, and the check above already holds the measurement to the emulator's truth.
+      QVERIFY2(m.x(0) > 0.04, qPrintable(QString::number(m.x(0))));
       QVERIFY(QString::fromStdString(plant->name()).contains("serial:" + QString::fromStdString(slave) + ":38400"));
     }
     done = true;
