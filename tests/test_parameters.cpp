@@ -53,7 +53,7 @@ class TestParameters : public QObject {
       for (const Scenario& s : paperScenarios()) {
         RunSettings rs;
         rs.scenario = s;
-        if (p.section == settings::Section::Goal && s.reference.kind != ReferenceKind::Parking) continue;
+        if (!p.appliesTo(s)) continue;
         QVERIFY2(p.range.contains(p.value(rs)), qPrintable(qs(s.name + " " + std::string(p.name))));
       }
     }

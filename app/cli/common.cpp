@@ -56,10 +56,11 @@ void applyParameters(const ParameterArgs& a, Scenario& s) {
       throw UsageError(p.flag() + " must be in " + p.range.text() +
                        (p.unit.empty() || p.integer ? "" : " " + std::string(p.unit)));
     if (p.integer && f.value != std::round(f.value)) throw UsageError(p.flag() + " must be a whole number");
-    p.assign(settings, f.value);
-    if (p.section == settings::Section::Goal && settings.scenario.reference.kind != ReferenceKind::Parking)
+    if (!p.appliesTo(settings.scenario))
       throw UsageError(p.flag() + ": " + std::string(p.name) + " is a parking goal's, and " +
                        settings.scenario.name + " tracks a trajectory");
+    // The run's size once every flag is in: a later --duration may make an earlier --dt fit.
+    p.assign(settings, f.value);
   }
   s = std::move(settings.scenario);
   if (!(s.duration >= s.dt)) throw UsageError("--duration must be at least one dt");

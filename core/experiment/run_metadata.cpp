@@ -82,7 +82,7 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   RunSettings settings;
   settings.scenario = s;
   for (const settings::Parameter& p : settings::parameters())
-    if (p.inFile() && (p.section != settings::Section::Goal || s.reference.kind == ReferenceKind::Parking))
+    if (p.inFile() && p.appliesTo(s))
       m.set(p.path(), num(p.value(settings)));
   m.set("controller.substeps", std::to_string(d.settings.substeps));
   const SolverSettings& o = d.settings.solver;

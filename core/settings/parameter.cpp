@@ -31,12 +31,13 @@ std::deque<Parameter> builtIn() {
       // The horizon (7): T = N dt.
       {.name = "dt", .section = S::Controller, .unit = "s", .range = limits::kDt,
        .help = "the controller's step, the discretisation of (7)",
-       .get = [](const R& s) { return s.scenario.dt; }, .set = [](R& s, double v) { s.scenario.dt = v; }},
+       .get = [](const R& s) { return s.scenario.dt; }, .set = [](R& s, double v) { s.scenario.dt = v; },
+       .sizesRun = true},
       {.name = "N", .section = S::Controller, .unit = "steps", .range = limits::kN,
        .help = "prediction steps; the horizon is T = N dt (7)",
        .get = [](const R& s) -> double { return s.scenario.N; },
        .set = [](R& s, double v) { s.scenario.N = int(std::lround(v)); },
-       .integer = true},
+       .integer = true, .sizesRun = true},
       // Q = diag(q11, q22, q33), R = diag(r11, r22) of (13).
       {.name = "q11", .section = S::Controller, .range = limits::kWeight,
        .help = "Q = diag(q11, q22, q33) of the stage cost (13): the weight on x_e; enters (17a)",
@@ -102,7 +103,7 @@ std::deque<Parameter> builtIn() {
        .set = [](R& s, double v) { s.scenario.bounds.omega_max = v; }},
       {.name = "duration", .section = S::Run, .unit = "s", .range = limits::kDuration,
        .help = "the length of the run", .get = [](const R& s) { return s.scenario.duration; },
-       .set = [](R& s, double v) { s.scenario.duration = v; }},
+       .set = [](R& s, double v) { s.scenario.duration = v; }, .sizesRun = true},
       // A study's knobs over the simulator's effects: one number each, where the simulator
       // has a switch and its values.
       {.name = "noise", .section = S::Simulator, .unit = "m, rad", .range = limits::kNoiseSigma,
@@ -131,14 +132,6 @@ std::deque<Parameter> builtIn() {
 
   };
   return t;
-}
-
-// Six significant digits, as the messages of studies and flags have always printed values.
-std::string messageNumber(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 std::deque<Parameter>& table() {
@@ -187,11 +180,11 @@ std::optional<std::string> Parameter::apply(RunSettings& s, double v) const {
     return std::string(name) + " = " + messageNumber(v) + " is outside " + range.text() +
            (unit.empty() ? "" : " " + std::string(unit));
   if (integer && v != std::round(v)) return std::string(name) + " takes whole numbers, not " + messageNumber(v);
-  if (section == Section::Goal && s.scenario.reference.kind != ReferenceKind::Parking)
+  if (!appliesTo(s.scenario))
     return std::string(name) + " is a parking goal's, and " + s.scenario.name + " tracks a trajectory";
   const double before = value(s);
   assign(s, v);
-  if (name == "N" || name == "dt" || name == "duration")
+  if (sizesRun)
     if (auto e = limits::runSizeError(s.scenario)) {
       assign(s, before);
       return std::string(name) + " = " + messageNumber(v) + ": " + *e;
@@ -235,6 +228,22 @@ const Parameter& registerParameter(Parameter p) {
     throw std::invalid_argument(std::string(p.name) + ": a pose has its three members");
   table().push_back(p);
   return table().back();
+}
+
+bool Parameter::appliesTo(const Scenario& s) const {
+  return section != Section::Goal || s.reference.kind == ReferenceKind::Parking;
+}
+
+const Parameter& parameter(std::string_view name) {
+  if (const Parameter* p = findParameter(name)) return *p;
+  throw std::invalid_argument("no parameter named " + std::string(name) + " (" + parameterNames() + ")");
+}
+
+std::string messageNumber(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
 }
 
 std::string numberText(double v) {

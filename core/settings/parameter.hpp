@@ -15,6 +15,7 @@
 
 namespace wmr {
 struct RunSettings;
+struct Scenario;
 }
 
 namespace wmr::settings {
@@ -42,6 +43,7 @@ struct Parameter {
   std::string_view key{};     // the member's name in its file object when not `name` ("x" of "start")
   std::string_view label{};   // an axis's label when "name (unit)" is not the right one
   std::string_view alias{};   // an older name that flags and studies still accept ("goal_x")
+  bool sizesRun = false;      // enters the size of a run (limits::runSizeError): dt, N, duration
 
   // The file member and the log key: "controller.q11", "start.x", "duration".
   std::string path() const;
@@ -51,6 +53,8 @@ struct Parameter {
   std::string axisLabel() const;
   // A member of scenario files and logs (the Simulator rows are not).
   bool inFile() const { return section != Section::Simulator; }
+  // Whether the scenario has this quantity: a parking goal's coordinates are not a trajectory's.
+  bool appliesTo(const Scenario& s) const;
 
   double value(const RunSettings& s) const;
   // Sets v as it is: for a reader that has checked it against `range` already.
@@ -66,6 +70,9 @@ struct Parameter {
 const std::deque<Parameter>& parameters();
 // The row of that name or alias, case ignored; null when there is none.
 const Parameter* findParameter(std::string_view name);
+// The same for a name fixed in code (the panel's layout, the lessons' N, a test's q22):
+// throws std::invalid_argument, naming the table's rows, when there is none.
+const Parameter& parameter(std::string_view name);
 // "dt, N, q11, ...": every name, for messages and help.
 std::string parameterNames();
 
@@ -75,7 +82,9 @@ std::string parameterNames();
 // does not hold `initial`. Rows are registered before any run starts (not thread-safe).
 const Parameter& registerParameter(Parameter p);
 
-// A value as messages and logs print it: the shortest text that reads back exactly.
+// A value as logs and files print it: the shortest text that reads back exactly.
 std::string numberText(double v);
+// A value as the messages of flags, studies and lessons print it: six significant digits.
+std::string messageNumber(double v);
 
 }  // namespace wmr::settings

@@ -70,10 +70,7 @@ NumberField* ControllerPanel::add(const QString& name, int ruleKind, const QStri
   return f;
 }
 
-NumberField* ControllerPanel::parameter(const char* name) {
-  const settings::Parameter* p = settings::findParameter(name);
-  return p ? parameter(*p) : nullptr;
-}
+NumberField* ControllerPanel::parameter(const char* name) { return parameter(settings::parameter(name)); }
 
 // A parameter's field is the table's row: its name, range, whole numbers or not, and help.
 NumberField* ControllerPanel::parameter(const settings::Parameter& p) {

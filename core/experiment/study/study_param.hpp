@@ -21,11 +21,14 @@ inline const std::deque<settings::Parameter>& params() { return settings::parame
 inline const ParamInfo& info(Param p) { return *p; }
 // The row of that name; throws std::invalid_argument for a name the table does not hold
 // (for names that are fixed in code: the lessons' N, a test's q22).
-Param param(std::string_view name);
+inline Param param(std::string_view name) { return &settings::parameter(name); }
 // A value as the study's messages print it: six significant digits.
-std::string number(double v);
+inline std::string number(double v) { return settings::messageNumber(v); }
 // The parameter of that name or alias (case does not matter), or nothing.
-std::optional<Param> findParam(std::string_view name);
+inline std::optional<Param> findParam(std::string_view name) {
+  if (const settings::Parameter* p = settings::findParameter(name)) return p;
+  return std::nullopt;
+}
 // "dt, N, q11, ...": every name, for messages and help.
 inline std::string paramNames() { return settings::parameterNames(); }
 
