@@ -62,7 +62,7 @@ wmr_add_test(test_widgets_stability SOURCES test_widgets_stability.cpp LIBS wmr_
 wmr_add_test(test_nmpc SOURCES test_nmpc.cpp LIBS wmr_experiment PkgConfig::IPOPT LABELS unit)
 wmr_add_test(test_ocp_derivatives SOURCES test_ocp_derivatives.cpp LIBS wmr_experiment PkgConfig::IPOPT LABELS unit)
 wmr_add_test(test_catalogue_matrix SOURCES test_catalogue_matrix.cpp LIBS wmr_experiment LABELS integration)
-wmr_add_test(test_ocp_as_data SOURCES test_ocp_as_data.cpp LIBS wmr_experiment PkgConfig::IPOPT LABELS unit)
+wmr_add_test(test_ocp_as_data SOURCES test_ocp_as_data.cpp terminal_penalty.cpp LIBS wmr_experiment PkgConfig::IPOPT LABELS unit)
 wmr_add_test(test_kkt_ldl SOURCES test_kkt_ldl.cpp LIBS wmr_nmpc PkgConfig::IPOPT LABELS unit)
 wmr_add_test(test_csv_log SOURCES test_csv_log.cpp LIBS wmr_experiment LABELS unit)
 wmr_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS wmr_experiment LABELS integration)
@@ -121,14 +121,19 @@ add_dependencies(test_cli_ipopt_options wmr-nmpc-cli)
 
 # The desktop app's suites, when it is built (WMR_BUILD_GUI).
 if(TARGET wmr_gui_lib)
-  # A weight added as one row (new_weight.cpp), seen by the files, the log, the studies and
-  # the Controller panel in the suite, and by the flags of a CLI linked with the same row.
-  add_executable(wmr-nmpc-cli-new-weight ${PROJECT_SOURCE_DIR}/app/cli/main.cpp new_weight.cpp)
-  target_link_libraries(wmr-nmpc-cli-new-weight PRIVATE wmr_cli)
+  # A weight added as one row (new_weight.cpp) and a terminal design added as one class
+  # (terminal_penalty.cpp), seen by the files, the log, the studies and the Controller panel
+  # in the suites, and by the flags of a second CLI linked with both.
+  add_executable(wmr-nmpc-cli-extended ${PROJECT_SOURCE_DIR}/app/cli/main.cpp new_weight.cpp terminal_penalty.cpp)
+  target_link_libraries(wmr-nmpc-cli-extended PRIVATE wmr_cli)
   wmr_add_test(test_parameters SOURCES test_parameters.cpp new_weight.cpp LIBS wmr_widgets wmr_experiment LABELS unit;gui)
   target_compile_definitions(test_parameters PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
-    WMR_CLI_NEW_WEIGHT="$<TARGET_FILE:wmr-nmpc-cli-new-weight>" WMR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  add_dependencies(test_parameters wmr-nmpc-cli wmr-nmpc-cli-new-weight)
+    WMR_CLI_EXTENDED="$<TARGET_FILE:wmr-nmpc-cli-extended>" WMR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(test_parameters wmr-nmpc-cli wmr-nmpc-cli-extended)
+  wmr_add_test(test_terminal_designs SOURCES test_terminal_designs.cpp terminal_penalty.cpp new_weight.cpp LIBS wmr_gui_lib LABELS gui;integration)
+  target_compile_definitions(test_terminal_designs PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>"
+    WMR_CLI_EXTENDED="$<TARGET_FILE:wmr-nmpc-cli-extended>")
+  add_dependencies(test_terminal_designs wmr-nmpc-cli wmr-nmpc-cli-extended)
   wmr_add_test(test_gui_controller SOURCES test_gui_controller.cpp LIBS wmr_gui_lib LABELS gui)
   wmr_add_test(test_gui_run SOURCES test_gui_run.cpp LIBS wmr_gui_lib LABELS gui;integration;threads)
   target_compile_definitions(test_gui_run PRIVATE WMR_CLI="$<TARGET_FILE:wmr-nmpc-cli>")

@@ -77,9 +77,9 @@ class BenchGui : public QObject {
     QTest::addColumn<QString>("scenario");
     QTest::addColumn<int>("design");
     QTest::addColumn<double>("duration");
-    QTest::newRow("eight 300 s, compare") << "eight" << int(widgets::DesignChoice::Compare) << 300.0;
-    QTest::newRow("forward-90 300 s, compare") << "forward-90" << int(widgets::DesignChoice::Compare) << 300.0;
-    QTest::newRow("eight 300 s, region") << "eight" << int(widgets::DesignChoice::Region) << 300.0;
+    QTest::newRow("eight 300 s, compare") << "eight" << widgets::DesignChoice::Compare.key() << 300.0;
+    QTest::newRow("forward-90 300 s, compare") << "forward-90" << widgets::DesignChoice::Compare.key() << 300.0;
+    QTest::newRow("eight 300 s, region") << "eight" << widgets::DesignChoice::Region.key() << 300.0;
   }
 
   void fullSpeedLoops() {
@@ -93,7 +93,7 @@ class BenchGui : public QObject {
     Scenario s = *findScenario(scenario.toStdString());
     s.duration = duration;
     w.applyScenario(s);
-    w.controllerPanel()->setDesignChoice(widgets::DesignChoice(design));
+    w.controllerPanel()->setDesignChoice(widgets::DesignChoice::fromKey(design));
     w.setSpeedIndex(4);  // as fast as possible
     const Figures f = measure(w);
     QVERIFY2(w.session()->state() == gui::RunSession::State::Finished, "the run did not finish");

@@ -1,6 +1,6 @@
 // A weight that exists only in test builds, added the way docs/architecture.md ("Adding a
 // weight") says: one row in the table of parameters. Linked into test_parameters and into
-// the test build's second CLI (wmr-nmpc-cli-new-weight), it must reach the scenario files,
+// the test build's second CLI (wmr-nmpc-cli-extended, with tests/terminal_penalty.cpp), it must reach the scenario files,
 // the log, the flags, the studies and the Controller panel with no other edit.
 #include "core/settings/parameter.hpp"
 

@@ -41,14 +41,14 @@ class TestCatalogueMatrix : public QObject {
       for (TerminalDesign d : kDesigns)
         QTest::newRow(qPrintable(QString("%1/%2").arg(QString::fromStdString(s.name),
                                                     QString::fromUtf8(toString(d).data()))))
-            << QString::fromStdString(s.name) << int(d);
+            << QString::fromStdString(s.name) << d.index();
   }
 
   void designMathematicsAndSolversAgree() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
     Scenario sc = *findScenario(scenario.toStdString());
-    sc.design = TerminalDesign(design);
+    sc.design = TerminalDesign::at(design);
     const std::string reference{kLinearSolvers.front()};
 
     // The closed loop on the default KKT solver.

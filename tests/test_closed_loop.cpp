@@ -106,14 +106,14 @@ class TestClosedLoop : public QObject {
     QTest::addColumn<QString>("scenario");
     QTest::addColumn<int>("design");
     for (const char* s : {"circle", "eight"}) {
-      QTest::newRow((std::string(s) + "/equality").c_str()) << s << int(TerminalDesign::Equality);
-      QTest::newRow((std::string(s) + "/region").c_str()) << s << int(TerminalDesign::Region);
+      QTest::newRow((std::string(s) + "/equality").c_str()) << s << TerminalDesign::Equality.index();
+      QTest::newRow((std::string(s) + "/region").c_str()) << s << TerminalDesign::Region.index();
     }
   }
   void trackingConverges() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
-    const Run r = runScenario(scenario.toStdString(), TerminalDesign(design));
+    const Run r = runScenario(scenario.toStdString(), TerminalDesign::at(design));
     QCOMPARE(int(r.out.end), int(RunEnd::Completed));
     QVERIFY(r.m.tracking);
     QVERIFY2(r.m.settlingTime > 0.0 && r.m.settlingTime < 0.5 * r.out.finalTime,
@@ -132,13 +132,13 @@ class TestClosedLoop : public QObject {
     QTest::addColumn<int>("design");
     for (const char* s : {"forward-90", "parallel-0", "eight"})
       for (const TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region})
-        QTest::newRow((std::string(s) + "/" + std::string(toString(d))).c_str()) << s << int(d);
+        QTest::newRow((std::string(s) + "/" + std::string(toString(d))).c_str()) << s << d.index();
   }
   void robustToAccelerationLimitsAndNoise() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
     Scenario s = *findScenario(scenario.toStdString());
-    s.design = TerminalDesign(design);
+    s.design = TerminalDesign::at(design);
     SimulatorOptions o;
     o.accelerationLimits = true;
     o.noise = true;

@@ -117,12 +117,12 @@ class TestCsvLog : public QObject {
  private slots:
   void roundTripOfRecordsAndMetadata_data() {
     QTest::addColumn<int>("design");
-    QTest::newRow("equality") << int(TerminalDesign::Equality);
-    QTest::newRow("region") << int(TerminalDesign::Region);
+    QTest::newRow("equality") << TerminalDesign::Equality.index();
+    QTest::newRow("region") << TerminalDesign::Region.index();
   }
   void roundTripOfRecordsAndMetadata() {
     QFETCH(int, design);
-    const Recorded r = record(TerminalDesign(design));
+    const Recorded r = record(TerminalDesign::at(design));
     QVERIFY(r.records.size() == 10);
     const CsvMetadata meta = runMetadata(describe(r), "2026-12-16T09:00:00Z");
     QTemporaryDir dir;

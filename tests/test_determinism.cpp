@@ -116,11 +116,11 @@ class TestDeterminism : public QObject {
     QTest::addColumn<double>("dt");
     QTest::addColumn<int>("steps");
     // dt = 6 ms: 80 % of it is less than many of Ipopt's solves of the eight take.
-    QTest::newRow("eight/region/ipopt/dt6ms") << "eight" << int(TerminalDesign::Region) << "ipopt" << 0.006 << 250;
-    QTest::newRow("eight/region/riccati/dt6ms") << "eight" << int(TerminalDesign::Region) << "riccati" << 0.006 << 250;
-    QTest::newRow("circle/region/ipopt") << "circle" << int(TerminalDesign::Region) << "ipopt" << 0.0 << 60;
-    QTest::newRow("parallel-270/region/riccati") << "parallel-270" << int(TerminalDesign::Region) << "riccati" << 0.0 << 0;
-    QTest::newRow("forward-90/equality/ipopt") << "forward-90" << int(TerminalDesign::Equality) << "ipopt" << 0.0 << 0;
+    QTest::newRow("eight/region/ipopt/dt6ms") << "eight" << TerminalDesign::Region.index() << "ipopt" << 0.006 << 250;
+    QTest::newRow("eight/region/riccati/dt6ms") << "eight" << TerminalDesign::Region.index() << "riccati" << 0.006 << 250;
+    QTest::newRow("circle/region/ipopt") << "circle" << TerminalDesign::Region.index() << "ipopt" << 0.0 << 60;
+    QTest::newRow("parallel-270/region/riccati") << "parallel-270" << TerminalDesign::Region.index() << "riccati" << 0.0 << 0;
+    QTest::newRow("forward-90/equality/ipopt") << "forward-90" << TerminalDesign::Equality.index() << "ipopt" << 0.0 << 0;
   }
   void sameLogBesideACpuHog() {
     QFETCH(QString, name);
@@ -128,7 +128,7 @@ class TestDeterminism : public QObject {
     QFETCH(QString, solver);
     QFETCH(double, dt);
     QFETCH(int, steps);
-    const Scenario s = scenario(name.toStdString(), TerminalDesign(design), dt, steps);
+    const Scenario s = scenario(name.toStdString(), TerminalDesign::at(design), dt, steps);
     RunOptions o;  // as `run` without --paced, and the app on the simulator
     o.solver.solver = *solverKind(solver.toStdString());
     QVERIFY(!o.solver.dependsOnMachine());

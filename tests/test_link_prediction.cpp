@@ -130,14 +130,14 @@ class TestLinkPrediction : public QObject {
   void predictionUndoesTheDelayOnParking_data() {
     QTest::addColumn<QString>("scenario");
     QTest::addColumn<int>("design");
-    QTest::newRow("forward-90 equality") << "forward-90" << int(TerminalDesign::Equality);
-    QTest::newRow("parallel-0 region") << "parallel-0" << int(TerminalDesign::Region);
+    QTest::newRow("forward-90 equality") << "forward-90" << TerminalDesign::Equality.index();
+    QTest::newRow("parallel-0 region") << "parallel-0" << TerminalDesign::Region.index();
   }
   void predictionUndoesTheDelayOnParking() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
     const std::string name = scenario.toStdString();
-    const auto d = TerminalDesign(design);
+    const auto d = TerminalDesign::at(design);
     SimulatorOptions delayed;
     delayed.actuationDelay = true;
     LinkOptions link;
@@ -162,14 +162,14 @@ class TestLinkPrediction : public QObject {
   void idealSimulatorRunsStayIdentical_data() {
     QTest::addColumn<QString>("scenario");
     QTest::addColumn<int>("design");
-    QTest::newRow("circle equality") << "circle" << int(TerminalDesign::Equality);
-    QTest::newRow("eight region") << "eight" << int(TerminalDesign::Region);
-    QTest::newRow("forward-90 region") << "forward-90" << int(TerminalDesign::Region);
+    QTest::newRow("circle equality") << "circle" << TerminalDesign::Equality.index();
+    QTest::newRow("eight region") << "eight" << TerminalDesign::Region.index();
+    QTest::newRow("forward-90 region") << "forward-90" << TerminalDesign::Region.index();
   }
   void idealSimulatorRunsStayIdentical() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
-    const auto d = TerminalDesign(design);
+    const auto d = TerminalDesign::at(design);
     const std::string plain = logOf(runOn(scenario.toStdString(), d, {}, {}, 12.0).records);
     LinkOptions asked;
     asked.poseAge = true;

@@ -9,6 +9,8 @@
 #include <set>
 
 #include "core/experiment/controller_factory.hpp"
+#include "core/ocp/terminal_designs.hpp"
+#include "core/settings/parameter.hpp"
 #include "core/model/unicycle.hpp"
 #include "core/nmpc/nmpc_controller.hpp"
 #include "core/nmpc/ocp_nlp.hpp"
@@ -17,6 +19,7 @@
 #include "core/scenario/catalogue.hpp"
 #include "core/simulation/simulator.hpp"
 #include "core/util/dual.hpp"
+#include "tests/terminal_penalty.hpp"
 #include "tests/untimed.hpp"
 
 using namespace wmr;
@@ -24,46 +27,10 @@ using wmr::testing::untimed;
 
 namespace {
 
-// A design the paper does not have: a terminal penalty (P/2) |x_e(T)|^2 alone, no terminal
-// rows (the quasi-infinite-horizon idea without its region). Written as a user would.
-class TerminalPenalty final : public TerminalIngredient {
- public:
-  explicit TerminalPenalty(double p) : p_(p) {}
-  TerminalDesign design() const override { return TerminalDesign::None; }
-  int rows() const override { return 0; }
-  void bounds(double*, double*) const override {}
-  void constraints(const State&, const ReferenceSample&, double*) const override {}
-  void jacobian(const State&, const ReferenceSample&, int, int, TripletSink&) const override {}
-  double cost(const State& x, const ReferenceSample& r) const override {
-    return value(x(0), x(1), x(2), r);
-  }
-  void addCostGradient(const State& x, const ReferenceSample& r, double* g) const override {
-    using D = ad::Dual<double, 3>;
-    const D c = value(ad::seed1<3>(x(0), 0), ad::seed1<3>(x(1), 1), ad::seed1<3>(x(2), 2), r);
-    for (int i = 0; i < 3; ++i) g[i] += c.d[i];
-  }
-  bool curved() const override { return true; }
-  void hessian(const State& x, const ReferenceSample& r, double sigma, const double*, int col0,
-               TripletSink& out) const override {
-    const auto c = value(ad::seed2<3>(x(0), 0), ad::seed2<3>(x(1), 1), ad::seed2<3>(x(2), 2), r);
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b <= a; ++b) out.add(col0 + a, col0 + b, sigma * ad::hessian(c, a, b));
-  }
-
- private:
-  template <class T>
-  T value(const T& x, const T& y, const T& th, const ReferenceSample& r) const {
-    const auto e = unicycle::error(x, y, th, r.x, r.y, r.theta);
-    return 0.5 * p_ * (e.xe * e.xe + e.ye * e.ye + e.the * e.the);
-  }
-  double p_;
-};
-
 // A row whose Jacobian leaves out entries that happen to be zero: its pattern (taken at one
 // point) and its values (at another) disagree. The NLP must refuse it, not mis-assign values.
 class DriftingRow final : public TerminalIngredient {
  public:
-  TerminalDesign design() const override { return TerminalDesign::None; }
   int rows() const override { return 1; }
   void bounds(double* lo, double* hi) const override { lo[0] = -kNoBound, hi[0] = kNoBound; }
   void constraints(const State& x, const ReferenceSample&, double* h) const override {
@@ -97,14 +64,14 @@ class TestOcpAsData : public QObject {
     QTest::addColumn<int>("design");
     for (int N : {1, 2, 30})
       for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region, TerminalDesign::None})
-        QTest::newRow(qPrintable(QString("N=%1/%2").arg(N).arg(toString(d).data()))) << N << int(d);
+        QTest::newRow(qPrintable(QString("N=%1/%2").arg(N).arg(toString(d).data()))) << N << d.index();
   }
   void layoutCoversTheVectorsOnce() {
     QFETCH(int, N);
     QFETCH(int, design);
     OcpSettings s;
     s.dims.N = N;
-    s.design = TerminalDesign(design);
+    s.design = TerminalDesign::at(design);
     const Ocp ocp = makeOcp(s);
     const Layout L = ocp.layout();
     std::multiset<int> owned;
@@ -192,17 +159,64 @@ class TestOcpAsData : public QObject {
     QCOMPARE(h[0], 0.0);
   }
 
+  // The fourth design is a registered one (tests/terminal_penalty.cpp): chosen by its name
+  // and built with its parameter like the paper's, on both solvers.
+  void fourthDesignIsOneClass_data() {
+    QTest::addColumn<QString>("solver");
+    QTest::newRow("ipopt") << "ipopt";
+    QTest::newRow("riccati") << "riccati";
+  }
   void fourthDesignIsOneClass() {
+    QFETCH(QString, solver);
+    const TerminalDesign penalty = wmr::test::terminalPenalty();
+    QVERIFY(parseTerminalDesign("penalty") == penalty);
     Scenario sc = *findScenario("forward-90");
+    sc.design = penalty;
+    sc.extra["penalty_p"] = 200.0;
+    const Ocp ocp = makeOcp(ocpSettings(sc));
+    QVERIFY(ocp.design == penalty);
+    QCOMPARE(ocp.terminal->rows(), 0);
+    QVERIFY(ocp.terminal->curved());
+    SolverSettings settings = untimed();
+    settings.solver = *solverKind(solver.toStdString());
+    const auto withPenalty = makeController(sc, settings);
+    QVERIFY2(QString::fromStdString(withPenalty->describe()).contains("terminal penalty"), withPenalty->describe().c_str());
     sc.design = TerminalDesign::None;
-    Ocp penalised = makeOcp(ocpSettings(sc));
-    penalised.terminal = std::make_shared<TerminalPenalty>(200.0);
-    NmpcController withPenalty(penalised, untimed());
-    NmpcController without(ocpSettings(sc), untimed());
-    const ErrorState ep = finalError(withPenalty, sc), en = finalError(without, sc);
+    const auto without = makeController(sc, settings);
+    const ErrorState ep = finalError(*withPenalty, sc), en = finalError(*without, sc);
     const double dp = std::hypot(ep(0), ep(1)), dn = std::hypot(en(0), en(1));
     qInfo("final position error: penalty %.4f m, none %.4f m", dp, dn);
     QVERIFY2(dp < 0.25 * dn, qPrintable(QString("penalty %1 m, none %2 m").arg(dp).arg(dn)));
+  }
+
+  // Its weight is its parameter: a larger P pulls x_e(T) nearer the goal within the horizon.
+  void theDesignsParameterReachesItsIngredient() {
+    const ReferenceSample r{1.0, 2.0, 0.5};
+    const State x(1.5, 1.0, 0.0);
+    const auto weak = makeTerminalIngredient(wmr::test::terminalPenalty(), {{"penalty_p", 1.0}});
+    const auto strong = makeTerminalIngredient(wmr::test::terminalPenalty(), {{"penalty_p", 4.0}});
+    QVERIFY(weak->cost(x, r) > 0.0);
+    QCOMPARE(strong->cost(x, r), 4.0 * weak->cost(x, r));
+    // A value the run leaves out is the row's initial one.
+    const auto initial = makeTerminalIngredient(wmr::test::terminalPenalty());
+    QCOMPARE(initial->cost(x, r), settings::parameter("penalty_p").initial * weak->cost(x, r));
+  }
+
+  void registeringRefusesWhatIsNoDesign() {
+    const auto make = [](const ParameterValues&) { return std::make_shared<NoTerminal>(); };
+    for (const char* name : {"penalty", "equality", "compare", "Big", "", "a-b"}) {
+      bool refused = false;
+      try {
+        registerTerminalDesign({name, "", "", ""}, make);
+      } catch (const std::invalid_argument& e) {
+        refused = true;
+        qInfo("%s: %s", name, e.what());
+      }
+      QVERIFY2(refused, name);
+    }
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, registerTerminalDesign({"nofactory", "", "", ""}, {}));
+    QVERIFY(!parseTerminalDesign("nofactory"));
+    QCOMPARE(toString(terminalDesigns().back()), std::string_view("penalty"));
   }
 
   void patternAndValuesCannotDrift() {

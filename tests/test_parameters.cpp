@@ -169,7 +169,7 @@ class TestParameters : public QObject {
   // The CLI built with the row: a flag in --help (and so in the man page, made from it), a
   // run that records the value, a flag refused out of range with its range, a sweep over it.
   void newWeightOnTheCommandLine() {
-    const auto cli = [](const QStringList& args) { return test::runProgram(QStringLiteral(WMR_CLI_NEW_WEIGHT), args); };
+    const auto cli = [](const QStringList& args) { return test::runProgram(QStringLiteral(WMR_CLI_EXTENDED), args); };
     const test::Result help = cli({"run", "--help"});
     QCOMPARE(help.code, 0);
     QVERIFY2(help.out.contains("--q_test X") && help.out.contains("extra weight"), qPrintable(help.out));

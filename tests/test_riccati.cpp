@@ -129,12 +129,12 @@ class TestRiccati : public QObject {
     for (const char* s : {"forward-90", "eight"})
       for (TerminalDesign d : kDesigns)
         QTest::newRow(qPrintable(QString("%1/%2").arg(s, QString::fromUtf8(toString(d).data()))))
-            << QString(s) << int(d);
+            << QString(s) << d.index();
   }
   void riccatiEqualsDenseKkt() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
-    const Ocp ocp = ocpFor(scenario.toStdString(), TerminalDesign(design), 12);
+    const Ocp ocp = ocpFor(scenario.toStdString(), TerminalDesign::at(design), 12);
     IpmSolver solver(ocp, RiccatiOptions{});
     const RiccatiDims d = solver.dims();
     const int N = d.N, nw = 5 * N, nl = 3 * N, n = nw + nl + d.ne;
@@ -214,13 +214,13 @@ class TestRiccati : public QObject {
       for (TerminalDesign d : kDesigns)
         QTest::newRow(qPrintable(QString("%1/%2").arg(QString::fromStdString(s.name),
                                                     QString::fromUtf8(toString(d).data()))))
-            << QString::fromStdString(s.name) << int(d);
+            << QString::fromStdString(s.name) << d.index();
   }
   void agreesWithIpopt() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
     Scenario sc = *findScenario(scenario.toStdString());
-    sc.design = TerminalDesign(design);
+    sc.design = TerminalDesign::at(design);
     // Both solve to 1e-9: at Ipopt's default 1e-6 its own controls lie up to 3.5e-4 from
     // its tight solution (circle, step 0: a weakly curved direction), so agreement to 1e-6
     // is a property of the solutions, not of two stopping rules.
@@ -302,13 +302,13 @@ class TestRiccati : public QObject {
     for (const char* s : {"forward-90", "circle"})
       for (TerminalDesign d : kDesigns)
         QTest::newRow(qPrintable(QString("%1/%2").arg(s, QString::fromUtf8(toString(d).data()))))
-            << QString(s) << int(d);
+            << QString(s) << d.index();
   }
   void noAllocationAfterTheFirstSolve() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
     const Scenario sc = *findScenario(scenario.toStdString());
-    const Ocp ocp = ocpFor(sc.name, TerminalDesign(design));
+    const Ocp ocp = ocpFor(sc.name, TerminalDesign::at(design));
     const auto ref = sc.reference.make();
     IpmSolver solver(ocp, RiccatiOptions{});
     State x = sc.start.vector();
@@ -343,14 +343,14 @@ class TestRiccati : public QObject {
     for (const char* s : {"forward-90", "parallel-0", "circle"})
       for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region})
         QTest::newRow(qPrintable(QString("%1/%2").arg(s, QString::fromUtf8(toString(d).data()))))
-            << QString(s) << int(d) << 0.01;
+            << QString(s) << d.index() << 0.01;
   }
   void realTimeIterationClosesTheLoop() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
     QFETCH(double, tolerance);
     Scenario sc = *findScenario(scenario.toStdString());
-    sc.design = TerminalDesign(design);
+    sc.design = TerminalDesign::at(design);
     const auto loop = [&](bool rti) {
       RunOptions o = untimedRun();
       o.solver.solver = SolverKind::Riccati;
@@ -584,12 +584,12 @@ class TestRiccati : public QObject {
     for (const char* name : {"forward-90", "eight"})
       for (TerminalDesign d : {TerminalDesign::Equality, TerminalDesign::Region})
         QTest::newRow(qPrintable(QString("%1/%2").arg(name, QString::fromUtf8(toString(d).data(), qsizetype(toString(d).size())))))
-            << QString(name) << int(d);
+            << QString(name) << d.index();
   }
   void predictorCorrectorReachesTheSameSolutions() {
     QFETCH(QString, scenario);
     QFETCH(int, design);
-    const Ocp ocp = ocpFor(scenario.toStdString(), TerminalDesign(design));
+    const Ocp ocp = ocpFor(scenario.toStdString(), TerminalDesign::at(design));
     SolverSettings o = untimed();
     o.tolerance = kTightTolerance;
     RiccatiController monotone(ocp, o), mehrotra(ocp, o);

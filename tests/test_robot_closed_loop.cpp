@@ -21,8 +21,8 @@ class TestRobotClosedLoop : public QObject {
   void forwardParkingOverTcp_data() {
     QTest::addColumn<int>("design");
     QTest::addColumn<double>("maxPosition");
-    QTest::newRow("equality") << int(TerminalDesign::Equality) << 0.02;
-    QTest::newRow("region") << int(TerminalDesign::Region) << 0.07;
+    QTest::newRow("equality") << TerminalDesign::Equality.index() << 0.02;
+    QTest::newRow("region") << TerminalDesign::Region.index() << 0.07;
   }
   void forwardParkingOverTcp() {
     QFETCH(int, design);
@@ -33,7 +33,7 @@ class TestRobotClosedLoop : public QObject {
     emu.start();
 
     Scenario s = *findScenario("forward-90");
-    s.design = TerminalDesign(design);
+    s.design = TerminalDesign::at(design);
     s.duration = 16.0;  // real time: the robot parks in about 12 s
     auto plant = pioneer::makePioneerPlant(emu.address(), s.bounds);
     ClosedLoopRunner runner(s, *plant, untimedRun());

@@ -56,9 +56,7 @@ void applyParameters(const ParameterArgs& a, Scenario& s) {
       throw UsageError(p.flag() + " must be in " + p.range.text() +
                        (p.unit.empty() || p.integer ? "" : " " + std::string(p.unit)));
     if (p.integer && f.value != std::round(f.value)) throw UsageError(p.flag() + " must be a whole number");
-    if (!p.appliesTo(settings.scenario))
-      throw UsageError(p.flag() + ": " + std::string(p.name) + " is a parking goal's, and " +
-                       settings.scenario.name + " tracks a trajectory");
+    if (auto why = p.whyNotFor(settings.scenario)) throw UsageError(p.flag() + ": " + *why);
     // The run's size once every flag is in: a later --duration may make an earlier --dt fit.
     p.assign(settings, f.value);
   }
@@ -71,8 +69,8 @@ std::optional<TerminalDesign> designFlag(const std::string& design, bool compare
   if (compare && design == "compare") return std::nullopt;
   const auto d = parseTerminalDesign(design);
   if (!d)
-    throw UsageError("--design must be equality, region, none" + std::string(compare ? " or compare" : "") +
-                     ", got '" + design + "'");
+    throw UsageError("--design must be " + terminalDesignNames(compare ? ", " : " or ") +
+                     (compare ? " or compare" : "") + ", got '" + design + "'");
   return d;
 }
 
@@ -82,7 +80,7 @@ void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare) {
       ->required();
   if (compare)
     verb.add_option("--design", a.design,
-                    "equality, region or none (default: the scenario's);\n"
+                    terminalDesignNames() + " (default: the scenario's);\n"
                     "compare: equality and region in lock step, one step of\n"
                     "each at a time, metrics for both (not with --robot)")
         ->type_name("NAME");

@@ -52,7 +52,7 @@ study::RobustnessConfig robustnessConfig(const RobustnessArgs& a) {
   c.designs.clear();
   for (const std::string& d : a.designs) {
     const auto design = parseTerminalDesign(d);
-    if (!design) throw UsageError("--designs: equality, region or none, not '" + d + "'");
+    if (!design) throw UsageError("--designs: " + terminalDesignNames() + ", not '" + d + "'");
     c.designs.push_back(*design);
   }
   c.solvers.clear();
@@ -212,7 +212,7 @@ VerbAction defineRobustness(CLI::App& verb) {
                     ->type_name("M");
   verb.add_option("--ring", a->ring, "starts uniform in a ring of these radii around the\ngoal instead, m")
       ->type_name("IN:OUT");
-  verb.add_option("--designs", a->designs, "designs compared (default region): equality, region,\nnone")
+  verb.add_option("--designs", a->designs, "designs compared (default region): " + terminalDesignNames(", "))
       ->type_name("D,...")
       ->delimiter(',');
   verb.add_option("--solvers", a->solvers, "solvers compared (default riccati): riccati, ipopt")

@@ -398,7 +398,7 @@ VerbAction defineSweep(CLI::App& verb) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   verb.add_option("--design", a->design,
-                  "equality, region or none (default: the scenario's);\n"
+                  terminalDesignNames() + " (default: the scenario's);\n"
                   "compare: both stabilizing designs in every cell")
       ->type_name("NAME");
   verb.add_flag("--keep-admissible", a->keepAdmissible, "move alpha and beta of each cell into (17a), (17b)");

@@ -201,10 +201,7 @@ void LessonDock::applyToWindow(const lesson::LessonState& s) {
   window_->applyScenario(s.current.scenario);
   window_->simulatorPanel()->setOptions(s.current.simulator);
   const TerminalDesign d = s.current.scenario.design;
-  window_->controllerPanel()->setDesignChoice(s.compare                      ? DesignChoice::Compare
-                                              : d == TerminalDesign::Equality ? DesignChoice::Equality
-                                              : d == TerminalDesign::Region   ? DesignChoice::Region
-                                                                              : DesignChoice::None);
+  window_->controllerPanel()->setDesignChoice(s.compare ? DesignChoice::Compare : DesignChoice::of(d));
   SolverSettings o = window_->currentSolverOptions();
   o.solver = s.solver.solver;
   o.riccati.realTimeIteration = s.solver.riccati.realTimeIteration;

@@ -36,10 +36,6 @@ namespace {
 
 using wmr::widgets::DesignChoice;
 
-const std::map<std::string, DesignChoice> kDesigns = {{"compare", DesignChoice::Compare},
-                                                      {"equality", DesignChoice::Equality},
-                                                      {"region", DesignChoice::Region},
-                                                      {"none", DesignChoice::None}};
 // The speed box's entries, in its order.
 const std::vector<std::string> kSpeeds = {"1", "2", "5", "10", "max"};
 
@@ -56,9 +52,13 @@ void define(CLI::App& app, Arguments& a) {
   // A file opened from the desktop: Exec=wmr-nmpc %f (resources/linux/*.desktop).
   app.add_option("file", a.file, "a scenario file to open, as --scenario FILE (what a desktop passes)")
       ->type_name("FILE");
+  std::vector<std::string> designs{"compare"};
+  for (const wmr::TerminalDesign d : wmr::terminalDesigns()) designs.emplace_back(wmr::toString(d));
+  std::string names;
+  for (const std::string& d : designs) names += (names.empty() ? "" : "|") + d;
   app.add_option("--design", a.design, "the design(s) to run (default compare)")
-      ->type_name("compare|equality|region|none")
-      ->check(CLI::IsMember({"compare", "equality", "region", "none"}).description(""));
+      ->type_name(names)
+      ->check(CLI::IsMember(designs).description(""));
   app.add_option("--speed", a.speed, "times real time (default 1)")
       ->type_name("1|2|5|10|max")
       ->check(CLI::IsMember(kSpeeds).description(""));
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
   // scenario only, and the design stays the window's (compare, unless --design says).
   if (scenario && wmr::isCatalogueName(args.scenario)) w.applyScenario(scenario->scenario);
   else if (scenario) w.applyScenarioDocument(*scenario);
-  if (!args.design.empty()) w.controllerPanel()->setDesignChoice(kDesigns.at(args.design));
+  if (!args.design.empty()) w.controllerPanel()->setDesignChoice(*DesignChoice::parse(args.design));
   if (!args.speed.empty())
     w.setSpeedIndex(int(std::find(kSpeeds.begin(), kSpeeds.end(), args.speed) - kSpeeds.begin()));
   if (!args.ipoptOptions.empty()) {

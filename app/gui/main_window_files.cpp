@@ -124,9 +124,7 @@ void MainWindow::applyScenarioDocument(const ScenarioDocument& d) {
   const Scenario& s = d.scenario;
   SettingsUndo::Batch batch(undo_, tr("Scenario %1").arg(QString::fromStdString(s.name)));
   applyScenario(s);
-  controller_->setDesignChoice(s.design == TerminalDesign::Equality ? DesignChoice::Equality
-                               : s.design == TerminalDesign::Region ? DesignChoice::Region
-                                                                    : DesignChoice::None);
+  controller_->setDesignChoice(DesignChoice::of(s.design));
   if (d.solver) controller_->setSolverOptions(*d.solver);
   if (d.simulator) simulator_->setOptions(*d.simulator);
 }

@@ -82,7 +82,8 @@ QStringList MainWindow::robotErrors() const {
   if (robot_->connecting()) e << tr("connecting to the robot; runs wait until it answers");
   if (robot_->active() && controller_->designChoice() == DesignChoice::Compare)
     e << tr("compare mode runs two designs side by side, each on its own plant, and a robot "
-            "is one plant: pick one design (equality, region or none) in the Controller panel");
+            "is one plant: pick one design (%1) in the Controller panel")
+             .arg(QString::fromStdString(terminalDesignNames()));
   return e;
 }
 

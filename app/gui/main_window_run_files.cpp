@@ -136,10 +136,7 @@ QString MainWindow::showOpenedRun(const QStringList& paths, std::vector<OpenedRu
     const bool compare = runs.size() == 2 && runs[0].lane.description.settings.scenario.design == TerminalDesign::Equality &&
                          runs[1].lane.description.settings.scenario.design == TerminalDesign::Region;
     const TerminalDesign d = first.lane.description.settings.scenario.design;
-    controller_->setDesignChoice(compare ? DesignChoice::Compare
-                                 : d == TerminalDesign::Equality ? DesignChoice::Equality
-                                 : d == TerminalDesign::Region   ? DesignChoice::Region
-                                                                 : DesignChoice::None);
+    controller_->setDesignChoice(compare ? DesignChoice::Compare : DesignChoice::of(d));
     controller_->setSolverOptions(first.lane.description.settings.solver);
     if (first.lane.description.simulated) simulator_->setOptions(first.lane.description.settings.simulator);
   }

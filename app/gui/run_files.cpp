@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "core/scenario/catalogue.hpp"
 #include "core/scenario/limits.hpp"
@@ -119,12 +120,12 @@ Scenario settableScenario(Scenario s, QString* note) {
 
 // Colour-blind safe, and none of the live designs' blue and orange.
 QColor overlayColor(TerminalDesign d) {
-  switch (d) {
-    case TerminalDesign::Equality: return QColor(0, 158, 115);   // bluish green
-    case TerminalDesign::Region: return QColor(204, 121, 167);   // reddish purple
-    case TerminalDesign::None: return QColor(86, 180, 233);      // sky blue
-  }
-  return QColor(Qt::darkGray);
+  static const QColor palette[] = {QColor(0, 158, 115),    // bluish green
+                                   QColor(204, 121, 167),  // reddish purple
+                                   QColor(86, 180, 233),   // sky blue
+                                   QColor(213, 94, 0),     // vermillion
+                                   QColor(240, 228, 66)};  // yellow
+  return palette[std::size_t(d.index()) % std::size(palette)];
 }
 
 std::vector<widgets::RunTrace> overlayTraces(const std::vector<OpenedRun>& runs) {

@@ -124,10 +124,7 @@ void StudyDock::loadCell(int index) {
   window_->applyScenario(s.scenario);
   window_->simulatorPanel()->setOptions(s.simulator);
   auto* controller = window_->controllerPanel();
-  controller->setDesignChoice(c.compare              ? widgets::DesignChoice::Compare
-                              : shown == TerminalDesign::Equality ? widgets::DesignChoice::Equality
-                              : shown == TerminalDesign::Region   ? widgets::DesignChoice::Region
-                                                                  : widgets::DesignChoice::None);
+  controller->setDesignChoice(c.compare ? widgets::DesignChoice::Compare : widgets::DesignChoice::of(shown));
   if (hasStudy_) studySettings_.append(window_->settingsUndo()->snapshot());
   checkEarlier();
   window_->resetRun();

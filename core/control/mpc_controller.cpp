@@ -47,7 +47,7 @@ void MpcController::forgetPlan() {
 }
 
 std::string MpcController::describe() const {
-  return "NMPC, " + std::string(wmr::describe(ocp_.terminal->design())) + ", " + solver_->name();
+  return "NMPC, " + std::string(wmr::describe(ocp_.design)) + ", " + solver_->name();
 }
 
 StepResult MpcController::solve(const State& x, double t, const Reference& ref) {

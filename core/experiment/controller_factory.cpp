@@ -15,6 +15,7 @@ OcpSettings ocpSettings(const Scenario& s, int substeps) {
   o.substeps = substeps;
   o.weights = s.weights;
   o.bounds = s.bounds;
+  o.parameters = s.extra;
   return o;
 }
 

@@ -196,7 +196,7 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
   r.text("link", out.link);
   if (const std::string* d = m.find("design")) {
     out.design = parseTerminalDesign(*d);
-    if (!out.design) r.fail("design", "\"" + *d + "\" is not equality, region or none");
+    if (!out.design) r.fail("design", "\"" + *d + "\" is not a design of this build (" + terminalDesignNames() + ")");
   }
   if (const std::string* j = m.find("scenario.json")) {
     try {

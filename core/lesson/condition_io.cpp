@@ -73,7 +73,7 @@ bool hasMinimal(const Condition& c) {
 std::optional<TerminalDesign> readDesign(const json::Document& v, const std::string& path) {
   if (!v.is_string()) throw ScenarioError(path, mustBe("a string", v));
   const auto d = parseTerminalDesign(v.get<std::string>());
-  if (!d) throw ScenarioError(path, "unknown design '" + v.get<std::string>() + "' (known: equality, region, none)");
+  if (!d) throw ScenarioError(path, "unknown design '" + v.get<std::string>() + "' (known: " + terminalDesignNames(", ") + ")");
   return d;
 }
 

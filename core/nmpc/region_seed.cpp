@@ -16,7 +16,7 @@ IpoptSettings quiet(IpoptSettings ipopt) {
 RegionSeed::RegionSeed(const Ocp& ocp, const SolverOptions& options, const IpoptSettings& ipopt)
     : solver_(options, quiet(ipopt)) {
   solver_.set(startOptions(false));
-  nlp_ = new OcpNlp(ocp.with(TerminalDesign::None));
+  nlp_ = new OcpNlp(ocp.withoutTerminal());
 }
 
 std::optional<PrimalDual> RegionSeed::solve(const State& x0, const std::vector<ReferenceSample>& refs,

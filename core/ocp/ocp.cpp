@@ -3,19 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/ocp/terminal_equality.hpp"
-#include "core/ocp/terminal_region.hpp"
+#include "core/ocp/terminal_designs.hpp"
 
 namespace wmr {
-
-std::shared_ptr<const TerminalIngredient> makeTerminalIngredient(TerminalDesign d) {
-  switch (d) {
-    case TerminalDesign::Equality: return std::make_shared<TerminalEquality>();
-    case TerminalDesign::Region: return std::make_shared<TerminalRegion>();
-    case TerminalDesign::None: break;
-  }
-  return std::make_shared<NoTerminal>();
-}
 
 Ocp makeOcp(const OcpSettings& s) {
   Ocp o;
@@ -23,13 +13,15 @@ Ocp makeOcp(const OcpSettings& s) {
   o.stage.w = s.weights;
   o.model = DiscreteModel{s.dt, std::max(1, s.substeps)};
   o.bounds = s.bounds;
-  o.terminal = makeTerminalIngredient(s.design);
+  o.design = s.design;
+  o.terminal = makeTerminalIngredient(s.design, s.parameters);
   return o;
 }
 
-Ocp Ocp::with(TerminalDesign d) const {
+Ocp Ocp::withoutTerminal() const {
   Ocp o = *this;
-  o.terminal = makeTerminalIngredient(d);
+  o.design = TerminalDesign::None;
+  o.terminal = std::make_shared<NoTerminal>();
   return o;
 }
 

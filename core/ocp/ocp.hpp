@@ -22,6 +22,7 @@ struct OcpSettings {
   int substeps = 1;    // RK4 steps per interval in the continuity constraints
   Weights weights;     // Q and R of the stage cost (7)
   InputBounds bounds;  // (21)
+  ParameterValues parameters;  // the registered rows' values: a registered design's own
 };
 
 struct Ocp {
@@ -29,11 +30,12 @@ struct Ocp {
   StageCost stage;        // (7) with Q, R of (13), integrated as dt * l
   DiscreteModel model;    // x_{k+1} = x_k + RK4 increment of (1)
   InputBounds bounds;     // (21) on every u_k
+  TerminalDesign design;  // what `terminal` was made for: for the controller's name only
   std::shared_ptr<const TerminalIngredient> terminal;
 
   Layout layout() const { return Layout(dims, terminal->rows()); }
-  // The same problem with another terminal ingredient (the region design's cold-start seed).
-  Ocp with(TerminalDesign d) const;
+  // The same problem without its terminal ingredient (the region design's cold-start seed).
+  Ocp withoutTerminal() const;
 };
 
 Ocp makeOcp(const OcpSettings& s);

@@ -8,7 +8,6 @@ namespace wmr {
 
 class TerminalEquality final : public TerminalIngredient {
  public:
-  TerminalDesign design() const override { return TerminalDesign::Equality; }
   int rows() const override { return 3; }
   void bounds(double* lo, double* hi) const override;
   void constraints(const State& xN, const ReferenceSample& r, double* h) const override;

@@ -3,12 +3,12 @@
 // predicted terminal state x_N = x(t + T). The paper's two stabilizing designs are two of
 // them, the terminal equality (8)-(9) and the terminal region (18) with terminal cost (12)
 // (design (10)); a third, none, is the baseline. A solver sees rows, bounds, a cost and their
-// derivatives, never the design: a new terminal design is one new class.
+// derivatives, never the design: a new terminal design is one new class, registered with
+// its name in core/ocp/terminal_designs.hpp.
 #include <memory>
 
 #include "core/model/types.hpp"
 #include "core/ocp/triplets.hpp"
-#include "core/problem/terminal_design.hpp"
 #include "core/reference/reference.hpp"
 
 namespace wmr {
@@ -18,7 +18,6 @@ class TerminalPieces;
 class TerminalIngredient {
  public:
   virtual ~TerminalIngredient() = default;
-  virtual TerminalDesign design() const = 0;
 
   // Constraint rows on x_N, lo <= h(x_N) <= hi, with +-kNoBound for a missing side.
   static constexpr double kNoBound = 1e20;  // beyond Ipopt's nlp_upper_bound_inf
@@ -72,12 +71,9 @@ class TerminalPieces : public TerminalIngredient {
                                 const double* multipliers) const = 0;
 };
 
-std::shared_ptr<const TerminalIngredient> makeTerminalIngredient(TerminalDesign d);
-
 // None: no terminal constraint, no terminal cost.
 class NoTerminal final : public TerminalIngredient {
  public:
-  TerminalDesign design() const override { return TerminalDesign::None; }
   int rows() const override { return 0; }
   void bounds(double*, double*) const override {}
   void constraints(const State&, const ReferenceSample&, double*) const override {}

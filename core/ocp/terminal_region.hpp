@@ -23,7 +23,6 @@ class TerminalRegion final : public TerminalIngredient {
     h2 = e.ye * e.the;
   }
 
-  TerminalDesign design() const override { return TerminalDesign::Region; }
   int rows() const override { return 2; }
   void bounds(double* lo, double* hi) const override;
   void constraints(const State& xN, const ReferenceSample& r, double* h) const override;

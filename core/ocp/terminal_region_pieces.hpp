@@ -48,7 +48,6 @@ class TerminalRegionPieces final : public TerminalPieces {
   int neighbourDownhill(const State& xN, const ReferenceSample& r,
                         const double* multipliers) const override;
 
-  TerminalDesign design() const override { return TerminalDesign::Region; }
   int rows() const override { return 3; }
   void bounds(double* lo, double* hi) const override;
   void constraints(const State& xN, const ReferenceSample& r, double* h) const override;

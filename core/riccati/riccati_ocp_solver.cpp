@@ -26,7 +26,7 @@ SolveStatus mapStatus(IpmStatus s) {
 RiccatiOcpSolver::RiccatiOcpSolver(const Ocp& ocp, const RiccatiOptions& options,
                                    const RiccatiSettings& own)
     : ocp_(ocp), own_(own), solver_(std::in_place, ocp, options), previous_(solver_->dims()) {
-  if (ocp.terminal->rows() > 0) seed_.emplace(ocp.with(TerminalDesign::None), options);
+  if (ocp.terminal->rows() > 0) seed_.emplace(ocp.withoutTerminal(), options);
 }
 
 std::string RiccatiOcpSolver::name() const {

@@ -41,7 +41,7 @@ struct Scenario {
   InputBounds bounds;
   // The values of registered parameters (core/settings/parameter.hpp: a terminal design's,
   // a test's weight), by name; the built-in ones are the members above.
-  std::map<std::string, double, std::less<>> extra;
+  ParameterValues extra;
 
   double horizon() const { return N * dt; }
   int steps() const;  // closed-loop steps in `duration`

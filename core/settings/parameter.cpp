@@ -180,8 +180,7 @@ std::optional<std::string> Parameter::apply(RunSettings& s, double v) const {
     return std::string(name) + " = " + messageNumber(v) + " is outside " + range.text() +
            (unit.empty() ? "" : " " + std::string(unit));
   if (integer && v != std::round(v)) return std::string(name) + " takes whole numbers, not " + messageNumber(v);
-  if (!appliesTo(s.scenario))
-    return std::string(name) + " is a parking goal's, and " + s.scenario.name + " tracks a trajectory";
+  if (auto why = whyNotFor(s.scenario)) return why;
   const double before = value(s);
   assign(s, v);
   if (sizesRun)
@@ -230,8 +229,13 @@ const Parameter& registerParameter(Parameter p) {
   return table().back();
 }
 
-bool Parameter::appliesTo(const Scenario& s) const {
-  return section != Section::Goal || s.reference.kind == ReferenceKind::Parking;
+std::optional<std::string> Parameter::whyNotFor(const Scenario& s) const {
+  if (section == Section::Goal && s.reference.kind != ReferenceKind::Parking)
+    return std::string(name) + " is a parking goal's, and " + s.name + " tracks a trajectory";
+  if (design && s.design != *design)
+    return std::string(name) + " is the " + std::string(toString(*design)) + " design's, and the run's design is " +
+           std::string(toString(s.design));
+  return std::nullopt;
 }
 
 const Parameter& parameter(std::string_view name) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/problem/terminal_design.hpp"
 #include "core/scenario/limits.hpp"
 
 namespace wmr {
@@ -44,6 +45,9 @@ struct Parameter {
   std::string_view label{};   // an axis's label when "name (unit)" is not the right one
   std::string_view alias{};   // an older name that flags and studies still accept ("goal_x")
   bool sizesRun = false;      // enters the size of a run (limits::runSizeError): dt, N, duration
+  // A terminal design's own parameter: it applies, is written and logged, and its field is
+  // shown, only where a run uses that design (core/ocp/terminal_designs.hpp).
+  std::optional<TerminalDesign> design{};
 
   // The file member and the log key: "controller.q11", "start.x", "duration".
   std::string path() const;
@@ -53,8 +57,12 @@ struct Parameter {
   std::string axisLabel() const;
   // A member of scenario files and logs (the Simulator rows are not).
   bool inFile() const { return section != Section::Simulator; }
-  // Whether the scenario has this quantity: a parking goal's coordinates are not a trajectory's.
-  bool appliesTo(const Scenario& s) const;
+  // Whether the scenario has this quantity: a parking goal's coordinates are not a
+  // trajectory's, and a design's parameter is not another design's.
+  bool appliesTo(const Scenario& s) const { return !whyNotFor(s); }
+  // Why it does not, in words that name the row ("x_r is a parking goal's, and eight tracks
+  // a trajectory"); nothing where it does.
+  std::optional<std::string> whyNotFor(const Scenario& s) const;
 
   double value(const RunSettings& s) const;
   // Sets v as it is: for a reader that has checked it against `range` already.

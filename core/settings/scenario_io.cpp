@@ -104,6 +104,10 @@ void readSection(Reader& r, settings::Section section, Scenario& s, bool weights
   rs.scenario = std::move(s);
   for (const settings::Parameter& p : settings::parameters()) {
     if (p.section != section) continue;
+    if (auto why = p.whyNotFor(rs.scenario)) {  // another design's parameter
+      if (r.optional(p.fileKey())) throw ScenarioError(r.field(p.fileKey()), *why);
+      continue;
+    }
     if (weightsInArrays && isWeight(p.name)) {
       if (r.optional(p.fileKey()))
         throw ScenarioError(r.field(p.fileKey()), "the weights are given twice, here and in Q and R");
@@ -121,7 +125,7 @@ json::Ordered writeSection(settings::Section section, const Scenario& s) {
   rs.scenario = s;
   json::Ordered o = json::Ordered::object();
   for (const settings::Parameter& p : settings::parameters()) {
-    if (p.section != section) continue;
+    if (p.section != section || !p.appliesTo(s)) continue;
     if (p.integer) o[p.fileKey()] = std::llround(p.value(rs));
     else o[p.fileKey()] = p.value(rs);
   }
@@ -182,7 +186,7 @@ Scenario scenarioFromDocument(const json::Document& doc, const std::vector<std::
     const auto d = parseTerminalDesign(design);
     if (!d)
       throw ScenarioError("controller.design",
-                          "unknown design \"" + design + "\" (expected equality, region or none)");
+                          "unknown design \"" + design + "\" (expected " + terminalDesignNames() + ")");
     s.design = *d;
     // Version 1 (and a hand-written file that names no version) may hold Q and R as arrays;
     // Q and R must be positive definite (paper, after (7)).

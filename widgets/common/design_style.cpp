@@ -2,30 +2,23 @@
 
 #include "widgets/common/view_style.hpp"
 
+#include <iterator>
+
 namespace wmr::widgets {
 
+// Colour-blind safe (Okabe and Ito): blue and orange for the two designs the paper compares,
+// then the rest of the palette for the baseline and the registered designs, in turn.
 static QColor baseColor(TerminalDesign d) {
-  switch (d) {
-    case TerminalDesign::Equality: return QColor(0, 114, 178);
-    case TerminalDesign::Region: return QColor(230, 120, 0);
-    case TerminalDesign::None: return QColor(120, 80, 160);
-  }
-  return QColor(Qt::black);
+  static const QColor palette[] = {QColor(0, 114, 178), QColor(230, 120, 0), QColor(120, 80, 160),
+                                   QColor(0, 158, 115), QColor(204, 121, 167), QColor(86, 180, 233)};
+  return palette[std::size_t(d.index()) % std::size(palette)];
 }
 
-// Colour-blind safe pair (blue / orange) for the two designs the paper compares, darker
-// in presentation mode.
+// Darker in presentation mode.
 QColor designColor(TerminalDesign d) { return Theme::instance().color(baseColor(d)); }
 
 QString designLabel(TerminalDesign d) { return QString::fromUtf8(toString(d).data()); }
 
-QString designTitle(TerminalDesign d) {
-  switch (d) {
-    case TerminalDesign::Equality: return QStringLiteral("equality (8)-(9)");
-    case TerminalDesign::Region: return QStringLiteral("region (10),(12),(18)");
-    case TerminalDesign::None: return QStringLiteral("no terminal ingredient");
-  }
-  return {};
-}
+QString designTitle(TerminalDesign d) { return QString::fromStdString(info(d).legend); }
 
 }  // namespace wmr::widgets

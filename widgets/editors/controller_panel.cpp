@@ -10,6 +10,7 @@
 #include <QLineEdit>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "core/settings/parameter.hpp"
 #include "core/settings/run_settings.hpp"
@@ -18,28 +19,7 @@
 
 namespace wmr::widgets {
 
-std::vector<TerminalDesign> designsOf(DesignChoice c) {
-  switch (c) {
-    case DesignChoice::Compare: return {TerminalDesign::Equality, TerminalDesign::Region};
-    case DesignChoice::Equality: return {TerminalDesign::Equality};
-    case DesignChoice::Region: return {TerminalDesign::Region};
-    case DesignChoice::None: return {TerminalDesign::None};
-  }
-  return {TerminalDesign::Equality};
-}
-
 namespace {
-enum RuleKind { kPositive, kNonNegative, kAny, kCount };
-
-// The solver's fields take their ranges from core's limits too, so that everything the panel
-// accepts can be saved and loaded again (the parameters' fields from the table, parameter()).
-std::optional<NumberRule> limitOf(const QString& name, const QString& why) {
-  if (name == "timeLimitMs") return NumberRule::within(limits::kTimeLimit, why, false, 1000.0);
-  if (name == "tolerance") return NumberRule::within(limits::kTolerance, why);
-  if (name == "maxIterations") return NumberRule::within(limits::kIterations, why, true);
-  return std::nullopt;
-}
-
 // The equation a parameter's field belongs to, named in its errors.
 QString whyOf(const settings::Parameter& p) {
   if (p.section == settings::Section::Bounds) return ControllerPanel::tr("input bounds (21)");
@@ -51,24 +31,7 @@ QString whyOf(const settings::Parameter& p) {
 
 QString text(std::string_view v) { return QString::fromUtf8(v.data(), int(v.size())); }
 
-NumberRule ruleOf(int kind, const QString& why) {
-  switch (kind) {
-    case kPositive: return NumberRule::positive(why);
-    case kNonNegative: return NumberRule::nonNegative(why);
-    case kCount: return NumberRule::integerAtLeast(1, why);
-    default: return NumberRule::any();
-  }
-}
 }  // namespace
-
-NumberField* ControllerPanel::add(const QString& name, int ruleKind, const QString& help) {
-  auto* f = new NumberField(name, limitOf(name, {}).value_or(ruleOf(ruleKind, {})));
-  f->setHelp(help);
-  fields_[name] = f;
-  inOrder_.push_back(f);
-  connect(f, &NumberField::edited, this, &ControllerPanel::onEdited);
-  return f;
-}
 
 NumberField* ControllerPanel::parameter(const char* name) { return parameter(settings::parameter(name)); }
 
@@ -90,11 +53,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
 
   design_ = new QComboBox;
   design_->setObjectName("design");
-  design_->addItem(tr("Compare equality and region"), int(DesignChoice::Compare));
-  design_->addItem(tr("Terminal equality (8)-(9)"), int(DesignChoice::Equality));
-  design_->addItem(tr("Terminal region + terminal cost (10), (12), (18)"),
-                   int(DesignChoice::Region));
-  design_->addItem(tr("No terminal ingredient (baseline)"), int(DesignChoice::None));
+  design_->addItem(tr("Compare equality and region"), DesignChoice::Compare.key());
+  // The designs' words are core's, so that a registered design is listed as it registered.
+  for (const TerminalDesign d : terminalDesigns())
+    design_->addItem(QString::fromStdString(info(d).label), DesignChoice::of(d).key());
   design_->setToolTip(tr("Terminal ingredient of the optimal control problem (7).\n"
                          "Equality: x_e(t+T) = 0, (8)-(9). Region: terminal cost (12) and "
                          "terminal region (18), (10).\nCompare runs the two stabilizing "
@@ -136,100 +98,26 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   bdForm->addRow(tr("omega (rad/s)"), row({parameter("omega_min"), parameter("omega_max")}));
   top->addWidget(bd);
 
-  // Every other parameter of the controller or the bounds in the table (a registered one: a
-  // terminal design's, a new weight) gets its field here, without an edit to this panel.
-  QGroupBox* more = nullptr;
-  QFormLayout* moreForm = nullptr;
+  // Every other parameter of the controller or the bounds in the table gets its field here,
+  // without an edit to this panel: a registered weight under "More parameters", a terminal
+  // design's own in a group of that design's, shown while the design is chosen.
+  std::map<int, QGroupBox*> groups;  // by the design's index; -1 for "More parameters"
   for (const settings::Parameter& p : settings::parameters()) {
     const bool panels = p.section == settings::Section::Controller || p.section == settings::Section::Bounds;
     if (!panels || field(text(p.name))) continue;
-    if (!more) {
-      more = new QGroupBox(tr("More parameters"));
-      more->setObjectName("moreParameters");
-      moreForm = new QFormLayout(more);
+    const int key = p.design ? p.design->index() : -1;
+    QGroupBox*& group = groups[key];
+    if (!group) {
+      group = new QGroupBox(p.design ? QString::fromStdString(info(*p.design).label) : tr("More parameters"));
+      group->setObjectName(p.design ? "designParameters-" + text(toString(*p.design)) : QStringLiteral("moreParameters"));
+      new QFormLayout(group);
+      top->addWidget(group);
+      if (p.design) designGroups_.emplace_back(*p.design, group);
     }
-    moreForm->addRow(QString::fromStdString(p.axisLabel()), parameter(p));
+    static_cast<QFormLayout*>(group->layout())->addRow(QString::fromStdString(p.axisLabel()), parameter(p));
   }
-  if (more) top->addWidget(more);
 
-  auto* sv = new QGroupBox(tr("Solver"));
-  auto* svForm = new QFormLayout(sv);
-  solver_ = new QComboBox;
-  solver_->setObjectName("solver");
-  // The names are core's (kSolverNames); the words are the panel's.
-  for (const auto& [kind, name] : kSolverNames)
-    solver_->addItem(kind == SolverKind::Ipopt ? tr("Ipopt (the reference)") : tr("Riccati interior point (structured)"),
-                     QString::fromUtf8(name.data(), int(name.size())));
-  solver_->setToolTip(
-      tr("Ipopt: the general NLP solver, with the app's own KKT solve (the reference).\n"
-         "Riccati: the interior point method that knows the stage structure of (7); each Newton "
-         "step is one backward Riccati recursion over the N stages, a few per cent of Ipopt's "
-         "time per step and fewer failed steps: the default (docs/performance.md). The KKT "
-         "choice and an Ipopt options file apply to Ipopt only."));
-  connect(solver_, &QComboBox::currentIndexChanged, this, [this] {
-    updateSolverFields();
-    onEdited();
-  });
-  svForm->addRow(tr("solver"), solver_);
-  rti_ = new QCheckBox(tr("real-time iteration (RTI)"));
-  rti_->setObjectName("rti");
-  rti_->setToolTip(
-      tr("Riccati only. Diehl's real-time iteration: instead of solving (7) to the tolerance at "
-         "every sample, take one Newton step from the shifted plan. The step is prepared right "
-         "after the previous control (derivatives and the Riccati factorisation at the "
-         "predicted state); the measurement then costs only a forward sweep. A bounded, small "
-         "time per step, for a plan that is not converged: it converges over the samples while "
-         "the robot moves. The first step, and the one after a failure, are converged "
-         "solves."));
-  connect(rti_, &QCheckBox::toggled, this, &ControllerPanel::onEdited);
-  svForm->addRow(QString(), rti_);
-  svForm->addRow(tr("tolerance"),
-                 row({add("tolerance", kPositive,
-                          tr("Ipopt's convergence tolerance `tol` for the NLP of (7).")),
-                      new QLabel(tr("max iter")),
-                      add("maxIterations", kCount, tr("Ipopt's iteration limit `max_iter` per solve."))}));
-  linearSolver_ = new QComboBox;
-  linearSolver_->setObjectName("linearSolver");
-  linearSolver_->addItem(tr("LDL'"), QStringLiteral("ldl"));
-  linearSolver_->addItem(tr("MUMPS"), QStringLiteral("mumps"));
-  linearSolver_->setToolTip(
-      tr("The linear solver of Ipopt's KKT systems. LDL' (the default) orders the multiplier of each "
-         "constraint after the states and controls it couples, keeps the analysis between "
-         "solves and is two to four times as fast; MUMPS is Debian's general sparse solver. Both "
-         "give the same steps (docs/performance.md)."));
-  connect(linearSolver_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
-  svForm->addRow(tr("limit (ms)"),
-                 row({add("timeLimitMs", kNonNegative,
-                          tr("Wall-clock limit per solve, checked at every iteration; a solve "
-                             "cut short falls back to the previous plan. 0 (the default): none on "
-                             "the simulator, so that a run gives the same control on every "
-                             "machine; 80 % of dt on a robot. A limit set here applies to every "
-                             "run, and its results then depend on the machine.")),
-                      new QLabel(tr("KKT")), linearSolver_}));
-  ipoptOptionsFile_ = new QLineEdit;
-  ipoptOptionsFile_->setObjectName("ipoptOptionsFile");
-  // Empty means no file of the user's: only the app's own Ipopt options apply.
-  ipoptOptionsFile_->setPlaceholderText(tr("none (the app's own options)"));
-  ipoptOptionsFile_->setClearButtonEnabled(true);
-  ipoptOptionsFile_->setToolTip(
-      tr("An Ipopt options file, one \"name value\" pair per line ('#' starts a comment), "
-         "applied over the app's own options. Unknown options and refused values are "
-         "reported with their line before a run starts. An ipopt.opt in the working "
-         "directory is never read."));
-  connect(ipoptOptionsFile_, &QLineEdit::textChanged, this, &ControllerPanel::onEdited);
-  auto* browse = new QToolButton;
-  ipoptBrowse_ = browse;
-  browse->setObjectName("ipoptOptionsBrowse");
-  browse->setText(QStringLiteral("…"));
-  browse->setToolTip(tr("Choose an Ipopt options file"));
-  connect(browse, &QToolButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Ipopt options file"),
-                                                   ipoptOptionsFile_->text(),
-                                                   tr("Ipopt options (*.opt);;All files (*)"));
-    if (!f.isEmpty()) ipoptOptionsFile_->setText(f);
-  });
-  svForm->addRow(tr("options file"), row({ipoptOptionsFile_, browse}));
-  top->addWidget(sv);
+  top->addWidget(solverGroup());
 
   runNote_ = new QLabel;
   runNote_->setObjectName("pausedNote");
@@ -249,18 +137,6 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   setSolverOptions(SolverSettings{});
 }
 
-// Ipopt's own settings wait, greyed, while the structured solver is chosen; the real-time
-// iteration is the structured solver's alone, so Ipopt unticks it: a greyed tick would read
-// as in effect.
-void ControllerPanel::updateSolverFields() {
-  const bool ipopt = solver_->currentData().toString() == QStringLiteral("ipopt");
-  linearSolver_->setEnabled(ipopt);
-  if (ipopt) rti_->setChecked(false);
-  rti_->setEnabled(!ipopt);
-  ipoptOptionsFile_->setEnabled(ipopt);
-  if (ipoptBrowse_) ipoptBrowse_->setEnabled(ipopt);
-}
-
 NumberField* ControllerPanel::field(const QString& name) const {
   const auto it = fields_.find(name);
   return it == fields_.end() ? nullptr : it->second;
@@ -275,50 +151,26 @@ void ControllerPanel::setScenario(const Scenario& s) {
   onEdited();
 }
 
-void ControllerPanel::setSolverOptions(const SolverSettings& o) {
-  loading_ = true;
-  field("tolerance")->setValue(o.tolerance);
-  field("maxIterations")->setValue(o.maxIterations);
-  field("timeLimitMs")->setValue(o.timeLimit * 1000.0);
-  const int solver = linearSolver_->findData(QString::fromStdString(o.ipopt.linearSolver));
-  linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
-  const std::string_view name = toString(o.solver);
-  const int method = solver_->findData(QString::fromUtf8(name.data(), int(name.size())));
-  solver_->setCurrentIndex(method < 0 ? 0 : method);
-  rti_->setChecked(o.riccati.realTimeIteration);
-  updateSolverFields();
-  ipoptOptionsFile_->setText(QString::fromStdString(o.ipopt.optionsFile));
-  loading_ = false;
-  onEdited();
-}
-
 void ControllerPanel::applyTo(Scenario& s) const {
   RunSettings settings;
   settings.scenario = std::move(s);
+  settings.scenario.design = designChoice().designs().front();
   for (const auto& [p, f] : parameters_)
-    if (auto v = f->value()) p->assign(settings, *v);  // the field checked it against p's range
+    if (inEffect(*p))
+      if (auto v = f->value()) p->assign(settings, *v);  // the field checked it against p's range
   s = std::move(settings.scenario);
-  const auto designs = designsOf(designChoice());
-  s.design = designs.front();
 }
 
-void ControllerPanel::applyTo(SolverSettings& o) const {
-  if (auto v = field("tolerance")->value()) o.tolerance = *v;
-  if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
-  if (auto v = field("timeLimitMs")->value()) o.timeLimit = *v / 1000.0;
-  o.ipopt.linearSolver = linearSolver_->currentData().toString().toStdString();
-  o.solver = solverKind(solver_->currentData().toString().toStdString()).value_or(SolverKind::Riccati);
-  o.riccati.realTimeIteration = o.solver == SolverKind::Riccati && rti_->isChecked();
-  o.ipopt.optionsFile = ipoptOptionsFile_->text().trimmed().toStdString();
+// A design's own parameter is in effect while one of the chosen lanes runs that design.
+bool ControllerPanel::inEffect(const settings::Parameter& p) const {
+  if (!p.design) return true;
+  const auto designs = designChoice().designs();
+  return std::find(designs.begin(), designs.end(), *p.design) != designs.end();
 }
 
-DesignChoice ControllerPanel::designChoice() const {
-  return DesignChoice(design_->currentData().toInt());
-}
+DesignChoice ControllerPanel::designChoice() const { return DesignChoice::fromKey(design_->currentData().toInt()); }
 
-void ControllerPanel::setDesignChoice(DesignChoice c) {
-  design_->setCurrentIndex(design_->findData(int(c)));
-}
+void ControllerPanel::setDesignChoice(DesignChoice c) { design_->setCurrentIndex(design_->findData(c.key())); }
 
 void ControllerPanel::setAlpha(double a) {
   field("alpha")->setValue(a);
@@ -347,6 +199,10 @@ void ControllerPanel::crossCheck() {
 
 void ControllerPanel::onEdited() {
   if (loading_) return;
+  for (const auto& [design, group] : designGroups_) {
+    const auto designs = designChoice().designs();
+    group->setVisible(std::find(designs.begin(), designs.end(), design) != designs.end());
+  }
   crossCheck();
   const auto dt = field("dt")->value();
   const auto n = field("N")->value();
@@ -388,8 +244,10 @@ QString ControllerPanel::pausedDesignError() const {
 
 QStringList ControllerPanel::errors() const {
   QStringList out;
-  for (const NumberField* f : inOrder_)
-    if (!f->valid()) out << f->error();
+  for (const NumberField* f : inOrder_) {
+    const auto row = std::find_if(parameters_.begin(), parameters_.end(), [f](const auto& pf) { return pf.second == f; });
+    if (!f->valid() && (row == parameters_.end() || inEffect(*row->first))) out << f->error();
+  }
   return out;
 }
 

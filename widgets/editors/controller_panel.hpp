@@ -11,10 +11,12 @@
 
 #include "core/settings/solver_settings.hpp"
 #include "core/scenario/scenario.hpp"
+#include "widgets/editors/design_choice.hpp"
 
 class QCheckBox;
 class QComboBox;
 class QLineEdit;
+class QGroupBox;
 class QLabel;
 
 namespace wmr::settings {
@@ -24,10 +26,6 @@ struct Parameter;
 namespace wmr::widgets {
 
 class NumberField;
-
-// What the Run button runs: one design, or the two stabilizing designs side by side.
-enum class DesignChoice { Compare, Equality, Region, None };
-std::vector<TerminalDesign> designsOf(DesignChoice c);
 
 // What a run leaves editable in the panel: everything before and after it, nothing while it
 // runs, and while it is paused what takes effect from its next step (a new controller:
@@ -73,6 +71,8 @@ class ControllerPanel : public QWidget {
   // The field of a row of the table of parameters (core/settings/parameter.hpp).
   NumberField* parameter(const settings::Parameter& p);
   NumberField* parameter(const char* name);
+  QGroupBox* solverGroup();
+  bool inEffect(const settings::Parameter& p) const;
   void crossCheck();
   void onEdited();
 
@@ -92,6 +92,8 @@ class ControllerPanel : public QWidget {
   std::vector<NumberField*> inOrder_;
   // The parameters' fields, bound to their rows: setScenario() and applyTo() go through them.
   std::vector<std::pair<const settings::Parameter*, NumberField*>> parameters_;  // as laid out: the order errors() reports them in
+  // A terminal design's own parameters, shown while it is chosen.
+  std::vector<std::pair<TerminalDesign, QGroupBox*>> designGroups_;
   bool loading_ = false;
 };
 

@@ -5,6 +5,7 @@
 #include <qcustomplot.h>
 
 #include <cmath>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 
@@ -14,16 +15,12 @@ namespace {
 
 const QColor kDesignColour[] = {QColor(25, 118, 210), QColor(211, 47, 47), QColor(110, 110, 110)};
 
-QColor colourOf(TerminalDesign d) { return kDesignColour[static_cast<int>(d)]; }
-
-QString designLabel(TerminalDesign d) {
-  switch (d) {
-    case TerminalDesign::Equality: return "terminal equality (8)";
-    case TerminalDesign::Region: return "terminal region (18) + cost (12)";
-    case TerminalDesign::None: return "no terminal ingredient";
-  }
-  return {};
+// The paper's two designs and the baseline in its colours; a registered design in grey.
+QColor colourOf(TerminalDesign d) {
+  return d.index() < int(std::size(kDesignColour)) ? kDesignColour[d.index()] : QColor(60, 60, 60);
 }
+
+QString designLabel(TerminalDesign d) { return QString::fromStdString(info(d).legend); }
 
 // A plot with rows x cols axis rects, each with a title.
 struct Grid {

@@ -51,7 +51,8 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent) {
 
   design_ = new QComboBox;
   design_->setObjectName("studyDesign");
-  for (const char* d : {"equality", "region", "none", "compare"}) design_->addItem(d);
+  for (const TerminalDesign d : terminalDesigns()) design_->addItem(qs(toString(d)));
+  design_->addItem("compare");
   design_->setCurrentIndex(1);
   form->addRow(tr("Design"), design_);
 
