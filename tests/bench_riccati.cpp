@@ -37,7 +37,7 @@ Figures run(Scenario sc, const std::string& solver, int repeat, bool smoothRows 
   long iters = 0;
   for (int rep = 0; rep < repeat; ++rep) {
     Simulator plant;
-    RunOptions o;
+    RunSettings o{.scenario = sc};
     o.solver.solver = *solverKind(solver);
     o.solver.timeLimit = 0.0;  // the default: measure, do not cut
     std::unique_ptr<Controller> c = makeController(sc, o.solver, o.substeps);
@@ -47,8 +47,8 @@ Figures run(Scenario sc, const std::string& solver, int repeat, bool smoothRows 
       rc->setRiccatiOptions(ro);
     }
     std::vector<RunLane> lanes;
-    lanes.emplace_back(sc, plant, std::move(c));
-    ClosedLoopRunner runner(std::move(lanes), o);
+    lanes.emplace_back(o, plant, std::move(c));
+    ClosedLoopRunner runner(std::move(lanes));
     runner.run();
     for (const StepRecord& r : runner.records()) {
       ++f.steps;

@@ -86,7 +86,7 @@ inline LinkFigures runOnLink(const std::string& scenario, TerminalDesign design,
   options.link.poseAge = parts.age;
   options.link.delay = parts.delay ? parts.delaySeconds : 0.0;
   options.link.roundCommands = parts.round;
-  ClosedLoopRunner runner(s, *plant, options);
+  ClosedLoopRunner runner(RunSettings{.scenario = s}, *plant, options);
   const RunOutcome out = runner.run();
   return figuresOf(runner.records(), out, settledAfter);
 }

@@ -53,9 +53,9 @@ class TestCatalogueMatrix : public QObject {
 
     // The closed loop on the default KKT solver.
     Simulator plant;
-    RunOptions options = untimedRun();
-    options.solver.ipopt.linearSolver = reference;
-    ClosedLoopRunner runner(sc, plant, options);
+    RunSettings settings = untimedRun(sc);
+    settings.solver.ipopt.linearSolver = reference;
+    ClosedLoopRunner runner(settings, plant);
     const RunOutcome out = runner.run();
     QCOMPARE(int(out.end), int(RunEnd::Completed));
     QCOMPARE(out.steps, sc.steps());

@@ -29,7 +29,7 @@ Run runScenario(const std::string& name, TerminalDesign d) {
   Scenario s = *findScenario(name);
   s.design = d;
   Simulator sim;
-  ClosedLoopRunner runner(s, sim, untimedRun());
+  ClosedLoopRunner runner(untimedRun(s), sim);
   Run r;
   r.out = runner.run();
   r.records = runner.records();
@@ -144,7 +144,7 @@ class TestClosedLoop : public QObject {
     o.noise = true;
     o.seed = 7;
     Simulator sim(o);
-    ClosedLoopRunner runner(s, sim, untimedRun());
+    ClosedLoopRunner runner(untimedRun(s), sim);
     const RunOutcome out = runner.run();
     const RunMetrics m = computeMetrics(s, runner.records(), out);
     QCOMPARE(int(out.end), int(RunEnd::Completed));
@@ -180,7 +180,7 @@ class TestClosedLoop : public QObject {
     s.design = TerminalDesign::Equality;
     s.start = Pose{x0, y0, theta0};
     Simulator sim;
-    ClosedLoopRunner runner(s, sim, untimedRun());
+    ClosedLoopRunner runner(untimedRun(s), sim);
     const RunOutcome out = runner.run();
     const RunMetrics m = computeMetrics(s, runner.records(), out);
     QCOMPARE(m.failures, 0);
@@ -190,7 +190,7 @@ class TestClosedLoop : public QObject {
   void csvLogReadsBack() {
     Scenario s = *findScenario("forward-180");
     Simulator sim;
-    ClosedLoopRunner runner(s, sim, untimedRun());
+    ClosedLoopRunner runner(untimedRun(s), sim);
     const RunOutcome out = runner.run();
     const RunMetrics m = computeMetrics(s, runner.records(), out);
     QTemporaryDir dir;
@@ -224,8 +224,8 @@ class TestClosedLoop : public QObject {
     s.duration = 30 * s.dt;
     Simulator sim;
     std::vector<RunLane> lanes;
-    lanes.emplace_back(s, sim, std::make_unique<LawlessController>());
-    ClosedLoopRunner runner(std::move(lanes), untimedRun());
+    lanes.emplace_back(untimedRun(s), sim, std::make_unique<LawlessController>());
+    ClosedLoopRunner runner(std::move(lanes));
     const RunOutcome out = runner.run();
     QCOMPARE(out.steps, 30);
     const InputBounds& b = s.bounds;

@@ -40,12 +40,13 @@ Recorded record(TerminalDesign d) {
   r.sim.noise = r.sim.actuationDelay = r.sim.accelerationLimits = r.sim.slip = r.sim.quantization = true;
   r.sim.seed = 7;
   r.sim.substeps = 13;
-  RunOptions ro = testing::untimedRun();
-  ro.solver.tolerance = 2.5e-7;
-  ro.solver.maxIterations = 77;
-  r.solver = ro.solver;
+  RunSettings settings = testing::untimedRun(r.scenario);
+  settings.solver.tolerance = 2.5e-7;
+  settings.solver.maxIterations = 77;
+  settings.simulator = r.sim;
+  r.solver = settings.solver;
   Simulator plant(r.sim);
-  ClosedLoopRunner runner(r.scenario, plant, ro);
+  ClosedLoopRunner runner(settings, plant);
   r.outcome = runner.run();
   r.records = runner.records();
   return r;
@@ -301,7 +302,7 @@ class TestCsvLog : public QObject {
     s.N = 2;
     s.duration = 3.0;
     Simulator plant;
-    ClosedLoopRunner runner(s, plant, testing::untimedRun());
+    ClosedLoopRunner runner(testing::untimedRun(s), plant);
     runner.run();
     const std::vector<StepRecord> recs = runner.records();
     QVERIFY(!recs.empty());

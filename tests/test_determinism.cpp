@@ -67,9 +67,9 @@ struct Result {
   RunOutcome outcome;
 };
 
-Result run(const Scenario& s, const RunOptions& o) {
+Result run(const Scenario& s, const SolverSettings& o) {
   Simulator sim;
-  ClosedLoopRunner runner(s, sim, o);
+  ClosedLoopRunner runner(RunSettings{.scenario = s, .solver = o}, sim);
   Result r;
   r.outcome = runner.run();
   r.log = logWithoutTimes(runner.records());
@@ -129,9 +129,9 @@ class TestDeterminism : public QObject {
     QFETCH(double, dt);
     QFETCH(int, steps);
     const Scenario s = scenario(name.toStdString(), TerminalDesign::at(design), dt, steps);
-    RunOptions o;  // as `run` without --paced, and the app on the simulator
-    o.solver.solver = *solverKind(solver.toStdString());
-    QVERIFY(!o.solver.dependsOnMachine());
+    SolverSettings o;  // as `run` without --paced, and the app on the simulator
+    o.solver = *solverKind(solver.toStdString());
+    QVERIFY(!o.dependsOnMachine());
     const Result quiet = run(s, o);
     Result loaded;
     {

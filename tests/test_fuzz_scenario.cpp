@@ -138,9 +138,9 @@ class TestFuzzScenario : public QObject {
         ++loopsRun;
         s.duration = std::min(s.duration, 3 * s.dt);
         Simulator sim;
-        RunOptions ro;
-        ro.solver.maxIterations = 30;
-        ClosedLoopRunner runner(s, sim, ro);
+        RunSettings settings{.scenario = s};
+        settings.solver.maxIterations = 30;
+        ClosedLoopRunner runner(settings, sim);
         runner.run();
         for (const StepRecord& r : runner.records())
           QVERIFY2(r.u.allFinite() && s.bounds.contains(r.u),

@@ -313,12 +313,12 @@ class TestGuiRun : public QObject {
     s.dt = 0.001;
     s.duration = kSteps * s.dt;
     s.N = 10;
-    RunOptions o;
-    o.solver.solver = SolverKind::Riccati;
-    o.solver.riccati.realTimeIteration = true;
+    RunSettings settings{.scenario = s};
+    settings.solver.solver = SolverKind::Riccati;
+    settings.solver.riccati.realTimeIteration = true;
     RunSession session;
     QSignalSpy done(&session, &RunSession::finished);
-    session.start({s}, o, gui::PlantSpec{});
+    session.start({settings}, RunOptions{}, gui::PlantSpec{});
     QTRY_VERIFY_WITH_TIMEOUT(session.traces().traces[0].size() > 0, 30000);
     // The GUI thread is busy elsewhere (no events) until the runner has filled the queue,
     // however long that takes on this machine, and for a second more: the runner must wait.

@@ -36,9 +36,9 @@ Run runOn(const std::string& name, TerminalDesign d, SimulatorOptions so, LinkOp
   s.design = d;
   if (duration > 0.0) s.duration = duration;
   Simulator sim(so);
-  RunOptions o = untimedRun();
+  RunOptions o;
   o.link = link;
-  ClosedLoopRunner runner(s, sim, o);
+  ClosedLoopRunner runner(untimedRun(s), sim, o);
   Run r;
   r.out = runner.run();
   r.records = runner.records();

@@ -54,9 +54,10 @@ QString firstDifference(const std::vector<StepRecord>& a, const std::vector<Step
   return {};
 }
 
-std::vector<StepRecord> alone(const Scenario& s, const RunOptions& ro) {
+std::vector<StepRecord> alone(const Scenario& s, const RunOptions& ro = {},
+                              const SolverSettings& solver = wmr::testing::untimed()) {
   Simulator sim;
-  ClosedLoopRunner runner(s, sim, ro);
+  ClosedLoopRunner runner(untimedRun(s, solver), sim, ro);
   const RunOutcome out = runner.run();
   if (out.end != RunEnd::Completed) qWarning("alone: %s", out.message.c_str());
   return runner.records();
@@ -79,17 +80,18 @@ class TestLockstep : public QObject {
   void lanesEqualSingleRuns() {
     QFETCH(QString, linearSolver);
     QFETCH(bool, parallelLanes);
-    RunOptions ro = untimedRun();
-    ro.solver.ipopt.linearSolver = linearSolver.toStdString();
+    RunOptions ro;
+    SolverSettings solver;
+    solver.ipopt.linearSolver = linearSolver.toStdString();
     ro.parallelLanes = parallelLanes;
     const std::vector<Scenario> scenarios = compareLanes("forward-90");
 
     Simulator a, b;
     std::vector<RunLane> lanes;
-    lanes.emplace_back(scenarios[0], a);
-    lanes.emplace_back(scenarios[1], b);
+    lanes.emplace_back(untimedRun(scenarios[0], solver), a);
+    lanes.emplace_back(untimedRun(scenarios[1], solver), b);
     ClosedLoopRunner runner(std::move(lanes), ro);
-    QCOMPARE(runner.solvesInParallel(), parallelLanes && ro.solver.solvesInParallel());
+    QCOMPARE(runner.solvesInParallel(), parallelLanes && solver.solvesInParallel());
     Log log(2);
     runner.addObserver(&log);
     const std::vector<RunOutcome> outs = runner.runAll();
@@ -98,7 +100,7 @@ class TestLockstep : public QObject {
       QCOMPARE(int(outs[std::size_t(i)].end), int(RunEnd::Completed));
       QCOMPARE(outs[std::size_t(i)].steps, scenarios[std::size_t(i)].steps());
       QCOMPARE(int(runner.records(i).size()), scenarios[std::size_t(i)].steps());
-      const QString diff = firstDifference(runner.records(i), alone(scenarios[std::size_t(i)], ro));
+      const QString diff = firstDifference(runner.records(i), alone(scenarios[std::size_t(i)], ro, solver));
       QVERIFY2(diff.isEmpty(), qPrintable(QString("lane %1: %2").arg(i).arg(diff)));
       for (const StepRecord& r : runner.records(i)) QVERIFY(r.solve.solveMs > 0.0);
     }
@@ -120,16 +122,16 @@ class TestLockstep : public QObject {
   }
   void parallelSolvesRunOnTheRunnersThreads() {
     QFETCH(bool, parallelLanes);
-    RunOptions ro = untimedRun();
+    RunOptions ro;
     ro.parallelLanes = parallelLanes;
     const std::vector<Scenario> scenarios = compareLanes("forward-90", 3.0);
     Simulator a, b;
-    auto c0 = std::make_unique<ThreadNoting>(makeController(scenarios[0], ro.solver));
-    auto c1 = std::make_unique<ThreadNoting>(makeController(scenarios[1], ro.solver));
+    auto c0 = std::make_unique<ThreadNoting>(makeController(scenarios[0], wmr::testing::untimed()));
+    auto c1 = std::make_unique<ThreadNoting>(makeController(scenarios[1], wmr::testing::untimed()));
     ThreadNoting *n0 = c0.get(), *n1 = c1.get();
     std::vector<RunLane> lanes;
-    lanes.emplace_back(scenarios[0], a, std::move(c0));
-    lanes.emplace_back(scenarios[1], b, std::move(c1));
+    lanes.emplace_back(untimedRun(scenarios[0]), a, std::move(c0));
+    lanes.emplace_back(untimedRun(scenarios[1]), b, std::move(c1));
     ClosedLoopRunner runner(std::move(lanes), ro);
     QCOMPARE(runner.solvesInParallel(), parallelLanes);
     const std::vector<RunOutcome> outs = runner.runAll();
@@ -151,9 +153,9 @@ class TestLockstep : public QObject {
     const std::vector<Scenario> scenarios = compareLanes("forward-90");
     Simulator a, b;
     std::vector<RunLane> lanes;
-    lanes.emplace_back(scenarios[0], a);
-    lanes.emplace_back(scenarios[1], b);
-    ClosedLoopRunner runner(std::move(lanes), untimedRun());
+    lanes.emplace_back(untimedRun(scenarios[0]), a);
+    lanes.emplace_back(untimedRun(scenarios[1]), b);
+    ClosedLoopRunner runner(std::move(lanes));
     Log log(2);
     runner.addObserver(&log);
     runner.pause();
@@ -189,7 +191,7 @@ class TestLockstep : public QObject {
     QCOMPARE(a.trueVelocity(), Control(0, 0));  // both plants at a standstill
     QCOMPARE(b.trueVelocity(), Control(0, 0));
     // The steps granted are the first steps of the run alone.
-    RunOptions ro = untimedRun();
+    RunOptions ro;
     std::vector<StepRecord> first = alone(scenarios[1], ro);
     first.resize(3);
     QVERIFY(firstDifference(runner.records(1), first).isEmpty());
@@ -200,9 +202,9 @@ class TestLockstep : public QObject {
     const std::vector<Scenario> scenarios = compareLanes("forward-90");
     Simulator a, b;
     std::vector<RunLane> lanes;
-    lanes.emplace_back(scenarios[0], a);
-    lanes.emplace_back(scenarios[1], b);
-    RunOptions ro = untimedRun();
+    lanes.emplace_back(untimedRun(scenarios[0]), a);
+    lanes.emplace_back(untimedRun(scenarios[1]), b);
+    RunOptions ro;
     ro.paced = true;  // slow enough (10 s of run per second) to be stopped mid-run
     ro.speed = 10.0;
     ClosedLoopRunner runner(std::move(lanes), ro);
@@ -232,9 +234,9 @@ class TestLockstep : public QObject {
     };
     Simulator c, d;
     std::vector<RunLane> again;
-    again.emplace_back(scenarios[0], c);
-    again.emplace_back(scenarios[1], d);
-    ClosedLoopRunner second(std::move(again), untimedRun());
+    again.emplace_back(untimedRun(scenarios[0]), c);
+    again.emplace_back(untimedRun(scenarios[1]), d);
+    ClosedLoopRunner second(std::move(again));
     StopAt stopper(second);
     second.addObserver(&stopper);
     const std::vector<RunOutcome> outs = second.runAll();
@@ -259,9 +261,9 @@ class TestLockstep : public QObject {
     FaultyPlant faulty(4, atReset);
     Simulator sim;
     std::vector<RunLane> lanes;
-    lanes.emplace_back(scenarios[0], faulty);
-    lanes.emplace_back(scenarios[1], sim);
-    const RunOptions ro = untimedRun();
+    lanes.emplace_back(untimedRun(scenarios[0]), faulty);
+    lanes.emplace_back(untimedRun(scenarios[1]), sim);
+    const RunOptions ro{};
     ClosedLoopRunner runner(std::move(lanes), ro);
     Log log(2);
     runner.addObserver(&log);
@@ -289,9 +291,9 @@ class TestLockstep : public QObject {
     scenarios[0].duration = 3.0;
     Simulator a, b;
     std::vector<RunLane> lanes;
-    lanes.emplace_back(scenarios[0], a);
-    lanes.emplace_back(scenarios[1], b);
-    ClosedLoopRunner runner(std::move(lanes), untimedRun());
+    lanes.emplace_back(untimedRun(scenarios[0]), a);
+    lanes.emplace_back(untimedRun(scenarios[1]), b);
+    ClosedLoopRunner runner(std::move(lanes));
     const std::vector<RunOutcome> outs = runner.runAll();
     QCOMPARE(int(outs[0].end), int(RunEnd::Completed));
     QCOMPARE(outs[0].steps, 10);
@@ -305,13 +307,13 @@ class TestLockstep : public QObject {
   // changes a result). A stop ends such a wait too.
   void speedChangeWhilePaced() {
     const std::vector<Scenario> scenarios = compareLanes("forward-90", 3.0);
-    RunOptions ro = untimedRun();
+    RunOptions ro;
     ro.paced = true;
     ro.speed = 1e-3;
     Simulator a, b;
     std::vector<RunLane> lanes;
-    lanes.emplace_back(scenarios[0], a);
-    lanes.emplace_back(scenarios[1], b);
+    lanes.emplace_back(untimedRun(scenarios[0]), a);
+    lanes.emplace_back(untimedRun(scenarios[1]), b);
     ClosedLoopRunner runner(std::move(lanes), ro);
     Log log(2);
     runner.addObserver(&log);
@@ -323,14 +325,14 @@ class TestLockstep : public QObject {
       QCOMPARE(int(run.outs[0].end), int(RunEnd::Completed));
       QCOMPARE(int(run.outs[1].end), int(RunEnd::Completed));
     }
-    RunOptions unpaced = untimedRun();
+    RunOptions unpaced;
     for (int i = 0; i < 2; ++i)
       QVERIFY(firstDifference(runner.records(i), alone(scenarios[std::size_t(i)], unpaced)).isEmpty());
 
     Simulator c, d;
     std::vector<RunLane> again;
-    again.emplace_back(scenarios[0], c);
-    again.emplace_back(scenarios[1], d);
+    again.emplace_back(untimedRun(scenarios[0]), c);
+    again.emplace_back(untimedRun(scenarios[1]), d);
     ClosedLoopRunner slow(std::move(again), ro);
     Log slowLog(2);
     slow.addObserver(&slowLog);
@@ -347,11 +349,11 @@ class TestLockstep : public QObject {
   void realTimePlantIsNotPaced() {
     Scenario s = *findScenario("forward-90");
     s.duration = 3.0;
-    RunOptions ro = untimedRun();
+    RunOptions ro;
     ro.paced = true;
     ro.speed = 1e-3;
     RealTimeSimulator plant;
-    ClosedLoopRunner runner(s, plant, ro);
+    ClosedLoopRunner runner(untimedRun(s), plant, ro);
     Background run(runner);
     QTRY_VERIFY_WITH_TIMEOUT(run.done.load(), kLiveness);
     QCOMPARE(int(run.outs[0].end), int(RunEnd::Completed));

@@ -76,7 +76,7 @@ class TestManualController : public QObject {
     Simulator sim;
     auto command = std::make_shared<ManualCommand>(s.bounds);
     std::vector<RunLane> lanes;
-    lanes.emplace_back(s, sim, std::make_unique<ManualController>(command, s.dt));
+    lanes.emplace_back(RunSettings{.scenario = s}, sim, std::make_unique<ManualController>(command, s.dt));
     ClosedLoopRunner runner(std::move(lanes));
     std::atomic<bool> hammer{true}, settled{false};
     struct Gate final : RunObserver {

@@ -19,7 +19,7 @@ class TestReproduce : public QObject {
  private slots:
   void reproducesSectionV() {
     int calls = 0;
-    const Reproduction rep = reproducePaper(untimedRun(), [&](int done, int total, const ReproducedRun&) {
+    const Reproduction rep = reproducePaper(untimedRun(Scenario{}), RunOptions{}, [&](int done, int total, const ReproducedRun&) {
       ++calls;
       QCOMPARE(total, 30);
       QCOMPARE(done, calls);

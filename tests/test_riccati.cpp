@@ -225,9 +225,9 @@ class TestRiccati : public QObject {
     // its tight solution (circle, step 0: a weakly curved direction), so agreement to 1e-6
     // is a property of the solutions, not of two stopping rules.
     Simulator plant;
-    RunOptions run = untimedRun();
+    RunSettings run = untimedRun(sc);
     run.solver.tolerance = kTightTolerance;
-    ClosedLoopRunner runner(sc, plant, run);
+    ClosedLoopRunner runner(run, plant);
     const RunOutcome out = runner.run();
     QCOMPARE(int(out.end), int(RunEnd::Completed));
 
@@ -352,11 +352,11 @@ class TestRiccati : public QObject {
     Scenario sc = *findScenario(scenario.toStdString());
     sc.design = TerminalDesign::at(design);
     const auto loop = [&](bool rti) {
-      RunOptions o = untimedRun();
+      RunSettings o = untimedRun(sc);
       o.solver.solver = SolverKind::Riccati;
       o.solver.riccati.realTimeIteration = rti;
       Simulator sim;
-      ClosedLoopRunner runner(sc, sim, o);
+      ClosedLoopRunner runner(o, sim);
       const RunOutcome out = runner.run();
       return std::make_pair(out, runner.records());
     };
@@ -512,9 +512,9 @@ class TestRiccati : public QObject {
     sc.start = Pose{x0, y0, theta0};
     sc.N = N;
     Simulator plant;
-    RunOptions o;
-    o.solver.solver = SolverKind::Riccati;
-    ClosedLoopRunner runner(sc, plant, untimedRun(o));
+    SolverSettings o;
+    o.solver = SolverKind::Riccati;
+    ClosedLoopRunner runner(untimedRun(sc, o), plant);
     const RunOutcome outcome = runner.run();
     for (const StepRecord& r : runner.records()) QVERIFY2(r.solve.success(), qPrintable(describeStep(r)));
     const double e = computeMetrics(sc, runner.records(), outcome).finalPositionError;

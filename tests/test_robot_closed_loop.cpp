@@ -36,7 +36,7 @@ class TestRobotClosedLoop : public QObject {
     s.design = TerminalDesign::at(design);
     s.duration = 16.0;  // real time: the robot parks in about 12 s
     auto plant = pioneer::makePioneerPlant(emu.address(), s.bounds);
-    ClosedLoopRunner runner(s, *plant, untimedRun());
+    ClosedLoopRunner runner(untimedRun(s), *plant);
     const RunOutcome out = runner.run();
     QVERIFY2(out.end == RunEnd::Completed, out.message.c_str());
     const RunMetrics m = computeMetrics(s, runner.records(), out);
@@ -69,7 +69,7 @@ class TestRobotClosedLoop : public QObject {
     s.design = TerminalDesign::Region;
     s.duration = 10.0;
     auto plant = pioneer::makePioneerPlant(emu.address(), s.bounds);
-    ClosedLoopRunner runner(s, *plant, untimedRun());
+    ClosedLoopRunner runner(untimedRun(s), *plant);
     const RunOutcome out = runner.run();
     QVERIFY(verdictOf(out) == RunVerdict::LostRobot);
     QVERIFY2(describeOutcome(out).rfind("lost the robot: ", 0) == 0, describeOutcome(out).c_str());

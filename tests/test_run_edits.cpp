@@ -69,10 +69,8 @@ class TestRunEdits : public QObject {
     const Scenario s = shortParking();
     SolverSettings ipopt = untimed();
     ipopt.solver = SolverKind::Ipopt;
-    RunOptions ro = untimedRun();
-    ro.solver = ipopt;
     Simulator sim;
-    ClosedLoopRunner runner(s, sim, ro);
+    ClosedLoopRunner runner(untimedRun(s, ipopt), sim);
     Watch watch;
     runner.addObserver(&watch);
     runner.pause();
@@ -140,7 +138,7 @@ class TestRunEdits : public QObject {
     QFETCH(QString, words);
     const Scenario s = shortParking();
     Simulator sim;
-    ClosedLoopRunner runner(s, sim, untimedRun());
+    ClosedLoopRunner runner(untimedRun(s), sim);
     Watch watch;
     runner.addObserver(&watch);
     runner.pause();
@@ -178,9 +176,9 @@ class TestRunEdits : public QObject {
     reg.design = TerminalDesign::Region;
     Simulator a, b;
     std::vector<RunLane> lanes;
-    lanes.emplace_back(eq, a);
-    lanes.emplace_back(reg, b);
-    ClosedLoopRunner runner(std::move(lanes), untimedRun());
+    lanes.emplace_back(untimedRun(eq), a);
+    lanes.emplace_back(untimedRun(reg), b);
+    ClosedLoopRunner runner(std::move(lanes));
     Watch watch;
     runner.addObserver(&watch);
     runner.pause();

@@ -80,7 +80,7 @@ class TestSimulation : public QObject {
     RunOptions paced;
     paced.paced = true;
     paced.speed = 30.0;
-    ClosedLoopRunner runner(s, sim, paced);
+    ClosedLoopRunner runner(RunSettings{.scenario = s}, sim, paced);
     Counter counter;
     runner.addObserver(&counter);
     runner.pause();
@@ -124,7 +124,7 @@ class TestSimulation : public QObject {
       int n = 0;
       bool stopped = false;
     } plant;
-    ClosedLoopRunner runner(*findScenario("forward-0"), plant);
+    ClosedLoopRunner runner(RunSettings{.scenario = *findScenario("forward-0")}, plant);
     const RunOutcome out = runner.run();
     QCOMPARE(int(out.end), int(RunEnd::Faulted));
     QCOMPARE(QString::fromStdString(out.message), QString("link lost"));

@@ -211,14 +211,12 @@ class TestStudy : public QObject {
       QVERIFY(cell.done);
       const CellSettings s = c.cell(cell.index);
       for (std::size_t lane = 0; lane < 2; ++lane) {
-        Scenario sc = s.scenario;
-        sc.design = c.designs()[lane];
-        Simulator plant(s.simulator);
-        RunOptions ro;
-        ro.solver = c.solver;  // without a time limit, as a study solves
-        ClosedLoopRunner runner(sc, plant, ro);
+        RunSettings lone = s;  // the cell's solver: without a time limit, as a study solves
+        lone.scenario.design = c.designs()[lane];
+        Simulator plant(lone.simulator);
+        ClosedLoopRunner runner(lone, plant);
         const RunOutcome out = runner.run();
-        const RunMetrics alone = computeMetrics(sc, runner.records(), out);
+        const RunMetrics alone = computeMetrics(lone.scenario, runner.records(), out);
         const RunMetrics& m = cell.lanes[lane].run;
         QCOMPARE(m.finalError(0), alone.finalError(0));
         QCOMPARE(m.finalError(1), alone.finalError(1));
@@ -308,8 +306,8 @@ class TestStudy : public QObject {
     QCOMPARE(s.cells, 9);
     QCOMPARE(s.total, 9);
     QVERIFY2(s.hi > s.lo, "the cells differ, by rounding");  // else the test shows nothing
-    QCOMPARE(s.floor, noiseFloor(ye, c.solver.tolerance, std::max(std::abs(s.lo), std::abs(s.hi))));
-    QVERIFY(s.floor >= 1000.0 * c.solver.tolerance);
+    QCOMPARE(s.floor, noiseFloor(ye, c.base.solver.tolerance, std::max(std::abs(s.lo), std::abs(s.hi))));
+    QVERIFY(s.floor >= 1000.0 * c.base.solver.tolerance);
     QVERIFY(s.constant());
     const QString text = QString::fromStdString(constantText(s, ye));
     QVERIFY2(text.startsWith("ye_mm: constant within 0.001 mm, the solver's tolerance (all 9 cells "),

@@ -44,9 +44,9 @@ Run closedLoop(const std::string& name, TerminalDesign d, int N, const std::stri
   r.scenario.design = d;
   r.scenario.N = N;
   Simulator plant;
-  RunOptions ro = testing::untimedRun();
-  if (!solver.empty()) ro.solver.solver = *solverKind(solver);
-  ClosedLoopRunner runner(r.scenario, plant, ro);
+  RunSettings settings = testing::untimedRun(r.scenario);
+  if (!solver.empty()) settings.solver.solver = *solverKind(solver);
+  ClosedLoopRunner runner(settings, plant);
   r.outcome = runner.run();
   r.records = runner.records();
   return r;

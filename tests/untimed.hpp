@@ -15,9 +15,9 @@ inline SolverSettings untimed(SolverSettings o = {}) {
   return o;
 }
 
-inline RunOptions untimedRun(RunOptions o = {}) {
-  o.solver = untimed(o.solver);
-  return o;
+// A run of `s` solved by `o` without a wall-clock limit, on the ideal simulator.
+inline RunSettings untimedRun(Scenario s, SolverSettings o = {}) {
+  return RunSettings{.scenario = std::move(s), .solver = untimed(std::move(o))};
 }
 
 }  // namespace wmr::testing

@@ -108,9 +108,9 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s) {
 }
 
 void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp) {
-  SolverSettings& o = a.run.solver;
-  a.solver = std::string(toString(o.solver));
-  a.givenSolver = verb.add_option("--solver", a.solver,
+  SolverSettings& o = a.solver;
+  a.solverName = std::string(toString(o.solver));
+  a.givenSolver = verb.add_option("--solver", a.solverName,
                   "the NLP solver: riccati, the structured Riccati interior\n"
                   "point method (default; reads --tol, --max-iter,\n"
                   "--time-limit), or ipopt, the reference\n(" + cli::installedDocs() + "/performance.md)")
@@ -124,7 +124,7 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
                              "of a converged solve\n(" + cli::installedDocs() + "/theory.md)");
   a.givenTol = verb.add_option("--tol", o.tolerance, tolHelp)->type_name("X");
   a.givenMaxIter = verb.add_option("--max-iter", o.maxIterations, "iterations per solve (default 100)")->type_name("N");
-  verb.add_option("--substeps", a.run.substeps, "RK4 substeps of the NMPC's model per dt (default 1)")
+  verb.add_option("--substeps", a.substeps, "RK4 substeps of the NMPC's model per dt (default 1)")
       ->type_name("N");
   a.givenTimeLimit = verb.add_option("--time-limit", o.timeLimit, "wall-clock limit per solve; the control then depends on\n"
                   "the machine (default 0: none, the iteration limit ends a\n"
@@ -138,12 +138,12 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
 }
 
 void addPacingOptions(CLI::App& verb, SolverArgs& a) {
-  verb.add_flag("--paced", a.run.paced, "pace the loop to the wall clock");
-  verb.add_option("--speed", a.run.speed, "with --paced: F times real time (default 1)")->type_name("F");
+  verb.add_flag("--paced", a.loop.paced, "pace the loop to the wall clock");
+  verb.add_option("--speed", a.loop.speed, "with --paced: F times real time (default 1)")->type_name("F");
 }
 
-RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverSettings>& file) {
-  RunOptions ro = a.run;
+RunChoice runChoiceFrom(const SolverArgs& a, const std::optional<SolverSettings>& file) {
+  RunChoice ro{.loop = a.loop, .solver = a.solver, .substeps = a.substeps};
   std::string ipoptOptions = a.ipoptOptions;
   if (file) {
     SolverSettings& o = ro.solver;
@@ -156,8 +156,8 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverSetting
     if (!a.givenIpoptOptions->count()) ipoptOptions = file->ipopt.optionsFile;
   }
   // A paced run keeps a real-time schedule, and its solves the real-time limit.
-  ro.solver.realTime = ro.paced;
-  if (!limits::kSpeed.contains(ro.speed)) throw UsageError("--speed must be in " + limits::kSpeed.text());
+  ro.solver.realTime = ro.loop.paced;
+  if (!limits::kSpeed.contains(ro.loop.speed)) throw UsageError("--speed must be in " + limits::kSpeed.text());
   if (!limits::kTolerance.contains(ro.solver.tolerance))
     throw UsageError("--tol must be in " + limits::kTolerance.text());
   if (!limits::kIterations.contains(ro.solver.maxIterations))
@@ -167,7 +167,7 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverSetting
     throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() +
                      " s (0: none, or 80 % of dt with --paced or --robot)");
   if (a.givenSolver->count() || !file) {
-    const auto kind = solverKind(a.solver);
+    const auto kind = solverKind(a.solverName);
     if (!kind) throw UsageError("--solver must be " + joined(kSolverNameList, " or "));
     ro.solver.solver = *kind;
   }
@@ -179,7 +179,7 @@ RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverSetting
   if (ro.solver.solver != SolverKind::Ipopt) {
     if (a.givenLinearSolver->count()) throw UsageError("--linear-solver is Ipopt's: add --solver ipopt");
     if (a.givenIpoptOptions->count()) throw UsageError("--ipopt-options is Ipopt's: add --solver ipopt");
-    if (a.run.solver.ipopt.printLevel != 0) throw UsageError("--ipopt-print is Ipopt's: add --solver ipopt");
+    if (a.solver.ipopt.printLevel != 0) throw UsageError("--ipopt-print is Ipopt's: add --solver ipopt");
   }
   if (!ipoptOptions.empty()) {
     try {

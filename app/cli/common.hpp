@@ -62,9 +62,11 @@ std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s);
 // The solver's settings: --solver, --linear-solver, --tol, --max-iter, --substeps,
 // --time-limit, --ipopt-options, --ipopt-print; with pacing, --paced and --speed.
 struct SolverArgs {
-  RunOptions run;
+  RunOptions loop;        // --paced, --speed
+  SolverSettings solver;  // --linear-solver, --rti, --tol, --max-iter, --time-limit, --ipopt-print
+  int substeps = 1;       // --substeps
   std::string ipoptOptions;
-  std::string solver{toString(SolverKind::Riccati)};  // --solver, a name of kSolverNames
+  std::string solverName{toString(SolverKind::Riccati)};  // --solver, a name of kSolverNames
   CLI::Option *givenSolver = nullptr, *givenRti = nullptr, *givenLinearSolver = nullptr, *givenTol = nullptr,
               *givenMaxIter = nullptr, *givenTimeLimit = nullptr, *givenIpoptOptions = nullptr;
 };
@@ -73,7 +75,17 @@ void addPacingOptions(CLI::App& verb, SolverArgs& a);
 // The settings checked; an Ipopt options file is read now, so that a typo in it stops the
 // run before its first step. `file`: a scenario file's solver settings, which the flags
 // that were given override.
-RunOptions runOptionsFrom(const SolverArgs& a, const std::optional<SolverSettings>& file = std::nullopt);
+struct RunChoice {
+  RunOptions loop;  // the loop's pacing
+  SolverSettings solver;
+  int substeps = 1;
+  // A lane's settings, whole: `s` solved as chosen, on a simulator with `simulator`'s effects
+  // (the default: none, as on a robot, whose log has no simulator section).
+  RunSettings lane(Scenario s, const SimulatorOptions& simulator = {}) const {
+    return RunSettings{.scenario = std::move(s), .solver = solver, .simulator = simulator, .substeps = substeps};
+  }
+};
+RunChoice runChoiceFrom(const SolverArgs& a, const std::optional<SolverSettings>& file = std::nullopt);
 
 // --sim-noise, --sim-delay, --sim-accel, --sim-slip, --sim-quantize, --sim-seed
 struct SimulatorArgs {

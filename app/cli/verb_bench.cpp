@@ -64,7 +64,7 @@ int bench(const BenchArgs& args) {
   const auto scenarios = splitList(args.scenarios);
   const auto designNames = splitList(args.designs);
   const std::vector<int> horizons = horizonList(args.horizons);
-  const RunOptions ro = runOptionsFrom(args.solver);
+  const RunChoice ro = runChoiceFrom(args.solver);
   std::vector<TerminalDesign> designs;
   for (const auto& d : designNames) {
     const auto td = parseTerminalDesign(d);
@@ -120,7 +120,7 @@ int bench(const BenchArgs& args) {
         bool cut = false;
         for (int rep = 0; rep < repeat && !cut; ++rep) {
           Simulator sim;
-          ClosedLoopRunner runner(s, sim, ro);
+          ClosedLoopRunner runner(ro.lane(s), sim, ro.loop);
           {
             std::lock_guard lock(runningMutex);
             running = &runner;

@@ -54,7 +54,7 @@ int reproduce(const ReproduceArgs& args) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  const RunOptions ro = runOptionsFrom(args.solver);
+  const RunChoice ro = runChoiceFrom(args.solver);
   try {
     prepareReproductionDir(out);  // before 30 runs, not after them
   } catch (const std::exception& e) {
@@ -62,7 +62,7 @@ int reproduce(const ReproduceArgs& args) {
   }
   const bool quiet = args.quiet;
   const auto t0 = std::chrono::steady_clock::now();
-  const Reproduction rep = reproducePaper(ro, [quiet](int done, int total, const ReproducedRun& r) {
+  const Reproduction rep = reproducePaper(ro.lane(Scenario{}), ro.loop, [quiet](int done, int total, const ReproducedRun& r) {
     if (quiet) return;
     const RunMetrics& m = r.metrics;
     std::fprintf(stderr, "[%2d/%d] %-13s %-9s x_e = (%7s mm, %7s mm, %7s rad)  C median %s ms\n", done,
@@ -73,8 +73,7 @@ int reproduce(const ReproduceArgs& args) {
   RunDescription how;
   how.app = "wmr-nmpc-cli";
   how.version = kVersion;
-  how.settings.solver = ro.solver;
-  how.settings.substeps = ro.substeps;
+  how.settings = ro.lane(Scenario{});  // each log's scenario is its run's
   writeReproduction(rep, out, how);
   std::cout << "wrote " << out << "/table1.md, table1.csv, tracking.md and " << rep.runs.size()
             << " logs in " << out << "/logs\n";
@@ -105,7 +104,7 @@ int reproduce(const ReproduceArgs& args) {
 VerbAction defineReproduce(CLI::App& verb) {
   auto a = std::make_shared<ReproduceArgs>();
   // The results do not depend on where a solve stops inside this tolerance.
-  a->solver.run.solver.tolerance = kReproductionTolerance;
+  a->solver.solver.tolerance = kReproductionTolerance;
   verb.add_option("--out", a->out,
                   "output directory (created when missing); default\n"
                   "./wmr-nmpc-reproduction, or $HOME/wmr-nmpc-reproduction when\n"

@@ -115,7 +115,7 @@ int run(const RunArgs& args) {
   // Before the robot link's thread and the runner's workers start: they inherit the mask.
   InterruptWatch interrupt;
   // The file's solver and simulator settings (a file saved by the app has them) are where
-  // runOptionsFrom and simulatorOptionsFrom start; the flags given override them.
+  // runChoiceFrom and simulatorOptionsFrom start; the flags given override them.
   const ScenarioDocument file = resolveScenarioDocument(args.scenario.scenario);
   const std::vector<Scenario> scenarios = scenariosFrom(args.scenario, file.scenario);
   const bool several = scenarios.size() > 1;
@@ -123,13 +123,13 @@ int run(const RunArgs& args) {
     throw UsageError("--design compare runs two designs at once, which one robot cannot: "
                      "run each design on its own");
   const SimulatorOptions simOptions = simulatorOptionsFrom(args.simulator, file.simulator);
-  RunOptions ro = runOptionsFrom(args.solver, file.solver);
+  RunChoice ro = runChoiceFrom(args.solver, file.solver);
   // A robot keeps a real-time schedule: its solves keep the real-time limit (the runner
   // does the same for any real-time plant; set here so that the log says it).
   if (!args.robot.empty()) ro.solver.realTime = true;
   const bool onRobot = !args.robot.empty();
   LinkSettings link = linkSettingsFrom(args.link, onRobot);
-  ro.link = link.link;
+  ro.loop.link = link.link;
 
   // Every output is checked before the first step (for a robot run, the robot would
   // already have driven when a write fails afterwards), without opening it: a FIFO would
@@ -148,25 +148,25 @@ int run(const RunArgs& args) {
   }
   // The log streams every record and the metrics keep 64 bytes a step: memory stays flat
   // however long the run.
-  ro.keepRecords = false;
+  ro.loop.keepRecords = false;
 
   // Each lane its own plant, so that the designs never share state.
   std::vector<std::unique_ptr<Plant>> plants;
   std::vector<RunLane> lanes;
   for (const Scenario& s : scenarios) {
     plants.push_back(makePlant(args.robot, s, simOptions, link.packetGrid));
-    lanes.emplace_back(s, *plants.back());
+    lanes.emplace_back(ro.lane(s, simOptions), *plants.back());
   }
   if (link.measureDelay) {
     try {
-      ro.link.delay = measureDelay(*plants.front(), scenarios.front());
+      ro.loop.link.delay = measureDelay(*plants.front(), scenarios.front());
     } catch (const pioneer::PioneerError& e) {
       plants.front()->stop();
       std::fprintf(stderr, "could not measure the robot's command delay: %s\n", e.what());
       return exitcode::kRobotFault;
     }
   }
-  ClosedLoopRunner runner(std::move(lanes), ro);
+  ClosedLoopRunner runner(std::move(lanes), ro.loop);
   SampleRecorder samples(scenarios);
   runner.addObserver(&samples);
   std::vector<std::unique_ptr<CsvLogStream>> logs;
@@ -176,8 +176,7 @@ int run(const RunArgs& args) {
     RunDescription d;
     d.app = "wmr-nmpc-cli";
     d.version = kVersion;
-    d.settings = RunSettings{.scenario = scenarios[i], .solver = ro.solver, .simulator = simOptions,
-                             .substeps = ro.substeps};
+    d.settings = runner.settings(int(i));  // as the lane starts
     d.simulated = !onRobot;
     Plant* plant = plants[i].get();
     const ClosedLoopRunner* r = &runner;

@@ -158,11 +158,11 @@ SweepOptions sweepOptions(const SweepArgs& a) {
   if (file.simulator || std::any_of(a.simulatorOptions.begin(), a.simulatorOptions.end(),
                                     [](const CLI::Option* opt) { return opt->count() > 0; }))
     o.config.base.simulator = simulatorOptionsFrom(a.simulator, file.simulator);
-  const RunOptions ro = runOptionsFrom(a.solver, file.solver);
+  const RunChoice ro = runChoiceFrom(a.solver, file.solver);
   // A study's solves have no time limit unless one is asked for (StudyConfig::solver), here
   // or in the scenario file.
-  o.config.solver = ro.solver;
-  o.config.substeps = ro.substeps;
+  o.config.base.solver = ro.solver;
+  o.config.base.substeps = ro.substeps;
   try {
     study::validate(o.config);
   } catch (const study::StudyError& e) {

@@ -68,6 +68,9 @@ class MainWindow : public QMainWindow {
   void applyScenarioDocument(const ScenarioDocument& d);
   ScenarioDocument currentScenarioDocument() const;
   SolverSettings currentSolverOptions() const;
+  // What a run started now would run: the panels' scenario, solver and simulator as one value
+  // (the solver keeping a real-time schedule on a robot).
+  RunSettings currentRunSettings() const;
   PlantSpec currentPlant() const;
   // What keeps Run disabled, in words; empty when the settings can run.
   QStringList validationErrors() const;
@@ -184,7 +187,8 @@ class MainWindow : public QMainWindow {
   void updateRunState();  // the state and time readout, each frame
   void onFinished();
   void prepareViews(const std::vector<TerminalDesign>& designs);
-  std::vector<Scenario> laneScenarios() const;
+  // The lanes' settings, whole: the panels' one RunSettings with each lane's design.
+  std::vector<RunSettings> laneSettings() const;
   bool startRun(bool paused);
   bool applyPausedEdits();  // false (and the reason shown) when the run cannot take them
   // main_window_files.cpp

@@ -54,19 +54,17 @@ void MainWindow::buildLessonsLayout() {
 
 bool MainWindow::startDrivenRun(std::unique_ptr<Controller> controller, double duration) {
   if (session_->active() || !validationErrors().isEmpty()) return false;
-  Scenario s = currentScenario();
-  s.duration = duration;
+  RunSettings s = currentRunSettings();
+  s.scenario.duration = duration;
   updatePreview();
   RunOptions ro;
   ro.paced = true;
   ro.speed = 1.0;  // a person drives in real time, whatever the speed box says
-  ro.solver = currentSolverOptions();
-  ro.solver.realTime = robot_->connected();
   statusBar()->clearMessage();
   std::vector<std::unique_ptr<Controller>> controllers;
   controllers.push_back(std::move(controller));
   session_->start({s}, ro, currentPlant(), false, std::move(controllers));
-  prepareViews({s.design});
+  prepareViews({s.scenario.design});
   updateActions();
   return true;
 }

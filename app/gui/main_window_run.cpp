@@ -22,13 +22,24 @@ namespace wmr::gui {
 
 using namespace wmr::widgets;
 
-std::vector<Scenario> MainWindow::laneScenarios() const {
-  const Scenario base = currentScenario();
-  std::vector<Scenario> lanes;
+RunSettings MainWindow::currentRunSettings() const {
+  RunSettings s;
+  s.scenario = currentScenario();
+  s.solver = currentSolverOptions();
+  // The speed is how fast the views play the run, so it never changes the control: on the
+  // simulator a solve is limited by iterations (the same control as the CLI's, on every
+  // machine); a robot keeps the real-time limit.
+  s.solver.realTime = robot_->connected();
+  s.simulator = currentPlant().simulator;
+  return s;
+}
+
+std::vector<RunSettings> MainWindow::laneSettings() const {
+  const RunSettings base = currentRunSettings();
+  std::vector<RunSettings> lanes;
   for (TerminalDesign d : designsOf(controller_->designChoice())) {
-    Scenario s = base;
-    s.design = d;
-    lanes.push_back(s);
+    lanes.push_back(base);
+    lanes.back().scenario.design = d;
   }
   return lanes;
 }
@@ -46,16 +57,11 @@ void MainWindow::prepareViews(const std::vector<TerminalDesign>& designs) {
 bool MainWindow::startRun(bool paused) {
   if (!validationErrors().isEmpty()) return false;
   updatePreview();
-  const std::vector<Scenario> lanes = laneScenarios();
+  const std::vector<RunSettings> lanes = laneSettings();
   RunOptions ro;
   ro.paced = true;  // "as fast as possible" is a speed, so it can change mid-run
   // A robot runs in real time (PioneerPlant::realTime()); the speed is the views' only.
   ro.speed = robot_->connected() ? 1.0 : speeds()[std::max(0, speed_->currentIndex())];
-  ro.solver = currentSolverOptions();
-  // The speed is how fast the views play the run, so it never changes the control: on the
-  // simulator a solve is limited by iterations (the same control as the CLI's, on every
-  // machine); a robot keeps the real-time limit.
-  ro.solver.realTime = robot_->connected();
   // On a robot the loop knows the link (docs/robot.md, "Timing of the link"): the pose's
   // age, the delay the dialog set, the robot's rounding. The simulator's runs stay as they were.
   if (const auto robot = robot_->connection()) {
@@ -66,7 +72,7 @@ bool MainWindow::startRun(bool paused) {
   statusBar()->clearMessage();  // the last run's verdict is not this one's
   session_->start(lanes, ro, currentPlant(), paused);
   std::vector<TerminalDesign> designs;
-  for (const Scenario& s : lanes) designs.push_back(s.design);
+  for (const RunSettings& s : lanes) designs.push_back(s.scenario.design);
   prepareViews(designs);
   updateActions();
   return true;

@@ -66,10 +66,12 @@ RunSession::~RunSession() {
     if (r->thread.joinable()) r->thread.join();
 }
 
-void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions& options,
+void RunSession::start(const std::vector<RunSettings>& settings, const RunOptions& options,
                        const PlantSpec& plant, bool paused,
                        std::vector<std::unique_ptr<Controller>> controllers) {
-  if (scenarios.empty()) throw std::invalid_argument("a run needs at least one scenario");
+  if (settings.empty()) throw std::invalid_argument("a run needs at least one lane");
+  std::vector<Scenario> scenarios;
+  for (const RunSettings& s : settings) scenarios.push_back(s.scenario);
   if (!controllers.empty() && controllers.size() != scenarios.size())
     throw std::invalid_argument("a run's controllers are one per lane");
   std::vector<TerminalDesign> designs;
@@ -84,20 +86,18 @@ void RunSession::start(const std::vector<Scenario>& scenarios, const RunOptions&
   run->generation = gen;
   run->scenarios = scenarios;
   std::vector<RunLane> lanes;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const Scenario& s = scenarios[i];
+  for (std::size_t i = 0; i < settings.size(); ++i) {
     run->plants.push_back(makePlant(plant));
-    lanes.emplace_back(s, *run->plants.back(), controllers.empty() ? nullptr : std::move(controllers[i]));
+    lanes.emplace_back(settings[i], *run->plants.back(), controllers.empty() ? nullptr : std::move(controllers[i]));
     RunDescription d;
-    d.settings = RunSettings{.scenario = s, .solver = options.solver, .simulator = plant.simulator,
-                             .substeps = options.substeps};
+    d.settings = settings[i];
     d.simulated = !plant.robot;
     d.plant = run->plants.back()->name();
     run->described.push_back(std::move(d));
   }
   const std::size_t n = scenarios.size();
   run->solving = scenarios;
-  run->solvingSolver.assign(n, options.solver);
+  for (const RunSettings& s : settings) run->solvingSolver.push_back(s.solver);
   run->pending.resize(n);
   run->outcomes.resize(n);
   run->laneDone.assign(n, false);

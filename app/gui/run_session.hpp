@@ -36,7 +36,7 @@ class RunSession : public QObject {
   // Starts one lane per scenario. `paused`: the lanes wait for stepOnce() or resume().
   // `controllers`: empty, or one per lane, each driving its lane in place of the NMPC that
   // the scenario would build (the hand-driving mode's ManualController).
-  void start(const std::vector<Scenario>& lanes, const RunOptions& options, const PlantSpec& plant,
+  void start(const std::vector<RunSettings>& lanes, const RunOptions& options, const PlantSpec& plant,
              bool paused = false, std::vector<std::unique_ptr<Controller>> controllers = {});
   void pause();
   void resume();

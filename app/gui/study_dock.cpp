@@ -84,8 +84,8 @@ bool StudyDock::runStudy() {
   }
   // The controller panel's solver: its default limit is none, so that the cells do not
   // depend on how busy the machine is (StudyConfig::solver).
-  c.solver = window_->currentSolverOptions();
-  c.solver.realTime = false;
+  c.base.solver = window_->currentSolverOptions();
+  c.base.solver.realTime = false;
   panel_->map()->setStudy(c);
   // (The window's undo is made after its docks: connected here, once.)
   connect(window_->settingsUndo(), &SettingsUndo::restored, this, &StudyDock::checkEarlier,

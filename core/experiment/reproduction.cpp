@@ -18,10 +18,10 @@
 
 namespace wmr {
 
-Reproduction reproducePaper(const RunOptions& options,
+Reproduction reproducePaper(const RunSettings& how, const RunOptions& loop,
                             const std::function<void(int, int, const ReproducedRun&)>& progress) {
   Reproduction rep;
-  rep.solver = options.solver;
+  rep.solver = how.solver;
   const auto& cases = paperScenarios();
   const TerminalDesign designs[] = {TerminalDesign::Equality, TerminalDesign::Region,
                                     TerminalDesign::None};
@@ -31,8 +31,11 @@ Reproduction reproducePaper(const RunOptions& options,
       ReproducedRun run;
       run.scenario = base;
       run.scenario.design = d;
-      Simulator sim;
-      ClosedLoopRunner runner(run.scenario, sim, options);
+      RunSettings settings = how;
+      settings.scenario = run.scenario;
+      settings.simulator = SimulatorOptions{};  // section V runs on the ideal simulator
+      Simulator sim(settings.simulator);
+      ClosedLoopRunner runner(std::move(settings), sim, loop);
       run.outcome = runner.run();
       run.records = runner.records();
       run.metrics = computeMetrics(run.scenario, run.records, run.outcome);

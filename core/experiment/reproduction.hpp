@@ -32,8 +32,10 @@ std::string reproductionProvenance(const Reproduction& r);
 // versions agree with each other and with any tighter tolerance (docs/reproduction.md).
 inline constexpr double kReproductionTolerance = 1e-8;
 
-// Runs the 10 cases x 3 designs. `progress(done, total, run)` is called after each run.
-Reproduction reproducePaper(const RunOptions& options,
+// Runs the 10 cases x 3 designs, each with `how`'s solver and substeps on the ideal
+// simulator (its scenario and simulator are the cases'). `progress(done, total, run)` is
+// called after each run.
+Reproduction reproducePaper(const RunSettings& how, const RunOptions& loop,
                             const std::function<void(int, int, const ReproducedRun&)>& progress);
 
 // Creates `dir` and `dir`/logs and checks that they can be written; throws

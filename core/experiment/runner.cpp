@@ -70,10 +70,10 @@ struct ClosedLoopRunner::LaneRun {
   bool changed = false;  // the controller was replaced before this step
 };
 
-ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, Plant& plant, RunOptions options)
+ClosedLoopRunner::ClosedLoopRunner(RunSettings settings, Plant& plant, RunOptions options)
     : ClosedLoopRunner([&] {
         std::vector<RunLane> one;
-        one.emplace_back(std::move(scenario), plant);
+        one.emplace_back(std::move(settings), plant);
         return one;
       }(), options) {}
 
@@ -87,7 +87,8 @@ ClosedLoopRunner::ClosedLoopRunner(std::vector<RunLane> lanes, RunOptions option
 }
 
 bool ClosedLoopRunner::solvesInParallel() const {
-  return lanes_.size() > 1 && options_.parallelLanes && options_.solver.solvesInParallel();
+  return lanes_.size() > 1 && options_.parallelLanes &&
+         std::all_of(lanes_.begin(), lanes_.end(), [](const RunLane& l) { return l.settings.solver.solvesInParallel(); });
 }
 
 void ClosedLoopRunner::pause() {
@@ -162,14 +163,14 @@ std::string fixedDuringRun(const Scenario& run, const Scenario& s) {
 
 void ClosedLoopRunner::changeController(int lane, const Scenario& settings, const SolverSettings& solver) {
   if (lane < 0 || lane >= laneCount()) throw std::invalid_argument("no lane " + std::to_string(lane));
-  // lanes_[lane].scenario changes only on the runner's thread, at a step's start under the
+  // lanes_[lane].settings.scenario changes only on the runner's thread, at a step's start under the
   // lock, when the change below takes effect.
   auto p = std::make_unique<PendingChange>();
   {
     std::lock_guard lock(mutex_);
-    if (const std::string what = fixedDuringRun(lanes_[lane].scenario, settings); !what.empty())
+    if (const std::string what = fixedDuringRun(lanes_[lane].settings.scenario, settings); !what.empty())
       throw std::invalid_argument(what + " cannot change during a run; stop it and run again");
-    p->change.scenario = lanes_[lane].scenario;
+    p->change.scenario = lanes_[lane].settings.scenario;
   }
   Scenario& s = p->change.scenario;
   s.design = settings.design;
@@ -179,7 +180,7 @@ void ClosedLoopRunner::changeController(int lane, const Scenario& settings, cons
   p->change.solver = solver;
   SolverSettings made = solver;
   made.realTime = made.realTime || lanes_[lane].plant->realTime();
-  p->controller = makeController(s, made, options_.substeps);  // throws for settings it refuses
+  p->controller = makeController(s, made, lanes_[lane].settings.substeps);  // throws for settings it refuses
   std::lock_guard lock(mutex_);
   pending_[std::size_t(lane)] = std::move(p);
 }
@@ -226,7 +227,7 @@ void ClosedLoopRunner::finish(int lane, LaneRun& r, RunEnd end, std::string mess
   r.running = false;
   r.out.end = end;
   r.out.message = std::move(message);
-  r.out.finalTime = r.out.steps * lanes_[lane].scenario.dt;
+  r.out.finalTime = r.out.steps * lanes_[lane].settings.scenario.dt;
   // After a fault, the robot's last report and the last command sent are different things:
   // both are kept (the robot may have been driving when its link froze).
   const Measurement& last = r.meas.ok ? r.meas : r.lastGood;
@@ -249,21 +250,21 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
   for (int i = 0; i < n; ++i) {
     RunLane& l = lanes_[i];
     LaneRun& r = runs[i];
-    r.ref = l.scenario.reference.make();
+    r.ref = l.settings.scenario.reference.make();
     if (l.controller) {
       l.controller->reset();
       r.controller = l.controller.get();
     } else {
       // A robot keeps a real-time schedule whatever the options say: its solves keep the
       // real-time limit (SolverSettings::wallClockLimit).
-      SolverSettings solver = options_.solver;
+      SolverSettings solver = l.settings.solver;
       solver.realTime = solver.realTime || l.plant->realTime();
-      r.made = makeController(l.scenario, solver, options_.substeps);
+      r.made = makeController(l.settings.scenario, solver, l.settings.substeps);
       r.controller = r.made.get();
     }
   }
   for (int i = 0; i < n; ++i)
-    for (RunObserver* o : observers_) o->onRunStarted(i, lanes_[i].scenario,
+    for (RunObserver* o : observers_) o->onRunStarted(i, lanes_[i].settings.scenario,
                                                       lanes_[i].plant->name());
 
   int realTime = 0;
@@ -284,11 +285,11 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
 
   for (int i = 0; i < n; ++i) {
     LaneRun& r = runs[i];
-    r.meas = lanes_[i].plant->reset(lanes_[i].scenario.start);
+    r.meas = lanes_[i].plant->reset(lanes_[i].settings.scenario.start);
     if (r.meas.ok) r.lastGood = r.meas;
     // After reset(): a robot's default delay depends on the peer its handshake named.
     const double d = options_.link.delay;
-    delays_[i] = d < 0.0 ? lanes_[i].plant->defaultCommandDelay(lanes_[i].scenario.dt) : d;
+    delays_[i] = d < 0.0 ? lanes_[i].plant->defaultCommandDelay(lanes_[i].settings.scenario.dt) : d;
     r.sent = CommandBuffer(std::isfinite(delays_[i]) ? std::max(0.0, delays_[i]) : 0.0);
     delays_[i] = r.sent.delay();
     if (!r.meas.ok)
@@ -301,7 +302,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
     for (int i = 0; i < n; ++i) {
       LaneRun& r = runs[i];
       if (!r.running) continue;
-      if (k >= lanes_[i].scenario.steps()) finish(i, r, RunEnd::Completed, {});
+      if (k >= lanes_[i].settings.scenario.steps()) finish(i, r, RunEnd::Completed, {});
       else active.push_back(i);
     }
     if (active.empty()) break;
@@ -322,15 +323,16 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
         r.made = std::move(p->controller);
         r.controller = r.made.get();
         r.changed = true;
-        lanes_[i].scenario = p->change.scenario;
+        lanes_[i].settings.scenario = p->change.scenario;
+        lanes_[i].settings.solver = p->change.solver;
         p->change.k = k;
-        p->change.t = k * lanes_[i].scenario.dt;
+        p->change.t = k * lanes_[i].settings.scenario.dt;
         changes_[i].push_back(std::move(p->change));
       }
     }
 
     forActive(parallelSolves, [&](int i) {
-      const Scenario& s = lanes_[i].scenario;
+      const Scenario& s = lanes_[i].settings.scenario;
       LaneRun& r = runs[i];
       StepRecord& rec = r.rec;
       rec = StepRecord{};
@@ -380,7 +382,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
     }
     forActive(parallelPlants, [&](int i) {
       LaneRun& r = runs[i];
-      r.meas = lanes_[i].plant->step(r.u, lanes_[i].scenario.dt);
+      r.meas = lanes_[i].plant->step(r.u, lanes_[i].settings.scenario.dt);
       if (r.meas.ok) r.lastGood = r.meas;
       r.out.steps = k + 1;
     });
@@ -388,7 +390,7 @@ std::vector<RunOutcome> ClosedLoopRunner::runAll() {
     bool paceable = true, going = false;
     for (int i : active) {
       LaneRun& r = runs[i];
-      dt = std::max(dt, lanes_[i].scenario.dt);
+      dt = std::max(dt, lanes_[i].settings.scenario.dt);
       paceable = paceable && !lanes_[i].plant->realTime();
       if (r.meas.ok) {
         going = true;

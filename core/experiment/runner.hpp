@@ -21,7 +21,7 @@
 #include "core/control/controller.hpp"
 #include "core/experiment/run_observer.hpp"
 #include "core/experiment/step_record.hpp"
-#include "core/settings/solver_settings.hpp"
+#include "core/settings/run_settings.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/simulation/plant.hpp"
 
@@ -46,8 +46,6 @@ struct RunOptions {
   // the solver goes. A real-time plant (a robot) paces itself.
   bool paced = false;
   double speed = 1.0;
-  SolverSettings solver;
-  int substeps = 1;        // RK4 substeps of the NMPC's model
   // False: the lanes solve one after the other even where they could overlap (the tests
   // compare both ways; results do not depend on it).
   bool parallelLanes = true;
@@ -57,14 +55,16 @@ struct RunOptions {
   LinkOptions link;
 };
 
-// One closed loop of a run. The plant is borrowed and must outlive the runner.
+// One closed loop of a run: its settings whole (the scenario with the lane's design, the
+// solver, the model's substeps, and the simulator's effects its plant was made with), its
+// plant and its controller. The plant is borrowed and must outlive the runner.
 struct RunLane {
-  RunLane(Scenario s, Plant& p, std::unique_ptr<Controller> c = nullptr)
-      : scenario(std::move(s)), plant(&p), controller(std::move(c)) {}
-  Scenario scenario;
+  RunLane(RunSettings s, Plant& p, std::unique_ptr<Controller> c = nullptr)
+      : settings(std::move(s)), plant(&p), controller(std::move(c)) {}
+  RunSettings settings;
   Plant* plant;
-  // Null: run() builds makeController(scenario, options.solver, options.substeps) anew.
-  // Given: run() reset()s it first; it must solve as options.solver says, whose
+  // Null: run() builds makeController(settings.scenario, settings.solver, settings.substeps)
+  // anew. Given: run() reset()s it first; it must solve as settings.solver says, whose
   // solvesInParallel() decides whether the lanes may overlap.
   std::unique_ptr<Controller> controller;
 };
@@ -74,7 +74,7 @@ enum class RunnerState { Idle, Running, Paused, Finished };
 class ClosedLoopRunner {
  public:
   // The ordinary run: one lane.
-  ClosedLoopRunner(Scenario scenario, Plant& plant, RunOptions options = {});
+  ClosedLoopRunner(RunSettings settings, Plant& plant, RunOptions options = {});
   // Several lanes in lock step; at least one.
   explicit ClosedLoopRunner(std::vector<RunLane> lanes, RunOptions options = {});
 
@@ -104,7 +104,9 @@ class ClosedLoopRunner {
   RunnerState state() const { return state_.load(); }
 
   int laneCount() const { return int(lanes_.size()); }
-  const Scenario& scenario(int lane = 0) const { return lanes_.at(lane).scenario; }
+  // A lane's settings: as it started, then as the last controller change left them.
+  const RunSettings& settings(int lane = 0) const { return lanes_.at(lane).settings; }
+  const Scenario& scenario(int lane = 0) const { return lanes_.at(lane).settings.scenario; }
   // A lane's recorded steps; read them after run() returned (or from an observer).
   const std::vector<StepRecord>& records(int lane = 0) const { return records_.at(lane); }
   // A lane's controller changes, in the order they took effect; read after run() returned.

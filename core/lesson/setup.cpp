@@ -92,10 +92,10 @@ std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool co
   axis.param = study::param("N");
   axis.values = {double(settings.scenario.N)};
   config.axes = {axis};
-  config.solver = solver;
+  config.base.solver = solver;
   // No wall clock: the iteration limit alone ends a solve, so the run is the same on every machine.
-  config.solver.realTime = false;
-  config.solver.timeLimit = 0.0;
+  config.base.solver.realTime = false;
+  config.base.solver.timeLimit = 0.0;
   try {
     study::validate(config);
   } catch (const study::StudyError& e) {

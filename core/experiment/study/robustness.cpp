@@ -69,12 +69,11 @@ std::optional<RobustnessLoop> runRobustnessPoint(const RobustnessConfig& c, cons
   sc.design = k.design;
   sc.N = k.N;
   sc.start = starts.at(std::size_t(index / c.combinations()));
-  Simulator plant(c.simulator);
-  RunOptions o;
-  o.solver = c.solver;
-  o.solver.solver = k.solver;
+  RunSettings settings{.scenario = sc, .solver = c.solver, .simulator = c.simulator};
+  settings.solver.solver = k.solver;
+  Simulator plant(settings.simulator);
   if (stop.stop_requested()) return std::nullopt;
-  ClosedLoopRunner runner(sc, plant, o);
+  ClosedLoopRunner runner(std::move(settings), plant);
   RunOutcome outcome;
   {
     const std::stop_callback halt(stop, [&] { runner.stop(); });

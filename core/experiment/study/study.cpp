@@ -110,7 +110,7 @@ void validate(const StudyConfig& c) {
 Study::Study(StudyConfig config, int threads) : config_(std::move(config)) {
   threads_ = threads > 0 ? threads : defaultThreads();
   // MUMPS on Ipopt 3.11 shares global state: its solves would queue on core's lock anyway.
-  if (!config_.solver.solvesInParallel()) threads_ = 1;
+  if (!config_.base.solver.solvesInParallel()) threads_ = 1;
 }
 
 void Study::cancel() { stop_.request_stop(); }
@@ -122,20 +122,15 @@ CellResult Study::runCell(int index, std::stop_token stop) const {
   out.row = index / config_.columns() % config_.rows();
   if (!config_.samples.empty()) out.column = out.row = 0;
   const CellSettings c = config_.cell(index);
-  std::vector<Scenario> lanesScenarios;
-  for (TerminalDesign d : config_.designs()) {
-    lanesScenarios.push_back(c.scenario);
-    lanesScenarios.back().design = d;
-  }
   std::vector<std::unique_ptr<Simulator>> plants;
   std::vector<RunLane> lanes;
-  for (const Scenario& s : lanesScenarios) {
-    plants.push_back(std::make_unique<Simulator>(c.simulator));
-    lanes.emplace_back(s, *plants.back());
+  for (TerminalDesign d : config_.designs()) {
+    RunSettings lane = c;
+    lane.scenario.design = d;
+    plants.push_back(std::make_unique<Simulator>(lane.simulator));
+    lanes.emplace_back(std::move(lane), *plants.back());
   }
   RunOptions ro;
-  ro.solver = config_.solver;
-  ro.substeps = config_.substeps;
   // The workers already keep every core busy with cells; lanes of one cell take turns (the
   // numbers do not depend on it, tests/test_lockstep.cpp).
   ro.parallelLanes = false;
@@ -157,7 +152,7 @@ CellResult Study::runCell(int index, std::stop_token stop) const {
   for (const RunOutcome& o : outcomes)
     if (o.end == RunEnd::Stopped) return out;  // cancelled in its middle: dropped
   for (std::size_t i = 0; i < outcomes.size(); ++i)
-    out.lanes.push_back(cellMetrics(lanesScenarios[i], runner.records(int(i)), outcomes[i]));
+    out.lanes.push_back(cellMetrics(runner.scenario(int(i)), runner.records(int(i)), outcomes[i]));
   out.done = true;
   return out;
 }
@@ -228,9 +223,9 @@ std::vector<CellResult> Study::run(const CellCallback& onCell, const StudyWhere&
 }
 
 std::string studyIdentity(const StudyConfig& c) {
-  std::string s = scenarioDocumentToJson({c.base.scenario, c.solver, c.base.simulator});
+  std::string s = scenarioDocumentToJson({c.base.scenario, c.base.solver, c.base.simulator});
   s += "\ncompare " + std::to_string(int(c.compare)) + " admissible " + std::to_string(int(c.keepGainsAdmissible)) +
-       " substeps " + std::to_string(c.substeps) + " seed " + std::to_string(c.base.simulator.seed) + "\n";
+       " substeps " + std::to_string(c.base.substeps) + " seed " + std::to_string(c.base.simulator.seed) + "\n";
   for (const StudyAxis& a : c.axes) s += a.text() + "\n";
   for (const std::vector<double>& v : c.samples)
     for (double x : v) putNumber(s, x);

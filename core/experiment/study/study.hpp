@@ -31,7 +31,11 @@
 namespace wmr::study {
 
 struct StudyConfig {
-  CellSettings base;        // the scenario and simulator every cell starts from
+  // The settings every cell starts from: the scenario, the simulator, and the solver and
+  // substeps every cell keeps. No wall-clock limit per solve unless one is set (a study
+  // never keeps a real-time schedule): a cell's numbers must not depend on how busy the
+  // machine is. The timing metrics still say what a real-time loop would have seen.
+  CellSettings base;
   bool compare = false;     // each cell runs equality and region in lock step
   std::vector<StudyAxis> axes;  // x, y, then the others (kMaxStudyAxes at most)
   // The points of a Latin hypercube, one value per axis each (study_sampling.hpp); empty:
@@ -41,11 +45,6 @@ struct StudyConfig {
   // (17a) and (17b) for that cell's Q and R (left alone where already inside, or where no
   // value is admissible): a sweep of the weights that keeps the design stabilizing.
   bool keepGainsAdmissible = false;
-  // No wall-clock limit per solve unless one is set (a study never keeps a real-time
-  // schedule): a cell's numbers must not depend on how busy the machine is. The timing
-  // metrics still say what a real-time loop would have seen.
-  SolverSettings solver;
-  int substeps = 1;
 
   // The designs of a cell, in lane order.
   std::vector<TerminalDesign> designs() const;

@@ -119,7 +119,7 @@ json::Ordered toJson(const StudyConfig& c, const std::vector<CellResult>& cells)
   }
   return {{"scenario", c.base.scenario.name},
           {"simulator", c.base.simulator.describe()},
-          {"solver", std::string(toString(c.solver.solver))},
+          {"solver", std::string(toString(c.base.solver.solver))},
           {"axes", std::move(axes)},
           {"cells_total", c.cells()},
           {"cells_done", done},

@@ -20,7 +20,7 @@ MetricSpread spreadOf(const StudyConfig& c, const std::vector<CellResult>& cells
     s.hi = s.cells == 0 ? v : std::max(s.hi, v);
     ++s.cells;
   }
-  s.floor = noiseFloor(m, c.solver.tolerance, std::max(std::abs(s.lo), std::abs(s.hi)));
+  s.floor = noiseFloor(m, c.base.solver.tolerance, std::max(std::abs(s.lo), std::abs(s.hi)));
   return s;
 }
 
