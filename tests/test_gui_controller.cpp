@@ -273,7 +273,7 @@ class TestGuiController : public QObject {
   // negative one is refused like any other invalid field.
   void timeLimitReachesRunsAndValidates() {
     gui::MainWindow w;
-    widgets::NumberField* f = w.controllerPanel()->field("timeLimitMs");
+    widgets::NumberField* f = w.controllerPanel()->field("time_limit");
     QVERIFY(f);
     QCOMPARE(w.currentSolverOptions().timeLimit, 0.0);
     test::typeInto(f, "50");

@@ -32,34 +32,71 @@ std::string joined(const Names& names, const std::string& separator) {
 
 }  // namespace
 
+namespace {
+
+// The flag of one row, its older spelling beside it: "--time_limit,--time-limit".
+void addRowFlag(CLI::App& verb, ParameterArgs& a, const settings::Parameter& p, const std::string& help,
+                const std::string& group) {
+  ParameterArgs::Flag& f = a.flags.emplace_back(ParameterArgs::Flag{&p});
+  const std::string unit = p.unit.empty() ? "" : " " + std::string(p.unit);
+  const std::string names = p.flag() + (p.alias.empty() ? "" : ",--" + std::string(p.alias));
+  f.option = verb.add_option(names, f.value, help + ";\nin " + p.range.text() + unit)
+                 ->type_name(p.integer ? "N" : p.unit == "s" ? "S" : "X")
+                 ->group(group);
+}
+
+// The flag as a message names it: "--time_limit (--time-limit)".
+std::string flagName(const settings::Parameter& p) {
+  return p.flag() + (p.alias.empty() ? "" : " (--" + std::string(p.alias) + ")");
+}
+
+// The flags given, checked against their rows' ranges and set into s.
+void assignFlags(const ParameterArgs& a, RunSettings& s) {
+  for (const ParameterArgs::Flag& f : a.flags) {
+    if (!f.option->count()) continue;
+    const settings::Parameter& p = *f.parameter;
+    if (!p.range.contains(f.value))
+      throw UsageError(flagName(p) + " must be in " + p.range.text() +
+                       (p.unit.empty() || p.integer ? "" : " " + std::string(p.unit)));
+    if (p.integer && f.value != std::round(f.value)) throw UsageError(flagName(p) + " must be a whole number");
+    if (auto why = p.whyNotFor(s.scenario)) throw UsageError(p.flag() + ": " + *why);
+    // The run's size once every flag is in: a later --duration may make an earlier --dt fit.
+    p.assign(s, f.value);
+  }
+}
+
+}  // namespace
+
+CLI::Option* ParameterArgs::option(std::string_view name) const {
+  for (const Flag& f : flags)
+    if (f.parameter->name == name) return f.option;
+  throw std::logic_error("no flag of the parameter " + std::string(name));
+}
+
+void addSolverRowOptions(CLI::App& verb, ParameterArgs& a, const std::string& tolHelp) {
+  for (const settings::Parameter& p : settings::parameters())
+    if (p.section == settings::Section::Solver)
+      addRowFlag(verb, a, p, p.name == "tolerance" ? tolHelp : std::string(p.help), "Solver");
+}
+
+void applySolverRows(const ParameterArgs& a, SolverSettings& o) {
+  RunSettings rows;
+  rows.solver = o;
+  assignFlags(a, rows);
+  o = rows.solver;
+}
+
 void addParameterOptions(CLI::App& verb, ParameterArgs& a, const std::string& durationHelp) {
   const std::string group = "Problem (each overrides the scenario's)";
-  for (const settings::Parameter& p : settings::parameters()) {
-    if (!p.inFile()) continue;
-    ParameterArgs::Flag& f = a.flags.emplace_back(ParameterArgs::Flag{&p});
-    const std::string unit = p.unit.empty() ? "" : " " + std::string(p.unit);
-    const std::string help = (p.name == "duration" ? durationHelp : std::string(p.help)) + ";\nin " +
-                             p.range.text() + unit;
-    f.option = verb.add_option(p.flag(), f.value, help)
-                   ->type_name(p.integer ? "N" : p.unit == "s" ? "S" : "X")
-                   ->group(group);
-  }
+  for (const settings::Parameter& p : settings::parameters())
+    if (p.inFile() && p.section != settings::Section::Solver)  // the solver's rows: addSolverOptions
+      addRowFlag(verb, a, p, p.name == "duration" ? durationHelp : std::string(p.help), group);
 }
 
 void applyParameters(const ParameterArgs& a, Scenario& s) {
   RunSettings settings;
   settings.scenario = std::move(s);
-  for (const ParameterArgs::Flag& f : a.flags) {
-    if (!f.option->count()) continue;
-    const settings::Parameter& p = *f.parameter;
-    if (!p.range.contains(f.value))
-      throw UsageError(p.flag() + " must be in " + p.range.text() +
-                       (p.unit.empty() || p.integer ? "" : " " + std::string(p.unit)));
-    if (p.integer && f.value != std::round(f.value)) throw UsageError(p.flag() + " must be a whole number");
-    if (auto why = p.whyNotFor(settings.scenario)) throw UsageError(p.flag() + ": " + *why);
-    // The run's size once every flag is in: a later --duration may make an earlier --dt fit.
-    p.assign(settings, f.value);
-  }
+  assignFlags(a, settings);
   s = std::move(settings.scenario);
   if (!(s.duration >= s.dt)) throw UsageError("--duration must be at least one dt");
   if (auto e = limits::runSizeError(s)) throw UsageError("--duration, --dt, --N: " + *e);
@@ -112,8 +149,8 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
   a.solverName = std::string(toString(o.solver));
   a.givenSolver = verb.add_option("--solver", a.solverName,
                   "the NLP solver: riccati, the structured Riccati interior\n"
-                  "point method (default; reads --tol, --max-iter,\n"
-                  "--time-limit), or ipopt, the reference\n(" + cli::installedDocs() + "/performance.md)")
+                  "point method (default; reads --tolerance, --max_iterations,\n"
+                  "--time_limit), or ipopt, the reference\n(" + cli::installedDocs() + "/performance.md)")
       ->type_name(joined(kSolverNameList, "|"));
   a.givenLinearSolver = verb.add_option("--linear-solver", o.ipopt.linearSolver,
                   "Ipopt's KKT solver (default " + std::string(kLinearSolvers[0]) + ")")
@@ -122,14 +159,9 @@ void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp)
                              "with --solver riccati: the real-time iteration, one Newton\n"
                              "step per sample prepared before the measurement, instead\n"
                              "of a converged solve\n(" + cli::installedDocs() + "/theory.md)");
-  a.givenTol = verb.add_option("--tol", o.tolerance, tolHelp)->type_name("X");
-  a.givenMaxIter = verb.add_option("--max-iter", o.maxIterations, "iterations per solve (default 100)")->type_name("N");
+  addSolverRowOptions(verb, a.rows, tolHelp);
   verb.add_option("--substeps", a.substeps, "RK4 substeps of the NMPC's model per dt (default 1)")
       ->type_name("N");
-  a.givenTimeLimit = verb.add_option("--time-limit", o.timeLimit, "wall-clock limit per solve; the control then depends on\n"
-                  "the machine (default 0: none, the iteration limit ends a\n"
-                  "solve; with --paced or --robot 80 % of dt)")
-      ->type_name("S");
   a.givenIpoptOptions = verb.add_option("--ipopt-options", a.ipoptOptions,
                   "Ipopt options (\"name value\" lines) over core's;\n./ipopt.opt is never read")
       ->type_name("FILE");
@@ -150,22 +182,16 @@ RunChoice runChoiceFrom(const SolverArgs& a, const std::optional<SolverSettings>
     if (!a.givenSolver->count()) o.solver = file->solver;
     if (!a.givenRti->count()) o.riccati.realTimeIteration = file->riccati.realTimeIteration;
     if (!a.givenLinearSolver->count()) o.ipopt.linearSolver = file->ipopt.linearSolver;
-    if (!a.givenTol->count()) o.tolerance = file->tolerance;
-    if (!a.givenMaxIter->count()) o.maxIterations = file->maxIterations;
-    if (!a.givenTimeLimit->count()) o.timeLimit = file->timeLimit;
+    o.tolerance = file->tolerance;  // the solver's rows: the flags given below override them
+    o.maxIterations = file->maxIterations;
+    o.timeLimit = file->timeLimit;
     if (!a.givenIpoptOptions->count()) ipoptOptions = file->ipopt.optionsFile;
   }
   // A paced run keeps a real-time schedule, and its solves the real-time limit.
   ro.solver.realTime = ro.loop.paced;
   if (!limits::kSpeed.contains(ro.loop.speed)) throw UsageError("--speed must be in " + limits::kSpeed.text());
-  if (!limits::kTolerance.contains(ro.solver.tolerance))
-    throw UsageError("--tol must be in " + limits::kTolerance.text());
-  if (!limits::kIterations.contains(ro.solver.maxIterations))
-    throw UsageError("--max-iter must be in " + limits::kIterations.text());
+  applySolverRows(a.rows, ro.solver);
   if (ro.solver.ipopt.printLevel < 0 || ro.solver.ipopt.printLevel > 12) throw UsageError("--ipopt-print must be in [0, 12]");
-  if (!limits::kTimeLimit.contains(ro.solver.timeLimit))
-    throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() +
-                     " s (0: none, or 80 % of dt with --paced or --robot)");
   if (a.givenSolver->count() || !file) {
     const auto kind = solverKind(a.solverName);
     if (!kind) throw UsageError("--solver must be " + joined(kSolverNameList, " or "));

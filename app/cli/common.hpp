@@ -7,6 +7,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/common/command_line.hpp"
@@ -39,7 +40,13 @@ struct ParameterArgs {
     CLI::Option* option = nullptr;
   };
   std::deque<Flag> flags;  // CLI11 holds the addresses of the values
+  CLI::Option* option(std::string_view name) const;  // the flag of that row
 };
+// The solver's rows of the table (tolerance, max_iterations, time_limit) as flags, each with
+// its older spelling (--tol, --max-iter, --time-limit); `tolHelp` says the verb's default.
+void addSolverRowOptions(CLI::App& verb, ParameterArgs& a, const std::string& tolHelp);
+// The flags given, checked against their rows, set into o.
+void applySolverRows(const ParameterArgs& a, SolverSettings& o);
 void addParameterOptions(CLI::App& verb, ParameterArgs& a, const std::string& durationHelp);
 // The flags given, applied to `s` and checked against the table with the flag named, together
 // with the size of the run.
@@ -59,16 +66,17 @@ void addScenarioOptions(CLI::App& verb, ScenarioArgs& a, bool compare);
 // lanes in lock step; `s` with the overrides applied.
 std::vector<Scenario> scenariosFrom(const ScenarioArgs& a, Scenario s);
 
-// The solver's settings: --solver, --linear-solver, --tol, --max-iter, --substeps,
-// --time-limit, --ipopt-options, --ipopt-print; with pacing, --paced and --speed.
+// The solver's settings: --solver, --linear-solver, --tolerance, --max_iterations, --substeps,
+// --time_limit, --ipopt-options, --ipopt-print; with pacing, --paced and --speed.
 struct SolverArgs {
   RunOptions loop;        // --paced, --speed
-  SolverSettings solver;  // --linear-solver, --rti, --tol, --max-iter, --time-limit, --ipopt-print
+  SolverSettings solver;  // --linear-solver, --rti, --ipopt-print, and the rows' defaults
+  ParameterArgs rows;     // --tolerance, --max_iterations, --time_limit (the table's solver rows)
   int substeps = 1;       // --substeps
   std::string ipoptOptions;
   std::string solverName{toString(SolverKind::Riccati)};  // --solver, a name of kSolverNames
-  CLI::Option *givenSolver = nullptr, *givenRti = nullptr, *givenLinearSolver = nullptr, *givenTol = nullptr,
-              *givenMaxIter = nullptr, *givenTimeLimit = nullptr, *givenIpoptOptions = nullptr;
+  CLI::Option *givenSolver = nullptr, *givenRti = nullptr, *givenLinearSolver = nullptr,
+              *givenIpoptOptions = nullptr;
 };
 void addSolverOptions(CLI::App& verb, SolverArgs& a, const std::string& tolHelp);
 void addPacingOptions(CLI::App& verb, SolverArgs& a);

@@ -33,8 +33,8 @@ struct RobustnessArgs {
   std::vector<int> horizons{30};
   int starts = 100, threads = 0;
   unsigned long long seed = 1;
-  double box = 3.0, away = 0.1, duration = 0.0, tol = 1e-6, timeLimit = 0.0;
-  int maxIter = 100;
+  double box = 3.0, away = 0.1, duration = 0.0;
+  ParameterArgs solverRows;  // --tolerance, --max_iterations, --time_limit
   bool effects = false, list = false, quiet = false, realTime = false;
   SimulatorArgs simulator;
   StudyRunArgs run;
@@ -81,12 +81,7 @@ study::RobustnessConfig robustnessConfig(const RobustnessArgs& a) {
   if (a.effects)
     c.simulator.noise = c.simulator.actuationDelay = c.simulator.accelerationLimits = c.simulator.slip =
         c.simulator.quantization = true;
-  if (!limits::kTolerance.contains(a.tol)) throw UsageError("--tol must be in " + limits::kTolerance.text());
-  if (!limits::kTimeLimit.contains(a.timeLimit))
-    throw UsageError("--time-limit must be in " + limits::kTimeLimit.text() + " (0: none)");
-  c.solver.tolerance = a.tol;
-  c.solver.maxIterations = a.maxIter;
-  c.solver.timeLimit = a.timeLimit;
+  applySolverRows(a.solverRows, c.solver);
   c.solver.realTime = a.realTime;
   try {
     study::validate(c);
@@ -220,11 +215,9 @@ VerbAction defineRobustness(CLI::App& verb) {
       ->delimiter(',');
   verb.add_option("--horizons", a->horizons, "horizons N compared (default 30)")->type_name("N,...")->delimiter(',');
   verb.add_option("--duration", a->duration, "length of each loop, s (default: the scenario's)")->type_name("S");
-  verb.add_option("--tol", a->tol, "solver tolerance (default 1e-6)")->type_name("TOL");
-  verb.add_option("--max-iter", a->maxIter, "iteration limit per solve (default 100)")->type_name("N");
-  verb.add_option("--time-limit", a->timeLimit,
-                  "wall-clock limit per solve, s (default: none, so that\nthe numbers do not depend on the machine's load)")
-      ->type_name("S");
+  addSolverRowOptions(verb, a->solverRows, "solver tolerance (default 1e-6)");
+  a->solverRows.option("time_limit")
+      ->description("wall-clock limit per solve, s (default: none, so that\nthe numbers do not depend on the machine's load)");
   verb.add_flag("--real-time", a->realTime,
                 "each solve limited to 80 % of dt, as on a robot (the\n"
                 "numbers then depend on the machine's load)");

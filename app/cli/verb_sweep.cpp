@@ -437,7 +437,7 @@ VerbAction defineSweep(CLI::App& verb) {
   addStudyRunOptions(verb, a->run, "cells");
   verb.add_flag("--quiet", a->quiet, "no progress lines on stderr");
   addSolverOptions(verb, a->solver, "solver tolerance (default 1e-6)");
-  a->solver.givenTimeLimit->description(
+  a->solver.rows.option("time_limit")->description(
       "wall-clock limit per solve (default: none, so that the\n"
       "numbers do not depend on the machine's load)");
   addSimulatorOptions(verb, a->simulator);

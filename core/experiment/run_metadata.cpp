@@ -79,18 +79,16 @@ CsvMetadata runMetadata(const RunDescription& d, const std::string& date) {
   // Every parameter of the table at its path ("controller.q11", "bounds.v_min", "start.x"),
   // registered ones too, a parking goal's only for parking; for the reader of the file, the
   // program reads them from scenario.json.
-  RunSettings settings;
-  settings.scenario = s;
+  using settings::Section;
   for (const settings::Parameter& p : settings::parameters())
-    if (p.inFile() && p.appliesTo(s))
-      m.set(p.path(), num(p.value(settings)));
+    if (p.inFile() && p.section != Section::Solver && p.appliesTo(s))
+      m.set(p.path(), num(p.value(d.settings)));
   m.set("controller.substeps", std::to_string(d.settings.substeps));
   const SolverSettings& o = d.settings.solver;
   m.set("solver.solver", std::string(toString(o.solver)));
   m.set("solver.rti", flag(o.riccati.realTimeIteration));
-  m.set("solver.tolerance", num(o.tolerance));
-  m.set("solver.max_iterations", std::to_string(o.maxIterations));
-  m.set("solver.time_limit", num(o.timeLimit));
+  for (const settings::Parameter& p : settings::parameters())  // tolerance, max_iterations, time_limit
+    if (p.section == Section::Solver) m.set(p.path(), num(p.value(d.settings)));
   m.set("solver.real_time", flag(o.realTime));
   // Said in words, for whoever cites the log: whether the clock could have cut a solve short.
   m.set("solver.deterministic",
@@ -217,9 +215,19 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
   if (const auto kind = solverKind(solver)) o.solver = *kind;
   else r.fail("solver.solver", "\"" + solver + "\" is not ipopt or riccati");
   r.onOff("solver.rti", o.riccati.realTimeIteration);
-  r.number("solver.tolerance", o.tolerance);
-  r.integer("solver.max_iterations", o.maxIterations);
-  r.number("solver.time_limit", o.timeLimit);
+  {
+    RunSettings rs;
+    rs.solver = o;
+    for (const settings::Parameter& p : settings::parameters()) {
+      if (p.section != settings::Section::Solver) continue;
+      double v = p.value(rs);
+      r.number(p.path(), v);
+      if ((p.integer && v != std::round(v)) || !p.range.contains(v))
+        r.fail(p.path(), "\"" + *m.find(p.path()) + "\" is not " + (p.integer ? "a whole number " : "") + "in " + p.range.text());
+      p.assign(rs, v);
+    }
+    o = rs.solver;
+  }
   if (m.find("solver.real_time")) r.onOff("solver.real_time", o.realTime);
   r.onOff("solver.warm_start", o.warmStart);
   r.text("solver.linear_solver", o.ipopt.linearSolver);

@@ -104,6 +104,21 @@ std::deque<Parameter> builtIn() {
       {.name = "duration", .section = S::Run, .unit = "s", .range = limits::kDuration,
        .help = "the length of the run", .get = [](const R& s) { return s.scenario.duration; },
        .set = [](R& s, double v) { s.scenario.duration = v; }, .sizesRun = true},
+      // When a solve of (7) ends, on either solver (SolverOptions).
+      {.name = "tolerance", .section = S::Solver, .range = limits::kTolerance,
+       .help = "the convergence tolerance of each solve (Ipopt's tol, and the structured solver's)",
+       .get = [](const R& s) { return s.solver.tolerance; }, .set = [](R& s, double v) { s.solver.tolerance = v; },
+       .alias = "tol"},
+      {.name = "max_iterations", .section = S::Solver, .range = limits::kIterations,
+       .help = "the iteration limit of each solve",
+       .get = [](const R& s) -> double { return s.solver.maxIterations; },
+       .set = [](R& s, double v) { s.solver.maxIterations = int(std::lround(v)); }, .integer = true,
+       .alias = "max-iter"},
+      {.name = "time_limit", .section = S::Solver, .unit = "s", .range = limits::kTimeLimit,
+       .help = "the wall-clock limit of each solve, after which it falls back to the previous plan; 0: none "
+               "(a run on a robot or paced keeps 80 % of dt); a limit makes the control depend on the machine",
+       .get = [](const R& s) { return s.solver.timeLimit; }, .set = [](R& s, double v) { s.solver.timeLimit = v; },
+       .alias = "time-limit"},
       // A study's knobs over the simulator's effects: one number each, where the simulator
       // has a switch and its values.
       {.name = "noise", .section = S::Simulator, .unit = "m, rad", .range = limits::kNoiseSigma,
@@ -154,6 +169,7 @@ std::string_view toString(Section s) {
     case Section::Start: return "start";
     case Section::Goal: return "reference.goal";
     case Section::Run: return "";
+    case Section::Solver: return "solver";
     case Section::Simulator: return "simulator";
   }
   return "";
@@ -225,6 +241,8 @@ const Parameter& registerParameter(Parameter p) {
                                 " is outside " + p.range.text());
   if (p.section == Section::Goal || p.section == Section::Start)
     throw std::invalid_argument(std::string(p.name) + ": a pose has its three members");
+  if (p.section == Section::Solver && !p.get)
+    throw std::invalid_argument(std::string(p.name) + ": a solver's setting is a member of its settings, with get and set");
   table().push_back(p);
   return table().back();
 }

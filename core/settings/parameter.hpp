@@ -23,10 +23,11 @@ namespace wmr::settings {
 
 // What a parameter belongs to: the object of a scenario file that holds it, and the prefix of
 // its log key ("controller.q11"). Start and Goal are the file's "start" and "reference.goal";
-// Run is the file's top level (duration); Simulator rows are a study's knobs over the
-// simulator's effects, no file member of their own.
-enum class Section { Controller, Bounds, Start, Goal, Run, Simulator };
-std::string_view toString(Section s);  // "controller", "bounds", "start", "reference.goal", "", "simulator"
+// Run is the file's top level (duration); Solver is the "solver" object of a file saved with
+// its solver (scenario_document.hpp) and the log's solver.* keys; Simulator rows are a
+// study's knobs over the simulator's effects, no file member of their own.
+enum class Section { Controller, Bounds, Start, Goal, Run, Solver, Simulator };
+std::string_view toString(Section s);  // "controller", "bounds", "start", "reference.goal", "", "solver", "simulator"
 
 struct Parameter {
   std::string_view name{};  // the one spelling; the flag is "--" + name
@@ -43,7 +44,7 @@ struct Parameter {
   bool conditions = false;  // enters the stability conditions (17a)/(17b)
   std::string_view key{};     // the member's name in its file object when not `name` ("x" of "start")
   std::string_view label{};   // an axis's label when "name (unit)" is not the right one
-  std::string_view alias{};   // an older name that flags and studies still accept ("goal_x")
+  std::string_view alias{};   // an older name that flags and studies still accept ("goal_x", "max-iter")
   bool sizesRun = false;      // enters the size of a run (limits::runSizeError): dt, N, duration
   // A terminal design's own parameter: it applies, is written and logged, and its field is
   // shown, only where a run uses that design (core/ocp/terminal_designs.hpp).

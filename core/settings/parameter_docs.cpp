@@ -10,7 +10,10 @@ namespace wmr::settings {
 namespace {
 
 std::string memberOf(const Parameter& p) { return p.inFile() ? p.path() : "(a study's knob)"; }
-std::string flagOf(const Parameter& p) { return p.inFile() ? p.flag() : "--param " + std::string(p.name) + "=..."; }
+std::string flagOf(const Parameter& p) {
+  if (!p.inFile()) return "--param " + std::string(p.name) + "=...";
+  return p.flag() + (p.alias.empty() ? "" : "`, `--" + std::string(p.alias));
+}
 
 }  // namespace
 

@@ -2,8 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "core/scenario/catalogue.hpp"
 #include "core/settings/json_reader.hpp"
+#include "core/settings/parameter.hpp"
+#include "core/settings/run_settings.hpp"
 #include "core/settings/scenario_io.hpp"
 
 namespace wmr {
@@ -39,18 +43,31 @@ SolverSettings readSolver(const json::Document& v) {
   if (o.riccati.realTimeIteration && o.solver != SolverKind::Riccati)
     throw ScenarioError(r.field("rti"), "the real-time iteration needs the solver riccati");
   o.ipopt.linearSolver = oneOf(r, "linear_solver", o.ipopt.linearSolver, kLinearSolvers);
-  o.tolerance = r.number("tolerance", o.tolerance, false, limits::kTolerance);
-  o.maxIterations = static_cast<int>(r.number("max_iterations", o.maxIterations, false, limits::kIterations, true));
-  o.timeLimit = r.number("time_limit", o.timeLimit, false, limits::kTimeLimit);
+  // The numbers are the table's solver rows (tolerance, max_iterations, time_limit).
+  RunSettings rs;
+  rs.solver = o;
+  for (const settings::Parameter& p : settings::parameters())
+    if (p.section == settings::Section::Solver)
+      p.assign(rs, r.number(p.fileKey(), p.value(rs), false, p.range, p.integer));
+  o = rs.solver;
   o.ipopt.optionsFile = r.string("ipopt_options", o.ipopt.optionsFile, false);
   r.finish();
   return o;
 }
 
 json::Ordered writeSolver(const SolverSettings& o) {
-  return {{"solver", std::string(toString(o.solver))},       {"rti", o.riccati.realTimeIteration}, {"linear_solver", o.ipopt.linearSolver},
-          {"tolerance", o.tolerance},   {"max_iterations", o.maxIterations},
-          {"time_limit", o.timeLimit},  {"ipopt_options", o.ipopt.optionsFile}};
+  json::Ordered out = {{"solver", std::string(toString(o.solver))},
+                       {"rti", o.riccati.realTimeIteration},
+                       {"linear_solver", o.ipopt.linearSolver}};
+  RunSettings rs;
+  rs.solver = o;
+  for (const settings::Parameter& p : settings::parameters()) {
+    if (p.section != settings::Section::Solver) continue;
+    if (p.integer) out[p.fileKey()] = std::llround(p.value(rs));
+    else out[p.fileKey()] = p.value(rs);
+  }
+  out["ipopt_options"] = o.ipopt.optionsFile;
+  return out;
 }
 
 SimulatorOptions readSimulator(const json::Document& v) {

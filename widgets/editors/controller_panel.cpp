@@ -36,14 +36,16 @@ QString text(std::string_view v) { return QString::fromUtf8(v.data(), int(v.size
 NumberField* ControllerPanel::parameter(const char* name) { return parameter(settings::parameter(name)); }
 
 // A parameter's field is the table's row: its name, range, whole numbers or not, and help.
-NumberField* ControllerPanel::parameter(const settings::Parameter& p) {
+NumberField* ControllerPanel::parameter(const settings::Parameter& p, double shown, const QString& unit) {
   const QString name = text(p.name);
-  auto* f = new NumberField(name, NumberRule::within(p.range, whyOf(p), p.integer));
-  f->setHelp(text(p.help) + "; " + tr("in %1").arg(QString::fromStdString(p.range.text())) +
-             (p.unit.empty() ? QString() : " " + text(p.unit)) + ".");
+  auto* f = new NumberField(name, NumberRule::within(p.range, whyOf(p), p.integer, shown));
+  const limits::Range r{p.range.lo * shown, p.range.hi * shown, p.range.loOpen};
+  const QString shownUnit = unit.isEmpty() ? text(p.unit) : unit;
+  f->setHelp(text(p.help) + "; " + tr("in %1").arg(QString::fromStdString(r.text())) +
+             (shownUnit.isEmpty() ? QString() : " " + shownUnit) + ".");
   fields_[name] = f;
   inOrder_.push_back(f);
-  parameters_.emplace_back(&p, f);
+  parameters_.push_back({&p, f, shown});
   connect(f, &NumberField::edited, this, &ControllerPanel::onEdited);
   return f;
 }
@@ -146,7 +148,8 @@ void ControllerPanel::setScenario(const Scenario& s) {
   loading_ = true;
   RunSettings settings;
   settings.scenario = s;
-  for (const auto& [p, f] : parameters_) f->setValue(p->value(settings));
+  for (const auto& [p, f, shown] : parameters_)
+    if (p->section != settings::Section::Solver) f->setValue(p->value(settings) * shown);
   loading_ = false;
   onEdited();
 }
@@ -155,9 +158,9 @@ void ControllerPanel::applyTo(Scenario& s) const {
   RunSettings settings;
   settings.scenario = std::move(s);
   settings.scenario.design = designChoice().designs().front();
-  for (const auto& [p, f] : parameters_)
-    if (inEffect(*p))
-      if (auto v = f->value()) p->assign(settings, *v);  // the field checked it against p's range
+  for (const auto& [p, f, shown] : parameters_)
+    if (p->section != settings::Section::Solver && inEffect(*p))
+      if (auto v = f->value()) p->assign(settings, *v / shown);  // the field checked it against p's range
   s = std::move(settings.scenario);
 }
 
@@ -245,8 +248,8 @@ QString ControllerPanel::pausedDesignError() const {
 QStringList ControllerPanel::errors() const {
   QStringList out;
   for (const NumberField* f : inOrder_) {
-    const auto row = std::find_if(parameters_.begin(), parameters_.end(), [f](const auto& pf) { return pf.second == f; });
-    if (!f->valid() && (row == parameters_.end() || inEffect(*row->first))) out << f->error();
+    const auto bound = std::find_if(parameters_.begin(), parameters_.end(), [f](const Bound& b) { return b.field == f; });
+    if (!f->valid() && (bound == parameters_.end() || inEffect(*bound->row))) out << f->error();
   }
   return out;
 }

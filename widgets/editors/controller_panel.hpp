@@ -1,7 +1,7 @@
 #pragma once
 // The controller's settings: terminal design (or compare), dt and N (T = N dt), Q and R
-// (13), alpha and beta (15), input bounds (21), and Ipopt's tolerance, iteration limit, time
-// limit per solve and KKT solver.
+// (13), alpha and beta (15), input bounds (21), a terminal design's own parameters, and the
+// solver with its tolerance, iteration limit, time limit per solve and Ipopt's KKT solver.
 // Every field validates as the user types; errors() lists what is wrong, in words.
 #include <QStringList>
 #include <QWidget>
@@ -67,9 +67,9 @@ class ControllerPanel : public QWidget {
   void changed();
 
  private:
-  NumberField* add(const QString& name, int ruleKind, const QString& help);
   // The field of a row of the table of parameters (core/settings/parameter.hpp).
-  NumberField* parameter(const settings::Parameter& p);
+  // `shown`: the field shows the value times this (the time limit's s in ms).
+  NumberField* parameter(const settings::Parameter& p, double shown = 1.0, const QString& unit = {});
   NumberField* parameter(const char* name);
   QGroupBox* solverGroup();
   bool inEffect(const settings::Parameter& p) const;
@@ -91,7 +91,12 @@ class ControllerPanel : public QWidget {
   std::map<QString, NumberField*> fields_;
   std::vector<NumberField*> inOrder_;
   // The parameters' fields, bound to their rows: setScenario() and applyTo() go through them.
-  std::vector<std::pair<const settings::Parameter*, NumberField*>> parameters_;  // as laid out: the order errors() reports them in
+  struct Bound {
+    const settings::Parameter* row;
+    NumberField* field;
+    double shown;  // the field's value is the row's times this
+  };
+  std::vector<Bound> parameters_;  // as laid out: the order errors() reports them in
   // A terminal design's own parameters, shown while it is chosen.
   std::vector<std::pair<TerminalDesign, QGroupBox*>> designGroups_;
   bool loading_ = false;

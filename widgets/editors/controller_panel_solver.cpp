@@ -9,42 +9,13 @@
 #include <QLineEdit>
 #include <QToolButton>
 
+#include "core/settings/parameter.hpp"
+#include "core/settings/run_settings.hpp"
 #include "widgets/common/row.hpp"
 #include "widgets/editors/controller_panel.hpp"
 #include "widgets/editors/number_field.hpp"
 
 namespace wmr::widgets {
-
-namespace {
-enum RuleKind { kPositive, kNonNegative, kAny, kCount };
-
-// The solver's fields take their ranges from core's limits too, so that everything the panel
-// accepts can be saved and loaded again (the parameters' fields from the table, parameter()).
-std::optional<NumberRule> limitOf(const QString& name, const QString& why) {
-  if (name == "timeLimitMs") return NumberRule::within(limits::kTimeLimit, why, false, 1000.0);
-  if (name == "tolerance") return NumberRule::within(limits::kTolerance, why);
-  if (name == "maxIterations") return NumberRule::within(limits::kIterations, why, true);
-  return std::nullopt;
-}
-
-NumberRule ruleOf(int kind, const QString& why) {
-  switch (kind) {
-    case kPositive: return NumberRule::positive(why);
-    case kNonNegative: return NumberRule::nonNegative(why);
-    case kCount: return NumberRule::integerAtLeast(1, why);
-    default: return NumberRule::any();
-  }
-}
-}  // namespace
-
-NumberField* ControllerPanel::add(const QString& name, int ruleKind, const QString& help) {
-  auto* f = new NumberField(name, limitOf(name, {}).value_or(ruleOf(ruleKind, {})));
-  f->setHelp(help);
-  fields_[name] = f;
-  inOrder_.push_back(f);
-  connect(f, &NumberField::edited, this, &ControllerPanel::onEdited);
-  return f;
-}
 
 QGroupBox* ControllerPanel::solverGroup() {
   auto* sv = new QGroupBox(tr("Solver"));
@@ -78,11 +49,8 @@ QGroupBox* ControllerPanel::solverGroup() {
          "solves."));
   connect(rti_, &QCheckBox::toggled, this, &ControllerPanel::onEdited);
   svForm->addRow(QString(), rti_);
-  svForm->addRow(tr("tolerance"),
-                 row({add("tolerance", kPositive,
-                          tr("Ipopt's convergence tolerance `tol` for the NLP of (7).")),
-                      new QLabel(tr("max iter")),
-                      add("maxIterations", kCount, tr("Ipopt's iteration limit `max_iter` per solve."))}));
+  // When a solve ends: the table's solver rows, the time limit shown in ms.
+  svForm->addRow(tr("tolerance"), row({parameter("tolerance"), new QLabel(tr("max iter")), parameter("max_iterations")}));
   linearSolver_ = new QComboBox;
   linearSolver_->setObjectName("linearSolver");
   linearSolver_->addItem(tr("LDL'"), QStringLiteral("ldl"));
@@ -93,14 +61,8 @@ QGroupBox* ControllerPanel::solverGroup() {
          "solves and is two to four times as fast; MUMPS is Debian's general sparse solver. Both "
          "give the same steps (docs/performance.md)."));
   connect(linearSolver_, &QComboBox::currentIndexChanged, this, &ControllerPanel::onEdited);
-  svForm->addRow(tr("limit (ms)"),
-                 row({add("timeLimitMs", kNonNegative,
-                          tr("Wall-clock limit per solve, checked at every iteration; a solve "
-                             "cut short falls back to the previous plan. 0 (the default): none on "
-                             "the simulator, so that a run gives the same control on every "
-                             "machine; 80 % of dt on a robot. A limit set here applies to every "
-                             "run, and its results then depend on the machine.")),
-                      new QLabel(tr("KKT")), linearSolver_}));
+  svForm->addRow(tr("limit (ms)"), row({parameter(settings::parameter("time_limit"), 1000.0, tr("ms")),
+                                        new QLabel(tr("KKT")), linearSolver_}));
   ipoptOptionsFile_ = new QLineEdit;
   ipoptOptionsFile_->setObjectName("ipoptOptionsFile");
   // Empty means no file of the user's: only the app's own Ipopt options apply.
@@ -141,9 +103,10 @@ void ControllerPanel::updateSolverFields() {
 
 void ControllerPanel::setSolverOptions(const SolverSettings& o) {
   loading_ = true;
-  field("tolerance")->setValue(o.tolerance);
-  field("maxIterations")->setValue(o.maxIterations);
-  field("timeLimitMs")->setValue(o.timeLimit * 1000.0);
+  RunSettings rows;
+  rows.solver = o;
+  for (const auto& [p, f, shown] : parameters_)
+    if (p->section == settings::Section::Solver) f->setValue(p->value(rows) * shown);
   const int solver = linearSolver_->findData(QString::fromStdString(o.ipopt.linearSolver));
   linearSolver_->setCurrentIndex(solver < 0 ? 0 : solver);
   const std::string_view name = toString(o.solver);
@@ -157,9 +120,12 @@ void ControllerPanel::setSolverOptions(const SolverSettings& o) {
 }
 
 void ControllerPanel::applyTo(SolverSettings& o) const {
-  if (auto v = field("tolerance")->value()) o.tolerance = *v;
-  if (auto v = field("maxIterations")->value()) o.maxIterations = int(*v);
-  if (auto v = field("timeLimitMs")->value()) o.timeLimit = *v / 1000.0;
+  RunSettings rows;
+  rows.solver = o;
+  for (const auto& [p, f, shown] : parameters_)
+    if (p->section == settings::Section::Solver)
+      if (auto v = f->value()) p->assign(rows, *v / shown);  // the field checked it against p's range
+  o = rows.solver;
   o.ipopt.linearSolver = linearSolver_->currentData().toString().toStdString();
   o.solver = solverKind(solver_->currentData().toString().toStdString()).value_or(SolverKind::Riccati);
   o.riccati.realTimeIteration = o.solver == SolverKind::Riccati && rti_->isChecked();
