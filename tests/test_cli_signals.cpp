@@ -101,9 +101,9 @@ class TestCliSignals : public QObject {
 
     const LoggedRun log = readLog(csv);
     QVERIFY(!readAll(csv).contains("an older file"));
-    QCOMPARE(QString::fromStdString(describeOutcome(log.outcome)), words);
-    QVERIFY(verdictOf(log.outcome) == RunVerdict::Interrupted);
-    QVERIFY2(log.outcome.steps >= 5, qPrintable(QString::number(log.outcome.steps)));
+    QCOMPARE(QString::fromStdString(describeOutcome(log.description.outcome)), words);
+    QVERIFY(verdictOf(log.description.outcome) == RunVerdict::Interrupted);
+    QVERIFY2(log.description.outcome.steps >= 5, qPrintable(QString::number(log.description.outcome.steps)));
   }
 
   // A second Ctrl-C exits at once, still after the stop commands have reached the robot.
@@ -134,10 +134,10 @@ class TestCliSignals : public QObject {
     QVERIFY(run.cli.waitForFinished(10000));
     QCOMPARE(run.cli.exitStatus(), QProcess::CrashExit);
     const LoggedRun log = readLog(csv);
-    QVERIFY(verdictOf(log.outcome) == RunVerdict::Interrupted);
-    QVERIFY2(QString::fromStdString(log.outcome.message).contains("unfinished"), log.outcome.message.c_str());
+    QVERIFY(verdictOf(log.description.outcome) == RunVerdict::Interrupted);
+    QVERIFY2(QString::fromStdString(log.description.outcome.message).contains("unfinished"), log.description.outcome.message.c_str());
     // 3 s of driving at dt = 0.2 s is 15 steps; at most 1 s of them may be missing.
-    QVERIFY2(log.outcome.steps >= 9, qPrintable(QString("%1 steps, %2 SIPs before").arg(log.outcome.steps).arg(before)));
+    QVERIFY2(log.description.outcome.steps >= 9, qPrintable(QString("%1 steps, %2 SIPs before").arg(log.description.outcome.steps).arg(before)));
   }
 
   // bench --json on Ctrl-C: the case that runs is cut, the finished cases are written.

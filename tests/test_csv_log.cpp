@@ -139,24 +139,24 @@ class TestCsvLog : public QObject {
     QCOMPARE(write(log.records, log.metadata), original.str());
 
     const LoggedRun info = describeLog(log, path);
-    QCOMPARE(info.app, std::string("test"));
-    QCOMPARE(info.version, std::string("9.8.7"));
+    QCOMPARE(info.description.app, std::string("test"));
+    QCOMPARE(info.description.version, std::string("9.8.7"));
     QCOMPARE(info.date, std::string("2026-12-16T09:00:00Z"));
-    QCOMPARE(info.plant, std::string("simulator (test)"));
-    QVERIFY(info.scenario.has_value());
-    QCOMPARE(scenarioToJson(*info.scenario), scenarioToJson(r.scenario));
-    QVERIFY(info.design == r.scenario.design);
-    QCOMPARE(info.substeps, 3);
-    QCOMPARE(info.solver.tolerance, r.solver.tolerance);
-    QCOMPARE(info.solver.maxIterations, r.solver.maxIterations);
-    QCOMPARE(info.solver.timeLimit, r.solver.timeLimit);
-    QCOMPARE(info.solver.warmStart, r.solver.warmStart);
-    QCOMPARE(info.solver.ipopt.linearSolver, r.solver.ipopt.linearSolver);
-    QVERIFY(info.solver.solver == r.solver.solver);
+    QCOMPARE(info.description.plant, std::string("simulator (test)"));
+    QVERIFY(info.hasScenario);
+    QCOMPARE(scenarioToJson(info.settings().scenario), scenarioToJson(r.scenario));
+    QVERIFY(info.settings().scenario.design == r.scenario.design);
+    QCOMPARE(info.settings().substeps, 3);
+    QCOMPARE(info.settings().solver.tolerance, r.solver.tolerance);
+    QCOMPARE(info.settings().solver.maxIterations, r.solver.maxIterations);
+    QCOMPARE(info.settings().solver.timeLimit, r.solver.timeLimit);
+    QCOMPARE(info.settings().solver.warmStart, r.solver.warmStart);
+    QCOMPARE(info.settings().solver.ipopt.linearSolver, r.solver.ipopt.linearSolver);
+    QVERIFY(info.settings().solver.solver == r.solver.solver);
     QCOMPARE(info.ipoptOptionsFile, r.solver.ipopt.optionsFile);
-    QVERIFY(info.solver.ipopt.optionsFile.empty());  // named, never applied
-    QVERIFY(info.simulator.has_value());
-    const SimulatorOptions& s = *info.simulator;
+    QVERIFY(info.settings().solver.ipopt.optionsFile.empty());  // named, never applied
+    QVERIFY(info.description.simulated);
+    const SimulatorOptions& s = info.settings().simulator;
     QCOMPARE(s.noise, r.sim.noise);
     QCOMPARE(s.noisePosition, r.sim.noisePosition);
     QCOMPARE(s.noiseHeading, r.sim.noiseHeading);
@@ -171,15 +171,15 @@ class TestCsvLog : public QObject {
     QCOMPARE(s.quantization, r.sim.quantization);
     QCOMPARE(s.seed, r.sim.seed);
     QCOMPARE(s.substeps, r.sim.substeps);
-    QVERIFY(info.outcome.end == r.outcome.end);
-    QCOMPARE(info.outcome.message, r.outcome.message);
-    QCOMPARE(info.outcome.steps, r.outcome.steps);
-    QCOMPARE(info.outcome.finalTime, r.outcome.finalTime);
-    QVERIFY(info.outcome.finalState == r.outcome.finalState);
-    QVERIFY(info.outcome.finalVelocity == r.outcome.finalVelocity);
+    QVERIFY(info.description.outcome.end == r.outcome.end);
+    QCOMPARE(info.description.outcome.message, r.outcome.message);
+    QCOMPARE(info.description.outcome.steps, r.outcome.steps);
+    QCOMPARE(info.description.outcome.finalTime, r.outcome.finalTime);
+    QVERIFY(info.description.outcome.finalState == r.outcome.finalState);
+    QVERIFY(info.description.outcome.finalVelocity == r.outcome.finalVelocity);
     // Table I from the log is Table I of the run.
     const RunMetrics a = computeMetrics(r.scenario, r.records, r.outcome);
-    const RunMetrics b = computeMetrics(*info.scenario, log.records, info.outcome);
+    const RunMetrics b = computeMetrics(info.settings().scenario, log.records, info.description.outcome);
     QCOMPARE(b.gamma, a.gamma);
     QCOMPARE(b.finalPositionError, a.finalPositionError);
     QCOMPARE(b.failures, a.failures);
@@ -194,8 +194,8 @@ class TestCsvLog : public QObject {
     const CsvLog log = read(write(r.records, runMetadata(d)));
     for (const auto& [k, v] : log.metadata.entries) QVERIFY2(k.rfind("simulator.", 0) != 0, k.c_str());
     const LoggedRun info = describeLog(log);
-    QVERIFY(!info.simulator);
-    QCOMPARE(info.plant, d.plant);
+    QVERIFY(!info.description.simulated);
+    QCOMPARE(info.description.plant, d.plant);
     compareRecords(r.records, log.records);
   }
 
@@ -249,8 +249,8 @@ class TestCsvLog : public QObject {
     QVERIFY(log.records[4].solve.predictedStates.empty());
     QCOMPARE(log.records[4].solve.predictedErrors.size(), std::size_t(1));
     const LoggedRun info = describeLog(log);
-    QVERIFY(!info.scenario);
-    QCOMPARE(info.outcome.steps, int(r.records.size()));
+    QVERIFY(!info.hasScenario);
+    QCOMPARE(info.description.outcome.steps, int(r.records.size()));
   }
 
   // t = k dt was written with its float noise, "t=599.8000000000001".
@@ -440,7 +440,7 @@ class TestCsvLog : public QObject {
       QVERIFY2(note.find("truncated") == 0 && note.find("line " + std::to_string(cutLine)) != std::string::npos &&
                    note.find(std::to_string(log.records.size()) + " complete rows") != std::string::npos,
                note.c_str());
-      QCOMPARE(describeLog(log).outcome.steps, int(r.records.size()));  // what the run said it had
+      QCOMPARE(describeLog(log).description.outcome.steps, int(r.records.size()));  // what the run said it had
     }
     // A whole log is not truncated.
     QCOMPARE(read(text).truncatedLine, 0);
@@ -503,7 +503,7 @@ class TestCsvLog : public QObject {
     QVERIFY2(text.find("# scenario: custom-forward-90\n") != std::string::npos, text.substr(0, 400).c_str());
     QVERIFY(text.find("# description: Custom parking to (1 m, 1 m, 90 deg), from forward-90 (changed: goal)\n") !=
             std::string::npos);
-    QCOMPARE(describeLog(read(text)).scenario->name, std::string("custom-forward-90"));
+    QCOMPARE(describeLog(read(text)).settings().scenario.name, std::string("custom-forward-90"));
     // A log written before names followed content reads as what it holds.
     CsvLog old = read(text);
     Scenario claimed = d.settings.scenario;
@@ -511,10 +511,10 @@ class TestCsvLog : public QObject {
     claimed.description = findScenario("forward-90")->description;
     old.metadata.set("scenario.json", scenarioToJson(claimed).substr(0, scenarioToJson(claimed).size() - 1));
     const LoggedRun info = describeLog(old);
-    QCOMPARE(info.scenario->name, std::string("custom-forward-90"));
-    QVERIFY(info.scenario->description.find("Custom parking to (1 m, 1 m, 90 deg)") == 0);
+    QCOMPARE(info.settings().scenario.name, std::string("custom-forward-90"));
+    QVERIFY(info.settings().scenario.description.find("Custom parking to (1 m, 1 m, 90 deg)") == 0);
     // The catalogue's own keeps its name.
-    QCOMPARE(describeLog(read(write(r.records, runMetadata(describe(r))))).scenario->name, std::string("forward-90"));
+    QCOMPARE(describeLog(read(write(r.records, runMetadata(describe(r))))).settings().scenario.name, std::string("forward-90"));
   }
 
   void missingFileAndFolder() {
@@ -545,7 +545,7 @@ class TestCsvLog : public QObject {
     one[0].solve.terminalRegion = RegionMembership{};
     one[0].solve.predictedErrors.push_back(ErrorState::Zero());
     const LoggedRun info = describeLog(read(write(one, m)));
-    QVERIFY(info.solver.ipopt.optionsFile.empty());
+    QVERIFY(info.settings().solver.ipopt.optionsFile.empty());
     QCOMPARE(info.ipoptOptionsFile, opt.toStdString());
     QCOMPARE(info.ipoptOptionsContent, std::string("tol=1e-07; max_iter=50"));
     d.settings.solver.ipopt.optionsFile.clear();

@@ -230,11 +230,11 @@ class TestParameters : public QObject {
 
     const CsvLog log = readCsvLog(dataFile("parallel-0-region.csv").toStdString());
     const LoggedRun run = describeLog(log);
-    QVERIFY(run.scenario.has_value());
-    QCOMPARE(run.scenario->name, std::string("parallel-0"));
-    QCOMPARE(run.scenario->weights.r11, 0.125);
-    QCOMPARE(run.scenario->bounds.v_min, -0.25);
-    QVERIFY(run.simulator && run.simulator->noise);
+    QVERIFY(run.hasScenario);
+    QCOMPARE(run.settings().scenario.name, std::string("parallel-0"));
+    QCOMPARE(run.settings().scenario.weights.r11, 0.125);
+    QCOMPARE(run.settings().scenario.bounds.v_min, -0.25);
+    QVERIFY(run.description.simulated && run.settings().simulator.noise);
     QCOMPARE(int(log.records.size()), 5);
   }
 };

@@ -59,12 +59,12 @@ class TestReproduce : public QObject {
     // Each log says which run it is, for File > Open run.
     const CsvLog read = readCsvLog(dir.filePath("logs/circle-region.csv").toStdString());
     const LoggedRun info = describeLog(read);
-    QVERIFY(info.scenario && info.scenario->name == "circle");
-    QVERIFY(info.design == TerminalDesign::Region);
-    QCOMPARE(info.solver.tolerance, 1e-8);
-    QCOMPARE(info.app, std::string("test"));
-    QVERIFY(info.simulator.has_value());
-    QCOMPARE(info.outcome.steps, 125);
+    QVERIFY(info.hasScenario && info.settings().scenario.name == "circle");
+    QVERIFY(info.settings().scenario.design == TerminalDesign::Region);
+    QCOMPARE(info.settings().solver.tolerance, 1e-8);
+    QCOMPARE(info.description.app, std::string("test"));
+    QVERIFY(info.description.simulated);
+    QCOMPARE(info.description.outcome.steps, 125);
     QVERIFY(QFile::exists(dir.filePath("tracking.md")));
 
     const QStringList figures = widgets::renderPaperFigures(rep, dir.path());

@@ -155,7 +155,7 @@ class TestTerminalDesigns : public QObject {
     QVERIFY2(log.contains("# controller.penalty_p: 200\n"), qPrintable(log.left(2500)));
     const CsvLog read = readCsvLog(csv.toStdString());
     const LoggedRun info = describeLog(read);
-    QVERIFY(info.design == test::terminalPenalty());
+    QVERIFY(info.settings().scenario.design == test::terminalPenalty());
     const StepRecord& last = read.records.back();
     QVERIFY2(std::hypot(last.xe(0), last.xe(1)) < 0.05,
              qPrintable(QString("final error %1, %2 m").arg(last.xe(0)).arg(last.xe(1))));

@@ -154,9 +154,9 @@ QString MainWindow::showOpenedRun(const QStringList& paths, std::vector<OpenedRu
     recent_->add(p);
   }
   setDocument(names.join(", "));
-  QString from = first.info.app.empty() ? tr("a log without metadata")
-                                        : QStringLiteral("%1 %2").arg(QString::fromStdString(first.info.app),
-                                                                      QString::fromStdString(first.info.version));
+  QString from = first.info.description.app.empty() ? tr("a log without metadata")
+                                        : QStringLiteral("%1 %2").arg(QString::fromStdString(first.info.description.app),
+                                                                      QString::fromStdString(first.info.description.version));
   if (!first.info.date.empty()) from += tr(", %1").arg(QString::fromStdString(first.info.date));
   // A log never chooses the Ipopt options of the next run (describeLog leaves them out).
   if (!first.info.ipoptOptionsFile.empty())

@@ -32,28 +32,10 @@ OpenedRun readRunFile(const QString& path, const CsvProgress& progress) {
                                                       ", its first row)"
                                                 : std::string()));
   if (log.truncatedLine) r.truncation = name + ": " + QString::fromStdString(truncationNote(log));
-  RunDescription& d = r.lane.description;
-  r.hasScenario = r.info.scenario.has_value();
-  if (r.info.scenario) {
-    d.settings.scenario = *r.info.scenario;
-  } else {
-    // A log without metadata: the default scenario of its design, dt from its times.
-    d.settings.scenario = *findScenario("forward-90");
-    d.settings.scenario.name = QFileInfo(path).completeBaseName().toStdString();
-    d.settings.scenario.description = "a run log without metadata";
-    d.settings.scenario.design = r.info.design.value_or(TerminalDesign::Equality);
-    if (log.records.size() > 1 && limits::kDt.contains(log.records[1].t - log.records[0].t))
-      d.settings.scenario.dt = log.records[1].t - log.records[0].t;
-    d.settings.scenario.duration = log.records.back().t + d.settings.scenario.dt;
-  }
-  d.app = r.info.app;
-  d.version = r.info.version;
-  d.settings.solver = r.info.solver;
-  d.settings.substeps = r.info.substeps;
-  d.simulated = r.info.simulator.has_value();
-  if (r.info.simulator) d.settings.simulator = *r.info.simulator;
-  d.plant = r.info.plant;
-  d.outcome = r.info.outcome;
+  // The run as its log describes it, settings whole (a log without metadata: the default
+  // scenario of its design, dt from its times).
+  r.lane.description = r.info.description;
+  r.hasScenario = r.info.hasScenario;
   r.lane.records = std::move(log.records);
   // The steps where a paused run's edit took effect: marked in the plots as in the run.
   for (int k : r.info.changedAt)

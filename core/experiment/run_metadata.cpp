@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,8 @@
 #include "core/settings/parameter.hpp"
 #include "core/settings/run_settings.hpp"
 #include "core/settings/scenario_io.hpp"
+#include "core/scenario/catalogue.hpp"
+#include "core/scenario/limits.hpp"
 #include "core/scenario/scenario_label.hpp"
 
 namespace wmr {
@@ -181,35 +184,59 @@ struct Reader {
 
 }  // namespace
 
+namespace {
+
+// A log without metadata: the default scenario of its design, dt and the length from its
+// times, named after its file.
+Scenario withoutMetadata(const CsvLog& log, const std::string& file, TerminalDesign design) {
+  Scenario s = *findScenario("forward-90");
+  const std::string stem = std::filesystem::path(file).stem().string();
+  s.name = stem.empty() ? "run log" : stem;
+  s.description = "a run log without metadata";
+  s.design = design;
+  const auto& rec = log.records;
+  if (rec.size() > 1 && limits::kDt.contains(rec[1].t - rec[0].t)) s.dt = rec[1].t - rec[0].t;
+  if (!rec.empty() && std::isfinite(rec.back().t)) s.duration = std::max(s.dt, rec.back().t + s.dt);
+  return s;
+}
+
+}  // namespace
+
 LoggedRun describeLog(const CsvLog& log, const std::string& file) {
   const CsvMetadata& m = log.metadata;
   const Reader r{m, file};
   LoggedRun out;
+  RunDescription& d = out.description;
+  RunSettings& settings = d.settings;
+  d.simulated = false;  // a log says so in its simulator section
   if (const std::string* f = m.find("format"); f && f->rfind("wmr-nmpc-log ", 0) == 0 && *f != kLogFormat)
     r.fail("format", "\"" + *f + "\" is newer than this program reads (" + kLogFormat + ")");
-  r.text("app", out.app);
-  r.text("version", out.version);
+  r.text("app", d.app);
+  r.text("version", d.version);
   r.text("date", out.date);
-  r.text("plant", out.plant);
-  r.text("link", out.link);
-  if (const std::string* d = m.find("design")) {
-    out.design = parseTerminalDesign(*d);
-    if (!out.design) r.fail("design", "\"" + *d + "\" is not a design of this build (" + terminalDesignNames() + ")");
+  r.text("plant", d.plant);
+  r.text("link", d.link);
+  std::optional<TerminalDesign> design;
+  if (const std::string* name = m.find("design")) {
+    design = parseTerminalDesign(*name);
+    if (!design) r.fail("design", "\"" + *name + "\" is not a design of this build (" + terminalDesignNames() + ")");
   }
   if (const std::string* j = m.find("scenario.json")) {
     try {
       // A log written before names followed content may call a changed scenario "forward-90".
-      out.scenario = labelledByContent(scenarioFromJson(*j));
+      settings.scenario = labelledByContent(scenarioFromJson(*j));
+      out.hasScenario = true;
     } catch (const ScenarioError& e) {
       r.fail("scenario.json", e.what());
     } catch (const std::exception& e) {
       r.fail("scenario.json", e.what());
     }
-    if (out.design) out.scenario->design = *out.design;
-    else out.design = out.scenario->design;
+    if (design) settings.scenario.design = *design;
+  } else {
+    settings.scenario = withoutMetadata(log, file, design.value_or(TerminalDesign::Equality));
   }
-  r.integer("controller.substeps", out.substeps);
-  SolverSettings& o = out.solver;
+  r.integer("controller.substeps", settings.substeps);
+  SolverSettings& o = settings.solver;
   std::string solver(toString(o.solver));
   r.text("solver.solver", solver);
   if (const auto kind = solverKind(solver)) o.solver = *kind;
@@ -251,7 +278,8 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
     r.onOff("simulator.quantization", so.quantization);
     r.integer("simulator.seed", so.seed);
     r.integer("simulator.substeps", so.substeps);
-    out.simulator = so;
+    settings.simulator = so;
+    d.simulated = true;
   }
   // Where a paused run's edits took effect; the rest of each value is for the reader.
   for (int i = 1;; ++i) {
@@ -266,7 +294,7 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
       r.fail(key, "\"" + *v + "\" does not start with k=STEP");
     out.changedAt.push_back(k);
   }
-  RunOutcome& oc = out.outcome;
+  RunOutcome& oc = d.outcome;
   if (const std::string* e = m.find("outcome.end")) {
     // Since the outcome's words: the end, the message and the failed solves on lines of
     // their own.

@@ -39,21 +39,25 @@ std::string describeChange(const ControllerChange& c);
 // The metadata of `d`, dated now (UTC, ISO 8601) unless `date` is given.
 CsvMetadata runMetadata(const RunDescription& d, const std::string& date = {});
 
-// Back from a log's metadata. Throws CsvLogError (line 0) for metadata that names a key
-// but holds a value the key cannot take; absent keys leave the defaults (a log written
-// before metadata existed loads with the default scenario of its design).
+// Back from a log's metadata: what runMetadata was given, read again. Throws CsvLogError
+// (line 0) for metadata that names a key but holds a value the key cannot take; absent keys
+// leave the defaults.
 struct LoggedRun {
-  std::optional<Scenario> scenario;  // from scenario.json; none in a log without it
-  std::optional<TerminalDesign> design;
-  SolverSettings solver;  // without an Ipopt options file, whatever the log names
+  // The run, its settings whole. The scenario is scenario.json's; a log without it (written
+  // before metadata existed) gets forward-90 with the log's design, named after the file,
+  // its dt and duration from the log's times. `simulated` says whether the log has a
+  // simulator section (settings.simulator then holds it). The solver names no Ipopt options
+  // file, whatever the log names: a log that is opened does not choose the next run's.
+  // The outcome's end and message are the metadata's; its steps and final state the records'.
+  RunDescription description;
+  bool hasScenario = false;  // scenario.json was there
   // The Ipopt options file the run used and what it said (solver.ipopt_options and
-  // solver.ipopt_options_content): for the reader to see, not applied to solver.
+  // solver.ipopt_options_content): for the reader to see, not applied to the solver.
   std::string ipoptOptionsFile, ipoptOptionsContent;
-  int substeps = 1;
-  std::optional<SimulatorOptions> simulator;
-  std::string app, version, date, plant, link;
-  RunOutcome outcome;  // end and message from the metadata; steps and the final state from the records
+  std::string date;
   std::vector<int> changedAt;  // the steps k of controller.change.1, .2, ...
+
+  const RunSettings& settings() const { return description.settings; }
 };
 LoggedRun describeLog(const CsvLog& log, const std::string& file = {});
 
