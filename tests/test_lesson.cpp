@@ -276,13 +276,13 @@ class TestLesson : public QObject {
     rti.compare = true;
     rti.params = {{study::param("r11"), 0.2}};
     applySetup(rti, st);
-    QVERIFY(st.compare && st.solver.riccati.realTimeIteration);
-    QVERIFY(st.solver.solver == SolverKind::Riccati);
+    QVERIFY(st.compare && st.current.solver.riccati.realTimeIteration);
+    QVERIFY(st.current.solver.solver == SolverKind::Riccati);
     QCOMPARE(st.atStepStart.scenario.weights.r11, 0.2);
     Setup ipopt;
     ipopt.solver = SolverKind::Ipopt;
     applySetup(ipopt, st);
-    QVERIFY(!st.compare && !st.solver.riccati.realTimeIteration);
+    QVERIFY(!st.compare && !st.current.solver.riccati.realTimeIteration);
   }
 
   void metricConditionBothWays() {

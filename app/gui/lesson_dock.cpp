@@ -187,13 +187,13 @@ void LessonDock::closeLesson() {
 }
 
 study::CellSettings LessonDock::windowSettings() const {
-  return {.scenario = window_->currentScenario(), .simulator = window_->simulatorPanel()->options()};
+  return {.scenario = window_->currentScenario(), .solver = window_->currentSolverOptions(),
+          .simulator = window_->simulatorPanel()->options()};
 }
 
 void LessonDock::refreshState() {
   state_.current = windowSettings();
   state_.compare = window_->controllerPanel()->designChoice() == DesignChoice::Compare;
-  state_.solver = window_->currentSolverOptions();
 }
 
 // Through the panels, as a user's edits or a study's cell go, so that they show the setup.
@@ -203,8 +203,8 @@ void LessonDock::applyToWindow(const lesson::LessonState& s) {
   const TerminalDesign d = s.current.scenario.design;
   window_->controllerPanel()->setDesignChoice(s.compare ? DesignChoice::Compare : DesignChoice::of(d));
   SolverSettings o = window_->currentSolverOptions();
-  o.solver = s.solver.solver;
-  o.riccati.realTimeIteration = s.solver.riccati.realTimeIteration;
+  o.solver = s.current.solver.solver;
+  o.riccati.realTimeIteration = s.current.solver.riccati.realTimeIteration;
   window_->controllerPanel()->setSolverOptions(o);
 }
 
@@ -338,7 +338,6 @@ void LessonDock::onRunFinished() {
   state_.lastRun = std::move(ran.lastRun);
   state_.lastRunSettings = std::move(ran.lastRunSettings);
   state_.lastRunCompare = ran.lastRunCompare;
-  state_.lastRunSolver = ran.lastRunSolver;
   if (!lesson_) return;
   judgeAnswer();
   updateView();

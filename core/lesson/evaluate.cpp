@@ -106,7 +106,7 @@ Verdict minimal(const Condition& c, const LessonState& s) {
   const study::ParamInfo& pi = study::info(c.param);
   const double v = study::valueOf(s.current, c.param);
   LessonState at = s;
-  recordRun(at, runSettings(s.current, s.compare, s.solver));
+  recordRun(at, runSettings(s.current, s.compare));
   const Verdict here = evaluate(inner, at);
   const std::string name = std::string(pi.name);
   if (!here.holds) return {false, "at " + name + " = " + num(v) + ": " + here.why};
@@ -114,7 +114,7 @@ Verdict minimal(const Condition& c, const LessonState& s) {
   if (const auto refused = study::apply(below, c.param, v - c.step))
     return {true, "at " + name + " = " + num(v) + ": " + here.why + "; and " + *refused};
   at.current = below;
-  recordRun(at, runSettings(below, s.compare, s.solver));
+  recordRun(at, runSettings(below, s.compare));
   const Verdict less = evaluate(inner, at);
   if (less.holds)
     return {false, "not the smallest: at " + name + " = " + num(v - c.step) + " too, " + less.why};

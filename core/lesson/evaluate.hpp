@@ -28,11 +28,10 @@ study::CellSettings applySetup(const Setup& setup, study::CellSettings settings)
 // unless the setup changed nothing).
 void applySetup(const Setup& setup, LessonState& s);
 
-// One closed loop of `settings` (both designs when `compare`) on the study's cell runner:
-// unpaced, no wall-clock limit (the iteration limit ends a solve), so deterministic.
-// Throws LessonError when the controller refuses the settings.
-std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool compare,
-                                    const SolverSettings& solver);
+// One closed loop of `settings` (both designs when `compare`) with its solver on the study's
+// cell runner: unpaced, no wall-clock limit (the iteration limit ends a solve), so
+// deterministic. Throws LessonError when the controller refuses the settings.
+std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool compare);
 // runSettings on s.current, stored as the last run.
 void runCurrent(LessonState& s);
 

@@ -16,15 +16,14 @@ bool sameSettings(const study::CellSettings& a, const study::CellSettings& b) {
 
 bool ranCurrent(const LessonState& s) {
   return !s.lastRun.empty() && s.lastRunSettings && sameSettings(*s.lastRunSettings, s.current) &&
-         s.lastRunCompare == s.compare && s.lastRunSolver.solver == s.solver.solver &&
-         s.lastRunSolver.riccati.realTimeIteration == s.solver.riccati.realTimeIteration;
+         s.lastRunCompare == s.compare && s.lastRunSettings->solver.solver == s.current.solver.solver &&
+         s.lastRunSettings->solver.riccati.realTimeIteration == s.current.solver.riccati.realTimeIteration;
 }
 
 void recordRun(LessonState& s, std::vector<LaneResult> lanes) {
   s.lastRun = std::move(lanes);
   s.lastRunSettings = s.current;
   s.lastRunCompare = s.compare;
-  s.lastRunSolver = s.solver;
 }
 
 const LaneResult* laneFor(const LessonState& s, std::optional<TerminalDesign> design, std::string& why) {
@@ -75,15 +74,16 @@ study::CellSettings applySetup(const Setup& setup, study::CellSettings settings)
 void applySetup(const Setup& setup, LessonState& s) {
   s.current = applySetup(setup, s.current);
   s.compare = setup.compare;
+  SolverSettings& solver = s.current.solver;
   if (setup.solver) {
-    s.solver.solver = *setup.solver;
-    if (*setup.solver != SolverKind::Riccati) s.solver.riccati.realTimeIteration = false;
+    solver.solver = *setup.solver;
+    if (*setup.solver != SolverKind::Riccati) solver.riccati.realTimeIteration = false;
   }
-  if (setup.realTimeIteration) s.solver.riccati.realTimeIteration = *setup.realTimeIteration;
+  if (setup.realTimeIteration) solver.riccati.realTimeIteration = *setup.realTimeIteration;
   s.atStepStart = s.current;
 }
 
-std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool compare, const SolverSettings& solver) {
+std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool compare) {
   study::StudyConfig config;
   config.base = settings;
   config.compare = compare;
@@ -92,7 +92,6 @@ std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool co
   axis.param = study::param("N");
   axis.values = {double(settings.scenario.N)};
   config.axes = {axis};
-  config.base.solver = solver;
   // No wall clock: the iteration limit alone ends a solve, so the run is the same on every machine.
   config.base.solver.realTime = false;
   config.base.solver.timeLimit = 0.0;
@@ -109,6 +108,6 @@ std::vector<LaneResult> runSettings(const study::CellSettings& settings, bool co
   return out;
 }
 
-void runCurrent(LessonState& s) { recordRun(s, runSettings(s.current, s.compare, s.solver)); }
+void runCurrent(LessonState& s) { recordRun(s, runSettings(s.current, s.compare)); }
 
 }  // namespace wmr::lesson

@@ -16,22 +16,20 @@ struct LaneResult {
 };
 
 struct LessonState {
-  study::CellSettings current;                 // the settings now (scenario + simulator effects)
+  study::CellSettings current;                 // the settings now (scenario, solver, simulator effects)
   study::CellSettings atStepStart;             // right after the step's setup was applied
   std::optional<study::CellSettings> lastRunSettings;  // what the last run ran with
   std::vector<LaneResult> lastRun;             // one per lane of the last finished run (empty: none)
   // Added to the shared API: how runs are made, for the `minimal` condition's own runs
   // (the step's setup sets them: applySetup(const Setup&, LessonState&)).
   bool compare = false;                        // equality and region side by side
-  SolverSettings solver;                        // solver and realTimeIteration of the setup
-  // How the last run was made: a run counts for the current settings only when these match
-  // too (recordRun sets them).
+  // How the last run was made: a run counts for the current settings only when this and
+  // lastRunSettings' solver and real-time iteration match too (recordRun sets it).
   bool lastRunCompare = false;
-  SolverSettings lastRunSolver;
 };
 
 // Stores a finished run of the current settings (what the app calls after a run ends, with
-// one LaneResult per lane): lastRun, lastRunSettings, lastRunCompare, lastRunSolver.
+// one LaneResult per lane): lastRun, lastRunSettings, lastRunCompare.
 void recordRun(LessonState& s, std::vector<LaneResult> lanes);
 
 // Whether two settings are the same for every purpose of a run (scenario and simulator).
