@@ -145,6 +145,8 @@ class TestTerminalDesigns : public QObject {
     const test::Result help = extended({"run", "--help"});
     QCOMPARE(help.code, 0);
     QVERIFY2(help.out.contains("none or penalty") && help.out.contains("--penalty_p X"), qPrintable(help.out));
+    const test::Result table = extended({"parameters"});
+    QVERIFY2(table.out.contains("penalty_p") && table.out.contains("(the penalty design's only)"), qPrintable(table.out));
     QTemporaryDir dir;
     const QString csv = dir.filePath("penalty.csv");
     const test::Result run = extended({"run", "--scenario", "forward-90", "--design", "penalty", "--penalty_p", "200",

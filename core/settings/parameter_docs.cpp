@@ -15,6 +15,11 @@ std::string flagOf(const Parameter& p) {
   return p.flag() + (p.alias.empty() ? "" : "`, `--" + std::string(p.alias));
 }
 
+// The help, and whose a design's own parameter is.
+std::string helpOf(const Parameter& p) {
+  return std::string(p.help) + (p.design ? " (the " + std::string(toString(*p.design)) + " design's only)" : "");
+}
+
 }  // namespace
 
 std::string parameterTableMarkdown() {
@@ -23,7 +28,7 @@ std::string parameterTableMarkdown() {
      << "|---|---|---|---|---|---|\n";
   for (const Parameter& p : parameters())
     os << "| `" << p.name << "` | `" << memberOf(p) << "` | `" << flagOf(p) << "` | " << (p.unit.empty() ? "-" : p.unit)
-       << " | " << p.range.text() << (p.integer ? ", whole" : "") << " | " << p.help << " |\n";
+       << " | " << p.range.text() << (p.integer ? ", whole" : "") << " | " << helpOf(p) << " |\n";
   return os.str();
 }
 
@@ -39,7 +44,7 @@ std::string parameterTableText() {
   for (const Parameter& p : parameters())
     os << pad(std::string(p.name), name + 2) << pad(memberOf(p), member + 2)
        << pad(p.unit.empty() ? "-" : std::string(p.unit), 8) << p.range.text() << (p.integer ? ", whole" : "")
-       << "\n    " << p.help << "\n";
+       << "\n    " << helpOf(p) << "\n";
   return os.str();
 }
 
