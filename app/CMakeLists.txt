@@ -88,6 +88,7 @@ qt_add_big_resources(wmr_gui_resources ${PROJECT_SOURCE_DIR}/resources/wmr-nmpc.
 add_library(wmr_gui_lib STATIC
   gui/main_window_view.cpp
   gui/main_window.cpp gui/main_window_actions.cpp gui/main_window_run.cpp gui/main_window_robot.cpp
+  gui/main_window_settings.cpp
   gui/run_session.cpp gui/record_mailbox.cpp gui/plant_factory.cpp
   gui/robot_connection.cpp gui/robot_link.cpp gui/robot_dialog.cpp gui/robot_status_line.cpp
   gui/preview.cpp gui/run_export.cpp gui/help.cpp gui/scenario_summary.cpp gui/settings_json.cpp

@@ -22,18 +22,6 @@ namespace wmr::gui {
 
 using namespace wmr::widgets;
 
-RunSettings MainWindow::currentRunSettings() const {
-  RunSettings s;
-  s.scenario = currentScenario();
-  s.solver = currentSolverOptions();
-  // The speed is how fast the views play the run, so it never changes the control: on the
-  // simulator a solve is limited by iterations (the same control as the CLI's, on every
-  // machine); a robot keeps the real-time limit.
-  s.solver.realTime = robot_->connected();
-  s.simulator = currentPlant().simulator;
-  return s;
-}
-
 std::vector<RunSettings> MainWindow::laneSettings() const {
   const RunSettings base = currentRunSettings();
   std::vector<RunSettings> lanes;
