@@ -10,7 +10,6 @@ namespace wmr::gui {
 
 struct RunSession::Run {
   int generation = 0;
-  std::vector<Scenario> scenarios;
   std::vector<std::unique_ptr<Plant>> plants;  // one per lane
   std::unique_ptr<RecordMailbox> mailbox;  // the runner's records, until tick() takes them
   std::unique_ptr<Forwarder> observer;
@@ -19,11 +18,11 @@ struct RunSession::Run {
   std::vector<std::vector<StepRecord>> pending;  // per lane: arrived, not yet in the traces
   std::vector<std::vector<StepRecord>> recorded;  // a loaded run's records (no runner)
   std::vector<RunOutcome> outcomes;
-  std::vector<RunDescription> described;  // outcome filled in by description()
+  // Per lane: the settings it started with, whole (the outcome filled in by description()).
+  std::vector<RunDescription> described;
   std::vector<bool> laneDone;
   // Per lane: what it was last asked to solve with (the start, or changeControllers()).
-  std::vector<Scenario> solving;
-  std::vector<SolverSettings> solvingSolver;
+  std::vector<RunSettings> solving;
   bool done = false;  // the thread has returned from runAll() and is joined
 };
 
@@ -70,21 +69,18 @@ void RunSession::start(const std::vector<RunSettings>& settings, const RunOption
                        const PlantSpec& plant, bool paused,
                        std::vector<std::unique_ptr<Controller>> controllers) {
   if (settings.empty()) throw std::invalid_argument("a run needs at least one lane");
-  std::vector<Scenario> scenarios;
-  for (const RunSettings& s : settings) scenarios.push_back(s.scenario);
-  if (!controllers.empty() && controllers.size() != scenarios.size())
+  if (!controllers.empty() && controllers.size() != settings.size())
     throw std::invalid_argument("a run's controllers are one per lane");
   std::vector<TerminalDesign> designs;
-  for (const Scenario& s : scenarios) designs.push_back(s.design);
+  for (const RunSettings& s : settings) designs.push_back(s.scenario.design);
   reset(designs);
   const int gen = generation_;
-  dt_ = scenarios.front().dt;
+  dt_ = settings.front().scenario.dt;
   speed_ = options.speed;
   lastT_ = 0.0;
 
   auto run = std::make_unique<Run>();
   run->generation = gen;
-  run->scenarios = scenarios;
   std::vector<RunLane> lanes;
   for (std::size_t i = 0; i < settings.size(); ++i) {
     run->plants.push_back(makePlant(plant));
@@ -95,9 +91,8 @@ void RunSession::start(const std::vector<RunSettings>& settings, const RunOption
     d.plant = run->plants.back()->name();
     run->described.push_back(std::move(d));
   }
-  const std::size_t n = scenarios.size();
-  run->solving = scenarios;
-  for (const RunSettings& s : settings) run->solvingSolver.push_back(s.solver);
+  const std::size_t n = settings.size();
+  run->solving = settings;
   run->pending.resize(n);
   run->outcomes.resize(n);
   run->laneDone.assign(n, false);
@@ -162,28 +157,29 @@ bool sameSolver(const SolverSettings& a, const SolverSettings& b) {
 
 QString RunSession::changeControllers(const std::vector<Scenario>& lanes, const SolverSettings& solver) {
   if (!active() || !run_->runner) return tr("no run to change");
-  if (lanes.size() != run_->scenarios.size()) return tr("a run keeps its number of lanes");
+  if (lanes.size() != run_->described.size()) return tr("a run keeps its number of lanes");
   for (std::size_t i = 0; i < lanes.size(); ++i) {
-    if (sameController(lanes[i], run_->solving[i]) && sameSolver(solver, run_->solvingSolver[i])) continue;
+    RunSettings& solving = run_->solving[i];
+    if (sameController(lanes[i], solving.scenario) && sameSolver(solver, solving.solver)) continue;
     try {
       run_->runner->changeController(int(i), lanes[i], solver);
     } catch (const std::exception& e) {
       return QString::fromUtf8(e.what());
     }
-    run_->solving[i] = lanes[i];
-    run_->solvingSolver[i] = solver;
+    solving.scenario = lanes[i];
+    solving.solver = solver;
   }
   return {};
 }
 
 Scenario RunSession::solvingScenario(int lane) const {
   if (!run_ || run_->solving.empty()) return scenario(lane);
-  return run_->solving.at(std::size_t(lane));
+  return run_->solving.at(std::size_t(lane)).scenario;
 }
 
 SolverSettings RunSession::solvingSolver(int lane) const {
-  if (!run_ || run_->solvingSolver.empty()) return description(lane).settings.solver;
-  return run_->solvingSolver.at(std::size_t(lane));
+  if (!run_ || run_->solving.empty()) return description(lane).settings.solver;
+  return run_->solving.at(std::size_t(lane)).solver;
 }
 
 void RunSession::setSpeed(double speed) {
@@ -226,14 +222,13 @@ void RunSession::load(std::vector<RecordedLane> lanes) {
       lastT_ = std::max(lastT_, r.t);
     }
     traces_.traces[i].finished = true;
-    run->scenarios.push_back(l.description.settings.scenario);
     run->outcomes.push_back(l.description.outcome);
     run->described.push_back(std::move(l.description));
     run->recorded.push_back(std::move(l.records));
   }
   run->laneDone.assign(lanes.size(), true);
   run->pending.resize(lanes.size());
-  dt_ = run->scenarios.front().dt;
+  dt_ = run->described.front().settings.scenario.dt;
   run_ = std::move(run);
   setState(State::Finished);
 }
@@ -246,7 +241,7 @@ void RunSession::setOverlays(std::vector<widgets::RunTrace> overlays) {
   ++traces_.generation;  // the views redraw every trace
 }
 
-int RunSession::laneCount() const { return run_ ? int(run_->scenarios.size()) : 0; }
+int RunSession::laneCount() const { return run_ ? int(run_->described.size()) : 0; }
 
 namespace {
 template <class T>
@@ -257,7 +252,7 @@ const T& laneAt(const std::vector<T>& v, int lane) {
 
 const Scenario& RunSession::scenario(int lane) const {
   if (!run_) throw std::out_of_range("no run");
-  return laneAt(run_->scenarios, lane);
+  return laneAt(run_->described, lane).settings.scenario;
 }
 const std::vector<StepRecord>& RunSession::records(int lane) const {
   if (!run_) throw std::out_of_range("no run");
