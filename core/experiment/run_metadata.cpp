@@ -249,9 +249,7 @@ LoggedRun describeLog(const CsvLog& log, const std::string& file) {
       if (p.section != settings::Section::Solver) continue;
       double v = p.value(rs);
       r.number(p.path(), v);
-      if ((p.integer && v != std::round(v)) || !p.range.contains(v))
-        r.fail(p.path(), "\"" + *m.find(p.path()) + "\" is not " + (p.integer ? "a whole number " : "") + "in " + p.range.text());
-      p.assign(rs, v);
+      if (const auto refused = p.apply(rs, v)) r.fail(p.path(), *refused);  // its range, whole or not
     }
     o = rs.solver;
   }

@@ -202,10 +202,9 @@ void ControllerPanel::crossCheck() {
 
 void ControllerPanel::onEdited() {
   if (loading_) return;
-  for (const auto& [design, group] : designGroups_) {
-    const auto designs = designChoice().designs();
+  const auto designs = designChoice().designs();
+  for (const auto& [design, group] : designGroups_)
     group->setVisible(std::find(designs.begin(), designs.end(), design) != designs.end());
-  }
   crossCheck();
   const auto dt = field("dt")->value();
   const auto n = field("N")->value();
